@@ -1,0 +1,1 @@
+add_library(shard_preprocessor INTERFACE)

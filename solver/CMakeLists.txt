@@ -1,0 +1,24 @@
+# Shard::solver: the physics library. Depends on Eigen, HDF5, OpenMP and toml++ only.
+add_library(shard_solver
+  src/shard/particles/particles.cpp
+  src/shard/kernels/kernel.cpp
+  src/shard/neighbours/cell_list.cpp
+  src/shard/neighbours/neighbour_search.cpp
+  src/shard/materials/material.cpp
+  src/shard/physics/artificial_viscosity.cpp
+  src/shard/formulations/standard_sph.cpp
+  src/shard/formulations/make_formulation.cpp
+  src/shard/integration/leapfrog.cpp
+  src/shard/simulation/time_step.cpp
+  src/shard/simulation/diagnostics.cpp
+  src/shard/simulation/simulation.cpp
+)
+add_library(Shard::solver ALIAS shard_solver)
+target_include_directories(shard_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(shard_solver
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus HDF5::HDF5
+  PRIVATE shard_compile_options)
+
+# Modules that keep their own source lists.
+add_subdirectory(src/shard/case)
+add_subdirectory(src/shard/io)

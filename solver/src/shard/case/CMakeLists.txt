@@ -1,0 +1,1 @@
+# Sources of the case module of Shard::solver.

@@ -1,0 +1,23 @@
+#include <stdexcept>
+#include <string>
+
+#include "shard/formulations/formulation.hpp"
+#include "shard/formulations/standard_sph.hpp"
+
+namespace shard {
+
+template <int Dim>
+std::unique_ptr<Formulation<Dim>> make_formulation(std::string_view name,
+                                                   const FormulationSettings& settings) {
+  if (name == "standard") return std::make_unique<StandardSph<Dim>>(settings);
+  throw std::invalid_argument("unknown formulation '" + std::string(name) + "' (known: standard)");
+}
+
+template std::unique_ptr<Formulation<1>> make_formulation(std::string_view,
+                                                          const FormulationSettings&);
+template std::unique_ptr<Formulation<2>> make_formulation(std::string_view,
+                                                          const FormulationSettings&);
+template std::unique_ptr<Formulation<3>> make_formulation(std::string_view,
+                                                          const FormulationSettings&);
+
+}  // namespace shard

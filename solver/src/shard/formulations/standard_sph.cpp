@@ -1,0 +1,83 @@
+#include "shard/formulations/standard_sph.hpp"
+
+#include "shard/physics/standard_sph_terms.hpp"
+
+namespace shard {
+
+template <int Dim>
+void StandardSph<Dim>::compute_rates(Particles<Dim>& p, const PairList& pairs) {
+  continuity(p, pairs);
+  bulk_viscosity(p);
+  momentum_and_energy(p, pairs);
+}
+
+template <int Dim>
+void StandardSph<Dim>::continuity(Particles<Dim>& p, const PairList& pairs) const {
+  for_each_particle_pairs(
+      pairs, [](std::size_t) { return 0.0; },
+      [&](std::size_t i, std::size_t j, double& sum) {
+        const Vec<Dim> x_ij = p.x[i] - p.x[j];
+        const double r = x_ij.norm();
+        const Vec<Dim> dW = kernel_.gradient(x_ij, r, 0.5 * (p.h[i] + p.h[j]));
+        sum += standard_sph::continuity_term<Dim>(p.m[j], p.rho[j], p.v[i] - p.v[j], dW);
+      },
+      [&](std::size_t i, double sum) { p.drho[i] = p.rho[i] * sum; });
+}
+
+template <int Dim>
+void StandardSph<Dim>::bulk_viscosity(Particles<Dim>& p) const {
+  const std::size_t n = p.size();
+  const bool on = viscosity_.type == ArtificialViscosityType::von_neumann_richtmyer;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double div_v = -p.drho[i] / p.rho[i];
+    p.q[i] = on ? viscosity_.von_neumann_richtmyer.q(p.rho[i], p.h[i], p.c[i], div_v) : 0.0;
+  }
+}
+
+template <int Dim>
+void StandardSph<Dim>::momentum_and_energy(Particles<Dim>& p, const PairList& pairs) {
+  const std::size_t n = p.size();
+  sigma_rho2_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const Mat<Dim> sigma = p.S[i] - (p.p[i] + p.q[i]) * Mat<Dim>::Identity();
+    sigma_rho2_[i] = sigma / (p.rho[i] * p.rho[i]);
+  }
+
+  struct Sums {
+    Vec<Dim> a = Vec<Dim>::Zero();
+    Mat<Dim> v_dW = Mat<Dim>::Zero();  ///< sum_j m_j v_ij (x) grad W_ij
+    double viscous_heating = 0.0;      ///< sum_j 1/2 m_j Pi_ij v_ij . grad W_ij
+  };
+  const bool monaghan = viscosity_.type == ArtificialViscosityType::monaghan;
+  const MonaghanViscosity& av = viscosity_.monaghan;
+  for_each_particle_pairs(
+      pairs, [](std::size_t) { return Sums{}; },
+      [&](std::size_t i, std::size_t j, Sums& s) {
+        const Vec<Dim> x_ij = p.x[i] - p.x[j];
+        const double r2 = x_ij.squaredNorm();
+        const double r = std::sqrt(r2);
+        const double h_ij = 0.5 * (p.h[i] + p.h[j]);
+        const Vec<Dim> dW = kernel_.gradient(x_ij, r, h_ij);
+        const Vec<Dim> v_ij = p.v[i] - p.v[j];
+        s.a += standard_sph::momentum_term<Dim>(p.m[j], sigma_rho2_[i], sigma_rho2_[j], dW);
+        s.v_dW += standard_sph::energy_term<Dim>(p.m[j], v_ij, dW);
+        if (monaghan) {
+          const double pi = av.pi(v_ij.dot(x_ij), r2, h_ij, 0.5 * (p.c[i] + p.c[j]),
+                                  0.5 * (p.rho[i] + p.rho[j]));
+          s.a -= p.m[j] * pi * dW;
+          s.viscous_heating += 0.5 * p.m[j] * pi * v_ij.dot(dW);
+        }
+      },
+      [&](std::size_t i, const Sums& s) {
+        p.a[i] = s.a;
+        p.de[i] = -(sigma_rho2_[i].cwiseProduct(s.v_dW)).sum() + s.viscous_heating;
+      });
+}
+
+template class StandardSph<1>;
+template class StandardSph<2>;
+template class StandardSph<3>;
+
+}  // namespace shard

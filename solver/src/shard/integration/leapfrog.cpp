@@ -1,0 +1,44 @@
+#include "shard/integration/leapfrog.hpp"
+
+namespace shard {
+
+template <int Dim>
+void Leapfrog<Dim>::kick_drift_predict(Particles<Dim>& p, double dt) {
+  const std::size_t n = p.size();
+  v_half_.resize(n);
+  rho_half_.resize(n);
+  e_half_.resize(n);
+  h_half_.resize(n);
+  const double half = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    v_half_[i] = p.v[i] + half * p.a[i];
+    rho_half_[i] = p.rho[i] + half * p.drho[i];
+    e_half_[i] = p.e[i] + half * p.de[i];
+    h_half_[i] = p.h[i] + half * p.dh[i];
+    p.x[i] += dt * v_half_[i];
+    p.v[i] = v_half_[i] + half * p.a[i];
+    p.rho[i] = rho_half_[i] + half * p.drho[i];
+    p.e[i] = e_half_[i] + half * p.de[i];
+    p.h[i] = h_half_[i] + half * p.dh[i];
+  }
+}
+
+template <int Dim>
+void Leapfrog<Dim>::kick(Particles<Dim>& p, double dt) const {
+  const std::size_t n = p.size();
+  const double half = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    p.v[i] = v_half_[i] + half * p.a[i];
+    p.rho[i] = rho_half_[i] + half * p.drho[i];
+    p.e[i] = e_half_[i] + half * p.de[i];
+    p.h[i] = h_half_[i] + half * p.dh[i];
+  }
+}
+
+template class Leapfrog<1>;
+template class Leapfrog<2>;
+template class Leapfrog<3>;
+
+}  // namespace shard

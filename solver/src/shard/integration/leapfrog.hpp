@@ -1,0 +1,36 @@
+#pragma once
+// Kick-drift-kick leapfrog with predicted values for the rate evaluation (Springel 2005, MNRAS
+// 364:1105, section 5, as used for SPH): over a step dt, with rates R_n known at t_n,
+//   half kick   y_{n+1/2} = y_n + dt/2 R_n        for y = v, rho, e, h
+//   drift       x_{n+1}   = x_n + dt v_{n+1/2}
+//   predict     y*_{n+1}  = y_{n+1/2} + dt/2 R_n  (state at which R_{n+1} is evaluated)
+//   rates       R_{n+1}   = R(x_{n+1}, y*_{n+1})
+//   half kick   y_{n+1}   = y_{n+1/2} + dt/2 R_{n+1}.
+// One rate evaluation per step; second order; the pair forces are applied as kicks, so linear
+// momentum is conserved to round-off.
+
+#include <vector>
+
+#include "shard/particles/particles.hpp"
+
+namespace shard {
+
+template <int Dim>
+class Leapfrog {
+ public:
+  /// Half kick with the current rates, drift, then leave the predicted state in `p` for the
+  /// rate evaluation. Keeps the half-step values.
+  void kick_drift_predict(Particles<Dim>& p, double dt);
+  /// Final half kick from the half-step values with the new rates.
+  void kick(Particles<Dim>& p, double dt) const;
+
+ private:
+  std::vector<Vec<Dim>> v_half_;
+  std::vector<double> rho_half_, e_half_, h_half_;
+};
+
+extern template class Leapfrog<1>;
+extern template class Leapfrog<2>;
+extern template class Leapfrog<3>;
+
+}  // namespace shard

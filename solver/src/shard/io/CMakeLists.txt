@@ -1,0 +1,1 @@
+# Sources of the io module of Shard::solver.

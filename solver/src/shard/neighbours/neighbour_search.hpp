@@ -1,0 +1,62 @@
+#pragma once
+// Keeps the SPH pair list of a particle set up to date with a Verlet skin.
+//
+// A pair (i, j) is listed when r_ij < kappa h_ij + skin, h_ij = (h_i + h_j) / 2, and i, j belong to
+// the same continuum. The list stays valid, i.e. holds every pair with r_ij < kappa h_ij, while
+//   2 max_i |x_i - x_i^build| + kappa max_i (h_i - h_i^build) <= skin,
+// since r_ij can shrink by at most the two displacements and kappa h_ij grow by at most kappa
+// times the largest growth of h. It is rebuilt when that bound is crossed.
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "shard/neighbours/cell_list.hpp"
+#include "shard/neighbours/pair_list.hpp"
+#include "shard/particles/particles.hpp"
+
+namespace shard {
+
+struct NeighbourSearchSettings {
+  double kappa = 2.0;          ///< kernel support in units of h
+  double skin_fraction = 0.1;  ///< skin = skin_fraction * kappa * min h at build time
+};
+
+template <int Dim>
+class NeighbourSearch {
+ public:
+  explicit NeighbourSearch(NeighbourSearchSettings settings = {}) : settings_(settings) {}
+
+  /// Rebuilds the pair list if the skin bound is crossed (or nothing was built yet).
+  /// Returns true when it rebuilt.
+  bool update(const Particles<Dim>& particles);
+  /// Rebuilds unconditionally.
+  void rebuild(const Particles<Dim>& particles);
+
+  const PairList& pairs() const { return pairs_; }
+  const CellList<Dim>& cells() const { return cells_; }
+  double skin() const { return skin_; }
+  long rebuild_count() const { return rebuilds_; }
+
+ private:
+  bool skin_exceeded(const Particles<Dim>& particles) const;
+
+  NeighbourSearchSettings settings_;
+  CellList<Dim> cells_;
+  PairList pairs_;
+  std::vector<Vec<Dim>> x_at_build_;
+  std::vector<double> h_at_build_;
+  double skin_ = 0.0;
+  long rebuilds_ = 0;
+};
+
+/// Every pair with r_ij < kappa h_ij + skin within one continuum, by testing all pairs: the
+/// reference the cell-list search is tested against (CASES.md A5). O(n^2).
+template <int Dim>
+PairList brute_force_pairs(const Particles<Dim>& particles, double kappa, double skin);
+
+extern template class NeighbourSearch<1>;
+extern template class NeighbourSearch<2>;
+extern template class NeighbourSearch<3>;
+
+}  // namespace shard

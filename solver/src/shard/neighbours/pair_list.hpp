@@ -1,0 +1,40 @@
+#pragma once
+// A compressed (CSR) list of interacting pairs: the neighbours of particle i are
+// neighbours[offsets[i] .. offsets[i+1]). The list is full (j in i's list iff i in j's list), so a
+// gather loop over i needs no atomics (DESIGN.md section 4).
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace shard {
+
+struct PairList {
+  std::vector<std::size_t> offsets;       ///< size n + 1
+  std::vector<std::uint32_t> neighbours;  ///< size offsets.back()
+
+  std::size_t particle_count() const { return offsets.empty() ? 0 : offsets.size() - 1; }
+  std::size_t pair_entries() const { return neighbours.size(); }
+  std::span<const std::uint32_t> of(std::size_t i) const {
+    return {neighbours.data() + offsets[i], offsets[i + 1] - offsets[i]};
+  }
+};
+
+/// The generic gather loop over pairs: for every particle i (in parallel),
+///   acc = init(i); for each neighbour j: pair(i, j, acc); finish(i, acc).
+/// Physics terms are the pair functor; the loop owns threading (DESIGN.md section 2).
+template <class Init, class Pair, class Finish>
+void for_each_particle_pairs(const PairList& pairs, Init&& init, Pair&& pair, Finish&& finish) {
+  const std::size_t n = pairs.particle_count();
+  const std::size_t* offsets = pairs.offsets.data();
+  const std::uint32_t* neighbours = pairs.neighbours.data();
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    auto acc = init(i);
+    for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) pair(i, std::size_t{neighbours[k]}, acc);
+    finish(i, acc);
+  }
+}
+
+}  // namespace shard

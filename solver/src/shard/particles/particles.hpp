@@ -1,0 +1,91 @@
+#pragma once
+// Particle state as a structure of arrays: one contiguous array per field (DESIGN.md section 2).
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "shard/core/tensor_types.hpp"
+#include "shard/particles/field_info.hpp"
+
+namespace shard {
+
+/// All particles of a simulation. Every field has the same length, size().
+/// Fields are public arrays (the physics reads them in hot loops); their metadata lives in
+/// shard::fields and for_each_field() pairs each array with its declaration.
+template <int Dim>
+struct Particles {
+  // Kinematics.
+  std::vector<Vec<Dim>> x;  ///< fields::position
+  std::vector<Vec<Dim>> v;  ///< fields::velocity
+  std::vector<Vec<Dim>> a;  ///< fields::acceleration
+  // Thermodynamic state.
+  std::vector<double> m;      ///< fields::mass
+  std::vector<double> rho;    ///< fields::density
+  std::vector<double> drho;   ///< fields::density_rate
+  std::vector<double> e;      ///< fields::specific_internal_energy
+  std::vector<double> de;     ///< fields::energy_rate
+  std::vector<double> p;      ///< fields::pressure
+  std::vector<double> c;      ///< fields::sound_speed
+  std::vector<double> q;      ///< fields::artificial_viscous_pressure
+  std::vector<Mat<Dim>> S;    ///< fields::deviatoric_stress
+  // Resolution.
+  std::vector<double> h;   ///< fields::smoothing_length
+  std::vector<double> dh;  ///< fields::smoothing_length_rate
+  // Identity.
+  std::vector<std::int32_t> body;       ///< fields::body
+  std::vector<std::int32_t> material;   ///< fields::material
+  std::vector<std::int32_t> continuum;  ///< fields::continuum
+  std::vector<std::int64_t> id;         ///< fields::id
+
+  std::size_t size() const { return x.size(); }
+
+  /// Calls f(info, array) for every field, in a fixed order.
+  template <class F>
+  void for_each_field(F&& f) {
+    for_each_field_impl(*this, f);
+  }
+  template <class F>
+  void for_each_field(F&& f) const {
+    for_each_field_impl(*this, f);
+  }
+
+  /// Resizes every field to n particles (new entries value-initialised, tensors zero).
+  void resize(std::size_t n);
+
+  /// Appends the particles of other (same dimension); ids are kept as they are.
+  void append(const Particles& other);
+
+  /// Reorders every field so that new particle k is old particle order[k].
+  void permute(std::span<const std::size_t> order);
+
+ private:
+  template <class Self, class F>
+  static void for_each_field_impl(Self& s, F& f) {
+    f(fields::position, s.x);
+    f(fields::velocity, s.v);
+    f(fields::acceleration, s.a);
+    f(fields::mass, s.m);
+    f(fields::density, s.rho);
+    f(fields::density_rate, s.drho);
+    f(fields::specific_internal_energy, s.e);
+    f(fields::energy_rate, s.de);
+    f(fields::pressure, s.p);
+    f(fields::sound_speed, s.c);
+    f(fields::artificial_viscous_pressure, s.q);
+    f(fields::deviatoric_stress, s.S);
+    f(fields::smoothing_length, s.h);
+    f(fields::smoothing_length_rate, s.dh);
+    f(fields::body, s.body);
+    f(fields::material, s.material);
+    f(fields::continuum, s.continuum);
+    f(fields::id, s.id);
+  }
+};
+
+extern template struct Particles<1>;
+extern template struct Particles<2>;
+extern template struct Particles<3>;
+
+}  // namespace shard

@@ -1,0 +1,50 @@
+#pragma once
+// Global quantities that a correct run conserves or balances: mass, linear momentum, kinetic,
+// internal and total energy. Written to the result's diagnostics table at every output step.
+
+#include <array>
+#include <string_view>
+
+#include "shard/particles/particles.hpp"
+
+namespace shard {
+
+struct Diagnostics {
+  double time = 0.0;              ///< s
+  double dt = 0.0;                ///< s, the step that led here
+  long step = 0;
+  double mass = 0.0;              ///< kg
+  std::array<double, 3> momentum{0, 0, 0};  ///< kg m/s (unused components zero)
+  double momentum_scale = 0.0;    ///< kg m/s, sum m_i |v_i|: the scale of momentum round-off
+  double kinetic_energy = 0.0;    ///< J
+  double internal_energy = 0.0;   ///< J
+  double total_energy() const { return kinetic_energy + internal_energy; }
+};
+
+/// One column of the diagnostics table: name and SI unit (docs/results.md).
+struct DiagnosticsColumn {
+  std::string_view name;
+  std::string_view unit;
+};
+inline constexpr std::array<DiagnosticsColumn, 11> kDiagnosticsColumns{{
+    {"step", "1"},
+    {"time", "s"},
+    {"dt", "s"},
+    {"mass", "kg"},
+    {"momentum_x", "kg m/s"},
+    {"momentum_y", "kg m/s"},
+    {"momentum_z", "kg m/s"},
+    {"momentum_scale", "kg m/s"},
+    {"kinetic_energy", "J"},
+    {"internal_energy", "J"},
+    {"total_energy", "J"},
+}};
+
+/// The row for kDiagnosticsColumns, in order.
+std::array<double, 11> diagnostics_row(const Diagnostics& d);
+
+/// Sums over all particles (time, dt and step are left for the caller).
+template <int Dim>
+Diagnostics measure_diagnostics(const Particles<Dim>& particles);
+
+}  // namespace shard

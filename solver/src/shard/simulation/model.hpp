@@ -1,0 +1,41 @@
+#pragma once
+// A model: everything a Simulation needs, built from a case by the case builder (preprocessor)
+// or directly by a test: particles in their initial state, materials and numerical settings.
+
+#include <string>
+#include <vector>
+
+#include "shard/formulations/formulation.hpp"
+#include "shard/materials/material.hpp"
+#include "shard/particles/particles.hpp"
+
+namespace shard {
+
+struct TimeStepSettings {
+  double cfl = 0.3;             ///< dt <= cfl h_i / (c_i + |v_i - v_cm|... ) see time_step.hpp
+  double force_factor = 0.25;   ///< dt <= force_factor sqrt(h_i / |a_i|)
+  double max_time_step = 0.0;   ///< s; 0: no cap
+  double max_growth = 1.2;      ///< dt_{n+1} <= max_growth dt_n
+};
+
+struct SmoothingLengthSettings {
+  double factor = 1.3;   ///< eta in h = eta (m / rho)^(1/Dim)
+  bool variable = true;  ///< evolve h with dh/dt = -h / (Dim rho) drho/dt
+};
+
+template <int Dim>
+struct Model {
+  std::string title;
+  Particles<Dim> particles;
+  std::vector<Material> materials;
+  std::vector<std::string> body_names;       ///< index = Particles::body
+  std::string formulation = "standard";
+  FormulationSettings formulation_settings;
+  TimeStepSettings time_step;
+  SmoothingLengthSettings smoothing_length;
+  double neighbour_skin_fraction = 0.1;
+  double end_time = 0.0;  ///< s
+  long max_steps = 0;     ///< 0: no limit
+};
+
+}  // namespace shard

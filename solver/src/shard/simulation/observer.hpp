@@ -1,0 +1,19 @@
+#pragma once
+// Something that watches a run: the result writer, the progress reporter, a test probe.
+// The run loop (simulation/run.hpp) calls it; it never changes the simulation.
+
+#include "shard/simulation/simulation.hpp"
+
+namespace shard {
+
+template <int Dim>
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void on_start(const Simulation<Dim>&) {}
+  virtual void on_step(const Simulation<Dim>&) {}
+  /// Called once after the last step (also when the run stops on an error: `completed` false).
+  virtual void on_finish(const Simulation<Dim>&, bool /*completed*/) {}
+};
+
+}  // namespace shard

@@ -1,0 +1,112 @@
+#include "shard/simulation/simulation.hpp"
+
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include "shard/simulation/smoothing_length.hpp"
+
+namespace shard {
+
+namespace {
+/// Particles are re-sorted by cell after this many neighbour rebuilds (DESIGN.md section 4).
+constexpr long kRebuildsPerReorder = 20;
+}  // namespace
+
+template <int Dim>
+Simulation<Dim>::Simulation(Model<Dim> model)
+    : model_(std::move(model)),
+      formulation_(make_formulation<Dim>(model_.formulation, model_.formulation_settings)),
+      neighbours_(NeighbourSearchSettings{Kernel<Dim>::support(), model_.neighbour_skin_fraction}) {
+  auto& p = model_.particles;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.h[i] = smoothing_length_from_volume<Dim>(model_.smoothing_length.factor, p.m[i], p.rho[i]);
+  update_thermodynamic_state(model_.materials, p);
+  neighbours_.rebuild(p);
+  reorder_for_locality();
+  evaluate_rates();
+  vote_ = vote_time_step(p, model_.time_step, beta_for_signal_speed(), 0.0);
+}
+
+template <int Dim>
+void Simulation<Dim>::evaluate_rates() {
+  auto& p = model_.particles;
+  formulation_->compute_rates(p, neighbours_.pairs());
+  set_smoothing_length_rate(p, model_.smoothing_length.variable);
+}
+
+template <int Dim>
+double Simulation<Dim>::beta_for_signal_speed() const {
+  const auto& av = model_.formulation_settings.viscosity;
+  switch (av.type) {
+    case ArtificialViscosityType::monaghan: return av.monaghan.beta;
+    case ArtificialViscosityType::von_neumann_richtmyer: return av.von_neumann_richtmyer.quadratic;
+    case ArtificialViscosityType::none: return 0.0;
+  }
+  return 0.0;
+}
+
+template <int Dim>
+void Simulation<Dim>::reorder_for_locality() {
+  auto& p = model_.particles;
+  const auto sorted = neighbours_.cells().sorted_particles();
+  std::vector<std::size_t> order(sorted.begin(), sorted.end());
+  p.permute(order);
+  neighbours_.rebuild(p);
+  rebuilds_at_last_reorder_ = neighbours_.rebuild_count();
+}
+
+template <int Dim>
+void Simulation<Dim>::step() {
+  auto& p = model_.particles;
+  if (neighbours_.rebuild_count() - rebuilds_at_last_reorder_ >= kRebuildsPerReorder) {
+    reorder_for_locality();
+    evaluate_rates();  // same state, new order: rates are recomputed in that order
+  }
+
+  vote_ = vote_time_step(p, model_.time_step, beta_for_signal_speed(), vote_.dt);
+  if (!(vote_.dt > 0.0) || !std::isfinite(vote_.dt)) {
+    std::ostringstream message;
+    message << "time step collapsed to " << vote_.dt << " s at t = " << time_ << " s (step "
+            << step_ << "), limited by " << time_step_limit_name(vote_.limit) << " at particle id "
+            << vote_.particle_id;
+    throw std::runtime_error(message.str());
+  }
+  if (time_ + vote_.dt > model_.end_time) {
+    vote_.dt = model_.end_time - time_;
+    vote_.limit = TimeStepLimit::end_time;
+  }
+  const double dt = vote_.dt;
+
+  integrator_.kick_drift_predict(p, dt);
+  neighbours_.update(p);
+  update_thermodynamic_state(model_.materials, p);
+  evaluate_rates();
+  integrator_.kick(p, dt);
+  update_thermodynamic_state(model_.materials, p);
+
+  time_ += dt;
+  ++step_;
+}
+
+template <int Dim>
+bool Simulation<Dim>::finished() const {
+  if (model_.max_steps > 0 && step_ >= model_.max_steps) return true;
+  return time_ >= model_.end_time * (1.0 - 1e-14);
+}
+
+template <int Dim>
+Diagnostics Simulation<Dim>::diagnostics() const {
+  Diagnostics d = measure_diagnostics(model_.particles);
+  d.time = time_;
+  d.dt = step_ > 0 ? vote_.dt : 0.0;
+  d.step = step_;
+  return d;
+}
+
+template class Simulation<1>;
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace shard

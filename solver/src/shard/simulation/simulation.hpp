@@ -1,0 +1,56 @@
+#pragma once
+// The time loop of one model: Simulation<Dim>::step() advances the state by one time step.
+
+#include <memory>
+
+#include "shard/formulations/formulation.hpp"
+#include "shard/integration/leapfrog.hpp"
+#include "shard/neighbours/neighbour_search.hpp"
+#include "shard/simulation/diagnostics.hpp"
+#include "shard/simulation/model.hpp"
+#include "shard/simulation/time_step.hpp"
+
+namespace shard {
+
+template <int Dim>
+class Simulation {
+ public:
+  /// Takes the model, sets h from the particle volumes, evaluates the EOS, builds the pair list
+  /// and the first rates. Throws std::invalid_argument for an unknown formulation.
+  explicit Simulation(Model<Dim> model);
+
+  /// One step: time-step vote, kick-drift, neighbours, material state, rates, kick.
+  void step();
+  bool finished() const;
+
+  const Particles<Dim>& particles() const { return model_.particles; }
+  const Model<Dim>& model() const { return model_; }
+  const PairList& pairs() const { return neighbours_.pairs(); }
+  double time() const { return time_; }
+  long step_index() const { return step_; }
+  /// The vote that set the last step (or, before the first step, the next one).
+  const TimeStepVote& last_vote() const { return vote_; }
+  long neighbour_rebuilds() const { return neighbours_.rebuild_count(); }
+  /// Mass, momentum and energies now, with time, dt and step filled in.
+  Diagnostics diagnostics() const;
+
+ private:
+  void evaluate_rates();
+  void reorder_for_locality();
+  double beta_for_signal_speed() const;
+
+  Model<Dim> model_;
+  std::unique_ptr<Formulation<Dim>> formulation_;
+  NeighbourSearch<Dim> neighbours_;
+  Leapfrog<Dim> integrator_;
+  TimeStepVote vote_;
+  double time_ = 0.0;
+  long step_ = 0;
+  long rebuilds_at_last_reorder_ = 0;
+};
+
+extern template class Simulation<1>;
+extern template class Simulation<2>;
+extern template class Simulation<3>;
+
+}  // namespace shard

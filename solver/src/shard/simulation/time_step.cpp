@@ -1,0 +1,62 @@
+#include "shard/simulation/time_step.hpp"
+
+#include <cmath>
+#include <limits>
+#include <omp.h>
+#include <vector>
+
+namespace shard {
+
+std::string_view time_step_limit_name(TimeStepLimit limit) {
+  switch (limit) {
+    case TimeStepLimit::courant: return "courant";
+    case TimeStepLimit::force: return "force";
+    case TimeStepLimit::cap: return "cap";
+    case TimeStepLimit::growth: return "growth";
+    case TimeStepLimit::end_time: return "end-time";
+  }
+  return "?";
+}
+
+template <int Dim>
+TimeStepVote vote_time_step(const Particles<Dim>& p, const TimeStepSettings& settings,
+                            double beta_av, double previous_dt) {
+  const std::size_t n = p.size();
+  constexpr double infinity = std::numeric_limits<double>::infinity();
+  // Thread-local minima, then a serial reduction that keeps the limiting particle.
+  const int threads = omp_get_max_threads();
+  std::vector<TimeStepVote> best(threads, TimeStepVote{infinity, TimeStepLimit::courant, 0});
+#pragma omp parallel
+  {
+    TimeStepVote& mine = best[omp_get_thread_num()];
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double div_v = std::abs(p.drho[i] / p.rho[i]);
+      const double signal = p.c[i] + p.h[i] * div_v * (1.0 + 1.2 * beta_av);
+      if (signal > 0.0) {
+        const double dt = settings.cfl * p.h[i] / signal;
+        if (dt < mine.dt) mine = {dt, TimeStepLimit::courant, i};
+      }
+      const double a = p.a[i].norm();
+      if (a > 0.0) {
+        const double dt = settings.force_factor * std::sqrt(p.h[i] / a);
+        if (dt < mine.dt) mine = {dt, TimeStepLimit::force, i};
+      }
+    }
+  }
+  TimeStepVote vote{infinity, TimeStepLimit::cap, 0};
+  for (const auto& b : best)
+    if (b.dt < vote.dt) vote = b;
+  if (settings.max_time_step > 0.0 && settings.max_time_step < vote.dt)
+    vote = {settings.max_time_step, TimeStepLimit::cap, 0};
+  if (previous_dt > 0.0 && settings.max_growth * previous_dt < vote.dt)
+    vote = {settings.max_growth * previous_dt, TimeStepLimit::growth, vote.particle};
+  if (n > 0) vote.particle_id = p.id[vote.particle];
+  return vote;
+}
+
+template TimeStepVote vote_time_step(const Particles<1>&, const TimeStepSettings&, double, double);
+template TimeStepVote vote_time_step(const Particles<2>&, const TimeStepSettings&, double, double);
+template TimeStepVote vote_time_step(const Particles<3>&, const TimeStepSettings&, double, double);
+
+}  // namespace shard

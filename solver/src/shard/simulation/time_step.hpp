@@ -1,0 +1,34 @@
+#pragma once
+// The stable time step and who limits it. Two criteria (Monaghan 1992, Annu. Rev. Astron.
+// Astrophys. 30:543, section 10.3):
+//   Courant:  dt_i = cfl h_i / (c_i + h_i |div v_i| (1 + 1.2 beta_av))   signal speed incl. AV,
+//   force:    dt_i = force_factor sqrt(h_i / |a_i|),
+// plus a cap on dt and on its growth from one step to the next. The vote names the criterion and
+// the particle that set dt, so a collapsing step can be traced.
+
+#include <cstddef>
+#include <string_view>
+
+#include "shard/particles/particles.hpp"
+#include "shard/simulation/model.hpp"
+
+namespace shard {
+
+enum class TimeStepLimit { courant, force, cap, growth, end_time };
+
+std::string_view time_step_limit_name(TimeStepLimit limit);
+
+struct TimeStepVote {
+  double dt = 0.0;
+  TimeStepLimit limit = TimeStepLimit::courant;
+  std::size_t particle = 0;  ///< index of the limiting particle (courant, force)
+  std::int64_t particle_id = -1;
+};
+
+/// The smallest stable dt over all particles.
+/// beta_av: quadratic viscosity coefficient (Monaghan beta or VNR Q) for the signal speed.
+template <int Dim>
+TimeStepVote vote_time_step(const Particles<Dim>& particles, const TimeStepSettings& settings,
+                            double beta_av, double previous_dt);
+
+}  // namespace shard

@@ -1,0 +1,5 @@
+foreach(module case io kernels neighbours formulations particles simulation)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+# Verification tests: real cases at CI resolution.
