@@ -5,7 +5,7 @@ include(GoogleTest)
 function(shard_add_test name)
   cmake_parse_arguments(arg "" "" "SOURCES;LABELS;LIBRARIES" ${ARGN})
   add_executable(${name} ${arg_SOURCES} ${arg_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE Shard::solver shard_test_support GTest::gtest_main
+  target_link_libraries(${name} PRIVATE Shard::solver Shard::preprocessor shard_test_support GTest::gtest_main
     shard_compile_options ${arg_LIBRARIES})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "${arg_LABELS}" ENVIRONMENT "SHARD_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

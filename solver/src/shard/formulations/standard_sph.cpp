@@ -64,8 +64,8 @@ void StandardSph<Dim>::momentum_and_energy(Particles<Dim>& p, const PairList& pa
         s.a += standard_sph::momentum_term<Dim>(p.m[j], sigma_rho2_[i], sigma_rho2_[j], dW);
         s.v_dW += standard_sph::energy_term<Dim>(p.m[j], v_ij, dW);
         if (monaghan) {
-          const double pi = av.pi(v_ij.dot(x_ij), r2, h_ij, 0.5 * (p.c[i] + p.c[j]),
-                                  0.5 * (p.rho[i] + p.rho[j]));
+          const double pi =
+              av.pi(v_ij.dot(x_ij), r2, h_ij, 0.5 * (p.c[i] + p.c[j]), 0.5 * (p.rho[i] + p.rho[j]));
           s.a -= p.m[j] * pi * dW;
           s.viscous_heating += 0.5 * p.m[j] * pi * v_ij.dot(dW);
         }

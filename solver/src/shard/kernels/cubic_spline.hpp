@@ -14,7 +14,9 @@ struct CubicSpline {
 
   /// sigma_d of eq. 21.
   static constexpr double normalisation(int dim) {
-    return dim == 1 ? 2.0 / 3.0 : dim == 2 ? 10.0 / (7.0 * std::numbers::pi) : 1.0 / std::numbers::pi;
+    return dim == 1   ? 2.0 / 3.0
+           : dim == 2 ? 10.0 / (7.0 * std::numbers::pi)
+                      : 1.0 / std::numbers::pi;
   }
   /// The dimensionless shape f(q), W = sigma_d f(q) / h^d.
   static constexpr double shape(double q) {

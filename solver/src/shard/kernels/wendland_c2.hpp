@@ -27,8 +27,8 @@ struct WendlandC2 {
   static constexpr double shape_derivative(double q, int dim) {
     if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
-    // d/dq [t^3 (1 + 1.5 q)] = -1.5 t^2 (1 + 1.5 q) + 1.5 t^3 = -3.75 q t^2 (1D)
-    if (dim == 1) return -3.75 * q * t * t;
+    // d/dq [t^3 (1 + 1.5 q)] = -1.5 t^2 (1 + 1.5 q) + 1.5 t^3 = -3 q t^2 (1D)
+    if (dim == 1) return -3.0 * q * t * t;
     // d/dq [t^4 (1 + 2 q)] = -2 t^3 (1 + 2 q) + 2 t^4 = -5 q t^3
     return -5.0 * q * t * t * t;
   }

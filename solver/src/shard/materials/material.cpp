@@ -7,8 +7,8 @@ void update_thermodynamic_state(const std::vector<Material>& materials, Particle
   const std::size_t n = particles.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const auto state = materials[particles.material[i]].eos->evaluate(particles.rho[i],
-                                                                       particles.e[i]);
+    const auto state =
+        materials[particles.material[i]].eos->evaluate(particles.rho[i], particles.e[i]);
     particles.p[i] = state.p;
     particles.c[i] = state.c;
   }

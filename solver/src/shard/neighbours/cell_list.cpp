@@ -23,7 +23,8 @@ void CellList<Dim>::build(std::span<const Vec<Dim>> x, double min_cell_size,
   const double max_cells = std::max(1.0, max_cells_per_particle * static_cast<double>(n));
   while (true) {
     double cells = 1.0;
-    for (int d = 0; d < Dim; ++d) cells *= std::floor(extent[d] / cell_size_) + 1.0;
+    for (int d = 0; d < Dim; ++d)
+      cells *= std::floor(extent[d] / cell_size_) + 1.0;
     if (cells <= max_cells) break;
     cell_size_ *= std::pow(cells / max_cells, 1.0 / Dim) * 1.0001;
   }
@@ -38,12 +39,16 @@ void CellList<Dim>::build(std::span<const Vec<Dim>> x, double min_cell_size,
   cell_of_particle_.resize(n);
   cell_start_.assign(total + 1, 0);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) cell_of_particle_[i] = linear(cell_of(x[i]));
-  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_particle_[i] + 1];
-  for (std::size_t c = 0; c < total; ++c) cell_start_[c + 1] += cell_start_[c];
+  for (std::size_t i = 0; i < n; ++i)
+    cell_of_particle_[i] = linear(cell_of(x[i]));
+  for (std::size_t i = 0; i < n; ++i)
+    ++cell_start_[cell_of_particle_[i] + 1];
+  for (std::size_t c = 0; c < total; ++c)
+    cell_start_[c + 1] += cell_start_[c];
   sorted_.resize(n);
   std::vector<std::size_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) sorted_[fill[cell_of_particle_[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i)
+    sorted_[fill[cell_of_particle_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
 template <int Dim>
@@ -59,7 +64,8 @@ std::array<std::int64_t, Dim> CellList<Dim>::cell_of(const Vec<Dim>& x) const {
 template <int Dim>
 std::size_t CellList<Dim>::linear(const std::array<std::int64_t, Dim>& c) const {
   std::size_t index = 0;
-  for (int d = Dim - 1; d >= 0; --d) index = index * static_cast<std::size_t>(grid_[d]) + c[d];
+  for (int d = Dim - 1; d >= 0; --d)
+    index = index * static_cast<std::size_t>(grid_[d]) + c[d];
   return index;
 }
 

@@ -18,7 +18,8 @@ class CellList {
  public:
   /// Bins positions into cells of edge >= min_cell_size. Grows the cell edge if the domain
   /// would need more than max_cells_per_particle cells per particle (sparse debris clouds).
-  void build(std::span<const Vec<Dim>> x, double min_cell_size, double max_cells_per_particle = 4.0);
+  void build(std::span<const Vec<Dim>> x, double min_cell_size,
+             double max_cells_per_particle = 4.0);
 
   std::size_t cell_count() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
   double cell_size() const { return cell_size_; }
@@ -57,7 +58,8 @@ void CellList<Dim>::for_each_nearby(const std::array<std::int64_t, Dim>& c, F&& 
   }
   std::array<std::int64_t, Dim> k = lo;
   while (true) {
-    for (const std::uint32_t j : particles_in(linear(k))) f(std::size_t{j});
+    for (const std::uint32_t j : particles_in(linear(k)))
+      f(std::size_t{j});
     int d = 0;
     for (; d < Dim; ++d) {
       if (++k[d] <= hi[d]) break;

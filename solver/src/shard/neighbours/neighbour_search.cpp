@@ -67,7 +67,8 @@ void NeighbourSearch<Dim>::rebuild(const Particles<Dim>& p) {
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t k = pairs_.offsets[i];
     cells_.for_each_nearby(cells_.cell_of(p.x[i]), [&](std::size_t j) {
-      if (within_reach(p, i, j, kappa, skin_)) pairs_.neighbours[k++] = static_cast<std::uint32_t>(j);
+      if (within_reach(p, i, j, kappa, skin_))
+        pairs_.neighbours[k++] = static_cast<std::uint32_t>(j);
     });
   }
   x_at_build_.assign(p.x.begin(), p.x.end());
@@ -82,7 +83,8 @@ PairList brute_force_pairs(const Particles<Dim>& p, double kappa, double skin) {
   pairs.offsets.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n; ++j) {
-      if (within_reach(p, i, j, kappa, skin)) pairs.neighbours.push_back(static_cast<std::uint32_t>(j));
+      if (within_reach(p, i, j, kappa, skin))
+        pairs.neighbours.push_back(static_cast<std::uint32_t>(j));
     }
     pairs.offsets[i + 1] = pairs.neighbours.size();
   }

@@ -32,7 +32,8 @@ void for_each_particle_pairs(const PairList& pairs, Init&& init, Pair&& pair, Fi
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     auto acc = init(i);
-    for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) pair(i, std::size_t{neighbours[k]}, acc);
+    for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k)
+      pair(i, std::size_t{neighbours[k]}, acc);
     finish(i, acc);
   }
 }

@@ -31,9 +31,8 @@ inline constexpr FieldInfo mass{"mass", "m", "kg", "particle mass", FieldRank::s
 inline constexpr FieldInfo density{"density", "rho", "kg/m^3", "mass density", FieldRank::scalar};
 inline constexpr FieldInfo density_rate{"density_rate", "drho/dt", "kg/(m^3 s)",
                                         "rate of density (continuity equation)", FieldRank::scalar};
-inline constexpr FieldInfo specific_internal_energy{"specific_internal_energy", "e", "J/kg",
-                                                    "internal energy per unit mass",
-                                                    FieldRank::scalar};
+inline constexpr FieldInfo specific_internal_energy{
+    "specific_internal_energy", "e", "J/kg", "internal energy per unit mass", FieldRank::scalar};
 inline constexpr FieldInfo energy_rate{"specific_internal_energy_rate", "de/dt", "W/kg",
                                        "rate of specific internal energy", FieldRank::scalar};
 inline constexpr FieldInfo pressure{"pressure", "p", "Pa", "pressure from the equation of state",
@@ -45,9 +44,8 @@ inline constexpr FieldInfo smoothing_length{"smoothing_length", "h", "m",
                                             FieldRank::scalar};
 inline constexpr FieldInfo smoothing_length_rate{"smoothing_length_rate", "dh/dt", "m/s",
                                                  "rate of smoothing length", FieldRank::scalar};
-inline constexpr FieldInfo deviatoric_stress{"deviatoric_stress", "S", "Pa",
-                                             "deviatoric part of the Cauchy stress",
-                                             FieldRank::tensor};
+inline constexpr FieldInfo deviatoric_stress{
+    "deviatoric_stress", "S", "Pa", "deviatoric part of the Cauchy stress", FieldRank::tensor};
 inline constexpr FieldInfo artificial_viscous_pressure{
     "artificial_viscous_pressure", "q", "Pa",
     "von Neumann-Richtmyer bulk viscosity added to the pressure", FieldRank::scalar};

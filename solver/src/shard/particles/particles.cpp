@@ -48,7 +48,8 @@ void Particles<Dim>::permute(std::span<const std::size_t> order) {
   for_each_field([&](const FieldInfo&, auto& array) {
     std::decay_t<decltype(array)> reordered(array.size());
 #pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < order.size(); ++k) reordered[k] = array[order[k]];
+    for (std::size_t k = 0; k < order.size(); ++k)
+      reordered[k] = array[order[k]];
     array.swap(reordered);
   });
 }

@@ -21,15 +21,15 @@ struct Particles {
   std::vector<Vec<Dim>> v;  ///< fields::velocity
   std::vector<Vec<Dim>> a;  ///< fields::acceleration
   // Thermodynamic state.
-  std::vector<double> m;      ///< fields::mass
-  std::vector<double> rho;    ///< fields::density
-  std::vector<double> drho;   ///< fields::density_rate
-  std::vector<double> e;      ///< fields::specific_internal_energy
-  std::vector<double> de;     ///< fields::energy_rate
-  std::vector<double> p;      ///< fields::pressure
-  std::vector<double> c;      ///< fields::sound_speed
-  std::vector<double> q;      ///< fields::artificial_viscous_pressure
-  std::vector<Mat<Dim>> S;    ///< fields::deviatoric_stress
+  std::vector<double> m;     ///< fields::mass
+  std::vector<double> rho;   ///< fields::density
+  std::vector<double> drho;  ///< fields::density_rate
+  std::vector<double> e;     ///< fields::specific_internal_energy
+  std::vector<double> de;    ///< fields::energy_rate
+  std::vector<double> p;     ///< fields::pressure
+  std::vector<double> c;     ///< fields::sound_speed
+  std::vector<double> q;     ///< fields::artificial_viscous_pressure
+  std::vector<Mat<Dim>> S;   ///< fields::deviatoric_stress
   // Resolution.
   std::vector<double> h;   ///< fields::smoothing_length
   std::vector<double> dh;  ///< fields::smoothing_length_rate

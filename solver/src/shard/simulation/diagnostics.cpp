@@ -3,8 +3,17 @@
 namespace shard {
 
 std::array<double, 11> diagnostics_row(const Diagnostics& d) {
-  return {static_cast<double>(d.step), d.time, d.dt, d.mass, d.momentum[0], d.momentum[1],
-          d.momentum[2], d.momentum_scale, d.kinetic_energy, d.internal_energy, d.total_energy()};
+  return {static_cast<double>(d.step),
+          d.time,
+          d.dt,
+          d.mass,
+          d.momentum[0],
+          d.momentum[1],
+          d.momentum[2],
+          d.momentum_scale,
+          d.kinetic_energy,
+          d.internal_energy,
+          d.total_energy()};
 }
 
 template <int Dim>

@@ -10,14 +10,14 @@
 namespace shard {
 
 struct Diagnostics {
-  double time = 0.0;              ///< s
-  double dt = 0.0;                ///< s, the step that led here
+  double time = 0.0;  ///< s
+  double dt = 0.0;    ///< s, the step that led here
   long step = 0;
-  double mass = 0.0;              ///< kg
+  double mass = 0.0;                        ///< kg
   std::array<double, 3> momentum{0, 0, 0};  ///< kg m/s (unused components zero)
-  double momentum_scale = 0.0;    ///< kg m/s, sum m_i |v_i|: the scale of momentum round-off
-  double kinetic_energy = 0.0;    ///< J
-  double internal_energy = 0.0;   ///< J
+  double momentum_scale = 0.0;   ///< kg m/s, sum m_i |v_i|: the scale of momentum round-off
+  double kinetic_energy = 0.0;   ///< J
+  double internal_energy = 0.0;  ///< J
   double total_energy() const { return kinetic_energy + internal_energy; }
 };
 

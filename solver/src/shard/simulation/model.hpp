@@ -12,10 +12,10 @@
 namespace shard {
 
 struct TimeStepSettings {
-  double cfl = 0.3;             ///< dt <= cfl h_i / (c_i + |v_i - v_cm|... ) see time_step.hpp
-  double force_factor = 0.25;   ///< dt <= force_factor sqrt(h_i / |a_i|)
-  double max_time_step = 0.0;   ///< s; 0: no cap
-  double max_growth = 1.2;      ///< dt_{n+1} <= max_growth dt_n
+  double cfl = 0.3;            ///< dt <= cfl h_i / (c_i + |v_i - v_cm|... ) see time_step.hpp
+  double force_factor = 0.25;  ///< dt <= force_factor sqrt(h_i / |a_i|)
+  double max_time_step = 0.0;  ///< s; 0: no cap
+  double max_growth = 1.2;     ///< dt_{n+1} <= max_growth dt_n
 };
 
 struct SmoothingLengthSettings {
@@ -28,7 +28,7 @@ struct Model {
   std::string title;
   Particles<Dim> particles;
   std::vector<Material> materials;
-  std::vector<std::string> body_names;       ///< index = Particles::body
+  std::vector<std::string> body_names;  ///< index = Particles::body
   std::string formulation = "standard";
   FormulationSettings formulation_settings;
   TimeStepSettings time_step;

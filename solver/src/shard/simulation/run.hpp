@@ -9,17 +9,21 @@ namespace shard {
 
 template <int Dim>
 void run(Simulation<Dim>& simulation, std::span<Observer<Dim>* const> observers) {
-  for (auto* o : observers) o->on_start(simulation);
+  for (auto* o : observers)
+    o->on_start(simulation);
   try {
     while (!simulation.finished()) {
       simulation.step();
-      for (auto* o : observers) o->on_step(simulation);
+      for (auto* o : observers)
+        o->on_step(simulation);
     }
   } catch (...) {
-    for (auto* o : observers) o->on_finish(simulation, false);
+    for (auto* o : observers)
+      o->on_finish(simulation, false);
     throw;
   }
-  for (auto* o : observers) o->on_finish(simulation, true);
+  for (auto* o : observers)
+    o->on_finish(simulation, true);
 }
 
 }  // namespace shard

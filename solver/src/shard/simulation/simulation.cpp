@@ -40,9 +40,12 @@ template <int Dim>
 double Simulation<Dim>::beta_for_signal_speed() const {
   const auto& av = model_.formulation_settings.viscosity;
   switch (av.type) {
-    case ArtificialViscosityType::monaghan: return av.monaghan.beta;
-    case ArtificialViscosityType::von_neumann_richtmyer: return av.von_neumann_richtmyer.quadratic;
-    case ArtificialViscosityType::none: return 0.0;
+    case ArtificialViscosityType::monaghan:
+      return av.monaghan.beta;
+    case ArtificialViscosityType::von_neumann_richtmyer:
+      return av.von_neumann_richtmyer.quadratic;
+    case ArtificialViscosityType::none:
+      return 0.0;
   }
   return 0.0;
 }

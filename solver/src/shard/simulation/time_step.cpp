@@ -1,19 +1,24 @@
 #include "shard/simulation/time_step.hpp"
 
+#include <omp.h>
 #include <cmath>
 #include <limits>
-#include <omp.h>
 #include <vector>
 
 namespace shard {
 
 std::string_view time_step_limit_name(TimeStepLimit limit) {
   switch (limit) {
-    case TimeStepLimit::courant: return "courant";
-    case TimeStepLimit::force: return "force";
-    case TimeStepLimit::cap: return "cap";
-    case TimeStepLimit::growth: return "growth";
-    case TimeStepLimit::end_time: return "end-time";
+    case TimeStepLimit::courant:
+      return "courant";
+    case TimeStepLimit::force:
+      return "force";
+    case TimeStepLimit::cap:
+      return "cap";
+    case TimeStepLimit::growth:
+      return "growth";
+    case TimeStepLimit::end_time:
+      return "end-time";
   }
   return "?";
 }

@@ -1,0 +1,98 @@
+#include "shard/preprocessor/case_builder.hpp"
+
+#include <map>
+#include <string>
+
+#include "shard/materials/ideal_gas.hpp"
+#include "shard/preprocessor/lattice_fill.hpp"
+
+namespace shard {
+
+namespace {
+
+std::shared_ptr<const EquationOfState> make_eos(const MaterialSpec& m) {
+  if (m.eos == "ideal-gas") return std::make_shared<IdealGas>(IdealGasParameters{m.gamma});
+  throw std::invalid_argument("material '" + m.name + "': unknown equation of state '" + m.eos +
+                              "'");
+}
+
+template <int Dim>
+Vec<Dim> first_components(const std::array<double, 3>& a) {
+  Vec<Dim> v;
+  for (int d = 0; d < Dim; ++d)
+    v[d] = a[d];
+  return v;
+}
+
+}  // namespace
+
+template <int Dim>
+Model<Dim> build_model(const CaseSpec& spec) {
+  if (spec.run.dimension != Dim)
+    throw std::invalid_argument("build_model<" + std::to_string(Dim) + ">: the case is " +
+                                std::to_string(spec.run.dimension) + "D");
+  Model<Dim> model;
+  model.title = spec.title;
+  model.formulation = spec.run.formulation;
+  model.formulation_settings.kernel = kernel_type_from_name(spec.run.kernel);
+  auto& av = model.formulation_settings.viscosity;
+  av.type = artificial_viscosity_type_from_name(spec.artificial_viscosity.type);
+  av.monaghan = {spec.artificial_viscosity.alpha, spec.artificial_viscosity.beta};
+  av.von_neumann_richtmyer = {spec.artificial_viscosity.quadratic,
+                              spec.artificial_viscosity.linear};
+  model.time_step.cfl = spec.run.cfl;
+  model.time_step.force_factor = spec.run.force_factor;
+  model.time_step.max_time_step = spec.run.max_time_step;
+  model.smoothing_length = {spec.run.smoothing_length_factor, spec.run.variable_smoothing_length};
+  model.neighbour_skin_fraction = spec.run.neighbour_skin;
+  model.end_time = spec.run.end_time;
+  model.max_steps = spec.run.max_steps;
+
+  std::map<std::string, int> material_index;
+  for (const auto& m : spec.materials) {
+    material_index[m.name] = static_cast<int>(model.materials.size());
+    model.materials.push_back({m.name, make_eos(m)});
+  }
+  std::map<std::string, int> continuum_index;
+  for (const auto& body : spec.bodies) {
+    const auto found = material_index.find(body.material);
+    if (found == material_index.end())
+      throw std::invalid_argument("body '" + body.name + "': unknown material '" + body.material +
+                                  "'");
+    const int material = found->second;
+    const std::string continuum_name = body.continuum.empty() ? body.name : body.continuum;
+    const int continuum =
+        continuum_index.try_emplace(continuum_name, static_cast<int>(continuum_index.size()))
+            .first->second;
+    const int body_index = static_cast<int>(model.body_names.size());
+    model.body_names.push_back(body.name);
+
+    const auto fill = fill_box<Dim>(first_components<Dim>(body.shape.min),
+                                    first_components<Dim>(body.shape.max), body.spacing);
+    const EquationOfState& eos = *model.materials[material].eos;
+    const double e = body.pressure ? eos.specific_energy_for_pressure(body.density, *body.pressure)
+                                   : body.specific_internal_energy.value_or(0.0);
+    Particles<Dim> added;
+    added.resize(fill.x.size());
+    const auto first_id = static_cast<std::int64_t>(model.particles.size());
+    for (std::size_t i = 0; i < fill.x.size(); ++i) {
+      added.x[i] = fill.x[i];
+      added.v[i] = first_components<Dim>(body.velocity);
+      added.m[i] = body.density * fill.particle_volume;
+      added.rho[i] = body.density;
+      added.e[i] = e;
+      added.body[i] = body_index;
+      added.material[i] = material;
+      added.continuum[i] = continuum;
+      added.id[i] = first_id + static_cast<std::int64_t>(i);
+    }
+    model.particles.append(added);
+  }
+  return model;
+}
+
+template Model<1> build_model(const CaseSpec&);
+template Model<2> build_model(const CaseSpec&);
+template Model<3> build_model(const CaseSpec&);
+
+}  // namespace shard

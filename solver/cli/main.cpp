@@ -1,0 +1,71 @@
+// The `shard` command line: run a case, describe a result, export a step as CSV.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "run_command.hpp"
+#include "shard/case/case_error.hpp"
+#include "shard/io/csv_export.hpp"
+#include "shard/io/result_summary.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Shard: smoothed particle hydrodynamics for solids under impact"};
+  app.require_subcommand(1);
+
+  shard::cli::RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "Run a case file (TOML) and write its result");
+  run_cmd->add_option("case", run.case_file, "case file")->required()->check(CLI::ExistingFile);
+  run_cmd->add_option("-o,--output", run.output_directory,
+                      "run directory (default: runs/<case name>)");
+  run_cmd->add_flag("--overwrite", run.overwrite, "replace an existing result in the directory");
+  run_cmd->add_flag("-q,--quiet", run.quiet, "no progress lines");
+
+  std::filesystem::path info_file;
+  auto* info_cmd = app.add_subcommand("info", "Describe a result file");
+  info_cmd->add_option("result", info_file, "result file (.h5)")
+      ->required()
+      ->check(CLI::ExistingFile);
+
+  std::filesystem::path export_file, csv_file;
+  std::string export_step = "last";
+  bool export_overwrite = false;
+  auto* export_cmd = app.add_subcommand("export", "Export one output step as CSV");
+  export_cmd->add_option("result", export_file, "result file (.h5)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  export_cmd->add_option("--step", export_step, "output step index, or 'last'");
+  export_cmd->add_option("--csv", csv_file, "CSV file to write")->required();
+  export_cmd->add_flag("--overwrite", export_overwrite, "replace an existing CSV file");
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (*run_cmd) return shard::cli::run_case(run, std::cout, std::cerr);
+    if (*info_cmd) {
+      shard::print_result_info(info_file, std::cout);
+      return 0;
+    }
+    if (*export_cmd) {
+      std::optional<long> step;
+      if (export_step != "last") {
+        try {
+          step = std::stol(export_step);
+        } catch (const std::exception&) {
+          std::cerr << "shard export: --step must be an integer or 'last', not '" << export_step
+                    << "'\n";
+          return 2;
+        }
+      }
+      shard::export_csv(export_file, step, csv_file, export_overwrite);
+      std::cout << "wrote " << csv_file.string() << "\n";
+      return 0;
+    }
+  } catch (const shard::CaseError& error) {
+    std::cerr << "shard: error in case file: " << error.what() << "\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "shard: error: " << error.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,90 @@
+#include "run_command.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "shard/case/case_reader.hpp"
+#include "shard/io/result_writer.hpp"
+#include "shard/monitoring/progress_reporter.hpp"
+#include "shard/preprocessor/case_builder.hpp"
+#include "shard/simulation/run.hpp"
+
+namespace shard::cli {
+
+namespace {
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Relative change of a conserved quantity, against `scale` when the initial value is ~0.
+double relative_change(double initial, double final_value, double scale) {
+  const double reference = std::max(std::abs(initial), scale);
+  return reference > 0 ? (final_value - initial) / reference : 0.0;
+}
+
+template <int Dim>
+int run_dimension(const CaseSpec& spec, const std::string& case_text,
+                  const std::filesystem::path& directory, const RunOptions& options,
+                  std::ostream& out, std::ostream& err) {
+  Simulation<Dim> simulation(build_model<Dim>(spec));
+  const Diagnostics initial = simulation.diagnostics();
+
+  ResultWriter<Dim> writer(directory, spec.output.name, spec.output.interval, spec.title, case_text,
+                           options.overwrite);
+  ProgressReporter<Dim> progress(err, options.quiet ? 1e30 : spec.output.progress_interval);
+  Observer<Dim>* observers[] = {&writer, &progress};
+  run(simulation, std::span<Observer<Dim>* const>(observers));
+
+  const Diagnostics final_state = simulation.diagnostics();
+  const double energy_scale = initial.kinetic_energy + std::abs(initial.internal_energy);
+  double momentum_drift = 0.0;
+  for (int d = 0; d < 3; ++d)
+    momentum_drift = std::max(
+        momentum_drift, std::abs(final_state.momentum[d] - initial.momentum[d]) /
+                            std::max({initial.momentum_scale, final_state.momentum_scale, 1e-300}));
+
+  out << "Summary of " << (spec.title.empty() ? spec.file.filename().string() : spec.title) << "\n";
+  out << "  particles            " << simulation.particles().size() << " (" << Dim << "D)\n";
+  out << "  steps                " << simulation.step_index() << " to t = " << simulation.time()
+      << " s\n";
+  out << "  wall clock           " << format_duration(progress.elapsed_seconds()) << ", "
+      << progress.particle_steps_per_second(simulation) << " particle-steps/s\n";
+  out << "  energy (J)           kinetic " << final_state.kinetic_energy << ", internal "
+      << final_state.internal_energy << ", total " << final_state.total_energy() << "\n";
+  out << "  total energy change  "
+      << relative_change(initial.total_energy(), final_state.total_energy(), energy_scale)
+      << " (relative)\n";
+  out << "  momentum change      " << momentum_drift << " (relative to sum m|v|)\n";
+  out << "  mass change          " << relative_change(initial.mass, final_state.mass, initial.mass)
+      << " (relative)\n";
+  out << "  result               " << writer.result_path().string() << "\n";
+  out << "  ParaView             " << writer.xdmf_path().string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int run_case(const RunOptions& options, std::ostream& out, std::ostream& err) {
+  const CaseSpec spec = read_case_file(options.case_file);
+  const std::string case_text = read_text(options.case_file);
+  const std::filesystem::path directory =
+      options.output_directory.empty()
+          ? std::filesystem::current_path() / "runs" / options.case_file.stem()
+          : options.output_directory;
+  switch (spec.run.dimension) {
+    case 1:
+      return run_dimension<1>(spec, case_text, directory, options, out, err);
+    case 2:
+      return run_dimension<2>(spec, case_text, directory, options, out, err);
+    case 3:
+      return run_dimension<3>(spec, case_text, directory, options, out, err);
+  }
+  return 2;
+}
+
+}  // namespace shard::cli

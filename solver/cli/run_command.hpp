@@ -1,0 +1,20 @@
+#pragma once
+// `shard run CASE [-o DIR]`: read and validate the case, build the model, run it with progress on
+// stderr, write the result (HDF5 + XDMF) and print a summary.
+
+#include <filesystem>
+#include <ostream>
+
+namespace shard::cli {
+
+struct RunOptions {
+  std::filesystem::path case_file;
+  std::filesystem::path output_directory;  ///< empty: runs/<case stem> under the current directory
+  bool overwrite = false;                  ///< replace an existing result of the same name
+  bool quiet = false;                      ///< no progress lines
+};
+
+/// Runs the case; returns the process exit code (0 success). Throws CaseError on bad input.
+int run_case(const RunOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace shard::cli

@@ -1,0 +1,1 @@
+shard_add_test(test_standard_sph SOURCES test_standard_sph.cpp LABELS unit)

@@ -1,0 +1,1 @@
+shard_add_test(test_neighbour_search SOURCES test_neighbour_search.cpp LABELS unit)

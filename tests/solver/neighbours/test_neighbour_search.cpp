@@ -1,0 +1,113 @@
+// Cell-list pair search against brute force (CASES.md A5) and the skin rule.
+
+#include "shard/neighbours/neighbour_search.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "support/lattice.hpp"
+
+namespace shard {
+namespace {
+
+std::set<std::pair<std::size_t, std::size_t>> pair_set(const PairList& pairs) {
+  std::set<std::pair<std::size_t, std::size_t>> set;
+  for (std::size_t i = 0; i < pairs.particle_count(); ++i)
+    for (const auto j : pairs.of(i))
+      set.emplace(i, j);
+  return set;
+}
+
+template <int Dim>
+void expect_same_pairs_as_brute_force(Particles<Dim> p) {
+  NeighbourSearch<Dim> search({2.0, 0.1});
+  search.rebuild(p);
+  const auto expected = brute_force_pairs(p, 2.0, search.skin());
+  const auto found = pair_set(search.pairs());
+  EXPECT_EQ(found, pair_set(expected)) << Dim << "D, " << p.size() << " particles";
+  EXPECT_EQ(search.pairs().pair_entries(), expected.pair_entries()) << "duplicates in the list";
+  // The list is full: (i, j) listed iff (j, i) listed.
+  for (const auto& [i, j] : found)
+    EXPECT_TRUE(found.count({j, i}));
+}
+
+TEST(NeighbourSearch, LatticeMatchesBruteForce) {
+  expect_same_pairs_as_brute_force(testing::lattice_particles<1>(200, 0.01, 1.3));
+  expect_same_pairs_as_brute_force(testing::lattice_particles<2>(30, 0.01, 1.3));
+  expect_same_pairs_as_brute_force(testing::lattice_particles<3>(10, 0.01, 1.3));
+}
+
+TEST(NeighbourSearch, RandomPositionsAndVariableHMatchBruteForce) {
+  auto p1 = testing::lattice_particles<1>(300, 0.01, 1.3);
+  testing::jitter(p1, 0.004, 0.5, 1);
+  expect_same_pairs_as_brute_force(p1);
+  auto p2 = testing::lattice_particles<2>(30, 0.01, 1.3);
+  testing::jitter(p2, 0.004, 0.5, 2);
+  expect_same_pairs_as_brute_force(p2);
+  auto p3 = testing::lattice_particles<3>(12, 0.01, 1.3);
+  testing::jitter(p3, 0.004, 0.5, 3);
+  expect_same_pairs_as_brute_force(p3);
+}
+
+TEST(NeighbourSearch, ParticlesOfDifferentContinuaAreNotPaired) {
+  auto p = testing::lattice_particles<2>(20, 0.01, 1.3);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.continuum[i] = p.x[i][0] < 0.1 ? 0 : 1;
+  NeighbourSearch<2> search;
+  search.rebuild(p);
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (const auto j : search.pairs().of(i)) {
+      EXPECT_EQ(p.continuum[i], p.continuum[j]);
+      ++pairs;
+    }
+  EXPECT_GT(pairs, 0u);
+  expect_same_pairs_as_brute_force(p);
+}
+
+TEST(NeighbourSearch, SparseCloudDoesNotExplodeTheGrid) {
+  // Two clusters far apart: the cell edge grows instead of allocating ~1e12 cells.
+  auto p = testing::lattice_particles<3>(6, 0.01, 1.3);
+  for (std::size_t i = 0; i < p.size() / 2; ++i)
+    p.x[i] += Vec<3>::Constant(1000.0);
+  NeighbourSearch<3> search;
+  search.rebuild(p);
+  EXPECT_LE(search.cells().cell_count(), 4 * p.size() + 1);
+  expect_same_pairs_as_brute_force(p);
+}
+
+TEST(NeighbourSearch, RebuildsOnlyWhenTheSkinIsUsedUp) {
+  auto p = testing::lattice_particles<2>(20, 0.01, 1.3);
+  NeighbourSearch<2> search({2.0, 0.1});
+  EXPECT_TRUE(search.update(p));
+  const double skin = search.skin();
+  // Moving one particle by less than skin / 2 keeps the list.
+  p.x[5][0] += 0.45 * skin;
+  EXPECT_FALSE(search.update(p));
+  // Past skin / 2 the list is rebuilt, and is again complete.
+  p.x[5][0] += 0.1 * skin;
+  EXPECT_TRUE(search.update(p));
+  EXPECT_EQ(pair_set(search.pairs()), pair_set(brute_force_pairs(p, 2.0, search.skin())));
+  // Growth of h counts too: kappa * dh > skin.
+  p.h[7] += 0.6 * skin;
+  EXPECT_TRUE(search.update(p));
+}
+
+TEST(NeighbourSearch, ListStaysValidWhileWithinTheSkin) {
+  // Every pair inside the support after moves below the skin bound is in the old list.
+  auto p = testing::lattice_particles<3>(10, 0.01, 1.3);
+  testing::jitter(p, 0.003, 0.2, 7);
+  NeighbourSearch<3> search({2.0, 0.2});
+  search.rebuild(p);
+  const auto listed = pair_set(search.pairs());
+  auto moved = p;
+  testing::jitter(moved, 0.2 * search.skin() / std::sqrt(3.0), 0.0, 8);
+  ASSERT_FALSE(search.update(moved));
+  for (const auto& pair : pair_set(brute_force_pairs(moved, 2.0, 0.0)))
+    EXPECT_TRUE(listed.count(pair));
+}
+
+}  // namespace
+}  // namespace shard

@@ -1,0 +1,1 @@
+shard_add_test(test_particles SOURCES test_particles.cpp LABELS unit)

@@ -1,0 +1,1 @@
+shard_add_test(test_simulation SOURCES test_simulation.cpp LABELS unit)
