@@ -1,0 +1,31 @@
+// One full time step of 3D standard SPH (ideal gas, Monaghan viscosity, variable h):
+// particle-steps per second, 1e4 to 1e6 particles, 1 and 2 threads.
+
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include "gas_lattice.hpp"
+#include "shard/simulation/simulation.hpp"
+
+namespace shard::bench {
+namespace {
+
+void BM_StandardSphStep3D(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  Simulation<3> simulation(gas_cube(state.range(0)));
+  simulation.step();  // warm-up: scratch arrays allocated once
+  for (auto _ : state) simulation.step();
+  const double n = static_cast<double>(simulation.particles().size());
+  state.counters["particles"] = n;
+  state.counters["neighbours"] = static_cast<double>(simulation.pairs().pair_entries()) / n;
+  state.counters["particle-steps/s"] =
+      benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_StandardSphStep3D)
+    ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
+    ->ArgNames({"n", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace shard::bench
