@@ -7,7 +7,9 @@ function(shard_add_test name)
   add_executable(${name} ${arg_SOURCES} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE Shard::solver Shard::preprocessor shard_test_support GTest::gtest_main
     shard_compile_options ${arg_LIBRARIES})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+  # Where the sample cases are when a test binary runs outside ctest (the build tree only).
+  target_compile_definitions(${name} PRIVATE SHARD_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${name}."
     PROPERTIES LABELS "${arg_LABELS}" ENVIRONMENT "SHARD_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 

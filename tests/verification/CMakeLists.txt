@@ -1,1 +1,3 @@
-# Verification tests: real cases at CI resolution.
+# Verification tests: real cases at CI resolution against exact solutions (CASES.md).
+shard_add_test(test_shock_tubes SOURCES test_shock_tubes.cpp shock_tube_run.cpp
+  LABELS verification)

@@ -35,6 +35,7 @@ Model<Dim> build_model(const CaseSpec& spec) {
   model.title = spec.title;
   model.formulation = spec.run.formulation;
   model.formulation_settings.kernel = kernel_type_from_name(spec.run.kernel);
+  model.formulation_settings.density = density_method_from_name(spec.run.density);
   auto& av = model.formulation_settings.viscosity;
   av.type = artificial_viscosity_type_from_name(spec.artificial_viscosity.type);
   av.monaghan = {spec.artificial_viscosity.alpha, spec.artificial_viscosity.beta};

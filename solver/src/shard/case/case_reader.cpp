@@ -33,6 +33,7 @@ constexpr std::string_view run_keys[] = {"dimension",
                                          "max_steps",
                                          "formulation",
                                          "kernel",
+                                         "density",
                                          "smoothing_length_factor",
                                          "variable_smoothing_length",
                                          "cfl",
@@ -51,6 +52,7 @@ constexpr std::string_view output_keys[] = {"interval", "name", "progress_interv
 // ... and the names each choice knows (the solver's factories accept exactly these).
 constexpr std::string_view formulations[] = {"standard"};
 constexpr std::string_view kernels[] = {"cubic-spline", "wendland-c2"};
+constexpr std::string_view density_methods[] = {"continuity", "summation"};
 constexpr std::string_view viscosity_types[] = {"monaghan", "von-neumann-richtmyer", "none"};
 constexpr std::string_view equations_of_state[] = {"ideal-gas"};
 constexpr std::string_view shape_types[] = {"box"};
@@ -361,6 +363,7 @@ RunSpec read_run(const TableReader& document) {
   reader.read("max_steps", run.max_steps, 0L);
   reader.read("formulation", run.formulation, formulations, "formulation");
   reader.read("kernel", run.kernel, kernels, "kernel");
+  reader.read("density", run.density, density_methods, "density method");
   reader.read("smoothing_length_factor", run.smoothing_length_factor, positive);
   reader.read("variable_smoothing_length", run.variable_smoothing_length);
   reader.read("cfl", run.cfl, courant_number);

@@ -20,17 +20,18 @@ struct SourcePosition {
 
 /// [run]: what to solve and for how long.
 struct RunSpec {
-  int dimension = 3;                         ///< 1, 2 or 3
-  double end_time = 0.0;                     ///< s, > 0
-  long max_steps = 0;                        ///< 0: no limit
-  std::string formulation = "standard";      ///< see DESIGN.md section 2
-  std::string kernel = "cubic-spline";       ///< "cubic-spline" | "wendland-c2"
-  double smoothing_length_factor = 1.3;      ///< eta: h = eta (m / rho)^(1/dim)
-  bool variable_smoothing_length = true;     ///< dh/dt = -h/(dim rho) drho/dt
-  double cfl = 0.3;                          ///< Courant number for dt = cfl h / c
-  double force_factor = 0.25;                ///< dt <= force_factor sqrt(h / |a|)
-  double max_time_step = 0.0;                ///< s; 0: no cap
-  double neighbour_skin = 0.1;               ///< Verlet skin as a fraction of kappa h_min
+  int dimension = 3;                      ///< 1, 2 or 3
+  double end_time = 0.0;                  ///< s, > 0
+  long max_steps = 0;                     ///< 0: no limit
+  std::string formulation = "standard";   ///< see DESIGN.md section 2
+  std::string kernel = "cubic-spline";    ///< "cubic-spline" | "wendland-c2"
+  std::string density = "continuity";     ///< "continuity" | "summation"
+  double smoothing_length_factor = 1.3;   ///< eta: h = eta (m / rho)^(1/dim)
+  bool variable_smoothing_length = true;  ///< dh/dt = -h/(dim rho) drho/dt
+  double cfl = 0.3;                       ///< Courant number for dt = cfl h / c
+  double force_factor = 0.25;             ///< dt <= force_factor sqrt(h / |a|)
+  double max_time_step = 0.0;             ///< s; 0: no cap
+  double neighbour_skin = 0.1;            ///< Verlet skin as a fraction of kappa h_min
 };
 
 /// [artificial_viscosity].
@@ -52,21 +53,21 @@ struct MaterialSpec {
 
 /// A primitive shape filled with particles on a lattice.
 struct ShapeSpec {
-  std::string type = "box";             ///< "box" (a segment in 1D, rectangle in 2D)
-  std::array<double, 3> min{0, 0, 0};   ///< m, lower corner (first dimension entries used)
-  std::array<double, 3> max{0, 0, 0};   ///< m, upper corner
+  std::string type = "box";            ///< "box" (a segment in 1D, rectangle in 2D)
+  std::array<double, 3> min{0, 0, 0};  ///< m, lower corner (first dimension entries used)
+  std::array<double, 3> max{0, 0, 0};  ///< m, upper corner
 };
 
 /// [[bodies]]: a region of one material with its initial state.
 struct BodySpec {
   std::string name;
-  std::string material;                  ///< name of a [[materials]] entry
-  std::string continuum;                 ///< bodies with the same continuum interact by SPH sums;
-                                         ///< defaults to the body's name
+  std::string material;   ///< name of a [[materials]] entry
+  std::string continuum;  ///< bodies with the same continuum interact by SPH sums;
+                          ///< defaults to the body's name
   ShapeSpec shape;
-  double spacing = 0.0;                  ///< m, lattice spacing, > 0
-  double density = 0.0;                  ///< kg/m^3, > 0
-  std::array<double, 3> velocity{0, 0, 0};  ///< m/s
+  double spacing = 0.0;                            ///< m, lattice spacing, > 0
+  double density = 0.0;                            ///< kg/m^3, > 0
+  std::array<double, 3> velocity{0, 0, 0};         ///< m/s
   std::optional<double> pressure;                  ///< Pa; sets e through the EOS
   std::optional<double> specific_internal_energy;  ///< J/kg; exclusive with pressure
   SourcePosition where;
@@ -74,9 +75,9 @@ struct BodySpec {
 
 /// [output].
 struct OutputSpec {
-  double interval = 0.0;          ///< s between output steps; 0: first and last only
-  std::string name = "result";    ///< file stem: NAME.h5 and NAME.xdmf in the run directory
-  double progress_interval = 1.0; ///< wall-clock seconds between progress lines
+  double interval = 0.0;           ///< s between output steps; 0: first and last only
+  std::string name = "result";     ///< file stem: NAME.h5 and NAME.xdmf in the run directory
+  double progress_interval = 1.0;  ///< wall-clock seconds between progress lines
 };
 
 struct CaseSpec {

@@ -17,13 +17,30 @@ class Formulation {
  public:
   virtual ~Formulation() = default;
   virtual std::string_view name() const = 0;
+  /// Whether rho is a state integrated from drho/dt (continuity) rather than computed from the
+  /// positions by update_density().
+  virtual bool integrates_density() const = 0;
+  /// Sets rho from the positions where the formulation computes it (summation density); called
+  /// after the drift and before the equation of state. A no-op for continuity density.
+  virtual void update_density(Particles<Dim>& /*particles*/, const PairList& /*pairs*/) {}
   /// From the current x, v, m, rho, p, S, c, h: sets drho, a, de (and q where used).
   virtual void compute_rates(Particles<Dim>& particles, const PairList& pairs) = 0;
 };
 
+/// How a formulation gets the density.
+enum class DensityMethod {
+  continuity,  ///< integrate drho/dt = rho sum_j (m_j / rho_j) v_ij . grad W_ij (solids, free
+               ///< surfaces)
+  summation,   ///< rho_i = sum_j m_j W_ij, self included (gas dynamics: mass is exact)
+};
+
+/// "continuity" | "summation"; throws std::invalid_argument otherwise.
+DensityMethod density_method_from_name(std::string_view name);
+
 struct FormulationSettings {
   KernelType kernel = KernelType::cubic_spline;
   ArtificialViscosity viscosity;
+  DensityMethod density = DensityMethod::continuity;
 };
 
 /// The formulation named `name` ("standard"); throws std::invalid_argument for an unknown name.

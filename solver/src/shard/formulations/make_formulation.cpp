@@ -6,6 +6,13 @@
 
 namespace shard {
 
+DensityMethod density_method_from_name(std::string_view name) {
+  if (name == "continuity") return DensityMethod::continuity;
+  if (name == "summation") return DensityMethod::summation;
+  throw std::invalid_argument("unknown density method '" + std::string(name) +
+                              "' (known: continuity, summation)");
+}
+
 template <int Dim>
 std::unique_ptr<Formulation<Dim>> make_formulation(std::string_view name,
                                                    const FormulationSettings& settings) {

@@ -12,6 +12,17 @@ void StandardSph<Dim>::compute_rates(Particles<Dim>& p, const PairList& pairs) {
 }
 
 template <int Dim>
+void StandardSph<Dim>::update_density(Particles<Dim>& p, const PairList& pairs) {
+  if (density_ != DensityMethod::summation) return;
+  for_each_particle_pairs(
+      pairs, [&](std::size_t i) { return p.m[i] * kernel_.value(0.0, p.h[i]); },
+      [&](std::size_t i, std::size_t j, double& rho) {
+        rho += p.m[j] * kernel_.value((p.x[i] - p.x[j]).norm(), 0.5 * (p.h[i] + p.h[j]));
+      },
+      [&](std::size_t i, double rho) { p.rho[i] = rho; });
+}
+
+template <int Dim>
 void StandardSph<Dim>::continuity(Particles<Dim>& p, const PairList& pairs) const {
   for_each_particle_pairs(
       pairs, [](std::size_t) { return 0.0; },

@@ -1,6 +1,12 @@
 #pragma once
 // `standard`: conventional SPH (Libersky et al. 1993), continuity, momentum and energy as in
 // physics/standard_sph_terms.hpp, with Monaghan or von Neumann-Richtmyer artificial viscosity.
+// The density is integrated from the continuity equation or, for gas dynamics, summed:
+//   rho_i = m_i W(0, h_i) + sum_j m_j W(r_ij, h_ij)   (Monaghan 1992, eq. 2.7),
+// which conserves mass exactly and does not drift from the particle spacing. Integrated
+// continuity density carries the first-moment error of the kernel sum (1D lattice, h = 1.3 dx:
+// 2 %, tests/solver/kernels) into div v, and through a strong rarefaction that accumulates (Sod
+// left star state 4 % low), so the shock-tube samples use summation.
 // Linear momentum is conserved to round-off: every pair force is antisymmetric (h_ij symmetric).
 
 #include <vector>
@@ -13,8 +19,10 @@ template <int Dim>
 class StandardSph final : public Formulation<Dim> {
  public:
   explicit StandardSph(const FormulationSettings& settings)
-      : kernel_(settings.kernel), viscosity_(settings.viscosity) {}
+      : kernel_(settings.kernel), viscosity_(settings.viscosity), density_(settings.density) {}
   std::string_view name() const override { return "standard"; }
+  bool integrates_density() const override { return density_ == DensityMethod::continuity; }
+  void update_density(Particles<Dim>& particles, const PairList& pairs) override;
   void compute_rates(Particles<Dim>& particles, const PairList& pairs) override;
 
  private:
@@ -24,6 +32,7 @@ class StandardSph final : public Formulation<Dim> {
 
   Kernel<Dim> kernel_;
   ArtificialViscosity viscosity_;
+  DensityMethod density_;
   std::vector<Mat<Dim>> sigma_rho2_;  ///< sigma_i / rho_i^2, scratch reused between steps
 };
 

@@ -18,7 +18,7 @@ void Leapfrog<Dim>::kick_drift_predict(Particles<Dim>& p, double dt) {
     h_half_[i] = p.h[i] + half * p.dh[i];
     p.x[i] += dt * v_half_[i];
     p.v[i] = v_half_[i] + half * p.a[i];
-    p.rho[i] = rho_half_[i] + half * p.drho[i];
+    if (integrate_density_) p.rho[i] = rho_half_[i] + half * p.drho[i];
     p.e[i] = e_half_[i] + half * p.de[i];
     p.h[i] = h_half_[i] + half * p.dh[i];
   }
@@ -31,7 +31,7 @@ void Leapfrog<Dim>::kick(Particles<Dim>& p, double dt) const {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     p.v[i] = v_half_[i] + half * p.a[i];
-    p.rho[i] = rho_half_[i] + half * p.drho[i];
+    if (integrate_density_) p.rho[i] = rho_half_[i] + half * p.drho[i];
     p.e[i] = e_half_[i] + half * p.de[i];
     p.h[i] = h_half_[i] + half * p.dh[i];
   }

@@ -18,6 +18,9 @@ namespace shard {
 template <int Dim>
 class Leapfrog {
  public:
+  /// integrate_density false: rho is computed from positions by the formulation, not kicked.
+  explicit Leapfrog(bool integrate_density = true) : integrate_density_(integrate_density) {}
+
   /// Half kick with the current rates, drift, then leave the predicted state in `p` for the
   /// rate evaluation. Keeps the half-step values.
   void kick_drift_predict(Particles<Dim>& p, double dt);
@@ -26,6 +29,7 @@ class Leapfrog {
 
  private:
   std::vector<Vec<Dim>> v_half_;
+  bool integrate_density_;
   std::vector<double> rho_half_, e_half_, h_half_;
 };
 

@@ -18,11 +18,11 @@ template <int Dim>
 Simulation<Dim>::Simulation(Model<Dim> model)
     : model_(std::move(model)),
       formulation_(make_formulation<Dim>(model_.formulation, model_.formulation_settings)),
-      neighbours_(NeighbourSearchSettings{Kernel<Dim>::support(), model_.neighbour_skin_fraction}) {
+      neighbours_(NeighbourSearchSettings{Kernel<Dim>::support(), model_.neighbour_skin_fraction}),
+      integrator_(formulation_->integrates_density()) {
   auto& p = model_.particles;
   for (std::size_t i = 0; i < p.size(); ++i)
     p.h[i] = smoothing_length_from_volume<Dim>(model_.smoothing_length.factor, p.m[i], p.rho[i]);
-  update_thermodynamic_state(model_.materials, p);
   neighbours_.rebuild(p);
   reorder_for_locality();
   evaluate_rates();
@@ -32,6 +32,8 @@ Simulation<Dim>::Simulation(Model<Dim> model)
 template <int Dim>
 void Simulation<Dim>::evaluate_rates() {
   auto& p = model_.particles;
+  formulation_->update_density(p, neighbours_.pairs());
+  update_thermodynamic_state(model_.materials, p);
   formulation_->compute_rates(p, neighbours_.pairs());
   set_smoothing_length_rate(p, model_.smoothing_length.variable);
 }
@@ -84,7 +86,6 @@ void Simulation<Dim>::step() {
 
   integrator_.kick_drift_predict(p, dt);
   neighbours_.update(p);
-  update_thermodynamic_state(model_.materials, p);
   evaluate_rates();
   integrator_.kick(p, dt);
   update_thermodynamic_state(model_.materials, p);

@@ -1,0 +1,34 @@
+#pragma once
+// Runs a 1D shock-tube case and returns the particle profile on which CASES.md section B is
+// measured, with the exact Riemann solution of the case's initial states.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "shard/case/case_spec.hpp"
+#include "support/exact_riemann.hpp"
+
+namespace shard::testing {
+
+struct ShockTubeProfile {
+  std::vector<double> x, rho, u, p, h;
+  double time = 0.0;
+  long steps = 0;
+  double energy_change = 0.0;    ///< relative change of the total energy over the run
+  double momentum_change = 0.0;  ///< change of total momentum relative to sum m |v|
+};
+
+/// The case file of a sample, from the source tree (SHARD_SOURCE_DIR, set by ctest).
+std::filesystem::path sample_path(const std::string& relative);
+
+/// The exact solution for a two-body tube: bodies "left" and "right", diaphragm where they meet.
+ExactRiemannSolution exact_solution_of(const CaseSpec& spec);
+
+/// Runs the tube with every body's spacing replaced by `spacing` (0: as in the case).
+ShockTubeProfile run_shock_tube(CaseSpec spec, double spacing);
+
+/// Largest smoothing length among the particles with x in [from, to].
+double max_h_in(const ShockTubeProfile& profile, double from, double to);
+
+}  // namespace shard::testing

@@ -1,0 +1,125 @@
+// Shock tubes B1 (Sod) and B2 (the reference presentation's tube) against the exact Riemann
+// solution, with the acceptance of CASES.md section B:
+//   plateau values p*, u*, rho*_L, rho*_R within 2 %,
+//   shock and contact positions within 2 smoothing lengths,
+//   L1 density error decreasing under refinement (N, 2N, 4N) at an observed order >= 0.7.
+// The runs are the samples in samples/shock-tube/ at their own resolution (dx = 0.0025) and at
+// dx = 0.005, 0.0025, 0.00125 for the order. Figures are printed for the issue notes.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "shard/case/case_reader.hpp"
+#include "shock_tube_run.hpp"
+#include "support/shock_tube_analysis.hpp"
+
+namespace shard::testing {
+namespace {
+
+struct Expectation {
+  const char* sample;
+  double exact_shock = 0;  ///< CASES.md value, to check the exact solver is the one we think
+  double exact_contact = 0;
+};
+
+/// Relative error of a plateau median.
+double relative(double measured, double exact) {
+  return std::abs(measured - exact) / std::abs(exact);
+}
+
+void check_tube(const Expectation& expected, const std::string& viscosity) {
+  CaseSpec spec = read_case_file(sample_path(expected.sample));
+  spec.artificial_viscosity.type = viscosity;
+  const auto exact = exact_solution_of(spec);
+  const double t = spec.run.end_time;
+  EXPECT_NEAR(exact.right_wave(t), expected.exact_shock, 1e-5);
+  EXPECT_NEAR(exact.contact(t), expected.exact_contact, 1e-5);
+
+  const ShockTubeProfile run = run_shock_tube(spec, 0.0);
+  EXPECT_LT(run.momentum_change, 1e-12);
+  EXPECT_LT(std::abs(run.energy_change), 1e-3);
+
+  const double contact = exact.contact(t), shock = exact.right_wave(t);
+  const double tail = exact.left_is_shock() ? exact.left_wave(t) : exact.left_tail(t);
+  // Windows a few smoothing lengths inside each plateau.
+  const double h = max_h_in(run, tail, shock);
+  const double margin = 4.0 * h;
+  const auto p_star = plateau_value(run.x, run.p, tail + margin, shock - margin);
+  const auto u_star = plateau_value(run.x, run.u, tail + margin, shock - margin);
+  const auto rho_l = plateau_value(run.x, run.rho, tail + margin, contact - margin);
+  const auto rho_r = plateau_value(run.x, run.rho, contact + margin, shock - margin);
+  const GasState post = exact.star_right();
+  const GasState pre = exact.sample(shock + 0.1, t);
+  const double shock_x = shock_position(run.x, run.rho, pre.rho, post.rho);
+  const double contact_x =
+      contact_position(run.x, run.rho, exact.rho_star_left(), exact.rho_star_right(),
+                       contact - 0.5 * (contact - tail), contact + 0.5 * (shock - contact));
+  const double h_shock = max_h_in(run, shock - margin, shock + margin);
+  const double h_contact = max_h_in(run, contact - margin, contact + margin);
+
+  std::printf(
+      "%s (%s viscosity, dx = %g, %ld steps):\n"
+      "  p*     %.6f exact %.6f  error %.2f %%\n"
+      "  u*     %.6f exact %.6f  error %.2f %%\n"
+      "  rho*L  %.6f exact %.6f  error %.2f %%\n"
+      "  rho*R  %.6f exact %.6f  error %.2f %%\n"
+      "  shock   at %.5f exact %.5f  error %.2f h\n"
+      "  contact at %.5f exact %.5f  error %.2f h\n"
+      "  energy change %.2e, momentum change %.2e\n",
+      expected.sample, viscosity.c_str(), spec.bodies.front().spacing, run.steps, p_star.median,
+      exact.p_star(), 100 * relative(p_star.median, exact.p_star()), u_star.median, exact.u_star(),
+      100 * relative(u_star.median, exact.u_star()), rho_l.median, exact.rho_star_left(),
+      100 * relative(rho_l.median, exact.rho_star_left()), rho_r.median, exact.rho_star_right(),
+      100 * relative(rho_r.median, exact.rho_star_right()), shock_x, shock,
+      std::abs(shock_x - shock) / h_shock, contact_x, contact,
+      std::abs(contact_x - contact) / h_contact, run.energy_change, run.momentum_change);
+
+  EXPECT_LT(relative(p_star.median, exact.p_star()), 0.02);
+  EXPECT_LT(relative(u_star.median, exact.u_star()), 0.02);
+  EXPECT_LT(relative(rho_l.median, exact.rho_star_left()), 0.02);
+  EXPECT_LT(relative(rho_r.median, exact.rho_star_right()), 0.02);
+  EXPECT_LT(std::abs(shock_x - shock), 2.0 * h_shock);
+  EXPECT_LT(std::abs(contact_x - contact), 2.0 * h_contact);
+}
+
+void check_convergence(const char* sample, const std::string& viscosity) {
+  CaseSpec spec = read_case_file(sample_path(sample));
+  spec.artificial_viscosity.type = viscosity;
+  const auto exact = exact_solution_of(spec);
+  const double spacings[] = {0.005, 0.0025, 0.00125};
+  double errors[3];
+  for (int k = 0; k < 3; ++k) {
+    const auto run = run_shock_tube(spec, spacings[k]);
+    errors[k] = l1_density_error(run.x, run.rho, exact, run.time, 0.0, 1.0);
+  }
+  const double order = observed_order(spacings, errors);
+  std::printf(
+      "%s (%s viscosity): L1(rho) = %.3e, %.3e, %.3e at dx = 0.005, 0.0025, 0.00125: "
+      "observed order %.2f\n",
+      sample, viscosity.c_str(), errors[0], errors[1], errors[2], order);
+  EXPECT_LT(errors[1], errors[0]);
+  EXPECT_LT(errors[2], errors[1]);
+  EXPECT_GE(order, 0.7);
+}
+
+TEST(ShockTube, SodMatchesTheExactSolution) {
+  check_tube({"shock-tube/sod.toml", 0.85043, 0.68549}, "monaghan");
+}
+TEST(ShockTube, SodConverges) {
+  check_convergence("shock-tube/sod.toml", "monaghan");
+}
+
+TEST(ShockTube, PresentationTubeMatchesTheExactSolution) {
+  check_tube({"shock-tube/mild.toml", 0.74823, 0.51886}, "monaghan");
+}
+TEST(ShockTube, PresentationTubeConverges) {
+  check_convergence("shock-tube/mild.toml", "monaghan");
+}
+
+TEST(ShockTube, SodWithVonNeumannRichtmyerViscosity) {
+  check_tube({"shock-tube/sod.toml", 0.85043, 0.68549}, "von-neumann-richtmyer");
+}
+
+}  // namespace
+}  // namespace shard::testing
