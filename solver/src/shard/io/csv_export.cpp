@@ -1,0 +1,140 @@
+#include "shard/io/csv_export.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "shard/io/result_file.hpp"
+
+namespace shard {
+
+namespace {
+
+/// One CSV column: its header and where its values come from (component `component` of a
+/// dataset with `stride` values per particle).
+struct Column {
+  std::string header;
+  std::vector<double> values;
+  std::size_t stride = 1;
+  std::size_t component = 0;
+};
+
+std::string header_for(std::string_view label, std::string_view unit) {
+  std::string header(label);
+  if (!unit.empty() && unit != "1") {
+    header += '[';
+    header += unit;
+    header += ']';
+  }
+  return header;
+}
+
+/// The fixed columns, in order: field name, CSV label (without components).
+struct FixedColumn {
+  std::string_view field;
+  std::string_view label;
+};
+constexpr FixedColumn kFixedScalars[] = {
+    {"mass", "m"},
+    {"density", "rho"},
+    {"pressure", "p"},
+    {"specific_internal_energy", "e"},
+    {"smoothing_length", "h"},
+    {"sound_speed", "c"},
+    {"body", "body"},
+    {"material", "material"},
+    {"id", "id"},
+};
+
+void append_number(std::string& line, double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  line.append(buffer, result.ptr);
+}
+
+}  // namespace
+
+void export_csv(const std::filesystem::path& h5, std::optional<long> step,
+                const std::filesystem::path& csv, bool overwrite) {
+  const ResultFile file(h5);
+  const std::size_t steps = file.step_count();
+  if (steps == 0) throw std::runtime_error(h5.string() + " has no output steps");
+  if (step && (*step < 0 || static_cast<std::size_t>(*step) >= steps))
+    throw std::out_of_range("output step " + std::to_string(*step) +
+                            " is out of range: " + h5.string() + " has output steps 0.." +
+                            std::to_string(steps - 1) + " (or last)");
+  const std::size_t k = step ? static_cast<std::size_t>(*step) : steps - 1;
+  if (!overwrite && std::filesystem::exists(csv))
+    throw std::runtime_error("CSV file " + csv.string() +
+                             " exists; refusing to overwrite it (ask for overwrite to replace it)");
+
+  const std::size_t n = file.particle_count(k);
+  const int dim = file.dimension();
+  const std::vector<ResultField> fields = file.fields(k);
+  const auto find = [&](std::string_view name) -> const ResultField* {
+    for (const auto& f : fields)
+      if (f.name == name) return &f;
+    return nullptr;
+  };
+
+  std::vector<Column> columns;
+  std::vector<std::string_view> used;
+  const auto add_vector = [&](std::string_view name, std::string_view prefix) {
+    const ResultField* field = find(name);
+    if (field == nullptr) return;
+    used.push_back(name);
+    FieldData data = file.read_field(k, name);
+    const char* axes[3] = {"x", "y", "z"};
+    for (int d = 0; d < dim; ++d)
+      columns.push_back({header_for(std::string(prefix) + axes[d], field->unit), data.values,
+                         static_cast<std::size_t>(dim), static_cast<std::size_t>(d)});
+  };
+  const auto add_scalar = [&](std::string_view name, std::string_view label) {
+    const ResultField* field = find(name);
+    if (field == nullptr || field->rank != FieldRank::scalar) return;
+    used.push_back(name);
+    columns.push_back({header_for(label, field->unit), file.read_field(k, name).values, 1, 0});
+  };
+
+  add_vector("position", "");
+  add_vector("velocity", "v");
+  for (const auto& fixed : kFixedScalars)
+    add_scalar(fixed.field, fixed.label);
+  for (const auto& field : fields)
+    if (field.rank == FieldRank::scalar &&
+        std::find(used.begin(), used.end(), field.name) == used.end())
+      add_scalar(field.name, field.name);
+
+  for (const auto& column : columns)
+    if (column.values.size() != n * column.stride)
+      throw std::runtime_error(h5.string() + ": column " + column.header +
+                               " does not have one value per particle");
+
+  std::ofstream out(csv, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot write CSV file " + csv.string());
+  std::string line;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (c > 0) line += ',';
+    line += columns[c].header;
+  }
+  line += '\n';
+  out << line;
+  for (std::size_t i = 0; i < n; ++i) {
+    line.clear();
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      if (c > 0) line += ',';
+      const Column& column = columns[c];
+      append_number(line, column.values[i * column.stride + column.component]);
+    }
+    line += '\n';
+    out << line;
+  }
+  out.flush();
+  if (!out) throw std::runtime_error("cannot write CSV file " + csv.string());
+}
+
+}  // namespace shard

@@ -1,0 +1,20 @@
+#pragma once
+// `shard export RESULT --step N|last --csv FILE`: one output step of a result as a CSV table,
+// one row per particle, for spreadsheets and scripts (format: docs/results.md, "CSV export").
+
+#include <filesystem>
+#include <optional>
+
+namespace shard {
+
+/// Writes output step `step` (std::nullopt: the last one) of result file `h5` to `csv`.
+/// Header row "x[m],y[m],vx[m/s],vy[m/s],m[kg],rho[kg/m^3],p[Pa],e[J/kg],h[m],c[m/s],body,
+/// material,id,..." (units in brackets, none for dimensionless columns; coordinates and
+/// velocity components as the dimension has them), then the further scalar fields under their
+/// field names. Values in the shortest form that reads back exactly.
+/// Throws std::out_of_range (with the valid range) for a step that is not in the file, and
+/// std::runtime_error naming the path if `csv` exists and `overwrite` is false.
+void export_csv(const std::filesystem::path& h5, std::optional<long> step,
+                const std::filesystem::path& csv, bool overwrite = false);
+
+}  // namespace shard

@@ -1,0 +1,298 @@
+#include "shard/io/hdf5_support.hpp"
+
+#include <stdexcept>
+
+namespace shard::hdf5 {
+
+namespace {
+
+/// Collects the most specific description on the HDF5 error stack (walked upward, the first
+/// entry is where the error was detected) and the API function that reported it.
+struct ErrorReport {
+  std::string detail;
+  std::string api;
+};
+
+herr_t collect_error(unsigned n, const H5E_error2_t* error, void* data) {
+  auto* report = static_cast<ErrorReport*>(data);
+  const std::string description = error->desc != nullptr ? error->desc : "";
+  if (n == 0) report->detail = description;
+  report->api = description;
+  return 0;
+}
+
+Handle variable_string_type() {
+  Handle type = checked(H5Tcopy(H5T_C_S1), H5Tclose, "HDF5: cannot copy the string type");
+  check(H5Tset_size(type.get(), H5T_VARIABLE), "HDF5: cannot make a variable-length string");
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "HDF5: cannot set UTF-8");
+  return type;
+}
+
+void delete_attribute_if_present(hid_t object, const std::string& name) {
+  if (has_attribute(object, name))
+    check(H5Adelete(object, name.c_str()), "HDF5: cannot replace attribute " + name);
+}
+
+void write_scalar_attribute(hid_t object, const std::string& name, hid_t memory_type,
+                            hid_t file_type, const void* value) {
+  delete_attribute_if_present(object, name);
+  Handle space = checked(H5Screate(H5S_SCALAR), H5Sclose, "HDF5: cannot create a dataspace");
+  Handle attribute =
+      checked(H5Acreate2(object, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+              H5Aclose, "HDF5: cannot create attribute " + name);
+  check(H5Awrite(attribute.get(), memory_type, value), "HDF5: cannot write attribute " + name);
+}
+
+Handle open_attribute(hid_t object, const std::string& name) {
+  return checked(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose,
+                 "HDF5: cannot open attribute " + name);
+}
+
+/// Reads the strings of an attribute or dataset (`read` reads with a given memory type), whether
+/// they are stored as variable-length or fixed-length strings.
+template <class Read>
+std::vector<std::string> read_strings(hid_t file_type, hid_t space, Read read,
+                                      const std::string& what) {
+  if (H5Tget_class(file_type) != H5T_STRING) fail(what + " is not a string");
+  const hssize_t count = H5Sget_simple_extent_npoints(space);
+  if (count < 0) fail("HDF5: cannot size " + what);
+  std::vector<std::string> values;
+  values.reserve(static_cast<std::size_t>(count));
+  const htri_t variable = H5Tis_variable_str(file_type);
+  if (variable < 0) fail("HDF5: cannot inspect the string type of " + what);
+  if (variable > 0) {
+    Handle memory_type = variable_string_type();
+    std::vector<char*> pointers(static_cast<std::size_t>(count), nullptr);
+    if (count > 0) {
+      check(read(memory_type.get(), pointers.data()), "HDF5: cannot read " + what);
+      for (char* p : pointers)
+        values.emplace_back(p != nullptr ? p : "");
+      H5Dvlen_reclaim(memory_type.get(), space, H5P_DEFAULT, pointers.data());
+    }
+  } else {
+    const std::size_t size = H5Tget_size(file_type);
+    Handle memory_type = checked(H5Tcopy(H5T_C_S1), H5Tclose, "HDF5: cannot copy a string type");
+    check(H5Tset_size(memory_type.get(), size), "HDF5: cannot size a string type");
+    check(H5Tset_strpad(memory_type.get(), H5T_STR_NULLPAD), "HDF5: cannot pad a string type");
+    std::vector<char> buffer(size * static_cast<std::size_t>(count));
+    if (count > 0) check(read(memory_type.get(), buffer.data()), "HDF5: cannot read " + what);
+    for (hssize_t k = 0; k < count; ++k) {
+      const char* begin = buffer.data() + static_cast<std::size_t>(k) * size;
+      std::size_t length = 0;
+      while (length < size && begin[length] != '\0')
+        ++length;
+      values.emplace_back(begin, length);
+    }
+  }
+  return values;
+}
+
+std::vector<std::string> read_attribute_strings(hid_t object, const std::string& name) {
+  Handle attribute = open_attribute(object, name);
+  Handle type = checked(H5Aget_type(attribute.get()), H5Tclose, "HDF5: type of " + name);
+  Handle space = checked(H5Aget_space(attribute.get()), H5Sclose, "HDF5: space of " + name);
+  return read_strings(
+      type.get(), space.get(),
+      [&](hid_t memory_type, void* buffer) {
+        return H5Aread(attribute.get(), memory_type, buffer);
+      },
+      "attribute " + name);
+}
+
+}  // namespace
+
+Handle& Handle::operator=(Handle&& other) noexcept {
+  if (this != &other) {
+    reset();
+    id_ = other.id_;
+    close_ = other.close_;
+    other.id_ = -1;
+  }
+  return *this;
+}
+
+void Handle::close() {
+  if (id_ < 0) return;
+  const hid_t id = id_;
+  id_ = -1;
+  check(close_(id), "HDF5: cannot close an object");
+}
+
+void Handle::reset() noexcept {
+  if (id_ >= 0 && close_ != nullptr) close_(id_);
+  id_ = -1;
+}
+
+ErrorSilencer::ErrorSilencer() {
+  H5Eget_auto2(H5E_DEFAULT, &function_, &data_);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
+
+ErrorSilencer::~ErrorSilencer() {
+  H5Eset_auto2(H5E_DEFAULT, function_, data_);
+}
+
+void fail(const std::string& what) {
+  ErrorReport report;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect_error, &report);
+  H5Eclear2(H5E_DEFAULT);
+  std::string message = what;
+  if (!report.api.empty() && report.api != report.detail) message += ": " + report.api;
+  if (!report.detail.empty()) message += ": " + report.detail;
+  throw std::runtime_error(message);
+}
+
+void check(herr_t status, const std::string& what) {
+  if (status < 0) fail(what);
+}
+
+Handle checked(hid_t id, Handle::Closer close, const std::string& what) {
+  if (id < 0) fail(what);
+  return Handle(id, close);
+}
+
+Handle open_group(hid_t location, const std::string& name) {
+  return checked(H5Gopen2(location, name.c_str(), H5P_DEFAULT), H5Gclose,
+                 "HDF5: cannot open group " + name);
+}
+
+Handle open_dataset(hid_t location, const std::string& name) {
+  return checked(H5Dopen2(location, name.c_str(), H5P_DEFAULT), H5Dclose,
+                 "HDF5: cannot open dataset " + name);
+}
+
+bool link_exists(hid_t location, const std::string& name) {
+  const htri_t exists = H5Lexists(location, name.c_str(), H5P_DEFAULT);
+  if (exists < 0) {
+    H5Eclear2(H5E_DEFAULT);
+    return false;
+  }
+  return exists > 0;
+}
+
+Handle write_dataset(hid_t location, const std::string& name, hid_t memory_type, hid_t file_type,
+                     std::span<const hsize_t> dims, const void* data) {
+  Handle space = checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
+                         H5Sclose, "HDF5: cannot create the dataspace of " + name);
+  Handle dataset = checked(H5Dcreate2(location, name.c_str(), file_type, space.get(), H5P_DEFAULT,
+                                      H5P_DEFAULT, H5P_DEFAULT),
+                           H5Dclose, "HDF5: cannot create dataset " + name);
+  hsize_t count = 1;
+  for (hsize_t d : dims)
+    count *= d;
+  if (count > 0)
+    check(H5Dwrite(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
+          "HDF5: cannot write dataset " + name);
+  return dataset;
+}
+
+std::vector<hsize_t> dataset_shape(hid_t dataset) {
+  Handle space = checked(H5Dget_space(dataset), H5Sclose, "HDF5: cannot get a dataspace");
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 0) fail("HDF5: cannot get the rank of a dataset");
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  if (rank > 0) H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  return dims;
+}
+
+std::vector<double> read_doubles(hid_t dataset) {
+  hsize_t count = 1;
+  for (hsize_t d : dataset_shape(dataset))
+    count *= d;
+  std::vector<double> values(count);
+  if (count > 0)
+    check(H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+          "HDF5: cannot read a dataset as double");
+  return values;
+}
+
+void write_attribute(hid_t object, const std::string& name, std::string_view value) {
+  Handle type = variable_string_type();
+  const std::string text(value);
+  const char* pointer = text.c_str();
+  write_scalar_attribute(object, name, type.get(), type.get(), &pointer);
+}
+
+void write_attribute(hid_t object, const std::string& name, double value) {
+  write_scalar_attribute(object, name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, &value);
+}
+
+void write_attribute(hid_t object, const std::string& name, std::int64_t value) {
+  write_scalar_attribute(object, name, H5T_NATIVE_INT64, H5T_STD_I64LE, &value);
+}
+
+void write_attribute(hid_t object, const std::string& name, std::span<const std::string> values) {
+  delete_attribute_if_present(object, name);
+  Handle type = variable_string_type();
+  const hsize_t count = values.size();
+  Handle space =
+      checked(H5Screate_simple(1, &count, nullptr), H5Sclose, "HDF5: cannot create a dataspace");
+  Handle attribute =
+      checked(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+              H5Aclose, "HDF5: cannot create attribute " + name);
+  std::vector<const char*> pointers;
+  pointers.reserve(values.size());
+  for (const auto& v : values)
+    pointers.push_back(v.c_str());
+  if (count > 0)
+    check(H5Awrite(attribute.get(), type.get(), pointers.data()),
+          "HDF5: cannot write attribute " + name);
+}
+
+bool has_attribute(hid_t object, const std::string& name) {
+  const htri_t exists = H5Aexists(object, name.c_str());
+  if (exists < 0) fail("HDF5: cannot look up attribute " + name);
+  return exists > 0;
+}
+
+std::string read_string_attribute(hid_t object, const std::string& name) {
+  auto values = read_attribute_strings(object, name);
+  if (values.size() != 1) fail("attribute " + name + " is not a single string");
+  return values.front();
+}
+
+double read_double_attribute(hid_t object, const std::string& name) {
+  Handle attribute = open_attribute(object, name);
+  double value = 0.0;
+  check(H5Aread(attribute.get(), H5T_NATIVE_DOUBLE, &value), "HDF5: cannot read attribute " + name);
+  return value;
+}
+
+std::int64_t read_int_attribute(hid_t object, const std::string& name) {
+  Handle attribute = open_attribute(object, name);
+  std::int64_t value = 0;
+  check(H5Aread(attribute.get(), H5T_NATIVE_INT64, &value), "HDF5: cannot read attribute " + name);
+  return value;
+}
+
+std::vector<std::string> read_strings_attribute(hid_t object, const std::string& name) {
+  return read_attribute_strings(object, name);
+}
+
+void write_string_dataset(hid_t location, const std::string& name, std::string_view value) {
+  Handle type = variable_string_type();
+  Handle space = checked(H5Screate(H5S_SCALAR), H5Sclose, "HDF5: cannot create a dataspace");
+  Handle dataset = checked(H5Dcreate2(location, name.c_str(), type.get(), space.get(), H5P_DEFAULT,
+                                      H5P_DEFAULT, H5P_DEFAULT),
+                           H5Dclose, "HDF5: cannot create dataset " + name);
+  const std::string text(value);
+  const char* pointer = text.c_str();
+  check(H5Dwrite(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &pointer),
+        "HDF5: cannot write dataset " + name);
+}
+
+std::string read_string_dataset(hid_t location, const std::string& name) {
+  Handle dataset = open_dataset(location, name);
+  Handle type = checked(H5Dget_type(dataset.get()), H5Tclose, "HDF5: type of " + name);
+  Handle space = checked(H5Dget_space(dataset.get()), H5Sclose, "HDF5: space of " + name);
+  auto values = read_strings(
+      type.get(), space.get(),
+      [&](hid_t memory_type, void* buffer) {
+        return H5Dread(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer);
+      },
+      "dataset " + name);
+  if (values.size() != 1) fail("dataset " + name + " is not a single string");
+  return values.front();
+}
+
+}  // namespace shard::hdf5

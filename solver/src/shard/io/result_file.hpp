@@ -1,0 +1,101 @@
+#pragma once
+// Reading a shard-result file (docs/results.md) through the file format alone, as the ParaView
+// plugin, `shard info` and `shard export` do: no solver types beyond FieldRank.
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "shard/io/hdf5_support.hpp"
+#include "shard/particles/field_info.hpp"
+
+namespace shard {
+
+/// A field of an output step, as its dataset's attributes describe it.
+struct ResultField {
+  std::string name;
+  std::string symbol;
+  std::string unit;
+  std::string description;
+  FieldRank rank = FieldRank::scalar;
+};
+
+/// The values of one dataset, converted to double, in the file's C (row-major) order.
+struct FieldData {
+  std::vector<double> values;
+  std::vector<std::size_t> shape;  ///< (n), (n, Dim) or (n, Dim, Dim)
+};
+
+/// The diagnostics table: one row per output step.
+struct DiagnosticsTable {
+  std::vector<std::string> columns;
+  std::vector<std::string> units;
+  std::size_t rows = 0;
+  std::vector<double> values;                    ///< rows x columns, row-major
+  std::vector<std::string> limit_reasons;        ///< per row: "courant", "force", ...
+  std::vector<std::int64_t> limit_particle_ids;  ///< per row; -1 when no particle limits dt
+
+  double at(std::size_t row, std::size_t column) const {
+    return values[row * columns.size() + column];
+  }
+  /// The index of the column named `name`; throws std::out_of_range if there is none.
+  std::size_t column(std::string_view name) const;
+};
+
+/// An open result file (read only). "Output step" k is the group /steps/k, k = 0..step_count()-1;
+/// solver_step(k) is the simulation's step number at that output.
+class ResultFile {
+ public:
+  /// Opens `path`; throws std::runtime_error naming the path if it is missing, not HDF5, not a
+  /// shard-result file, or of a newer format version.
+  explicit ResultFile(const std::filesystem::path& path);
+  ResultFile(ResultFile&&) noexcept = default;
+  ResultFile& operator=(ResultFile&&) noexcept = default;
+
+  const std::filesystem::path& path() const { return path_; }
+  int format_version() const { return format_version_; }
+  int dimension() const { return dimension_; }
+  const std::string& title() const { return title_; }
+  const std::string& created() const { return created_; }
+  /// False when the run stopped on an error or is still running (root attribute completed = 0).
+  bool completed() const { return completed_; }
+  /// The output interval the run asked for, in s (0: first and last only).
+  double output_interval() const { return output_interval_; }
+  /// The case file text embedded at the start of the run.
+  std::string case_text() const;
+
+  std::size_t step_count() const { return times_.size(); }
+  const std::vector<double>& times() const { return times_; }
+  double time(std::size_t step) const;
+  long solver_step(std::size_t step) const;
+  std::size_t particle_count(std::size_t step) const;
+
+  /// The fields of an output step, in the solver's declaration order.
+  std::vector<ResultField> fields(std::size_t step) const;
+  /// Whether the step has a dataset of that name (fields and helper datasets like position3).
+  bool has_dataset(std::size_t step, std::string_view name) const;
+  /// One dataset of an output step; throws std::out_of_range for an unknown step or name.
+  FieldData read_field(std::size_t step, std::string_view name) const;
+
+  DiagnosticsTable read_diagnostics() const;
+
+ private:
+  void check_step(std::size_t step) const;
+
+  std::filesystem::path path_;
+  hdf5::Handle file_;
+  int format_version_ = 0;
+  int dimension_ = 0;
+  std::string title_;
+  std::string created_;
+  bool completed_ = false;
+  double output_interval_ = 0.0;
+  std::vector<double> times_;
+  std::vector<long> solver_steps_;
+  std::vector<std::size_t> particle_counts_;
+};
+
+}  // namespace shard

@@ -1,0 +1,141 @@
+#include "shard/io/result_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <locale>
+#include <sstream>
+
+#include "shard/io/result_format.hpp"
+
+namespace shard {
+
+ConservationDrift conservation_drift(const DiagnosticsTable& table) {
+  ConservationDrift drift;
+  drift.rows = table.rows;
+  if (table.rows == 0) return drift;
+  const std::size_t first = 0, last = table.rows - 1;
+  const auto change = [&](std::size_t column) {
+    return table.at(last, column) - table.at(first, column);
+  };
+  const auto max_abs = [&](std::size_t column) {
+    double m = 0.0;
+    for (std::size_t r = 0; r < table.rows; ++r)
+      m = std::max(m, std::abs(table.at(r, column)));
+    return m;
+  };
+
+  const std::size_t mass = table.column("mass");
+  const double m0 = std::abs(table.at(first, mass));
+  drift.mass_relative = m0 > 0.0;
+  drift.mass = drift.mass_relative ? change(mass) / m0 : change(mass);
+
+  const std::size_t energy = table.column("total_energy");
+  drift.energy_scale =
+      std::max(std::abs(table.at(first, energy)), max_abs(table.column("kinetic_energy")));
+  drift.energy_relative = drift.energy_scale > 0.0;
+  drift.energy = drift.energy_relative ? change(energy) / drift.energy_scale : change(energy);
+
+  drift.momentum_scale = max_abs(table.column("momentum_scale"));
+  drift.momentum_relative = drift.momentum_scale > 0.0;
+  const char* components[3] = {"momentum_x", "momentum_y", "momentum_z"};
+  for (int d = 0; d < 3; ++d) {
+    const double dp = change(table.column(components[d]));
+    drift.momentum[d] = drift.momentum_relative ? dp / drift.momentum_scale : dp;
+  }
+  return drift;
+}
+
+namespace {
+
+void print_drift_line(std::ostream& out, const std::string& label, double value, bool relative,
+                      const std::string& against, const std::string& unit) {
+  out << "    " << std::left << std::setw(14) << label << std::right << std::scientific
+      << std::setprecision(2) << std::setw(10) << value << std::defaultfloat;
+  if (relative)
+    out << "  (relative to " << against << ")\n";
+  else
+    out << " " << unit << "  (absolute change: the scale is zero)\n";
+}
+
+std::string with_precision(double value, int digits = 6) {
+  std::ostringstream text;
+  text.imbue(std::locale::classic());
+  text << std::setprecision(digits) << value;
+  return text.str();
+}
+
+}  // namespace
+
+void print_result_info(const std::filesystem::path& h5, std::ostream& out_stream) {
+  const ResultFile file(h5);
+  std::ostringstream out;
+  out.imbue(std::locale::classic());
+  const std::size_t steps = file.step_count();
+
+  out << "Shard result " << h5.string() << "\n";
+  out << "  title         " << (file.title().empty() ? "(none)" : file.title()) << "\n";
+  out << "  format        " << result_format::kFormatName << " version " << file.format_version()
+      << ", created " << file.created() << "\n";
+  out << "  dimension     " << file.dimension() << "D\n";
+  out << "  completed     "
+      << (file.completed() ? "yes" : "no (the run stopped early or is still running)") << "\n";
+  if (steps == 0) {
+    out << "  output steps  0\n";
+    out_stream << out.str();
+    return;
+  }
+  std::size_t n_min = file.particle_count(0), n_max = n_min;
+  for (std::size_t k = 1; k < steps; ++k) {
+    n_min = std::min(n_min, file.particle_count(k));
+    n_max = std::max(n_max, file.particle_count(k));
+  }
+  out << "  particles     " << n_max;
+  if (n_min != n_max) out << " (varies: " << n_min << " to " << n_max << ")";
+  out << "\n";
+  out << "  output steps  " << steps << ", t = " << with_precision(file.time(0)) << " s to "
+      << with_precision(file.time(steps - 1)) << " s (solver steps " << file.solver_step(0)
+      << " to " << file.solver_step(steps - 1) << ")\n";
+  out << "  output every  "
+      << (file.output_interval() > 0.0 ? with_precision(file.output_interval()) + " s"
+                                       : std::string("first and last step only"))
+      << "\n";
+
+  out << "  fields:\n";
+  for (const auto& field : file.fields(steps - 1)) {
+    out << "    " << std::left << std::setw(30) << field.name << std::setw(8)
+        << result_format::rank_name(field.rank) << std::setw(14) << ("[" + field.unit + "]")
+        << field.description << std::right << "\n";
+  }
+
+  const DiagnosticsTable table = file.read_diagnostics();
+  const ConservationDrift drift = conservation_drift(table);
+  if (table.rows == 0) {
+    out << "  conservation  no diagnostics rows\n";
+  } else {
+    const std::size_t last = table.rows - 1;
+    out << "  conservation, first to last diagnostics row (t = "
+        << with_precision(table.at(0, table.column("time"))) << " s to "
+        << with_precision(table.at(last, table.column("time"))) << " s):\n";
+    print_drift_line(out, "mass", drift.mass, drift.mass_relative,
+                     "M0 = " + with_precision(table.at(0, table.column("mass")), 4) + " kg", "kg");
+    print_drift_line(out, "total energy", drift.energy, drift.energy_relative,
+                     "max(|E0|, max kinetic) = " + with_precision(drift.energy_scale, 4) + " J",
+                     "J");
+    const char* axes = "xyz";
+    for (int d = 0; d < file.dimension(); ++d)
+      print_drift_line(
+          out, std::string("momentum ") + axes[d], drift.momentum[d], drift.momentum_relative,
+          "max sum m|v| = " + with_precision(drift.momentum_scale, 4) + " kg m/s", "kg m/s");
+    if (!table.limit_reasons.empty()) {
+      out << "  last time step " << with_precision(table.at(last, table.column("dt")), 4)
+          << " s, limited by " << table.limit_reasons.back();
+      if (table.limit_particle_ids.back() >= 0)
+        out << " at particle id " << table.limit_particle_ids.back();
+      out << "\n";
+    }
+  }
+  out_stream << out.str();
+}
+
+}  // namespace shard

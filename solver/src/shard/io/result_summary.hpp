@@ -1,0 +1,40 @@
+#pragma once
+// `shard info RESULT`: what a result file holds and how well the run conserved mass, momentum
+// and energy, for a quick look without ParaView.
+
+#include <array>
+#include <filesystem>
+#include <ostream>
+#include <string>
+
+#include "shard/io/result_file.hpp"
+
+namespace shard {
+
+/// Conservation drift from the first to the last diagnostics row (docs/results.md):
+///   mass:     (M_last - M_0) / M_0
+///   energy:   (E_last - E_0) / max(|E_0|, max_k K_k), E total, K kinetic energy over all rows,
+///             so a run that starts with E_0 ~ 0 is measured against its kinetic energy scale
+///   momentum: (P_last - P_0)_d / max_k (sum_i m_i |v_i|)_k, per component d < dimension
+/// A scale that is zero leaves the drift as the absolute change (`*_relative` false).
+struct ConservationDrift {
+  std::size_t rows = 0;
+  double mass = 0.0;
+  bool mass_relative = true;
+  double energy = 0.0;
+  double energy_scale = 0.0;  ///< J, the denominator used
+  bool energy_relative = true;
+  std::array<double, 3> momentum{0, 0, 0};
+  double momentum_scale = 0.0;  ///< kg m/s, the denominator used
+  bool momentum_relative = true;
+};
+
+/// The drift over a diagnostics table (columns named as kDiagnosticsColumns).
+ConservationDrift conservation_drift(const DiagnosticsTable& table);
+
+/// Prints title, dimension, completion, particle count, output steps and times, the fields
+/// with their units, the conservation drift and the last time-step limit. Throws
+/// std::runtime_error if the file cannot be read as a result.
+void print_result_info(const std::filesystem::path& h5, std::ostream& out);
+
+}  // namespace shard

@@ -1,0 +1,410 @@
+#include "shard/io/result_writer.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <ctime>
+#include <optional>
+#include <stdexcept>
+#include <type_traits>
+
+#include "shard/io/result_format.hpp"
+#include "shard/io/xdmf_sidecar.hpp"
+
+namespace shard {
+
+namespace fmt = result_format;
+
+namespace {
+
+/// An empty extendible dataset of shape (0, columns...) with unlimited rows, chunked by rows.
+hdf5::Handle create_table(hid_t file, const char* name, hid_t type,
+                          std::span<const hsize_t> row_shape) {
+  std::vector<hsize_t> dims{0}, max_dims{H5S_UNLIMITED}, chunk{64};
+  for (hsize_t d : row_shape) {
+    dims.push_back(d);
+    max_dims.push_back(d);
+    chunk.push_back(d);
+  }
+  const int rank = static_cast<int>(dims.size());
+  hdf5::Handle space = hdf5::checked(H5Screate_simple(rank, dims.data(), max_dims.data()), H5Sclose,
+                                     "HDF5: cannot create a dataspace");
+  hdf5::Handle properties = hdf5::checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose,
+                                          "HDF5: cannot create dataset properties");
+  hdf5::check(H5Pset_chunk(properties.get(), rank, chunk.data()), "HDF5: cannot set chunks");
+  return hdf5::checked(
+      H5Dcreate2(file, name, type, space.get(), H5P_DEFAULT, properties.get(), H5P_DEFAULT),
+      H5Dclose, std::string("HDF5: cannot create dataset ") + name);
+}
+
+/// Grows an extendible table by one row and writes `row` into it.
+void append_row(hid_t dataset, hid_t memory_type, const void* row, const std::string& what) {
+  std::vector<hsize_t> dims = hdf5::dataset_shape(dataset);
+  std::vector<hsize_t> start(dims.size(), 0), count = dims;
+  start[0] = dims[0];
+  count[0] = 1;
+  dims[0] += 1;
+  hdf5::check(H5Dset_extent(dataset, dims.data()), "HDF5: cannot extend " + what);
+  hdf5::Handle file_space =
+      hdf5::checked(H5Dget_space(dataset), H5Sclose, "HDF5: cannot get the space of " + what);
+  hdf5::check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr,
+                                  count.data(), nullptr),
+              "HDF5: cannot select a row of " + what);
+  hdf5::Handle memory_space =
+      hdf5::checked(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr),
+                    H5Sclose, "HDF5: cannot create a dataspace");
+  hdf5::check(
+      H5Dwrite(dataset, memory_type, memory_space.get(), file_space.get(), H5P_DEFAULT, row),
+      "HDF5: cannot write a row of " + what);
+}
+
+/// "2024-05-01T12:34:56Z".
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+void write_field_attributes(hid_t dataset, const FieldInfo& info) {
+  hdf5::write_attribute(dataset, fmt::kUnitAttribute, info.unit);
+  hdf5::write_attribute(dataset, fmt::kSymbolAttribute, info.symbol);
+  hdf5::write_attribute(dataset, fmt::kDescriptionAttribute, info.description);
+  hdf5::write_attribute(dataset, fmt::kRankAttribute, fmt::rank_name(info.rank));
+}
+
+std::string display_name(const FieldInfo& info) {
+  return std::string(info.name) + " [" + std::string(info.unit) + "]";
+}
+
+template <class>
+inline constexpr bool kUnsupportedField = false;
+
+template <class T>
+constexpr bool is_eigen() {
+  if constexpr (std::is_arithmetic_v<T>) {
+    return false;
+  } else {
+    return std::is_base_of_v<Eigen::MatrixBase<T>, T>;
+  }
+}
+template <class T>
+inline constexpr bool kIsEigen = is_eigen<T>();
+
+/// A vector field: (n, Dim), plus the padded (n, 3) copy NAME3 (a hard link in 3D) that the
+/// XDMF sidecar shows as a Vector; the position's copy is also the XDMF geometry.
+template <int Dim, class T>
+void write_vector(hid_t group, const std::string& group_path, const FieldInfo& info,
+                  const std::vector<T>& array, XdmfGrid& grid) {
+  static_assert(T::RowsAtCompileTime == Dim && T::ColsAtCompileTime == 1);
+  const std::string name(info.name);
+  const std::size_t n = array.size();
+  const hsize_t rows = n;
+  std::vector<double> values(n * Dim);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < Dim; ++d)
+      values[i * Dim + d] = array[i](d);
+  const std::array<hsize_t, 2> dims{rows, static_cast<hsize_t>(Dim)};
+  hdf5::Handle dataset =
+      hdf5::write_dataset(group, name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, dims, values.data());
+  write_field_attributes(dataset.get(), info);
+
+  const std::string padded = fmt::padded_vector_name(info.name);
+  if constexpr (Dim == 3) {
+    hdf5::check(
+        H5Lcreate_hard(group, name.c_str(), group, padded.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+        "HDF5: cannot link " + padded);
+  } else {
+    std::vector<double> values3(n * 3, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int d = 0; d < Dim; ++d)
+        values3[i * 3 + d] = array[i](d);
+    const std::array<hsize_t, 2> dims3{rows, 3};
+    hdf5::Handle copy = hdf5::write_dataset(group, padded, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, dims3,
+                                            values3.data());
+    hdf5::write_attribute(copy.get(), fmt::kUnitAttribute, info.unit);
+    hdf5::write_attribute(copy.get(), fmt::kDescriptionAttribute,
+                          name + " padded to three components with zeros (for XDMF)");
+  }
+  const XdmfDataItem item{group_path + "/" + padded, {n, 3}, false, 8};
+  if (info.name == fields::position.name) grid.geometry = item;
+  grid.attributes.push_back({display_name(info), "Vector", item});
+}
+
+/// A tensor field: (n, Dim, Dim) row-major, so value (i, r, c) is component (r, c). Eigen stores
+/// column-major, so the copy goes element by element rather than as the raw buffer. ParaView
+/// sees a 3D tensor as Tensor (9 components XX XY XZ YX ...), a 2D one as a 4-component Matrix
+/// (XX XY YX YY) and a 1D one as a Scalar: XDMF views the same (n, Dim, Dim) data flat.
+template <int Dim, class T>
+void write_tensor(hid_t group, const std::string& group_path, const FieldInfo& info,
+                  const std::vector<T>& array, XdmfGrid& grid) {
+  static_assert(T::RowsAtCompileTime == Dim && T::ColsAtCompileTime == Dim);
+  const std::string name(info.name);
+  const std::size_t n = array.size();
+  std::vector<double> values(n * Dim * Dim);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int r = 0; r < Dim; ++r)
+      for (int c = 0; c < Dim; ++c)
+        values[(i * Dim + r) * Dim + c] = array[i](r, c);
+  const std::array<hsize_t, 3> dims{n, static_cast<hsize_t>(Dim), static_cast<hsize_t>(Dim)};
+  hdf5::Handle dataset =
+      hdf5::write_dataset(group, name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, dims, values.data());
+  write_field_attributes(dataset.get(), info);
+  const std::string_view type = Dim == 3 ? "Tensor" : (Dim == 2 ? "Matrix" : "Scalar");
+  std::vector<std::size_t> view{n};
+  if constexpr (Dim > 1) view.push_back(static_cast<std::size_t>(Dim * Dim));
+  grid.attributes.push_back({display_name(info), type, {group_path + "/" + name, view, false, 8}});
+}
+
+/// Writes one field into the step group and adds its XDMF attribute (and, for the position, the
+/// geometry) to `grid`: scalars as (n), vectors and tensors as above; see docs/results.md.
+template <int Dim, class T>
+void write_field(hid_t group, const std::string& group_path, const FieldInfo& info,
+                 const std::vector<T>& array, XdmfGrid& grid) {
+  const std::string name(info.name);
+  const std::string path = group_path + "/" + name;
+  const std::size_t n = array.size();
+  const hsize_t rows = n;
+  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::int32_t> ||
+                std::is_same_v<T, std::int64_t>) {
+    const std::array<hsize_t, 1> dims{rows};
+    constexpr bool is_double = std::is_same_v<T, double>;
+    constexpr bool is_int32 = std::is_same_v<T, std::int32_t>;
+    const hid_t memory_type =
+        is_double ? H5T_NATIVE_DOUBLE : (is_int32 ? H5T_NATIVE_INT32 : H5T_NATIVE_INT64);
+    const hid_t file_type = is_double ? H5T_IEEE_F64LE : (is_int32 ? H5T_STD_I32LE : H5T_STD_I64LE);
+    hdf5::Handle dataset =
+        hdf5::write_dataset(group, name, memory_type, file_type, dims, array.data());
+    write_field_attributes(dataset.get(), info);
+    grid.attributes.push_back(
+        {display_name(info), "Scalar", {path, {n}, !is_double, static_cast<int>(sizeof(T))}});
+  } else if constexpr (kIsEigen<T>) {
+    // Vec<1> and Mat<1> are the same type: the declared rank, not the type, tells them apart.
+    constexpr int R = T::RowsAtCompileTime, C = T::ColsAtCompileTime;
+    static_assert(R == Dim && (C == 1 || C == Dim), "result writer: unexpected field shape");
+    bool written = false;
+    if constexpr (C == 1) {
+      if (info.rank == FieldRank::vector) {
+        write_vector<Dim>(group, group_path, info, array, grid);
+        written = true;
+      }
+    }
+    if constexpr (C == Dim) {
+      if (!written && info.rank == FieldRank::tensor) {
+        write_tensor<Dim>(group, group_path, info, array, grid);
+        written = true;
+      }
+    }
+    if (!written)
+      throw std::logic_error("result writer: field " + name + " does not match its rank");
+  } else {
+    static_assert(kUnsupportedField<T>, "result writer: unsupported field type");
+  }
+}
+
+}  // namespace
+
+template <int Dim>
+ResultWriter<Dim>::ResultWriter(std::filesystem::path directory, std::string stem,
+                                double output_interval, std::string title, std::string case_text,
+                                bool overwrite)
+    : title_(std::move(title)), interval_(output_interval) {
+  if (stem.empty()) throw std::invalid_argument("result writer: the file stem is empty");
+  if (!(output_interval >= 0.0) || !std::isfinite(output_interval))
+    throw std::invalid_argument("result writer: the output interval must be >= 0 s, not " +
+                                std::to_string(output_interval));
+  h5_path_ = directory / (stem + ".h5");
+  xdmf_path_ = directory / (stem + ".xdmf");
+  if (!overwrite && std::filesystem::exists(h5_path_))
+    throw std::runtime_error("result file " + h5_path_.string() +
+                             " exists; refusing to overwrite it (choose another output name, "
+                             "remove the file, or ask for overwrite)");
+  if (!directory.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(directory, error);
+    if (error)
+      throw std::runtime_error("cannot create the run directory " + directory.string() + ": " +
+                               error.message());
+  }
+
+  hdf5::ErrorSilencer silence;
+  const std::string where = " in " + h5_path_.string();
+  file_ = hdf5::checked(H5Fcreate(h5_path_.c_str(), overwrite ? H5F_ACC_TRUNC : H5F_ACC_EXCL,
+                                  H5P_DEFAULT, H5P_DEFAULT),
+                        H5Fclose, "cannot create result file " + h5_path_.string());
+  const hid_t root = file_.get();
+  hdf5::write_attribute(root, fmt::kFormatAttribute, fmt::kFormatName);
+  hdf5::write_attribute(root, fmt::kVersionAttribute, std::int64_t{fmt::kFormatVersion});
+  hdf5::write_attribute(root, fmt::kDimensionAttribute, std::int64_t{Dim});
+  hdf5::write_attribute(root, fmt::kTitleAttribute, title_);
+  hdf5::write_attribute(root, fmt::kCreatedAttribute, utc_now());
+  hdf5::write_attribute(root, fmt::kIntervalAttribute, interval_);
+  hdf5::write_attribute(root, fmt::kCompletedAttribute, std::int64_t{0});
+  hdf5::write_string_dataset(root, fmt::kCaseDataset, case_text);
+  hdf5::checked(H5Gcreate2(root, fmt::kStepsGroup, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                std::string("HDF5: cannot create ") + fmt::kStepsGroup + where);
+
+  const std::array<hsize_t, 1> columns{kDiagnosticsColumns.size()};
+  diagnostics_ = create_table(root, fmt::kDiagnosticsDataset, H5T_IEEE_F64LE, columns);
+  std::vector<std::string> names, units;
+  for (const auto& column : kDiagnosticsColumns) {
+    names.emplace_back(column.name);
+    units.emplace_back(column.unit);
+  }
+  hdf5::write_attribute(diagnostics_.get(), fmt::kColumnsAttribute, names);
+  hdf5::write_attribute(diagnostics_.get(), fmt::kUnitsAttribute, units);
+  hdf5::Handle record = fmt::time_step_limit_type();
+  limits_ = create_table(root, fmt::kTimeStepLimitDataset, record.get(), {});
+  hdf5::write_attribute(limits_.get(), fmt::kDescriptionAttribute,
+                        "per /diagnostics row: the criterion that set the time step and the id of "
+                        "the limiting particle (-1 when no particle sets it)");
+  hdf5::check(H5Fflush(root, H5F_SCOPE_GLOBAL), "HDF5: cannot flush " + h5_path_.string());
+}
+
+template <int Dim>
+ResultWriter<Dim>::~ResultWriter() {
+  hdf5::ErrorSilencer silence;
+  limits_.reset();
+  diagnostics_.reset();
+  file_.reset();
+}
+
+template <int Dim>
+void ResultWriter<Dim>::on_start(const Simulation<Dim>& simulation) {
+  write_output(simulation);
+  next_output_time_ = simulation.time() + interval_;
+}
+
+template <int Dim>
+void ResultWriter<Dim>::on_step(const Simulation<Dim>& simulation) {
+  if (!(interval_ > 0.0)) return;
+  // A small tolerance so that a time a few ulps short of a multiple still counts as reaching it.
+  const double tolerance = 1e-9 * interval_;
+  if (simulation.time() < next_output_time_ - tolerance) return;
+  write_output(simulation);
+  next_output_time_ = interval_ * (std::floor(simulation.time() / interval_ + 1e-9) + 1.0);
+}
+
+template <int Dim>
+void ResultWriter<Dim>::on_finish(const Simulation<Dim>& simulation, bool completed) {
+  if (!file_.valid()) return;
+  if (completed) {
+    if (simulation.step_index() != last_written_step_) write_output(simulation);
+    finish(true);
+    return;
+  }
+  // The run failed and its own error is on its way up: keep what we can (the last state, the
+  // completed = 0 mark) without replacing that error by a secondary I/O one.
+  try {
+    if (simulation.step_index() != last_written_step_) write_output(simulation);
+  } catch (...) {
+  }
+  try {
+    finish(false);
+  } catch (...) {
+  }
+}
+
+template <int Dim>
+void ResultWriter<Dim>::write_output(const Simulation<Dim>& simulation) {
+  write_step(simulation.particles(), simulation.diagnostics(), simulation.last_vote());
+}
+
+template <int Dim>
+void ResultWriter<Dim>::write_step(const Particles<Dim>& particles, const Diagnostics& diagnostics,
+                                   const TimeStepVote& vote) {
+  if (!file_.valid())
+    throw std::logic_error("result writer: " + h5_path_.string() + " is already finished");
+  hdf5::ErrorSilencer silence;
+  const std::size_t k = steps_written();
+  const std::string group_path = fmt::step_group_path(k);
+  const std::size_t n = particles.size();
+  hdf5::Handle group = hdf5::checked(
+      H5Gcreate2(file_.get(), group_path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+      "HDF5: cannot create " + group_path + " in " + h5_path_.string());
+  hdf5::write_attribute(group.get(), fmt::kTimeAttribute, diagnostics.time);
+  hdf5::write_attribute(group.get(), fmt::kStepAttribute, std::int64_t{diagnostics.step});
+  hdf5::write_attribute(group.get(), fmt::kParticleCountAttribute, static_cast<std::int64_t>(n));
+
+  XdmfGrid grid;
+  grid.name = "step " + std::to_string(k);
+  grid.time = diagnostics.time;
+  grid.points = n;
+  std::vector<std::string> names;
+  particles.for_each_field([&](const FieldInfo& info, const auto& array) {
+    write_field<Dim>(group.get(), group_path, info, array, grid);
+    names.emplace_back(info.name);
+  });
+  hdf5::write_attribute(group.get(), fmt::kFieldsAttribute, names);
+
+  // Connectivity 0..n-1 for the Polyvertex topology: shared while n stays what it was first.
+  std::vector<std::int64_t> connectivity;
+  const auto write_connectivity = [&](hid_t location, const std::string& name) {
+    connectivity.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      connectivity[i] = static_cast<std::int64_t>(i);
+    const std::array<hsize_t, 1> dims{n};
+    hdf5::write_dataset(location, name, H5T_NATIVE_INT64, H5T_STD_I64LE, dims, connectivity.data());
+  };
+  if (k == 0) {
+    write_connectivity(file_.get(), fmt::kConnectivityDataset);
+    shared_connectivity_size_ = n;
+  }
+  if (n == shared_connectivity_size_) {
+    grid.connectivity = {fmt::kConnectivityDataset, {n}, true, 8};
+  } else {
+    write_connectivity(group.get(), fmt::kConnectivityName);
+    grid.connectivity = {group_path + "/" + fmt::kConnectivityName, {n}, true, 8};
+  }
+  group.close();
+
+  append_diagnostics(diagnostics, vote);
+  hdf5::check(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "HDF5: cannot flush " + h5_path_.string());
+
+  grids_xml_.push_back(xdmf_grid_xml(grid, h5_path_.filename().string()));
+  last_written_step_ = diagnostics.step;
+  write_sidecar();
+}
+
+template <int Dim>
+void ResultWriter<Dim>::append_diagnostics(const Diagnostics& diagnostics,
+                                           const TimeStepVote& vote) {
+  const auto row = diagnostics_row(diagnostics);
+  append_row(diagnostics_.get(), H5T_NATIVE_DOUBLE, row.data(), fmt::kDiagnosticsDataset);
+
+  fmt::TimeStepLimitRecord record{};
+  const std::string_view reason = time_step_limit_name(vote.limit);
+  std::memcpy(record.reason, reason.data(), std::min(reason.size(), fmt::kReasonLength - 1));
+  const bool by_particle = vote.limit == TimeStepLimit::courant ||
+                           vote.limit == TimeStepLimit::force ||
+                           vote.limit == TimeStepLimit::growth;
+  record.particle_id = by_particle ? vote.particle_id : -1;
+  hdf5::Handle type = fmt::time_step_limit_type();
+  append_row(limits_.get(), type.get(), &record, fmt::kTimeStepLimitDataset);
+}
+
+template <int Dim>
+void ResultWriter<Dim>::write_sidecar() const {
+  write_file_atomically(xdmf_path_, xdmf_document(title_, grids_xml_));
+}
+
+template <int Dim>
+void ResultWriter<Dim>::finish(bool completed) {
+  if (!file_.valid()) return;
+  hdf5::ErrorSilencer silence;
+  hdf5::write_attribute(file_.get(), fmt::kCompletedAttribute, std::int64_t{completed ? 1 : 0});
+  hdf5::check(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "HDF5: cannot flush " + h5_path_.string());
+  limits_.close();
+  diagnostics_.close();
+  file_.close();
+}
+
+template class ResultWriter<1>;
+template class ResultWriter<2>;
+template class ResultWriter<3>;
+
+}  // namespace shard

@@ -1,0 +1,70 @@
+#pragma once
+// The result writer: one HDF5 file STEM.h5 per run, a group per output step with every particle
+// field (names and units from the field declarations), the diagnostics table, and the XDMF
+// sidecar STEM.xdmf for stock ParaView. Layout: docs/results.md.
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "shard/io/hdf5_support.hpp"
+#include "shard/simulation/observer.hpp"
+
+namespace shard {
+
+/// Writes a run's results as it goes. Output at t = 0 (on_start), at the first step at or past
+/// each multiple of the output interval (interval 0: first and last only), and at the end. Every
+/// output step is flushed to disk and the sidecar rewritten atomically, so a crash loses at most
+/// one interval and never corrupts what was written. Not copyable (it owns the open file).
+template <int Dim>
+class ResultWriter final : public Observer<Dim> {
+ public:
+  /// Creates DIRECTORY/STEM.h5 (and the directory if needed) and writes the root attributes.
+  /// Throws std::runtime_error naming the path if STEM.h5 exists and `overwrite` is false, and
+  /// std::invalid_argument for an empty stem or a negative or non-finite interval.
+  ResultWriter(std::filesystem::path directory, std::string stem, double output_interval,
+               std::string title, std::string case_text, bool overwrite = false);
+  ~ResultWriter() override;
+  ResultWriter(const ResultWriter&) = delete;
+  ResultWriter& operator=(const ResultWriter&) = delete;
+
+  void on_start(const Simulation<Dim>& simulation) override;
+  void on_step(const Simulation<Dim>& simulation) override;
+  void on_finish(const Simulation<Dim>& simulation, bool completed) override;
+
+  /// Writes one output step from a state, without a Simulation (tests, converters): the step's
+  /// time and solver step number come from `diagnostics`, the limit from `vote`.
+  void write_step(const Particles<Dim>& particles, const Diagnostics& diagnostics,
+                  const TimeStepVote& vote);
+  /// Marks the file completed (1) or not (0) and closes it; later writes throw std::logic_error.
+  void finish(bool completed);
+
+  const std::filesystem::path& h5_path() const { return h5_path_; }
+  const std::filesystem::path& xdmf_path() const { return xdmf_path_; }
+  /// Output steps written so far.
+  std::size_t steps_written() const { return grids_xml_.size(); }
+
+ private:
+  void write_output(const Simulation<Dim>& simulation);
+  void append_diagnostics(const Diagnostics& diagnostics, const TimeStepVote& vote);
+  void write_sidecar() const;
+
+  std::filesystem::path h5_path_;
+  std::filesystem::path xdmf_path_;
+  std::string title_;
+  double interval_;
+  hdf5::Handle file_;
+  hdf5::Handle diagnostics_;
+  hdf5::Handle limits_;
+  std::size_t shared_connectivity_size_ = 0;  ///< length of /connectivity; 0: not written yet
+  std::vector<std::string> grids_xml_;        ///< one XDMF grid per output step
+  double next_output_time_ = 0.0;
+  long last_written_step_ = -1;  ///< solver step of the last output; -1: none yet
+};
+
+extern template class ResultWriter<1>;
+extern template class ResultWriter<2>;
+extern template class ResultWriter<3>;
+
+}  // namespace shard
