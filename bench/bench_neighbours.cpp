@@ -13,7 +13,8 @@ void BM_NeighbourBuild3D(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
   auto model = gas_cube(state.range(0));
   auto& p = model.particles;
-  for (std::size_t i = 0; i < p.size(); ++i) p.h[i] = 1.3e-3;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.h[i] = 1.3e-3;
   NeighbourSearch<3> search;
   for (auto _ : state) {
     search.rebuild(p);

@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include "gas_lattice.hpp"
+#include "shard/formulations/formulation.hpp"
 #include "shard/simulation/simulation.hpp"
 
 namespace shard::bench {
@@ -14,7 +15,13 @@ void BM_StandardSphStep3D(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
   Simulation<3> simulation(gas_cube(state.range(0)));
   simulation.step();  // warm-up: scratch arrays allocated once
-  for (auto _ : state) simulation.step();
+  const long rebuilds_before = simulation.neighbour_rebuilds();
+  const long steps_before = simulation.step_index();
+  for (auto _ : state)
+    simulation.step();
+  state.counters["rebuilds/step"] =
+      static_cast<double>(simulation.neighbour_rebuilds() - rebuilds_before) /
+      static_cast<double>(simulation.step_index() - steps_before);
   const double n = static_cast<double>(simulation.particles().size());
   state.counters["particles"] = n;
   state.counters["neighbours"] = static_cast<double>(simulation.pairs().pair_entries()) / n;
@@ -22,6 +29,35 @@ void BM_StandardSphStep3D(benchmark::State& state) {
       benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_StandardSphStep3D)
+    ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
+    ->ArgNames({"n", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace shard::bench
+
+namespace shard::bench {
+namespace {
+
+/// The pair loops alone: rates of 3D standard SPH on a fixed pair list (no neighbour rebuilds),
+/// the hot loop the per-core throughput target of DESIGN.md section 4 is about.
+void BM_StandardSphRates3D(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  Simulation<3> simulation(gas_cube(state.range(0)));
+  Particles<3> particles = simulation.particles();
+  const PairList pairs = simulation.pairs();
+  auto formulation = make_formulation<3>("standard", FormulationSettings{});
+  for (auto _ : state) {
+    formulation->compute_rates(particles, pairs);
+    benchmark::DoNotOptimize(particles.a.data());
+  }
+  const double n = static_cast<double>(particles.size());
+  state.counters["neighbours"] = static_cast<double>(pairs.pair_entries()) / n;
+  state.counters["particle-steps/s"] =
+      benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_StandardSphRates3D)
     ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
     ->ArgNames({"n", "threads"})
     ->Unit(benchmark::kMillisecond)

@@ -62,7 +62,7 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
   out << "  momentum change      " << momentum_drift << " (relative to sum m|v|)\n";
   out << "  mass change          " << relative_change(initial.mass, final_state.mass, initial.mass)
       << " (relative)\n";
-  out << "  result               " << writer.result_path().string() << "\n";
+  out << "  result               " << writer.h5_path().string() << "\n";
   out << "  ParaView             " << writer.xdmf_path().string() << "\n";
   return 0;
 }

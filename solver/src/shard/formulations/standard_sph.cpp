@@ -1,14 +1,26 @@
 #include "shard/formulations/standard_sph.hpp"
 
+#include <algorithm>
+
 #include "shard/physics/standard_sph_terms.hpp"
 
 namespace shard {
 
 template <int Dim>
 void StandardSph<Dim>::compute_rates(Particles<Dim>& p, const PairList& pairs) {
-  continuity(p, pairs);
-  bulk_viscosity(p);
-  momentum_and_energy(p, pairs);
+  // The bulk viscosity q_i needs div v_i, i.e. the continuity sums, before the momentum pass.
+  if (viscosity_.type == ArtificialViscosityType::von_neumann_richtmyer) {
+    continuity(p, pairs);
+    bulk_viscosity(p);
+  } else {
+    std::fill(p.q.begin(), p.q.end(), 0.0);
+  }
+  const bool deviatoric =
+      std::any_of(p.S.begin(), p.S.end(), [](const Mat<Dim>& S) { return !S.isZero(0.0); });
+  if (deviatoric)
+    momentum_energy_continuity<true>(p, pairs);
+  else
+    momentum_energy_continuity<false>(p, pairs);
 }
 
 template <int Dim>
@@ -47,18 +59,23 @@ void StandardSph<Dim>::bulk_viscosity(Particles<Dim>& p) const {
 }
 
 template <int Dim>
-void StandardSph<Dim>::momentum_and_energy(Particles<Dim>& p, const PairList& pairs) {
+template <bool kDeviatoric>
+void StandardSph<Dim>::momentum_energy_continuity(Particles<Dim>& p, const PairList& pairs) {
   const std::size_t n = p.size();
-  sigma_rho2_.resize(n);
+  p_rho2_.resize(n);
+  if constexpr (kDeviatoric) sigma_rho2_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const Mat<Dim> sigma = p.S[i] - (p.p[i] + p.q[i]) * Mat<Dim>::Identity();
-    sigma_rho2_[i] = sigma / (p.rho[i] * p.rho[i]);
+    const double rho2 = p.rho[i] * p.rho[i];
+    p_rho2_[i] = (p.p[i] + p.q[i]) / rho2;
+    if constexpr (kDeviatoric) sigma_rho2_[i] = p.S[i] / rho2 - p_rho2_[i] * Mat<Dim>::Identity();
   }
 
   struct Sums {
     Vec<Dim> a = Vec<Dim>::Zero();
-    Mat<Dim> v_dW = Mat<Dim>::Zero();  ///< sum_j m_j v_ij (x) grad W_ij
+    Mat<Dim> v_dW = Mat<Dim>::Zero();  ///< sum_j m_j v_ij (x) grad W_ij (deviatoric path)
+    double v_dW_trace = 0.0;           ///< sum_j m_j v_ij . grad W_ij (scalar path)
+    double continuity = 0.0;           ///< sum_j (m_j / rho_j) v_ij . grad W_ij
     double viscous_heating = 0.0;      ///< sum_j 1/2 m_j Pi_ij v_ij . grad W_ij
   };
   const bool monaghan = viscosity_.type == ArtificialViscosityType::monaghan;
@@ -72,18 +89,31 @@ void StandardSph<Dim>::momentum_and_energy(Particles<Dim>& p, const PairList& pa
         const double h_ij = 0.5 * (p.h[i] + p.h[j]);
         const Vec<Dim> dW = kernel_.gradient(x_ij, r, h_ij);
         const Vec<Dim> v_ij = p.v[i] - p.v[j];
-        s.a += standard_sph::momentum_term<Dim>(p.m[j], sigma_rho2_[i], sigma_rho2_[j], dW);
-        s.v_dW += standard_sph::energy_term<Dim>(p.m[j], v_ij, dW);
+        const double v_dW = v_ij.dot(dW);
+        const double m_j = p.m[j];
+        s.continuity += m_j / p.rho[j] * v_dW;
+        if constexpr (kDeviatoric) {
+          s.a += standard_sph::momentum_term<Dim>(m_j, sigma_rho2_[i], sigma_rho2_[j], dW);
+          s.v_dW += standard_sph::energy_term<Dim>(m_j, v_ij, dW);
+        } else {
+          // sigma = -p I: the momentum term is -m_j (p_i/rho_i^2 + p_j/rho_j^2) grad W_ij.
+          s.a -= (m_j * (p_rho2_[i] + p_rho2_[j])) * dW;
+          s.v_dW_trace += m_j * v_dW;
+        }
         if (monaghan) {
           const double pi =
               av.pi(v_ij.dot(x_ij), r2, h_ij, 0.5 * (p.c[i] + p.c[j]), 0.5 * (p.rho[i] + p.rho[j]));
-          s.a -= p.m[j] * pi * dW;
-          s.viscous_heating += 0.5 * p.m[j] * pi * v_ij.dot(dW);
+          s.a -= (m_j * pi) * dW;
+          s.viscous_heating += 0.5 * m_j * pi * v_dW;
         }
       },
       [&](std::size_t i, const Sums& s) {
         p.a[i] = s.a;
-        p.de[i] = -(sigma_rho2_[i].cwiseProduct(s.v_dW)).sum() + s.viscous_heating;
+        p.drho[i] = p.rho[i] * s.continuity;
+        if constexpr (kDeviatoric)
+          p.de[i] = -(sigma_rho2_[i].cwiseProduct(s.v_dW)).sum() + s.viscous_heating;
+        else
+          p.de[i] = p_rho2_[i] * s.v_dW_trace + s.viscous_heating;
       });
 }
 

@@ -28,12 +28,17 @@ class StandardSph final : public Formulation<Dim> {
  private:
   void continuity(Particles<Dim>& p, const PairList& pairs) const;
   void bulk_viscosity(Particles<Dim>& p) const;
-  void momentum_and_energy(Particles<Dim>& p, const PairList& pairs);
+  /// Momentum, energy and continuity in one pass. Without deviatoric stress (all S = 0, e.g. a
+  /// gas) the stress is -p I and the pass works on the scalar p / rho^2: the same equations with
+  /// a ninth of the memory traffic.
+  template <bool kDeviatoric>
+  void momentum_energy_continuity(Particles<Dim>& p, const PairList& pairs);
 
   Kernel<Dim> kernel_;
   ArtificialViscosity viscosity_;
   DensityMethod density_;
   std::vector<Mat<Dim>> sigma_rho2_;  ///< sigma_i / rho_i^2, scratch reused between steps
+  std::vector<double> p_rho2_;        ///< (p_i + q_i) / rho_i^2, scratch
 };
 
 extern template class StandardSph<1>;

@@ -7,7 +7,7 @@
 namespace shard {
 
 template <int Dim>
-void CellList<Dim>::build(std::span<const Vec<Dim>> x, double min_cell_size,
+void CellList<Dim>::build(std::span<const Vec<Dim>> x, double reach, int cells_per_reach,
                           double max_cells_per_particle) {
   const std::size_t n = x.size();
   Vec<Dim> lo = Vec<Dim>::Constant(std::numeric_limits<double>::max());
@@ -19,7 +19,9 @@ void CellList<Dim>::build(std::span<const Vec<Dim>> x, double min_cell_size,
   if (n == 0) lo = hi = Vec<Dim>::Zero();
   const Vec<Dim> extent = (hi - lo).cwiseMax(0.0);
 
-  cell_size_ = min_cell_size;
+  // Once the cell edge has to grow past the reach, one ring of cells suffices again.
+  reach_cells_ = std::max(1, cells_per_reach);
+  cell_size_ = reach / reach_cells_ * (1.0 + 1e-12);  // k cells span at least the reach
   const double max_cells = std::max(1.0, max_cells_per_particle * static_cast<double>(n));
   while (true) {
     double cells = 1.0;
@@ -28,6 +30,8 @@ void CellList<Dim>::build(std::span<const Vec<Dim>> x, double min_cell_size,
     if (cells <= max_cells) break;
     cell_size_ *= std::pow(cells / max_cells, 1.0 / Dim) * 1.0001;
   }
+  while (reach_cells_ > 1 && cell_size_ * (reach_cells_ - 1) >= reach)
+    --reach_cells_;
   origin_ = lo;
   std::size_t total = 1;
   for (int d = 0; d < Dim; ++d) {

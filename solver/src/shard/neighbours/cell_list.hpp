@@ -1,7 +1,8 @@
 #pragma once
 // A cell-linked list: particles binned into a uniform grid of cubic cells whose edge is at least
-// the largest interaction radius, so every partner of a particle lies in its 3^Dim surrounding
-// cells (Hockney & Eastwood, Computer Simulation Using Particles, 1988, section 8-4).
+// reach / k for the largest interaction radius `reach`, so every partner of a particle lies in
+// the (2k + 1)^Dim surrounding cells (Hockney & Eastwood, Computer Simulation Using Particles,
+// 1988, section 8-4). k = 2 visits 42 % less volume than k = 1 in 3D ((5/2)^3 vs 3^3 reach^3).
 
 #include <array>
 #include <cstddef>
@@ -16,9 +17,10 @@ namespace shard {
 template <int Dim>
 class CellList {
  public:
-  /// Bins positions into cells of edge >= min_cell_size. Grows the cell edge if the domain
-  /// would need more than max_cells_per_particle cells per particle (sparse debris clouds).
-  void build(std::span<const Vec<Dim>> x, double min_cell_size,
+  /// Bins positions into cells of edge >= reach / cells_per_reach, so that all points within
+  /// `reach` of a particle are in the cells for_each_nearby() visits. Grows the cell edge if the
+  /// domain would need more than max_cells_per_particle cells per particle (sparse debris).
+  void build(std::span<const Vec<Dim>> x, double reach, int cells_per_reach = 1,
              double max_cells_per_particle = 4.0);
 
   std::size_t cell_count() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
@@ -35,13 +37,15 @@ class CellList {
   /// All particles, sorted by cell: a locality-improving order for Particles::permute.
   std::span<const std::uint32_t> sorted_particles() const { return sorted_; }
 
-  /// Calls f(j) for every particle j in the 3^Dim cells around (and including) cell c.
+  /// Calls f(j) for every particle j in the (2k + 1)^Dim cells around (and including) cell c,
+  /// k = cells_per_reach.
   template <class F>
   void for_each_nearby(const std::array<std::int64_t, Dim>& c, F&& f) const;
 
  private:
   Vec<Dim> origin_ = Vec<Dim>::Zero();
   double cell_size_ = 0.0;
+  int reach_cells_ = 1;
   std::array<std::int64_t, Dim> grid_{};
   std::vector<std::size_t> cell_start_;
   std::vector<std::uint32_t> sorted_;
@@ -53,8 +57,8 @@ template <class F>
 void CellList<Dim>::for_each_nearby(const std::array<std::int64_t, Dim>& c, F&& f) const {
   std::array<std::int64_t, Dim> lo, hi;
   for (int d = 0; d < Dim; ++d) {
-    lo[d] = c[d] > 0 ? c[d] - 1 : 0;
-    hi[d] = c[d] + 1 < grid_[d] ? c[d] + 1 : grid_[d] - 1;
+    lo[d] = c[d] > reach_cells_ ? c[d] - reach_cells_ : 0;
+    hi[d] = c[d] + reach_cells_ < grid_[d] ? c[d] + reach_cells_ : grid_[d] - 1;
   }
   std::array<std::int64_t, Dim> k = lo;
   while (true) {

@@ -1,5 +1,6 @@
 #include "shard/neighbours/neighbour_search.hpp"
 
+#include <omp.h>
 #include <algorithm>
 #include <numeric>
 
@@ -49,27 +50,43 @@ void NeighbourSearch<Dim>::rebuild(const Particles<Dim>& p) {
   }
   if (n == 0) h_min = h_max = 1.0;
   skin_ = settings_.skin_fraction * kappa * h_min;
-  cells_.build(p.x, kappa * h_max + skin_);
+  cells_.build(p.x, kappa * h_max + skin_, settings_.cells_per_reach);
 
-  // Two passes over the cells: count, prefix-sum, fill. Each particle's list is independent.
+  // One pass over the cells: each thread takes one contiguous block of particles (static
+  // schedule), appends their neighbours to its own list and records the counts; the lists are
+  // then copied into place after a prefix sum of the counts.
+  const int threads = omp_get_max_threads();
+  thread_lists_.resize(threads);
+  thread_first_.assign(threads, n);
   pairs_.offsets.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 512)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t count = 0;
-    cells_.for_each_nearby(cells_.cell_of(p.x[i]), [&](std::size_t j) {
-      if (within_reach(p, i, j, kappa, skin_)) ++count;
-    });
-    pairs_.offsets[i + 1] = count;
+#pragma omp parallel
+  {
+    // The list and the first index live on this thread's stack while it fills them: vector
+    // headers side by side in thread_lists_ would share a cache line (false sharing).
+    const int t = omp_get_thread_num();
+    std::vector<std::uint32_t> list = std::move(thread_lists_[t]);
+    list.clear();
+    std::size_t first = n;
+#pragma omp for schedule(static) nowait
+    for (std::size_t i = 0; i < n; ++i) {
+      if (first == n) first = i;
+      const std::size_t before = list.size();
+      cells_.for_each_nearby(cells_.cell_of(p.x[i]), [&](std::size_t j) {
+        if (within_reach(p, i, j, kappa, skin_)) list.push_back(static_cast<std::uint32_t>(j));
+      });
+      pairs_.offsets[i + 1] = list.size() - before;
+    }
+    thread_first_[t] = first;
+    thread_lists_[t] = std::move(list);
   }
   std::partial_sum(pairs_.offsets.begin(), pairs_.offsets.end(), pairs_.offsets.begin());
   pairs_.neighbours.resize(pairs_.offsets[n]);
-#pragma omp parallel for schedule(dynamic, 512)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t k = pairs_.offsets[i];
-    cells_.for_each_nearby(cells_.cell_of(p.x[i]), [&](std::size_t j) {
-      if (within_reach(p, i, j, kappa, skin_))
-        pairs_.neighbours[k++] = static_cast<std::uint32_t>(j);
-    });
+#pragma omp parallel for schedule(static, 1)
+  for (int t = 0; t < threads; ++t) {
+    if (thread_first_[t] == n) continue;
+    std::copy(
+        thread_lists_[t].begin(), thread_lists_[t].end(),
+        pairs_.neighbours.begin() + static_cast<std::ptrdiff_t>(pairs_.offsets[thread_first_[t]]));
   }
   x_at_build_.assign(p.x.begin(), p.x.end());
   h_at_build_.assign(p.h.begin(), p.h.end());

@@ -20,6 +20,7 @@ namespace shard {
 struct NeighbourSearchSettings {
   double kappa = 2.0;          ///< kernel support in units of h
   double skin_fraction = 0.1;  ///< skin = skin_fraction * kappa * min h at build time
+  int cells_per_reach = 2;     ///< cell edge = reach / cells_per_reach (see CellList)
 };
 
 template <int Dim>
@@ -44,6 +45,8 @@ class NeighbourSearch {
   NeighbourSearchSettings settings_;
   CellList<Dim> cells_;
   PairList pairs_;
+  std::vector<std::vector<std::uint32_t>> thread_lists_;  ///< per-thread neighbours, reused
+  std::vector<std::size_t> thread_first_;                 ///< first particle of each thread
   std::vector<Vec<Dim>> x_at_build_;
   std::vector<double> h_at_build_;
   double skin_ = 0.0;
