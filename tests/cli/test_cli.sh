@@ -1,0 +1,53 @@
+#!/bin/sh
+# End-to-end test of the `shard` command line on the Sod sample: run, refusal to overwrite,
+# info, export, and the messages for bad input. Usage: test_cli.sh SHARD SOURCE_DIR WORK_DIR
+set -u
+shard=$1
+source_dir=$2
+work=$3
+failures=0
+check() {  # check DESCRIPTION COMMAND...: the command must succeed
+  description=$1
+  shift
+  if "$@"; then echo "ok: $description"; else echo "FAILED: $description"; failures=$((failures + 1)); fi
+}
+rm -rf "$work" && mkdir -p "$work"
+sod="$source_dir/samples/shock-tube/sod.toml"
+
+"$shard" run "$sod" -o "$work/run" >"$work/run.out" 2>"$work/run.err"
+check "shard run exits 0" test $? -eq 0
+check "the summary names the result file" grep -q "result .*sod.h5" "$work/run.out"
+check "progress shows step, time, dt and particle-steps/s" \
+  grep -Eq "step +[0-9]+ +t = .* dt = .*particle-steps/s" "$work/run.err"
+check "the HDF5 result and the XDMF sidecar exist" test -s "$work/run/sod.h5" -a -s "$work/run/sod.xdmf"
+
+before=$(cksum <"$work/run/sod.h5")
+"$shard" run "$sod" -o "$work/run" >"$work/again.out" 2>"$work/again.err"
+check "a second run into the same directory is refused" test $? -ne 0
+check "the refusal names the existing file" grep -q "sod.h5 exists" "$work/again.err"
+check "the existing result is untouched" test "$(cksum <"$work/run/sod.h5")" = "$before"
+
+"$shard" info "$work/run/sod.h5" >"$work/info.out" 2>&1
+check "shard info exits 0" test $? -eq 0
+check "shard info lists density with its unit" grep -Eq "density +scalar +\[kg/m\^3\]" "$work/info.out"
+check "shard info reports the particle count" grep -Eq "particles +800" "$work/info.out"
+check "shard info reports the energy drift" grep -q "total energy" "$work/info.out"
+
+"$shard" export "$work/run/sod.h5" --step last --csv "$work/last.csv" >/dev/null 2>&1
+check "shard export exits 0" test $? -eq 0
+check "the CSV header starts with x, vx, m, rho, p, e" \
+  sh -c "head -1 '$work/last.csv' | grep -q '^x\[m\],vx\[m/s\],m\[kg\],rho\[kg/m^3\],p\[Pa\],e\[J/kg\]'"
+check "the CSV has a header and one row per particle" test "$(wc -l <"$work/last.csv")" -eq 801
+"$shard" export "$work/run/sod.h5" --step 99 --csv "$work/bad.csv" >/dev/null 2>"$work/step.err"
+check "an output step out of range is refused" test $? -ne 0
+check "the refusal gives the valid range" grep -q "0..10" "$work/step.err"
+
+sed 's/^cfl = 0.3$/cfll = 0.3/' "$sod" >"$work/typo.toml"
+"$shard" run "$work/typo.toml" -o "$work/typo" >/dev/null 2>"$work/typo.err"
+check "a case with an unknown key exits 2" test $? -eq 2
+check "the message names file, line and key, and suggests the known key" \
+  grep -q "typo.toml:[0-9]*:[0-9]*: run.cfll: unknown key; did you mean 'cfl'?" "$work/typo.err"
+check "nothing was written for the bad case" test ! -e "$work/typo"
+
+echo "$((22 - failures)) passed, $failures failed"
+[ "$failures" -eq 0 ]
