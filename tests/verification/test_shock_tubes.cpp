@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 
 #include "shard/case/case_reader.hpp"
 #include "shock_tube_run.hpp"
@@ -22,6 +24,22 @@ struct Expectation {
   double exact_shock = 0;  ///< CASES.md value, to check the exact solver is the one we think
   double exact_contact = 0;
 };
+
+/// Writes the profile beside the exact solution as CSV into $SHARD_PROFILE_DIR, when it is set
+/// (samples/shock-tube/plot_profiles.py draws the README figures from these files).
+void write_profile(const std::string& name, const ShockTubeProfile& run,
+                   const ExactRiemannSolution& exact) {
+  const char* directory = std::getenv("SHARD_PROFILE_DIR");
+  if (directory == nullptr) return;
+  std::ofstream out(std::filesystem::path(directory) / (name + ".csv"));
+  out << "x,rho,u,p,rho_exact,u_exact,p_exact\n";
+  out.precision(10);
+  for (std::size_t i = 0; i < run.x.size(); ++i) {
+    const GasState e = exact.sample(run.x[i], run.time);
+    out << run.x[i] << ',' << run.rho[i] << ',' << run.u[i] << ',' << run.p[i] << ',' << e.rho
+        << ',' << e.u << ',' << e.p << '\n';
+  }
+}
 
 /// Relative error of a plateau median.
 double relative(double measured, double exact) {
@@ -37,6 +55,8 @@ void check_tube(const Expectation& expected, const std::string& viscosity) {
   EXPECT_NEAR(exact.contact(t), expected.exact_contact, 1e-5);
 
   const ShockTubeProfile run = run_shock_tube(spec, 0.0);
+  write_profile(std::filesystem::path(expected.sample).stem().string() + "-" + viscosity, run,
+                exact);
   EXPECT_LT(run.momentum_change, 1e-12);
   EXPECT_LT(std::abs(run.energy_change), 1e-3);
 
