@@ -5,6 +5,9 @@ add_library(shard_solver
   src/shard/neighbours/cell_list.cpp
   src/shard/neighbours/neighbour_search.cpp
   src/shard/materials/material.cpp
+  src/shard/materials/linear_eos.cpp
+  src/shard/materials/polynomial_eos.cpp
+  src/shard/materials/mie_gruneisen_eos.cpp
   src/shard/physics/artificial_viscosity.cpp
   src/shard/formulations/standard_sph.cpp
   src/shard/formulations/make_formulation.cpp

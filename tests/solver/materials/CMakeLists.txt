@@ -1,0 +1,1 @@
+shard_add_test(test_equations_of_state SOURCES test_equations_of_state.cpp LABELS unit)
