@@ -50,9 +50,9 @@ void CellList<Dim>::build(std::span<const Vec<Dim>> x, double reach, int cells_p
   for (std::size_t c = 0; c < total; ++c)
     cell_start_[c + 1] += cell_start_[c];
   sorted_.resize(n);
-  std::vector<std::size_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
-    sorted_[fill[cell_of_particle_[i]]++] = static_cast<std::uint32_t>(i);
+    sorted_[fill_[cell_of_particle_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
 template <int Dim>

@@ -50,6 +50,7 @@ class CellList {
   std::vector<std::size_t> cell_start_;
   std::vector<std::uint32_t> sorted_;
   std::vector<std::size_t> cell_of_particle_;
+  std::vector<std::size_t> fill_;  ///< counting-sort cursor, kept to avoid allocating per build
 };
 
 template <int Dim>

@@ -28,13 +28,13 @@ TimeStepVote vote_time_step(const Particles<Dim>& p, const TimeStepSettings& set
                             double beta_av, double previous_dt) {
   const std::size_t n = p.size();
   constexpr double infinity = std::numeric_limits<double>::infinity();
-  // Thread-local minima, then a serial reduction that keeps the limiting particle.
-  const int threads = omp_get_max_threads();
-  std::vector<TimeStepVote> best(threads, TimeStepVote{infinity, TimeStepLimit::courant, 0});
+  // Thread-local minima merged in a critical section (no allocation); ties go to the lower
+  // particle index so the vote does not depend on the thread count.
+  TimeStepVote vote{infinity, TimeStepLimit::cap, 0};
 #pragma omp parallel
   {
-    TimeStepVote& mine = best[omp_get_thread_num()];
-#pragma omp for schedule(static)
+    TimeStepVote mine{infinity, TimeStepLimit::courant, 0};
+#pragma omp for schedule(static) nowait
     for (std::size_t i = 0; i < n; ++i) {
       const double div_v = std::abs(p.drho[i] / p.rho[i]);
       const double signal = p.c[i] + p.h[i] * div_v * (1.0 + 1.2 * beta_av);
@@ -48,10 +48,9 @@ TimeStepVote vote_time_step(const Particles<Dim>& p, const TimeStepSettings& set
         if (dt < mine.dt) mine = {dt, TimeStepLimit::force, i};
       }
     }
+#pragma omp critical(shard_time_step_vote)
+    if (mine.dt < vote.dt || (mine.dt == vote.dt && mine.particle < vote.particle)) vote = mine;
   }
-  TimeStepVote vote{infinity, TimeStepLimit::cap, 0};
-  for (const auto& b : best)
-    if (b.dt < vote.dt) vote = b;
   if (settings.max_time_step > 0.0 && settings.max_time_step < vote.dt)
     vote = {settings.max_time_step, TimeStepLimit::cap, 0};
   if (previous_dt > 0.0 && settings.max_growth * previous_dt < vote.dt)
