@@ -10,3 +10,4 @@ endfunction()
 
 shard_add_sample_test(shock_tube_sod shock-tube/sod.toml)
 shard_add_sample_test(shock_tube_mild shock-tube/mild.toml)
+shard_add_sample_test(shock_tube_monaghan_gingold shock-tube/monaghan-gingold.toml)

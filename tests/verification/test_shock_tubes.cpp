@@ -1,5 +1,5 @@
-// Shock tubes B1 (Sod) and B2 (the reference presentation's tube) against the exact Riemann
-// solution, with the acceptance of CASES.md section B:
+// Shock tubes B1 (Sod), B2 (the reference presentation's tube) and B3 (Monaghan-Gingold style)
+// against the exact Riemann solution, with the acceptance of CASES.md section B:
 //   plateau values p*, u*, rho*_L, rho*_R within 2 %,
 //   shock and contact positions within 2 smoothing lengths,
 //   L1 density error decreasing under refinement (N, 2N, 4N) at an observed order >= 0.7.
@@ -103,7 +103,8 @@ void check_tube(const Expectation& expected, const std::string& viscosity) {
   EXPECT_LT(std::abs(contact_x - contact), 2.0 * h_contact);
 }
 
-void check_convergence(const char* sample, const std::string& viscosity) {
+void check_convergence(const char* sample, const std::string& viscosity, double x_min = 0.0,
+                       double x_max = 1.0) {
   CaseSpec spec = read_case_file(sample_path(sample));
   spec.artificial_viscosity.type = viscosity;
   const auto exact = exact_solution_of(spec);
@@ -111,7 +112,7 @@ void check_convergence(const char* sample, const std::string& viscosity) {
   double errors[3];
   for (int k = 0; k < 3; ++k) {
     const auto run = run_shock_tube(spec, spacings[k]);
-    errors[k] = l1_density_error(run.x, run.rho, exact, run.time, 0.0, 1.0);
+    errors[k] = l1_density_error(run.x, run.rho, exact, run.time, x_min, x_max);
   }
   const double order = observed_order(spacings, errors);
   std::printf(
@@ -135,6 +136,14 @@ TEST(ShockTube, PresentationTubeMatchesTheExactSolution) {
 }
 TEST(ShockTube, PresentationTubeConverges) {
   check_convergence("shock-tube/mild.toml", "monaghan");
+}
+
+// B3: diaphragm at 0, t = 0.15; the contact is at u* t = 0.673103 * 0.15 = 0.100965 [computed].
+TEST(ShockTube, MonaghanGingoldTubeMatchesTheExactSolution) {
+  check_tube({"shock-tube/monaghan-gingold.toml", 0.22271, 0.673103 * 0.15}, "monaghan");
+}
+TEST(ShockTube, MonaghanGingoldTubeConverges) {
+  check_convergence("shock-tube/monaghan-gingold.toml", "monaghan", -0.5, 0.5);
 }
 
 TEST(ShockTube, SodWithVonNeumannRichtmyerViscosity) {
