@@ -8,6 +8,10 @@ add_library(shard_solver
   src/shard/materials/linear_eos.cpp
   src/shard/materials/polynomial_eos.cpp
   src/shard/materials/mie_gruneisen_eos.cpp
+  src/shard/materials/johnson_cook_strength.cpp
+  src/shard/materials/steinberg_guinan_strength.cpp
+  src/shard/materials/radial_return.cpp
+  src/shard/materials/deviatoric_stress.cpp
   src/shard/physics/artificial_viscosity.cpp
   src/shard/formulations/standard_sph.cpp
   src/shard/formulations/make_formulation.cpp

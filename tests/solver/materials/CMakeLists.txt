@@ -1,1 +1,2 @@
 shard_add_test(test_equations_of_state SOURCES test_equations_of_state.cpp LABELS unit)
+shard_add_test(test_strength_models SOURCES test_strength_models.cpp LABELS unit)

@@ -1,0 +1,64 @@
+#include "shard/materials/johnson_cook_strength.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace shard {
+
+JohnsonCookStrength::JohnsonCookStrength(JohnsonCookParameters parameters)
+    : parameters_(parameters) {
+  const auto& q = parameters_;
+  if (!(q.shear_modulus > 0.0))
+    throw std::invalid_argument("Johnson-Cook strength: shear_modulus must be > 0");
+  if (!(q.A >= 0.0)) throw std::invalid_argument("Johnson-Cook strength: A must be >= 0");
+  if (!(q.B >= 0.0)) throw std::invalid_argument("Johnson-Cook strength: B must be >= 0");
+  if (!(q.n > 0.0)) throw std::invalid_argument("Johnson-Cook strength: n must be > 0");
+  if (!(q.C >= 0.0)) throw std::invalid_argument("Johnson-Cook strength: C must be >= 0");
+  if (!(q.m > 0.0)) throw std::invalid_argument("Johnson-Cook strength: m must be > 0");
+  if (!(q.reference_strain_rate > 0.0))
+    throw std::invalid_argument("Johnson-Cook strength: reference_strain_rate must be > 0");
+  if (!(q.melt_temperature > q.room_temperature))
+    throw std::invalid_argument(
+        "Johnson-Cook strength: melt_temperature must be > room_temperature");
+}
+
+double JohnsonCookStrength::rate_factor(double plastic_strain_rate) const {
+  const double rate_star = plastic_strain_rate / parameters_.reference_strain_rate;
+  return rate_star > 1.0 ? 1.0 + parameters_.C * std::log(rate_star) : 1.0;
+}
+
+double JohnsonCookStrength::thermal_factor(double T) const {
+  const auto& q = parameters_;
+  if (T <= q.room_temperature) return 1.0;
+  if (T >= q.melt_temperature) return 0.0;
+  const double T_star = (T - q.room_temperature) / (q.melt_temperature - q.room_temperature);
+  return 1.0 - std::pow(T_star, q.m);
+}
+
+double JohnsonCookStrength::yield_stress(const StrengthState& state) const {
+  const auto& q = parameters_;
+  const double thermal = thermal_factor(state.temperature);
+  if (thermal == 0.0) return 0.0;
+  const double eps_p = std::max(state.equivalent_plastic_strain, 0.0);
+  return (q.A + q.B * std::pow(eps_p, q.n)) * rate_factor(state.plastic_strain_rate) * thermal;
+}
+
+double JohnsonCookStrength::hardening_modulus(const StrengthState& state) const {
+  const auto& q = parameters_;
+  const double thermal = thermal_factor(state.temperature);
+  if (thermal == 0.0 || q.B == 0.0) return 0.0;
+  const double eps_p = std::max(state.equivalent_plastic_strain, 0.0);
+  double dY_deps = 0.0;
+  if (eps_p > 0.0) {
+    dY_deps = q.B * q.n * std::pow(eps_p, q.n - 1.0);
+  } else if (q.n < 1.0) {
+    return std::numeric_limits<double>::infinity();
+  } else if (q.n == 1.0) {
+    dY_deps = q.B;
+  }
+  return dY_deps * rate_factor(state.plastic_strain_rate) * thermal;
+}
+
+}  // namespace shard

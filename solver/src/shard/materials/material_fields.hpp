@@ -1,0 +1,22 @@
+#pragma once
+// Output fields of the strength models (declared as in shard/particles/field_info.hpp): the state
+// a strength model carries per particle, written with its SI unit.
+
+#include "shard/particles/field_info.hpp"
+
+namespace shard::fields {
+
+inline constexpr FieldInfo equivalent_plastic_strain{
+    "equivalent_plastic_strain", "eps_p", "1",
+    "accumulated von Mises equivalent plastic strain, integral of sqrt(2/3 dE_p:dE_p)",
+    FieldRank::scalar};
+inline constexpr FieldInfo temperature{
+    "temperature", "T", "K", "temperature (initial value plus plastic heating)", FieldRank::scalar};
+inline constexpr FieldInfo von_mises_stress{"von_mises_stress", "sigma_eq", "Pa",
+                                            "von Mises equivalent stress sqrt(3/2 S:S)",
+                                            FieldRank::scalar};
+inline constexpr FieldInfo plastic_strain_rate{"plastic_strain_rate", "deps_p/dt", "1/s",
+                                               "rate of equivalent plastic strain",
+                                               FieldRank::scalar};
+
+}  // namespace shard::fields
