@@ -1,0 +1,504 @@
+#include "shard/materials/material_library.hpp"
+
+#include <optional>
+#include <stdexcept>
+
+#include "shard/case/nearest_key.hpp"
+#include "shard/materials/hydrodynamic_strength.hpp"
+
+namespace shard {
+
+std::string_view to_string(EosKind kind) {
+  switch (kind) {
+    case EosKind::linear:
+      return "linear";
+    case EosKind::polynomial:
+      return "polynomial";
+    case EosKind::mie_gruneisen:
+      return "mie-gruneisen";
+  }
+  return "unknown";
+}
+
+std::string_view to_string(StrengthKind kind) {
+  switch (kind) {
+    case StrengthKind::hydrodynamic:
+      return "hydrodynamic";
+    case StrengthKind::elastic:
+      return "elastic";
+    case StrengthKind::von_mises:
+      return "von-mises";
+    case StrengthKind::johnson_cook:
+      return "johnson-cook";
+    case StrengthKind::steinberg_guinan:
+      return "steinberg-guinan";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// Citations used by several presets.
+constexpr const char* kCasesD2 =
+    "CASES.md D2 / Uintah MaterialData (Uintah/Uintah src/StandAlone/inputs/MPM/MaterialData)";
+constexpr const char* kCasesMieGruneisen =
+    "CASES.md 'Material parameter sources', Mie-Grueneisen (c0, s, Gamma0)";
+constexpr const char* kCasesJohnsonCook =
+    "CASES.md 'Material parameter sources', Johnson-Cook (Uintah MaterialData; Johnson & Cook "
+    "1983)";
+constexpr const char* kSteinberg1996Uintah =
+    "Steinberg, UCRL-MA-106439 (1996), as shipped in Uintah MaterialData SCGMaterials/";
+
+MaterialPreset ofhc_copper() {
+  MaterialPreset m;
+  m.name = "ofhc-copper";
+  m.description = "OFHC copper, Johnson-Cook strength, Mie-Grueneisen EOS (Taylor bar D2)";
+  m.density = 8960.0;             // kg/m^3, CASES.md D2 (Uintah MaterialData)
+  m.initial_temperature = 298.0;  // K, room temperature of Uintah's JC inputs
+  m.eos = EosKind::mie_gruneisen;
+  m.mie_gruneisen.c0 = 3940.0;    // m/s, CASES.md D2 / MG sources
+  m.mie_gruneisen.s = 1.489;      // CASES.md D2 / MG sources
+  m.mie_gruneisen.gamma0 = 2.02;  // CASES.md D2 / MG sources
+  m.strength = StrengthKind::johnson_cook;
+  m.johnson_cook.shear_modulus = 46e9;         // Pa, CASES.md D2
+  m.johnson_cook.A = 90e6;                     // Pa, Johnson & Cook 1983 (CASES.md JC sources)
+  m.johnson_cook.B = 292e6;                    // Pa, idem
+  m.johnson_cook.n = 0.31;                     // idem
+  m.johnson_cook.C = 0.025;                    // idem
+  m.johnson_cook.m = 1.09;                     // idem
+  m.johnson_cook.reference_strain_rate = 1.0;  // 1/s, Johnson & Cook 1983
+  m.johnson_cook.room_temperature = 298.0;     // K, Uintah JC inputs
+  m.johnson_cook.melt_temperature = 1356.0;    // K, CASES.md JC sources
+  m.plastic_heating.specific_heat = 383.0;     // J/(kg K), CASES.md D2
+  m.plastic_heating.taylor_quinney = 0.9;      // Taylor & Quinney 1934, the usual value for metals
+  m.sources = {kCasesD2, kCasesD2, kCasesJohnsonCook};
+  return m;
+}
+
+MaterialPreset copper_steinberg_guinan() {
+  MaterialPreset m;
+  m.name = "ofhc-copper-steinberg-guinan";
+  m.description = "OFHC copper (1/2 hard), Steinberg-Guinan strength, Mie-Grueneisen EOS";
+  m.density = 8930.0;             // kg/m^3, Steinberg 1996 (Uintah SCG_CopperOFHC.xml)
+  m.initial_temperature = 298.0;  // K, idem
+  m.eos = EosKind::mie_gruneisen;
+  m.mie_gruneisen.c0 = 3940.0;    // m/s, idem
+  m.mie_gruneisen.s = 1.489;      // idem
+  m.mie_gruneisen.gamma0 = 2.02;  // idem
+  m.strength = StrengthKind::steinberg_guinan;
+  m.steinberg_guinan.G0 = 47.7e9;                   // Pa, CASES.md SG sources / Steinberg 1996
+  m.steinberg_guinan.Y0 = 0.12e9;                   // Pa, idem
+  m.steinberg_guinan.Y_max = 0.64e9;                // Pa, idem
+  m.steinberg_guinan.beta = 36.0;                   // idem
+  m.steinberg_guinan.n = 0.45;                      // idem
+  m.steinberg_guinan.initial_plastic_strain = 0.0;  // Uintah SCG_CopperOFHC.xml epsilon_p0
+  m.steinberg_guinan.A = 2.83e-11;                  // 1/Pa (2.83 /Mbar), Uintah SCG_CopperOFHC.xml
+  m.steinberg_guinan.B = 3.77e-4;                   // 1/K, idem
+  m.steinberg_guinan.melt_temperature = 1790.0;     // K, idem
+  m.steinberg_guinan.gamma0 = 2.02;                 // idem
+  m.steinberg_guinan.a = 1.5;                       // idem
+  m.plastic_heating.specific_heat = 383.0;          // J/(kg K), idem
+  m.sources = {std::string(kSteinberg1996Uintah) + "SCG_CopperOFHC.xml",
+               std::string(kSteinberg1996Uintah) + "SCG_CopperOFHC.xml",
+               std::string(kSteinberg1996Uintah) + "SCG_CopperOFHC.xml; CASES.md SG sources"};
+  return m;
+}
+
+MaterialPreset taylor_bar_copper() {
+  // E = 117 GPa, nu = 0.35: G = E / (2 (1 + nu)) = 43.33 GPa, K = E / (3 (1 - 2 nu)) = 130 GPa.
+  constexpr double E = 117e9;  // Pa, CASES.md D1
+  constexpr double nu = 0.35;  // CASES.md D1
+  MaterialPreset m;
+  m.name = "taylor-bar-copper";
+  m.description = "copper with bilinear plasticity of the Taylor bar D1, linear EOS";
+  m.density = 8930.0;  // kg/m^3, CASES.md D1 (SPHinXsys test_3d_taylor_bar)
+  m.eos = EosKind::linear;
+  m.linear.bulk_modulus = E / (3.0 * (1.0 - 2.0 * nu));  // Pa, from E and nu of CASES.md D1
+  m.strength = StrengthKind::von_mises;
+  m.von_mises.shear_modulus = E / (2.0 * (1.0 + nu));  // Pa, from E and nu of CASES.md D1
+  m.von_mises.yield_stress = 0.4e9;                    // Pa, CASES.md D1
+  m.von_mises.hardening_modulus =
+      0.1e9;  // Pa, CASES.md D1 "linear hardening modulus", as dY/deps_p
+  m.sources = {"CASES.md D1 (SPHinXsys test_3d_taylor_bar)",
+               "CASES.md D1: K = E / (3 (1 - 2 nu)) with E = 117 GPa, nu = 0.35",
+               "CASES.md D1: G = E / (2 (1 + nu)), yield 0.4 GPa, hardening modulus 0.1 GPa"};
+  return m;
+}
+
+MaterialPreset armco_iron() {
+  MaterialPreset m;
+  m.name = "armco-iron";
+  m.description = "Armco iron, Johnson-Cook strength, Mie-Grueneisen EOS";
+  m.density = 7890.0;             // kg/m^3, Johnson & Cook 1983, table 1
+  m.initial_temperature = 298.0;  // K
+  m.eos = EosKind::mie_gruneisen;
+  m.mie_gruneisen.c0 = 3574.0;    // m/s, CASES.md MG sources (Fe)
+  m.mie_gruneisen.s = 1.92;       // idem
+  m.mie_gruneisen.gamma0 = 1.69;  // idem
+  m.strength = StrengthKind::johnson_cook;
+  m.johnson_cook.shear_modulus = 81.8e9;  // Pa, Uintah SCGPlastic4340Steel.xml mu_0 (a steel value)
+  m.johnson_cook.A = 175e6;               // Pa, Uintah JohnsonCookPlasticArmcoIron.xml
+  m.johnson_cook.B = 380e6;               // Pa, idem
+  m.johnson_cook.n = 0.32;                // idem
+  m.johnson_cook.C = 0.060;               // idem
+  m.johnson_cook.m = 1.44;                // idem
+  m.johnson_cook.reference_strain_rate = 1.0;  // 1/s, Johnson & Cook 1983
+  m.johnson_cook.room_temperature = 298.0;     // K
+  m.johnson_cook.melt_temperature = 1811.0;    // K, Johnson & Cook 1983, table 1
+  m.plastic_heating.specific_heat = 452.0;     // J/(kg K), Johnson & Cook 1983, table 1
+  m.sources = {"Johnson & Cook 1983, table 1 (density, specific heat, melt temperature)",
+               kCasesMieGruneisen,
+               "Uintah MaterialData JohnsonCookPlasticArmcoIron.xml (A, B, n, C, m); G from "
+               "Uintah SCGPlastic4340Steel.xml"};
+  return m;
+}
+
+MaterialPreset steel_4340() {
+  MaterialPreset m;
+  m.name = "4340-steel";
+  m.description = "4340 steel, Johnson-Cook strength, Mie-Grueneisen EOS";
+  m.density = 7830.0;             // kg/m^3, Johnson & Cook 1983, table 1
+  m.initial_temperature = 298.0;  // K
+  m.eos = EosKind::mie_gruneisen;
+  m.mie_gruneisen.c0 = 4578.0;    // m/s, CASES.md MG sources (4340 steel)
+  m.mie_gruneisen.s = 1.33;       // idem
+  m.mie_gruneisen.gamma0 = 1.67;  // idem
+  m.strength = StrengthKind::johnson_cook;
+  m.johnson_cook.shear_modulus = 81.8e9;       // Pa, Uintah SCGPlastic4340Steel.xml mu_0
+  m.johnson_cook.A = 792e6;                    // Pa, CASES.md JC sources (4340 steel)
+  m.johnson_cook.B = 510e6;                    // Pa, idem
+  m.johnson_cook.n = 0.26;                     // idem
+  m.johnson_cook.C = 0.014;                    // idem
+  m.johnson_cook.m = 1.03;                     // idem
+  m.johnson_cook.reference_strain_rate = 1.0;  // 1/s, Johnson & Cook 1983
+  m.johnson_cook.room_temperature = 298.0;     // K
+  m.johnson_cook.melt_temperature = 1793.0;    // K, CASES.md JC sources
+  m.plastic_heating.specific_heat = 477.0;     // J/(kg K), Johnson & Cook 1983, table 1
+  m.sources = {"Johnson & Cook 1983, table 1 (density, specific heat)", kCasesMieGruneisen,
+               std::string(kCasesJohnsonCook) + "; G from Uintah SCGPlastic4340Steel.xml"};
+  return m;
+}
+
+MaterialPreset al_6061_t6() {
+  MaterialPreset m;
+  m.name = "al-6061-t6";
+  m.description = "aluminium 6061-T6, Johnson-Cook strength, Mie-Grueneisen EOS";
+  m.density = 2703.0;             // kg/m^3, Steinberg 1996 (Uintah SCG_Aluminum6061-T6.xml)
+  m.initial_temperature = 298.0;  // K
+  m.eos = EosKind::mie_gruneisen;
+  m.mie_gruneisen.c0 = 5386.0;    // m/s, CASES.md MG sources (Al 6061)
+  m.mie_gruneisen.s = 1.339;      // idem
+  m.mie_gruneisen.gamma0 = 1.99;  // idem
+  m.strength = StrengthKind::johnson_cook;
+  m.johnson_cook.shear_modulus = 27.6e9;       // Pa, CASES.md SG sources (G0 of Al 6061-T6)
+  m.johnson_cook.A = 324e6;                    // Pa, CASES.md JC sources (Al 6061-T6)
+  m.johnson_cook.B = 114e6;                    // Pa, idem
+  m.johnson_cook.n = 0.42;                     // idem
+  m.johnson_cook.C = 0.002;                    // idem
+  m.johnson_cook.m = 1.34;                     // idem
+  m.johnson_cook.reference_strain_rate = 1.0;  // 1/s
+  m.johnson_cook.room_temperature = 298.0;     // K
+  m.johnson_cook.melt_temperature = 925.0;     // K, CASES.md JC sources
+  m.plastic_heating.specific_heat = 885.0;     // J/(kg K), Uintah SCG_Aluminum6061-T6.xml
+  m.sources = {std::string(kSteinberg1996Uintah) + "SCG_Aluminum6061-T6.xml", kCasesMieGruneisen,
+               std::string(kCasesJohnsonCook) + "; G = G0 of CASES.md SG sources"};
+  return m;
+}
+
+MaterialPreset al_6061_t6_steinberg_guinan() {
+  MaterialPreset m;
+  m.name = "al-6061-t6-steinberg-guinan";
+  m.description = "aluminium 6061-T6, Steinberg-Guinan strength, Mie-Grueneisen EOS";
+  m.density = 2703.0;             // kg/m^3, Steinberg 1996 (Uintah SCG_Aluminum6061-T6.xml)
+  m.initial_temperature = 298.0;  // K, idem
+  m.eos = EosKind::mie_gruneisen;
+  m.mie_gruneisen.c0 = 5240.0;    // m/s, Steinberg 1996 (Uintah SCG_Aluminum6061-T6.xml)
+  m.mie_gruneisen.s = 1.40;       // idem
+  m.mie_gruneisen.gamma0 = 1.97;  // idem
+  m.strength = StrengthKind::steinberg_guinan;
+  m.steinberg_guinan.G0 = 27.6e9;                   // Pa, CASES.md SG sources / Steinberg 1996
+  m.steinberg_guinan.Y0 = 0.29e9;                   // Pa, idem
+  m.steinberg_guinan.Y_max = 0.68e9;                // Pa, idem
+  m.steinberg_guinan.beta = 125.0;                  // idem
+  m.steinberg_guinan.n = 0.1;                       // idem
+  m.steinberg_guinan.initial_plastic_strain = 0.0;  // Uintah SCG_Aluminum6061-T6.xml
+  m.steinberg_guinan.A = 6.52e-11;                  // 1/Pa (6.52 /Mbar), idem
+  m.steinberg_guinan.B = 6.16e-4;                   // 1/K, idem
+  m.steinberg_guinan.melt_temperature = 1220.0;     // K, idem
+  m.steinberg_guinan.gamma0 = 1.97;                 // idem
+  m.steinberg_guinan.a = 1.5;                       // idem
+  m.plastic_heating.specific_heat = 885.0;          // J/(kg K), idem
+  const std::string file = std::string(kSteinberg1996Uintah) + "SCG_Aluminum6061-T6.xml";
+  m.sources = {file, file, file + "; CASES.md SG sources"};
+  return m;
+}
+
+MaterialPreset al_2024() {
+  MaterialPreset m;
+  m.name = "al-2024";
+  m.description = "aluminium 2024-T4, Steinberg-Guinan strength, Mie-Grueneisen EOS";
+  m.density = 2785.0;             // kg/m^3, Steinberg 1996 (Uintah SCG_Aluminum2024-T4.xml)
+  m.initial_temperature = 298.0;  // K, idem
+  m.eos = EosKind::mie_gruneisen;
+  m.mie_gruneisen.c0 = 5328.0;    // m/s, idem
+  m.mie_gruneisen.s = 1.338;      // idem
+  m.mie_gruneisen.gamma0 = 2.00;  // idem
+  m.strength = StrengthKind::steinberg_guinan;
+  m.steinberg_guinan.G0 = 28.6e9;                   // Pa, idem
+  m.steinberg_guinan.Y0 = 0.26e9;                   // Pa, idem
+  m.steinberg_guinan.Y_max = 0.76e9;                // Pa, idem
+  m.steinberg_guinan.beta = 310.0;                  // idem
+  m.steinberg_guinan.n = 0.185;                     // idem
+  m.steinberg_guinan.initial_plastic_strain = 0.0;  // idem
+  m.steinberg_guinan.A = 6.52e-11;                  // 1/Pa (6.52 /Mbar), idem
+  m.steinberg_guinan.B = 6.16e-4;                   // 1/K, idem
+  m.steinberg_guinan.melt_temperature = 1220.0;     // K, idem
+  m.steinberg_guinan.gamma0 = 2.00;                 // idem
+  m.steinberg_guinan.a = 1.5;                       // idem
+  m.plastic_heating.specific_heat = 863.0;          // J/(kg K), idem
+  const std::string file = std::string(kSteinberg1996Uintah) + "SCG_Aluminum2024-T4.xml";
+  m.sources = {file, file, file};
+  return m;
+}
+
+MaterialPreset pmma() {
+  MaterialPreset m;
+  m.name = "pmma";
+  m.description = "PMMA (Plexiglas), no strength, Mie-Grueneisen EOS";
+  m.density =
+      1186.0;  // kg/m^3, Marsh (ed.), LASL Shock Hugoniot Data, 1980 (polymethyl methacrylate)
+  m.eos = EosKind::mie_gruneisen;
+  m.mie_gruneisen.c0 = 2598.0;    // m/s, idem (Us = 2.598 + 1.516 up km/s)
+  m.mie_gruneisen.s = 1.516;      // idem
+  m.mie_gruneisen.gamma0 = 0.97;  // Carter & Marsh, LA-13006-MS (1995)
+  m.strength = StrengthKind::hydrodynamic;
+  m.sources = {"Marsh (ed.), LASL Shock Hugoniot Data, 1980",
+               "Marsh 1980 (c0, s); Carter & Marsh 1995 (Gamma0); quoted values, not yet checked "
+               "against the compendia in this project",
+               "none: hydrodynamic (no strength)"};
+  return m;
+}
+
+MaterialPreset rubber() {
+  // CASES.md C3: rho0 = 1010, c0 = 852, K = rho0 c0^2, G = 0.22 rho0 c0^2.
+  constexpr double rho0 = 1010.0;  // kg/m^3, CASES.md C3 (Spheral RubberCylinders-2d)
+  constexpr double c0 = 852.0;     // m/s, CASES.md C3
+  MaterialPreset m;
+  m.name = "rubber";
+  m.description = "rubber of the colliding rings C3 (Gray, Monaghan & Swift 2001), elastic";
+  m.density = rho0;
+  m.eos = EosKind::linear;
+  m.linear.bulk_modulus = rho0 * c0 * c0;  // Pa, K = rho0 c0^2, CASES.md C3
+  m.strength = StrengthKind::elastic;
+  m.elastic.shear_modulus = 0.22 * rho0 * c0 * c0;  // Pa, G = 0.22 rho0 c0^2, CASES.md C3
+  m.sources = {"CASES.md C3 (Gray, Monaghan & Swift 2001; Spheral RubberCylinders-2d)",
+               "CASES.md C3: linear EOS, K = rho0 c0^2", "CASES.md C3: G = 0.22 rho0 c0^2"};
+  return m;
+}
+
+MaterialPreset water() {
+  MaterialPreset m;
+  m.name = "water";
+  m.description = "water, no strength, Mie-Grueneisen EOS";
+  m.density = 1000.0;  // kg/m^3, nominal density of water
+  m.eos = EosKind::mie_gruneisen;
+  m.mie_gruneisen.c0 = 1650.0;   // m/s, CASES.md MG sources (water)
+  m.mie_gruneisen.s = 1.92;      // idem
+  m.mie_gruneisen.gamma0 = 0.1;  // idem
+  m.strength = StrengthKind::hydrodynamic;
+  m.sources = {"nominal density of water, 1000 kg/m^3", kCasesMieGruneisen,
+               "none: hydrodynamic (no strength)"};
+  return m;
+}
+
+const std::vector<MaterialPreset>& presets() {
+  static const std::vector<MaterialPreset> all = {
+      ofhc_copper(), copper_steinberg_guinan(),     taylor_bar_copper(), armco_iron(), steel_4340(),
+      al_6061_t6(),  al_6061_t6_steinberg_guinan(), al_2024(),           pmma(),       rubber(),
+      water()};
+  return all;
+}
+
+// The overridable parameters: a name, the model it belongs to (none: always applies) and where it
+// lives in the preset.
+enum class Scope { always, eos, strength };
+struct Parameter {
+  std::string_view name;
+  Scope scope;
+  int kind;  // EosKind or StrengthKind as int, for scope eos or strength
+  double& (*value)(MaterialPreset&);
+};
+
+constexpr int eos_kind(EosKind k) {
+  return static_cast<int>(k);
+}
+constexpr int strength_kind(StrengthKind k) {
+  return static_cast<int>(k);
+}
+
+constexpr int kLinear = eos_kind(EosKind::linear);
+constexpr int kPolynomial = eos_kind(EosKind::polynomial);
+constexpr int kMieGruneisen = eos_kind(EosKind::mie_gruneisen);
+constexpr int kElastic = strength_kind(StrengthKind::elastic);
+constexpr int kVonMises = strength_kind(StrengthKind::von_mises);
+constexpr int kJohnsonCook = strength_kind(StrengthKind::johnson_cook);
+constexpr int kSteinbergGuinan = strength_kind(StrengthKind::steinberg_guinan);
+
+// clang-format off
+const Parameter kParameters[] = {
+    {"density", Scope::always, 0, [](MaterialPreset& m) -> double& { return m.density; }},
+    {"initial_temperature", Scope::always, 0, [](MaterialPreset& m) -> double& { return m.initial_temperature; }},
+    {"specific_heat", Scope::always, 0, [](MaterialPreset& m) -> double& { return m.plastic_heating.specific_heat; }},
+    {"taylor_quinney", Scope::always, 0, [](MaterialPreset& m) -> double& { return m.plastic_heating.taylor_quinney; }},
+    {"linear.bulk_modulus", Scope::eos, kLinear, [](MaterialPreset& m) -> double& { return m.linear.bulk_modulus; }},
+    {"polynomial.C0", Scope::eos, kPolynomial, [](MaterialPreset& m) -> double& { return m.polynomial.C0; }},
+    {"polynomial.C1", Scope::eos, kPolynomial, [](MaterialPreset& m) -> double& { return m.polynomial.C1; }},
+    {"polynomial.C2", Scope::eos, kPolynomial, [](MaterialPreset& m) -> double& { return m.polynomial.C2; }},
+    {"polynomial.C3", Scope::eos, kPolynomial, [](MaterialPreset& m) -> double& { return m.polynomial.C3; }},
+    {"polynomial.C4", Scope::eos, kPolynomial, [](MaterialPreset& m) -> double& { return m.polynomial.C4; }},
+    {"polynomial.C5", Scope::eos, kPolynomial, [](MaterialPreset& m) -> double& { return m.polynomial.C5; }},
+    {"polynomial.C6", Scope::eos, kPolynomial, [](MaterialPreset& m) -> double& { return m.polynomial.C6; }},
+    {"mie_gruneisen.c0", Scope::eos, kMieGruneisen, [](MaterialPreset& m) -> double& { return m.mie_gruneisen.c0; }},
+    {"mie_gruneisen.s", Scope::eos, kMieGruneisen, [](MaterialPreset& m) -> double& { return m.mie_gruneisen.s; }},
+    {"mie_gruneisen.gamma0", Scope::eos, kMieGruneisen, [](MaterialPreset& m) -> double& { return m.mie_gruneisen.gamma0; }},
+    {"elastic.shear_modulus", Scope::strength, kElastic, [](MaterialPreset& m) -> double& { return m.elastic.shear_modulus; }},
+    {"von_mises.shear_modulus", Scope::strength, kVonMises, [](MaterialPreset& m) -> double& { return m.von_mises.shear_modulus; }},
+    {"von_mises.yield_stress", Scope::strength, kVonMises, [](MaterialPreset& m) -> double& { return m.von_mises.yield_stress; }},
+    {"von_mises.hardening_modulus", Scope::strength, kVonMises, [](MaterialPreset& m) -> double& { return m.von_mises.hardening_modulus; }},
+    {"johnson_cook.shear_modulus", Scope::strength, kJohnsonCook, [](MaterialPreset& m) -> double& { return m.johnson_cook.shear_modulus; }},
+    {"johnson_cook.A", Scope::strength, kJohnsonCook, [](MaterialPreset& m) -> double& { return m.johnson_cook.A; }},
+    {"johnson_cook.B", Scope::strength, kJohnsonCook, [](MaterialPreset& m) -> double& { return m.johnson_cook.B; }},
+    {"johnson_cook.n", Scope::strength, kJohnsonCook, [](MaterialPreset& m) -> double& { return m.johnson_cook.n; }},
+    {"johnson_cook.C", Scope::strength, kJohnsonCook, [](MaterialPreset& m) -> double& { return m.johnson_cook.C; }},
+    {"johnson_cook.m", Scope::strength, kJohnsonCook, [](MaterialPreset& m) -> double& { return m.johnson_cook.m; }},
+    {"johnson_cook.reference_strain_rate", Scope::strength, kJohnsonCook, [](MaterialPreset& m) -> double& { return m.johnson_cook.reference_strain_rate; }},
+    {"johnson_cook.room_temperature", Scope::strength, kJohnsonCook, [](MaterialPreset& m) -> double& { return m.johnson_cook.room_temperature; }},
+    {"johnson_cook.melt_temperature", Scope::strength, kJohnsonCook, [](MaterialPreset& m) -> double& { return m.johnson_cook.melt_temperature; }},
+    {"steinberg_guinan.G0", Scope::strength, kSteinbergGuinan, [](MaterialPreset& m) -> double& { return m.steinberg_guinan.G0; }},
+    {"steinberg_guinan.Y0", Scope::strength, kSteinbergGuinan, [](MaterialPreset& m) -> double& { return m.steinberg_guinan.Y0; }},
+    {"steinberg_guinan.Y_max", Scope::strength, kSteinbergGuinan, [](MaterialPreset& m) -> double& { return m.steinberg_guinan.Y_max; }},
+    {"steinberg_guinan.beta", Scope::strength, kSteinbergGuinan, [](MaterialPreset& m) -> double& { return m.steinberg_guinan.beta; }},
+    {"steinberg_guinan.n", Scope::strength, kSteinbergGuinan, [](MaterialPreset& m) -> double& { return m.steinberg_guinan.n; }},
+    {"steinberg_guinan.initial_plastic_strain", Scope::strength, kSteinbergGuinan, [](MaterialPreset& m) -> double& { return m.steinberg_guinan.initial_plastic_strain; }},
+    {"steinberg_guinan.A", Scope::strength, kSteinbergGuinan, [](MaterialPreset& m) -> double& { return m.steinberg_guinan.A; }},
+    {"steinberg_guinan.B", Scope::strength, kSteinbergGuinan, [](MaterialPreset& m) -> double& { return m.steinberg_guinan.B; }},
+    {"steinberg_guinan.melt_temperature", Scope::strength, kSteinbergGuinan, [](MaterialPreset& m) -> double& { return m.steinberg_guinan.melt_temperature; }},
+    {"steinberg_guinan.gamma0", Scope::strength, kSteinbergGuinan, [](MaterialPreset& m) -> double& { return m.steinberg_guinan.gamma0; }},
+    {"steinberg_guinan.a", Scope::strength, kSteinbergGuinan, [](MaterialPreset& m) -> double& { return m.steinberg_guinan.a; }},
+    {"steinberg_guinan.reference_temperature", Scope::strength, kSteinbergGuinan, [](MaterialPreset& m) -> double& { return m.steinberg_guinan.reference_temperature; }},
+};
+// clang-format on
+
+bool applies(const Parameter& parameter, const MaterialPreset& preset) {
+  switch (parameter.scope) {
+    case Scope::always:
+      return true;
+    case Scope::eos:
+      return parameter.kind == eos_kind(preset.eos);
+    case Scope::strength:
+      return parameter.kind == strength_kind(preset.strength);
+  }
+  return false;
+}
+
+std::string joined(std::span<const std::string_view> names) {
+  std::string out;
+  for (const auto name : names) {
+    if (!out.empty()) out += ", ";
+    out += name;
+  }
+  return out;
+}
+
+// The parameter called name that applies to the preset, or a std::invalid_argument that says why
+// there is none.
+const Parameter& find_parameter(const MaterialPreset& preset, std::string_view name) {
+  for (const auto& parameter : kParameters) {
+    if (parameter.name != name) continue;
+    if (applies(parameter, preset)) return parameter;
+    throw std::invalid_argument("material '" + preset.name + "' uses EOS '" +
+                                std::string(to_string(preset.eos)) + "' and strength '" +
+                                std::string(to_string(preset.strength)) + "': parameter '" +
+                                std::string(name) + "' does not apply to it");
+  }
+  const auto names = material_parameter_names(preset);
+  std::string message = "unknown material parameter '" + std::string(name) + "'";
+  if (const auto nearest = nearest_key(name, names))
+    message += " (did you mean '" + *nearest + "'?)";
+  message += "; parameters of '" + preset.name + "': " + joined(names);
+  throw std::invalid_argument(message);
+}
+
+}  // namespace
+
+std::span<const MaterialPreset> material_presets() {
+  return presets();
+}
+
+const MaterialPreset& find_material_preset(std::string_view name) {
+  for (const auto& preset : presets())
+    if (preset.name == name) return preset;
+  std::vector<std::string_view> names;
+  for (const auto& preset : presets())
+    names.push_back(preset.name);
+  std::string message = "unknown material preset '" + std::string(name) + "'";
+  if (const auto nearest = nearest_key(name, names))
+    message += " (did you mean '" + *nearest + "'?)";
+  message += "; known presets: " + joined(names);
+  throw std::invalid_argument(message);
+}
+
+std::vector<std::string_view> material_parameter_names(const MaterialPreset& preset) {
+  std::vector<std::string_view> names;
+  for (const auto& parameter : kParameters)
+    if (applies(parameter, preset)) names.push_back(parameter.name);
+  return names;
+}
+
+double material_parameter(const MaterialPreset& preset, std::string_view parameter) {
+  // The accessor only reads here.
+  return find_parameter(preset, parameter).value(const_cast<MaterialPreset&>(preset));
+}
+
+void set_material_parameter(MaterialPreset& preset, std::string_view parameter, double value) {
+  find_parameter(preset, parameter).value(preset) = value;
+}
+
+std::shared_ptr<const EquationOfState> make_equation_of_state(const MaterialPreset& preset) {
+  switch (preset.eos) {
+    case EosKind::linear: {
+      auto q = preset.linear;
+      q.reference_density = preset.density;
+      return std::make_shared<LinearEos>(q);
+    }
+    case EosKind::polynomial: {
+      auto q = preset.polynomial;
+      q.reference_density = preset.density;
+      return std::make_shared<PolynomialEos>(q);
+    }
+    case EosKind::mie_gruneisen: {
+      auto q = preset.mie_gruneisen;
+      q.reference_density = preset.density;
+      return std::make_shared<MieGruneisenEos>(q);
+    }
+  }
+  throw std::invalid_argument("material '" + preset.name + "': unknown EOS kind");
+}
+
+std::shared_ptr<const StrengthModel> make_strength_model(const MaterialPreset& preset) {
+  switch (preset.strength) {
+    case StrengthKind::hydrodynamic:
+      return std::make_shared<HydrodynamicStrength>();
+    case StrengthKind::elastic:
+      return std::make_shared<ElasticStrength>(preset.elastic);
+    case StrengthKind::von_mises:
+      return std::make_shared<VonMisesStrength>(preset.von_mises);
+    case StrengthKind::johnson_cook:
+      return std::make_shared<JohnsonCookStrength>(preset.johnson_cook);
+    case StrengthKind::steinberg_guinan:
+      return std::make_shared<SteinbergGuinanStrength>(preset.steinberg_guinan);
+  }
+  throw std::invalid_argument("material '" + preset.name + "': unknown strength kind");
+}
+
+}  // namespace shard

@@ -1,0 +1,89 @@
+#pragma once
+// The library of named material presets: an equation of state and a strength model with their
+// parameters, each value from a cited source (CASES.md, "Material parameter sources"; the values
+// and their sources are tabled in docs/materials.md). A case names a preset and may override single
+// parameters by name ("johnson_cook.A", "mie_gruneisen.c0", "density", ...).
+
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "shard/materials/elastic_strength.hpp"
+#include "shard/materials/equation_of_state.hpp"
+#include "shard/materials/johnson_cook_strength.hpp"
+#include "shard/materials/linear_eos.hpp"
+#include "shard/materials/mie_gruneisen_eos.hpp"
+#include "shard/materials/plastic_heating.hpp"
+#include "shard/materials/polynomial_eos.hpp"
+#include "shard/materials/steinberg_guinan_strength.hpp"
+#include "shard/materials/strength_model.hpp"
+#include "shard/materials/von_mises_strength.hpp"
+
+namespace shard {
+
+enum class EosKind { linear, polynomial, mie_gruneisen };
+enum class StrengthKind { hydrodynamic, elastic, von_mises, johnson_cook, steinberg_guinan };
+
+/// "linear", "polynomial", "mie-gruneisen" (the EOS name()).
+std::string_view to_string(EosKind kind);
+/// "hydrodynamic", "elastic", "von-mises", "johnson-cook", "steinberg-guinan" (the model name()).
+std::string_view to_string(StrengthKind kind);
+
+/// Where a preset's numbers come from, one citation per group of parameters.
+struct MaterialSources {
+  std::string density;   ///< density, specific heat, initial temperature
+  std::string eos;       ///< equation of state parameters
+  std::string strength;  ///< strength model parameters
+};
+
+/// A named material. Only the parameter struct of the chosen EOS and of the chosen strength model
+/// is meaningful; the EOS structs' reference_density is always taken from `density`.
+struct MaterialPreset {
+  std::string name;                    ///< lookup key, lower case with dashes, e.g. "ofhc-copper"
+  std::string description;             ///< one line for listings
+  double density = 0.0;                ///< rho0, kg/m^3
+  double initial_temperature = 298.0;  ///< T0, K
+  EosKind eos = EosKind::linear;
+  LinearEosParameters linear;
+  PolynomialEosParameters polynomial;
+  MieGruneisenParameters mie_gruneisen;
+  StrengthKind strength = StrengthKind::hydrodynamic;
+  ElasticParameters elastic;
+  VonMisesParameters von_mises;
+  JohnsonCookParameters johnson_cook;
+  SteinbergGuinanParameters steinberg_guinan;
+  /// c_p and chi for the temperature from plastic work; specific_heat = 0 where a preset gives none
+  /// (a material without plasticity).
+  PlasticHeatingParameters plastic_heating;
+  MaterialSources sources;
+};
+
+/// All presets, in a fixed order.
+std::span<const MaterialPreset> material_presets();
+
+/// The preset called name. Throws std::invalid_argument naming the nearest known name (if one is
+/// close) and listing all of them.
+const MaterialPreset& find_material_preset(std::string_view name);
+
+/// The names of the parameters that apply to this preset (its EOS and strength model and the
+/// common ones), e.g. "density", "mie_gruneisen.c0", "johnson_cook.A".
+std::vector<std::string_view> material_parameter_names(const MaterialPreset& preset);
+
+/// The value of one parameter; throws std::invalid_argument as set_material_parameter does.
+double material_parameter(const MaterialPreset& preset, std::string_view parameter);
+
+/// Overrides one parameter of the preset by name. Throws std::invalid_argument for an unknown name
+/// (with the nearest known one) or a parameter of a model the preset does not use. Ranges are
+/// checked when the models are made.
+void set_material_parameter(MaterialPreset& preset, std::string_view parameter, double value);
+
+/// The preset's EOS, with reference_density = density. Throws std::invalid_argument for invalid
+/// parameters.
+std::shared_ptr<const EquationOfState> make_equation_of_state(const MaterialPreset& preset);
+
+/// The preset's strength model. Throws std::invalid_argument for invalid parameters.
+std::shared_ptr<const StrengthModel> make_strength_model(const MaterialPreset& preset);
+
+}  // namespace shard
