@@ -1,9 +1,42 @@
 # Shard::preprocessor: geometry import, particle filling and the case builder (CaseSpec -> Model).
-# The only place that will know Gmsh and CGAL (issue 6); for now primitives on a lattice.
+# The only place that knows Gmsh and CGAL (DESIGN.md section 1, docs/preprocessor.md).
+
+# Gmsh 4.8 ships no CMake config and no pkg-config file: an imported target from its header and
+# library (shared/TOOLCHAIN.md).
+find_path(GMSH_INCLUDE_DIR gmsh.h)
+find_library(GMSH_LIBRARY NAMES gmsh)
+include(FindPackageHandleStandardArgs)
+find_package_handle_standard_args(Gmsh REQUIRED_VARS GMSH_LIBRARY GMSH_INCLUDE_DIR)
+set_package_properties(Gmsh PROPERTIES TYPE REQUIRED URL "https://gmsh.info"
+  PURPOSE "STEP, IGES, BREP, .geo and .msh import and meshing (preprocessor)")
+if(Gmsh_FOUND AND NOT TARGET Gmsh::Gmsh)
+  add_library(Gmsh::Gmsh UNKNOWN IMPORTED GLOBAL)  # GLOBAL: tests build shapes with it
+  set_target_properties(Gmsh::Gmsh PROPERTIES IMPORTED_LOCATION "${GMSH_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${GMSH_INCLUDE_DIR}")
+endif()
+
+# CGAL 5.5 is header-only and heavy to compile: it is used in exactly two translation units,
+# triangle_mesh_reader.cpp and surface_inside_test.cpp.
+find_package(CGAL REQUIRED)
+set_package_properties(CGAL PROPERTIES TYPE REQUIRED URL "https://www.cgal.org"
+  PURPOSE "STL, OBJ, OFF and PLY import and inside tests (preprocessor)")
+
 add_library(shard_preprocessor
   src/shard/preprocessor/lattice_fill.cpp
+  src/shard/preprocessor/lattice_points.cpp
+  src/shard/preprocessor/triangle_surface.cpp
+  src/shard/preprocessor/volume_mesh.cpp
+  src/shard/preprocessor/placement.cpp
+  src/shard/preprocessor/gmsh_import.cpp
+  src/shard/preprocessor/triangle_mesh_reader.cpp
+  src/shard/preprocessor/surface_inside_test.cpp
+  src/shard/preprocessor/geometry.cpp
+  src/shard/preprocessor/shape_fill.cpp
+  src/shard/preprocessor/body_overlap.cpp
+  src/shard/preprocessor/particle_set_file.cpp
   src/shard/preprocessor/case_builder.cpp
 )
 add_library(Shard::preprocessor ALIAS shard_preprocessor)
 target_include_directories(shard_preprocessor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(shard_preprocessor PUBLIC Shard::solver PRIVATE shard_compile_options)
+target_link_libraries(shard_preprocessor PUBLIC Shard::solver
+  PRIVATE Gmsh::Gmsh CGAL::CGAL shard_compile_options)

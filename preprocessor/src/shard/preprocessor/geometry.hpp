@@ -1,0 +1,45 @@
+#pragma once
+// A shape from a geometry file, placed in the model and in SI units: the one entry point for
+// every file kind the preprocessor reads (docs/preprocessor.md). CAD files (STEP, IGES, BREP),
+// Gmsh scripts and meshes go through Gmsh (gmsh_import.hpp); STL, OBJ, OFF and PLY through CGAL
+// (triangle_mesh_reader.hpp).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "shard/preprocessor/placement.hpp"
+#include "shard/preprocessor/triangle_surface.hpp"
+#include "shard/preprocessor/volume_mesh.hpp"
+
+namespace shard {
+
+struct GeometryOptions {
+  Placement placement;       ///< units (scale), rotation and position
+  double mesh_size = 0.0;    ///< m, largest element Gmsh makes for CAD and scripts; 0: Gmsh's
+  bool volume_mesh = false;  ///< tetrahedralise CAD and scripts (needed for a mesh fill)
+};
+
+/// Where Geometry::volume comes from, best first.
+enum class VolumeSource {
+  cad,          ///< the OpenCASCADE solids: exact for the CAD shape
+  volume_mesh,  ///< the sum of the cell volumes of the volume mesh
+  surface,      ///< the volume the closed triangle surface encloses (exact for that surface)
+};
+
+std::string to_string(VolumeSource source);
+
+struct Geometry {
+  std::filesystem::path file;
+  TriangleSurface surface;         ///< m, closed boundary (for inside tests)
+  std::optional<VolumeMesh> mesh;  ///< m, when the file is a volume mesh or one was made
+  double volume = 0.0;             ///< m^3, the shape's volume (see volume_source)
+  VolumeSource volume_source = VolumeSource::surface;
+};
+
+/// Reads, meshes if need be, checks and places a geometry file. Throws GeometryError naming the
+/// file and what is wrong with it (missing, unreadable, unknown extension, not closed, no volume,
+/// a 2D mesh), and std::invalid_argument for bad options.
+Geometry load_geometry(const std::filesystem::path& file, const GeometryOptions& options);
+
+}  // namespace shard

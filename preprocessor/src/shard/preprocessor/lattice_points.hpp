@@ -1,0 +1,28 @@
+#pragma once
+// The points of a 3D lattice that fall in a box, as candidates for a fill (shape_fill.hpp keeps
+// those inside a shape).
+
+#include <string_view>
+#include <vector>
+
+#include "shard/core/tensor_types.hpp"
+
+namespace shard {
+
+enum class LatticeType {
+  cubic,  ///< simple cubic: spacing s between neighbours, s^3 per point
+  hcp,    ///< hexagonal close-packed (ABAB layers): s between nearest neighbours, 12 of them,
+          ///< s^3 / sqrt(2) per point (Kittel, Introduction to Solid State Physics, ch. 1)
+};
+
+/// The volume one lattice point represents at nearest-neighbour spacing s.
+double lattice_point_volume(LatticeType type, double spacing);
+
+/// Lattice points in [min, max]. The cubic lattice starts at min + spacing / 2 in x, y and z, so a
+/// box filled this way has its particles half a spacing in from its faces; the hcp lattice starts
+/// its first layer there too, with rows and layers shifted as the packing needs. Throws
+/// std::invalid_argument unless spacing > 0 and max >= min.
+std::vector<Vec<3>> lattice_points(LatticeType type, const Vec<3>& min, const Vec<3>& max,
+                                   double spacing);
+
+}  // namespace shard

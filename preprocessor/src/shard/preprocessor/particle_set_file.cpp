@@ -1,0 +1,108 @@
+#include "shard/preprocessor/particle_set_file.hpp"
+
+#include <array>
+#include <stdexcept>
+#include <vector>
+
+#include "shard/io/hdf5_support.hpp"
+
+namespace shard {
+
+namespace {
+constexpr const char* kPosition = "position";
+constexpr const char* kVolume = "volume";
+}  // namespace
+
+void write_particle_set(const std::filesystem::path& path, const ShapeFill& fill,
+                        const ParticleSetInfo& info, bool overwrite) {
+  if (fill.x.size() != fill.volume.size())
+    throw std::invalid_argument("write_particle_set: as many volumes as positions are needed");
+  if (!overwrite && std::filesystem::exists(path))
+    throw std::runtime_error(path.string() + ": exists (remove it, or ask for overwrite)");
+  std::filesystem::path partial = path;
+  partial += ".partial";
+  {
+    hdf5::ErrorSilencer silence;
+    hdf5::Handle file =
+        hdf5::checked(H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+                      "cannot create particle set file " + partial.string());
+    const hid_t root = file.get();
+    hdf5::write_attribute(root, "format", kParticleSetFormat);
+    hdf5::write_attribute(root, "format_version", kParticleSetVersion);
+    hdf5::write_attribute(root, "dimension", std::int64_t{3});
+    hdf5::write_attribute(root, "source", info.source);
+    hdf5::write_attribute(root, "method", info.method);
+    hdf5::write_attribute(root, "scale", info.scale);
+    hdf5::write_attribute(root, "spacing", fill.spacing);
+    hdf5::write_attribute(root, "shape_volume", fill.shape_volume);
+    hdf5::write_attribute(root, "raw_volume", fill.raw_volume);
+    hdf5::write_attribute(root, "volume_source", info.volume_source);
+    hdf5::write_attribute(root, "count", static_cast<std::int64_t>(fill.x.size()));
+
+    std::vector<double> positions(3 * fill.x.size());
+    for (std::size_t i = 0; i < fill.x.size(); ++i)
+      for (int d = 0; d < 3; ++d)
+        positions[3 * i + d] = fill.x[i][d];
+    const std::array<hsize_t, 2> position_dims{fill.x.size(), 3};
+    hdf5::Handle position = hdf5::write_dataset(root, kPosition, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE,
+                                                position_dims, positions.data());
+    hdf5::write_attribute(position.get(), "unit", "m");
+    hdf5::write_attribute(position.get(), "description", "particle centre");
+    const std::array<hsize_t, 1> volume_dims{fill.volume.size()};
+    hdf5::Handle volume = hdf5::write_dataset(root, kVolume, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE,
+                                              volume_dims, fill.volume.data());
+    hdf5::write_attribute(volume.get(), "unit", "m^3");
+    hdf5::write_attribute(volume.get(), "description",
+                          "volume the particle represents (mass = density * volume)");
+    position.close();
+    volume.close();
+    file.close();
+  }
+  std::error_code error;
+  std::filesystem::rename(partial, path, error);
+  if (error)
+    throw std::runtime_error("cannot rename " + partial.string() + " to " + path.string() + ": " +
+                             error.message());
+}
+
+ShapeFill read_particle_set(const std::filesystem::path& path, ParticleSetInfo* info) {
+  hdf5::ErrorSilencer silence;
+  const std::string where = path.string() + ": ";
+  hdf5::Handle file = hdf5::checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
+                                    "cannot open particle set file " + path.string());
+  const hid_t root = file.get();
+  if (!hdf5::has_attribute(root, "format") ||
+      hdf5::read_string_attribute(root, "format") != kParticleSetFormat)
+    throw std::runtime_error(where + "not a Shard particle set (no format = '" +
+                             std::string(kParticleSetFormat) + "' attribute)");
+  const std::int64_t version = hdf5::read_int_attribute(root, "format_version");
+  if (version != kParticleSetVersion)
+    throw std::runtime_error(where + "particle set format version " + std::to_string(version) +
+                             " is not known (this build reads version " +
+                             std::to_string(kParticleSetVersion) + ")");
+  ShapeFill fill;
+  fill.spacing = hdf5::read_double_attribute(root, "spacing");
+  fill.shape_volume = hdf5::read_double_attribute(root, "shape_volume");
+  fill.raw_volume = hdf5::read_double_attribute(root, "raw_volume");
+  if (info) {
+    info->source = hdf5::read_string_attribute(root, "source");
+    info->method = hdf5::read_string_attribute(root, "method");
+    info->scale = hdf5::read_double_attribute(root, "scale");
+    info->volume_source = hdf5::read_string_attribute(root, "volume_source");
+  }
+  hdf5::Handle position = hdf5::open_dataset(root, kPosition);
+  hdf5::Handle volume = hdf5::open_dataset(root, kVolume);
+  const auto position_shape = hdf5::dataset_shape(position.get());
+  const auto volume_shape = hdf5::dataset_shape(volume.get());
+  if (position_shape.size() != 2 || position_shape[1] != 3 || volume_shape.size() != 1 ||
+      volume_shape[0] != position_shape[0])
+    throw std::runtime_error(where + "'position' must be N x 3 and 'volume' N long");
+  const std::vector<double> positions = hdf5::read_doubles(position.get());
+  fill.volume = hdf5::read_doubles(volume.get());
+  fill.x.resize(fill.volume.size());
+  for (std::size_t i = 0; i < fill.x.size(); ++i)
+    fill.x[i] = Vec<3>(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
+  return fill;
+}
+
+}  // namespace shard

@@ -1,0 +1,85 @@
+#include "shard/preprocessor/shape_fill.hpp"
+
+#include <stdexcept>
+
+#include "shard/preprocessor/surface_inside_test.hpp"
+
+namespace shard {
+
+FillMethod fill_method_from_name(std::string_view name) {
+  if (name == "lattice") return FillMethod::lattice;
+  if (name == "hcp") return FillMethod::hcp;
+  if (name == "mesh") return FillMethod::mesh;
+  throw std::invalid_argument("unknown fill method '" + std::string(name) +
+                              "' (known: lattice, hcp, mesh)");
+}
+
+std::string to_string(FillMethod method) {
+  switch (method) {
+    case FillMethod::lattice:
+      return "lattice";
+    case FillMethod::hcp:
+      return "hcp";
+    case FillMethod::mesh:
+      return "mesh";
+  }
+  return "unknown";
+}
+
+ShapeFill fill_lattice(const Geometry& geometry, LatticeType type, double spacing) {
+  if (!(spacing > 0.0)) throw std::invalid_argument("fill_lattice: spacing must be > 0");
+  const auto [min, max] = bounding_box(geometry.surface);
+  const std::vector<Vec<3>> candidates = lattice_points(type, min, max, spacing);
+  const SurfaceInsideTest inside_test(geometry.surface);
+  const std::vector<std::uint8_t> inside = inside_test.classify(candidates);
+
+  ShapeFill fill;
+  fill.spacing = spacing;
+  fill.shape_volume = geometry.volume;
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (inside[i]) fill.x.push_back(candidates[i]);
+  if (fill.x.empty())
+    throw std::invalid_argument(geometry.file.string() + ": no lattice point at spacing " +
+                                std::to_string(spacing) +
+                                " m falls inside the shape: use a smaller spacing");
+  const double point_volume = lattice_point_volume(type, spacing);
+  fill.raw_volume = point_volume * static_cast<double>(fill.x.size());
+  fill.volume.assign(fill.x.size(), point_volume * (fill.shape_volume / fill.raw_volume));
+  return fill;
+}
+
+ShapeFill fill_mesh(const Geometry& geometry) {
+  if (!geometry.mesh)
+    throw std::invalid_argument(geometry.file.string() +
+                                ": a mesh fill needs a volume mesh, and this geometry has none "
+                                "(a triangle surface only): use the lattice or hcp fill");
+  ShapeFill fill;
+  const std::vector<CellMoments> cells = cell_moments(*geometry.mesh);
+  fill.x.reserve(cells.size());
+  fill.volume.reserve(cells.size());
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    if (!(cells[c].volume > 0.0))
+      throw std::invalid_argument(geometry.file.string() + ": volume-mesh cell " +
+                                  std::to_string(c) + " is inverted or flat (volume " +
+                                  std::to_string(cells[c].volume) + " m^3)");
+    fill.x.push_back(cells[c].centroid);
+    fill.volume.push_back(cells[c].volume);
+    fill.raw_volume += cells[c].volume;
+  }
+  fill.shape_volume = geometry.volume;
+  return fill;
+}
+
+ShapeFill fill_shape(const Geometry& geometry, FillMethod method, double spacing) {
+  switch (method) {
+    case FillMethod::lattice:
+      return fill_lattice(geometry, LatticeType::cubic, spacing);
+    case FillMethod::hcp:
+      return fill_lattice(geometry, LatticeType::hcp, spacing);
+    case FillMethod::mesh:
+      return fill_mesh(geometry);
+  }
+  throw std::invalid_argument("fill_shape: unknown method");
+}
+
+}  // namespace shard

@@ -1,0 +1,51 @@
+#pragma once
+// Particles that fill a shape from a geometry file (geometry.hpp): on a lattice inside its
+// surface, or one per cell of its volume mesh. Each particle carries its own volume; a body's
+// particle masses are its density times these volumes.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "shard/preprocessor/geometry.hpp"
+#include "shard/preprocessor/lattice_points.hpp"
+
+namespace shard {
+
+enum class FillMethod {
+  lattice,  ///< simple cubic lattice inside the surface
+  hcp,      ///< hexagonal close-packed lattice inside the surface
+  mesh,     ///< one particle per volume-mesh cell, at its centroid, with its volume
+};
+
+/// "lattice", "hcp", "mesh" (the names of the case file and of `shard fill --method`).
+FillMethod fill_method_from_name(std::string_view name);
+std::string to_string(FillMethod method);
+
+/// A filled shape.
+struct ShapeFill {
+  std::vector<Vec<3>> x;       ///< m, particle positions
+  std::vector<double> volume;  ///< m^3, per particle; they add up to shape_volume
+  double shape_volume = 0.0;   ///< m^3, Geometry::volume
+  /// m^3, what the particles represent before any correction: for a lattice the number of points
+  /// inside times the volume per lattice point, for a mesh fill the sum of the cell volumes. Its
+  /// error against shape_volume measures how well the particles resolve the shape.
+  double raw_volume = 0.0;
+  double spacing = 0.0;  ///< m, the lattice spacing (0 for a mesh fill)
+};
+
+/// Lattice points inside the shape's surface at nearest-neighbour distance spacing. The particle
+/// volumes, each the lattice point volume at first, are scaled by shape_volume / raw_volume so
+/// that their sum is the shape's volume (exact for CAD solids). Throws std::invalid_argument for
+/// spacing <= 0 or a shape too thin to hold a single lattice point.
+ShapeFill fill_lattice(const Geometry& geometry, LatticeType type, double spacing);
+
+/// One particle per cell of the volume mesh at the cell's centroid, with the cell's volume: the
+/// volumes add up to the mesh volume to round-off, and a graded mesh gives graded particles.
+/// Throws std::invalid_argument when the geometry has no volume mesh or a cell has no volume.
+ShapeFill fill_mesh(const Geometry& geometry);
+
+/// fill_lattice or fill_mesh by method; spacing is ignored by the mesh fill.
+ShapeFill fill_shape(const Geometry& geometry, FillMethod method, double spacing);
+
+}  // namespace shard
