@@ -1,10 +1,14 @@
 #include "shard/preprocessor/case_builder.hpp"
 
+#include <cmath>
 #include <map>
 #include <string>
 
 #include "shard/materials/ideal_gas.hpp"
+#include "shard/preprocessor/body_overlap.hpp"
+#include "shard/preprocessor/geometry.hpp"
 #include "shard/preprocessor/lattice_fill.hpp"
+#include "shard/preprocessor/shape_fill.hpp"
 
 namespace shard {
 
@@ -22,6 +26,48 @@ Vec<Dim> first_components(const std::array<double, 3>& a) {
   for (int d = 0; d < Dim; ++d)
     v[d] = a[d];
   return v;
+}
+
+/// Particle centres and volumes of a body's shape.
+template <int Dim>
+struct BodyFill {
+  std::vector<Vec<Dim>> x;
+  std::vector<double> volume;  ///< m^Dim
+};
+
+/// A box on the cubic lattice of lattice_fill.hpp.
+template <int Dim>
+BodyFill<Dim> fill_box_shape(const BodySpec& body) {
+  const auto fill = fill_box<Dim>(first_components<Dim>(body.shape.min),
+                                  first_components<Dim>(body.shape.max), body.spacing);
+  return {fill.x, std::vector<double>(fill.x.size(), fill.particle_volume)};
+}
+
+/// A geometry file, placed and filled as its shape says (shape_fill.hpp); 3D only.
+BodyFill<3> fill_file_shape(const BodySpec& body) {
+  const ShapeSpec& shape = body.shape;
+  GeometryOptions options;
+  options.placement = {shape.scale, shape.rotate_deg, shape.translate};
+  options.mesh_size = shape.mesh_size > 0.0 ? shape.mesh_size : body.spacing;
+  const FillMethod method = fill_method_from_name(shape.fill);
+  options.volume_mesh = method == FillMethod::mesh;
+  const Geometry geometry = load_geometry(shape.path, options);
+  ShapeFill fill = fill_shape(geometry, method, body.spacing);
+  return {std::move(fill.x), std::move(fill.volume)};
+}
+
+template <int Dim>
+BodyFill<Dim> fill_body(const BodySpec& body) {
+  if (body.shape.type == "box") return fill_box_shape<Dim>(body);
+  if (body.shape.type == "file") {
+    if constexpr (Dim == 3) {
+      return fill_file_shape(body);
+    } else {
+      throw std::invalid_argument("body '" + body.name + "': geometry files fill 3D bodies only");
+    }
+  }
+  throw std::invalid_argument("body '" + body.name + "': unknown shape type '" + body.shape.type +
+                              "'");
 }
 
 }  // namespace
@@ -68,8 +114,7 @@ Model<Dim> build_model(const CaseSpec& spec) {
     const int body_index = static_cast<int>(model.body_names.size());
     model.body_names.push_back(body.name);
 
-    const auto fill = fill_box<Dim>(first_components<Dim>(body.shape.min),
-                                    first_components<Dim>(body.shape.max), body.spacing);
+    const BodyFill<Dim> fill = fill_body<Dim>(body);
     const EquationOfState& eos = *model.materials[material].eos;
     const double e = body.pressure ? eos.specific_energy_for_pressure(body.density, *body.pressure)
                                    : body.specific_internal_energy.value_or(0.0);
@@ -79,7 +124,7 @@ Model<Dim> build_model(const CaseSpec& spec) {
     for (std::size_t i = 0; i < fill.x.size(); ++i) {
       added.x[i] = fill.x[i];
       added.v[i] = first_components<Dim>(body.velocity);
-      added.m[i] = body.density * fill.particle_volume;
+      added.m[i] = body.density * fill.volume[i];
       added.rho[i] = body.density;
       added.e[i] = e;
       added.body[i] = body_index;
@@ -89,6 +134,11 @@ Model<Dim> build_model(const CaseSpec& spec) {
     }
     model.particles.append(added);
   }
+
+  std::vector<double> size(model.particles.size());
+  for (std::size_t i = 0; i < size.size(); ++i)
+    size[i] = std::pow(model.particles.m[i] / model.particles.rho[i], 1.0 / Dim);
+  check_bodies_do_not_overlap<Dim>(model.particles.x, size, model.particles.body, model.body_names);
   return model;
 }
 

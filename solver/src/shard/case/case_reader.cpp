@@ -46,7 +46,11 @@ constexpr std::string_view material_keys[] = {"name", "eos", "gamma"};
 constexpr std::string_view body_keys[] = {"name",     "material", "continuum",
                                           "shape",    "spacing",  "density",
                                           "velocity", "pressure", "specific_internal_energy"};
-constexpr std::string_view shape_keys[] = {"type", "min", "max"};
+constexpr std::string_view shape_keys[] = {"type", "min",       "max",        "path",     "scale",
+                                           "fill", "translate", "rotate_deg", "mesh_size"};
+constexpr std::string_view box_shape_keys[] = {"min", "max"};
+constexpr std::string_view file_shape_keys[] = {"path",      "scale",      "fill",
+                                                "translate", "rotate_deg", "mesh_size"};
 constexpr std::string_view output_keys[] = {"interval", "name", "progress_interval"};
 
 // ... and the names each choice knows (the solver's factories accept exactly these).
@@ -55,7 +59,8 @@ constexpr std::string_view kernels[] = {"cubic-spline", "wendland-c2"};
 constexpr std::string_view density_methods[] = {"continuity", "summation"};
 constexpr std::string_view viscosity_types[] = {"monaghan", "von-neumann-richtmyer", "none"};
 constexpr std::string_view equations_of_state[] = {"ideal-gas"};
-constexpr std::string_view shape_types[] = {"box"};
+constexpr std::string_view shape_types[] = {"box", "file"};
+constexpr std::string_view fill_methods[] = {"lattice", "hcp", "mesh"};
 
 /// The shortest decimal text that reads back as x ("0.0025", "-1", "1e-20").
 std::string format_number(double x) {
@@ -421,9 +426,55 @@ std::vector<MaterialSpec> read_materials(const TableReader& document) {
   return materials;
 }
 
+/// Refuses the keys of a shape type other than the one given.
+void refuse_keys_of_other_type(const TableReader& reader, Names keys, std::string_view type,
+                               std::string_view other_type) {
+  for (const std::string_view key : keys) {
+    if (const toml::node* node = reader.find(key)) {
+      reader.fail_at(
+          *node, key,
+          "only for type = " + in_quotes(other_type) + ", not for type = " + in_quotes(type));
+    }
+  }
+}
+
+/// A geometry file shape (type = "file"); its path is resolved against the case file's
+/// directory and must name an existing file.
+void read_file_shape(const TableReader& reader, int dimension, ShapeSpec& shape) {
+  if (dimension != 3) {
+    const toml::node* type = reader.find("type");
+    reader.fail_at(
+        *type, "type",
+        "geometry files fill 3D bodies only (run.dimension = " + std::to_string(dimension) + ")");
+  }
+  std::string path;
+  reader.read_required("path", path);
+  std::filesystem::path resolved(path);
+  if (resolved.is_relative()) resolved = reader.file().parent_path() / resolved;
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(resolved, error)) {
+    reader.fail_at(*reader.find("path"), "path",
+                   "no such file " + in_quotes(path) +
+                       (resolved.string() == path ? std::string()
+                                                  : " (looked for " + resolved.string() + ")"));
+  }
+  shape.path = resolved;
+  reader.read("scale", shape.scale, positive);
+  reader.read("fill", shape.fill, fill_methods, "fill method");
+  reader.read("translate", shape.translate, dimension);
+  reader.read("rotate_deg", shape.rotate_deg, dimension);
+  reader.read("mesh_size", shape.mesh_size, non_negative);
+}
+
 ShapeSpec read_shape(const TableReader& reader, int dimension) {
   ShapeSpec shape;
   reader.read("type", shape.type, shape_types, "shape type");
+  if (shape.type == "file") {
+    refuse_keys_of_other_type(reader, box_shape_keys, "file", "box");
+    read_file_shape(reader, dimension, shape);
+    return shape;
+  }
+  refuse_keys_of_other_type(reader, file_shape_keys, "box", "file");
   reader.read_required("min", shape.min, dimension);
   reader.read_required("max", shape.max, dimension);
   for (int d = 0; d < dimension; ++d) {

@@ -51,11 +51,19 @@ struct MaterialSpec {
   SourcePosition where;
 };
 
-/// A primitive shape filled with particles on a lattice.
+/// The region a body fills with particles: a primitive, or a geometry file (3D only).
 struct ShapeSpec {
-  std::string type = "box";            ///< "box" (a segment in 1D, rectangle in 2D)
-  std::array<double, 3> min{0, 0, 0};  ///< m, lower corner (first dimension entries used)
-  std::array<double, 3> max{0, 0, 0};  ///< m, upper corner
+  std::string type = "box";            ///< "box" (a segment in 1D, rectangle in 2D) | "file"
+  std::array<double, 3> min{0, 0, 0};  ///< m, lower corner (first dimension entries used); box
+  std::array<double, 3> max{0, 0, 0};  ///< m, upper corner; box
+
+  // type = "file": a geometry file (docs/preprocessor.md) placed as x' = R (scale x) + translate.
+  std::filesystem::path path;                 ///< as resolved against the case file's directory
+  double scale = 1.0;                         ///< m per file unit (0.001 for millimetres)
+  std::string fill = "lattice";               ///< "lattice" | "hcp" | "mesh"
+  std::array<double, 3> translate{0, 0, 0};   ///< m
+  std::array<double, 3> rotate_deg{0, 0, 0};  ///< degrees about x, then y, then z (fixed axes)
+  double mesh_size = 0.0;  ///< m, largest Gmsh element for CAD and .geo; 0: the body's spacing
 };
 
 /// [[bodies]]: a region of one material with its initial state.
@@ -65,8 +73,8 @@ struct BodySpec {
   std::string continuum;  ///< bodies with the same continuum interact by SPH sums;
                           ///< defaults to the body's name
   ShapeSpec shape;
-  double spacing = 0.0;                            ///< m, lattice spacing, > 0
-  double density = 0.0;                            ///< kg/m^3, > 0
+  double spacing = 0.0;  ///< m, lattice spacing, > 0 (mesh fill: the default mesh_size)
+  double density = 0.0;  ///< kg/m^3, > 0
   std::array<double, 3> velocity{0, 0, 0};         ///< m/s
   std::optional<double> pressure;                  ///< Pa; sets e through the EOS
   std::optional<double> specific_internal_energy;  ///< J/kg; exclusive with pressure
