@@ -1,8 +1,10 @@
-// The `shard` command line: run a case, describe a result, export a step as CSV.
+// The `shard` command line: run a case, describe a result, export a step as CSV, fill a geometry
+// file with particles.
 
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "fill_command.hpp"
 #include "run_command.hpp"
 #include "shard/case/case_error.hpp"
 #include "shard/io/csv_export.hpp"
@@ -37,10 +39,14 @@ int main(int argc, char** argv) {
   export_cmd->add_option("--csv", csv_file, "CSV file to write")->required();
   export_cmd->add_flag("--overwrite", export_overwrite, "replace an existing CSV file");
 
+  shard::cli::FillOptions fill;
+  auto* fill_cmd = shard::cli::add_fill_command(app, fill);
+
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (*run_cmd) return shard::cli::run_case(run, std::cout, std::cerr);
+    if (*fill_cmd) return shard::cli::fill_geometry(fill, std::cout);
     if (*info_cmd) {
       shard::print_result_info(info_file, std::cout);
       return 0;

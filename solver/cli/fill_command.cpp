@@ -1,0 +1,84 @@
+#include "fill_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <iomanip>
+
+#include "shard/preprocessor/geometry.hpp"
+#include "shard/preprocessor/particle_set_file.hpp"
+#include "shard/preprocessor/shape_fill.hpp"
+
+namespace shard::cli {
+
+CLI::App* add_fill_command(CLI::App& app, FillOptions& options) {
+  auto* command = app.add_subcommand(
+      "fill",
+      "Fill a geometry file (STEP, IGES, BREP, .geo, .msh, STL, OBJ, OFF, PLY) with "
+      "particles and write them as a particle set (HDF5)");
+  command->add_option("geometry", options.geometry, "geometry file")->required();
+  command
+      ->add_option("-s,--spacing", options.spacing,
+                   "lattice spacing in m (mesh fill: the "
+                   "element size for CAD and .geo files)")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  command->add_option("-m,--method", options.method, "lattice (cubic), hcp or mesh")
+      ->check(CLI::IsMember({"lattice", "hcp", "mesh"}));
+  command->add_option("--scale", options.scale, "metres per file unit (0.001 for mm)")
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--mesh-size", options.mesh_size,
+                   "largest Gmsh element in m for CAD and .geo files (default: the spacing)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("-o,--output", options.output, "particle set file to write (.h5)")
+      ->required();
+  command->add_flag("--overwrite", options.overwrite, "replace an existing output file");
+  return command;
+}
+
+int fill_geometry(const FillOptions& options, std::ostream& out) {
+  using Clock = std::chrono::steady_clock;
+  const FillMethod method = fill_method_from_name(options.method);
+  GeometryOptions geometry_options;
+  geometry_options.placement.scale = options.scale;
+  geometry_options.mesh_size = options.mesh_size > 0.0 ? options.mesh_size : options.spacing;
+  geometry_options.volume_mesh = method == FillMethod::mesh;
+
+  const auto start = Clock::now();
+  const Geometry geometry = load_geometry(options.geometry, geometry_options);
+  const auto loaded = Clock::now();
+  const ShapeFill fill = fill_shape(geometry, method, options.spacing);
+  const auto filled = Clock::now();
+  write_particle_set(
+      options.output, fill,
+      {options.geometry.string(), options.method, options.scale, to_string(geometry.volume_source)},
+      options.overwrite);
+
+  double filled_volume = 0.0;
+  for (const double v : fill.volume)
+    filled_volume += v;
+  const auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
+  const auto relative = [&](double v) { return (v - fill.shape_volume) / fill.shape_volume; };
+  out << "Filled " << options.geometry.string() << " (" << to_string(method) << ")\n";
+  out << std::setprecision(6);
+  out << "  particles           " << fill.x.size() << "\n";
+  out << "  shape volume        " << fill.shape_volume << " m^3 ("
+      << to_string(geometry.volume_source) << ")\n";
+  out << "  filled volume       " << filled_volume << " m^3, error " << std::setprecision(3)
+      << relative(filled_volume) << " (relative)\n";
+  out << std::setprecision(6);
+  if (method == FillMethod::mesh) {
+    out << "  cells               " << geometry.mesh->cell_count() << "\n";
+  } else {
+    out << "  lattice volume      " << fill.raw_volume << " m^3 (particles x volume per lattice "
+        << "point), error " << std::setprecision(3) << relative(fill.raw_volume)
+        << " before the correction\n";
+  }
+  out << std::setprecision(3);
+  out << "  time                " << seconds(filled - start) << " s (geometry "
+      << seconds(loaded - start) << " s, fill " << seconds(filled - loaded) << " s)\n";
+  out << "  written             " << options.output.string() << "\n";
+  return 0;
+}
+
+}  // namespace shard::cli

@@ -1,0 +1,33 @@
+#pragma once
+// `shard fill GEOMETRY --spacing S [--method lattice|hcp|mesh] [--scale F] -o particles.h5`:
+// fills a geometry file with particles (docs/preprocessor.md), writes them as a particle set and
+// prints the particle count, the filled volume, its error against the shape's volume and the
+// time the fill took.
+
+#include <filesystem>
+#include <ostream>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace shard::cli {
+
+struct FillOptions {
+  std::filesystem::path geometry;
+  std::filesystem::path output;
+  double spacing = 0.0;            ///< m (lattice spacing; the default mesh size of a mesh fill)
+  std::string method = "lattice";  ///< "lattice" | "hcp" | "mesh"
+  double scale = 1.0;              ///< m per file unit
+  double mesh_size = 0.0;          ///< m; 0: the spacing
+  bool overwrite = false;
+};
+
+/// Adds the `fill` subcommand to app, reading its arguments into options.
+CLI::App* add_fill_command(CLI::App& app, FillOptions& options);
+
+/// Fills and writes; returns the process exit code. Throws GeometryError for an unusable file.
+int fill_geometry(const FillOptions& options, std::ostream& out);
+
+}  // namespace shard::cli
