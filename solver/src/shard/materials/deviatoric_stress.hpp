@@ -5,7 +5,7 @@
 // Sign and index conventions: L = grad v with L_ij = d v_i / d x_j, D = (L + L^T)/2 the rate of
 // deformation, W = (L - L^T)/2 the spin. The Jaumann rate of the deviatoric Cauchy stress S,
 // written as its material time derivative (Libersky et al. 1993; Gray, Monaghan & Swift 2001,
-// eq. 9, whose R^ab is our W),
+// whose rotation-rate tensor is our W),
 //
 //   dS/dt = 2 G (D - tr(D)/3 I) + W S - S W   (= 2 G D' + S W^T + W S^T for symmetric S),
 //

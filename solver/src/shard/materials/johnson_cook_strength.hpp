@@ -1,7 +1,7 @@
 #pragma once
 // Johnson-Cook strength (Johnson & Cook, "A constitutive model and data for metals subjected to
 // large strains, high strain rates and high temperatures", Proc. 7th Int. Symp. Ballistics, The
-// Hague, 1983, eq. 1):
+// Hague, 1983):
 //
 //   Y = (A + B eps_p^n) (1 + C ln eps_dot*) (1 - T*^m),
 //   eps_dot* = eps_dot_p / eps_dot_0,   T* = (T - T_r) / (T_m - T_r)

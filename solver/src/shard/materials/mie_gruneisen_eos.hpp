@@ -1,7 +1,7 @@
 #pragma once
 // Mie-Grueneisen equation of state with a linear shock-velocity / particle-velocity Hugoniot
 // Us = c0 + s up as its reference curve, and Gamma rho = Gamma0 rho0 (Steinberg, Equation of State
-// and Strength Properties of Selected Materials, UCRL-MA-106439, 1996, eq. 1 with S2 = S3 = 0 and
+// and Strength Properties of Selected Materials, UCRL-MA-106439, 1996, with S2 = S3 = 0 and
 // a = 0; the same form as LS-DYNA *EOS_GRUNEISEN; Meyers, Dynamic Behavior of Materials, 1994,
 // ch. 4 for the derivation). With mu = rho / rho0 - 1:
 //

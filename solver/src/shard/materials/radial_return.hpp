@@ -1,6 +1,6 @@
 #pragma once
 // Radial return to the von Mises yield surface (Wilkins 1964; Simo & Hughes, Computational
-// Inelasticity, 1998, box 3.2). Given the elastic trial deviator S_trial with equivalent stress
+// Inelasticity, 1998, ch. 3). Given the elastic trial deviator S_trial with equivalent stress
 // sigma_trial = sqrt(3/2 S_trial : S_trial), plastic flow along the normal reduces it by 3 G d
 // eps_p, so the consistent increment solves
 //
@@ -10,7 +10,7 @@
 // the solution is d eps_p = (sigma_trial - Y(eps_p)) / (3 G + H), found exactly by the first Newton
 // step. For a general Y(eps_p) the root is bracketed in [0, sigma_trial / (3 G)] and found by
 // Newton steps with bisection where a step would leave the bracket (Press et al., Numerical
-// Recipes, 3rd ed., sec. 9.4, rtsafe), so the returned stress never lies outside the yield surface
+// Recipes, 3rd ed., rtsafe), so the returned stress never lies outside the yield surface
 // nor passes through it to below it (beyond round-off). Rate and temperature are held at the
 // state's values during the return.
 

@@ -1,6 +1,6 @@
 #pragma once
 // Steinberg-Guinan strength (Steinberg, Cochran & Guinan, "A constitutive model for metals
-// applicable at high-strain rate", J. Appl. Phys. 51 (1980) 1498-1504, eqs. 1-2 and the melt law;
+// applicable at high-strain rate", J. Appl. Phys. 51 (1980) 1498-1504, with its melt law;
 // parameters in Steinberg, UCRL-MA-106439, 1996). Rate independent; with eta = rho / rho0:
 //
 //   G = G0 [1 + A p eta^(-1/3) - B (T - 300 K)]

@@ -4,7 +4,7 @@
 //   Y = Y0 + H eps_p
 //
 // with H the plastic modulus dY/d eps_p (Simo & Hughes, Computational Inelasticity, 1998,
-// sec. 3.3, box 3.2, with kinematic hardening zero). The radial return of radial_return.hpp gives
+// ch. 3, with kinematic hardening zero). The radial return of radial_return.hpp gives
 // the consistent increment d eps_p = (sigma_trial - Y) / (3 G + H) in one Newton step. A bilinear
 // uniaxial curve with Young's modulus E and tangent modulus E_t has
 // H = E E_t / (E - E_t) (plastic_modulus_from_tangent).
