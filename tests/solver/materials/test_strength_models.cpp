@@ -325,6 +325,33 @@ TEST(JaumannRate, PureSpinRotatesTheStressAndKeepsItsInvariants) {
   EXPECT_NEAR(S.determinant(), S0.determinant(), 1e-10);
 }
 
+TEST(JaumannRate, PlaneStrainSpinKeepsTheEquivalentStress) {
+  // 2D: spin in the plane, L = [[0, -w], [w, 0]]; the in-plane block turns, S_zz = -tr S stays.
+  const double omega = 3.0;
+  Mat<2> L;
+  L << 0.0, -omega, omega, 0.0;
+  Mat<2> S0;
+  S0 << 2.0, 0.7, 0.7, 0.5;  // S_zz = -2.5
+  const double t_end = 0.25;
+  const int n = 1000;
+  const double dt = t_end / n;
+  Mat<2> S = S0;
+  auto f = [&](const Mat<2>& s) { return jaumann_deviatoric_stress_rate<2>(s, L, 1e10); };
+  for (int k = 0; k < n; ++k) {
+    const Mat<2> k1 = f(S);
+    const Mat<2> k2 = f(S + 0.5 * dt * k1);
+    const Mat<2> k3 = f(S + 0.5 * dt * k2);
+    const Mat<2> k4 = f(S + dt * k3);
+    S += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+  const double angle = omega * t_end;
+  Mat<2> Q;
+  Q << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+  EXPECT_LT((S - Q * S0 * Q.transpose()).norm(), 1e-10);
+  EXPECT_NEAR(S.trace(), S0.trace(), 1e-12);
+  EXPECT_NEAR(von_mises_stress<2>(S), von_mises_stress<2>(S0), 1e-10);
+}
+
 TEST(JaumannRate, DeviatoricPartOfTheRateOfDeformation) {
   // L = diag(a, b, c) + symmetric shear: dS/dt = 2 G (D - tr(D)/3 I) with no rotation.
   Mat<3> L = Mat<3>::Zero();

@@ -71,7 +71,7 @@ MaterialPreset ofhc_copper() {
   m.johnson_cook.melt_temperature = 1356.0;    // K, CASES.md JC sources
   m.plastic_heating.specific_heat = 383.0;     // J/(kg K), CASES.md D2
   m.plastic_heating.taylor_quinney = 0.9;      // Taylor & Quinney 1934, the usual value for metals
-  m.sources = {kCasesD2, kCasesD2, kCasesJohnsonCook};
+  m.sources = {kCasesD2, kCasesD2, std::string(kCasesJohnsonCook) + "; G from CASES.md D2"};
   return m;
 }
 
