@@ -381,6 +381,17 @@ TEST(ElasticAndHydrodynamic, LimitsOfTheStressUpdate) {
   EXPECT_EQ(r.plastic_strain_increment, 0.0);
 }
 
+TEST(StrengthModels, LongitudinalSoundSpeed) {
+  // Rubber of CASES.md C3: K = rho0 c0^2, G = 0.22 rho0 c0^2, so
+  // c_L = sqrt((K + 4G/3) / rho0) = c0 sqrt(1 + 4 * 0.22 / 3) = 852 * 1.137248 = 968.93 m/s.
+  const double rho0 = 1010.0;
+  const double c0 = 852.0;
+  const double c_L = longitudinal_sound_speed(c0, 0.22 * rho0 * c0 * c0, rho0);
+  EXPECT_NEAR(c_L, c0 * std::sqrt(1.0 + 4.0 * 0.22 / 3.0), 1e-10);
+  EXPECT_NEAR(c_L, 968.93, 0.01);
+  EXPECT_EQ(longitudinal_sound_speed(c0, 0.0, rho0), c0);
+}
+
 TEST(StrengthModels, RejectInvalidParameters) {
   EXPECT_THROW(VonMisesStrength({0.0, 1e8, 0.0}), std::invalid_argument);
   EXPECT_THROW(ElasticStrength({-1.0}), std::invalid_argument);

@@ -4,6 +4,7 @@
 // (deviatoric_stress.hpp) integrates the elastic trial stress with G and returns it to the yield
 // surface Y with radial_return (radial_return.hpp).
 
+#include <cmath>
 #include <string_view>
 
 namespace shard {
@@ -33,5 +34,12 @@ class StrengthModel {
   /// power law eps_p^n with n < 1 at eps_p = 0). The radial return uses it for its Newton steps.
   virtual double hardening_modulus(const StrengthState& state) const = 0;
 };
+
+/// Speed of longitudinal (P) waves in a solid with bulk sound speed c (from the EOS) and shear
+/// modulus G: c_L = sqrt(c^2 + 4 G / (3 rho)), i.e. sqrt((K + 4G/3) / rho) with K = rho c^2
+/// (CASES.md C1). The CFL time step of a solid uses it in place of c.
+inline double longitudinal_sound_speed(double c, double G, double rho) {
+  return std::sqrt(c * c + 4.0 * G / (3.0 * rho));
+}
 
 }  // namespace shard
