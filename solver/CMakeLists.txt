@@ -15,6 +15,8 @@ add_library(shard_solver
   src/shard/materials/material_library.cpp
   src/shard/physics/artificial_viscosity.cpp
   src/shard/formulations/standard_sph.cpp
+  src/shard/formulations/cnsph.cpp
+  src/shard/physics/kernel_correction.cpp
   src/shard/formulations/make_formulation.cpp
   src/shard/integration/leapfrog.cpp
   src/shard/simulation/time_step.cpp

@@ -1,6 +1,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "shard/formulations/cnsph.hpp"
 #include "shard/formulations/formulation.hpp"
 #include "shard/formulations/standard_sph.hpp"
 
@@ -17,7 +18,9 @@ template <int Dim>
 std::unique_ptr<Formulation<Dim>> make_formulation(std::string_view name,
                                                    const FormulationSettings& settings) {
   if (name == "standard") return std::make_unique<StandardSph<Dim>>(settings);
-  throw std::invalid_argument("unknown formulation '" + std::string(name) + "' (known: standard)");
+  if (name == "cnsph") return std::make_unique<Cnsph<Dim>>(settings);
+  throw std::invalid_argument("unknown formulation '" + std::string(name) +
+                              "' (known: standard, cnsph)");
 }
 
 template std::unique_ptr<Formulation<1>> make_formulation(std::string_view,
