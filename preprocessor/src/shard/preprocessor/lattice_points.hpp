@@ -18,10 +18,11 @@ enum class LatticeType {
 /// The volume one lattice point represents at nearest-neighbour spacing s.
 double lattice_point_volume(LatticeType type, double spacing);
 
-/// Lattice points in [min, max]. The cubic lattice starts at min + spacing / 2 in x, y and z, so a
-/// box filled this way has its particles half a spacing in from its faces; the hcp lattice starts
-/// its first layer there too, with rows and layers shifted as the packing needs. Throws
-/// std::invalid_argument unless spacing > 0 and max >= min.
+/// Lattice points in [min, max]: round(L / pitch) of them along each direction, centred, so that
+/// a box filled on the cubic lattice has its particles half a spacing in from its faces when the
+/// spacing divides its sides, and any shape gets equal margins at both ends of its bounding box
+/// (the hcp rows and layers are shifted as the packing needs). Throws std::invalid_argument
+/// unless spacing > 0 and max >= min.
 std::vector<Vec<3>> lattice_points(LatticeType type, const Vec<3>& min, const Vec<3>& max,
                                    double spacing);
 

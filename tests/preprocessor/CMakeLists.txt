@@ -1,0 +1,8 @@
+# Preprocessor tests: geometry import and its errors, lattice and mesh fills, the case file's
+# geometry-file shapes. They write their geometry themselves (STL text, Gmsh's OCC API).
+shard_add_test(test_volume_mesh SOURCES test_volume_mesh.cpp LABELS unit)
+shard_add_test(test_geometry_import SOURCES test_geometry_import.cpp LABELS unit
+  LIBRARIES Gmsh::Gmsh)
+shard_add_test(test_shape_fill SOURCES test_shape_fill.cpp LABELS unit LIBRARIES Gmsh::Gmsh)
+shard_add_test(test_file_shape_case SOURCES test_file_shape_case.cpp LABELS unit
+  LIBRARIES Gmsh::Gmsh)

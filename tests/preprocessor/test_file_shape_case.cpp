@@ -1,0 +1,184 @@
+// Case files with geometry-file shapes: read with located errors, resolved against the case
+// file's directory, and built into a model whose masses add up to density times the exact volume;
+// overlapping bodies and unusable files are refused.
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <numeric>
+
+#include "geometry_test_support.hpp"
+#include "shard/case/case_reader.hpp"
+#include "shard/preprocessor/case_builder.hpp"
+#include "shard/preprocessor/geometry_error.hpp"
+
+namespace shard {
+namespace {
+
+using test::ScratchDirectory;
+
+std::string case_text(const std::string& dimension, const std::string& bodies) {
+  return "[run]\ndimension = " + dimension +
+         "\nend_time = 1e-6\n\n[[materials]]\nname = \"gas\"\n\n" + bodies;
+}
+
+std::string body(const std::string& name, const std::string& shape, double spacing = 0.1) {
+  return "[[bodies]]\nname = \"" + name +
+         "\"\nmaterial = \"gas\"\nspacing = " + std::to_string(spacing) +
+         "\ndensity = 2.0\npressure = 1e5\nshape = " + shape + "\n\n";
+}
+
+/// The message read_case_file refuses the case with ("" if it accepts it).
+std::string case_error(const std::filesystem::path& file) {
+  try {
+    read_case_file(file);
+  } catch (const CaseError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+double total_mass(const Model<3>& model) {
+  return std::accumulate(model.particles.m.begin(), model.particles.m.end(), 0.0);
+}
+
+TEST(FileShapeCase, ReadsAndResolvesAgainstTheCaseDirectory) {
+  ScratchDirectory dir;
+  std::filesystem::create_directories(dir / "geometry");
+  test::write_text(dir / "geometry/box.stl",
+                   test::stl_text(test::box_surface({0, 0, 0}, {10, 10, 20})));
+  test::write_text(dir / "case.toml",
+                   case_text("3", body("block",
+                                       "{ type = \"file\", path = \"geometry/box.stl\", scale = "
+                                       "0.01, fill = \"hcp\", translate = [1, 2, 3], rotate_deg = "
+                                       "[0, 0, 90], mesh_size = 0.05 }",
+                                       0.02)));
+  const CaseSpec spec = read_case_file(dir / "case.toml");
+  const ShapeSpec& shape = spec.bodies.at(0).shape;
+  EXPECT_EQ(shape.type, "file");
+  EXPECT_EQ(shape.path, dir / "geometry/box.stl");
+  EXPECT_EQ(shape.scale, 0.01);
+  EXPECT_EQ(shape.fill, "hcp");
+  EXPECT_EQ(shape.translate, (std::array<double, 3>{1, 2, 3}));
+  EXPECT_EQ(shape.rotate_deg, (std::array<double, 3>{0, 0, 90}));
+  EXPECT_EQ(shape.mesh_size, 0.05);
+
+  const Model<3> model = build_model<3>(spec);
+  EXPECT_NEAR(total_mass(model), 2.0 * 0.1 * 0.1 * 0.2, 1e-12) << "density x exact volume";
+  for (const Vec<3>& x : model.particles.x) {
+    // Turned by 90 degrees about z: the box spans x in [1 - 0.1, 1], y in [2, 2.1].
+    ASSERT_GE(x[0], 0.9);
+    ASSERT_LE(x[0], 1.0);
+    ASSERT_GE(x[1], 2.0);
+    ASSERT_LE(x[1], 2.1);
+    ASSERT_GE(x[2], 3.0);
+    ASSERT_LE(x[2], 3.2);
+  }
+}
+
+TEST(FileShapeCase, CadBodyAndBoxBodyTogether) {
+  ScratchDirectory dir;
+  test::write_with_gmsh(dir / "ball.step", [] { gmsh::model::occ::addSphere(0, 0, 0, 10.0); });
+  test::write_text(
+      dir / "case.toml",
+      case_text("3",
+                body("ball", "{ type = \"file\", path = \"ball.step\", scale = 0.001 }", 0.001) +
+                    body("floor", "{ min = [-0.02, -0.02, -0.015], max = [0.02, 0.02, -0.011] }",
+                         0.002)));
+  const Model<3> model = build_model<3>(read_case_file(dir / "case.toml"));
+  ASSERT_EQ(model.body_names.size(), 2u);
+  double ball = 0.0;
+  for (std::size_t i = 0; i < model.particles.size(); ++i)
+    if (model.particles.body[i] == 0) ball += model.particles.m[i];
+  EXPECT_NEAR(ball, 2.0 * 4.0 / 3.0 * std::numbers::pi * 1e-6, 1e-6 * ball);
+}
+
+TEST(FileShapeCase, MeshFillGivesCellMasses) {
+  ScratchDirectory dir;
+  test::write_with_gmsh(dir / "bar.step", [] { gmsh::model::occ::addBox(0, 0, 0, 1, 0.2, 0.2); });
+  test::write_text(dir / "case.toml",
+                   case_text("3", body("bar",
+                                       "{ type = \"file\", path = \"bar.step\", fill = "
+                                       "\"mesh\" }",
+                                       0.05)));
+  const Model<3> model = build_model<3>(read_case_file(dir / "case.toml"));
+  EXPECT_GT(model.particles.size(), 100u);
+  EXPECT_NEAR(total_mass(model), 2.0 * 0.04, 1e-12);
+}
+
+TEST(FileShapeCase, RefusesOverlappingBodies) {
+  ScratchDirectory dir;
+  test::write_text(dir / "box.stl", test::stl_text(test::box_surface({0, 0, 0}, {1, 1, 1})));
+  test::write_text(
+      dir / "case.toml",
+      case_text("3", body("a", "{ type = \"file\", path = \"box.stl\" }") +
+                         body("b", "{ min = [0.5, 0.5, 0.5], max = [1.5, 1.5, 1.5] }")));
+  try {
+    build_model<3>(read_case_file(dir / "case.toml"));
+    FAIL() << "overlapping bodies were accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("bodies 'a' and 'b' overlap"), std::string::npos)
+        << error.what();
+  }
+}
+
+TEST(FileShapeCase, TouchingBodiesAreNotAnOverlap) {
+  ScratchDirectory dir;
+  test::write_text(dir / "box.stl", test::stl_text(test::box_surface({0, 0, 0}, {1, 1, 1})));
+  test::write_text(dir / "case.toml",
+                   case_text("3", body("a", "{ type = \"file\", path = \"box.stl\" }") +
+                                      body("b", "{ min = [1, 0, 0], max = [2, 1, 1] }", 0.05)));
+  EXPECT_NO_THROW(build_model<3>(read_case_file(dir / "case.toml")));
+}
+
+TEST(FileShapeCase, A2DMeshForA3DBodyIsRefusedWhenBuilding) {
+  ScratchDirectory dir;
+  test::write_with_gmsh(
+      dir / "sheet.msh", [] { gmsh::model::occ::addRectangle(0, 0, 0, 1, 1); }, 2);
+  test::write_text(dir / "case.toml",
+                   case_text("3", body("a", "{ type = \"file\", path = \"sheet.msh\" }")));
+  const CaseSpec spec = read_case_file(dir / "case.toml");
+  try {
+    build_model<3>(spec);
+    FAIL() << "a 2D mesh was accepted for a 3D body";
+  } catch (const GeometryError& error) {
+    EXPECT_EQ(error.file(), dir / "sheet.msh");
+    EXPECT_NE(error.problem().find("holds a 2D mesh"), std::string::npos) << error.what();
+  }
+}
+
+TEST(FileShapeCase, LocatedErrors) {
+  ScratchDirectory dir;
+  test::write_text(dir / "box.stl", test::stl_text(test::box_surface({0, 0, 0}, {1, 1, 1})));
+  const auto refused = [&](const std::string& dimension, const std::string& shape) {
+    test::write_text(dir / "case.toml", case_text(dimension, body("a", shape)));
+    return case_error(dir / "case.toml");
+  };
+  const std::string file = (dir / "case.toml").string();
+  EXPECT_EQ(refused("3", "{ type = \"file\", path = \"nothere.stl\" }"),
+            file + ":14:33: bodies[0].shape.path: no such file 'nothere.stl' (looked for " +
+                (dir / "nothere.stl").string() + ")");
+  EXPECT_EQ(refused("3", "{ type = \"file\", path = \"box.stl\", sacle = 0.001 }"),
+            file + ":14:44: bodies[0].shape.sacle: unknown key; did you mean 'scale'?");
+  EXPECT_EQ(refused("3", "{ type = \"file\", path = \"box.stl\", fill = \"hpc\" }"),
+            file + ":14:51: bodies[0].shape.fill: unknown fill method 'hpc'; did you mean 'hcp'?");
+  EXPECT_EQ(refused("3", "{ type = \"file\", path = \"box.stl\", min = [0, 0, 0] }"),
+            file + ":14:50: bodies[0].shape.min: only for type = 'box', not for type = 'file'");
+  EXPECT_EQ(refused("3", "{ min = [0, 0, 0], max = [1, 1, 1], path = \"box.stl\" }"),
+            file + ":14:52: bodies[0].shape.path: only for type = 'file', not for type = 'box'");
+  EXPECT_EQ(refused("3", "{ type = \"file\", path = \"box.stl\", scale = 0 }"),
+            file + ":14:52: bodies[0].shape.scale: must be > 0 (got 0)");
+  EXPECT_EQ(refused("3", "{ type = \"file\" }"),
+            file + ":14:9: bodies[0].shape.path: missing required value");
+  EXPECT_EQ(refused("2", "{ type = \"file\", path = \"box.stl\" }"),
+            file +
+                ":14:18: bodies[0].shape.type: geometry files fill 3D bodies only "
+                "(run.dimension = 2)");
+  EXPECT_EQ(refused("3", "{ type = \"file\", path = \"box.stl\", translate = [1, 2] }"),
+            file +
+                ":14:56: bodies[0].shape.translate: expected 3 numbers, one per dimension "
+                "(run.dimension = 3), got 2");
+}
+
+}  // namespace
+}  // namespace shard

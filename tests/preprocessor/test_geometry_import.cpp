@@ -1,0 +1,173 @@
+// Geometry import: each file kind read through its library, and every kind of bad file refused
+// with a GeometryError that names the file and the problem, without a crash.
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <random>
+
+#include "geometry_test_support.hpp"
+#include "shard/preprocessor/geometry.hpp"
+#include "shard/preprocessor/geometry_error.hpp"
+
+namespace shard {
+namespace {
+
+using test::ScratchDirectory;
+
+/// The problem load_geometry reports for file ("" when it accepts the file).
+std::string refusal(const std::filesystem::path& file, GeometryOptions options = {}) {
+  try {
+    load_geometry(file, options);
+  } catch (const GeometryError& error) {
+    EXPECT_EQ(error.file(), file);
+    EXPECT_EQ(std::string(error.what()), file.string() + ": " + error.problem());
+    return error.problem();
+  }
+  return "";
+}
+
+TEST(GeometryImport, ReadsAClosedStlBox) {
+  ScratchDirectory dir;
+  test::write_text(dir / "box.stl", test::stl_text(test::box_surface({0, 0, 0}, {1, 2, 3})));
+  const Geometry g = load_geometry(dir / "box.stl", {});
+  EXPECT_EQ(g.volume_source, VolumeSource::surface);
+  EXPECT_NEAR(g.volume, 6.0, 1e-12);
+  EXPECT_EQ(g.surface.vertices.size(), 8u) << "duplicate STL corners merged";
+  EXPECT_FALSE(g.mesh.has_value());
+}
+
+TEST(GeometryImport, OrientsAnInwardStlOutwards) {
+  ScratchDirectory dir;
+  TriangleSurface box = test::box_surface({0, 0, 0}, {1, 1, 1});
+  reverse_orientation(box);
+  test::write_text(dir / "inward.stl", test::stl_text(box));
+  EXPECT_NEAR(load_geometry(dir / "inward.stl", {}).volume, 1.0, 1e-12);
+}
+
+TEST(GeometryImport, ScaleAppliesToTheVolume) {
+  ScratchDirectory dir;
+  test::write_text(dir / "mm.stl", test::stl_text(test::box_surface({0, 0, 0}, {10, 20, 30})));
+  GeometryOptions options;
+  options.placement.scale = 0.001;  // millimetres
+  const Geometry g = load_geometry(dir / "mm.stl", options);
+  EXPECT_NEAR(g.volume, 6e-6, 1e-18);
+  EXPECT_NEAR(bounding_box(g.surface)[1][2], 0.03, 1e-15);
+}
+
+TEST(GeometryImport, ReadsOffAndObj) {
+  ScratchDirectory dir;
+  const TriangleSurface box = test::box_surface({0, 0, 0}, {2, 1, 1});
+  std::string off = "OFF\n8 12 0\n", obj;
+  for (const Vec<3>& x : box.vertices) {
+    const std::string xyz =
+        std::to_string(x[0]) + " " + std::to_string(x[1]) + " " + std::to_string(x[2]) + "\n";
+    off += xyz;
+    obj += "v " + xyz;
+  }
+  for (const auto& t : box.triangles) {
+    off += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) +
+           "\n";
+    obj += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " +
+           std::to_string(t[2] + 1) + "\n";
+  }
+  test::write_text(dir / "box.off", off);
+  test::write_text(dir / "box.obj", obj);
+  EXPECT_NEAR(load_geometry(dir / "box.off", {}).volume, 2.0, 1e-12);
+  EXPECT_NEAR(load_geometry(dir / "box.obj", {}).volume, 2.0, 1e-12);
+}
+
+TEST(GeometryImport, StepSolidGivesItsExactVolume) {
+  ScratchDirectory dir;
+  test::write_with_gmsh(dir / "sphere.step", [] { gmsh::model::occ::addSphere(0, 0, 0, 2.0); });
+  GeometryOptions options;
+  options.mesh_size = 0.5;
+  const Geometry g = load_geometry(dir / "sphere.step", options);
+  EXPECT_EQ(g.volume_source, VolumeSource::cad);
+  EXPECT_NEAR(g.volume, 4.0 / 3.0 * std::numbers::pi * 8.0, 1e-6 * g.volume);
+  EXPECT_FALSE(g.surface.triangles.empty());
+  // The tessellated surface is inscribed: it encloses a little less than the exact solid.
+  const double tessellated = enclosed_volume(g.surface);
+  EXPECT_LT(std::abs(tessellated), g.volume);
+  EXPECT_GT(std::abs(tessellated), 0.95 * g.volume);
+}
+
+TEST(GeometryImport, BrepWithVolumeMesh) {
+  ScratchDirectory dir;
+  test::write_with_gmsh(dir / "box.brep", [] { gmsh::model::occ::addBox(0, 0, 0, 1, 2, 3); });
+  GeometryOptions options;
+  options.mesh_size = 0.5;
+  options.volume_mesh = true;
+  const Geometry g = load_geometry(dir / "box.brep", options);
+  ASSERT_TRUE(g.mesh.has_value());
+  EXPECT_GT(g.mesh->tetrahedra.size(), 50u);
+  EXPECT_NEAR(mesh_volume(*g.mesh), 6.0, 1e-9) << "flat faces: the tets fill the box exactly";
+  EXPECT_NEAR(enclosed_volume(g.surface), 6.0, 1e-9);
+}
+
+TEST(GeometryImport, RefusesAMissingFile) {
+  ScratchDirectory dir;
+  EXPECT_EQ(refusal(dir / "nothere.stl"), "no such file");
+  EXPECT_EQ(refusal(dir / "nothere.step"), "no such file");
+}
+
+TEST(GeometryImport, RefusesAnUnknownExtension) {
+  ScratchDirectory dir;
+  test::write_text(dir / "part.xyz", "1 2 3\n");
+  EXPECT_NE(refusal(dir / "part.xyz").find("unknown geometry file type '.xyz'"), std::string::npos);
+}
+
+TEST(GeometryImport, RefusesAnOpenStlNamingItsBoundaryEdges) {
+  ScratchDirectory dir;
+  TriangleSurface box = test::box_surface({0, 0, 0}, {1, 1, 1});
+  box.triangles.resize(10);  // one face (two triangles) missing: a hole with 4 boundary edges
+  test::write_text(dir / "open.stl", test::stl_text(box));
+  EXPECT_EQ(refusal(dir / "open.stl"), "STL has 4 boundary edges: not a closed surface");
+}
+
+TEST(GeometryImport, RefusesATruncatedStl) {
+  ScratchDirectory dir;
+  const std::string text = test::stl_text(test::box_surface({0, 0, 0}, {1, 1, 1}));
+  test::write_text(dir / "truncated.stl", text.substr(0, text.size() / 2));
+  const std::string problem = refusal(dir / "truncated.stl");
+  EXPECT_FALSE(problem.empty());
+  EXPECT_NE(problem.find("STL"), std::string::npos) << problem;
+}
+
+TEST(GeometryImport, RefusesBinaryGarbage) {
+  ScratchDirectory dir;
+  std::mt19937 random(12345);
+  for (const char* name : {"garbage.stl", "garbage.ply", "garbage.off", "garbage.obj",
+                           "garbage.step", "garbage.msh"}) {
+    std::string bytes(3000, '\0');
+    for (char& c : bytes)
+      c = static_cast<char>(random() & 0xff);
+    test::write_text(dir / name, bytes);
+    EXPECT_FALSE(refusal(dir / name).empty()) << name;
+  }
+}
+
+TEST(GeometryImport, RefusesAnEmptyFile) {
+  ScratchDirectory dir;
+  test::write_text(dir / "empty.stl", "");
+  EXPECT_EQ(refusal(dir / "empty.stl"), "the file is empty");
+}
+
+TEST(GeometryImport, RefusesA2DMeshForA3DBody) {
+  ScratchDirectory dir;
+  test::write_with_gmsh(
+      dir / "plate2d.msh", [] { gmsh::model::occ::addRectangle(0, 0, 0, 1, 1); }, 2);
+  const std::string problem = refusal(dir / "plate2d.msh");
+  EXPECT_NE(problem.find("holds a 2D mesh"), std::string::npos) << problem;
+  EXPECT_NE(problem.find("a 3D body needs a volume mesh"), std::string::npos) << problem;
+}
+
+TEST(GeometryImport, RefusesCadWithSurfacesOnly) {
+  ScratchDirectory dir;
+  test::write_with_gmsh(dir / "sheet.step", [] { gmsh::model::occ::addRectangle(0, 0, 0, 1, 1); });
+  const std::string problem = refusal(dir / "sheet.step");
+  EXPECT_NE(problem.find("no solid volume"), std::string::npos) << problem;
+}
+
+}  // namespace
+}  // namespace shard
