@@ -11,3 +11,28 @@ endfunction()
 shard_add_sample_test(shock_tube_sod shock-tube/sod.toml)
 shard_add_sample_test(shock_tube_mild shock-tube/mild.toml)
 shard_add_sample_test(shock_tube_monaghan_gingold shock-tube/monaghan-gingold.toml)
+
+# cad-impact (issue 6): the gmsh binary writes the geometry (STEP and STL) into the build tree, the
+# CI case is copied beside it, `shard fill` fills both files, and the CI case runs.
+find_program(SHARD_GMSH_EXECUTABLE gmsh)
+add_feature_info(CadImpactSample SHARD_GMSH_EXECUTABLE "cad-impact sample test (needs the gmsh binary)")
+if(SHARD_GMSH_EXECUTABLE)
+  set(cad_impact_dir ${CMAKE_CURRENT_BINARY_DIR}/cad-impact)
+  configure_file(cad-impact/cad-impact-ci.toml ${cad_impact_dir}/cad-impact-ci.toml COPYONLY)
+  add_test(NAME sample_cad_impact_geometry
+    COMMAND ${CMAKE_COMMAND} -E env GMSH=${SHARD_GMSH_EXECUTABLE}
+      sh ${CMAKE_CURRENT_SOURCE_DIR}/cad-impact/generate-geometry.sh ${cad_impact_dir})
+  set_tests_properties(sample_cad_impact_geometry PROPERTIES
+    FIXTURES_SETUP cad_impact_geometry LABELS "sample" TIMEOUT 120)
+  add_test(NAME sample_cad_impact_fill_step
+    COMMAND shard fill ${cad_impact_dir}/projectile.step --scale 0.001 --spacing 0.001
+      --method hcp -o ${cad_impact_dir}/projectile.h5 --overwrite)
+  add_test(NAME sample_cad_impact_fill_stl
+    COMMAND shard fill ${cad_impact_dir}/plate.stl --scale 0.001 --spacing 0.001
+      -o ${cad_impact_dir}/plate.h5 --overwrite)
+  add_test(NAME sample_cad_impact
+    COMMAND shard run ${cad_impact_dir}/cad-impact-ci.toml -o ${cad_impact_dir}/run
+      --overwrite --quiet)
+  set_tests_properties(sample_cad_impact_fill_step sample_cad_impact_fill_stl sample_cad_impact
+    PROPERTIES FIXTURES_REQUIRED cad_impact_geometry LABELS "sample" TIMEOUT 300)
+endif()
