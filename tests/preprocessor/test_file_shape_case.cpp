@@ -11,6 +11,7 @@
 #include "shard/case/case_reader.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/preprocessor/geometry_error.hpp"
+#include "shard/preprocessor/particle_set_file.hpp"
 
 namespace shard {
 namespace {
@@ -106,6 +107,23 @@ TEST(FileShapeCase, MeshFillGivesCellMasses) {
   EXPECT_NEAR(total_mass(model), 2.0 * 0.04, 1e-12);
 }
 
+TEST(FileShapeCase, ParticleSetFromShardFill) {
+  ScratchDirectory dir;
+  test::write_text(dir / "box.stl", test::stl_text(test::box_surface({0, 0, 0}, {1, 1, 1})));
+  const ShapeFill fill = fill_lattice(load_geometry(dir / "box.stl", {}), LatticeType::cubic, 0.25);
+  write_particle_set(dir / "box.h5", fill, {"box.stl", "lattice", 1.0, "closed surface"}, false);
+  test::write_text(dir / "case.toml",
+                   case_text("3", body("set",
+                                       "{ type = \"particles\", path = \"box.h5\", translate = "
+                                       "[10, 0, 0], rotate_deg = [0, 0, 90] }")));
+  const Model<3> model = build_model<3>(read_case_file(dir / "case.toml"));
+  ASSERT_EQ(model.particles.size(), 64u);
+  EXPECT_NEAR(total_mass(model), 2.0, 1e-12);
+  // (0.125, 0.125, 0.125) turned by 90 degrees about z, then moved by 10 in x.
+  EXPECT_TRUE(model.particles.x[0].isApprox(Vec<3>(9.875, 0.125, 0.125), 1e-12))
+      << model.particles.x[0].transpose();
+}
+
 TEST(FileShapeCase, RefusesOverlappingBodies) {
   ScratchDirectory dir;
   test::write_text(dir / "box.stl", test::stl_text(test::box_surface({0, 0, 0}, {1, 1, 1})));
@@ -163,16 +181,25 @@ TEST(FileShapeCase, LocatedErrors) {
   EXPECT_EQ(refused("3", "{ type = \"file\", path = \"box.stl\", fill = \"hpc\" }"),
             file + ":14:51: bodies[0].shape.fill: unknown fill method 'hpc'; did you mean 'hcp'?");
   EXPECT_EQ(refused("3", "{ type = \"file\", path = \"box.stl\", min = [0, 0, 0] }"),
-            file + ":14:50: bodies[0].shape.min: only for type = 'box', not for type = 'file'");
-  EXPECT_EQ(refused("3", "{ min = [0, 0, 0], max = [1, 1, 1], path = \"box.stl\" }"),
-            file + ":14:52: bodies[0].shape.path: only for type = 'file', not for type = 'box'");
+            file +
+                ":14:50: bodies[0].shape.min: not a key of type = 'file' shapes (they take 'path', "
+                "'scale', 'fill', 'translate', 'rotate_deg' or 'mesh_size')");
+  EXPECT_EQ(
+      refused("3", "{ min = [0, 0, 0], max = [1, 1, 1], path = \"box.stl\" }"),
+      file +
+          ":14:52: bodies[0].shape.path: not a key of type = 'box' shapes (they take 'min' or "
+          "'max')");
+  EXPECT_EQ(refused("3", "{ type = \"particles\", path = \"box.stl\", scale = 2 }"),
+            file +
+                ":14:57: bodies[0].shape.scale: not a key of type = 'particles' shapes (they take "
+                "'path', 'translate' or 'rotate_deg')");
   EXPECT_EQ(refused("3", "{ type = \"file\", path = \"box.stl\", scale = 0 }"),
             file + ":14:52: bodies[0].shape.scale: must be > 0 (got 0)");
   EXPECT_EQ(refused("3", "{ type = \"file\" }"),
             file + ":14:9: bodies[0].shape.path: missing required value");
   EXPECT_EQ(refused("2", "{ type = \"file\", path = \"box.stl\" }"),
             file +
-                ":14:18: bodies[0].shape.type: geometry files fill 3D bodies only "
+                ":14:18: bodies[0].shape.type: type = 'file' fills 3D bodies only "
                 "(run.dimension = 2)");
   EXPECT_EQ(refused("3", "{ type = \"file\", path = \"box.stl\", translate = [1, 2] }"),
             file +

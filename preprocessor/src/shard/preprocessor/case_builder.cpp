@@ -8,6 +8,7 @@
 #include "shard/preprocessor/body_overlap.hpp"
 #include "shard/preprocessor/geometry.hpp"
 #include "shard/preprocessor/lattice_fill.hpp"
+#include "shard/preprocessor/particle_set_file.hpp"
 #include "shard/preprocessor/shape_fill.hpp"
 
 namespace shard {
@@ -56,14 +57,24 @@ BodyFill<3> fill_file_shape(const BodySpec& body) {
   return {std::move(fill.x), std::move(fill.volume)};
 }
 
+/// A particle set written by `shard fill` (particle_set_file.hpp), turned and moved; 3D only.
+BodyFill<3> fill_particles_shape(const BodySpec& body) {
+  ShapeFill set = read_particle_set(body.shape.path);
+  const Placement placement{1.0, body.shape.rotate_deg, body.shape.translate};
+  for (Vec<3>& x : set.x)
+    x = placement.apply(x);
+  return {std::move(set.x), std::move(set.volume)};
+}
+
 template <int Dim>
 BodyFill<Dim> fill_body(const BodySpec& body) {
   if (body.shape.type == "box") return fill_box_shape<Dim>(body);
-  if (body.shape.type == "file") {
+  if (body.shape.type == "file" || body.shape.type == "particles") {
     if constexpr (Dim == 3) {
-      return fill_file_shape(body);
+      return body.shape.type == "file" ? fill_file_shape(body) : fill_particles_shape(body);
     } else {
-      throw std::invalid_argument("body '" + body.name + "': geometry files fill 3D bodies only");
+      throw std::invalid_argument("body '" + body.name + "': shape type '" + body.shape.type +
+                                  "' fills 3D bodies only");
     }
   }
   throw std::invalid_argument("body '" + body.name + "': unknown shape type '" + body.shape.type +

@@ -48,9 +48,11 @@ constexpr std::string_view body_keys[] = {"name",     "material", "continuum",
                                           "velocity", "pressure", "specific_internal_energy"};
 constexpr std::string_view shape_keys[] = {"type", "min",       "max",        "path",     "scale",
                                            "fill", "translate", "rotate_deg", "mesh_size"};
+// The keys each shape type takes besides "type".
 constexpr std::string_view box_shape_keys[] = {"min", "max"};
 constexpr std::string_view file_shape_keys[] = {"path",      "scale",      "fill",
                                                 "translate", "rotate_deg", "mesh_size"};
+constexpr std::string_view particles_shape_keys[] = {"path", "translate", "rotate_deg"};
 constexpr std::string_view output_keys[] = {"interval", "name", "progress_interval"};
 
 // ... and the names each choice knows (the solver's factories accept exactly these).
@@ -59,7 +61,7 @@ constexpr std::string_view kernels[] = {"cubic-spline", "wendland-c2"};
 constexpr std::string_view density_methods[] = {"continuity", "summation"};
 constexpr std::string_view viscosity_types[] = {"monaghan", "von-neumann-richtmyer", "none"};
 constexpr std::string_view equations_of_state[] = {"ideal-gas"};
-constexpr std::string_view shape_types[] = {"box", "file"};
+constexpr std::string_view shape_types[] = {"box", "file", "particles"};
 constexpr std::string_view fill_methods[] = {"lattice", "hcp", "mesh"};
 
 /// The shortest decimal text that reads back as x ("0.0025", "-1", "1e-20").
@@ -426,27 +428,21 @@ std::vector<MaterialSpec> read_materials(const TableReader& document) {
   return materials;
 }
 
-/// Refuses the keys of a shape type other than the one given.
-void refuse_keys_of_other_type(const TableReader& reader, Names keys, std::string_view type,
-                               std::string_view other_type) {
-  for (const std::string_view key : keys) {
+/// Refuses any key that shapes of this type do not take (keys: those besides "type").
+void refuse_keys_of_other_types(const TableReader& reader, Names keys, std::string_view type) {
+  for (const std::string_view key : shape_keys) {
+    if (key == "type" || std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
     if (const toml::node* node = reader.find(key)) {
       reader.fail_at(
           *node, key,
-          "only for type = " + in_quotes(other_type) + ", not for type = " + in_quotes(type));
+          "not a key of type = " + in_quotes(type) + " shapes (they take " + list_of(keys) + ")");
     }
   }
 }
 
-/// A geometry file shape (type = "file"); its path is resolved against the case file's
-/// directory and must name an existing file.
-void read_file_shape(const TableReader& reader, int dimension, ShapeSpec& shape) {
-  if (dimension != 3) {
-    const toml::node* type = reader.find("type");
-    reader.fail_at(
-        *type, "type",
-        "geometry files fill 3D bodies only (run.dimension = " + std::to_string(dimension) + ")");
-  }
+/// The path of a file shape, resolved against the case file's directory; it must name an
+/// existing file.
+std::filesystem::path read_existing_path(const TableReader& reader) {
   std::string path;
   reader.read_required("path", path);
   std::filesystem::path resolved(path);
@@ -458,23 +454,37 @@ void read_file_shape(const TableReader& reader, int dimension, ShapeSpec& shape)
                        (resolved.string() == path ? std::string()
                                                   : " (looked for " + resolved.string() + ")"));
   }
-  shape.path = resolved;
-  reader.read("scale", shape.scale, positive);
-  reader.read("fill", shape.fill, fill_methods, "fill method");
+  return resolved;
+}
+
+/// A geometry file (type = "file") or a particle set file (type = "particles"): 3D only.
+void read_file_shape(const TableReader& reader, int dimension, ShapeSpec& shape) {
+  if (dimension != 3) {
+    const toml::node* type = reader.find("type");
+    reader.fail_at(*type, "type",
+                   "type = " + in_quotes(shape.type) +
+                       " fills 3D bodies only (run.dimension = " + std::to_string(dimension) + ")");
+  }
+  shape.path = read_existing_path(reader);
   reader.read("translate", shape.translate, dimension);
   reader.read("rotate_deg", shape.rotate_deg, dimension);
+  if (shape.type == "particles") return;
+  reader.read("scale", shape.scale, positive);
+  reader.read("fill", shape.fill, fill_methods, "fill method");
   reader.read("mesh_size", shape.mesh_size, non_negative);
 }
 
 ShapeSpec read_shape(const TableReader& reader, int dimension) {
   ShapeSpec shape;
   reader.read("type", shape.type, shape_types, "shape type");
-  if (shape.type == "file") {
-    refuse_keys_of_other_type(reader, box_shape_keys, "file", "box");
+  if (shape.type == "file" || shape.type == "particles") {
+    refuse_keys_of_other_types(
+        reader, shape.type == "file" ? Names(file_shape_keys) : Names(particles_shape_keys),
+        shape.type);
     read_file_shape(reader, dimension, shape);
     return shape;
   }
-  refuse_keys_of_other_type(reader, file_shape_keys, "box", "file");
+  refuse_keys_of_other_types(reader, box_shape_keys, shape.type);
   reader.read_required("min", shape.min, dimension);
   reader.read_required("max", shape.max, dimension);
   for (int d = 0; d < dimension; ++d) {

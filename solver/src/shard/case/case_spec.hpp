@@ -51,13 +51,15 @@ struct MaterialSpec {
   SourcePosition where;
 };
 
-/// The region a body fills with particles: a primitive, or a geometry file (3D only).
+/// The region a body fills with particles: a primitive, a geometry file or a particle set file
+/// written by `shard fill` (files: 3D only).
 struct ShapeSpec {
-  std::string type = "box";            ///< "box" (a segment in 1D, rectangle in 2D) | "file"
+  std::string type = "box";  ///< "box" (a segment in 1D, rectangle in 2D) | "file" | "particles"
   std::array<double, 3> min{0, 0, 0};  ///< m, lower corner (first dimension entries used); box
   std::array<double, 3> max{0, 0, 0};  ///< m, upper corner; box
 
-  // type = "file": a geometry file (docs/preprocessor.md) placed as x' = R (scale x) + translate.
+  // type = "file": a geometry file (docs/preprocessor.md) placed as x' = R (scale x) + translate;
+  // type = "particles": a particle set (path, translate, rotate_deg only; it is in metres).
   std::filesystem::path path;                 ///< as resolved against the case file's directory
   double scale = 1.0;                         ///< m per file unit (0.001 for millimetres)
   std::string fill = "lattice";               ///< "lattice" | "hcp" | "mesh"
