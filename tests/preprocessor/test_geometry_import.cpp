@@ -162,6 +162,23 @@ TEST(GeometryImport, RefusesA2DMeshForA3DBody) {
   EXPECT_NE(problem.find("a 3D body needs a volume mesh"), std::string::npos) << problem;
 }
 
+TEST(GeometryImport, RefusesAVolumeMeshOfPrisms) {
+  ScratchDirectory dir;
+  test::write_with_gmsh(
+      dir / "wedges.msh",
+      [] {
+        const int square = gmsh::model::occ::addRectangle(0, 0, 0, 1, 1);
+        gmsh::vectorpair out;
+        gmsh::model::occ::extrude({{2, square}}, 0, 0, 0.5, out, {2}, {}, true);
+      },
+      3);
+  const std::string problem = refusal(dir / "wedges.msh");
+  EXPECT_NE(problem.find("the volume mesh has elements other than tetrahedra and hexahedra ("),
+            std::string::npos)
+      << problem;
+  EXPECT_NE(problem.find("'Prism 6'"), std::string::npos) << problem;
+}
+
 TEST(GeometryImport, RefusesCadWithSurfacesOnly) {
   ScratchDirectory dir;
   test::write_with_gmsh(dir / "sheet.step", [] { gmsh::model::occ::addRectangle(0, 0, 0, 1, 1); });

@@ -27,6 +27,8 @@ Geometry load_geometry(const std::filesystem::path& file, const GeometryOptions&
     throw std::invalid_argument("load_geometry: scale must be a finite number > 0");
   if (!(options.mesh_size >= 0.0))
     throw std::invalid_argument("load_geometry: mesh_size must be >= 0");
+  std::error_code error;
+  if (!std::filesystem::exists(file, error)) throw GeometryError(file, "no such file");
   Geometry geometry;
   geometry.file = file;
   const double volume_scale = scale * scale * scale;

@@ -198,9 +198,9 @@ GmshShape import_in_session(const std::filesystem::path& file, const GmshImportO
                                     " surface elements) and no volume elements: a 3D body needs "
                                     "a volume mesh (tetrahedra or hexahedra) or a solid");
     if (!surfaces.empty())
-      throw GeometryError(file,
-                          "holds " + std::to_string(surfaces.size()) +
-                              " surfaces and no solid volume: a 3D body needs a closed solid");
+      throw GeometryError(file, "holds " + std::to_string(surfaces.size()) +
+                                    (surfaces.size() == 1 ? " surface" : " surfaces") +
+                                    " and no solid volume: a 3D body needs a closed solid");
     throw GeometryError(file, "holds no volume (no solid and no volume mesh)");
   }
 

@@ -71,7 +71,8 @@ TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file) {
   if (!read)
     throw GeometryError(file, "cannot read it as " + format +
                                   ": the file is truncated, corrupt or not in that format");
-  if (faces.empty() || points.empty()) throw GeometryError(file, format + " holds no faces");
+  if (faces.empty() || points.empty())
+    throw GeometryError(file, format + " holds no complete face (empty or truncated)");
   for (const auto& face : faces)
     for (const std::size_t vertex : face)
       if (vertex >= points.size())
