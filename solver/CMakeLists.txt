@@ -5,6 +5,7 @@ add_library(shard_solver
   src/shard/neighbours/cell_list.cpp
   src/shard/neighbours/neighbour_search.cpp
   src/shard/materials/material.cpp
+  src/shard/materials/strength_update.cpp
   src/shard/materials/linear_eos.cpp
   src/shard/materials/polynomial_eos.cpp
   src/shard/materials/mie_gruneisen_eos.cpp

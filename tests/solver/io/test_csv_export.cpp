@@ -71,6 +71,10 @@ TEST(CsvExport, HeaderRowsAndValues2D) {
                                         "density_rate[kg/(m^3 s)]",
                                         "specific_internal_energy_rate[W/kg]",
                                         "artificial_viscous_pressure[Pa]",
+                                        "equivalent_plastic_strain",
+                                        "plastic_strain_rate[1/s]",
+                                        "temperature[K]",
+                                        "von_mises_stress[Pa]",
                                         "smoothing_length_rate[m/s]",
                                         "continuum"};
   EXPECT_EQ(rows[0], header);
@@ -94,6 +98,10 @@ TEST(CsvExport, HeaderRowsAndValues2D) {
                                        p.drho[i],
                                        p.de[i],
                                        p.q[i],
+                                       p.eps_p[i],
+                                       p.eps_p_rate[i],
+                                       p.T[i],
+                                       p.sigma_eq[i],
                                        p.dh[i],
                                        static_cast<double>(p.continuum[i])};
     for (std::size_t c = 0; c < header.size(); ++c)

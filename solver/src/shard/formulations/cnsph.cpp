@@ -79,6 +79,7 @@ void Cnsph<Dim>::compute_rates(Particles<Dim>& p, const PairList& pairs) {
         p.a[i] = s.stress / p.rho[i] + s.viscous;
         const Mat<Dim> sigma = p.S[i] - (p.p[i] + p.q[i]) * Mat<Dim>::Identity();
         p.de[i] = -(sigma.cwiseProduct(s.v_G)).sum() / p.rho[i] + s.viscous_heating;
+        if (velocity_gradient_) p.L[i] = -s.v_G;
       });
 }
 

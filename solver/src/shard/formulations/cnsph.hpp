@@ -6,7 +6,8 @@
 //   continuity  drho_i/dt = rho_i sum_j V_j v_ij . G_ij
 //   momentum    m_i dv_i/dt = sum_j V_i V_j (sigma_i G_ij - sigma_j G_ji)
 //                         = sum_j V_i V_j (sigma_i A_i^-1 + sigma_j A_j^-1) grad_i W_ij
-//   energy      de_i/dt  = -(sigma_i / rho_i) : sum_j V_j v_ij (x) G_ij
+//   energy      de_i/dt  = -(sigma_i / rho_i) : sum_j V_j v_ij (x) G_ij = sigma_i : L_i / rho_i
+//   velocity gradient  L_i = -sum_j V_j v_ij (x) G_ij  (exact for a linear velocity field)
 // with V = m / rho. Each pair force is antisymmetric (linear momentum); the stress of i acts
 // through sum_j V_j (x_j - x_i) (x) G_ij = I, so its torque vanishes for a symmetric sigma
 // (angular momentum); the energy terms balance the pair work exactly. Artificial viscosity
@@ -25,7 +26,10 @@ template <int Dim>
 class Cnsph final : public Formulation<Dim> {
  public:
   explicit Cnsph(const FormulationSettings& settings)
-      : correction_(settings.kernel), viscosity_(settings.viscosity), density_(settings.density) {}
+      : correction_(settings.kernel),
+        viscosity_(settings.viscosity),
+        density_(settings.density),
+        velocity_gradient_(settings.velocity_gradient) {}
   std::string_view name() const override { return "cnsph"; }
   bool integrates_density() const override { return density_ == DensityMethod::continuity; }
   void update_density(Particles<Dim>& particles, const PairList& pairs) override;
@@ -38,6 +42,7 @@ class Cnsph final : public Formulation<Dim> {
   KernelCorrection<Dim> correction_;
   ArtificialViscosity viscosity_;
   DensityMethod density_;
+  bool velocity_gradient_;
   std::vector<Mat<Dim>> sigma_A_;  ///< sigma_i A_i^-1, scratch reused between steps
 };
 

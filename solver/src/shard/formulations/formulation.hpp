@@ -23,7 +23,8 @@ class Formulation {
   /// Sets rho from the positions where the formulation computes it (summation density); called
   /// after the drift and before the equation of state. A no-op for continuity density.
   virtual void update_density(Particles<Dim>& /*particles*/, const PairList& /*pairs*/) {}
-  /// From the current x, v, m, rho, p, S, c, h: sets drho, a, de (and q where used).
+  /// From the current x, v, m, rho, p, S, c, h: sets drho, a, de (and q where used, and L when
+  /// FormulationSettings::velocity_gradient is set).
   virtual void compute_rates(Particles<Dim>& particles, const PairList& pairs) = 0;
 };
 
@@ -41,6 +42,8 @@ struct FormulationSettings {
   KernelType kernel = KernelType::cubic_spline;
   ArtificialViscosity viscosity;
   DensityMethod density = DensityMethod::continuity;
+  /// Set the velocity gradient L (fields::velocity_gradient) too: needed by strength models.
+  bool velocity_gradient = false;
 };
 
 /// The formulation named `name` ("standard"); throws std::invalid_argument for an unknown name.

@@ -16,6 +16,7 @@ void StandardSph<Dim>::compute_rates(Particles<Dim>& p, const PairList& pairs) {
     std::fill(p.q.begin(), p.q.end(), 0.0);
   }
   const bool deviatoric =
+      velocity_gradient_ ||
       std::any_of(p.S.begin(), p.S.end(), [](const Mat<Dim>& S) { return !S.isZero(0.0); });
   if (deviatoric)
     momentum_energy_continuity<true>(p, pairs);
@@ -110,9 +111,10 @@ void StandardSph<Dim>::momentum_energy_continuity(Particles<Dim>& p, const PairL
       [&](std::size_t i, const Sums& s) {
         p.a[i] = s.a;
         p.drho[i] = p.rho[i] * s.continuity;
-        if constexpr (kDeviatoric)
+        if constexpr (kDeviatoric) {
           p.de[i] = -(sigma_rho2_[i].cwiseProduct(s.v_dW)).sum() + s.viscous_heating;
-        else
+          if (velocity_gradient_) p.L[i] = -s.v_dW / p.rho[i];
+        } else
           p.de[i] = p_rho2_[i] * s.v_dW_trace + s.viscous_heating;
       });
 }

@@ -19,7 +19,10 @@ template <int Dim>
 class StandardSph final : public Formulation<Dim> {
  public:
   explicit StandardSph(const FormulationSettings& settings)
-      : kernel_(settings.kernel), viscosity_(settings.viscosity), density_(settings.density) {}
+      : kernel_(settings.kernel),
+        viscosity_(settings.viscosity),
+        density_(settings.density),
+        velocity_gradient_(settings.velocity_gradient) {}
   std::string_view name() const override { return "standard"; }
   bool integrates_density() const override { return density_ == DensityMethod::continuity; }
   void update_density(Particles<Dim>& particles, const PairList& pairs) override;
@@ -28,15 +31,17 @@ class StandardSph final : public Formulation<Dim> {
  private:
   void continuity(Particles<Dim>& p, const PairList& pairs) const;
   void bulk_viscosity(Particles<Dim>& p) const;
-  /// Momentum, energy and continuity in one pass. Without deviatoric stress (all S = 0, e.g. a
-  /// gas) the stress is -p I and the pass works on the scalar p / rho^2: the same equations with
-  /// a ninth of the memory traffic.
+  /// Momentum, energy and continuity in one pass, and the velocity gradient
+  /// L_i = -(1/rho_i) sum_j m_j v_ij (x) grad W_ij (so that de_i/dt = sigma_i : L_i / rho_i). For a
+  /// fluid (all S = 0 and no L asked for) the stress is -p I and the pass works on the scalar
+  /// p / rho^2: the same equations with a ninth of the memory traffic.
   template <bool kDeviatoric>
   void momentum_energy_continuity(Particles<Dim>& p, const PairList& pairs);
 
   Kernel<Dim> kernel_;
   ArtificialViscosity viscosity_;
   DensityMethod density_;
+  bool velocity_gradient_;
   std::vector<Mat<Dim>> sigma_rho2_;  ///< sigma_i / rho_i^2, scratch reused between steps
   std::vector<double> p_rho2_;        ///< (p_i + q_i) / rho_i^2, scratch
 };

@@ -9,6 +9,7 @@ void Leapfrog<Dim>::kick_drift_predict(Particles<Dim>& p, double dt) {
   rho_half_.resize(n);
   e_half_.resize(n);
   h_half_.resize(n);
+  S_half_.resize(n);
   const double half = 0.5 * dt;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -16,11 +17,13 @@ void Leapfrog<Dim>::kick_drift_predict(Particles<Dim>& p, double dt) {
     rho_half_[i] = p.rho[i] + half * p.drho[i];
     e_half_[i] = p.e[i] + half * p.de[i];
     h_half_[i] = p.h[i] + half * p.dh[i];
+    S_half_[i] = p.S[i] + half * p.dS[i];
     p.x[i] += dt * v_half_[i];
     p.v[i] = v_half_[i] + half * p.a[i];
     if (integrate_density_) p.rho[i] = rho_half_[i] + half * p.drho[i];
     p.e[i] = e_half_[i] + half * p.de[i];
     p.h[i] = h_half_[i] + half * p.dh[i];
+    p.S[i] = S_half_[i] + half * p.dS[i];
   }
 }
 
@@ -34,6 +37,7 @@ void Leapfrog<Dim>::kick(Particles<Dim>& p, double dt) const {
     if (integrate_density_) p.rho[i] = rho_half_[i] + half * p.drho[i];
     p.e[i] = e_half_[i] + half * p.de[i];
     p.h[i] = h_half_[i] + half * p.dh[i];
+    p.S[i] = S_half_[i] + half * p.dS[i];
   }
 }
 

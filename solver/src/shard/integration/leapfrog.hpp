@@ -1,7 +1,7 @@
 #pragma once
 // Kick-drift-kick leapfrog with predicted values for the rate evaluation (Springel 2005, MNRAS
 // 364:1105, section 5, as used for SPH): over a step dt, with rates R_n known at t_n,
-//   half kick   y_{n+1/2} = y_n + dt/2 R_n        for y = v, rho, e, h
+//   half kick   y_{n+1/2} = y_n + dt/2 R_n        for y = v, rho, e, h, S
 //   drift       x_{n+1}   = x_n + dt v_{n+1/2}
 //   predict     y*_{n+1}  = y_{n+1/2} + dt/2 R_n  (state at which R_{n+1} is evaluated)
 //   rates       R_{n+1}   = R(x_{n+1}, y*_{n+1})
@@ -31,6 +31,7 @@ class Leapfrog {
   std::vector<Vec<Dim>> v_half_;
   bool integrate_density_;
   std::vector<double> rho_half_, e_half_, h_half_;
+  std::vector<Mat<Dim>> S_half_;
 };
 
 extern template class Leapfrog<1>;

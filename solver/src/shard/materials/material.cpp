@@ -1,19 +1,48 @@
 #include "shard/materials/material.hpp"
 
+#include <algorithm>
+
+#include "shard/materials/deviatoric_stress.hpp"
+
 namespace shard {
+
+bool has_strength(const std::vector<Material>& materials) {
+  return std::any_of(materials.begin(), materials.end(),
+                     [](const Material& m) { return m.strength != nullptr; });
+}
+
+template <int Dim>
+StrengthState strength_state(const Material& material, const Particles<Dim>& p, std::size_t i) {
+  StrengthState state;
+  state.equivalent_plastic_strain = p.eps_p[i];
+  state.plastic_strain_rate = p.eps_p_rate[i];
+  state.temperature = p.T[i];
+  state.density = p.rho[i];
+  state.compression = material.reference_density > 0 ? p.rho[i] / material.reference_density : 1.0;
+  state.pressure = p.p[i];
+  return state;
+}
 
 template <int Dim>
 void update_thermodynamic_state(const std::vector<Material>& materials, Particles<Dim>& particles) {
   const std::size_t n = particles.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const auto state =
-        materials[particles.material[i]].eos->evaluate(particles.rho[i], particles.e[i]);
+    const Material& material = materials[particles.material[i]];
+    const auto state = material.eos->evaluate(particles.rho[i], particles.e[i]);
     particles.p[i] = state.p;
     particles.c[i] = state.c;
+    if (material.strength) {
+      const double G = material.strength->shear_modulus(strength_state(material, particles, i));
+      particles.c[i] = longitudinal_sound_speed(state.c, G, particles.rho[i]);
+      particles.sigma_eq[i] = von_mises_stress<Dim>(particles.S[i]);
+    }
   }
 }
 
+template StrengthState strength_state(const Material&, const Particles<1>&, std::size_t);
+template StrengthState strength_state(const Material&, const Particles<2>&, std::size_t);
+template StrengthState strength_state(const Material&, const Particles<3>&, std::size_t);
 template void update_thermodynamic_state(const std::vector<Material>&, Particles<1>&);
 template void update_thermodynamic_state(const std::vector<Material>&, Particles<2>&);
 template void update_thermodynamic_state(const std::vector<Material>&, Particles<3>&);

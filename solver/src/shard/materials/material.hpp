@@ -1,12 +1,14 @@
 #pragma once
-// A material: an equation of state (strength and damage models join it later), and the table of
-// the materials in a model, which updates each particle's pressure and sound speed.
+// A material: an equation of state and, for a solid, a strength model with the parameters of its
+// thermal state; and the table-wide updates of the particles' thermodynamic state.
 
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "shard/materials/equation_of_state.hpp"
+#include "shard/materials/plastic_heating.hpp"
+#include "shard/materials/strength_model.hpp"
 #include "shard/particles/particles.hpp"
 
 namespace shard {
@@ -14,9 +16,23 @@ namespace shard {
 struct Material {
   std::string name;
   std::shared_ptr<const EquationOfState> eos;
+  /// Null for a fluid (no deviatoric stress).
+  std::shared_ptr<const StrengthModel> strength = nullptr;
+  double reference_density = 0.0;      ///< rho0, kg/m^3: compression eta = rho / rho0
+  PlasticHeatingParameters heating{};  ///< c_p = 0: no plastic heating
 };
 
-/// Sets p and c of every particle from its material's EOS at its current rho and e.
+/// Whether any material has a strength model (the formulations then compute grad v).
+bool has_strength(const std::vector<Material>& materials);
+
+/// The strength model's view of particle i of a material.
+template <int Dim>
+StrengthState strength_state(const Material& material, const Particles<Dim>& particles,
+                             std::size_t i);
+
+/// Sets p and c of every particle from its material's EOS at its current rho and e; for a solid,
+/// c is the longitudinal wave speed sqrt(c_bulk^2 + 4 G / (3 rho)) (the signal speed of the time
+/// step and the viscosity) and sigma_eq the von Mises stress of S.
 template <int Dim>
 void update_thermodynamic_state(const std::vector<Material>& materials, Particles<Dim>& particles);
 

@@ -46,6 +46,11 @@ inline constexpr FieldInfo smoothing_length_rate{"smoothing_length_rate", "dh/dt
                                                  "rate of smoothing length", FieldRank::scalar};
 inline constexpr FieldInfo deviatoric_stress{
     "deviatoric_stress", "S", "Pa", "deviatoric part of the Cauchy stress", FieldRank::tensor};
+inline constexpr FieldInfo deviatoric_stress_rate{"deviatoric_stress_rate", "dS/dt", "Pa/s",
+                                                  "Jaumann rate of the deviatoric stress",
+                                                  FieldRank::tensor};
+inline constexpr FieldInfo velocity_gradient{
+    "velocity_gradient", "L", "1/s", "velocity gradient L_ab = d v_a / d x_b", FieldRank::tensor};
 inline constexpr FieldInfo artificial_viscous_pressure{
     "artificial_viscous_pressure", "q", "Pa",
     "von Neumann-Richtmyer bulk viscosity added to the pressure", FieldRank::scalar};

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "shard/core/tensor_types.hpp"
+#include "shard/materials/material_fields.hpp"
 #include "shard/particles/field_info.hpp"
 
 namespace shard {
@@ -30,6 +31,13 @@ struct Particles {
   std::vector<double> c;     ///< fields::sound_speed
   std::vector<double> q;     ///< fields::artificial_viscous_pressure
   std::vector<Mat<Dim>> S;   ///< fields::deviatoric_stress
+  std::vector<Mat<Dim>> dS;  ///< fields::deviatoric_stress_rate
+  std::vector<Mat<Dim>> L;   ///< fields::velocity_gradient
+  // Material state of solids (materials/material_fields.hpp).
+  std::vector<double> eps_p;       ///< fields::equivalent_plastic_strain
+  std::vector<double> eps_p_rate;  ///< fields::plastic_strain_rate
+  std::vector<double> T;           ///< fields::temperature
+  std::vector<double> sigma_eq;    ///< fields::von_mises_stress
   // Resolution.
   std::vector<double> h;   ///< fields::smoothing_length
   std::vector<double> dh;  ///< fields::smoothing_length_rate
@@ -75,6 +83,12 @@ struct Particles {
     f(fields::sound_speed, s.c);
     f(fields::artificial_viscous_pressure, s.q);
     f(fields::deviatoric_stress, s.S);
+    f(fields::deviatoric_stress_rate, s.dS);
+    f(fields::velocity_gradient, s.L);
+    f(fields::equivalent_plastic_strain, s.eps_p);
+    f(fields::plastic_strain_rate, s.eps_p_rate);
+    f(fields::temperature, s.T);
+    f(fields::von_mises_stress, s.sigma_eq);
     f(fields::smoothing_length, s.h);
     f(fields::smoothing_length_rate, s.dh);
     f(fields::body, s.body);

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "shard/materials/strength_update.hpp"
 #include "shard/simulation/smoothing_length.hpp"
 
 namespace shard {
@@ -12,11 +13,18 @@ namespace shard {
 namespace {
 /// Particles are re-sorted by cell after this many neighbour rebuilds (DESIGN.md section 4).
 constexpr long kRebuildsPerReorder = 20;
+
+/// Solids need grad v from the formulation for their stress rate.
+template <int Dim>
+Model<Dim> with_velocity_gradient_if_solid(Model<Dim> model) {
+  if (has_strength(model.materials)) model.formulation_settings.velocity_gradient = true;
+  return model;
+}
 }  // namespace
 
 template <int Dim>
 Simulation<Dim>::Simulation(Model<Dim> model)
-    : model_(std::move(model)),
+    : model_(with_velocity_gradient_if_solid(std::move(model))),
       formulation_(make_formulation<Dim>(model_.formulation, model_.formulation_settings)),
       neighbours_(NeighbourSearchSettings{Kernel<Dim>::support(), model_.neighbour_skin_fraction}),
       integrator_(formulation_->integrates_density()) {
@@ -36,6 +44,7 @@ void Simulation<Dim>::evaluate_rates() {
   update_thermodynamic_state(model_.materials, p);
   formulation_->compute_rates(p, neighbours_.pairs());
   set_smoothing_length_rate(p, model_.smoothing_length.variable);
+  set_deviatoric_stress_rate(model_.materials, p);
 }
 
 template <int Dim>
@@ -85,9 +94,11 @@ void Simulation<Dim>::step() {
   const double dt = vote_.dt;
 
   integrator_.kick_drift_predict(p, dt);
+  return_to_yield_surface(model_.materials, p, dt, false);
   neighbours_.update(p);
   evaluate_rates();
   integrator_.kick(p, dt);
+  return_to_yield_surface(model_.materials, p, dt, true);
   update_thermodynamic_state(model_.materials, p);
 
   time_ += dt;
