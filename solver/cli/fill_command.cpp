@@ -41,7 +41,8 @@ int fill_geometry(const FillOptions& options, std::ostream& out) {
   const FillMethod method = fill_method_from_name(options.method);
   GeometryOptions geometry_options;
   geometry_options.placement.scale = options.scale;
-  geometry_options.mesh_size = options.mesh_size > 0.0 ? options.mesh_size : options.spacing;
+  geometry_options.mesh_size = options.mesh_size;
+  geometry_options.spacing = options.spacing;
   geometry_options.volume_mesh = method == FillMethod::mesh;
 
   const auto start = Clock::now();

@@ -20,7 +20,7 @@ struct FillOptions {
   double spacing = 0.0;            ///< m (lattice spacing; the default mesh size of a mesh fill)
   std::string method = "lattice";  ///< "lattice" | "hcp" | "mesh"
   double scale = 1.0;              ///< m per file unit
-  double mesh_size = 0.0;          ///< m; 0: the spacing
+  double mesh_size = 0.0;          ///< m; 0: from the spacing (gmsh_import.hpp)
   bool overwrite = false;
 };
 

@@ -105,6 +105,20 @@ TEST(GeometryImport, BrepWithVolumeMesh) {
   EXPECT_NEAR(enclosed_volume(g.surface), 6.0, 1e-9);
 }
 
+TEST(GeometryImport, RefusesAMeshSizeThatWouldExhaustTheMemory) {
+  ScratchDirectory dir;
+  test::write_with_gmsh(dir / "box.step", [] { gmsh::model::occ::addBox(0, 0, 0, 1, 1, 1); });
+  GeometryOptions options;
+  options.spacing = 1e-4;  // a spacing in the wrong unit: 8.5e12 tetrahedra
+  options.volume_mesh = true;
+  EXPECT_NE(refusal(dir / "box.step", options).find("more than this build meshes at once"),
+            std::string::npos);
+  // A surface mesh for the inside test is kept at 1/100 of the diagonal whatever the spacing.
+  options.volume_mesh = false;
+  const Geometry g = load_geometry(dir / "box.step", options);
+  EXPECT_LT(g.surface.triangles.size(), 200000u);
+}
+
 TEST(GeometryImport, RefusesAMissingFile) {
   ScratchDirectory dir;
   EXPECT_EQ(refusal(dir / "nothere.stl"), "no such file");

@@ -27,7 +27,7 @@ double sum(const std::vector<double>& v) {
 void expect_resolved(const std::filesystem::path& file, double spacing, double exact,
                      LatticeType type, double tolerance = 0.01) {
   GeometryOptions options;
-  options.mesh_size = spacing;
+  options.spacing = spacing;  // the default sizing of the surface mesh
   const Geometry geometry = load_geometry(file, options);
   EXPECT_EQ(geometry.volume_source, VolumeSource::cad);
   EXPECT_NEAR(geometry.volume, exact, 1e-7 * exact) << "OpenCASCADE's volume of " << file;
@@ -81,6 +81,8 @@ TEST(ShapeFill, CountOfACubicBoxIsVolumeOverSpacingCubed) {
   const ShapeFill fill = fill_lattice(geometry, LatticeType::cubic, 0.05);
   EXPECT_EQ(fill.x.size(), 20u * 12u * 8u) << "= V / s^3 for a box the spacing divides";
   EXPECT_NEAR(fill.raw_volume, 0.24, 1e-12);
+  // A spacing in the wrong unit (1e12 lattice points) is refused, not allocated.
+  EXPECT_THROW(fill_lattice(geometry, LatticeType::cubic, 1e-4), std::invalid_argument);
 }
 
 TEST(ShapeFill, CountFollowsVolumeOverSpacingCubed) {

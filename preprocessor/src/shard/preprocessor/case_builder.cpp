@@ -49,7 +49,8 @@ BodyFill<3> fill_file_shape(const BodySpec& body) {
   const ShapeSpec& shape = body.shape;
   GeometryOptions options;
   options.placement = {shape.scale, shape.rotate_deg, shape.translate};
-  options.mesh_size = shape.mesh_size > 0.0 ? shape.mesh_size : body.spacing;
+  options.mesh_size = shape.mesh_size;
+  options.spacing = body.spacing;
   const FillMethod method = fill_method_from_name(shape.fill);
   options.volume_mesh = method == FillMethod::mesh;
   const Geometry geometry = load_geometry(shape.path, options);

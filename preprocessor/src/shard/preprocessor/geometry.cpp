@@ -25,15 +25,16 @@ Geometry load_geometry(const std::filesystem::path& file, const GeometryOptions&
   const double scale = options.placement.scale;
   if (!(scale > 0.0) || !std::isfinite(scale))
     throw std::invalid_argument("load_geometry: scale must be a finite number > 0");
-  if (!(options.mesh_size >= 0.0))
-    throw std::invalid_argument("load_geometry: mesh_size must be >= 0");
+  if (!(options.mesh_size >= 0.0) || !(options.spacing >= 0.0))
+    throw std::invalid_argument("load_geometry: mesh_size and spacing must be >= 0");
   std::error_code error;
   if (!std::filesystem::exists(file, error)) throw GeometryError(file, "no such file");
   Geometry geometry;
   geometry.file = file;
   const double volume_scale = scale * scale * scale;
   if (is_gmsh_file(file)) {
-    GmshShape shape = import_gmsh_shape(file, {options.mesh_size / scale, options.volume_mesh});
+    GmshShape shape = import_gmsh_shape(
+        file, {options.mesh_size / scale, options.spacing / scale, options.volume_mesh});
     geometry.surface = std::move(shape.surface);
     geometry.mesh = std::move(shape.mesh);
     if (shape.cad_volume) {

@@ -15,8 +15,9 @@
 namespace shard {
 
 struct GeometryOptions {
-  Placement placement;       ///< units (scale), rotation and position
-  double mesh_size = 0.0;    ///< m, largest element Gmsh makes for CAD and scripts; 0: Gmsh's
+  Placement placement;     ///< units (scale), rotation and position
+  double mesh_size = 0.0;  ///< m, largest element Gmsh makes for CAD and scripts; 0: from spacing
+  double spacing = 0.0;    ///< m, the particle spacing that sizes Gmsh's elements (gmsh_import.hpp)
   bool volume_mesh = false;  ///< tetrahedralise CAD and scripts (needed for a mesh fill)
 };
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -218,8 +219,24 @@ GmshShape import_in_session(const std::filesystem::path& file, const GmshImportO
   }
 
   if (volume_elements == 0) {
-    if (options.mesh_size > 0.0) gmsh::option::setNumber("Mesh.MeshSizeMax", options.mesh_size);
     const int dim = options.volume_mesh || !shape.cad_volume ? 3 : 2;
+    double x0, y0, z0, x1, y1, z1;
+    gmsh::model::getBoundingBox(-1, -1, x0, y0, z0, x1, y1, z1);
+    const double diagonal = std::hypot(x1 - x0, y1 - y0, z1 - z0);
+    double size = options.mesh_size;
+    if (size == 0.0 && options.spacing > 0.0)
+      size = dim == 2 ? std::max(options.spacing, diagonal / 100.0) : options.spacing;
+    if (size > 0.0) {
+      // About 8.5 linear tetrahedra per size^3 (regular ones have size^3 / (6 sqrt 2)).
+      const double cells = 8.5 * (x1 - x0) * (y1 - y0) * (z1 - z0) / (size * size * size);
+      if (dim == 3 && cells > kMaxVolumeCells)
+        throw GeometryError(file, "a mesh size of " + std::to_string(size) +
+                                      " file units would give about " + std::to_string(cells) +
+                                      " volume elements, more than this build meshes at once (" +
+                                      std::to_string(kMaxVolumeCells) +
+                                      "): use a larger mesh size or spacing");
+      gmsh::option::setNumber("Mesh.MeshSizeMax", size);
+    }
     try {
       gmsh::model::mesh::generate(dim);
     } catch (...) {

@@ -11,8 +11,19 @@
 
 namespace shard {
 
+/// The most volume elements Gmsh is asked for at once: a guard against a mesh size given in the
+/// wrong unit, which would otherwise exhaust the memory.
+inline constexpr double kMaxVolumeCells = 1e8;
+
 struct GmshImportOptions {
-  double mesh_size = 0.0;    ///< largest element size (Mesh.MeshSizeMax) in file units; 0: Gmsh's
+  /// Largest element size (Mesh.MeshSizeMax) in file units, used as given; 0: from spacing.
+  double mesh_size = 0.0;
+  /// The particle spacing in file units, which sets the size when mesh_size is 0: a volume mesh
+  /// (a mesh fill) gets elements of the spacing; a surface mesh (for the inside test of a lattice
+  /// fill) the spacing but no less than 1/100 of the bounding-box diagonal, since its chordal error
+  /// h^2 / (8 r) on a curve of radius r is what matters, not the spacing (for a sphere of radius R
+  /// at that floor, 1.5e-4 R). 0 as well: Gmsh's default size.
+  double spacing = 0.0;
   bool volume_mesh = false;  ///< tetrahedralise CAD and scripts (a surface mesh suffices otherwise)
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace shard {
 
@@ -30,6 +31,14 @@ std::vector<Vec<3>> lattice_points(LatticeType type, const Vec<3>& min, const Ve
     n[d] = std::max(1L, std::lround(length[d] / pitch[d]));
     first[d] = min[d] + 0.5 * (length[d] - static_cast<double>(n[d] - 1) * pitch[d]);
   }
+  const double candidates =
+      static_cast<double>(n[0] + 1) * static_cast<double>(n[1] + 1) * static_cast<double>(n[2]);
+  if (candidates > kMaxLatticePoints)
+    throw std::invalid_argument("lattice_points: spacing " + std::to_string(spacing) + " m gives " +
+                                std::to_string(candidates) +
+                                " lattice points in the bounding box, more than this build fills "
+                                "at once (" +
+                                std::to_string(kMaxLatticePoints) + "): use a larger spacing");
   std::vector<Vec<3>> points;
   points.reserve(static_cast<std::size_t>(n[0] * n[1] * n[2]));
   // hcp: odd rows and layers are shifted in +x and +y; one more row and column before the first

@@ -15,6 +15,10 @@ enum class LatticeType {
           ///< s^3 / sqrt(2) per point (Kittel, Introduction to Solid State Physics, ch. 1)
 };
 
+/// The most lattice points one fill lays over a bounding box (24 bytes each): a guard against a
+/// spacing given in the wrong unit, which would otherwise exhaust the memory.
+inline constexpr double kMaxLatticePoints = 2e9;
+
 /// The volume one lattice point represents at nearest-neighbour spacing s.
 double lattice_point_volume(LatticeType type, double spacing);
 
@@ -22,7 +26,7 @@ double lattice_point_volume(LatticeType type, double spacing);
 /// a box filled on the cubic lattice has its particles half a spacing in from its faces when the
 /// spacing divides its sides, and any shape gets equal margins at both ends of its bounding box
 /// (the hcp rows and layers are shifted as the packing needs). Throws std::invalid_argument
-/// unless spacing > 0 and max >= min.
+/// unless spacing > 0 and max >= min, and when there would be more than kMaxLatticePoints.
 std::vector<Vec<3>> lattice_points(LatticeType type, const Vec<3>& min, const Vec<3>& max,
                                    double spacing);
 
