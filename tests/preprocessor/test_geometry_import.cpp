@@ -119,6 +119,30 @@ TEST(GeometryImport, RefusesAMeshSizeThatWouldExhaustTheMemory) {
   EXPECT_LT(g.surface.triangles.size(), 200000u);
 }
 
+TEST(GeometryImport, GeoScriptsWithEitherKernel) {
+  ScratchDirectory dir;
+  // Gmsh's built-in kernel: a unit cube extruded from a point; no CAD volume, so the volume is
+  // that of the tetrahedral mesh Gmsh makes (exact for flat faces).
+  test::write_text(dir / "cube.geo",
+                   "Point(1) = {0, 0, 0, 0.25};\n"
+                   "l[] = Extrude {1, 0, 0} { Point{1}; };\n"
+                   "s[] = Extrude {0, 1, 0} { Curve{l[1]}; };\n"
+                   "v[] = Extrude {0, 0, 1} { Surface{s[1]}; };\n");
+  const Geometry cube = load_geometry(dir / "cube.geo", {});
+  EXPECT_EQ(cube.volume_source, VolumeSource::volume_mesh);
+  EXPECT_NEAR(cube.volume, 1.0, 1e-12);
+  // The OpenCASCADE kernel: the exact volume of the solid.
+  test::write_text(dir / "ball.geo", "SetFactory(\"OpenCASCADE\");\nSphere(1) = {0, 0, 0, 1};\n");
+  GeometryOptions options;
+  options.spacing = 0.2;
+  const Geometry ball = load_geometry(dir / "ball.geo", options);
+  EXPECT_EQ(ball.volume_source, VolumeSource::cad);
+  EXPECT_NEAR(ball.volume, 4.0 / 3.0 * std::numbers::pi, 1e-9);
+  // A script with an error is refused with Gmsh's reason.
+  test::write_text(dir / "broken.geo", "Point(1) = {0, 0;\n");
+  EXPECT_NE(refusal(dir / "broken.geo").find("Gmsh cannot read it"), std::string::npos);
+}
+
 TEST(GeometryImport, RefusesAMissingFile) {
   ScratchDirectory dir;
   EXPECT_EQ(refusal(dir / "nothere.stl"), "no such file");
