@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <random>
 
 #include "shard/materials/ideal_gas.hpp"
@@ -109,6 +110,59 @@ TEST(StandardSph, RatesConserveMomentumAndEnergyOfARandomGas) {
     expect_conserving_rates<2>(type);
     expect_conserving_rates<3>(type);
   }
+}
+
+TEST(ArtificialStress, ActsOnlyOnTensilePrincipalStresses) {
+  ArtificialStress stress;
+  stress.epsilon = 0.3;
+  const double rho = 2.0;
+  // Compression in every direction: no artificial stress.
+  EXPECT_TRUE(
+      stress.particle_term<2>(Mat<2>(Eigen::Vector2d(-5.0, -1.0).asDiagonal()), rho).isZero(0.0));
+  // Uniaxial tension of 8 Pa along the direction (cos 30, sin 30), compression across it: R is
+  // -epsilon 8 / rho^2 n (x) n [computed: -0.6 n (x) n].
+  const Eigen::Vector2d n(std::cos(std::numbers::pi / 6), std::sin(std::numbers::pi / 6)),
+      t(-n[1], n[0]);
+  const Mat<2> sigma = 8.0 * n * n.transpose() - 3.0 * t * t.transpose();
+  const Mat<2> R = stress.particle_term<2>(sigma, rho);
+  EXPECT_LT((R - (-0.3 * 8.0 / 4.0) * n * n.transpose()).norm(), 1e-14);
+  // 3D, two tensile directions.
+  const Mat<3> R3 =
+      stress.particle_term<3>(Mat<3>(Eigen::Vector3d(4.0, -2.0, 1.0).asDiagonal()), 1.0);
+  EXPECT_LT((R3 - Mat<3>(Eigen::Vector3d(-1.2, 0.0, -0.3).asDiagonal())).norm(), 1e-14);
+}
+
+TEST(StandardSph, ArtificialStressKeepsPairForcesAntisymmetricAndEnergyConserved) {
+  auto p = testing::lattice_particles<2>(6, 0.01, 1.3);
+  testing::jitter(p, 0.002, 0.2, 12);
+  std::mt19937_64 random(8);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.v[i] = Vec<2>(10 * u(random), 10 * u(random));
+    p.p[i] = -2.0e5 * (1.0 + 0.5 * u(random));  // in tension
+    p.c[i] = 300.0;
+    p.S[i] << 1.0e5 * u(random), 3.0e4, 3.0e4, -1.0e5 * u(random);
+  }
+  NeighbourSearch<2> search;
+  search.rebuild(p);
+  FormulationSettings settings = settings_with(ArtificialViscosityType::monaghan);
+  StandardSph<2> without(settings);
+  auto q = p;
+  without.compute_rates(q, search.pairs());
+  settings.artificial_stress.enabled = true;
+  StandardSph<2> with(settings);
+  with.compute_rates(p, search.pairs());
+  Vec<2> force = Vec<2>::Zero();
+  double power = 0.0, scale = 0.0, change = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    force += p.m[i] * p.a[i];
+    power += p.m[i] * (p.v[i].dot(p.a[i]) + p.de[i]);
+    scale += p.m[i] * p.a[i].norm() * (1.0 + p.v[i].norm());
+    change += (p.a[i] - q.a[i]).norm();
+  }
+  EXPECT_GT(change, 0.0) << "the artificial stress changed nothing";
+  EXPECT_LT(force.norm(), 1e-13 * scale);
+  EXPECT_LT(std::abs(power), 1e-13 * scale);
 }
 
 TEST(StandardSph, UniformStateAtRestStaysAtRestInTheInterior) {

@@ -8,6 +8,7 @@
 #include "shard/kernels/kernel.hpp"
 #include "shard/neighbours/pair_list.hpp"
 #include "shard/particles/particles.hpp"
+#include "shard/physics/artificial_stress.hpp"
 #include "shard/physics/artificial_viscosity.hpp"
 
 namespace shard {
@@ -44,6 +45,8 @@ struct FormulationSettings {
   DensityMethod density = DensityMethod::continuity;
   /// Set the velocity gradient L (fields::velocity_gradient) too: needed by strength models.
   bool velocity_gradient = false;
+  /// Monaghan's artificial stress (standard formulation only).
+  ArtificialStress artificial_stress;
 };
 
 /// The formulation named `name` ("standard"); throws std::invalid_argument for an unknown name.

@@ -16,7 +16,7 @@ void StandardSph<Dim>::compute_rates(Particles<Dim>& p, const PairList& pairs) {
     std::fill(p.q.begin(), p.q.end(), 0.0);
   }
   const bool deviatoric =
-      velocity_gradient_ ||
+      velocity_gradient_ || artificial_stress_.enabled ||
       std::any_of(p.S.begin(), p.S.end(), [](const Mat<Dim>& S) { return !S.isZero(0.0); });
   if (deviatoric)
     momentum_energy_continuity<true>(p, pairs);
@@ -71,6 +71,14 @@ void StandardSph<Dim>::momentum_energy_continuity(Particles<Dim>& p, const PairL
     p_rho2_[i] = (p.p[i] + p.q[i]) / rho2;
     if constexpr (kDeviatoric) sigma_rho2_[i] = p.S[i] / rho2 - p_rho2_[i] * Mat<Dim>::Identity();
   }
+  const bool stress_term = kDeviatoric && artificial_stress_.enabled;
+  if (stress_term) {
+    R_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      R_[i] =
+          artificial_stress_.particle_term<Dim>(sigma_rho2_[i] * (p.rho[i] * p.rho[i]), p.rho[i]);
+  }
 
   struct Sums {
     Vec<Dim> a = Vec<Dim>::Zero();
@@ -78,6 +86,7 @@ void StandardSph<Dim>::momentum_energy_continuity(Particles<Dim>& p, const PairL
     double v_dW_trace = 0.0;           ///< sum_j m_j v_ij . grad W_ij (scalar path)
     double continuity = 0.0;           ///< sum_j (m_j / rho_j) v_ij . grad W_ij
     double viscous_heating = 0.0;      ///< sum_j 1/2 m_j Pi_ij v_ij . grad W_ij
+    double stress_work = 0.0;          ///< sum_j 1/2 m_j f^n v_ij . (R_i + R_j) grad W_ij
   };
   const bool monaghan = viscosity_.type == ArtificialViscosityType::monaghan;
   const MonaghanViscosity& av = viscosity_.monaghan;
@@ -96,6 +105,15 @@ void StandardSph<Dim>::momentum_energy_continuity(Particles<Dim>& p, const PairL
         if constexpr (kDeviatoric) {
           s.a += standard_sph::momentum_term<Dim>(m_j, sigma_rho2_[i], sigma_rho2_[j], dW);
           s.v_dW += standard_sph::energy_term<Dim>(m_j, v_ij, dW);
+          if (stress_term) {
+            const double f_n = ArtificialStress::pair_factor(
+                kernel_.value(r, h_ij),
+                kernel_.value(artificial_stress_.spacing_over_h * h_ij, h_ij),
+                artificial_stress_.exponent);
+            const Vec<Dim> push = (m_j * f_n) * ((R_[i] + R_[j]) * dW);
+            s.a += push;
+            s.stress_work += 0.5 * v_ij.dot(push);
+          }
         } else {
           // sigma = -p I: the momentum term is -m_j (p_i/rho_i^2 + p_j/rho_j^2) grad W_ij.
           s.a -= (m_j * (p_rho2_[i] + p_rho2_[j])) * dW;
@@ -112,7 +130,8 @@ void StandardSph<Dim>::momentum_energy_continuity(Particles<Dim>& p, const PairL
         p.a[i] = s.a;
         p.drho[i] = p.rho[i] * s.continuity;
         if constexpr (kDeviatoric) {
-          p.de[i] = -(sigma_rho2_[i].cwiseProduct(s.v_dW)).sum() + s.viscous_heating;
+          p.de[i] =
+              -(sigma_rho2_[i].cwiseProduct(s.v_dW)).sum() + s.viscous_heating - s.stress_work;
           if (velocity_gradient_) p.L[i] = -s.v_dW / p.rho[i];
         } else
           p.de[i] = p_rho2_[i] * s.v_dW_trace + s.viscous_heating;

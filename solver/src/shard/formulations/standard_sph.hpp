@@ -3,11 +3,12 @@
 // physics/standard_sph_terms.hpp, with Monaghan or von Neumann-Richtmyer artificial viscosity.
 // The density is integrated from the continuity equation or, for gas dynamics, summed:
 //   rho_i = m_i W(0, h_i) + sum_j m_j W(r_ij, h_ij)   (Monaghan 1992, eq. 2.7),
-// which conserves mass exactly and does not drift from the particle spacing. Integrated
-// continuity density carries the first-moment error of the kernel sum (1D lattice, h = 1.3 dx:
-// 2 %, tests/solver/kernels) into div v, and through a strong rarefaction that accumulates (Sod
-// left star state 4 % low), so the shock-tube samples use summation.
-// Linear momentum is conserved to round-off: every pair force is antisymmetric (h_ij symmetric).
+// which conserves mass exactly and does not drift from the particle spacing. Monaghan's
+// artificial stress (physics/artificial_stress.hpp) is an option against the tensile instability.
+// Integrated continuity density carries the first-moment error of the kernel sum (1D lattice, h
+// = 1.3 dx: 2 %, tests/solver/kernels) into div v, and through a strong rarefaction that
+// accumulates (Sod left star state 4 % low), so the shock-tube samples use summation. Linear
+// momentum is conserved to round-off: every pair force is antisymmetric (h_ij symmetric).
 
 #include <vector>
 
@@ -22,7 +23,8 @@ class StandardSph final : public Formulation<Dim> {
       : kernel_(settings.kernel),
         viscosity_(settings.viscosity),
         density_(settings.density),
-        velocity_gradient_(settings.velocity_gradient) {}
+        velocity_gradient_(settings.velocity_gradient),
+        artificial_stress_(settings.artificial_stress) {}
   std::string_view name() const override { return "standard"; }
   bool integrates_density() const override { return density_ == DensityMethod::continuity; }
   void update_density(Particles<Dim>& particles, const PairList& pairs) override;
@@ -42,6 +44,8 @@ class StandardSph final : public Formulation<Dim> {
   ArtificialViscosity viscosity_;
   DensityMethod density_;
   bool velocity_gradient_;
+  ArtificialStress artificial_stress_;
+  std::vector<Mat<Dim>> R_;  ///< artificial stress R_i, scratch (physics/artificial_stress.hpp)
   std::vector<Mat<Dim>> sigma_rho2_;  ///< sigma_i / rho_i^2, scratch reused between steps
   std::vector<double> p_rho2_;        ///< (p_i + q_i) / rho_i^2, scratch
 };

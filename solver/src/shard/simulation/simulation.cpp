@@ -14,10 +14,12 @@ namespace {
 /// Particles are re-sorted by cell after this many neighbour rebuilds (DESIGN.md section 4).
 constexpr long kRebuildsPerReorder = 20;
 
-/// Solids need grad v from the formulation for their stress rate.
+/// Solids need grad v from the formulation for their stress rate; the artificial stress measures
+/// f_ij against the mean spacing h / eta.
 template <int Dim>
 Model<Dim> with_velocity_gradient_if_solid(Model<Dim> model) {
   if (has_strength(model.materials)) model.formulation_settings.velocity_gradient = true;
+  model.formulation_settings.artificial_stress.spacing_over_h = 1.0 / model.smoothing_length.factor;
   return model;
 }
 }  // namespace
