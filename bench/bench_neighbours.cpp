@@ -20,17 +20,9 @@ void BM_NeighbourBuild3D(benchmark::State& state) {
     search.rebuild(p);
     benchmark::DoNotOptimize(search.pairs().neighbours.data());
   }
-  const double n = static_cast<double>(p.size());
-  state.counters["particles"] = n;
-  state.counters["neighbours"] = static_cast<double>(search.pairs().pair_entries()) / n;
-  state.counters["particles/s"] =
-      benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  report_throughput(state, p.size(), search.pairs(), "particles/s");
 }
-BENCHMARK(BM_NeighbourBuild3D)
-    ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
-    ->ArgNames({"n", "threads"})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_NeighbourBuild3D)->Apply(sizes_and_threads);
 
 }  // namespace
 }  // namespace shard::bench

@@ -22,17 +22,9 @@ void BM_StandardSphStep3D(benchmark::State& state) {
   state.counters["rebuilds/step"] =
       static_cast<double>(simulation.neighbour_rebuilds() - rebuilds_before) /
       static_cast<double>(simulation.step_index() - steps_before);
-  const double n = static_cast<double>(simulation.particles().size());
-  state.counters["particles"] = n;
-  state.counters["neighbours"] = static_cast<double>(simulation.pairs().pair_entries()) / n;
-  state.counters["particle-steps/s"] =
-      benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  report_throughput(state, simulation.particles().size(), simulation.pairs(), "particle-steps/s");
 }
-BENCHMARK(BM_StandardSphStep3D)
-    ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
-    ->ArgNames({"n", "threads"})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_StandardSphStep3D)->Apply(sizes_and_threads);
 
 }  // namespace
 }  // namespace shard::bench
@@ -52,16 +44,9 @@ void BM_StandardSphRates3D(benchmark::State& state) {
     formulation->compute_rates(particles, pairs);
     benchmark::DoNotOptimize(particles.a.data());
   }
-  const double n = static_cast<double>(particles.size());
-  state.counters["neighbours"] = static_cast<double>(pairs.pair_entries()) / n;
-  state.counters["particle-steps/s"] =
-      benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  report_throughput(state, particles.size(), pairs, "particle-steps/s");
 }
-BENCHMARK(BM_StandardSphRates3D)
-    ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
-    ->ArgNames({"n", "threads"})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_StandardSphRates3D)->Apply(sizes_and_threads);
 
 }  // namespace
 }  // namespace shard::bench

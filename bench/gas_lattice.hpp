@@ -2,10 +2,13 @@
 // A 3D ideal-gas cube on a cubic lattice with a small random velocity field: the benchmark
 // workload (about 60-75 neighbours per particle at h = 1.3 dx).
 
+#include <benchmark/benchmark.h>
+
 #include <cmath>
 #include <random>
 
 #include "shard/materials/ideal_gas.hpp"
+#include "shard/neighbours/pair_list.hpp"
 #include "shard/preprocessor/lattice_fill.hpp"
 #include "shard/simulation/model.hpp"
 
@@ -32,6 +35,26 @@ inline Model<3> gas_cube(long particles) {
   model.materials = {{"air", std::make_shared<IdealGas>(IdealGasParameters{1.4})}};
   model.end_time = 1.0;
   return model;
+}
+
+/// The counters every benchmark reports: particle count, listed neighbours per particle and the
+/// throughput, per iteration one pass over all particles (`rate_name`: "particle-steps/s" or
+/// "particles/s").
+inline void report_throughput(benchmark::State& state, std::size_t particles, const PairList& pairs,
+                              const char* rate_name) {
+  const double n = static_cast<double>(particles);
+  state.counters["particles"] = n;
+  state.counters["neighbours"] = static_cast<double>(pairs.pair_entries()) / n;
+  state.counters[rate_name] =
+      benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+/// The sizes and thread counts of DESIGN.md section 4: 1e4 to 1e6 particles, 1 and 2 threads.
+inline void sizes_and_threads(benchmark::internal::Benchmark* b) {
+  b->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
+      ->ArgNames({"n", "threads"})
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
 }
 
 }  // namespace shard::bench

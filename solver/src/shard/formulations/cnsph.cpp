@@ -1,5 +1,7 @@
 #include "shard/formulations/cnsph.hpp"
 
+#include "shard/physics/pair_geometry.hpp"
+
 namespace shard {
 
 template <int Dim>
@@ -58,18 +60,14 @@ void Cnsph<Dim>::compute_rates(Particles<Dim>& p, const PairList& pairs) {
   for_each_particle_pairs(
       pairs, [](std::size_t) { return Sums{}; },
       [&](std::size_t i, std::size_t j, Sums& s) {
-        const Vec<Dim> x_ij = p.x[i] - p.x[j];
-        const double r2 = x_ij.squaredNorm();
-        const double r = std::sqrt(r2);
-        const double h_ij = 0.5 * (p.h[i] + p.h[j]);
-        const Vec<Dim> dW = W.gradient(x_ij, r, h_ij);
+        const PairGeometry<Dim> g = pair_geometry(p, i, j);
+        const Vec<Dim> dW = W.gradient(g.x_ij, g.r, g.h_ij);
         const Vec<Dim> v_ij = p.v[i] - p.v[j];
         const double V_j = p.m[j] / p.rho[j];
         s.stress += V_j * ((sigma_A_[i] + sigma_A_[j]) * dW);
         s.v_G += V_j * v_ij * (correction_.inverse(i) * dW).transpose();
         if (monaghan) {
-          const double pi =
-              av.pi(v_ij.dot(x_ij), r2, h_ij, 0.5 * (p.c[i] + p.c[j]), 0.5 * (p.rho[i] + p.rho[j]));
+          const double pi = monaghan_pi(av, p, i, j, g, v_ij);
           s.viscous -= (p.m[j] * pi) * dW;
           s.viscous_heating += 0.5 * p.m[j] * pi * v_ij.dot(dW);
         }

@@ -4,6 +4,8 @@
 
 #include "shard/physics/standard_sph_terms.hpp"
 
+#include "shard/physics/pair_geometry.hpp"
+
 namespace shard {
 
 template <int Dim>
@@ -93,11 +95,8 @@ void StandardSph<Dim>::momentum_energy_continuity(Particles<Dim>& p, const PairL
   for_each_particle_pairs(
       pairs, [](std::size_t) { return Sums{}; },
       [&](std::size_t i, std::size_t j, Sums& s) {
-        const Vec<Dim> x_ij = p.x[i] - p.x[j];
-        const double r2 = x_ij.squaredNorm();
-        const double r = std::sqrt(r2);
-        const double h_ij = 0.5 * (p.h[i] + p.h[j]);
-        const Vec<Dim> dW = kernel_.gradient(x_ij, r, h_ij);
+        const PairGeometry<Dim> g = pair_geometry(p, i, j);
+        const Vec<Dim> dW = kernel_.gradient(g.x_ij, g.r, g.h_ij);
         const Vec<Dim> v_ij = p.v[i] - p.v[j];
         const double v_dW = v_ij.dot(dW);
         const double m_j = p.m[j];
@@ -107,8 +106,8 @@ void StandardSph<Dim>::momentum_energy_continuity(Particles<Dim>& p, const PairL
           s.v_dW += standard_sph::energy_term<Dim>(m_j, v_ij, dW);
           if (stress_term) {
             const double f_n = ArtificialStress::pair_factor(
-                kernel_.value(r, h_ij),
-                kernel_.value(artificial_stress_.spacing_over_h * h_ij, h_ij),
+                kernel_.value(g.r, g.h_ij),
+                kernel_.value(artificial_stress_.spacing_over_h * g.h_ij, g.h_ij),
                 artificial_stress_.exponent);
             const Vec<Dim> push = (m_j * f_n) * ((R_[i] + R_[j]) * dW);
             s.a += push;
@@ -120,8 +119,7 @@ void StandardSph<Dim>::momentum_energy_continuity(Particles<Dim>& p, const PairL
           s.v_dW_trace += m_j * v_dW;
         }
         if (monaghan) {
-          const double pi =
-              av.pi(v_ij.dot(x_ij), r2, h_ij, 0.5 * (p.c[i] + p.c[j]), 0.5 * (p.rho[i] + p.rho[j]));
+          const double pi = monaghan_pi(av, p, i, j, g, v_ij);
           s.a -= (m_j * pi) * dW;
           s.viscous_heating += 0.5 * m_j * pi * v_dW;
         }
