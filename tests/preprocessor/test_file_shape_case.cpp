@@ -124,6 +124,65 @@ TEST(FileShapeCase, ParticleSetFromShardFill) {
       << model.particles.x[0].transpose();
 }
 
+TEST(FileShapeCase, PlaneStrainBodyFromA2DMesh) {
+  ScratchDirectory dir;
+  // A 40 mm x 20 mm plate with a 5 mm hole, meshed by Gmsh in millimetres, and the same face as
+  // STEP for Gmsh to mesh at the body's spacing.
+  const auto plate = [] {
+    const int rectangle = gmsh::model::occ::addRectangle(0, 0, 0, 40, 20);
+    const int hole = gmsh::model::occ::addDisk(20, 10, 0, 5, 5);
+    gmsh::vectorpair out;
+    std::vector<gmsh::vectorpair> map;
+    gmsh::model::occ::cut({{2, rectangle}}, {{2, hole}}, out, map);
+    gmsh::option::setNumber("Mesh.MeshSizeMax", 1.0);
+  };
+  test::write_with_gmsh(dir / "plate.msh", plate, 2);
+  test::write_with_gmsh(dir / "plate.step", plate);
+  for (const std::string file : {"plate.msh", "plate.step"}) {
+    test::write_text(dir / "case.toml",
+                     case_text("2", body("plate",
+                                         "{ type = \"file\", path = \"" + file +
+                                             "\", scale = 0.001, fill = \"mesh\", translate = "
+                                             "[1, 2] }",
+                                         0.001)));
+    const Model<2> model = build_model<2>(read_case_file(dir / "case.toml"));
+    EXPECT_GT(model.particles.size(), 500u) << file;
+    double mass = 0.0;
+    for (std::size_t i = 0; i < model.particles.size(); ++i) {
+      mass += model.particles.m[i];
+      const Vec<2> local = model.particles.x[i] - Vec<2>(1.0, 2.0);
+      ASSERT_GE(local[0], 0.0);
+      ASSERT_LE(local[0], 0.04);
+      ASSERT_GE(local[1], 0.0);
+      ASSERT_LE(local[1], 0.02);
+      ASSERT_GT((local - Vec<2>(0.02, 0.01)).norm(), 0.005) << "a particle in the hole";
+    }
+    // Density x area per unit thickness; the straight-sided triangles cut the hole's arc.
+    const double exact = 2.0 * (0.04 * 0.02 - std::numbers::pi * 0.005 * 0.005);
+    EXPECT_NEAR(mass, exact, 1e-3 * exact) << file;
+  }
+}
+
+TEST(FileShapeCase, PlaneStrainRefusesVolumesAndStl) {
+  ScratchDirectory dir;
+  test::write_with_gmsh(
+      dir / "cube.msh", [] { gmsh::model::occ::addBox(0, 0, 0, 1, 1, 1); }, 3);
+  test::write_text(dir / "box.stl", test::stl_text(test::box_surface({0, 0, 0}, {1, 1, 1})));
+  for (const std::string file : {"cube.msh", "box.stl"}) {
+    test::write_text(
+        dir / "case.toml",
+        case_text("2", body("a", "{ type = \"file\", path = \"" + file + "\", fill = \"mesh\" }")));
+    const CaseSpec spec = read_case_file(dir / "case.toml");
+    try {
+      build_model<2>(spec);
+      FAIL() << file << " was accepted for a 2D body";
+    } catch (const GeometryError& error) {
+      EXPECT_EQ(error.file(), dir / file);
+      EXPECT_NE(error.problem().find("a 2D"), std::string::npos) << error.what();
+    }
+  }
+}
+
 TEST(FileShapeCase, RefusesOverlappingBodies) {
   ScratchDirectory dir;
   test::write_text(dir / "box.stl", test::stl_text(test::box_surface({0, 0, 0}, {1, 1, 1})));
@@ -197,10 +256,24 @@ TEST(FileShapeCase, LocatedErrors) {
             file + ":14:52: bodies[0].shape.scale: must be > 0 (got 0)");
   EXPECT_EQ(refused("3", "{ type = \"file\" }"),
             file + ":14:9: bodies[0].shape.path: missing required value");
+  EXPECT_EQ(refused("1", "{ type = \"file\", path = \"box.stl\" }"),
+            file +
+                ":14:18: bodies[0].shape.type: type = 'file' fills 2D and 3D bodies only "
+                "(run.dimension = 1)");
+  EXPECT_EQ(refused("2", "{ type = \"particles\", path = \"box.stl\" }"),
+            file +
+                ":14:18: bodies[0].shape.type: type = 'particles' fills 3D bodies only "
+                "(run.dimension = 2)");
   EXPECT_EQ(refused("2", "{ type = \"file\", path = \"box.stl\" }"),
             file +
-                ":14:18: bodies[0].shape.type: type = 'file' fills 3D bodies only "
-                "(run.dimension = 2)");
+                ":14:9: bodies[0].shape.fill: a 2D body from a file is filled from its 2D mesh: "
+                "give fill = 'mesh' (lattice fills of 2D files are not available)");
+  EXPECT_EQ(refused("2",
+                    "{ type = \"file\", path = \"box.stl\", fill = \"mesh\", rotate_deg = "
+                    "[0, 0] }"),
+            file +
+                ":14:72: bodies[0].shape.rotate_deg: 2D bodies from files are not rotated (3D "
+                "only)");
   EXPECT_EQ(refused("3", "{ type = \"file\", path = \"box.stl\", translate = [1, 2] }"),
             file +
                 ":14:56: bodies[0].shape.translate: expected 3 numbers, one per dimension "

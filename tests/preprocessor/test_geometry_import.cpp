@@ -27,6 +27,16 @@ std::string refusal(const std::filesystem::path& file, GeometryOptions options =
   return "";
 }
 
+/// The problem load_area_mesh reports for file ("" when it accepts the file).
+std::string refusal_2d(const std::filesystem::path& file) {
+  try {
+    load_area_mesh(file, {});
+  } catch (const GeometryError& error) {
+    return error.problem();
+  }
+  return "";
+}
+
 TEST(GeometryImport, ReadsAClosedStlBox) {
   ScratchDirectory dir;
   test::write_text(dir / "box.stl", test::stl_text(test::box_surface({0, 0, 0}, {1, 2, 3})));
@@ -215,6 +225,27 @@ TEST(GeometryImport, RefusesAVolumeMeshOfPrisms) {
             std::string::npos)
       << problem;
   EXPECT_NE(problem.find("'Prism 6'"), std::string::npos) << problem;
+}
+
+TEST(GeometryImport, AreaMeshForPlaneStrain) {
+  ScratchDirectory dir;
+  test::write_with_gmsh(
+      dir / "square.msh", [] { gmsh::model::occ::addRectangle(0, 0, 0, 2, 1); }, 2);
+  GeometryOptions options;
+  options.placement.scale = 0.5;
+  options.placement.translate = {1.0, 0.0, 0.0};
+  const AreaMesh mesh = load_area_mesh(dir / "square.msh", options);
+  double area = 0.0;
+  for (const AreaMoments& m : cell_moments(mesh))
+    area += std::abs(m.area);
+  EXPECT_NEAR(area, 0.5, 1e-12);
+  // A face out of the x-y plane is refused.
+  test::write_with_gmsh(dir / "tilted.step", [] {
+    const int face = gmsh::model::occ::addRectangle(0, 0, 0, 1, 1);
+    gmsh::model::occ::rotate({{2, face}}, 0, 0, 0, 1, 0, 0, 0.5);
+  });
+  EXPECT_NE(refusal_2d(dir / "tilted.step").find("not in the z = 0 plane"), std::string::npos);
+  EXPECT_EQ(refusal_2d(dir / "nothere.msh"), "no such file");
 }
 
 TEST(GeometryImport, RefusesCadWithSurfacesOnly) {

@@ -3,6 +3,8 @@
 
 #include "shard/preprocessor/volume_mesh.hpp"
 
+#include "shard/preprocessor/area_mesh.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -88,6 +90,18 @@ TEST(VolumeMesh, BoundaryOfABlockIsClosedAndEnclosesItsVolume) {
     EXPECT_EQ(surface.vertices.size(), 4u * 4u * 4u - 2u * 2u * 2u);
     EXPECT_NEAR(enclosed_volume(surface), 27.0, 1e-12) << "outward orientation";
   }
+}
+
+TEST(AreaMesh, TriangleAndQuadrangleMoments) {
+  const auto t = triangle_moments({0, 0}, {3, 0}, {0, 2});
+  EXPECT_DOUBLE_EQ(t.area, 3.0);
+  EXPECT_TRUE(t.centroid.isApprox(Vec<2>(1.0, 2.0 / 3.0)));
+  EXPECT_DOUBLE_EQ(triangle_moments({0, 0}, {0, 2}, {3, 0}).area, -3.0);
+  // A trapezoid with parallel sides 4 (y = 0) and 2 (y = 1): area 3, centroid y = (4 + 2 * 2) /
+  // (3 * (4 + 2)) = 4 / 9.
+  const auto q = quadrangle_moments({Vec<2>(0, 0), Vec<2>(4, 0), Vec<2>(3, 1), Vec<2>(1, 1)});
+  EXPECT_NEAR(q.area, 3.0, 1e-14);
+  EXPECT_TRUE(q.centroid.isApprox(Vec<2>(2.0, 4.0 / 9.0), 1e-14)) << q.centroid.transpose();
 }
 
 TEST(TriangleSurface, EnclosedVolumeAndOrientation) {

@@ -67,9 +67,23 @@ BodyFill<3> fill_particles_shape(const BodySpec& body) {
   return {std::move(set.x), std::move(set.volume)};
 }
 
+/// A 2D mesh (plane strain): one particle per cell with its area (case_reader: fill = "mesh").
+BodyFill<2> fill_area_file_shape(const BodySpec& body) {
+  const ShapeSpec& shape = body.shape;
+  GeometryOptions options;
+  options.placement = {shape.scale, {0.0, 0.0, 0.0}, shape.translate};
+  options.mesh_size = shape.mesh_size;
+  options.spacing = body.spacing;
+  AreaFill fill = fill_area_mesh(load_area_mesh(shape.path, options));
+  return {std::move(fill.x), std::move(fill.area)};
+}
+
 template <int Dim>
 BodyFill<Dim> fill_body(const BodySpec& body) {
   if (body.shape.type == "box") return fill_box_shape<Dim>(body);
+  if constexpr (Dim == 2) {
+    if (body.shape.type == "file") return fill_area_file_shape(body);
+  }
   if (body.shape.type == "file" || body.shape.type == "particles") {
     if constexpr (Dim == 3) {
       return body.shape.type == "file" ? fill_file_shape(body) : fill_particles_shape(body);

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "shard/preprocessor/area_mesh.hpp"
 #include "shard/preprocessor/placement.hpp"
 #include "shard/preprocessor/triangle_surface.hpp"
 #include "shard/preprocessor/volume_mesh.hpp"
@@ -42,5 +43,10 @@ struct Geometry {
 /// file and what is wrong with it (missing, unreadable, unknown extension, not closed, no volume,
 /// a 2D mesh), and std::invalid_argument for bad options.
 Geometry load_geometry(const std::filesystem::path& file, const GeometryOptions& options);
+
+/// A planar 2D mesh from a Gmsh file (.msh, .geo, STEP/IGES/BREP faces) for a plane-strain body,
+/// scaled by placement.scale and moved by placement.translate (x and y); a 2D body is not rotated.
+/// Throws GeometryError as import_gmsh_area_mesh does, and for files Gmsh does not read.
+AreaMesh load_area_mesh(const std::filesystem::path& file, const GeometryOptions& options);
 
 }  // namespace shard

@@ -256,6 +256,70 @@ GmshShape import_in_session(const std::filesystem::path& file, const GmshImportO
   return shape;
 }
 
+AreaMesh area_mesh_in_session(const std::filesystem::path& file, const GmshImportOptions& options) {
+  try {
+    gmsh::open(file.string());
+  } catch (...) {
+    throw GeometryError(file, "Gmsh cannot read it: " + gmsh_reason());
+  }
+  if (element_count(3) > 0)
+    throw GeometryError(file, "holds a volume mesh: a 2D (plane-strain) body needs a 2D mesh");
+  gmsh::vectorpair surfaces;
+  gmsh::model::getEntities(surfaces, 2);
+  if (surfaces.empty())
+    throw GeometryError(file, "holds no surface: a 2D (plane-strain) body needs a planar surface");
+  if (element_count(2) == 0) {
+    const double size = options.mesh_size > 0.0 ? options.mesh_size : options.spacing;
+    if (size > 0.0) gmsh::option::setNumber("Mesh.MeshSizeMax", size);
+    try {
+      gmsh::model::mesh::generate(2);
+    } catch (...) {
+      throw GeometryError(file, "Gmsh cannot mesh it: " + gmsh_reason());
+    }
+  }
+  std::vector<std::size_t> node_tags;
+  std::vector<double> coordinates, parametric;
+  gmsh::model::mesh::getNodes(node_tags, coordinates, parametric, -1, -1, false, false);
+  AreaMesh mesh;
+  mesh.nodes.resize(node_tags.size());
+  double extent = 0.0, largest_z = 0.0;
+  for (std::size_t i = 0; i < node_tags.size(); ++i) {
+    mesh.nodes[i] = Vec<2>(coordinates[3 * i], coordinates[3 * i + 1]);
+    extent = std::max({extent, std::abs(coordinates[3 * i]), std::abs(coordinates[3 * i + 1])});
+    largest_z = std::max(largest_z, std::abs(coordinates[3 * i + 2]));
+  }
+  if (largest_z > 1e-9 * std::max(extent, 1.0))
+    throw GeometryError(file, "the surface is not in the z = 0 plane (a node at |z| = " +
+                                  std::to_string(largest_z) +
+                                  "): a 2D body is meshed in the x-y plane");
+  const NodeIndex index(node_tags);
+  std::vector<int> types;
+  std::vector<std::vector<std::size_t>> element_tags, element_nodes;
+  gmsh::model::mesh::getElements(types, element_tags, element_nodes, 2, -1);
+  for (std::size_t k = 0; k < types.size(); ++k) {
+    const ElementType type = element_type(types[k]);
+    if (type.corner_nodes != 3 && type.corner_nodes != 4)
+      throw GeometryError(file, "has 2D elements of type '" + type.name +
+                                    "': only triangles and quadrangles are supported");
+    for (std::size_t e = 0; e < element_tags[k].size(); ++e) {
+      const std::size_t* first = element_nodes[k].data() + e * static_cast<std::size_t>(type.nodes);
+      std::array<int, 4> corners{};
+      for (int n = 0; n < type.corner_nodes; ++n) {
+        corners[n] = index(first[n]);
+        if (corners[n] < 0)
+          throw GeometryError(file, "element refers to node " + std::to_string(first[n]) +
+                                        ", which the mesh does not have");
+      }
+      if (type.corner_nodes == 3)
+        mesh.triangles.push_back({corners[0], corners[1], corners[2]});
+      else
+        mesh.quadrangles.push_back(corners);
+    }
+  }
+  if (mesh.cell_count() == 0) throw GeometryError(file, "Gmsh made no 2D elements from it");
+  return mesh;
+}
+
 }  // namespace
 
 bool is_gmsh_file(const std::filesystem::path& file) {
@@ -263,7 +327,12 @@ bool is_gmsh_file(const std::filesystem::path& file) {
   return is_cad(extension) || extension == ".geo" || extension == ".msh";
 }
 
-GmshShape import_gmsh_shape(const std::filesystem::path& file, const GmshImportOptions& options) {
+namespace {
+
+/// Checks that file exists, then runs read in a Gmsh session, turning Gmsh's own failures into
+/// GeometryError.
+template <class Read>
+auto in_gmsh_session(const std::filesystem::path& file, Read read) {
   std::error_code error;
   const auto status = std::filesystem::status(file, error);
   if (status.type() == std::filesystem::file_type::not_found)
@@ -272,12 +341,23 @@ GmshShape import_gmsh_shape(const std::filesystem::path& file, const GmshImportO
     throw GeometryError(file, "not a regular file");
   GmshSession session;
   try {
-    return import_in_session(file, options);
+    return read();
   } catch (const GeometryError&) {
     throw;
   } catch (...) {
     throw GeometryError(file, "Gmsh failed on it: " + gmsh_reason());
   }
+}
+
+}  // namespace
+
+AreaMesh import_gmsh_area_mesh(const std::filesystem::path& file,
+                               const GmshImportOptions& options) {
+  return in_gmsh_session(file, [&] { return area_mesh_in_session(file, options); });
+}
+
+GmshShape import_gmsh_shape(const std::filesystem::path& file, const GmshImportOptions& options) {
+  return in_gmsh_session(file, [&] { return import_in_session(file, options); });
 }
 
 }  // namespace shard

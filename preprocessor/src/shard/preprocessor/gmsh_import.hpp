@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "shard/preprocessor/area_mesh.hpp"
 #include "shard/preprocessor/triangle_surface.hpp"
 #include "shard/preprocessor/volume_mesh.hpp"
 
@@ -45,5 +46,12 @@ bool is_gmsh_file(const std::filesystem::path& file);
 /// higher-order elements are used). Opens and closes its own Gmsh session: it must not be called
 /// while the caller has one open, nor from two threads at once (Gmsh has one global state).
 GmshShape import_gmsh_shape(const std::filesystem::path& file, const GmshImportOptions& options);
+
+/// A planar 2D mesh for a plane-strain body: the triangles and quadrangles of a .msh as they are,
+/// or of the surfaces of a CAD file or script meshed by Gmsh (mesh_size, else spacing, sets the
+/// element size), in file units. Throws GeometryError when the file is missing or unreadable,
+/// holds volume elements or no surface, has elements out of the z = 0 plane, or has 2D elements
+/// other than triangles and quadrangles. The same session rules as import_gmsh_shape.
+AreaMesh import_gmsh_area_mesh(const std::filesystem::path& file, const GmshImportOptions& options);
 
 }  // namespace shard

@@ -1,5 +1,6 @@
 #include "shard/preprocessor/shape_fill.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "shard/preprocessor/surface_inside_test.hpp"
@@ -80,6 +81,20 @@ ShapeFill fill_shape(const Geometry& geometry, FillMethod method, double spacing
       return fill_mesh(geometry);
   }
   throw std::invalid_argument("fill_shape: unknown method");
+}
+
+AreaFill fill_area_mesh(const AreaMesh& mesh) {
+  AreaFill fill;
+  const std::vector<AreaMoments> cells = cell_moments(mesh);
+  fill.x.reserve(cells.size());
+  fill.area.reserve(cells.size());
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    if (cells[c].area == 0.0)
+      throw std::invalid_argument("fill_area_mesh: cell " + std::to_string(c) + " has no area");
+    fill.x.push_back(cells[c].centroid);
+    fill.area.push_back(std::abs(cells[c].area));
+  }
+  return fill;
 }
 
 }  // namespace shard

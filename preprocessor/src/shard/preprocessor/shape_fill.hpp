@@ -48,4 +48,15 @@ ShapeFill fill_mesh(const Geometry& geometry);
 /// fill_lattice or fill_mesh by method; spacing is ignored by the mesh fill.
 ShapeFill fill_shape(const Geometry& geometry, FillMethod method, double spacing);
 
+/// The particles of a 2D mesh fill: one per cell at its centroid, with the cell's area (m^2).
+struct AreaFill {
+  std::vector<Vec<2>> x;
+  std::vector<double> area;
+};
+
+/// One particle per cell of a 2D mesh (plane strain): areas add up to the mesh area to round-off.
+/// Clockwise cells are taken with their area's magnitude; throws std::invalid_argument for a cell
+/// of no area.
+AreaFill fill_area_mesh(const AreaMesh& mesh);
+
 }  // namespace shard
