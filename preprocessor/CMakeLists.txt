@@ -27,6 +27,7 @@ add_library(shard_preprocessor
   src/shard/preprocessor/triangle_surface.cpp
   src/shard/preprocessor/volume_mesh.cpp
   src/shard/preprocessor/area_mesh.cpp
+  src/shard/preprocessor/planar_inside_test.cpp
   src/shard/preprocessor/placement.cpp
   src/shard/preprocessor/gmsh_import.cpp
   src/shard/preprocessor/triangle_mesh_reader.cpp

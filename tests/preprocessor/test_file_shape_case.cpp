@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <numbers>
 #include <numeric>
 
@@ -12,6 +13,7 @@
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/preprocessor/geometry_error.hpp"
 #include "shard/preprocessor/particle_set_file.hpp"
+#include "shard/preprocessor/shape_fill.hpp"
 
 namespace shard {
 namespace {
@@ -163,6 +165,47 @@ TEST(FileShapeCase, PlaneStrainBodyFromA2DMesh) {
   }
 }
 
+TEST(FileShapeCase, PlaneStrainLatticeFillsWithin1Percent) {
+  ScratchDirectory dir;
+  // A disk of radius 10 mm with a 4 mm hole, as a STEP face: exact area from OpenCASCADE.
+  test::write_with_gmsh(dir / "ring.step", [] {
+    const int disk = gmsh::model::occ::addDisk(0, 0, 0, 10, 10);
+    const int hole = gmsh::model::occ::addDisk(0, 0, 0, 4, 4);
+    gmsh::vectorpair out;
+    std::vector<gmsh::vectorpair> map;
+    gmsh::model::occ::cut({{2, disk}}, {{2, hole}}, out, map);
+  });
+  const double exact = std::numbers::pi * (1e-4 - 1.6e-5);
+  GeometryOptions options;
+  options.placement.scale = 0.001;
+  options.spacing = 5e-4;
+  const PlanarShape shape = load_planar_shape(dir / "ring.step", options);
+  EXPECT_EQ(shape.area_source, VolumeSource::cad);
+  EXPECT_NEAR(shape.area, exact, 1e-9 * exact);
+  for (const LatticeType type : {LatticeType::cubic, LatticeType::hcp}) {
+    const AreaFill fill = fill_area_lattice(shape, type, 2.5e-4);  // 40 per outer radius
+    EXPECT_NEAR(fill.raw_area, exact, 0.01 * exact);
+    std::cout << "[ info ] ring " << (type == LatticeType::cubic ? "square" : "hexagonal") << ": "
+              << fill.x.size() << " particles, lattice area error "
+              << (fill.raw_area - exact) / exact << "\n";
+    EXPECT_NEAR(std::accumulate(fill.area.begin(), fill.area.end(), 0.0), exact, 1e-10 * exact);
+    for (const Vec<2>& x : fill.x) {
+      ASSERT_LE(x.norm(), 0.010);
+      // The hole's polygon is inscribed in its circle: sagitta (0.5 mm)^2 / (8 x 4 mm) < 1e-5 m.
+      ASSERT_GE(x.norm(), 0.004 - 1e-5);
+    }
+  }
+  // Through the case file: density x exact area.
+  test::write_text(dir / "case.toml",
+                   case_text("2", body("ring",
+                                       "{ type = \"file\", path = \"ring.step\", scale = "
+                                       "0.001, fill = \"hcp\" }",
+                                       2.5e-4)));
+  const Model<2> model = build_model<2>(read_case_file(dir / "case.toml"));
+  EXPECT_NEAR(std::accumulate(model.particles.m.begin(), model.particles.m.end(), 0.0), 2.0 * exact,
+              1e-10 * exact);
+}
+
 TEST(FileShapeCase, PlaneStrainRefusesVolumesAndStl) {
   ScratchDirectory dir;
   test::write_with_gmsh(
@@ -264,10 +307,6 @@ TEST(FileShapeCase, LocatedErrors) {
             file +
                 ":14:18: bodies[0].shape.type: type = 'particles' fills 3D bodies only "
                 "(run.dimension = 2)");
-  EXPECT_EQ(refused("2", "{ type = \"file\", path = \"box.stl\" }"),
-            file +
-                ":14:9: bodies[0].shape.fill: a 2D body from a file is filled from its 2D mesh: "
-                "give fill = 'mesh' (lattice fills of 2D files are not available)");
   EXPECT_EQ(refused("2",
                     "{ type = \"file\", path = \"box.stl\", fill = \"mesh\", rotate_deg = "
                     "[0, 0] }"),

@@ -27,10 +27,10 @@ std::string refusal(const std::filesystem::path& file, GeometryOptions options =
   return "";
 }
 
-/// The problem load_area_mesh reports for file ("" when it accepts the file).
+/// The problem load_planar_shape reports for file ("" when it accepts the file).
 std::string refusal_2d(const std::filesystem::path& file) {
   try {
-    load_area_mesh(file, {});
+    load_planar_shape(file, {});
   } catch (const GeometryError& error) {
     return error.problem();
   }
@@ -234,9 +234,11 @@ TEST(GeometryImport, AreaMeshForPlaneStrain) {
   GeometryOptions options;
   options.placement.scale = 0.5;
   options.placement.translate = {1.0, 0.0, 0.0};
-  const AreaMesh mesh = load_area_mesh(dir / "square.msh", options);
+  const PlanarShape shape = load_planar_shape(dir / "square.msh", options);
+  EXPECT_EQ(shape.area_source, VolumeSource::volume_mesh);
+  EXPECT_NEAR(shape.area, 0.5, 1e-12);
   double area = 0.0;
-  for (const AreaMoments& m : cell_moments(mesh))
+  for (const AreaMoments& m : cell_moments(shape.mesh))
     area += std::abs(m.area);
   EXPECT_NEAR(area, 0.5, 1e-12);
   // A face out of the x-y plane is refused.

@@ -4,9 +4,11 @@
 #include "shard/preprocessor/volume_mesh.hpp"
 
 #include "shard/preprocessor/area_mesh.hpp"
+#include "shard/preprocessor/planar_inside_test.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -102,6 +104,29 @@ TEST(AreaMesh, TriangleAndQuadrangleMoments) {
   const auto q = quadrangle_moments({Vec<2>(0, 0), Vec<2>(4, 0), Vec<2>(3, 1), Vec<2>(1, 1)});
   EXPECT_NEAR(q.area, 3.0, 1e-14);
   EXPECT_TRUE(q.centroid.isApprox(Vec<2>(2.0, 4.0 / 9.0), 1e-14)) << q.centroid.transpose();
+}
+
+TEST(PlanarInsideTest, SquareWithAHoleAndRowsThroughVertices) {
+  // A 4 x 4 square of unit quadrangles without the middle 2 x 2: rows at integer y run through
+  // vertices and along horizontal edges, and must still count each boundary once.
+  AreaMesh mesh;
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i)
+      mesh.nodes.emplace_back(i, j);
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i)
+      if (!(i >= 1 && i <= 2 && j >= 1 && j <= 2))
+        mesh.quadrangles.push_back(
+            {i + 5 * j, i + 1 + 5 * j, i + 1 + 5 * (j + 1), i + 5 * (j + 1)});
+  const auto edges = boundary_edges(mesh);
+  EXPECT_EQ(edges.size(), 16u + 8u);
+  const std::vector<Vec<2>> points = {{0.5, 0.5}, {2.0, 2.0},  {3.5, 2.0}, {0.5, 1.0},
+                                      {5.0, 2.0}, {-1.0, 1.0}, {2.0, 0.5}, {1.5, 3.5}};
+  const std::vector<std::uint8_t> expected = {1, 0, 1, 1, 0, 0, 1, 1};
+  EXPECT_EQ(classify_inside(edges, points), expected);
+  const auto lattice = lattice_points_2d(LatticeType::cubic, {0, 0}, {4, 4}, 0.5);
+  const auto inside = classify_inside(edges, lattice);
+  EXPECT_EQ(std::count(inside.begin(), inside.end(), 1), 64 - 16);
 }
 
 TEST(TriangleSurface, EnclosedVolumeAndOrientation) {

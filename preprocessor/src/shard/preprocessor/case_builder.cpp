@@ -67,14 +67,22 @@ BodyFill<3> fill_particles_shape(const BodySpec& body) {
   return {std::move(set.x), std::move(set.volume)};
 }
 
-/// A 2D mesh (plane strain): one particle per cell with its area (case_reader: fill = "mesh").
+/// A planar shape (plane strain): on a square or hexagonal lattice, or one particle per cell of
+/// its 2D mesh with the cell's area.
 BodyFill<2> fill_area_file_shape(const BodySpec& body) {
   const ShapeSpec& shape = body.shape;
   GeometryOptions options;
   options.placement = {shape.scale, {0.0, 0.0, 0.0}, shape.translate};
   options.mesh_size = shape.mesh_size;
   options.spacing = body.spacing;
-  AreaFill fill = fill_area_mesh(load_area_mesh(shape.path, options));
+  const PlanarShape planar = load_planar_shape(shape.path, options);
+  const FillMethod method = fill_method_from_name(shape.fill);
+  AreaFill fill =
+      method == FillMethod::mesh
+          ? fill_area_mesh(planar.mesh)
+          : fill_area_lattice(planar,
+                              method == FillMethod::hcp ? LatticeType::hcp : LatticeType::cubic,
+                              body.spacing);
   return {std::move(fill.x), std::move(fill.area)};
 }
 

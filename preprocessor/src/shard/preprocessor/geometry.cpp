@@ -61,10 +61,10 @@ Geometry load_geometry(const std::filesystem::path& file, const GeometryOptions&
   return geometry;
 }
 
-AreaMesh load_area_mesh(const std::filesystem::path& file, const GeometryOptions& options) {
+PlanarShape load_planar_shape(const std::filesystem::path& file, const GeometryOptions& options) {
   const double scale = options.placement.scale;
   if (!(scale > 0.0) || !std::isfinite(scale))
-    throw std::invalid_argument("load_area_mesh: scale must be a finite number > 0");
+    throw std::invalid_argument("load_planar_shape: scale must be a finite number > 0");
   std::error_code error;
   if (!std::filesystem::exists(file, error)) throw GeometryError(file, "no such file");
   if (!is_gmsh_file(file))
@@ -72,12 +72,22 @@ AreaMesh load_area_mesh(const std::filesystem::path& file, const GeometryOptions
                         "a 2D body needs a 2D mesh or a planar surface that Gmsh reads "
                         "(.msh .geo .step .stp .iges .igs .brep), not '" +
                             file.extension().string() + "'");
-  AreaMesh mesh =
-      import_gmsh_area_mesh(file, {options.mesh_size / scale, options.spacing / scale, false});
+  GmshArea read =
+      import_gmsh_area(file, {options.mesh_size / scale, options.spacing / scale, false});
+  PlanarShape shape;
+  shape.file = file;
+  shape.mesh = std::move(read.mesh);
   const Vec<2> shift(options.placement.translate[0], options.placement.translate[1]);
-  for (Vec<2>& x : mesh.nodes)
+  for (Vec<2>& x : shape.mesh.nodes)
     x = scale * x + shift;
-  return mesh;
+  if (read.cad_area) {
+    shape.area = *read.cad_area * scale * scale;
+    shape.area_source = VolumeSource::cad;
+  } else {
+    for (const AreaMoments& m : cell_moments(shape.mesh))
+      shape.area += std::abs(m.area);
+  }
+  return shape;
 }
 
 }  // namespace shard

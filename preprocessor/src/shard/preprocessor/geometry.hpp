@@ -44,9 +44,17 @@ struct Geometry {
 /// a 2D mesh), and std::invalid_argument for bad options.
 Geometry load_geometry(const std::filesystem::path& file, const GeometryOptions& options);
 
+/// A planar shape for a plane-strain body, in m, in the x-y plane.
+struct PlanarShape {
+  std::filesystem::path file;
+  AreaMesh mesh;      ///< m
+  double area = 0.0;  ///< m^2, exact for CAD faces, else the mesh's area
+  VolumeSource area_source = VolumeSource::volume_mesh;  ///< cad or volume_mesh (here: the 2D mesh)
+};
+
 /// A planar 2D mesh from a Gmsh file (.msh, .geo, STEP/IGES/BREP faces) for a plane-strain body,
 /// scaled by placement.scale and moved by placement.translate (x and y); a 2D body is not rotated.
-/// Throws GeometryError as import_gmsh_area_mesh does, and for files Gmsh does not read.
-AreaMesh load_area_mesh(const std::filesystem::path& file, const GeometryOptions& options);
+/// Throws GeometryError as import_gmsh_area does, and for files Gmsh does not read.
+PlanarShape load_planar_shape(const std::filesystem::path& file, const GeometryOptions& options);
 
 }  // namespace shard

@@ -256,7 +256,7 @@ GmshShape import_in_session(const std::filesystem::path& file, const GmshImportO
   return shape;
 }
 
-AreaMesh area_mesh_in_session(const std::filesystem::path& file, const GmshImportOptions& options) {
+GmshArea area_in_session(const std::filesystem::path& file, const GmshImportOptions& options) {
   try {
     gmsh::open(file.string());
   } catch (...) {
@@ -317,7 +317,19 @@ AreaMesh area_mesh_in_session(const std::filesystem::path& file, const GmshImpor
     }
   }
   if (mesh.cell_count() == 0) throw GeometryError(file, "Gmsh made no 2D elements from it");
-  return mesh;
+  GmshArea shape{std::move(mesh), std::nullopt};
+  gmsh::vectorpair faces;
+  gmsh::model::occ::getEntities(faces, 2);
+  if (!faces.empty()) {
+    double total = 0.0;
+    for (const auto& [dim, tag] : faces) {
+      double mass = 0.0;
+      gmsh::model::occ::getMass(dim, tag, mass);
+      total += mass;
+    }
+    shape.cad_area = total;
+  }
+  return shape;
 }
 
 }  // namespace
@@ -351,9 +363,8 @@ auto in_gmsh_session(const std::filesystem::path& file, Read read) {
 
 }  // namespace
 
-AreaMesh import_gmsh_area_mesh(const std::filesystem::path& file,
-                               const GmshImportOptions& options) {
-  return in_gmsh_session(file, [&] { return area_mesh_in_session(file, options); });
+GmshArea import_gmsh_area(const std::filesystem::path& file, const GmshImportOptions& options) {
+  return in_gmsh_session(file, [&] { return area_in_session(file, options); });
 }
 
 GmshShape import_gmsh_shape(const std::filesystem::path& file, const GmshImportOptions& options) {

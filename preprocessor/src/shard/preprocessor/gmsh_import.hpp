@@ -47,11 +47,17 @@ bool is_gmsh_file(const std::filesystem::path& file);
 /// while the caller has one open, nor from two threads at once (Gmsh has one global state).
 GmshShape import_gmsh_shape(const std::filesystem::path& file, const GmshImportOptions& options);
 
+/// A planar shape read through Gmsh, in file units.
+struct GmshArea {
+  AreaMesh mesh;
+  std::optional<double> cad_area;  ///< the exact area of the OpenCASCADE faces (file units^2)
+};
+
 /// A planar 2D mesh for a plane-strain body: the triangles and quadrangles of a .msh as they are,
 /// or of the surfaces of a CAD file or script meshed by Gmsh (mesh_size, else spacing, sets the
 /// element size), in file units. Throws GeometryError when the file is missing or unreadable,
 /// holds volume elements or no surface, has elements out of the z = 0 plane, or has 2D elements
 /// other than triangles and quadrangles. The same session rules as import_gmsh_shape.
-AreaMesh import_gmsh_area_mesh(const std::filesystem::path& file, const GmshImportOptions& options);
+GmshArea import_gmsh_area(const std::filesystem::path& file, const GmshImportOptions& options);
 
 }  // namespace shard

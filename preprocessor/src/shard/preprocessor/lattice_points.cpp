@@ -63,4 +63,20 @@ std::vector<Vec<3>> lattice_points(LatticeType type, const Vec<3>& min, const Ve
   return points;
 }
 
+double lattice_point_area(LatticeType type, double spacing) {
+  return type == LatticeType::cubic ? spacing * spacing : spacing * spacing * std::sqrt(3.0) / 2.0;
+}
+
+std::vector<Vec<2>> lattice_points_2d(LatticeType type, const Vec<2>& min, const Vec<2>& max,
+                                      double spacing) {
+  // The first layer of the 3D lattice over a box of no thickness.
+  const std::vector<Vec<3>> layer =
+      lattice_points(type, Vec<3>(min[0], min[1], 0.0), Vec<3>(max[0], max[1], 0.0), spacing);
+  std::vector<Vec<2>> points;
+  points.reserve(layer.size());
+  for (const Vec<3>& x : layer)
+    points.emplace_back(x[0], x[1]);
+  return points;
+}
+
 }  // namespace shard

@@ -30,4 +30,14 @@ double lattice_point_volume(LatticeType type, double spacing);
 std::vector<Vec<3>> lattice_points(LatticeType type, const Vec<3>& min, const Vec<3>& max,
                                    double spacing);
 
+/// The area one point of a 2D lattice represents at nearest-neighbour spacing s: s^2 for the
+/// square lattice (LatticeType::cubic), s^2 sqrt(3) / 2 for the hexagonal one (LatticeType::hcp,
+/// the close packing of the plane: 6 neighbours at s).
+double lattice_point_area(LatticeType type, double spacing);
+
+/// Points of the square or hexagonal lattice in [min, max] of the plane, laid out as
+/// lattice_points lays out one layer. Throws as lattice_points does.
+std::vector<Vec<2>> lattice_points_2d(LatticeType type, const Vec<2>& min, const Vec<2>& max,
+                                      double spacing);
+
 }  // namespace shard

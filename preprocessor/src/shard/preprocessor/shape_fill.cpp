@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "shard/preprocessor/planar_inside_test.hpp"
 #include "shard/preprocessor/surface_inside_test.hpp"
 
 namespace shard {
@@ -93,7 +94,33 @@ AreaFill fill_area_mesh(const AreaMesh& mesh) {
       throw std::invalid_argument("fill_area_mesh: cell " + std::to_string(c) + " has no area");
     fill.x.push_back(cells[c].centroid);
     fill.area.push_back(std::abs(cells[c].area));
+    fill.raw_area += fill.area.back();
   }
+  return fill;
+}
+
+AreaFill fill_area_lattice(const PlanarShape& shape, LatticeType type, double spacing) {
+  if (!(spacing > 0.0)) throw std::invalid_argument("fill_area_lattice: spacing must be > 0");
+  if (shape.mesh.nodes.empty())
+    throw std::invalid_argument(shape.file.string() + ": the 2D mesh has no nodes");
+  Vec<2> min = shape.mesh.nodes.front(), max = min;
+  for (const Vec<2>& x : shape.mesh.nodes) {
+    min = min.cwiseMin(x);
+    max = max.cwiseMax(x);
+  }
+  const std::vector<Vec<2>> candidates = lattice_points_2d(type, min, max, spacing);
+  const auto edges = boundary_edges(shape.mesh);
+  const std::vector<std::uint8_t> inside = classify_inside(edges, candidates);
+  AreaFill fill;
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (inside[i]) fill.x.push_back(candidates[i]);
+  if (fill.x.empty())
+    throw std::invalid_argument(shape.file.string() + ": no lattice point at spacing " +
+                                std::to_string(spacing) +
+                                " m falls inside the shape: use a smaller spacing");
+  const double raw = lattice_point_area(type, spacing) * static_cast<double>(fill.x.size());
+  fill.raw_area = raw;
+  fill.area.assign(fill.x.size(), lattice_point_area(type, spacing) * (shape.area / raw));
   return fill;
 }
 

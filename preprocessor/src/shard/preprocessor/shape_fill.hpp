@@ -51,12 +51,18 @@ ShapeFill fill_shape(const Geometry& geometry, FillMethod method, double spacing
 /// The particles of a 2D mesh fill: one per cell at its centroid, with the cell's area (m^2).
 struct AreaFill {
   std::vector<Vec<2>> x;
-  std::vector<double> area;
+  std::vector<double> area;  ///< m^2 (per unit thickness: m^3 per m)
+  double raw_area = 0.0;     ///< m^2, before any correction (as ShapeFill::raw_volume)
 };
 
 /// One particle per cell of a 2D mesh (plane strain): areas add up to the mesh area to round-off.
 /// Clockwise cells are taken with their area's magnitude; throws std::invalid_argument for a cell
 /// of no area.
 AreaFill fill_area_mesh(const AreaMesh& mesh);
+
+/// Square (LatticeType::cubic) or hexagonal (LatticeType::hcp) lattice points inside a planar
+/// shape, with areas scaled so that they add up to the shape's area, as fill_lattice does in 3D.
+/// Throws std::invalid_argument for spacing <= 0 or when no point falls inside.
+AreaFill fill_area_lattice(const PlanarShape& shape, LatticeType type, double spacing);
 
 }  // namespace shard

@@ -457,11 +457,11 @@ std::filesystem::path read_existing_path(const TableReader& reader) {
   return resolved;
 }
 
-/// A geometry file (type = "file": 3D, or a 2D mesh fill for plane strain) or a particle set file
+/// A geometry file (type = "file": 3D, or a planar shape for plane strain) or a particle set file
 /// (type = "particles": 3D only).
 void read_file_shape(const TableReader& reader, int dimension, ShapeSpec& shape) {
-  const bool plane_mesh = dimension == 2 && shape.type == "file";
-  if (dimension != 3 && !plane_mesh) {
+  const bool planar = dimension == 2 && shape.type == "file";
+  if (dimension != 3 && !planar) {
     const toml::node* type = reader.find("type");
     reader.fail_at(
         *type, "type",
@@ -471,7 +471,7 @@ void read_file_shape(const TableReader& reader, int dimension, ShapeSpec& shape)
   }
   shape.path = read_existing_path(reader);
   reader.read("translate", shape.translate, dimension);
-  if (plane_mesh) {
+  if (planar) {
     if (const toml::node* node = reader.find("rotate_deg"))
       reader.fail_at(*node, "rotate_deg", "2D bodies from files are not rotated (3D only)");
   } else {
@@ -480,14 +480,6 @@ void read_file_shape(const TableReader& reader, int dimension, ShapeSpec& shape)
   if (shape.type == "particles") return;
   reader.read("scale", shape.scale, positive);
   reader.read("fill", shape.fill, fill_methods, "fill method");
-  if (plane_mesh && shape.fill != "mesh") {
-    const toml::node* fill = reader.find("fill");
-    const std::string problem =
-        "a 2D body from a file is filled from its 2D mesh: give fill = 'mesh' (lattice fills of "
-        "2D files are not available)";
-    if (fill) reader.fail_at(*fill, "fill", problem);
-    reader.fail_missing("fill", problem);
-  }
   reader.read("mesh_size", shape.mesh_size, non_negative);
 }
 

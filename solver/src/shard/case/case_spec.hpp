@@ -51,8 +51,8 @@ struct MaterialSpec {
   SourcePosition where;
 };
 
-/// The region a body fills with particles: a primitive, a geometry file (3D, or a 2D mesh with
-/// fill = "mesh" for plane strain) or a particle set file written by `shard fill` (3D).
+/// The region a body fills with particles: a primitive, a geometry file (3D, or a planar shape for
+/// plane strain) or a particle set file written by `shard fill` (3D).
 struct ShapeSpec {
   std::string type = "box";  ///< "box" (a segment in 1D, rectangle in 2D) | "file" | "particles"
   std::array<double, 3> min{0, 0, 0};  ///< m, lower corner (first dimension entries used); box
