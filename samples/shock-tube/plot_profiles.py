@@ -2,8 +2,9 @@
 """Draws the shock-tube profiles (density, velocity, pressure) against the exact solution.
 
 The verification test writes the profiles when SHARD_PROFILE_DIR is set:
-    SHARD_PROFILE_DIR=/tmp/profiles build/release/tests/verification/test_shock_tubes
-    samples/shock-tube/plot_profiles.py /tmp/profiles samples/shock-tube
+    mkdir -p profiles
+    SHARD_PROFILE_DIR=profiles build/release/tests/verification/test_shock_tubes
+    samples/shock-tube/plot_profiles.py profiles samples/shock-tube
 """
 import csv
 import sys
