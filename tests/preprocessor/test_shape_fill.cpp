@@ -207,6 +207,24 @@ TEST(ShapeFill, HollowBoxAndTooCoarseASpacing) {
   EXPECT_THROW(fill_lattice(geometry, LatticeType::cubic, 0.0), std::invalid_argument);
 }
 
+TEST(ShapeFill, RefusesASpacingThatDoesNotResolveTheShape) {
+  ScratchDirectory dir;
+  test::write_text(dir / "box.stl", test::stl_text(test::box_surface({0, 0, 0}, {1, 1, 1})));
+  const Geometry geometry = load_geometry(dir / "box.stl", {});
+  // The lattice is centred in the bounding box: at spacing 0.6 a unit box holds 2 x 2 x 2 points
+  // of 0.216 m^3, 1.728 m^3 in all, 73 % over; refused rather than rescaled. The message names the
+  // file and the spacing (the usual cause is a spacing or a scale in the wrong unit).
+  try {
+    fill_lattice(geometry, LatticeType::cubic, 0.6);  // 8 points of 0.216: 1.728, 73 % over
+    FAIL() << "a fill 73 % off the shape's volume was accepted";
+  } catch (const std::invalid_argument& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("box.stl: spacing 0.6"), std::string::npos) << message;
+    EXPECT_NE(message.find("does not resolve the shape"), std::string::npos) << message;
+  }
+  EXPECT_NO_THROW(fill_lattice(geometry, LatticeType::cubic, 0.25));
+}
+
 TEST(ParticleSetFile, RoundTrip) {
   ScratchDirectory dir;
   test::write_text(dir / "box.stl", test::stl_text(test::box_surface({0, 0, 0}, {1, 1, 1})));
