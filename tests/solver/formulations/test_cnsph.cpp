@@ -12,6 +12,7 @@
 #include "shard/neighbours/neighbour_search.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/lattice.hpp"
+#include "support/rate_balance.hpp"
 
 namespace shard {
 namespace {
@@ -151,35 +152,19 @@ TEST(Cnsph, FreeBodyConservesLinearAndAngularMomentum) {
 }
 
 TEST(Cnsph, PairForcesAreAntisymmetricAndConserveEnergy) {
-  // Two particles alone: A_i is singular in 2D and 3D (one neighbour), so test a 1D pair, where
-  // A_i is the scalar correction, and a small 2D cluster where every A_i is regular.
-  auto p = testing::lattice_particles<2>(4, 0.01, 1.3);
-  testing::jitter(p, 0.002, 0.3, 5);
-  std::mt19937_64 random(4);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.v[i] = Vec<2>(10 * u(random), 10 * u(random));
-    p.p[i] = 1.0e5 * (1.0 + 0.5 * u(random));
-    p.c[i] = 300.0;
-    p.S[i] << 1.0e4 * u(random), 2.0e3, 2.0e3, -1.0e4 * u(random);
-  }
+  // A small 2D cluster in which every A_i is regular (two particles alone would leave A_i
+  // singular in 2D and 3D).
+  auto p = testing::stressed_cluster(4, 0.3, 5, 1.0e5, 1.0e4);
   NeighbourSearch<2> search;
   search.rebuild(p);
   FormulationSettings settings;
   Cnsph<2> cnsph(settings);
   cnsph.compute_rates(p, search.pairs());
   ASSERT_EQ(cnsph.correction().uncorrected_count(), 0u);
-  Vec<2> force = Vec<2>::Zero();
-  double torque = 0.0, power = 0.0, scale = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    force += p.m[i] * p.a[i];
-    torque += p.m[i] * (p.x[i][0] * p.a[i][1] - p.x[i][1] * p.a[i][0]);
-    power += p.m[i] * (p.v[i].dot(p.a[i]) + p.de[i]);
-    scale += p.m[i] * p.a[i].norm() * (1.0 + p.v[i].norm());
-  }
-  EXPECT_LT(force.norm(), 1e-13 * scale);
-  EXPECT_LT(std::abs(torque), 1e-13 * scale);
-  EXPECT_LT(std::abs(power), 1e-13 * scale);
+  const auto balance = testing::rate_balance(p);
+  EXPECT_LT(balance.force.norm(), 1e-13 * balance.scale);
+  EXPECT_LT(std::abs(balance.torque), 1e-13 * balance.scale);
+  EXPECT_LT(std::abs(balance.power), 1e-13 * balance.scale);
 }
 
 }  // namespace

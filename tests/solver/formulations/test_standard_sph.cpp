@@ -11,6 +11,7 @@
 #include "shard/materials/material.hpp"
 #include "shard/neighbours/neighbour_search.hpp"
 #include "support/lattice.hpp"
+#include "support/rate_balance.hpp"
 
 namespace shard {
 namespace {
@@ -133,16 +134,7 @@ TEST(ArtificialStress, ActsOnlyOnTensilePrincipalStresses) {
 }
 
 TEST(StandardSph, ArtificialStressKeepsPairForcesAntisymmetricAndEnergyConserved) {
-  auto p = testing::lattice_particles<2>(6, 0.01, 1.3);
-  testing::jitter(p, 0.002, 0.2, 12);
-  std::mt19937_64 random(8);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.v[i] = Vec<2>(10 * u(random), 10 * u(random));
-    p.p[i] = -2.0e5 * (1.0 + 0.5 * u(random));  // in tension
-    p.c[i] = 300.0;
-    p.S[i] << 1.0e5 * u(random), 3.0e4, 3.0e4, -1.0e5 * u(random);
-  }
+  auto p = testing::stressed_cluster(6, 0.2, 12, -2.0e5, 1.0e5);  // in tension
   NeighbourSearch<2> search;
   search.rebuild(p);
   FormulationSettings settings = settings_with(ArtificialViscosityType::monaghan);
@@ -152,17 +144,13 @@ TEST(StandardSph, ArtificialStressKeepsPairForcesAntisymmetricAndEnergyConserved
   settings.artificial_stress.enabled = true;
   StandardSph<2> with(settings);
   with.compute_rates(p, search.pairs());
-  Vec<2> force = Vec<2>::Zero();
-  double power = 0.0, scale = 0.0, change = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    force += p.m[i] * p.a[i];
-    power += p.m[i] * (p.v[i].dot(p.a[i]) + p.de[i]);
-    scale += p.m[i] * p.a[i].norm() * (1.0 + p.v[i].norm());
+  double change = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
     change += (p.a[i] - q.a[i]).norm();
-  }
+  const auto balance = testing::rate_balance(p);
   EXPECT_GT(change, 0.0) << "the artificial stress changed nothing";
-  EXPECT_LT(force.norm(), 1e-13 * scale);
-  EXPECT_LT(std::abs(power), 1e-13 * scale);
+  EXPECT_LT(balance.force.norm(), 1e-13 * balance.scale);
+  EXPECT_LT(std::abs(balance.power), 1e-13 * balance.scale);
 }
 
 TEST(StandardSph, UniformStateAtRestStaysAtRestInTheInterior) {
@@ -176,7 +164,9 @@ TEST(StandardSph, UniformStateAtRestStaysAtRestInTheInterior) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const bool interior = (p.x[i].array() > 0.04).all() && (p.x[i].array() < 0.16).all();
     EXPECT_EQ(p.drho[i], 0.0);
-    if (interior) EXPECT_LT(p.a[i].norm(), 1e-9 * 1.0e5 / (1.0 * 0.01)) << i;
+    if (interior) {
+      EXPECT_LT(p.a[i].norm(), 1e-9 * 1.0e5 / (1.0 * 0.01)) << i;
+    }
   }
 }
 
