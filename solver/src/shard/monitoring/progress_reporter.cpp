@@ -45,14 +45,14 @@ void ProgressReporter<Dim>::print_line(const Simulation<Dim>& simulation) {
   const double elapsed = elapsed_seconds();
   const double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : NAN;
   const auto& vote = simulation.last_vote();
+  std::string limit(time_step_limit_name(vote.limit));
+  if (vote.particle_id >= 0) limit += ", id " + std::to_string(vote.particle_id);
   char line[256];
   std::snprintf(line, sizeof line,
-                "step %8ld  t = %.6e s (%5.1f %%)  dt = %.3e s [%s, id %lld]  ETA %s  %.3g "
+                "step %8ld  t = %.6e s (%5.1f %%)  dt = %.3e s [%s]  ETA %s  %.3g "
                 "particle-steps/s",
                 simulation.step_index(), simulation.time(), 100.0 * fraction, vote.dt,
-                std::string(time_step_limit_name(vote.limit)).c_str(),
-                static_cast<long long>(vote.particle_id), format_duration(eta).c_str(),
-                particle_steps_per_second(simulation));
+                limit.c_str(), format_duration(eta).c_str(), particle_steps_per_second(simulation));
   out_ << line << '\n';
   out_.flush();
 }

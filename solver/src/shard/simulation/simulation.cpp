@@ -92,6 +92,7 @@ void Simulation<Dim>::step() {
   if (time_ + vote_.dt > model_.end_time) {
     vote_.dt = model_.end_time - time_;
     vote_.limit = TimeStepLimit::end_time;
+    vote_.particle_id = -1;
   }
   const double dt = vote_.dt;
 

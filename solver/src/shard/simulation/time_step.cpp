@@ -55,7 +55,8 @@ TimeStepVote vote_time_step(const Particles<Dim>& p, const TimeStepSettings& set
     vote = {settings.max_time_step, TimeStepLimit::cap, 0};
   if (previous_dt > 0.0 && settings.max_growth * previous_dt < vote.dt)
     vote = {settings.max_growth * previous_dt, TimeStepLimit::growth, vote.particle};
-  if (n > 0) vote.particle_id = p.id[vote.particle];
+  // A cap names no particle; growth keeps the particle that would have limited the step.
+  if (n > 0 && vote.limit != TimeStepLimit::cap) vote.particle_id = p.id[vote.particle];
   return vote;
 }
 

@@ -21,8 +21,8 @@ std::string_view time_step_limit_name(TimeStepLimit limit);
 struct TimeStepVote {
   double dt = 0.0;
   TimeStepLimit limit = TimeStepLimit::courant;
-  std::size_t particle = 0;  ///< index of the limiting particle (courant, force)
-  std::int64_t particle_id = -1;
+  std::size_t particle = 0;       ///< index of the limiting particle (courant, force)
+  std::int64_t particle_id = -1;  ///< its id; -1 when no particle limited dt (cap, end time)
 };
 
 /// The smallest stable dt over all particles.
