@@ -319,6 +319,8 @@ TEST(ResultWriterRun, OutputsAtStartIntervalsAndEnd) {
   EXPECT_NEAR(file.times().back(), end_time, 1e-12);
   EXPECT_EQ(file.solver_step(file.step_count() - 1), simulation.step_index());
   EXPECT_EQ(file.read_diagnostics().rows, file.step_count());
+  EXPECT_EQ(file.body_names(), std::vector<std::string>{"block"});
+  EXPECT_EQ(file.material_names(), std::vector<std::string>{"gas"});
 
   const std::string xdmf = read_text(writer.xdmf_path());
   EXPECT_NE(xdmf.find("CollectionType=\"Temporal\""), std::string::npos);
@@ -376,6 +378,7 @@ TEST(ResultWriterRun, UnfinishedFileIsReadable) {
   const ResultFile file(dir.path() / "run.h5");
   EXPECT_FALSE(file.completed());
   EXPECT_EQ(file.step_count(), 1u);
+  EXPECT_TRUE(file.body_names().empty());  // write_step alone records no names
 }
 
 }  // namespace

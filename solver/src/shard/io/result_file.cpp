@@ -43,6 +43,10 @@ ResultFile::ResultFile(const std::filesystem::path& path) : path_(path) {
   completed_ = hdf5::read_int_attribute(root, fmt::kCompletedAttribute) != 0;
   if (hdf5::has_attribute(root, fmt::kIntervalAttribute))
     output_interval_ = hdf5::read_double_attribute(root, fmt::kIntervalAttribute);
+  if (hdf5::has_attribute(root, fmt::kBodyNamesAttribute))
+    body_names_ = hdf5::read_strings_attribute(root, fmt::kBodyNamesAttribute);
+  if (hdf5::has_attribute(root, fmt::kMaterialNamesAttribute))
+    material_names_ = hdf5::read_strings_attribute(root, fmt::kMaterialNamesAttribute);
 
   // Output steps are /steps/000000, 000001, ...; a step counts once its field list is written
   // (the writer sets it last), so a step cut short by a crash is left out.

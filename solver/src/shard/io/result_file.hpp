@@ -64,6 +64,10 @@ class ResultFile {
   bool completed() const { return completed_; }
   /// The output interval the run asked for, in s (0: first and last only).
   double output_interval() const { return output_interval_; }
+  /// The name of each body (index = field body) and material (index = field material), or empty
+  /// for a file written without them (root attributes body_names, material_names).
+  const std::vector<std::string>& body_names() const { return body_names_; }
+  const std::vector<std::string>& material_names() const { return material_names_; }
   /// The case file text embedded at the start of the run.
   std::string case_text() const;
 
@@ -102,6 +106,8 @@ class ResultFile {
   std::string created_;
   bool completed_ = false;
   double output_interval_ = 0.0;
+  std::vector<std::string> body_names_;
+  std::vector<std::string> material_names_;
   std::vector<double> times_;
   std::vector<long> solver_steps_;
   std::vector<std::size_t> particle_counts_;

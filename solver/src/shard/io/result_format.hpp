@@ -24,6 +24,8 @@ inline constexpr char kTitleAttribute[] = "title";
 inline constexpr char kCreatedAttribute[] = "created";
 inline constexpr char kCompletedAttribute[] = "completed";
 inline constexpr char kIntervalAttribute[] = "output_interval";
+inline constexpr char kBodyNamesAttribute[] = "body_names";  ///< string array, index = field body
+inline constexpr char kMaterialNamesAttribute[] = "material_names";  ///< index = field material
 
 // Root datasets and groups.
 inline constexpr char kCaseDataset[] = "/case";

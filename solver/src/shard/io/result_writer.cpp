@@ -324,6 +324,20 @@ ResultWriter<Dim>::ResultWriter(std::filesystem::path directory, std::string ste
 }
 
 template <int Dim>
+void ResultWriter<Dim>::write_names(const Model<Dim>& model) {
+  if (!file_.valid()) throw std::logic_error("result writer: the file is closed");
+  hdf5::ErrorSilencer silence;
+  const hid_t root = file_.get();
+  if (hdf5::has_attribute(root, fmt::kBodyNamesAttribute)) return;
+  std::vector<std::string> materials;
+  for (const Material& material : model.materials)
+    materials.push_back(material.name);
+  if (!model.body_names.empty())
+    hdf5::write_attribute(root, fmt::kBodyNamesAttribute, model.body_names);
+  if (!materials.empty()) hdf5::write_attribute(root, fmt::kMaterialNamesAttribute, materials);
+}
+
+template <int Dim>
 ResultWriter<Dim>::~ResultWriter() {
   hdf5::ErrorSilencer silence;
   interface_forces_.reset();
@@ -334,6 +348,7 @@ ResultWriter<Dim>::~ResultWriter() {
 
 template <int Dim>
 void ResultWriter<Dim>::on_start(const Simulation<Dim>& simulation) {
+  write_names(simulation.model());
   write_output(simulation);
   next_output_time_ = simulation.time() + interval_;
 }

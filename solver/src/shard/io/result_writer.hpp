@@ -13,6 +13,7 @@
 #include "shard/contact/body_contact.hpp"
 #include "shard/damage/pair_damage.hpp"
 #include "shard/io/hdf5_support.hpp"
+#include "shard/simulation/model.hpp"
 #include "shard/simulation/observer.hpp"
 
 namespace shard {
@@ -46,6 +47,9 @@ class ResultWriter final : public Observer<Dim> {
   void write_step(const Particles<Dim>& particles, const Diagnostics& diagnostics,
                   const TimeStepVote& vote, const BodyContact<Dim>* contact = nullptr,
                   const PairDamage<Dim>* damage = nullptr);
+  /// Records the model's body and material names (root attributes body_names and
+  /// material_names, indexed by the fields body and material), once; on_start calls it.
+  void write_names(const Model<Dim>& model);
   /// Marks the file completed (1) or not (0) and closes it; later writes throw std::logic_error.
   void finish(bool completed);
 
