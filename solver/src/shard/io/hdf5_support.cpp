@@ -206,6 +206,22 @@ std::vector<double> read_doubles(hid_t dataset) {
   return values;
 }
 
+std::vector<std::int64_t> read_int64s(hid_t dataset) {
+  hsize_t count = 1;
+  for (hsize_t d : dataset_shape(dataset))
+    count *= d;
+  std::vector<std::int64_t> values(count);
+  if (count > 0)
+    check(H5Dread(dataset, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+          "HDF5: cannot read a dataset as int64");
+  return values;
+}
+
+bool is_integer_dataset(hid_t dataset) {
+  Handle type = checked(H5Dget_type(dataset), H5Tclose, "HDF5: cannot get a dataset's type");
+  return H5Tget_class(type.get()) == H5T_INTEGER;
+}
+
 void write_attribute(hid_t object, const std::string& name, std::string_view value) {
   Handle type = variable_string_type();
   const std::string text(value);

@@ -71,6 +71,10 @@ Handle write_dataset(hid_t location, const std::string& name, hid_t memory_type,
 std::vector<hsize_t> dataset_shape(hid_t dataset);
 /// All values of a dataset converted to double (integers included), in the file's C order.
 std::vector<double> read_doubles(hid_t dataset);
+/// All values of a dataset converted to int64 (HDF5 converts on read), in C order.
+std::vector<std::int64_t> read_int64s(hid_t dataset);
+/// Whether a dataset stores integers (its type class is H5T_INTEGER).
+bool is_integer_dataset(hid_t dataset);
 
 // Attributes. Writers replace an existing attribute of the same name.
 void write_attribute(hid_t object, const std::string& name, std::string_view value);

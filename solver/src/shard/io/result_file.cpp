@@ -109,6 +109,7 @@ std::vector<ResultField> ResultFile::fields(std::size_t step) const {
     if (!rank)
       throw std::runtime_error(path_.string() + ": field " + name + " has an unknown rank");
     field.rank = *rank;
+    field.integer = hdf5::is_integer_dataset(dataset.get());
     out.push_back(std::move(field));
   }
   return out;
@@ -159,6 +160,18 @@ DiagnosticsTable ResultFile::read_fragments(std::size_t step) const {
   const std::string name = fmt::step_group_path(step) + "/" + fmt::kFragmentsName;
   if (!hdf5::link_exists(file_.get(), name)) return {};
   return read_table(name);
+}
+
+std::vector<std::int64_t> ResultFile::read_broken_bonds(std::size_t step) const {
+  check_step(step);
+  hdf5::ErrorSilencer silence;
+  const std::string name = fmt::step_group_path(step) + "/" + fmt::kBrokenBondsName;
+  if (!hdf5::link_exists(file_.get(), name)) return {};
+  hdf5::Handle dataset = hdf5::open_dataset(file_.get(), name);
+  const auto shape = hdf5::dataset_shape(dataset.get());
+  if (shape.size() != 2 || shape[1] != 2)
+    throw std::runtime_error(path_.string() + ": " + name + " is not a (bonds, 2) table");
+  return hdf5::read_int64s(dataset.get());
 }
 
 DiagnosticsTable ResultFile::read_diagnostics() const {

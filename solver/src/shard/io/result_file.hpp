@@ -21,6 +21,7 @@ struct ResultField {
   std::string unit;
   std::string description;
   FieldRank rank = FieldRank::scalar;
+  bool integer = false;  ///< stored as integers (body, material, id, fragment, ...)
 };
 
 /// The values of one dataset, converted to double, in the file's C (row-major) order.
@@ -92,6 +93,9 @@ class ResultFile {
   /// "centroid.x", ..., "radius_of_gyration"; damage/fragments.hpp), or an empty one (no columns)
   /// when the run had no pair damage.
   DiagnosticsTable read_fragments(std::size_t step) const;
+  /// The broken bonds of output step `step` as particle id pairs (id_i, id_j), flattened, or
+  /// empty when the run had no pair damage.
+  std::vector<std::int64_t> read_broken_bonds(std::size_t step) const;
 
  private:
   void check_step(std::size_t step) const;

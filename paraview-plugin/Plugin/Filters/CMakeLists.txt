@@ -1,0 +1,6 @@
+# The Shard Fragments and Shard Crack Surfaces filters (docs/paraview.md).
+vtk_module_add_module(ShardFilters
+  FORCE_STATIC
+  CLASSES vtkShardFragments vtkShardCrackSurfaces
+  PRIVATE_HEADERS ShardArrayNames.h)
+paraview_add_server_manager_xmls(XMLS ShardFilters.xml)

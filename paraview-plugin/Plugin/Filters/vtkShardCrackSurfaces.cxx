@@ -1,0 +1,155 @@
+#include "vtkShardCrackSurfaces.h"
+
+#include <array>
+#include <cmath>
+
+#include "ShardArrayNames.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCleanPolyData.h"
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkTypeInt64Array.h"
+
+vtkStandardNewMacro(vtkShardCrackSurfaces);
+
+namespace {
+
+using Vec3 = std::array<double, 3>;
+
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+/// Two unit vectors spanning the plane normal to the unit vector n: t1 from the coordinate axis
+/// least aligned with n (the first such axis, so that an axis-aligned bond gets axis-aligned
+/// facets whose corners meet those of its lattice neighbours), t2 = n x t1.
+std::array<Vec3, 2> tangents(const Vec3& n) {
+  int axis = 0;
+  for (int d = 1; d < 3; ++d)
+    if (std::abs(n[d]) < std::abs(n[axis])) axis = d;
+  Vec3 t1{};
+  t1[axis] = 1.0;
+  const double along = t1[axis] * n[axis];
+  for (int d = 0; d < 3; ++d)
+    t1[d] -= along * n[d];
+  const double norm = std::sqrt(t1[0] * t1[0] + t1[1] * t1[1] + t1[2] * t1[2]);
+  for (double& c : t1)
+    c /= norm;
+  return {t1, cross(n, t1)};
+}
+
+}  // namespace
+
+void vtkShardCrackSurfaces::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SizeFactor: " << this->SizeFactor << "\n";
+}
+
+int vtkShardCrackSurfaces::FillInputPortInformation(int, vtkInformation* info) {
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkShardCrackSurfaces::RequestData(vtkInformation*, vtkInformationVector** inputs,
+                                       vtkInformationVector* outputs) {
+  using shard_paraview::find_field;
+  vtkPolyData* input = vtkPolyData::GetData(inputs[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputs, 0);
+  vtkCellArray* lines = input->GetLines();
+  if (!lines || lines->GetNumberOfCells() == 0) return 1;
+  vtkDataArray* radius = find_field(input->GetPointData(), "particle_radius");
+  if (!radius) {
+    vtkErrorMacro(<< "the input has no particle_radius point array: use the Broken Bonds output "
+                     "(port 1) of the Shard Result Reader");
+    return 0;
+  }
+  vtkDataArray* damage = find_field(input->GetPointData(), "damage");
+  vtkDataArray* body = find_field(input->GetPointData(), "body");
+  vtkDataArray* length = find_field(input->GetCellData(), "bond_length");
+  const int dim = shard_paraview::dimension_of(input->GetFieldData());
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> facets;
+  vtkNew<vtkDoubleArray> facet_damage, facet_length;
+  facet_damage->SetName("damage [1]");
+  facet_length->SetName("bond_length [m]");
+  vtkNew<vtkTypeInt64Array> facet_body;
+  facet_body->SetName("body [1]");
+
+  vtkIdType npts = 0;
+  const vtkIdType* ids = nullptr;
+  vtkIdType cell = 0;
+  for (lines->InitTraversal(); lines->GetNextCell(npts, ids); ++cell) {
+    if (npts != 2) continue;
+    double a[3], b[3];
+    input->GetPoint(ids[0], a);
+    input->GetPoint(ids[1], b);
+    Vec3 n{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double distance = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (!(distance > 0.0)) continue;
+    for (double& c : n)
+      c /= distance;
+    const Vec3 mid{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
+    // Half the facet width: half the spacing, the mean of the two particle radii.
+    const double half =
+        0.5 * this->SizeFactor * (radius->GetTuple1(ids[0]) + radius->GetTuple1(ids[1]));
+    if (dim == 1) {
+      const vtkIdType p = points->InsertNextPoint(mid.data());
+      facets->InsertNextCell(1, &p);
+    } else if (dim == 2) {
+      // In the plane: the segment through the midpoint normal to the bond.
+      const Vec3 t{-n[1], n[0], 0.0};
+      const vtkIdType segment[2] = {
+          points->InsertNextPoint(mid[0] - half * t[0], mid[1] - half * t[1], mid[2]),
+          points->InsertNextPoint(mid[0] + half * t[0], mid[1] + half * t[1], mid[2])};
+      facets->InsertNextCell(2, segment);
+    } else {
+      const auto [t1, t2] = tangents(n);
+      vtkIdType quad[4];
+      const double signs[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+      for (int k = 0; k < 4; ++k) {
+        double corner[3];
+        for (int d = 0; d < 3; ++d)
+          corner[d] = mid[d] + half * (signs[k][0] * t1[d] + signs[k][1] * t2[d]);
+        quad[k] = points->InsertNextPoint(corner);
+      }
+      facets->InsertNextCell(4, quad);
+    }
+    facet_damage->InsertNextValue(
+        damage ? 0.5 * (damage->GetTuple1(ids[0]) + damage->GetTuple1(ids[1])) : 1.0);
+    facet_body->InsertNextValue(body ? static_cast<vtkTypeInt64>(body->GetTuple1(ids[0])) : 0);
+    facet_length->InsertNextValue(length ? length->GetTuple1(cell) : distance);
+  }
+
+  vtkNew<vtkPolyData> raw;
+  raw->SetPoints(points);
+  if (dim == 1)
+    raw->SetVerts(facets);
+  else if (dim == 2)
+    raw->SetLines(facets);
+  else
+    raw->SetPolys(facets);
+  raw->GetCellData()->AddArray(facet_damage);
+  raw->GetCellData()->AddArray(facet_body);
+  raw->GetCellData()->AddArray(facet_length);
+
+  // Merge corners that coincide to 1e-9 of the bounding box diagonal (round-off).
+  vtkNew<vtkCleanPolyData> merge;
+  merge->SetInputData(raw);
+  merge->SetTolerance(1e-9);
+  merge->PointMergingOn();
+  merge->ConvertLinesToPointsOff();
+  merge->ConvertPolysToLinesOff();
+  merge->ConvertStripsToPolysOff();
+  merge->Update();
+  output->ShallowCopy(merge->GetOutput());
+  output->GetFieldData()->PassData(input->GetFieldData());
+  return 1;
+}

@@ -1,0 +1,431 @@
+#include "vtkShardReader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <exception>
+#include <map>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "shard/io/result_file.hpp"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkCompositeDataPipeline.h"
+#include "vtkDataArraySelection.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTable.h"
+#include "vtkTypeInt64Array.h"
+
+vtkStandardNewMacro(vtkShardReader);
+
+namespace {
+
+constexpr int kParticlesPort = 0;
+constexpr int kBrokenBondsPort = 1;
+constexpr int kFragmentsPort = 2;
+constexpr int kPortCount = 3;
+
+/// The array name ParaView shows: "NAME [UNIT]", as the XDMF sidecar names its attributes.
+std::string display_name(const std::string& name, const std::string& unit) {
+  return name + " [" + unit + "]";
+}
+
+/// The output step shown at time t: the last one whose time is at or before t (with a relative
+/// tolerance of 1e-12), the first one before the first time.
+std::size_t step_at(const std::vector<double>& times, double t) {
+  const double tolerance = 1e-12 * std::max(1.0, std::abs(t));
+  const auto after = std::upper_bound(times.begin(), times.end(), t + tolerance);
+  return after == times.begin() ? 0 : static_cast<std::size_t>(after - times.begin() - 1);
+}
+
+/// One field of the step gathered over `indices` into a VTK array: integers as int64, scalars
+/// with one component, vectors with 3 (zero-padded), tensors with 9 (row-major, zero-padded).
+vtkSmartPointer<vtkDataArray> gather(const shard::ResultField& field, const shard::FieldData& data,
+                                     const std::vector<vtkIdType>& indices, int dim) {
+  vtkSmartPointer<vtkDataArray> array;
+  int components = 1;
+  if (field.rank == shard::FieldRank::vector)
+    components = 3;
+  else if (field.rank == shard::FieldRank::tensor)
+    components = 9;
+  if (field.integer && components == 1)
+    array = vtkSmartPointer<vtkTypeInt64Array>::New();
+  else
+    array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(display_name(field.name, field.unit).c_str());
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(indices.size()));
+  std::vector<double> tuple(components, 0.0);
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    const auto i = static_cast<std::size_t>(indices[k]);
+    std::fill(tuple.begin(), tuple.end(), 0.0);
+    if (components == 1) {
+      tuple[0] = data.values[i];
+    } else if (components == 3) {
+      for (int d = 0; d < dim; ++d)
+        tuple[d] = data.values[i * dim + d];
+    } else {
+      for (int r = 0; r < dim; ++r)
+        for (int c = 0; c < dim; ++c)
+          tuple[3 * r + c] = data.values[(i * dim + r) * dim + c];
+    }
+    array->SetTuple(static_cast<vtkIdType>(k), tuple.data());
+  }
+  return array;
+}
+
+/// Points (position3) and one vertex cell per point for the particles `indices`.
+vtkSmartPointer<vtkPolyData> particle_cloud(const shard::FieldData& position3,
+                                            const std::vector<vtkIdType>& indices) {
+  const auto n = static_cast<vtkIdType>(indices.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(n);
+  for (vtkIdType k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(indices[k]);
+    points->SetPoint(k, position3.values[3 * i], position3.values[3 * i + 1],
+                     position3.values[3 * i + 2]);
+    offsets->SetValue(k, k);
+    connectivity->SetValue(k, k);
+  }
+  offsets->SetValue(n, n);
+  vtkNew<vtkCellArray> vertices;
+  vertices->SetData(offsets, connectivity);
+  auto cloud = vtkSmartPointer<vtkPolyData>::New();
+  cloud->SetPoints(points);
+  cloud->SetVerts(vertices);
+  return cloud;
+}
+
+/// Field data "dimension" and "time [s]" on an output.
+void add_step_information(vtkDataObject* output, int dim, double time) {
+  vtkNew<vtkIntArray> dimension;
+  dimension->SetName("dimension");
+  dimension->InsertNextValue(dim);
+  vtkNew<vtkDoubleArray> time_array;
+  time_array->SetName("time [s]");
+  time_array->InsertNextValue(time);
+  output->GetFieldData()->AddArray(dimension);
+  output->GetFieldData()->AddArray(time_array);
+}
+
+}  // namespace
+
+class vtkShardReader::vtkInternals {
+ public:
+  std::unique_ptr<shard::ResultFile> file;
+  std::string opened;  ///< the FileName the open file was opened from
+  std::vector<std::string> body_names;
+  std::vector<std::string> material_names;
+};
+
+vtkShardReader::vtkShardReader() : Internals(new vtkInternals) {
+  this->SetNumberOfInputPorts(0);
+  this->SetNumberOfOutputPorts(kPortCount);
+}
+
+vtkShardReader::~vtkShardReader() {
+  this->SetFileName(nullptr);
+  delete this->Internals;
+}
+
+void vtkShardReader::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+}
+
+int vtkShardReader::CanReadFile(const char* name) {
+  if (!name) return 0;
+  try {
+    shard::ResultFile file(name);
+    return 1;
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+int vtkShardReader::GetNumberOfPointArrays() {
+  return this->PointArraySelection->GetNumberOfArrays();
+}
+const char* vtkShardReader::GetPointArrayName(int index) {
+  return this->PointArraySelection->GetArrayName(index);
+}
+int vtkShardReader::GetPointArrayStatus(const char* name) {
+  return this->PointArraySelection->ArrayIsEnabled(name);
+}
+void vtkShardReader::SetPointArrayStatus(const char* name, int status) {
+  if (status == this->GetPointArrayStatus(name)) return;
+  status ? this->PointArraySelection->EnableArray(name)
+         : this->PointArraySelection->DisableArray(name);
+  this->Modified();
+}
+
+int vtkShardReader::GetNumberOfBodyArrays() { return this->BodySelection->GetNumberOfArrays(); }
+const char* vtkShardReader::GetBodyArrayName(int index) {
+  return this->BodySelection->GetArrayName(index);
+}
+int vtkShardReader::GetBodyArrayStatus(const char* name) {
+  return this->BodySelection->ArrayIsEnabled(name);
+}
+void vtkShardReader::SetBodyArrayStatus(const char* name, int status) {
+  if (status == this->GetBodyArrayStatus(name)) return;
+  status ? this->BodySelection->EnableArray(name) : this->BodySelection->DisableArray(name);
+  this->Modified();
+}
+
+int vtkShardReader::FillOutputPortInformation(int port, vtkInformation* info) {
+  if (port == kParticlesPort)
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkMultiBlockDataSet");
+  else if (port == kBrokenBondsPort)
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkPolyData");
+  else if (port == kFragmentsPort)
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+  else
+    return 0;
+  return 1;
+}
+
+bool vtkShardReader::OpenFile() {
+  if (!this->FileName || !*this->FileName) {
+    vtkErrorMacro(<< "no file name: set FileName to a Shard result (.h5)");
+    return false;
+  }
+  vtkInternals& internals = *this->Internals;
+  if (internals.file && internals.opened == this->FileName) return true;
+  internals.file.reset();
+  try {
+    internals.file = std::make_unique<shard::ResultFile>(this->FileName);
+  } catch (const std::exception& error) {
+    vtkErrorMacro(<< "cannot read " << this->FileName << ": " << error.what());
+    return false;
+  }
+  internals.opened = this->FileName;
+  const shard::ResultFile& file = *internals.file;
+  this->PointArraySelection->RemoveAllArrays();
+  this->BodySelection->RemoveAllArrays();
+  internals.body_names = file.body_names();
+  internals.material_names = file.material_names();
+  if (file.step_count() == 0) return true;
+  try {
+    // Fields: those of the first and of the last output step (a field may start later).
+    for (std::size_t step : {std::size_t{0}, file.step_count() - 1})
+      for (const shard::ResultField& field : file.fields(step))
+        if (field.name != "position" && !this->PointArraySelection->ArrayExists(field.name.c_str()))
+          this->PointArraySelection->AddArray(field.name.c_str());
+    // Bodies: by name, or "body K" in a file written without names.
+    if (internals.body_names.empty()) {
+      const shard::FieldData body = file.read_field(0, "body");
+      const double last = body.values.empty()
+                              ? -1.0
+                              : *std::max_element(body.values.begin(), body.values.end());
+      for (int b = 0; b <= static_cast<int>(last); ++b)
+        internals.body_names.push_back("body " + std::to_string(b));
+    }
+    for (const std::string& name : internals.body_names)
+      this->BodySelection->AddArray(name.c_str());
+  } catch (const std::exception& error) {
+    vtkErrorMacro(<< "cannot read " << this->FileName << ": " << error.what());
+    internals.file.reset();
+    return false;
+  }
+  return true;
+}
+
+int vtkShardReader::RequestInformation(vtkInformation*, vtkInformationVector**,
+                                       vtkInformationVector* outputs) {
+  if (!this->OpenFile()) return 0;
+  const std::vector<double>& times = this->Internals->file->times();
+  for (int port = 0; port < kPortCount; ++port) {
+    vtkInformation* info = outputs->GetInformationObject(port);
+    if (times.empty()) {
+      info->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+      info->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+      continue;
+    }
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(),
+              static_cast<int>(times.size()));
+    const double range[2] = {times.front(), times.back()};
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  }
+  return 1;
+}
+
+int vtkShardReader::RequestData(vtkInformation*, vtkInformationVector**,
+                                vtkInformationVector* outputs) {
+  if (!this->OpenFile()) return 0;
+  vtkInternals& internals = *this->Internals;
+  const shard::ResultFile& file = *internals.file;
+  if (file.step_count() == 0) {
+    vtkWarningMacro(<< this->FileName << " has no output step yet");
+    return 1;
+  }
+  double requested = file.times().front();
+  for (int port = 0; port < kPortCount; ++port) {
+    vtkInformation* info = outputs->GetInformationObject(port);
+    if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())) {
+      requested = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+      break;
+    }
+  }
+  const std::size_t step = step_at(file.times(), requested);
+  const double time = file.time(step);
+  const int dim = file.dimension();
+
+  auto* particles = vtkMultiBlockDataSet::GetData(outputs, kParticlesPort);
+  auto* bonds = vtkPolyData::GetData(outputs, kBrokenBondsPort);
+  auto* fragments = vtkTable::GetData(outputs, kFragmentsPort);
+  try {
+    const std::vector<shard::ResultField> fields = file.fields(step);
+    const shard::FieldData position3 = file.read_field(step, "position3");
+    const shard::FieldData body = file.read_field(step, "body");
+    const shard::FieldData material = file.read_field(step, "material");
+    const std::size_t n = file.particle_count(step);
+
+    // The particles of the loaded bodies, by body and material.
+    std::map<int, std::map<int, std::vector<vtkIdType>>> groups;
+    std::vector<vtkIdType> loaded;
+    std::vector<char> body_loaded(internals.body_names.size(), 0);
+    for (std::size_t b = 0; b < internals.body_names.size(); ++b)
+      body_loaded[b] = this->BodySelection->ArrayIsEnabled(internals.body_names[b].c_str()) ? 1 : 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto b = static_cast<std::size_t>(body.values[i]);
+      if (b < body_loaded.size() && !body_loaded[b]) continue;
+      groups[static_cast<int>(b)][static_cast<int>(material.values[i])].push_back(
+          static_cast<vtkIdType>(i));
+      loaded.push_back(static_cast<vtkIdType>(i));
+    }
+
+    // Every selected field once, and the particle radius from mass and density.
+    std::vector<std::pair<const shard::ResultField*, shard::FieldData>> selected;
+    for (const shard::ResultField& field : fields)
+      if (field.name != "position" && this->PointArraySelection->ArrayIsEnabled(field.name.c_str()))
+        selected.emplace_back(&field, file.read_field(step, field.name));
+    shard::ResultField radius_field{"particle_radius", "r", "m",
+                                    "half the particle spacing (m/rho)^(1/Dim)"};
+    shard::FieldData radius;
+    if (file.has_dataset(step, "mass") && file.has_dataset(step, "density")) {
+      const shard::FieldData mass = file.read_field(step, "mass");
+      const shard::FieldData density = file.read_field(step, "density");
+      radius.shape = {n};
+      radius.values.resize(n);
+      for (std::size_t i = 0; i < n; ++i)
+        radius.values[i] = 0.5 * std::pow(mass.values[i] / density.values[i], 1.0 / dim);
+    }
+
+    const auto name_of = [](const std::vector<std::string>& names, int index, const char* kind) {
+      return index >= 0 && static_cast<std::size_t>(index) < names.size()
+                 ? names[static_cast<std::size_t>(index)]
+                 : std::string(kind) + " " + std::to_string(index);
+    };
+    particles->SetNumberOfBlocks(0);
+    unsigned int block = 0;
+    for (const auto& [b, by_material] : groups) {
+      vtkNew<vtkMultiBlockDataSet> body_block;
+      unsigned int leaf = 0;
+      for (const auto& [m, indices] : by_material) {
+        vtkSmartPointer<vtkPolyData> cloud = particle_cloud(position3, indices);
+        for (const auto& [field, data] : selected)
+          cloud->GetPointData()->AddArray(gather(*field, data, indices, dim));
+        if (!radius.values.empty())
+          cloud->GetPointData()->AddArray(gather(radius_field, radius, indices, dim));
+        add_step_information(cloud, dim, time);
+        body_block->SetBlock(leaf, cloud);
+        body_block->GetMetaData(leaf)->Set(vtkCompositeDataSet::NAME(),
+                                           name_of(internals.material_names, m, "material"));
+        ++leaf;
+      }
+      particles->SetBlock(block, body_block);
+      particles->GetMetaData(block)->Set(vtkCompositeDataSet::NAME(),
+                                         name_of(internals.body_names, b, "body"));
+      ++block;
+    }
+    add_step_information(particles, dim, time);
+
+    // Broken bonds: line cells between the loaded particles.
+    vtkSmartPointer<vtkPolyData> bond_cloud = particle_cloud(position3, loaded);
+    bonds->SetPoints(bond_cloud->GetPoints());
+    const shard::FieldData id = file.read_field(step, "id");
+    std::unordered_map<std::int64_t, vtkIdType> local_of;
+    local_of.reserve(loaded.size());
+    for (std::size_t k = 0; k < loaded.size(); ++k)
+      local_of[static_cast<std::int64_t>(id.values[static_cast<std::size_t>(loaded[k])])] =
+          static_cast<vtkIdType>(k);
+    const std::vector<std::int64_t> pairs = file.read_broken_bonds(step);
+    vtkNew<vtkCellArray> lines;
+    vtkNew<vtkDoubleArray> length;
+    length->SetName("bond_length [m]");
+    for (std::size_t k = 0; k + 1 < pairs.size(); k += 2) {
+      const auto a = local_of.find(pairs[k]), c = local_of.find(pairs[k + 1]);
+      if (a == local_of.end() || c == local_of.end()) continue;
+      const vtkIdType line[2] = {a->second, c->second};
+      lines->InsertNextCell(2, line);
+      double pa[3], pc[3];
+      bonds->GetPoints()->GetPoint(a->second, pa);
+      bonds->GetPoints()->GetPoint(c->second, pc);
+      length->InsertNextValue(std::sqrt((pa[0] - pc[0]) * (pa[0] - pc[0]) +
+                                        (pa[1] - pc[1]) * (pa[1] - pc[1]) +
+                                        (pa[2] - pc[2]) * (pa[2] - pc[2])));
+    }
+    bonds->SetLines(lines);
+    bonds->GetCellData()->AddArray(length);
+    for (const shard::ResultField& field : fields)
+      if (field.name == "id" || field.name == "body" || field.name == "damage" ||
+          field.name == "fragment")
+        bonds->GetPointData()->AddArray(
+            gather(field, field.name == "id" ? id : file.read_field(step, field.name), loaded, dim));
+    if (!radius.values.empty())
+      bonds->GetPointData()->AddArray(gather(radius_field, radius, loaded, dim));
+    add_step_information(bonds, dim, time);
+
+    // The fragment table, one row per fragment, with a leading fragment index column.
+    const shard::DiagnosticsTable table = file.read_fragments(step);
+    if (!table.columns.empty()) {
+      vtkNew<vtkTypeInt64Array> index;
+      index->SetName("fragment [1]");
+      index->SetNumberOfValues(static_cast<vtkIdType>(table.rows));
+      for (std::size_t r = 0; r < table.rows; ++r)
+        index->SetValue(static_cast<vtkIdType>(r), static_cast<vtkTypeInt64>(r));
+      fragments->AddColumn(index);
+      for (std::size_t c = 0; c < table.columns.size(); ++c) {
+        const bool integral = table.columns[c] == "body" || table.columns[c] == "particle_count";
+        vtkSmartPointer<vtkDataArray> column;
+        if (integral)
+          column = vtkSmartPointer<vtkTypeInt64Array>::New();
+        else
+          column = vtkSmartPointer<vtkDoubleArray>::New();
+        column->SetName(display_name(table.columns[c], table.units[c]).c_str());
+        column->SetNumberOfTuples(static_cast<vtkIdType>(table.rows));
+        for (std::size_t r = 0; r < table.rows; ++r)
+          column->SetTuple1(static_cast<vtkIdType>(r), table.at(r, c));
+        fragments->AddColumn(column);
+      }
+    }
+    add_step_information(fragments, dim, time);
+  } catch (const std::exception& error) {
+    vtkErrorMacro(<< "cannot read output step " << step << " of " << this->FileName << ": "
+                  << error.what());
+    return 0;
+  }
+  for (int port = 0; port < kPortCount; ++port)
+    vtkDataObject::GetData(outputs, port)->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
+                                                                 time);
+  return 1;
+}
