@@ -1,15 +1,22 @@
-"""Render one output step of a Shard result (its XDMF sidecar) to a PNG with ParaView.
+"""Render one output step of a Shard result to a PNG with ParaView.
 
 Run with pvpython (or pvbatch) under xvfb-run where there is no display:
 
-    xvfb-run -a pvpython --force-offscreen-rendering tools/render.py RESULT.xdmf \
+    xvfb-run -a pvpython --force-offscreen-rendering tools/render.py RESULT.h5 \
         --field equivalent_plastic_strain \
         --step last --output picture.png [--size 600 400] [--view +y] [--range 0 3]
 
-Particles are drawn as spheres of their spacing (Point Gaussian, radius from the particle
-volume); the colour bar names the field and its unit as the result stores them.
+RESULT.h5 is read with the Shard ParaView plugin (paraview-plugin/; --plugin, or the environment
+variable SHARD_PARAVIEW_PLUGIN, names ShardPlugin.so), which draws each particle as a sphere of
+its own size (particle_radius), and can show the fragments (--fragments N: the N heaviest in
+colours, the rest grey) and the cracks (--cracks: the Shard Crack Surfaces of the broken bonds).
+RESULT.xdmf (the sidecar) is read by stock ParaView, without the plugin; particles are then
+spheres of the mean spacing. The colour bar names the field and its unit as the result stores
+them.
 """
 import argparse
+import colorsys
+import os
 import sys
 
 from paraview import simple
@@ -40,14 +47,57 @@ def parse_arguments(argv):
     parser.add_argument("--cut", action="store_true",
                         help="show only the particles behind the mid-plane normal to the view "
                              "(a section through the middle)")
+    parser.add_argument("--plugin", default=os.environ.get("SHARD_PARAVIEW_PLUGIN"),
+                        help="ShardPlugin.so, to read RESULT.h5 (default: $SHARD_PARAVIEW_PLUGIN)")
+    parser.add_argument("--bodies", nargs="+", metavar="BODY",
+                        help="with the plugin: load only these bodies (by name)")
+    parser.add_argument("--fragments", type=int, metavar="N",
+                        help="with the plugin: colour the N heaviest fragments, the rest grey "
+                             "(overrides --field)")
+    parser.add_argument("--cracks", nargs="?", const="all", choices=["all", "boundaries"],
+                        help="with the plugin: draw the crack surfaces through the broken bonds "
+                             "(all, the default, or only the boundaries between fragments)")
     return parser.parse_args(argv)
+
+
+def distinct_colour(k):
+    """The k-th of a sequence of well-separated colours: hues a golden-ratio turn apart."""
+    hue = (0.61803398875 * k) % 1.0
+    value = 0.95 if k % 2 == 0 else 0.7
+    return list(colorsys.hsv_to_rgb(hue, 0.85, value))
+
+
+def open_result(args):
+    """The reader of the result: the Shard plugin's for .h5, stock ParaView's for .xdmf."""
+    if not args.result.endswith(".h5"):
+        if args.fragments is not None or args.cracks or args.bodies:
+            sys.exit("render.py: --fragments, --cracks and --bodies need the result's .h5 and "
+                     "the plugin")
+        reader = simple.OpenDataFile(args.result)
+        if reader is None:
+            sys.exit("render.py: ParaView cannot open " + args.result)
+        return reader, False
+    if not args.plugin:
+        sys.exit("render.py: reading %s needs the Shard ParaView plugin: pass --plugin "
+                 "PATH/ShardPlugin.so or set SHARD_PARAVIEW_PLUGIN (or open the .xdmf sidecar "
+                 "instead)" % args.result)
+    if not os.path.isfile(args.plugin):
+        sys.exit("render.py: no plugin at " + args.plugin)
+    simple.LoadPlugin(args.plugin, remote=False)  # adds ShardResultReader, ShardFragments, ... to simple
+    reader = simple.ShardResultReader(FileName=args.result)
+    if args.bodies:
+        known = list(reader.GetProperty("BodyArrayInfo")[::2])
+        unknown = [b for b in args.bodies if b not in known]
+        if unknown:
+            sys.exit("render.py: no body %s in %s; it has: %s"
+                     % (", ".join(unknown), args.result, ", ".join(known)))
+        reader.Bodies = args.bodies
+    return reader, True
 
 
 def main(argv):
     args = parse_arguments(argv)
-    reader = simple.OpenDataFile(args.result)
-    if reader is None:
-        sys.exit("render.py: ParaView cannot open " + args.result)
+    reader, with_plugin = open_result(args)
     times = list(reader.TimestepValues) if reader.TimestepValues else [0.0]
     index = len(times) - 1 if args.step == "last" else int(args.step)
     if not 0 <= index < len(times):
@@ -83,10 +133,6 @@ def main(argv):
         source.ClipType.Normal = normal
         source.Invert = 0
         source.Crinkleclip = 1
-    display = simple.Show(source, view)
-    display.SetRepresentationType("Points" if args.points else "Point Gaussian")
-    if args.points:
-        display.PointSize = args.points
     count = max(1, reader.GetDataInformation().GetNumberOfPoints())
     extents = [bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]]
     used = [e for e in extents if e > 0.0]
@@ -94,15 +140,58 @@ def main(argv):
     for e in used:
         volume *= e
     spacing = (volume / count) ** (1.0 / max(1, len(used)))
-    display.GaussianRadius = args.radius if args.radius else 0.5 * spacing
-    display.ShaderPreset = "Sphere"
-    simple.ColorBy(display, ("POINTS", field, args.component))
-    lut = simple.GetColorTransferFunction(field)
-    lut.ApplyPreset("Viridis (matplotlib)", True)
-    if args.range:
-        lut.RescaleTransferFunction(args.range[0], args.range[1])
+    radius_array = [a for a in arrays if a.startswith("particle_radius [")]
+
+    def show_particles(proxy):
+        """Spheres of each particle's own size (the plugin's particle_radius), or of the spacing."""
+        shown = simple.Show(proxy, view)
+        shown.SetRepresentationType("Points" if args.points else "Point Gaussian")
+        if args.points:
+            shown.PointSize = args.points
+            return shown
+        shown.ShaderPreset = "Sphere"
+        if radius_array and not args.radius:
+            shown.GaussianRadius = 1.0
+            shown.ScaleByArray = 1
+            shown.SetScaleArray = ["POINTS", radius_array[0]]
+            shown.UseScaleFunction = 0
+        else:
+            shown.GaussianRadius = args.radius if args.radius else 0.5 * spacing
+        return shown
+
+    if args.fragments is not None:
+        if not any(a.startswith("fragment [") for a in arrays):
+            sys.exit("render.py: %s has no fragment field (a run without pair damage)"
+                     % args.result)
+        # The N heaviest fragments in distinct colours, the others grey (categories without an
+        # annotation take the NaN colour), in one display so that nothing hides the fragments.
+        fragments = simple.ShardFragments(Input=source)
+        fragments.NumberOfLargest = 0
+        fragments.UpdatePipeline(time)
+        field = "fragment_rank [1]"
+        display = show_particles(fragments)
+        simple.ColorBy(display, ("POINTS", field))
+        lut = simple.GetColorTransferFunction(field)
+        lut.InterpretValuesAsCategories = 1
+        lut.Annotations = [v for r in range(args.fragments) for v in (str(r), str(r))]
+        lut.IndexedColors = [c for r in range(args.fragments) for c in distinct_colour(r)]
+        lut.NanColor = [0.8, 0.8, 0.8]
     else:
-        display.RescaleTransferFunctionToDataRange(False, True)
+        display = show_particles(source)
+        simple.ColorBy(display, ("POINTS", field, args.component))
+        lut = simple.GetColorTransferFunction(field)
+        lut.ApplyPreset("Viridis (matplotlib)", True)
+        if args.range:
+            lut.RescaleTransferFunction(args.range[0], args.range[1])
+        else:
+            display.RescaleTransferFunctionToDataRange(False, True)
+    if args.cracks:
+        cracks = simple.ShardCrackSurfaces(Input=simple.OutputPort(reader, 1))
+        cracks.FragmentBoundariesOnly = 1 if args.cracks == "boundaries" else 0
+        crack_display = simple.Show(cracks, view)
+        crack_display.ColorArrayName = ["CELLS", ""]
+        crack_display.AmbientColor = crack_display.DiffuseColor = [0.0, 0.0, 0.0]
+        crack_display.LineWidth = 1.5
     display.SetScalarBarVisibility(view, True)
     bar = simple.GetScalarBar(lut, view)
     bar.TitleColor = [0, 0, 0]

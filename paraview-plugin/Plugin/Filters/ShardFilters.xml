@@ -44,8 +44,9 @@
                      long_help="One facet per broken bond, at its midpoint and normal to it, merged.">
         Takes the Broken Bonds output of the Shard Result Reader. Each broken bond gives a facet
         at its midpoint, normal to it and as wide as the particle spacing (times SizeFactor):
-        a square in 3D, a segment in 2D; coincident corners are merged. Cell arrays: damage,
-        body, bond_length.
+        a square in 3D, a segment in 2D; coincident corners are merged. With Fragment Boundaries
+        Only, only the bonds between different fragments. Cell arrays: damage, body,
+        bond_length.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -61,6 +62,13 @@
         <DoubleRangeDomain name="range" min="0.0"/>
         <Documentation>Facet width over the particle spacing.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="FragmentBoundariesOnly" label="Fragment Boundaries Only"
+                         command="SetFragmentBoundariesOnly" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep only the broken bonds between particles of different fragments: the
+          surfaces that separate the fragments.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Shard"/>
       </Hints>

@@ -44,11 +44,21 @@ std::array<Vec3, 2> tangents(const Vec3& n) {
   return {t1, cross(n, t1)};
 }
 
+/// The particle spacing (m/rho)^(1/Dim) from the reader's particle_radius, the radius of the
+/// sphere (3D), disc (2D) or segment (1D) of volume m/rho.
+double spacing_of(double radius, int dim) {
+  constexpr double pi = 3.14159265358979323846;
+  if (dim == 3) return std::cbrt(4.0 * pi / 3.0) * radius;
+  if (dim == 2) return std::sqrt(pi) * radius;
+  return 2.0 * radius;
+}
+
 }  // namespace
 
 void vtkShardCrackSurfaces::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SizeFactor: " << this->SizeFactor << "\n";
+  os << indent << "FragmentBoundariesOnly: " << this->FragmentBoundariesOnly << "\n";
 }
 
 int vtkShardCrackSurfaces::FillInputPortInformation(int, vtkInformation* info) {
@@ -73,6 +83,12 @@ int vtkShardCrackSurfaces::RequestData(vtkInformation*, vtkInformationVector** i
   vtkDataArray* body = find_field(input->GetPointData(), "body");
   vtkDataArray* length = find_field(input->GetCellData(), "bond_length");
   const int dim = shard_paraview::dimension_of(input->GetFieldData());
+  vtkDataArray* fragment = find_field(input->GetPointData(), "fragment");
+  if (this->FragmentBoundariesOnly && !fragment) {
+    vtkErrorMacro(<< "FragmentBoundariesOnly needs the point array fragment (a run with pair "
+                     "damage, the field fragment loaded)");
+    return 0;
+  }
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -88,6 +104,8 @@ int vtkShardCrackSurfaces::RequestData(vtkInformation*, vtkInformationVector** i
   vtkIdType cell = 0;
   for (lines->InitTraversal(); lines->GetNextCell(npts, ids); ++cell) {
     if (npts != 2) continue;
+    if (this->FragmentBoundariesOnly && fragment->GetTuple1(ids[0]) == fragment->GetTuple1(ids[1]))
+      continue;
     double a[3], b[3];
     input->GetPoint(ids[0], a);
     input->GetPoint(ids[1], b);
@@ -97,9 +115,10 @@ int vtkShardCrackSurfaces::RequestData(vtkInformation*, vtkInformationVector** i
     for (double& c : n)
       c /= distance;
     const Vec3 mid{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
-    // Half the facet width: half the spacing, the mean of the two particle radii.
-    const double half =
-        0.5 * this->SizeFactor * (radius->GetTuple1(ids[0]) + radius->GetTuple1(ids[1]));
+    // Half the facet width: half the mean spacing of the two particles.
+    const double half = 0.25 * this->SizeFactor *
+                        (spacing_of(radius->GetTuple1(ids[0]), dim) +
+                         spacing_of(radius->GetTuple1(ids[1]), dim));
     if (dim == 1) {
       const vtkIdType p = points->InsertNextPoint(mid.data());
       facets->InsertNextCell(1, &p);

@@ -1,9 +1,11 @@
 // vtkShardCrackSurfaces: a surface through the broken bonds of a Shard result (the reader's
 // Broken Bonds output): for each broken bond a small facet at the bond's midpoint, normal to the
-// bond, as wide as the particle spacing there (the sum of the two particles' particle_radius,
-// times SizeFactor): a square in 3D, a segment in the plane in 2D, a vertex in 1D. Facets are
+// bond, as wide as the particle spacing there (the mean of the two particles' spacing
+// (m/rho)^(1/Dim), from their particle_radius, times SizeFactor): a square in 3D, a segment in the plane in 2D, a vertex in 1D. Facets are
 // merged where their corners coincide (bonds of a lattice plane give one connected surface).
-// Cell arrays: "damage [1]" (mean of the two particles' damage, when the input has it),
+// With FragmentBoundariesOnly, only the bonds between particles of different fragments (point
+// array fragment) are kept: the surfaces that separate the fragments, without the damage inside
+// them. Cell arrays: "damage [1]" (mean of the two particles' damage, when the input has it),
 // "body [1]" (the first particle's) and "bond_length [m]".
 #pragma once
 
@@ -20,6 +22,11 @@ class SHARDFILTERS_EXPORT vtkShardCrackSurfaces : public vtkPolyDataAlgorithm {
   vtkSetClampMacro(SizeFactor, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(SizeFactor, double);
 
+  /// Keep only the broken bonds whose particles are in different fragments (default off).
+  vtkSetMacro(FragmentBoundariesOnly, vtkTypeBool);
+  vtkGetMacro(FragmentBoundariesOnly, vtkTypeBool);
+  vtkBooleanMacro(FragmentBoundariesOnly, vtkTypeBool);
+
  protected:
   vtkShardCrackSurfaces() = default;
   ~vtkShardCrackSurfaces() override = default;
@@ -33,4 +40,5 @@ class SHARDFILTERS_EXPORT vtkShardCrackSurfaces : public vtkPolyDataAlgorithm {
   void operator=(const vtkShardCrackSurfaces&) = delete;
 
   double SizeFactor = 1.0;
+  vtkTypeBool FragmentBoundariesOnly = 0;
 };

@@ -319,15 +319,21 @@ int vtkShardReader::RequestData(vtkInformation*, vtkInformationVector**,
       if (field.name != "position" && this->PointArraySelection->ArrayIsEnabled(field.name.c_str()))
         selected.emplace_back(&field, file.read_field(step, field.name));
     shard::ResultField radius_field{"particle_radius", "r", "m",
-                                    "half the particle spacing (m/rho)^(1/Dim)"};
+                                    "radius of the sphere of the particle's volume m/rho"};
     shard::FieldData radius;
     if (file.has_dataset(step, "mass") && file.has_dataset(step, "density")) {
       const shard::FieldData mass = file.read_field(step, "mass");
       const shard::FieldData density = file.read_field(step, "density");
       radius.shape = {n};
       radius.values.resize(n);
-      for (std::size_t i = 0; i < n; ++i)
-        radius.values[i] = 0.5 * std::pow(mass.values[i] / density.values[i], 1.0 / dim);
+      constexpr double pi = 3.14159265358979323846;
+      for (std::size_t i = 0; i < n; ++i) {
+        // The radius of the sphere (3D), disc (2D) or segment (1D) of the particle's volume m/rho.
+        const double volume = mass.values[i] / density.values[i];
+        radius.values[i] = dim == 3   ? std::cbrt(3.0 * volume / (4.0 * pi))
+                           : dim == 2 ? std::sqrt(volume / pi)
+                                      : 0.5 * volume;
+      }
     }
 
     const auto name_of = [](const std::vector<std::string>& names, int index, const char* kind) {

@@ -7,8 +7,8 @@
 //     it one vtkPolyData per material the body's particles have, named after the material: one
 //     vertex per particle, every selected field as a point array named "NAME [UNIT]" (vectors
 //     with 3 components, tensors with 9, zero-padded in 1D and 2D), plus the derived
-//     "particle_radius [m]", half the particle spacing (m/rho)^(1/Dim), for drawing particles as
-//     spheres of their size;
+//     "particle_radius [m]", the radius of the sphere (disc in 2D, segment in 1D) whose volume is
+//     the particle's m/rho, for drawing particles as spheres of their size;
 //   1 "Broken Bonds": a vtkPolyData of every particle of the loaded bodies with one line cell per
 //     broken bond (the step's broken_bonds), point arrays id, body, particle_radius and, when
 //     the run has pair damage, damage and fragment; cell array bond_length [m];
