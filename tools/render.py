@@ -188,6 +188,12 @@ def main(argv):
     if args.cracks:
         cracks = simple.ShardCrackSurfaces(Input=simple.OutputPort(reader, 1))
         cracks.FragmentBoundariesOnly = 1 if args.cracks == "boundaries" else 0
+        if args.cut:
+            cracks = simple.Clip(Input=cracks, ClipType="Plane")
+            cracks.ClipType.Origin = centre
+            cracks.ClipType.Normal = normal
+            cracks.Invert = 0
+            cracks.Crinkleclip = 1
         crack_display = simple.Show(cracks, view)
         crack_display.ColorArrayName = ["CELLS", ""]
         crack_display.AmbientColor = crack_display.DiffuseColor = [0.0, 0.0, 0.0]

@@ -116,9 +116,9 @@ int vtkShardCrackSurfaces::RequestData(vtkInformation*, vtkInformationVector** i
       c /= distance;
     const Vec3 mid{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
     // Half the facet width: half the mean spacing of the two particles.
-    const double half = 0.25 * this->SizeFactor *
-                        (spacing_of(radius->GetTuple1(ids[0]), dim) +
-                         spacing_of(radius->GetTuple1(ids[1]), dim));
+    const double half =
+        0.25 * this->SizeFactor *
+        (spacing_of(radius->GetTuple1(ids[0]), dim) + spacing_of(radius->GetTuple1(ids[1]), dim));
     if (dim == 1) {
       const vtkIdType p = points->InsertNextPoint(mid.data());
       facets->InsertNextCell(1, &p);

@@ -1,12 +1,12 @@
 // vtkShardCrackSurfaces: a surface through the broken bonds of a Shard result (the reader's
 // Broken Bonds output): for each broken bond a small facet at the bond's midpoint, normal to the
 // bond, as wide as the particle spacing there (the mean of the two particles' spacing
-// (m/rho)^(1/Dim), from their particle_radius, times SizeFactor): a square in 3D, a segment in the plane in 2D, a vertex in 1D. Facets are
-// merged where their corners coincide (bonds of a lattice plane give one connected surface).
-// With FragmentBoundariesOnly, only the bonds between particles of different fragments (point
-// array fragment) are kept: the surfaces that separate the fragments, without the damage inside
-// them. Cell arrays: "damage [1]" (mean of the two particles' damage, when the input has it),
-// "body [1]" (the first particle's) and "bond_length [m]".
+// (m/rho)^(1/Dim), from their particle_radius, times SizeFactor): a square in 3D, a segment in the
+// plane in 2D, a vertex in 1D. Facets are merged where their corners coincide (bonds of a lattice
+// plane give one connected surface). With FragmentBoundariesOnly, only the bonds between particles
+// of different fragments (point array fragment) are kept: the surfaces that separate the fragments,
+// without the damage inside them. Cell arrays: "damage [1]" (mean of the two particles' damage,
+// when the input has it), "body [1]" (the first particle's) and "bond_length [m]".
 #pragma once
 
 #include "ShardFiltersModule.h"  // export macro

@@ -60,7 +60,9 @@ struct FragmentSums {
 
 }  // namespace
 
-vtkShardFragments::vtkShardFragments() { this->SetNumberOfOutputPorts(2); }
+vtkShardFragments::vtkShardFragments() {
+  this->SetNumberOfOutputPorts(2);
+}
 
 void vtkShardFragments::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);

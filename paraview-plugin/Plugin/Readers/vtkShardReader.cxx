@@ -13,8 +13,8 @@
 #include "shard/io/result_file.hpp"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
-#include "vtkCompositeDataSet.h"
 #include "vtkCompositeDataPipeline.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataArraySelection.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -178,7 +178,9 @@ void vtkShardReader::SetPointArrayStatus(const char* name, int status) {
   this->Modified();
 }
 
-int vtkShardReader::GetNumberOfBodyArrays() { return this->BodySelection->GetNumberOfArrays(); }
+int vtkShardReader::GetNumberOfBodyArrays() {
+  return this->BodySelection->GetNumberOfArrays();
+}
 const char* vtkShardReader::GetBodyArrayName(int index) {
   return this->BodySelection->GetArrayName(index);
 }
@@ -233,9 +235,8 @@ bool vtkShardReader::OpenFile() {
     // Bodies: by name, or "body K" in a file written without names.
     if (internals.body_names.empty()) {
       const shard::FieldData body = file.read_field(0, "body");
-      const double last = body.values.empty()
-                              ? -1.0
-                              : *std::max_element(body.values.begin(), body.values.end());
+      const double last =
+          body.values.empty() ? -1.0 : *std::max_element(body.values.begin(), body.values.end());
       for (int b = 0; b <= static_cast<int>(last); ++b)
         internals.body_names.push_back("body " + std::to_string(b));
     }
@@ -395,8 +396,8 @@ int vtkShardReader::RequestData(vtkInformation*, vtkInformationVector**,
     for (const shard::ResultField& field : fields)
       if (field.name == "id" || field.name == "body" || field.name == "damage" ||
           field.name == "fragment")
-        bonds->GetPointData()->AddArray(
-            gather(field, field.name == "id" ? id : file.read_field(step, field.name), loaded, dim));
+        bonds->GetPointData()->AddArray(gather(
+            field, field.name == "id" ? id : file.read_field(step, field.name), loaded, dim));
     if (!radius.values.empty())
       bonds->GetPointData()->AddArray(gather(radius_field, radius, loaded, dim));
     add_step_information(bonds, dim, time);
@@ -431,7 +432,8 @@ int vtkShardReader::RequestData(vtkInformation*, vtkInformationVector**,
     return 0;
   }
   for (int port = 0; port < kPortCount; ++port)
-    vtkDataObject::GetData(outputs, port)->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
-                                                                 time);
+    vtkDataObject::GetData(outputs, port)
+        ->GetInformation()
+        ->Set(vtkDataObject::DATA_TIME_STEP(), time);
   return 1;
 }
