@@ -10,6 +10,7 @@ endfunction()
 
 shard_add_sample_test(shock_tube_sod shock-tube/sod.toml)
 shard_add_sample_test(shock_tube_mild shock-tube/mild.toml)
+shard_add_sample_test(shock_tube_mild_moving_referential shock-tube/mild-moving-referential.toml)
 shard_add_sample_test(shock_tube_monaghan_gingold shock-tube/monaghan-gingold.toml)
 
 # cad-impact (issue 6): the gmsh binary writes the geometry (STEP and STL) into the build tree, the

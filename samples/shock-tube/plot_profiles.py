@@ -39,8 +39,33 @@ def plot(profile_csv, png, title):
     fig.savefig(png)
 
 
+def plot_formulations(runs, png, title):
+    """One figure, several formulations on the same tube: runs = [(csv, label, colour), ...]."""
+    fig, axes = plt.subplots(1, 3, figsize=(10.5, 3.0), dpi=90)
+    exact = read(runs[0][0])
+    for ax, key, label in zip(axes, ("rho", "u", "p"), ("density", "velocity", "pressure")):
+        ax.plot(exact["x"], exact[key + "_exact"], "k-", lw=1.0, label="exact")
+        for path, run_label, colour in runs:
+            d = read(path)
+            ax.plot(d["x"], d[key], "o", ms=1.3, color=colour, label=run_label)
+        ax.set_xlabel("x")
+        ax.set_title(label, fontsize=10)
+    axes[0].legend(fontsize=6, loc="lower left")
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(png)
+
+
 if __name__ == "__main__":
     source, target = Path(sys.argv[1]), Path(sys.argv[2])
     plot(source / "sod-monaghan.csv", target / "sod.png", "Sod (B1), t = 0.2, dx = 0.0025")
     plot(source / "mild-monaghan.csv", target / "mild.png",
          "Presentation tube (B2), t = 0.2, dx = 0.0025")
+    plot_formulations(
+        [(source / "mild-monaghan.csv", "standard (summation density)", "tab:red"),
+         (source / "mild-moving-referential-monaghan.csv", "moving-referential, variable h",
+          "tab:blue"),
+         (source / "mild-moving-referential-monaghan-fixed-h.csv",
+          "moving-referential, constant h", "tab:green")],
+        target / "mild-formulations.png",
+        "Presentation tube (B2), t = 0.2, dx = 0.0025: standard and moving-referential SPH")

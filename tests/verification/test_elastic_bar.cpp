@@ -110,6 +110,11 @@ TEST(ElasticBar, CnsphWaveSpeedAndStressJump) {
 TEST(ElasticBar, TotalLagrangianWaveSpeedAndStressJump) {
   check_bar("total-lagrangian", 1.3);
 }
+// Moving-referential SPH (Vignjevic et al. 2009): an uncorrected gradient like `standard`, so
+// accepted at h = 2 dx too.
+TEST(ElasticBar, MovingReferentialWaveSpeedAndStressJump) {
+  check_bar("moving-referential", 2.0);
+}
 
 /// Elastic-perfectly-plastic bar (von Mises, Y0 = 1 GPa) hit at 200 m/s: the compression splits
 /// into an elastic precursor at c_L carrying the Hugoniot elastic limit of uniaxial strain,

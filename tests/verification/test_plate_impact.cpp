@@ -42,7 +42,9 @@ void check_plate_impact(const std::string& formulation) {
   }
   model.materials = {make_material(copper, "copper")};
   model.formulation = formulation;
-  model.smoothing_length.factor = formulation == "standard" ? 2.0 : 1.3;  // see test_elastic_bar
+  // Uncorrected gradients at h = 2 dx, corrected ones at 1.3 dx: see test_elastic_bar.
+  const bool uncorrected = formulation == "standard" || formulation == "moving-referential";
+  model.smoothing_length.factor = uncorrected ? 2.0 : 1.3;
   const double u_p = 0.5 * V, Us = c0 + s * u_p, pressure = rho0 * Us * u_p;
   model.end_time = 0.35 * length / (Us - u_p);  // the shocks travel 0.35 of a plate's length
 
@@ -90,6 +92,9 @@ TEST(PlateImpact, CnsphFollowsTheHugoniot) {
 }
 TEST(PlateImpact, TotalLagrangianFollowsTheHugoniot) {
   check_plate_impact("total-lagrangian");
+}
+TEST(PlateImpact, MovingReferentialFollowsTheHugoniot) {
+  check_plate_impact("moving-referential");
 }
 
 }  // namespace

@@ -76,6 +76,20 @@ TEST(TaylorBar, StandardSphAtCiResolution) {
   EXPECT_NEAR(bar.radius / 0.0071, 1.0, 0.10);
 }
 
+// D1 with moving-referential SPH (formulations/moving_referential.hpp), 3D solid with strength:
+// the same acceptance as standard at this resolution (measured 21.53 mm and 6.48 mm, against
+// standard's 21.52 and 6.50).
+TEST(TaylorBar, MovingReferentialAtCiResolution) {
+  const TaylorBarResult bar = run_taylor_bar("taylor-bar-ci.toml", "moving-referential");
+  EXPECT_LT(bar.final_kinetic_energy, 0.01 * bar.initial_kinetic_energy) << "at rest at 80 us";
+  // The referential term is not pair-antisymmetric where the densities differ: measured 4.5e-5
+  // kg m/s, 2e-5 of the impact momentum M V = 2.11 kg m/s.
+  EXPECT_LT(bar.lateral_momentum, 1e-4) << "axisymmetric, frictionless wall";
+  EXPECT_GT(bar.lowest_gap, -1e-12) << "no particle through the wall";
+  EXPECT_NEAR(bar.length / 0.0215, 1.0, 0.03);
+  EXPECT_NEAR(bar.radius / 0.0071, 1.0, 0.10);
+}
+
 // D2 (CASES.md): the Johnson & Cook (1983) OFHC copper test from the sample's CI case (spacing
 // 0.95 mm, 1350 particles): Johnson-Cook strength with plastic heating, Mie-Grueneisen EOS.
 // Accepted: final length in [0.62, 0.70] L0 (measured 0.638 L0; Johnson & Cook's computation

@@ -368,6 +368,17 @@ TEST(CaseReader, RefusesANegativeSpecificInternalEnergy) {
       14, "bodies[0].specific_internal_energy", "must be >= 0 (got -2.5)");
 }
 
+// moving-referential integrates its own continuity equation: a summed density is refused at the
+// key, and the formulation is accepted with the continuity density.
+TEST(CaseReader, RefusesSummationDensityWithTheMovingReferentialFormulation) {
+  const std::string moving =
+      replace(sod_case, "formulation = \"standard\"", "formulation = \"moving-referential\"");
+  const std::string summed = replace(moving, "kernel = \"cubic-spline\"",
+                                     "kernel = \"cubic-spline\"\ndensity = \"summation\"");
+  expect_refused(summed, 7, "run.density", "moving-referential formulation integrates its own");
+  EXPECT_EQ(read_case_string(moving, "moving.toml").run.formulation, "moving-referential");
+}
+
 TEST(CaseReader, RefusesNegativeArtificialViscosityCoefficients) {
   expect_refused(replace(sod_case, "alpha = 1.0", "alpha = -1.0"), 16, "artificial_viscosity.alpha",
                  "must be >= 0");

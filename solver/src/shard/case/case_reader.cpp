@@ -47,7 +47,8 @@ constexpr std::string_view body_keys[] = {"name",
 constexpr std::string_view output_keys[] = {"interval", "name", "progress_interval"};
 
 // ... and the names each choice knows (the solver's factories accept exactly these).
-constexpr std::string_view formulations[] = {"standard", "cnsph", "total-lagrangian"};
+constexpr std::string_view formulations[] = {"standard", "cnsph", "total-lagrangian",
+                                             "moving-referential"};
 constexpr std::string_view kernels[] = {"cubic-spline", "wendland-c2"};
 constexpr std::string_view density_methods[] = {"continuity", "summation"};
 constexpr std::string_view viscosity_types[] = {"monaghan", "von-neumann-richtmyer", "none"};
@@ -69,6 +70,11 @@ RunSpec read_run(const TableReader& document) {
   reader.read("formulation", run.formulation, formulations, "formulation");
   reader.read("kernel", run.kernel, kernels, "kernel");
   reader.read("density", run.density, density_methods, "density method");
+  if (run.formulation == "moving-referential" && run.density == "summation") {
+    reader.fail_at(*reader.find("density"), "density",
+                   "the moving-referential formulation integrates its own continuity equation; "
+                   "summation density does not apply to it");
+  }
   reader.read("gravity", run.gravity, run.dimension);
   reader.read("smoothing_length_factor", run.smoothing_length_factor, positive);
   reader.read("variable_smoothing_length", run.variable_smoothing_length);

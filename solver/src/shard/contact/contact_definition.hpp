@@ -13,10 +13,10 @@ namespace shard {
 struct ContactDefinition {
   int body_a = 0;  ///< index into Model::body_names
   int body_b = 0;
-  std::optional<double> stiffness;  ///< K, Pa; unset: the stiffness rule
-  double exponent = 4.0;            ///< n > 1
-  std::optional<double> spacing;    ///< dp_avg, m; unset: the bodies' mean initial spacing
-  CoulombFriction friction;
+  std::optional<double> stiffness{};  ///< K, Pa; unset: the stiffness rule
+  double exponent = 4.0;              ///< n > 1
+  std::optional<double> spacing{};    ///< dp_avg, m; unset: the bodies' mean initial spacing
+  CoulombFriction friction{};
 };
 
 }  // namespace shard

@@ -83,9 +83,13 @@ struct FormulationSettings {
   /// Default 1: restores the 2D lattice checkerboard mode at omega = c / h, inside the Courant
   /// step; 0.5 to 5 is the useful range (20 is unstable at cfl 0.3, tests/verification C1).
   double hourglass_coefficient = 1.0;
+  /// Whether h evolves with the density (SmoothingLengthSettings::variable; the Simulation copies
+  /// it here): moving-referential's control volume dilates with h.
+  bool variable_smoothing_length = true;
 };
 
-/// The formulation named `name` ("standard", "cnsph", "total-lagrangian"); throws
+/// The formulation named `name` ("standard", "cnsph", "total-lagrangian",
+/// "moving-referential"); throws
 /// std::invalid_argument for an unknown name.
 template <int Dim>
 std::unique_ptr<Formulation<Dim>> make_formulation(std::string_view name,

@@ -3,6 +3,7 @@
 
 #include "shard/formulations/cnsph.hpp"
 #include "shard/formulations/formulation.hpp"
+#include "shard/formulations/moving_referential.hpp"
 #include "shard/formulations/standard_sph.hpp"
 #include "shard/formulations/total_lagrangian.hpp"
 
@@ -21,8 +22,9 @@ std::unique_ptr<Formulation<Dim>> make_formulation(std::string_view name,
   if (name == "standard") return std::make_unique<StandardSph<Dim>>(settings);
   if (name == "cnsph") return std::make_unique<Cnsph<Dim>>(settings);
   if (name == "total-lagrangian") return std::make_unique<TotalLagrangianSph<Dim>>(settings);
+  if (name == "moving-referential") return std::make_unique<MovingReferentialSph<Dim>>(settings);
   throw std::invalid_argument("unknown formulation '" + std::string(name) +
-                              "' (known: standard, cnsph, total-lagrangian)");
+                              "' (known: standard, cnsph, total-lagrangian, moving-referential)");
 }
 
 template std::unique_ptr<Formulation<1>> make_formulation(std::string_view,

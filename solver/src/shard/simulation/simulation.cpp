@@ -21,6 +21,7 @@ template <int Dim>
 Model<Dim> with_velocity_gradient_if_solid(Model<Dim> model) {
   if (has_strength(model.materials)) model.formulation_settings.velocity_gradient = true;
   model.formulation_settings.artificial_stress.spacing_over_h = 1.0 / model.smoothing_length.factor;
+  model.formulation_settings.variable_smoothing_length = model.smoothing_length.variable;
   return model;
 }
 
