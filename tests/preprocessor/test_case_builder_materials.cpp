@@ -6,6 +6,7 @@
 #include "shard/case/case_reader.hpp"
 #include "shard/materials/material_library.hpp"
 #include "shard/preprocessor/case_builder.hpp"
+#include "shard/simulation/simulation.hpp"
 
 namespace shard {
 namespace {
@@ -120,6 +121,58 @@ spacing = 0.001
       EXPECT_NEAR(pressure, 8.383577e9, 1e3);  // p(rho0, E0 / rho0), test_jwl_eos
     }
   }
+}
+
+// A pre-notched steel plate: [[initial_cracks]] reaches the model with its extent, and the
+// Simulation breaks exactly the bonds across the notch at the start (no bond elsewhere).
+TEST(CaseBuilderMaterials, InitialCracksBreakTheirBondsWhenTheRunStarts) {
+  constexpr const char* kText = R"([run]
+dimension = 2
+end_time = 1e-6
+
+[[materials]]
+name = "steel"
+preset = "4340-steel"
+[materials.damage]
+strength = 1e9
+
+[[bodies]]
+name = "plate"
+material = "steel"
+shape = { min = [0, 0], max = [0.02, 0.01] }
+spacing = 0.001
+
+[[initial_cracks]]
+point = [0.01, 0]
+normal = [1, 0]
+extent = 0.004
+
+[burn]
+)";
+  // [burn] without a detonation is refused; the notch alone is read.
+  EXPECT_THROW(read_case_string(kText, "case.toml"), CaseError);
+  const std::string text(kText, std::string_view(kText).find("[burn]"));
+  const Model<2> model = build_model<2>(read_case_string(text, "case.toml"));
+  ASSERT_EQ(model.initial_cracks.size(), 1u);
+  EXPECT_EQ(model.initial_cracks[0].point, Vec<2>(0.01, 0.0));
+  EXPECT_EQ(model.initial_cracks[0].extent, 0.004);
+  Simulation<2> simulation(model);
+  const auto& p = simulation.particles();
+  const auto& bonds = simulation.damage().bonds();
+  const auto D = simulation.damage().bond_damage();
+  std::size_t broken = 0;
+  for (std::size_t i = 0; i < bonds.particle_count(); ++i)
+    for (std::size_t k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k) {
+      const Vec<2>& a = p.x[i];
+      const Vec<2>& b = p.x[bonds.neighbours[k]];
+      const double da = a[0] - 0.01, db = b[0] - 0.01;
+      const bool across =
+          (da >= 0.0) != (db >= 0.0) && a[1] + da / (da - db) * (b[1] - a[1]) <= 0.004;
+      EXPECT_EQ(D[k], across ? 1.0 : 0.0);
+      broken += across ? 1 : 0;
+    }
+  EXPECT_GT(broken, 0u);
+  EXPECT_EQ(2 * simulation.damage().broken_bond_count(), broken);
 }
 
 }  // namespace

@@ -85,5 +85,34 @@ TEST(CaseReaderDamage, ReadsJohnsonCookFailureWithTheStrengthsTemperatures) {
   expect_refused_at(gas, "[materials.failure]", "materials[0].failure", "without strength");
 }
 
+// [[initial_cracks]]: a plane (and an optional extent) of bonds broken at the start; refused
+// without a material with pair damage, with a zero normal or a bad extent.
+TEST(CaseReaderDamage, ReadsInitialCracks) {
+  const std::string damaged = with_damage("strength = 1e9");
+  CaseSpec spec = read_case_string(
+      damaged +
+          "\n[[initial_cracks]]\npoint = [0.5, 1]\nnormal = [1, 0]\n\n"
+          "[[initial_cracks]]\npoint = [0.2, 0.3]\nnormal = [0, 2]\nextent = 0.1\n",
+      "case.toml");
+  ASSERT_EQ(spec.initial_cracks.size(), 2u);
+  EXPECT_EQ(spec.initial_cracks[0].point[0], 0.5);
+  EXPECT_EQ(spec.initial_cracks[0].normal[0], 1.0);
+  EXPECT_FALSE(spec.initial_cracks[0].extent.has_value());
+  EXPECT_EQ(spec.initial_cracks[1].normal[1], 2.0);
+  EXPECT_EQ(spec.initial_cracks[1].extent.value(), 0.1);
+  expect_refused_at(damaged + "\n[[initial_cracks]]\npoint = [0, 0]\nnormal = [0, 0]\n",
+                    "normal = [0, 0]", "initial_cracks[0].normal", "must not be zero");
+  expect_refused_at(damaged +
+                        "\n[[initial_cracks]]\npoint = [0, 0]\nnormal = [1, 0]\n"
+                        "extent = -1\n",
+                    "extent = -1", "initial_cracks[0].extent", "> 0");
+  expect_refused_at(damaged + "\n[[initial_cracks]]\nnormal = [1, 0]\n", "[[initial_cracks]]",
+                    "initial_cracks[0].point", "missing");
+  const std::string undamaged =
+      std::string(minimal_case) + "\n[[initial_cracks]]\npoint = [0, 0]\nnormal = [1, 0]\n";
+  expect_refused_at(undamaged, "[[initial_cracks]]", "initial_cracks[0]",
+                    "no material has [materials.damage]");
+}
+
 }  // namespace
 }  // namespace shard

@@ -127,5 +127,21 @@ TEST(CaseReaderDetonations, RefusesBodiesThatDoNotDetonate) {
   expect_refused_at(scalar, "detonations = 1", "detonations", "expected an array of tables");
 }
 
+// [burn]: the width of the programmed burn's ramp and the compression switch; defaults without
+// the table; refused without a detonation to tune, or with a bad width.
+TEST(CaseReaderDetonations, ReadsTheBurnSettings) {
+  const std::string lit = with_charges("[[detonations]]\npoint = [0, 0]\n");
+  CaseSpec spec = read_case_string(lit, "case.toml");
+  EXPECT_EQ(spec.burn.width, 1.5);
+  EXPECT_TRUE(spec.burn.compression);
+  spec = read_case_string(lit + "\n[burn]\nwidth = 3\ncompression = false\n", "case.toml");
+  EXPECT_EQ(spec.burn.width, 3.0);
+  EXPECT_FALSE(spec.burn.compression);
+  expect_refused_at(lit + "\n[burn]\nwidth = 0\n", "width = 0", "burn.width", "> 0");
+  expect_refused_at(lit + "\n[burn]\nwidht = 2\n", "widht", "burn.widht", "width");
+  const std::string unlit = std::string(minimal_case) + "\n[burn]\nwidth = 2\n";
+  expect_refused_at(unlit, "[burn]", "burn", "the case has no detonation");
+}
+
 }  // namespace
 }  // namespace shard

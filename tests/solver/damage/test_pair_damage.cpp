@@ -130,6 +130,38 @@ TEST(PairDamage, ACutLeavesNoPairAcrossItAndAReorderKeepsEveryBond) {
   EXPECT_EQ(damage.broken_bond_count(), broken);
 }
 
+// A finite crack (half-length 3 mm about y = 6 mm on the plane x = 6.25 mm) breaks exactly the
+// bonds that cross the plane within 3 mm of its centre, and fewer than the whole plane does.
+TEST(PairDamage, AFiniteCrackBreaksOnlyTheBondsCrossingWithinItsExtent) {
+  Particles<2> p = testing::lattice_particles<2>(12, 1e-3, 1.3, 1000.0);
+  const Vec<2> centre(6.25e-3, 6e-3), normal(1.0, 0.0);
+  const double extent = 3e-3;
+  PairDamage<2> whole({stress_model(1e9)}), finite({stress_model(1e9)});
+  whole.initialise(p, Kernel<2>(KernelType::cubic_spline));
+  finite.initialise(p, Kernel<2>(KernelType::cubic_spline));
+  const std::size_t all = whole.break_bonds_crossing(centre, normal);
+  const std::size_t some = finite.break_bonds_crossing(centre, normal, extent);
+  EXPECT_GT(some, 0u);
+  EXPECT_LT(some, all);
+  const auto& bonds = finite.bonds();
+  const auto D = finite.bond_damage();
+  std::size_t counted = 0;
+  for (std::size_t i = 0; i < bonds.particle_count(); ++i)
+    for (std::size_t k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k) {
+      const Vec<2>& a = p.x[i];
+      const Vec<2>& b = p.x[bonds.neighbours[k]];
+      const double da = a[0] - centre[0], db = b[0] - centre[0];
+      bool crosses = (da >= 0.0) != (db >= 0.0);
+      if (crosses) {
+        const Vec<2> at = a + da / (da - db) * (b - a);
+        crosses = (at - centre).norm() <= extent;
+      }
+      EXPECT_EQ(D[k], crosses ? 1.0 : 0.0) << p.id[i] << " " << p.id[bonds.neighbours[k]];
+      counted += crosses ? 1 : 0;
+    }
+  EXPECT_EQ(counted, 2 * some);
+}
+
 TEST(PairDamage, ACutClosedInCompressionCarriesItAgain) {
   Particles<2> p = testing::lattice_particles<2>(12, 1e-3, 1.3, 1000.0);
   NeighbourSearch<2> search;

@@ -208,6 +208,15 @@ Model<Dim> build_model(const CaseSpec& spec) {
   build_boundaries<Dim>(spec, model);
   build_contacts<Dim>(spec, model);
   build_detonations<Dim>(spec, model);
+  model.burn.width = spec.burn.width;
+  model.burn.compression = spec.burn.compression;
+  for (const InitialCrackSpec& c : spec.initial_cracks) {
+    InitialCrack<Dim> crack;
+    crack.point = first_components<Dim>(c.point);
+    crack.normal = first_components<Dim>(c.normal);
+    if (c.extent) crack.extent = *c.extent;
+    model.initial_cracks.push_back(crack);
+  }
   return model;
 }
 

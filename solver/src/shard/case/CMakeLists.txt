@@ -5,6 +5,7 @@ target_sources(shard_solver PRIVATE
   case_reader.cpp
   contact_reader.cpp
   detonation_reader.cpp
+  initial_crack_reader.cpp
   material_reader.cpp
   shape_reader.cpp
   table_reader.cpp

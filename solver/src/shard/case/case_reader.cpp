@@ -17,7 +17,7 @@ using namespace case_reading;
 constexpr std::string_view top_level_keys[] = {
     "title",       "run",    "artificial_viscosity", "artificial_stress",
     "materials",   "bodies", "boundaries",           "contacts",
-    "detonations", "output"};
+    "detonations", "burn",   "initial_cracks",       "output"};
 constexpr std::string_view run_keys[] = {"dimension",
                                          "end_time",
                                          "max_steps",
@@ -281,6 +281,8 @@ CaseSpec read_case_string(std::string_view toml_text,
   spec.boundaries = read_boundaries(reader, spec.run.dimension, spec.bodies);
   spec.contacts = read_contacts(reader, spec.bodies);
   spec.detonations = read_detonations(reader, spec.run.dimension, spec.bodies, spec.materials);
+  spec.burn = read_burn(reader, spec.detonations);
+  spec.initial_cracks = read_initial_cracks(reader, spec.run.dimension, spec.materials);
   spec.output = read_output(reader);
   return spec;
 }

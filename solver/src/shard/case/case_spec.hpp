@@ -196,6 +196,20 @@ struct DetonationSpec {
   SourcePosition where;
 };
 
+/// [[initial_cracks]]: bonds broken at the start (Model::initial_cracks; damage/pair_damage.hpp).
+struct InitialCrackSpec {
+  std::array<double, 3> point{0, 0, 0};   ///< m, a point of the crack plane, its centre
+  std::array<double, 3> normal{0, 0, 0};  ///< the plane's normal, not zero
+  std::optional<double> extent;           ///< m, > 0: half-length (2D) or radius (3D); absent: all
+  SourcePosition where;
+};
+
+/// [burn]: settings of the programmed burn (materials/programmed_burn.hpp, BurnSettings).
+struct BurnSpec {
+  double width = 1.5;       ///< w, in smoothing lengths: the ramp of F1 behind the front
+  bool compression = true;  ///< whether F2, the compression burn, acts besides F1
+};
+
 /// [output].
 struct OutputSpec {
   double interval = 0.0;           ///< s between output steps; 0: first and last only
@@ -214,6 +228,8 @@ struct CaseSpec {
   std::vector<BoundarySpec> boundaries;
   std::vector<ContactSpec> contacts;
   std::vector<DetonationSpec> detonations;
+  BurnSpec burn;
+  std::vector<InitialCrackSpec> initial_cracks;
   OutputSpec output;
 };
 

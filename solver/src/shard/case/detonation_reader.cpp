@@ -6,6 +6,7 @@ namespace shard::case_reading {
 namespace {
 
 constexpr std::string_view detonation_keys[] = {"point", "time", "velocity", "bodies"};
+constexpr std::string_view burn_keys[] = {"width", "compression"};
 
 /// The [[materials]] entry of a body (the body reader has checked that it exists).
 const MaterialSpec& material_of(const BodySpec& body, const std::vector<MaterialSpec>& materials) {
@@ -65,6 +66,20 @@ std::vector<DetonationSpec> read_detonations(const TableReader& document, int di
     detonations.push_back(std::move(detonation));
   }
   return detonations;
+}
+
+BurnSpec read_burn(const TableReader& document, const std::vector<DetonationSpec>& detonations) {
+  BurnSpec burn;
+  const toml::table* table = document.read_table("burn");
+  if (!table) return burn;
+  const TableReader reader(*table, "burn", burn_keys, document.file());
+  if (detonations.empty()) {
+    reader.fail_here(
+        "[burn] tunes the programmed burn of [[detonations]], and the case has no detonation");
+  }
+  reader.read("width", burn.width, positive);
+  reader.read("compression", burn.compression);
+  return burn;
 }
 
 }  // namespace shard::case_reading

@@ -23,6 +23,13 @@ std::vector<DetonationSpec> read_detonations(const TableReader& document, int di
                                              const std::vector<BodySpec>& bodies,
                                              const std::vector<MaterialSpec>& materials);
 
+/// The [burn] table (defaults when absent); refused without [[detonations]], which it tunes.
+BurnSpec read_burn(const TableReader& document, const std::vector<DetonationSpec>& detonations);
+
+/// The [[initial_cracks]] entries (none is fine); refused unless a material has pair damage.
+std::vector<InitialCrackSpec> read_initial_cracks(const TableReader& document, int dimension,
+                                                  const std::vector<MaterialSpec>& materials);
+
 /// The file named by the string at key, resolved against the case file's directory; refused
 /// (located at the value) unless it names an existing regular file.
 std::filesystem::path read_existing_file(const TableReader& reader, std::string_view key);

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -125,13 +126,22 @@ void PairDamage<Dim>::refresh_particle_fields() {
 }
 
 template <int Dim>
-std::size_t PairDamage<Dim>::break_bonds_crossing(const Vec<Dim>& point, const Vec<Dim>& normal) {
+std::size_t PairDamage<Dim>::break_bonds_crossing(const Vec<Dim>& point, const Vec<Dim>& normal,
+                                                  double extent) {
   std::size_t entries = 0;
   for (std::size_t i = 0; i < particle_count_; ++i) {
-    const bool side_i = (X0_[i] - point).dot(normal) >= 0.0;
+    const double distance_i = (X0_[i] - point).dot(normal);
+    const bool side_i = distance_i >= 0.0;
     for (std::size_t k = bonds_.offsets[i]; k < bonds_.offsets[i + 1]; ++k) {
-      const bool side_j = (X0_[bonds_.neighbours[k]] - point).dot(normal) >= 0.0;
+      const Vec<Dim>& X_j = X0_[bonds_.neighbours[k]];
+      const double distance_j = (X_j - point).dot(normal);
+      const bool side_j = distance_j >= 0.0;
       if (!breakable_[k] || side_i == side_j || state_[k].damage >= 1.0) continue;
+      if (std::isfinite(extent)) {
+        // Where the bond crosses the plane: X_i + t (X_j - X_i), t = d_i / (d_i - d_j).
+        const double t = distance_i / (distance_i - distance_j);
+        if ((X0_[i] + t * (X_j - X0_[i]) - point).norm() > extent) continue;
+      }
       state_[k].damage = 1.0;
       state_[k].onset = 0.0;
       bond_weights_[k] = 0.0;

@@ -21,6 +21,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
@@ -65,9 +66,12 @@ class PairDamage {
   void advance(const Particles<Dim>& p, double t, double dt);
 
   /// Breaks, at once, every breakable bond whose initial positions lie on the two sides of the
-  /// plane through `point` with normal `normal` (a pre-cut body, a notch through the body).
-  /// Returns the number of bonds broken (each counted once).
-  std::size_t break_bonds_crossing(const Vec<Dim>& point, const Vec<Dim>& normal);
+  /// plane through `point` with normal `normal` and that crosses it within `extent` of `point`
+  /// (a pre-cut body: infinite extent cuts the whole plane; a finite one is a crack of that
+  /// half-length in 2D, a penny crack of that radius in 3D). Returns the number of bonds broken
+  /// (each counted once).
+  std::size_t break_bonds_crossing(const Vec<Dim>& point, const Vec<Dim>& normal,
+                                   double extent = std::numeric_limits<double>::infinity());
 
   /// The pairs of search_pairs that interact (see above), with pair_weights() aligned to them;
   /// the particles' stress decides whether a separated pair is in compression. Allocation-free

@@ -2,6 +2,7 @@
 // A model: everything a Simulation needs, built from a case by the case builder (preprocessor)
 // or directly by a test: particles in their initial state, materials and numerical settings.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -26,12 +27,15 @@ struct SmoothingLengthSettings {
   bool variable = true;  ///< evolve h with dh/dt = -h / (Dim rho) drho/dt
 };
 
-/// A plane across which the bonds are broken at the start (a pre-cut body; damage/pair_damage.hpp):
-/// the bonds whose initial positions lie on its two sides.
+/// A crack at the start (damage/pair_damage.hpp, break_bonds_crossing): the bonds whose initial
+/// positions lie on the two sides of the plane through `point` with normal `normal`, crossing it
+/// within `extent` of `point` (infinite: the whole plane, a pre-cut body; finite: a crack of
+/// that half-length in 2D, a penny crack of that radius in 3D).
 template <int Dim>
 struct InitialCrack {
-  Vec<Dim> point = Vec<Dim>::Zero();   ///< m
-  Vec<Dim> normal = Vec<Dim>::Zero();  ///< any length > 0
+  Vec<Dim> point = Vec<Dim>::Zero();                        ///< m
+  Vec<Dim> normal = Vec<Dim>::Zero();                       ///< any length > 0
+  double extent = std::numeric_limits<double>::infinity();  ///< m
 };
 
 template <int Dim>

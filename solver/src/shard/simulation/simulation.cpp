@@ -75,7 +75,7 @@ Simulation<Dim>::Simulation(Model<Dim> model)
     // The bonds of the configuration total-lagrangian takes as its reference (the same state).
     damage_.initialise(p, Kernel<Dim>(model_.formulation_settings.kernel));
     for (const InitialCrack<Dim>& crack : model_.initial_cracks)
-      damage_.break_bonds_crossing(crack.point, crack.normal);
+      damage_.break_bonds_crossing(crack.point, crack.normal, crack.extent);
   } else if (!model_.initial_cracks.empty()) {
     throw std::invalid_argument("initial cracks need a material with pair damage");
   }
