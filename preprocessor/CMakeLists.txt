@@ -23,6 +23,7 @@ set_package_properties(CGAL PROPERTIES TYPE REQUIRED URL "https://www.cgal.org"
 
 add_library(shard_preprocessor
   src/shard/preprocessor/lattice_fill.cpp
+  src/shard/preprocessor/staggered_fill.cpp
   src/shard/preprocessor/lattice_points.cpp
   src/shard/preprocessor/fill_resolution.cpp
   src/shard/preprocessor/primitive_shape.cpp

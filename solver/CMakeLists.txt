@@ -23,6 +23,7 @@ add_library(shard_solver
   src/shard/formulations/cnsph.cpp
   src/shard/formulations/total_lagrangian.cpp
   src/shard/formulations/moving_referential.cpp
+  src/shard/formulations/stress_point.cpp
   src/shard/physics/kernel_correction.cpp
   src/shard/formulations/make_formulation.cpp
   src/shard/integration/leapfrog.cpp

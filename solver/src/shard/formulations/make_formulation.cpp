@@ -5,6 +5,7 @@
 #include "shard/formulations/formulation.hpp"
 #include "shard/formulations/moving_referential.hpp"
 #include "shard/formulations/standard_sph.hpp"
+#include "shard/formulations/stress_point.hpp"
 #include "shard/formulations/total_lagrangian.hpp"
 
 namespace shard {
@@ -23,8 +24,10 @@ std::unique_ptr<Formulation<Dim>> make_formulation(std::string_view name,
   if (name == "cnsph") return std::make_unique<Cnsph<Dim>>(settings);
   if (name == "total-lagrangian") return std::make_unique<TotalLagrangianSph<Dim>>(settings);
   if (name == "moving-referential") return std::make_unique<MovingReferentialSph<Dim>>(settings);
-  throw std::invalid_argument("unknown formulation '" + std::string(name) +
-                              "' (known: standard, cnsph, total-lagrangian, moving-referential)");
+  if (name == "stress-point") return std::make_unique<StressPointSph<Dim>>(settings);
+  throw std::invalid_argument(
+      "unknown formulation '" + std::string(name) +
+      "' (known: standard, cnsph, total-lagrangian, moving-referential, stress-point)");
 }
 
 template std::unique_ptr<Formulation<1>> make_formulation(std::string_view,

@@ -65,6 +65,11 @@ inline constexpr FieldInfo constraint{"constraint", "bc", "1",
                                       "prescribed-velocity set of the particle, 1-based (0: free; "
                                       "boundaries/prescribed_velocity.hpp)",
                                       FieldRank::scalar};
+inline constexpr FieldInfo stress_point{
+    "stress_point", "sp", "1",
+    "1: a stress particle of the stress-point formulation (density, stress, energy; moves with the "
+    "interpolated velocity), 0: a velocity particle or an ordinary one",
+    FieldRank::scalar};
 inline constexpr FieldInfo id{"id", "id", "1", "particle identifier, stable across reordering",
                               FieldRank::scalar};
 }  // namespace fields

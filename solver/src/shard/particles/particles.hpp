@@ -51,8 +51,9 @@ struct Particles {
   std::vector<std::int32_t> body;        ///< fields::body
   std::vector<std::int32_t> material;    ///< fields::material
   std::vector<std::int32_t> continuum;   ///< fields::continuum
-  std::vector<std::int32_t> constraint;  ///< fields::constraint
-  std::vector<std::int64_t> id;          ///< fields::id
+  std::vector<std::int32_t> constraint;    ///< fields::constraint
+  std::vector<std::int32_t> stress_point;  ///< fields::stress_point (formulations/stress_point.hpp)
+  std::vector<std::int64_t> id;            ///< fields::id
 
   std::size_t size() const { return x.size(); }
 
@@ -106,6 +107,7 @@ struct Particles {
     f(fields::material, s.material);
     f(fields::continuum, s.continuum);
     f(fields::constraint, s.constraint);
+    f(fields::stress_point, s.stress_point);
     f(fields::id, s.id);
   }
 };

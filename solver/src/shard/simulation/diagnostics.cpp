@@ -28,10 +28,13 @@ Diagnostics measure_diagnostics(const Particles<Dim>& p, const Vec<Dim>& gravity
 #pragma omp parallel for reduction(+ : mass, scale, kinetic, internal, potential, px, py, pz) schedule(static) if (parallel_worth(n))
   for (std::size_t i = 0; i < n; ++i) {
     const double m = p.m[i];
+    internal += m * p.e[i];
+    // A stress particle (formulations/stress_point.hpp) carries the internal energy; the mass,
+    // momentum and kinetic energy are its velocity particles'.
+    if (p.stress_point[i] != 0) continue;
     mass += m;
     scale += m * p.v[i].norm();
     kinetic += 0.5 * m * p.v[i].squaredNorm();
-    internal += m * p.e[i];
     potential -= m * gravity.dot(p.x[i]);
     px += m * p.v[i][0];
     if constexpr (Dim > 1) py += m * p.v[i][1];

@@ -1,0 +1,155 @@
+#include "shard/formulations/stress_point.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "shard/core/parallel.hpp"
+
+namespace shard {
+
+template <int Dim>
+StressPointSph<Dim>::StressPointSph(const FormulationSettings& settings)
+    : kernel_(settings.kernel), viscosity_(settings.viscosity) {
+  if (viscosity_.type == ArtificialViscosityType::monaghan)
+    throw std::invalid_argument(
+        "the stress-point formulation takes the von Neumann-Richtmyer bulk viscosity at its "
+        "stress particles (artificial_viscosity.type = \"von-neumann-richtmyer\" or \"none\"): "
+        "Monaghan's viscosity acts between particles of one kind, which do not interact here");
+}
+
+template <int Dim>
+void StressPointSph<Dim>::compute_rates(Particles<Dim>& p, const PairList& pairs) {
+  stress_particles_.clear();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.stress_point[i] != 0) stress_particles_.push_back(i);
+  if (p.size() > 0 && (stress_particles_.empty() || stress_particles_.size() == p.size()))
+    throw std::invalid_argument(
+        "the stress-point formulation needs velocity and stress particles (Particles::"
+        "stress_point 0 and 1; preprocessor/staggered_fill.hpp), and the model has " +
+        std::string(stress_particles_.empty() ? "no stress particle" : "no velocity particle"));
+  stress_particle_rates(p, pairs);
+  velocity_particle_rates(p);
+}
+
+template <int Dim>
+void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairList& pairs) {
+  using Moment = Eigen::Matrix<double, Dim + 1, Dim + 1>;
+  using Row = Eigen::Matrix<double, Dim + 1, 1>;
+  const std::size_t ns = stress_particles_.size();
+  offsets_.assign(ns + 1, 0);
+  for (std::size_t k = 0; k < ns; ++k) {
+    std::size_t count = 0;
+    for (const std::uint32_t j : pairs.of(stress_particles_[k]))
+      count += p.stress_point[j] == 0 ? 1 : 0;
+    offsets_[k + 1] = offsets_[k] + count;
+  }
+  entry_particle_.resize(offsets_[ns]);
+  entry_psi_.resize(offsets_[ns]);
+  entry_B_.resize(offsets_[ns]);
+  sigma_.resize(ns);
+  const bool vnr = viscosity_.type == ArtificialViscosityType::von_neumann_richtmyer;
+
+#pragma omp parallel for schedule(static) if (parallel_worth(ns))
+  for (std::size_t k = 0; k < ns; ++k) {
+    const std::size_t s = stress_particles_[k];
+    // Moments of the neighbourhood: M (reproducing kernel) and A (gradient correction).
+    Moment M = Moment::Zero();
+    Mat<Dim> A = Mat<Dim>::Zero();
+    std::size_t e = offsets_[k];
+    for (const std::uint32_t j : pairs.of(s)) {
+      if (p.stress_point[j] != 0) continue;
+      const Vec<Dim> x_js = p.x[j] - p.x[s];
+      const double r = x_js.norm(), h = 0.5 * (p.h[s] + p.h[j]);
+      const double V = p.m[j] / p.rho[j];
+      const double W = kernel_.value(r, h);
+      const Vec<Dim> dW = kernel_.gradient(Vec<Dim>(-x_js), r, h);  // grad_s W(x_s - x_j)
+      Row basis;  // (1, x_js / h_s): dimensionless, so that M's conditioning means something
+      basis[0] = 1.0;
+      basis.template tail<Dim>() = x_js / p.h[s];
+      M += (V * W) * basis * basis.transpose();
+      A += V * x_js * dW.transpose();
+      entry_particle_[e] = j;
+      entry_psi_[e] = V * W;  // completed below
+      entry_B_[e] = V * dW;   // V_I grad W, corrected below
+      ++e;
+    }
+    // psi_sI = V_I W_sI (c_0 + c . x_Is) with M (c_0, c) = e_1; Shepard where M is singular.
+    Row coefficients = Row::Zero();
+    const Eigen::FullPivLU<Moment> lu(M);
+    if (M(0, 0) > 0.0 && lu.rcond() > 1e-8)
+      coefficients = lu.solve(Row::Unit(0));
+    else if (M(0, 0) > 0.0)
+      coefficients[0] = 1.0 / M(0, 0);
+    // G = A^-T grad W where A is well conditioned, the plain gradient where not.
+    const double det = A.determinant();
+    const bool corrected = std::isfinite(det) && std::abs(det) > 1e-6;
+    const Mat<Dim> A_inverse_transpose =
+        corrected ? Mat<Dim>(A.inverse().transpose()) : Mat<Dim>::Identity();
+    Vec<Dim> g = Vec<Dim>::Zero();
+    for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q) {
+      Row basis;
+      basis[0] = 1.0;
+      basis.template tail<Dim>() = (p.x[entry_particle_[q]] - p.x[s]) / p.h[s];
+      entry_psi_[q] *= coefficients.dot(basis);
+      entry_B_[q] = A_inverse_transpose * entry_B_[q];  // V_I G_sI
+      g += entry_B_[q];
+    }
+    Mat<Dim> L = Mat<Dim>::Zero();
+    for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q) {
+      entry_B_[q] -= entry_psi_[q] * g;
+      L += p.v[entry_particle_[q]] * entry_B_[q].transpose();
+    }
+    const double div_v = L.trace();
+    p.L[s] = L;
+    p.drho[s] = -p.rho[s] * div_v;
+    p.q[s] = vnr ? viscosity_.von_neumann_richtmyer.q(p.rho[s], p.h[s], p.c[s], div_v) : 0.0;
+    sigma_[k] = p.S[s] - (p.p[s] + p.q[s]) * Mat<Dim>::Identity();
+    p.de[s] = sigma_[k].cwiseProduct(L).sum() / p.rho[s];
+  }
+}
+
+template <int Dim>
+void StressPointSph<Dim>::velocity_particle_rates(Particles<Dim>& p) {
+  const std::size_t n = p.size(), ns = stress_particles_.size();
+  force_.assign(n, Vec<Dim>::Zero());
+  // Scatter -V_s sigma_s B_sI onto the velocity particles (serial: entries of different stress
+  // particles share velocity particles).
+  for (std::size_t k = 0; k < ns; ++k) {
+    const std::size_t s = stress_particles_[k];
+    const double V_s = p.m[s] / p.rho[s];
+    for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q)
+      force_[entry_particle_[q]] -= V_s * (sigma_[k] * entry_B_[q]);
+  }
+#pragma omp parallel for schedule(static) if (parallel_worth(n))
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.stress_point[i] != 0) continue;
+    p.a[i] = force_[i] / p.m[i];
+    p.drho[i] = 0.0;
+    p.de[i] = 0.0;
+    p.q[i] = 0.0;
+    p.L[i] = Mat<Dim>::Zero();
+  }
+  // The stress particles move with the interpolated velocity (and its rate, for the integrator).
+#pragma omp parallel for schedule(static) if (parallel_worth(ns))
+  for (std::size_t k = 0; k < ns; ++k) {
+    const std::size_t s = stress_particles_[k];
+    Vec<Dim> v = Vec<Dim>::Zero(), a = Vec<Dim>::Zero();
+    for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q) {
+      const std::size_t I = entry_particle_[q];
+      v += entry_psi_[q] * p.v[I];
+      // A velocity particle with a prescribed velocity does not accelerate: its acceleration is
+      // the reaction of the support, which must not move the stress particles beside it.
+      if (p.constraint[I] == 0) a += entry_psi_[q] * p.a[I];
+    }
+    p.v[s] = v;
+    p.a[s] = a;
+  }
+}
+
+template class StressPointSph<1>;
+template class StressPointSph<2>;
+template class StressPointSph<3>;
+
+}  // namespace shard

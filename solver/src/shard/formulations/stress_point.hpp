@@ -1,0 +1,73 @@
+#pragma once
+// `stress-point`: non-collocational SPH (Vignjevic, Campbell & Libersky 2000, CMAME 184:67, "A
+// treatment of zero-energy modes in the smoothed particle hydrodynamics method"; the reference
+// presentation, "Non-Collocational SPH"). Two particle sets per body: velocity particles (mass,
+// position, velocity; Particles::stress_point = 0) and stress particles (density, stress, energy,
+// material state; stress_point = 1) on staggered lattices. The velocity gradient is evaluated at
+// the stress particles from the velocity particles' velocities, and the momentum at the velocity
+// particles from the stress particles' stress, so a velocity field that alternates from one
+// velocity particle to the next strains the stress particles between them: the zero-energy mode of
+// collocated SPH is resisted.
+//
+// At stress particle s, over its velocity neighbours I (x_Is = x_I - x_s, V_I = m_I / rho_I, the
+// velocity particles' constant volumes, W_sI = W(x_s - x_I, h_sI)):
+//   psi_sI = V_I W_sI (c_0 + c . x_Is), with (c_0, c) such that sum_I psi_sI = 1 and
+//            sum_I psi_sI x_Is = 0    (first-order reproducing kernel: linear interpolation)
+//   G_sI   = A_s^-T grad_s W_sI,  A_s = sum_I V_I x_Is (x) grad_s W_sI   (corrected gradient)
+//   B_sI   = V_I G_sI - psi_sI sum_J V_J G_sJ
+// so that sum_I B_sI = 0 and sum_I x_I (x) B_sI = I exactly. Then
+//   velocity gradient  L_s = sum_I v_I (x) B_sI            (exact for a linear velocity field)
+//   continuity         drho_s/dt = -rho_s tr L_s
+//   energy             de_s/dt = sigma_s : L_s / rho_s
+//   momentum           m_I dv_I/dt = -sum_s V_s sigma_s B_sI
+//   stress particles   dx_s/dt = v_s = sum_I psi_sI v_I  (they move with the interpolated velocity)
+// with sigma_s = S_s - (p_s + q_s) I and V_s = m_s / rho_s. The momentum is the exact adjoint of
+// the velocity gradient, as in finite elements: the forces sum to zero (sum_I B_sI = 0: linear
+// momentum to round-off) and their power is minus the stress power, sum_I v_I . F_I =
+// -sum_s V_s sigma_s : L_s (energy conserved to round-off in the semi-discrete equations).
+// Artificial viscosity is the von Neumann-Richtmyer bulk viscosity q_s at the stress particles from
+// tr L_s (Monaghan's pair viscosity has no pairs of like particles here and is refused).
+// Velocity particles carry no stress: their rho, e and S stay as set, their L is zero.
+// Essential boundary conditions act on the velocity particles directly (prescribed velocities,
+// boundaries/prescribed_velocity.hpp), as on the nodes of a finite element mesh.
+// The stress particles' mass m_s = rho_s V_s gives their volume; the diagnostics count the mass,
+// momentum and kinetic energy of the velocity particles and the internal energy of all.
+
+#include <vector>
+
+#include "shard/formulations/formulation.hpp"
+
+namespace shard {
+
+template <int Dim>
+class StressPointSph final : public Formulation<Dim> {
+ public:
+  /// Throws std::invalid_argument for Monaghan viscosity (see above).
+  explicit StressPointSph(const FormulationSettings& settings);
+  std::string_view name() const override { return "stress-point"; }
+  bool integrates_density() const override { return true; }
+  void compute_rates(Particles<Dim>& particles, const PairList& pairs) override;
+
+ private:
+  /// The entries (velocity particle, psi, B) of every stress particle, and L_s and its rates.
+  void stress_particle_rates(Particles<Dim>& p, const PairList& pairs);
+  /// m_I dv_I/dt = -sum_s V_s sigma_s B_sI, then the stress particles' interpolated v and a.
+  void velocity_particle_rates(Particles<Dim>& p);
+
+  Kernel<Dim> kernel_;
+  ArtificialViscosity viscosity_;
+  // Per stress particle s (in particle order), its entries [offsets_[s], offsets_[s + 1]).
+  std::vector<std::size_t> stress_particles_;  ///< particle indices of the stress particles
+  std::vector<std::size_t> offsets_;
+  std::vector<std::size_t> entry_particle_;  ///< I
+  std::vector<double> entry_psi_;            ///< psi_sI
+  std::vector<Vec<Dim>> entry_B_;            ///< B_sI
+  std::vector<Mat<Dim>> sigma_;              ///< sigma_s, per stress particle
+  std::vector<Vec<Dim>> force_;              ///< per particle, scratch
+};
+
+extern template class StressPointSph<1>;
+extern template class StressPointSph<2>;
+extern template class StressPointSph<3>;
+
+}  // namespace shard

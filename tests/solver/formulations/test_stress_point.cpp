@@ -1,0 +1,130 @@
+// The stress-point formulation's operators (formulations/stress_point.hpp) on a staggered 2D
+// block with jittered particles: the velocity gradient at the stress particles is exact for a
+// linear velocity field (patch test), the forces on the velocity particles sum to zero (linear
+// momentum) and their power balances the stress power (energy), and the stress particles move
+// with the interpolated velocity. Also the staggered fill's volumes.
+
+#include "shard/formulations/stress_point.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "shard/neighbours/neighbour_search.hpp"
+#include "shard/preprocessor/staggered_fill.hpp"
+
+namespace shard {
+namespace {
+
+constexpr double dx = 1e-3, rho0 = 2700.0;
+
+/// The staggered sets of a 12 x 8 mm block, every particle moved by up to 0.15 dx, h = 1.3 dx.
+Particles<2> staggered_block(unsigned seed) {
+  const auto fill = stagger_box<2>(Vec<2>(0.0, 0.0), Vec<2>(12e-3, 8e-3), dx);
+  Particles<2> p;
+  const auto add = [&](const Vec<2>& x, double volume, bool stress) {
+    const std::size_t i = p.size();
+    p.resize(i + 1);
+    p.x[i] = x;
+    p.m[i] = rho0 * volume;
+    p.rho[i] = rho0;
+    p.h[i] = 1.3 * dx;
+    p.stress_point[i] = stress ? 1 : 0;
+    p.id[i] = static_cast<std::int64_t>(i);
+  };
+  for (std::size_t k = 0; k < fill.velocity_x.size(); ++k)
+    add(fill.velocity_x[k], fill.velocity_volume[k], false);
+  for (const Vec<2>& x : fill.stress_x)
+    add(x, fill.stress_volume, true);
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (auto& x : p.x)
+    x += 0.15 * dx * Vec<2>(u(random), u(random));
+  return p;
+}
+
+void compute(Particles<2>& p) {
+  NeighbourSearch<2> search;
+  search.rebuild(p);
+  FormulationSettings settings;
+  settings.viscosity.type = ArtificialViscosityType::none;
+  StressPointSph<2> formulation(settings);
+  formulation.compute_rates(p, search.pairs());
+}
+
+TEST(StaggeredFill, BothSetsFillTheBoxWithNodesOnItsFaces) {
+  const auto fill = stagger_box<2>(Vec<2>(0.0, 0.0), Vec<2>(12e-3, 8e-3), dx);
+  EXPECT_EQ(fill.stress_x.size(), 12u * 8u);
+  EXPECT_EQ(fill.velocity_x.size(), 13u * 9u);
+  double nodal = 0.0;
+  for (const double v : fill.velocity_volume)
+    nodal += v;
+  EXPECT_NEAR(nodal, 96e-6, 1e-18);
+  EXPECT_NEAR(fill.stress_volume * static_cast<double>(fill.stress_x.size()), 96e-6, 1e-18);
+  EXPECT_EQ(fill.velocity_x.front(), Vec<2>(0.0, 0.0));
+  EXPECT_EQ(fill.velocity_x.back(), Vec<2>(12e-3, 8e-3));
+}
+
+TEST(StressPoint, TheVelocityGradientIsExactForALinearField) {
+  Particles<2> p = staggered_block(3);
+  Mat<2> grad;
+  grad << 120.0, -40.0, 25.0, -60.0;
+  const Vec<2> translation(3.0, -1.0);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.stress_point[i] == 0) p.v[i] = translation + grad * p.x[i];
+  compute(p);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.stress_point[i] == 0) continue;
+    EXPECT_LT((p.L[i] - grad).norm(), 1e-9 * grad.norm()) << "stress particle " << i;
+    // It moves with the interpolated (here: the exact, linear) velocity.
+    EXPECT_LT((p.v[i] - (translation + grad * p.x[i])).norm(), 1e-10) << i;
+    EXPECT_NEAR(p.drho[i], -rho0 * grad.trace(), 1e-9 * rho0 * grad.norm());
+  }
+}
+
+TEST(StressPoint, ForcesConserveMomentumAndBalanceTheStressPower) {
+  Particles<2> p = staggered_block(5);
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.stress_point[i] == 0) {
+      p.v[i] = Vec<2>(u(random), u(random));
+    } else {
+      p.p[i] = 1e8 * u(random);
+      p.S[i] << 1e7 * u(random), 2e7 * u(random), 0.0, 1e7 * u(random);
+      p.S[i](1, 0) = p.S[i](0, 1);
+    }
+  }
+  compute(p);
+  Vec<2> momentum = Vec<2>::Zero();
+  double force_scale = 0.0, force_power = 0.0, stress_power = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.stress_point[i] == 0) {
+      momentum += p.m[i] * p.a[i];
+      force_scale += p.m[i] * p.a[i].norm();
+      force_power += p.m[i] * p.a[i].dot(p.v[i]);
+      EXPECT_EQ(p.de[i], 0.0);
+    } else {
+      stress_power += p.m[i] * p.de[i];  // = V_s sigma_s : L_s
+    }
+  }
+  EXPECT_GT(force_scale, 0.0);
+  EXPECT_LT(momentum.norm(), 1e-12 * force_scale);
+  EXPECT_NEAR(force_power + stress_power, 0.0, 1e-12 * std::abs(stress_power));
+}
+
+TEST(StressPoint, RefusesAModelWithOneParticleSetOnly) {
+  Particles<2> p = staggered_block(7);
+  for (auto& kind : p.stress_point)
+    kind = 0;
+  EXPECT_THROW(compute(p), std::invalid_argument);
+}
+
+TEST(StressPoint, RefusesMonaghanViscosity) {
+  FormulationSettings settings;
+  settings.viscosity.type = ArtificialViscosityType::monaghan;
+  EXPECT_THROW(StressPointSph<2>{settings}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace shard

@@ -1,0 +1,254 @@
+// Non-collocational (stress-point) SPH (formulations/stress_point.hpp; Vignjevic, Campbell &
+// Libersky 2000) on a 1D elastic bar (linear EOS K and elastic G in uniaxial strain, steel):
+//   - the zero-energy mode: a velocity that alternates from particle to particle. Collocated
+//     `standard` SPH computes no strain rate from it (the mode carries no strain energy): its
+//     kinetic energy stays and the zigzag displacement grows linearly. Stress-point SPH strains
+//     the stress particles between the velocity particles: the mode oscillates, its displacement
+//     stays bounded, and the bulk viscosity at the stress particles damps it. Acceptance (the
+//     issue): energy in the mode below 1 % of the collocated one at the end, both runs with the
+//     von Neumann-Richtmyer bulk viscosity.
+//   - the essential boundary condition: a bar clamped at x = 0 (its end velocity particle held)
+//     and free at x = L vibrates in its first mode at f1 = c_L / (4 L), c_L = sqrt((K + 4G/3) /
+//     rho) [computed]; acceptance 2 %.
+// Both also check that the semi-discrete equations conserve momentum and energy.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "shard/materials/elastic_strength.hpp"
+#include "shard/materials/linear_eos.hpp"
+#include "shard/preprocessor/lattice_fill.hpp"
+#include "shard/preprocessor/staggered_fill.hpp"
+#include "shard/simulation/simulation.hpp"
+
+namespace shard {
+namespace {
+
+constexpr double rho0 = 7850.0;  // kg/m^3
+constexpr double K = 160e9;      // Pa
+constexpr double G = 80e9;       // Pa
+const double c_L = std::sqrt((K + 4.0 * G / 3.0) / rho0);
+
+Material steel() {
+  Material m;
+  m.name = "steel";
+  m.eos = std::make_shared<LinearEos>(LinearEosParameters{rho0, K});
+  m.strength = std::make_shared<ElasticStrength>(ElasticParameters{G});
+  m.reference_density = rho0;
+  return m;
+}
+
+/// A bar [0, length] of `cells` cells: staggered sets for stress-point, one particle per cell
+/// for standard; velocity v0(x) on the velocity (or ordinary) particles.
+template <class Velocity>
+Model<1> bar(const std::string& formulation, double length, int cells, Velocity v0) {
+  Model<1> model;
+  model.formulation = formulation;
+  model.materials = {steel()};
+  model.body_names = {"bar"};
+  model.formulation_settings.viscosity.type = ArtificialViscosityType::none;
+  auto& p = model.particles;
+  const double dx = length / cells;
+  const auto add = [&](double x, double volume, bool stress) {
+    const std::size_t i = p.size();
+    p.resize(i + 1);
+    p.x[i][0] = x;
+    p.m[i] = rho0 * volume;
+    p.rho[i] = rho0;
+    p.T[i] = 298.0;
+    p.stress_point[i] = stress ? 1 : 0;
+    p.id[i] = static_cast<std::int64_t>(i);
+    if (!stress) p.v[i][0] = v0(x, static_cast<int>(i));
+  };
+  if (formulation == "stress-point") {
+    const auto fill = stagger_box<1>(Vec<1>(0.0), Vec<1>(length), dx);
+    for (std::size_t k = 0; k < fill.velocity_x.size(); ++k)
+      add(fill.velocity_x[k][0], fill.velocity_volume[k], false);
+    for (const Vec<1>& x : fill.stress_x)
+      add(x[0], fill.stress_volume, true);
+  } else {
+    const auto fill = fill_box<1>(Vec<1>(0.0), Vec<1>(length), dx);
+    for (const Vec<1>& x : fill.x)
+      add(x[0], fill.particle_volume, false);
+  }
+  return model;
+}
+
+/// Mass-weighted projections of the velocity and displacement on the alternating pattern
+/// (-1)^k of the velocity particles ordered by position: the zero-energy mode's amplitude.
+struct Mode {
+  double velocity = 0.0;      ///< m/s
+  double displacement = 0.0;  ///< m
+  double energy = 0.0;        ///< J/m^2: 1/2 M velocity^2
+};
+
+Mode alternating_mode(const Particles<1>& p, const std::vector<double>& x0_of_id, double from,
+                      double to) {
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double x0 = x0_of_id[static_cast<std::size_t>(p.id[i])];
+    if (p.stress_point[i] == 0 && x0 >= from && x0 <= to) order.push_back(i);
+  }
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return p.x[a][0] < p.x[b][0]; });
+  Mode mode;
+  double mass = 0.0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t i = order[k];
+    const double sign = k % 2 == 0 ? 1.0 : -1.0;
+    mode.velocity += sign * p.m[i] * p.v[i][0];
+    mode.displacement += sign * p.m[i] * (p.x[i][0] - x0_of_id[static_cast<std::size_t>(p.id[i])]);
+    mass += p.m[i];
+  }
+  mode.velocity /= mass;
+  mode.displacement /= mass;
+  mode.energy = 0.5 * mass * mode.velocity * mode.velocity;
+  return mode;
+}
+
+struct ModeRun {
+  Mode start, end;
+  double max_displacement = 0.0;
+  double energy_change = 0.0;  ///< relative to the initial total energy
+  double momentum = 0.0;       ///< |sum m v| at the end over sum m |v| at the start
+};
+
+// A bar of 2000 cells, the mode measured on its middle [0.3, 0.7] m, which the waves from the
+// free ends (500 cells deep by the end) do not reach.
+ModeRun run_alternating_mode(const std::string& formulation, bool viscosity) {
+  constexpr double length = 1.0, amplitude = 0.1, from = 0.3, to = 0.7;
+  constexpr int cells = 2000;
+  Model<1> model = bar(formulation, length, cells, [&](double x, int) {
+    return amplitude *
+           (std::lround(x / (length / cells) - (formulation == "stress-point" ? 0.0 : 0.5)) % 2 == 0
+                ? 1.0
+                : -1.0);
+  });
+  if (viscosity)
+    model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
+  model.end_time = 500.0 * (length / cells) / c_L;
+  std::vector<double> x0(model.particles.size());
+  for (std::size_t i = 0; i < x0.size(); ++i)
+    x0[static_cast<std::size_t>(model.particles.id[i])] = model.particles.x[i][0];
+  Simulation<1> simulation(std::move(model));
+  ModeRun run;
+  run.start = alternating_mode(simulation.particles(), x0, from, to);
+  const double e0 = simulation.diagnostics().total_energy();
+  const double scale0 = simulation.diagnostics().momentum_scale;
+  while (!simulation.finished()) {
+    simulation.step();
+    run.max_displacement =
+        std::max(run.max_displacement,
+                 std::abs(alternating_mode(simulation.particles(), x0, from, to).displacement));
+  }
+  run.end = alternating_mode(simulation.particles(), x0, from, to);
+  run.energy_change = (simulation.diagnostics().total_energy() - e0) / e0;
+  run.momentum = std::abs(simulation.diagnostics().momentum[0]) / scale0;
+  std::printf(
+      "zero-energy mode, %s%s, %ld steps: mode energy %.3e -> %.3e J/m^2 (%.4f of the start), "
+      "zigzag displacement at most %.3e m (end %.3e), energy change %.2e, momentum %.2e\n",
+      formulation.c_str(), viscosity ? " + bulk viscosity" : "", simulation.step_index(),
+      run.start.energy, run.end.energy, run.end.energy / run.start.energy, run.max_displacement,
+      run.end.displacement, run.energy_change, run.momentum);
+  return run;
+}
+
+TEST(StressPoint, ResistsTheZeroEnergyModeOfCollocatedSph) {
+  const ModeRun collocated = run_alternating_mode("standard", true);
+  const ModeRun staggered = run_alternating_mode("stress-point", true);
+  const ModeRun undamped = run_alternating_mode("stress-point", false);
+  constexpr double amplitude = 0.1, duration = 500.0 * 0.5e-3;  // m/s; c_L t, m
+  const double drift = amplitude * duration / c_L;              // A t [computed]
+  // Collocated: no strain rate, no force, no viscosity (div v = 0) while the lattice is regular:
+  // the particles drift apart in the zigzag, at first at A t (measured 0.61 A t at the end, once
+  // the uneven spacing couples the mode to the stress).
+  EXPECT_GT(std::abs(collocated.end.displacement), 0.5 * drift);
+  // Stress-point: the stress particles resist the zigzag, which oscillates instead (displacement
+  // at most 1.4 % of the collocated drift, measured) ...
+  EXPECT_LT(undamped.max_displacement, 0.02 * std::abs(collocated.end.displacement));
+  // ... and with the bulk viscosity at the stress particles its energy is dissipated: below 1 % of
+  // the collocated mode's at the end (measured 0.36 %; 1.2e-2 against 3.2 J/m^2).
+  EXPECT_LT(staggered.end.energy, 0.01 * collocated.end.energy);
+  // The adjoint gradient conserves momentum to round-off; without viscosity the energy changes
+  // by the leapfrog's error on this, the shortest, mode (measured 6.2e-3).
+  EXPECT_LT(undamped.momentum, 1e-12);
+  EXPECT_LT(std::abs(undamped.energy_change), 1e-2);
+}
+
+// A bar clamped at x = 0 (its end velocity particle held at v = 0) and free at x = L, started in
+// the velocity shape of its first mode v = V0 sin(pi x / (2 L)), or free at both ends, started in
+// v = V0 cos(pi x / L): the free end's velocity follows V0 cos(2 pi f1 t) with f1 = c_L / (4 L),
+// or c_L / (2 L) free-free [computed]. Returns the measured f over f1.
+double bar_frequency(int cells, bool clamped) {
+  constexpr double length = 0.1, V0 = 0.1;
+  Model<1> model = bar("stress-point", length, cells, [&](double x, int) {
+    return clamped ? V0 * std::sin(std::numbers::pi * x / (2.0 * length))
+                   : V0 * std::cos(std::numbers::pi * x / length);
+  });
+  PrescribedVelocity<1> clamp;
+  clamp.name = "clamp";
+  model.boundaries.prescribed.push_back(clamp);
+  auto& p = model.particles;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (clamped && p.stress_point[i] == 0 && p.x[i][0] == 0.0) p.constraint[i] = 1;
+  const double f1 = c_L / ((clamped ? 4.0 : 2.0) * length);
+  model.end_time = 2.6 / f1;
+  Simulation<1> simulation(std::move(model));
+  const double e0 = simulation.diagnostics().total_energy();
+  std::int64_t tip = -1;
+  double tip_x = -1.0;
+  for (std::size_t i = 0; i < simulation.particles().size(); ++i)
+    if (simulation.particles().stress_point[i] == 0 && simulation.particles().x[i][0] > tip_x) {
+      tip_x = simulation.particles().x[i][0];
+      tip = simulation.particles().id[i];
+    }
+  const auto tip_velocity = [&] {
+    const auto& q = simulation.particles();
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (q.id[i] == tip) return q.v[i][0];
+    return 0.0;
+  };
+  // Zero crossings of the tip velocity, interpolated linearly in time, half a period apart.
+  std::vector<double> crossings;
+  double t_prev = simulation.time(), v_prev = tip_velocity();
+  while (!simulation.finished()) {
+    simulation.step();
+    const double t = simulation.time(), v = tip_velocity();
+    if ((v_prev > 0.0) != (v > 0.0))
+      crossings.push_back(t_prev + (t - t_prev) * v_prev / (v_prev - v));
+    t_prev = t;
+    v_prev = v;
+  }
+  EXPECT_EQ(crossings.size(), 5u);
+  const double period =
+      2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  const double energy_change = (simulation.diagnostics().total_energy() - e0) / e0;
+  std::printf("%s bar, %d cells: f = %.2f Hz, f1 = %.2f Hz, error %.2f %%, energy change %.1e\n",
+              clamped ? "clamped-free" : "free-free", cells, 1.0 / period, f1,
+              100.0 * (1.0 / (period * f1) - 1.0), energy_change);
+  EXPECT_LT(std::abs(energy_change), 1e-3);
+  return 1.0 / (period * f1);
+}
+
+// The essential boundary condition of the issue: within 2 % at 40 cells, and converging (measured
+// -3.12, -1.59, -0.75, -0.37 % at 20, 40, 80, 160 cells).
+TEST(StressPoint, AClampedFreeBarVibratesAtItsFirstFrequency) {
+  const double coarse = bar_frequency(20, true), ci = bar_frequency(40, true),
+               fine = bar_frequency(80, true);
+  EXPECT_NEAR(ci, 1.0, 0.02);
+  EXPECT_LT(std::abs(ci - 1.0), std::abs(coarse - 1.0));
+  EXPECT_LT(std::abs(fine - 1.0), std::abs(ci - 1.0));
+}
+
+// Free at both ends the first mode converges at second order (measured -0.47, -0.15, -0.02 % at
+// 20, 40, 80 cells): the clamp's first-order error above is that of the support beside it.
+TEST(StressPoint, AFreeFreeBarVibratesAtItsFirstFrequency) {
+  EXPECT_NEAR(bar_frequency(20, false), 1.0, 0.01);
+  EXPECT_NEAR(bar_frequency(40, false), 1.0, 0.003);
+}
+
+}  // namespace
+}  // namespace shard
