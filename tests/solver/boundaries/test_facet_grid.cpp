@@ -49,7 +49,9 @@ TEST(FacetGrid, VisitsEveryFacetWithinTheRadius) {
         if (distance_to_facet(surface, k, y) <= r) {
           ASSERT_TRUE(visited.count(k) > 0) << "facet " << k << " missed at r = " << r;
         }
-        if (r <= surface.grid().reach()) ASSERT_LE(visited.count(k), 1u);
+        if (r <= surface.grid().reach()) {
+          ASSERT_LE(visited.count(k), 1u);
+        }
       }
     }
   }

@@ -64,7 +64,6 @@ TEST(JohnsonCookFailure, DamageSumsThePlasticIncrementsAndAFailedParticleHoldsOn
   p.m[0] = 1e-6;
   p.rho[0] = steel.density;
   p.T[0] = 298.0;
-  const double G = steel.johnson_cook.shear_modulus;
   double expected = 0.0;
   int steps = 0;
   for (; steps < 100000 && p.D_f[0] < 1.0; ++steps) {
