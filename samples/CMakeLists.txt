@@ -12,6 +12,8 @@ shard_add_sample_test(shock_tube_sod shock-tube/sod.toml)
 shard_add_sample_test(shock_tube_mild shock-tube/mild.toml)
 shard_add_sample_test(shock_tube_mild_moving_referential shock-tube/mild-moving-referential.toml)
 shard_add_sample_test(shock_tube_monaghan_gingold shock-tube/monaghan-gingold.toml)
+# Stress-point SPH: a clamped-free bar; tests/verification/test_stress_point_bar checks its period.
+shard_add_sample_test(stress_point_clamped_bar stress-point/clamped-bar.toml)
 
 # cad-impact (issue 6): the gmsh binary writes the geometry (STEP and STL) into the build tree, the
 # CI case is copied beside it, `shard fill` fills both files, and the CI case runs.

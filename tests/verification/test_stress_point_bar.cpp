@@ -18,11 +18,14 @@
 #include <cstdio>
 #include <numbers>
 
+#include "shard/case/case_reader.hpp"
 #include "shard/materials/elastic_strength.hpp"
 #include "shard/materials/linear_eos.hpp"
+#include "shard/preprocessor/case_builder.hpp"
 #include "shard/preprocessor/lattice_fill.hpp"
 #include "shard/preprocessor/staggered_fill.hpp"
 #include "shard/simulation/simulation.hpp"
+#include "support/sample_path.hpp"
 
 namespace shard {
 namespace {
@@ -178,6 +181,38 @@ TEST(StressPoint, ResistsTheZeroEnergyModeOfCollocatedSph) {
   EXPECT_LT(std::abs(undamped.energy_change), 1e-2);
 }
 
+/// Runs `simulation` to its end and returns the period of its free end's velocity, from the zero
+/// crossings (interpolated linearly in time, half a period apart) of the velocity particle
+/// farthest along x; expects 5 crossings.
+double tip_velocity_period(Simulation<1>& simulation) {
+  std::int64_t tip = -1;
+  double tip_x = -1.0;
+  for (std::size_t i = 0; i < simulation.particles().size(); ++i)
+    if (simulation.particles().stress_point[i] == 0 && simulation.particles().x[i][0] > tip_x) {
+      tip_x = simulation.particles().x[i][0];
+      tip = simulation.particles().id[i];
+    }
+  const auto tip_velocity = [&] {
+    const auto& q = simulation.particles();
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (q.id[i] == tip) return q.v[i][0];
+    return 0.0;
+  };
+  std::vector<double> crossings;
+  double t_prev = simulation.time(), v_prev = tip_velocity();
+  while (!simulation.finished()) {
+    simulation.step();
+    const double t = simulation.time(), v = tip_velocity();
+    if ((v_prev > 0.0) != (v > 0.0))
+      crossings.push_back(t_prev + (t - t_prev) * v_prev / (v_prev - v));
+    t_prev = t;
+    v_prev = v;
+  }
+  EXPECT_EQ(crossings.size(), 5u);
+  if (crossings.size() < 2) return 0.0;
+  return 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+}
+
 // A bar clamped at x = 0 (its end velocity particle held at v = 0) and free at x = L, started in
 // the velocity shape of its first mode v = V0 sin(pi x / (2 L)), or free at both ends, started in
 // v = V0 cos(pi x / L): the free end's velocity follows V0 cos(2 pi f1 t) with f1 = c_L / (4 L),
@@ -198,33 +233,7 @@ double bar_frequency(int cells, bool clamped) {
   model.end_time = 2.6 / f1;
   Simulation<1> simulation(std::move(model));
   const double e0 = simulation.diagnostics().total_energy();
-  std::int64_t tip = -1;
-  double tip_x = -1.0;
-  for (std::size_t i = 0; i < simulation.particles().size(); ++i)
-    if (simulation.particles().stress_point[i] == 0 && simulation.particles().x[i][0] > tip_x) {
-      tip_x = simulation.particles().x[i][0];
-      tip = simulation.particles().id[i];
-    }
-  const auto tip_velocity = [&] {
-    const auto& q = simulation.particles();
-    for (std::size_t i = 0; i < q.size(); ++i)
-      if (q.id[i] == tip) return q.v[i][0];
-    return 0.0;
-  };
-  // Zero crossings of the tip velocity, interpolated linearly in time, half a period apart.
-  std::vector<double> crossings;
-  double t_prev = simulation.time(), v_prev = tip_velocity();
-  while (!simulation.finished()) {
-    simulation.step();
-    const double t = simulation.time(), v = tip_velocity();
-    if ((v_prev > 0.0) != (v > 0.0))
-      crossings.push_back(t_prev + (t - t_prev) * v_prev / (v_prev - v));
-    t_prev = t;
-    v_prev = v;
-  }
-  EXPECT_EQ(crossings.size(), 5u);
-  const double period =
-      2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  const double period = tip_velocity_period(simulation);
   const double energy_change = (simulation.diagnostics().total_energy() - e0) / e0;
   std::printf("%s bar, %d cells: f = %.2f Hz, f1 = %.2f Hz, error %.2f %%, energy change %.1e\n",
               clamped ? "clamped-free" : "free-free", cells, 1.0 / period, f1,
@@ -248,6 +257,45 @@ TEST(StressPoint, AClampedFreeBarVibratesAtItsFirstFrequency) {
 TEST(StressPoint, AFreeFreeBarVibratesAtItsFirstFrequency) {
   EXPECT_NEAR(bar_frequency(20, false), 1.0, 0.01);
   EXPECT_NEAR(bar_frequency(40, false), 1.0, 0.003);
+}
+
+// The sample samples/stress-point/clamped-bar.toml (40 cells, released at 1 m/s, the clamp a
+// `fixed` boundary of the case file): the bar's momentum, M V at the release, is a triangle wave
+// of period 4 L / c_L, through zero at L / c_L, 3 L / c_L, ... (the free end's velocity is the
+// square wave, ringing at its jumps); acceptance 2 %. Its stress particles are never held.
+TEST(StressPoint, TheClampedBarSampleRingsAtItsPeriod) {
+  const Model<1> model =
+      build_model<1>(read_case_file(testing::sample_path("stress-point/clamped-bar.toml")));
+  std::size_t held = 0, stress = 0;
+  for (std::size_t i = 0; i < model.particles.size(); ++i) {
+    held += model.particles.constraint[i] != 0 ? 1 : 0;
+    stress += model.particles.stress_point[i] != 0 ? 1 : 0;
+    if (model.particles.constraint[i] != 0) EXPECT_EQ(model.particles.stress_point[i], 0);
+  }
+  EXPECT_EQ(held, 1u);
+  EXPECT_EQ(stress, 40u);
+  EXPECT_EQ(model.particles.size(), 81u);
+  Simulation<1> simulation(model);
+  std::vector<double> crossings;
+  double t_prev = simulation.time(), P_prev = simulation.diagnostics().momentum[0];
+  while (!simulation.finished()) {
+    simulation.step();
+    const double t = simulation.time(), P = simulation.diagnostics().momentum[0];
+    if ((P_prev > 0.0) != (P > 0.0))
+      crossings.push_back(t_prev + (t - t_prev) * P_prev / (P_prev - P));
+    t_prev = t;
+    P_prev = P;
+  }
+  ASSERT_EQ(crossings.size(), 4u);
+  const double period = 2.0 * (crossings.back() - crossings.front()) / 3.0;
+  const double expected = 4.0 * 0.1 / c_L;
+  std::printf(
+      "clamped-bar sample: period %.3f us, 4 L / c_L = %.3f us, error %.2f %%; first "
+      "zero of the momentum at %.3f us (L / c_L = %.3f us)\n",
+      period * 1e6, expected * 1e6, 100.0 * (period / expected - 1.0), crossings.front() * 1e6,
+      0.25 * expected * 1e6);
+  EXPECT_NEAR(period / expected, 1.0, 0.02);
+  EXPECT_NEAR(crossings.front() / (0.25 * expected), 1.0, 0.02);
 }
 
 }  // namespace

@@ -379,6 +379,21 @@ TEST(CaseReader, RefusesSummationDensityWithTheMovingReferentialFormulation) {
   EXPECT_EQ(read_case_string(moving, "moving.toml").run.formulation, "moving-referential");
 }
 
+// stress-point needs a bulk viscosity (the default, Monaghan's, is refused at the formulation or at
+// the viscosity type), box bodies, and no summation density.
+TEST(CaseReader, RefusesWhatTheStressPointFormulationCannotTake) {
+  const std::string staggered =
+      replace(sod_case, "formulation = \"standard\"", "formulation = \"stress-point\"");
+  expect_refused(staggered, line_of(staggered, "type = \"monaghan\""), "artificial_viscosity.type",
+                 "von Neumann-Richtmyer bulk viscosity");
+  const std::string bulk =
+      replace(staggered, "type = \"monaghan\"", "type = \"von-neumann-richtmyer\"");
+  EXPECT_EQ(read_case_string(bulk, "bar.toml").run.formulation, "stress-point");
+  expect_refused(replace(bulk, "kernel = \"cubic-spline\"",
+                         "kernel = \"cubic-spline\"\ndensity = \"summation\""),
+                 7, "run.density", "stress-point formulation integrates its own");
+}
+
 TEST(CaseReader, RefusesNegativeArtificialViscosityCoefficients) {
   expect_refused(replace(sod_case, "alpha = 1.0", "alpha = -1.0"), 16, "artificial_viscosity.alpha",
                  "must be >= 0");

@@ -151,6 +151,8 @@ void build_boundaries(const CaseSpec& spec, Model<Dim>& model) {
     std::size_t selected = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.body[i] != body || !in_region(boundary, p.x[i])) continue;
+      // Stress-point bodies: essential conditions act on the velocity particles only.
+      if (p.stress_point[i] != 0) continue;
       if (p.constraint[i] != 0) {
         throw std::invalid_argument(
             set.name + ": particle id " + std::to_string(p.id[i]) + " is already in " +

@@ -15,6 +15,7 @@
 #include "shard/preprocessor/particle_set_file.hpp"
 #include "shard/preprocessor/primitive_body.hpp"
 #include "shard/preprocessor/shape_fill.hpp"
+#include "shard/preprocessor/staggered_fill.hpp"
 #include "shard/preprocessor/velocity_profile.hpp"
 
 namespace shard {
@@ -43,6 +44,27 @@ struct BodyFill {
   std::vector<Vec<Dim>> x;
   std::vector<double> volume;  ///< m^Dim
 };
+
+/// The staggered sets of a box body (staggered_fill.hpp): velocity particles, then stress
+/// particles, whose flags go to `stress`.
+template <int Dim>
+BodyFill<Dim> staggered_body_fill(const BodySpec& body, std::vector<std::int32_t>& stress) {
+  if (body.shape.type != "box")
+    throw std::invalid_argument("body '" + body.name +
+                                "': the stress-point formulation fills box shapes only");
+  const StaggeredFill<Dim> staggered = stagger_box<Dim>(
+      first_components<Dim>(body.shape.min), first_components<Dim>(body.shape.max), body.spacing);
+  BodyFill<Dim> fill;
+  fill.x = staggered.velocity_x;
+  fill.volume = staggered.velocity_volume;
+  stress.assign(fill.x.size(), 0);
+  for (const Vec<Dim>& x : staggered.stress_x) {
+    fill.x.push_back(x);
+    fill.volume.push_back(staggered.stress_volume);
+    stress.push_back(1);
+  }
+  return fill;
+}
 
 /// A geometry file, placed and filled as its shape says (shape_fill.hpp); 3D only.
 BodyFill<3> fill_file_shape(const BodySpec& body) {
@@ -177,7 +199,13 @@ Model<Dim> build_model(const CaseSpec& spec) {
     const int body_index = static_cast<int>(model.body_names.size());
     model.body_names.push_back(body.name);
 
-    const BodyFill<Dim> fill = fill_body<Dim>(body);
+    // Stress-point bodies: velocity particles on the lattice nodes, stress particles at the
+    // cell centres (staggered_fill.hpp); the reader allows only boxes for them.
+    std::vector<std::int32_t> stress;
+    const BodyFill<Dim> fill = spec.run.formulation == "stress-point"
+                                   ? staggered_body_fill<Dim>(body, stress)
+                                   : fill_body<Dim>(body);
+    stress.resize(fill.x.size(), 0);
     const EquationOfState& eos = *model.materials[material].eos;
     const double e = body.pressure ? eos.specific_energy_for_pressure(body.density, *body.pressure)
                                    : body.specific_internal_energy.value_or(0.0);
@@ -191,7 +219,9 @@ Model<Dim> build_model(const CaseSpec& spec) {
         add_velocity_profile<Dim>(*body.velocity_profile, fill.x[i], added.v[i]);
       added.m[i] = body.density * fill.volume[i];
       added.rho[i] = body.density;
-      added.e[i] = e;
+      added.stress_point[i] = stress[i];
+      // A velocity particle carries no thermodynamic state (formulations/stress_point.hpp).
+      added.e[i] = spec.run.formulation == "stress-point" && stress[i] == 0 ? 0.0 : e;
       added.T[i] = temperature;
       added.body[i] = body_index;
       added.material[i] = material;

@@ -48,7 +48,7 @@ constexpr std::string_view output_keys[] = {"interval", "name", "progress_interv
 
 // ... and the names each choice knows (the solver's factories accept exactly these).
 constexpr std::string_view formulations[] = {"standard", "cnsph", "total-lagrangian",
-                                             "moving-referential"};
+                                             "moving-referential", "stress-point"};
 constexpr std::string_view kernels[] = {"cubic-spline", "wendland-c2"};
 constexpr std::string_view density_methods[] = {"continuity", "summation"};
 constexpr std::string_view viscosity_types[] = {"monaghan", "von-neumann-richtmyer", "none"};
@@ -70,10 +70,12 @@ RunSpec read_run(const TableReader& document) {
   reader.read("formulation", run.formulation, formulations, "formulation");
   reader.read("kernel", run.kernel, kernels, "kernel");
   reader.read("density", run.density, density_methods, "density method");
-  if (run.formulation == "moving-referential" && run.density == "summation") {
+  if ((run.formulation == "moving-referential" || run.formulation == "stress-point") &&
+      run.density == "summation") {
     reader.fail_at(*reader.find("density"), "density",
-                   "the moving-referential formulation integrates its own continuity equation; "
-                   "summation density does not apply to it");
+                   "the " + run.formulation +
+                       " formulation integrates its own continuity equation; summation density "
+                       "does not apply to it");
   }
   reader.read("gravity", run.gravity, run.dimension);
   reader.read("smoothing_length_factor", run.smoothing_length_factor, positive);
@@ -245,6 +247,49 @@ std::optional<ArtificialStressSpec> read_artificial_stress(const TableReader& do
   return stress;
 }
 
+/// What the stress-point formulation (formulations/stress_point.hpp) needs of a case: a bulk
+/// viscosity at its stress particles (not Monaghan's pair viscosity), box bodies (staggered
+/// lattices, preprocessor/staggered_fill.hpp), and neither pair damage nor contact, which work
+/// on particles of one kind.
+void check_stress_point_case(const TableReader& document, const CaseSpec& spec) {
+  const std::string why = "; the stress-point formulation ";
+  if (spec.artificial_viscosity.type == "monaghan") {
+    const std::string problem =
+        "Monaghan's viscosity acts between particles of one kind" + why +
+        "takes the von Neumann-Richtmyer bulk viscosity at its stress particles "
+        "(artificial_viscosity.type = \"von-neumann-richtmyer\" or \"none\")";
+    if (const toml::table* table = document.read_table("artificial_viscosity")) {
+      const TableReader viscosity(*table, "artificial_viscosity", artificial_viscosity_keys,
+                                  document.file());
+      if (viscosity.find("type")) viscosity.fail_at(*viscosity.find("type"), "type", problem);
+    }
+    const TableReader run(*document.read_table("run"), "run", run_keys, document.file());
+    run.fail_at(*run.find("formulation"), "formulation", problem + " (the default is Monaghan's)");
+  }
+  for (std::size_t k = 0; k < spec.bodies.size(); ++k) {
+    const BodySpec& body = spec.bodies[k];
+    if (body.shape.type != "box")
+      throw CaseError(body.where.file, body.where.line, body.where.column,
+                      indexed("bodies", k) + ".shape",
+                      "shape type " + in_quotes(body.shape.type) + why +
+                          "fills box shapes only (staggered lattices of velocity and stress "
+                          "particles)");
+  }
+  for (std::size_t k = 0; k < spec.materials.size(); ++k) {
+    const MaterialSpec& material = spec.materials[k];
+    if (material.damage)
+      throw CaseError(material.where.file, material.where.line, material.where.column,
+                      indexed("materials", k) + ".damage",
+                      "pair damage breaks bonds between particles of one kind" + why +
+                          "does not support it yet");
+  }
+  if (!spec.contacts.empty()) {
+    const SourcePosition& where = spec.contacts.front().where;
+    throw CaseError(where.file, where.line, where.column, "contacts[0]",
+                    "contact acts between particles of one kind" + why + "does not support it yet");
+  }
+}
+
 OutputSpec read_output(const TableReader& document) {
   OutputSpec output;
   const toml::table* table = document.read_table("output");
@@ -283,6 +328,7 @@ CaseSpec read_case_string(std::string_view toml_text,
   spec.detonations = read_detonations(reader, spec.run.dimension, spec.bodies, spec.materials);
   spec.burn = read_burn(reader, spec.detonations);
   spec.initial_cracks = read_initial_cracks(reader, spec.run.dimension, spec.materials);
+  if (spec.run.formulation == "stress-point") check_stress_point_case(reader, spec);
   spec.output = read_output(reader);
   return spec;
 }
