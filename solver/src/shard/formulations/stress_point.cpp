@@ -1,5 +1,7 @@
 #include "shard/formulations/stress_point.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -114,13 +116,22 @@ template <int Dim>
 void StressPointSph<Dim>::velocity_particle_rates(Particles<Dim>& p) {
   const std::size_t n = p.size(), ns = stress_particles_.size();
   force_.assign(n, Vec<Dim>::Zero());
+  stiffness_.assign(n, 0.0);
   // Scatter -V_s sigma_s B_sI onto the velocity particles (serial: entries of different stress
-  // particles share velocity particles).
+  // particles share velocity particles), and the Gershgorin bound of each velocity particle's
+  // row of the stiffness K_IJ = sum_s V_s rho_s c_s^2 B_sI . B_sJ: sum_s V_s rho_s c_s^2
+  // abs(B_sI) sum_J abs(B_sJ).
   for (std::size_t k = 0; k < ns; ++k) {
     const std::size_t s = stress_particles_[k];
     const double V_s = p.m[s] / p.rho[s];
+    double B_sum = 0.0;
     for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q)
+      B_sum += entry_B_[q].norm();
+    const double modulus = V_s * p.rho[s] * p.c[s] * p.c[s] * B_sum;
+    for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q) {
       force_[entry_particle_[q]] -= V_s * (sigma_[k] * entry_B_[q]);
+      stiffness_[entry_particle_[q]] += modulus * entry_B_[q].norm();
+    }
   }
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::size_t i = 0; i < n; ++i) {
@@ -131,10 +142,19 @@ void StressPointSph<Dim>::velocity_particle_rates(Particles<Dim>& p) {
     p.q[i] = 0.0;
     p.L[i] = Mat<Dim>::Zero();
   }
-  // The stress particles move with the interpolated velocity (and its rate, for the integrator).
+  // The stress particles move with the interpolated velocity (and its rate, for the integrator),
+  // and carry the Courant factor of their stencil: omega_s^2 = max_I stiffness_I / m_I, factor
+  // h_s omega_s / (2 c_s), so that dt <= cfl h_s / (c_s factor) = 2 cfl / omega_s.
+  factors_.assign(n, 1.0);
 #pragma omp parallel for schedule(static) if (parallel_worth(ns))
   for (std::size_t k = 0; k < ns; ++k) {
     const std::size_t s = stress_particles_[k];
+    double omega2 = 0.0;
+    for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q) {
+      const std::size_t I = entry_particle_[q];
+      omega2 = std::max(omega2, stiffness_[I] / p.m[I]);
+    }
+    if (p.c[s] > 0.0) factors_[s] = std::max(1.0, 0.5 * p.h[s] * std::sqrt(omega2) / p.c[s]);
     Vec<Dim> v = Vec<Dim>::Zero(), a = Vec<Dim>::Zero();
     for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q) {
       const std::size_t I = entry_particle_[q];

@@ -28,6 +28,11 @@
 // Artificial viscosity is the von Neumann-Richtmyer bulk viscosity q_s at the stress particles from
 // tr L_s (Monaghan's pair viscosity has no pairs of like particles here and is refused).
 // Velocity particles carry no stress: their rho, e and S stay as set, their L is zero.
+// The time step: omega_I^2 = (1/m_I) sum_s V_s rho_s c_s^2 abs(B_sI) sum_J abs(B_sJ) bounds
+// (Gershgorin) the frequencies of the rows of the stiffness K_IJ = sum_s V_s rho_s c_s^2 B_sI .
+// B_sJ; each stress particle's signal-speed factor h_s omega_s / (2 c_s), omega_s the largest
+// omega_I of its stencil, makes the Courant step cfl h_s / (c_s factor) = 2 cfl / omega_s, inside
+// the explicit scheme's stability limit dt < 2 / omega for cfl < 1.
 // Essential boundary conditions act on the velocity particles directly (prescribed velocities,
 // boundaries/prescribed_velocity.hpp), as on the nodes of a finite element mesh.
 // The stress particles' mass m_s = rho_s V_s gives their volume; the diagnostics count the mass,
@@ -47,6 +52,7 @@ class StressPointSph final : public Formulation<Dim> {
   std::string_view name() const override { return "stress-point"; }
   bool integrates_density() const override { return true; }
   void compute_rates(Particles<Dim>& particles, const PairList& pairs) override;
+  std::span<const double> signal_speed_factors() const override { return factors_; }
 
  private:
   /// The entries (velocity particle, psi, B) of every stress particle, and L_s and its rates.
@@ -64,6 +70,8 @@ class StressPointSph final : public Formulation<Dim> {
   std::vector<Vec<Dim>> entry_B_;            ///< B_sI
   std::vector<Mat<Dim>> sigma_;              ///< sigma_s, per stress particle
   std::vector<Vec<Dim>> force_;              ///< per particle, scratch
+  std::vector<double> stiffness_;            ///< per particle: Gershgorin row sum of K, scratch
+  std::vector<double> factors_;              ///< per particle: signal-speed factor (>= 1)
 };
 
 extern template class StressPointSph<1>;
