@@ -81,7 +81,8 @@ TEST(CsvExport, HeaderRowsAndValues2D) {
                                         "burn_fraction",
                                         "smoothing_length_rate[m/s]",
                                         "continuum",
-                                        "constraint"};
+                                        "constraint",
+                                        "stress_point"};
   EXPECT_EQ(rows[0], header);
   const Particles<2>& p = steps.back();  // nullopt: the last step
   for (std::size_t i = 0; i < 5; ++i) {
@@ -113,7 +114,8 @@ TEST(CsvExport, HeaderRowsAndValues2D) {
                                        p.burn_fraction[i],
                                        p.dh[i],
                                        static_cast<double>(p.continuum[i]),
-                                       static_cast<double>(p.constraint[i])};
+                                       static_cast<double>(p.constraint[i]),
+                                       static_cast<double>(p.stress_point[i])};
     for (std::size_t c = 0; c < header.size(); ++c)
       EXPECT_EQ(std::stod(row[c]), expected[c]) << header[c] << " of particle " << i;
   }

@@ -102,9 +102,15 @@ TYPED_TEST(ResultRoundTrip, EveryFieldValueAndUnit) {
       const FieldData data = file.read_field(s, info.name);
       ASSERT_FALSE(data.shape.empty());
       EXPECT_EQ(data.shape[0], n);
-      const bool integer = info.name == "body" || info.name == "material" ||
-                           info.name == "continuum" || info.name == "constraint" ||
-                           info.name == "id";
+      // The file says which fields are integers (body, material, continuum, constraint,
+      // stress_point, id): the reader's flag must match the solver's array type.
+      bool declared_integer = false;
+      probe.for_each_field([&](const FieldInfo& other, const auto& array) {
+        using T = typename std::decay_t<decltype(array)>::value_type;
+        if (other.name == info.name) declared_integer = std::is_integral_v<T>;
+      });
+      const bool integer = fields[f].integer;
+      EXPECT_EQ(integer, declared_integer);
       for (std::size_t i = 0; i < n; ++i) {
         if (info.rank == FieldRank::scalar) {
           ASSERT_EQ(data.shape.size(), 1u);
