@@ -213,6 +213,90 @@ double tip_velocity_period(Simulation<1>& simulation) {
   return 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
 }
 
+/// A free 2D steel block [0, n dx]^2 with the checkerboard velocity v_x = A (-1)^(i + j) on the
+/// velocity (or ordinary) particles of lattice cell (i, j): the 2D zero-energy mode of collocated
+/// SPH. Returns the mode's kinetic energy and its displacement amplitude over the block's middle
+/// [0.35, 0.65] n dx (beyond the reach of the waves from the free edges by the end), at the end.
+Mode checkerboard_mode(const std::string& formulation, double duration) {
+  constexpr int n = 60;
+  constexpr double dx = 1e-3, amplitude = 0.1;
+  Model<2> model;
+  model.formulation = formulation;
+  model.materials = {steel()};
+  model.body_names = {"block"};
+  model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
+  auto& p = model.particles;
+  const double offset = formulation == "stress-point" ? 0.0 : 0.5;
+  const auto add = [&](const Vec<2>& x, double volume, bool stress) {
+    const std::size_t i = p.size();
+    p.resize(i + 1);
+    p.x[i] = x;
+    p.m[i] = rho0 * volume;
+    p.rho[i] = rho0;
+    p.T[i] = 298.0;
+    p.stress_point[i] = stress ? 1 : 0;
+    p.id[i] = static_cast<std::int64_t>(i);
+    const long parity = std::lround(x[0] / dx - offset) + std::lround(x[1] / dx - offset);
+    if (!stress) p.v[i][0] = amplitude * (parity % 2 == 0 ? 1.0 : -1.0);
+  };
+  const Vec<2> lo(0.0, 0.0), hi(n * dx, n * dx);
+  if (formulation == "stress-point") {
+    const auto fill = stagger_box<2>(lo, hi, dx);
+    for (std::size_t k = 0; k < fill.velocity_x.size(); ++k)
+      add(fill.velocity_x[k], fill.velocity_volume[k], false);
+    for (const Vec<2>& x : fill.stress_x)
+      add(x, fill.stress_volume, true);
+  } else {
+    const auto fill = fill_box<2>(lo, hi, dx);
+    for (const Vec<2>& x : fill.x)
+      add(x, fill.particle_volume, false);
+  }
+  model.end_time = duration;
+  std::vector<Vec<2>> x0(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    x0[static_cast<std::size_t>(p.id[i])] = p.x[i];
+  Simulation<2> simulation(std::move(model));
+  while (!simulation.finished())
+    simulation.step();
+  const auto& q = simulation.particles();
+  Mode mode;
+  double mass = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const Vec<2>& X = x0[static_cast<std::size_t>(q.id[i])];
+    if (q.stress_point[i] != 0 || X.minCoeff() < 0.35 * n * dx || X.maxCoeff() > 0.65 * n * dx)
+      continue;
+    const long parity = std::lround(X[0] / dx - offset) + std::lround(X[1] / dx - offset);
+    const double sign = parity % 2 == 0 ? 1.0 : -1.0;
+    mode.velocity += sign * q.m[i] * q.v[i][0];
+    mode.displacement += sign * q.m[i] * (q.x[i][0] - X[0]);
+    mass += q.m[i];
+  }
+  mode.velocity /= mass;
+  mode.displacement /= mass;
+  mode.energy = 0.5 * mass * mode.velocity * mode.velocity;
+  std::printf(
+      "2D checkerboard mode, %s, %ld steps: mode velocity %.4f m/s (start %.1f), energy "
+      "%.3e J/m, displacement %.3e m\n",
+      formulation.c_str(), simulation.step_index(), mode.velocity, amplitude, mode.energy,
+      mode.displacement);
+  return mode;
+}
+
+// The 2D plate of the issue: the checkerboard keeps its velocity in collocated SPH and drifts at
+// A t. It does with cell-centred stress particles too (measured: mode velocity 0.1000 m/s after
+// 20 dx / c_L in both, the same displacement): by symmetry the checkerboard of the velocity
+// particles gives L = 0 at every cell centre, the hourglass mode of one-point quadrature in
+// finite elements. Resisting it needs more stress particles per cell or hourglass control (not
+// done); kept as a measurement of what the issue asks.
+TEST(StressPoint, DISABLED_ResistsTheCheckerboardModeOfA2DPlate) {
+  const double duration = 20.0 * 1e-3 / c_L;
+  const Mode collocated = checkerboard_mode("standard", duration);
+  const Mode staggered = checkerboard_mode("stress-point", duration);
+  EXPECT_GT(std::abs(collocated.displacement), 0.5 * 0.1 * duration);
+  EXPECT_LT(std::abs(staggered.displacement), 0.1 * std::abs(collocated.displacement));
+  EXPECT_LT(staggered.energy, 0.1 * collocated.energy);
+}
+
 // A bar clamped at x = 0 (its end velocity particle held at v = 0) and free at x = L, started in
 // the velocity shape of its first mode v = V0 sin(pi x / (2 L)), or free at both ends, started in
 // v = V0 cos(pi x / L): the free end's velocity follows V0 cos(2 pi f1 t) with f1 = c_L / (4 L),
