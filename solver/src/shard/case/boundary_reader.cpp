@@ -39,11 +39,7 @@ void read_wall_motion(const TableReader& reader, int dimension,
 void read_plane(const TableReader& reader, int dimension,
                 const std::vector<std::string_view>& body_names, BoundarySpec& boundary) {
   reader.read_required("point", boundary.point, dimension);
-  reader.read_required("normal", boundary.normal, dimension);
-  double length = 0.0;
-  for (int d = 0; d < dimension; ++d)
-    length += boundary.normal[d] * boundary.normal[d];
-  if (!(length > 0.0)) reader.fail_at(*reader.find("normal"), "normal", "must not be zero");
+  read_required_direction(reader, "normal", dimension, boundary.normal);
   read_wall_motion(reader, dimension, body_names, boundary);
 }
 
@@ -174,6 +170,15 @@ void read_particle_set(const TableReader& reader, int dimension,
 }
 
 }  // namespace
+
+void read_required_direction(const TableReader& reader, std::string_view key, int dimension,
+                             std::array<double, 3>& out) {
+  reader.read_required(key, out, dimension);
+  double length = 0.0;
+  for (int d = 0; d < dimension; ++d)
+    length += out[d] * out[d];
+  if (!(length > 0.0)) reader.fail_at(*reader.find(key), key, "must not be zero");
+}
 
 std::vector<BoundarySpec> read_boundaries(const TableReader& document, int dimension,
                                           const std::vector<BodySpec>& bodies) {

@@ -27,11 +27,7 @@ std::vector<InitialCrackSpec> read_initial_cracks(const TableReader& document, i
     InitialCrackSpec crack;
     crack.where = reader.position();
     reader.read_required("point", crack.point, dimension);
-    reader.read_required("normal", crack.normal, dimension);
-    double length = 0.0;
-    for (int d = 0; d < dimension; ++d)
-      length += crack.normal[d] * crack.normal[d];
-    if (!(length > 0.0)) reader.fail_at(*reader.find("normal"), "normal", "must not be zero");
+    read_required_direction(reader, "normal", dimension, crack.normal);
     reader.read("extent", crack.extent, positive);
     cracks.push_back(crack);
   }

@@ -30,6 +30,11 @@ BurnSpec read_burn(const TableReader& document, const std::vector<DetonationSpec
 std::vector<InitialCrackSpec> read_initial_cracks(const TableReader& document, int dimension,
                                                   const std::vector<MaterialSpec>& materials);
 
+/// A required direction vector (a plane's normal): `dimension` numbers, refused at the key when
+/// all are zero.
+void read_required_direction(const TableReader& reader, std::string_view key, int dimension,
+                             std::array<double, 3>& out);
+
 /// The file named by the string at key, resolved against the case file's directory; refused
 /// (located at the value) unless it names an existing regular file.
 std::filesystem::path read_existing_file(const TableReader& reader, std::string_view key);

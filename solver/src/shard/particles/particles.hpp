@@ -48,9 +48,9 @@ struct Particles {
   std::vector<double> h;   ///< fields::smoothing_length
   std::vector<double> dh;  ///< fields::smoothing_length_rate
   // Identity.
-  std::vector<std::int32_t> body;        ///< fields::body
-  std::vector<std::int32_t> material;    ///< fields::material
-  std::vector<std::int32_t> continuum;   ///< fields::continuum
+  std::vector<std::int32_t> body;          ///< fields::body
+  std::vector<std::int32_t> material;      ///< fields::material
+  std::vector<std::int32_t> continuum;     ///< fields::continuum
   std::vector<std::int32_t> constraint;    ///< fields::constraint
   std::vector<std::int32_t> stress_point;  ///< fields::stress_point (formulations/stress_point.hpp)
   std::vector<std::int64_t> id;            ///< fields::id
