@@ -42,7 +42,9 @@ TEST(Fragments, TwoCutsMakeFourFragmentsWhoseMassIsTheTotal) {
     const Fragment<2>& fragment = table.fragments[f];
     sum += fragment.mass;
     count += fragment.particle_count;
-    if (f > 0) EXPECT_GE(table.fragments[f - 1].mass, fragment.mass);  // heaviest first
+    if (f > 0) {
+      EXPECT_GE(table.fragments[f - 1].mass, fragment.mass);  // heaviest first
+    }
     // Its particles: all in one quadrant, moving with the quadrant's velocity.
     double mass = 0.0;
     Vec<2> moment = Vec<2>::Zero();
