@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "shard/neighbours/neighbour_search.hpp"
@@ -19,8 +20,8 @@ namespace {
 constexpr double dx = 1e-3, rho0 = 2700.0;
 
 /// The staggered sets of a 12 x 8 mm block, every particle moved by up to 0.15 dx, h = 1.3 dx.
-Particles<2> staggered_block(unsigned seed) {
-  const auto fill = stagger_box<2>(Vec<2>(0.0, 0.0), Vec<2>(12e-3, 8e-3), dx);
+Particles<2> staggered_block(unsigned seed, int points = 1) {
+  const auto fill = stagger_box<2>(Vec<2>(0.0, 0.0), Vec<2>(12e-3, 8e-3), dx, points);
   Particles<2> p;
   const auto add = [&](const Vec<2>& x, double volume, bool stress) {
     const std::size_t i = p.size();
@@ -65,8 +66,20 @@ TEST(StaggeredFill, BothSetsFillTheBoxWithNodesOnItsFaces) {
   EXPECT_EQ(fill.velocity_x.back(), Vec<2>(12e-3, 8e-3));
 }
 
-TEST(StressPoint, TheVelocityGradientIsExactForALinearField) {
-  Particles<2> p = staggered_block(3);
+TEST(StaggeredFill, GaussPointStressParticlesQuarterEachCell) {
+  const auto fill = stagger_box<2>(Vec<2>(0.0, 0.0), Vec<2>(12e-3, 8e-3), dx, 2);
+  EXPECT_EQ(fill.stress_x.size(), 4u * 12u * 8u);
+  EXPECT_NEAR(fill.stress_volume * static_cast<double>(fill.stress_x.size()), 96e-6, 1e-18);
+  const double offset = dx / (2.0 * std::sqrt(3.0));
+  EXPECT_NEAR(fill.stress_x.front()[0], 0.5 * dx - offset, 1e-15);
+  EXPECT_NEAR(fill.stress_x.front()[1], 0.5 * dx - offset, 1e-15);
+  EXPECT_THROW(stagger_box<2>(Vec<2>(0.0, 0.0), Vec<2>(1.0, 1.0), 0.1, 3), std::invalid_argument);
+}
+
+class StressPointPatch : public ::testing::TestWithParam<int> {};
+
+TEST_P(StressPointPatch, TheVelocityGradientIsExactForALinearField) {
+  Particles<2> p = staggered_block(3, GetParam());
   Mat<2> grad;
   grad << 120.0, -40.0, 25.0, -60.0;
   const Vec<2> translation(3.0, -1.0);
@@ -81,6 +94,8 @@ TEST(StressPoint, TheVelocityGradientIsExactForALinearField) {
     EXPECT_NEAR(p.drho[i], -rho0 * grad.trace(), 1e-9 * rho0 * grad.norm());
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(CellCentresAndGaussPoints, StressPointPatch, ::testing::Values(1, 2));
 
 TEST(StressPoint, ForcesConserveMomentumAndBalanceTheStressPower) {
   Particles<2> p = staggered_block(5);

@@ -52,8 +52,11 @@ BodyFill<Dim> staggered_body_fill(const BodySpec& body, std::vector<std::int32_t
   if (body.shape.type != "box")
     throw std::invalid_argument("body '" + body.name +
                                 "': the stress-point formulation fills box shapes only");
-  const StaggeredFill<Dim> staggered = stagger_box<Dim>(
-      first_components<Dim>(body.shape.min), first_components<Dim>(body.shape.max), body.spacing);
+  // In 2D and 3D the stress particles sit at each cell's Gauss points: one at the centre leaves
+  // the checkerboard of the velocity particles free (tests/verification/test_stress_point_bar).
+  const StaggeredFill<Dim> staggered =
+      stagger_box<Dim>(first_components<Dim>(body.shape.min), first_components<Dim>(body.shape.max),
+                       body.spacing, Dim == 1 ? 1 : 2);
   BodyFill<Dim> fill;
   fill.x = staggered.velocity_x;
   fill.volume = staggered.velocity_volume;

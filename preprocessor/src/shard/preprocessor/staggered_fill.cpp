@@ -1,18 +1,35 @@
 #include "shard/preprocessor/staggered_fill.hpp"
 
 #include <array>
+#include <cmath>
+#include <stdexcept>
 
 #include "shard/preprocessor/lattice_fill.hpp"
 
 namespace shard {
 
 template <int Dim>
-StaggeredFill<Dim> stagger_box(const Vec<Dim>& min, const Vec<Dim>& max, double spacing) {
+StaggeredFill<Dim> stagger_box(const Vec<Dim>& min, const Vec<Dim>& max, double spacing,
+                               int points_per_direction) {
+  if (points_per_direction != 1 && points_per_direction != 2)
+    throw std::invalid_argument("stagger_box: 1 or 2 stress particles per cell direction");
   const LatticeFill<Dim> cells = fill_box<Dim>(min, max, spacing);
   StaggeredFill<Dim> fill;
-  fill.stress_x = cells.x;
-  fill.stress_volume = cells.particle_volume;
   fill.spacing = cells.spacing;
+  if (points_per_direction == 1) {
+    fill.stress_x = cells.x;
+    fill.stress_volume = cells.particle_volume;
+  } else {
+    const int corners = 1 << Dim;
+    fill.stress_volume = cells.particle_volume / corners;
+    for (const Vec<Dim>& centre : cells.x)
+      for (int corner = 0; corner < corners; ++corner) {
+        Vec<Dim> x = centre;
+        for (int d = 0; d < Dim; ++d)
+          x[d] += ((corner >> d) & 1 ? 1.0 : -1.0) * cells.spacing[d] / (2.0 * std::sqrt(3.0));
+        fill.stress_x.push_back(x);
+      }
+  }
   std::array<long, Dim> nodes;
   long total = 1;
   for (int d = 0; d < Dim; ++d) {
@@ -38,8 +55,8 @@ StaggeredFill<Dim> stagger_box(const Vec<Dim>& min, const Vec<Dim>& max, double 
   return fill;
 }
 
-template StaggeredFill<1> stagger_box(const Vec<1>&, const Vec<1>&, double);
-template StaggeredFill<2> stagger_box(const Vec<2>&, const Vec<2>&, double);
-template StaggeredFill<3> stagger_box(const Vec<3>&, const Vec<3>&, double);
+template StaggeredFill<1> stagger_box(const Vec<1>&, const Vec<1>&, double, int);
+template StaggeredFill<2> stagger_box(const Vec<2>&, const Vec<2>&, double, int);
+template StaggeredFill<3> stagger_box(const Vec<3>&, const Vec<3>&, double, int);
 
 }  // namespace shard

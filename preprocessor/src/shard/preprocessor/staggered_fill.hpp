@@ -20,8 +20,11 @@ struct StaggeredFill {
 };
 
 /// The staggered sets of the box [min, max] at about `spacing`; both sets' volumes add up to the
-/// box volume exactly.
+/// box volume exactly. points_per_direction 1: one stress particle at each cell centre; 2: 2^Dim
+/// at the cell's Gauss points (x_c +- dx / (2 sqrt 3) in each direction, a quarter (2D) of the
+/// cell volume each), which no velocity pattern symmetric about the cell centre escapes.
 template <int Dim>
-StaggeredFill<Dim> stagger_box(const Vec<Dim>& min, const Vec<Dim>& max, double spacing);
+StaggeredFill<Dim> stagger_box(const Vec<Dim>& min, const Vec<Dim>& max, double spacing,
+                               int points_per_direction = 1);
 
 }  // namespace shard
