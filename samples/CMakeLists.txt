@@ -110,7 +110,7 @@ add_test(NAME sample_exploding_cylinder_fragments
     --body 1 --min-particles 3)
 set_tests_properties(sample_exploding_cylinder_fragments PROPERTIES
   FIXTURES_REQUIRED exploding_cylinder_result LABELS "sample" TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "of body 1:.*Mott fit N.*over [1-9][0-9]* fragments")
+  PASS_REGULAR_EXPRESSION "[1-9][0-9] of them of body 1, mass .*of body 1:.*Mott fit N.*over [1-9][0-9]* fragments")
 
 # Hypervelocity impact (CASES.md F4): the CI case (7824 particles, about 10 s on one thread), then
 # `shard fragments` on its result (the sphere breaks into hundreds of fragments); tests/verification/

@@ -56,6 +56,19 @@ void print_fragment_report(const std::filesystem::path& h5, const FragmentReport
       << ", relative difference " << std::setprecision(3)
       << (particles_total > 0 ? (fragments_total - particles_total) / particles_total : 0.0)
       << ")\n";
+  // With --body, how many of them are the body's: the rows and the fit below are those.
+  std::size_t listed = table.rows;
+  if (options.body) {
+    listed = 0;
+    double body_mass = 0.0;
+    for (std::size_t r = 0; r < table.rows; ++r)
+      if (table.at(r, body) == static_cast<double>(*options.body)) {
+        ++listed;
+        body_mass += table.at(r, mass);
+      }
+    out << "  " << listed << " of them of body " << *options.body << ", mass "
+        << std::setprecision(10) << body_mass << ' ' << mass_unit << '\n';
+  }
   const char* axes[] = {"x", "y", "z"};
   out << "  " << std::setw(6) << "rank" << std::setw(6) << "body" << std::setw(10) << "particles"
       << std::setw(13) << std::string("mass[").append(mass_unit).append("]");
@@ -64,7 +77,7 @@ void print_fragment_report(const std::filesystem::path& h5, const FragmentReport
   for (int d = 0; d < dim; ++d)
     out << std::setw(12) << std::string("v").append(axes[d]).append("[m/s]");
   out << std::setw(12) << "|v|[m/s]" << std::setw(13) << "radius[m]" << '\n';
-  const std::size_t shown = options.rows == 0 ? table.rows : std::min(options.rows, table.rows);
+  const std::size_t shown = options.rows == 0 ? listed : std::min(options.rows, listed);
   out << std::setprecision(5);
   for (std::size_t r = 0, printed = 0; r < table.rows && printed < shown; ++r) {
     if (options.body && table.at(r, body) != static_cast<double>(*options.body)) continue;
@@ -81,7 +94,7 @@ void print_fragment_report(const std::filesystem::path& h5, const FragmentReport
     }
     out << std::setw(12) << std::sqrt(speed2) << std::setw(13) << table.at(r, radius) << '\n';
   }
-  if (shown < table.rows) out << "  ... " << table.rows - shown << " lighter fragments\n";
+  if (shown < listed) out << "  ... " << listed - shown << " lighter fragments\n";
 
   // The cumulative distribution at a few masses, and the fit.
   std::vector<double> fitted;
