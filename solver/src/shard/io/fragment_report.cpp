@@ -56,19 +56,21 @@ void print_fragment_report(const std::filesystem::path& h5, const FragmentReport
       << ", relative difference " << std::setprecision(3)
       << (particles_total > 0 ? (fragments_total - particles_total) / particles_total : 0.0)
       << ")\n";
-  // With --body, how many of them are the body's: the rows and the fit below are those.
-  std::size_t listed = table.rows;
-  if (options.body) {
-    listed = 0;
-    double body_mass = 0.0;
-    for (std::size_t r = 0; r < table.rows; ++r)
-      if (table.at(r, body) == static_cast<double>(*options.body)) {
-        ++listed;
-        body_mass += table.at(r, mass);
-      }
+  // The fragments the listing covers (every one, or the body's) and their mass, which the mass
+  // fractions below are of.
+  const auto listed_row = [&](std::size_t r) {
+    return !options.body || table.at(r, body) == static_cast<double>(*options.body);
+  };
+  std::size_t listed = 0;
+  double covered = options.body ? 0.0 : particles_total;
+  for (std::size_t r = 0; r < table.rows; ++r)
+    if (listed_row(r)) {
+      ++listed;
+      if (options.body) covered += table.at(r, mass);
+    }
+  if (options.body)
     out << "  " << listed << " of them of body " << *options.body << ", mass "
-        << std::setprecision(10) << body_mass << ' ' << mass_unit << '\n';
-  }
+        << std::setprecision(10) << covered << ' ' << mass_unit << '\n';
   const char* axes[] = {"x", "y", "z"};
   out << "  " << std::setw(6) << "rank" << std::setw(6) << "body" << std::setw(10) << "particles"
       << std::setw(13) << std::string("mass[").append(mass_unit).append("]");
@@ -80,7 +82,7 @@ void print_fragment_report(const std::filesystem::path& h5, const FragmentReport
   const std::size_t shown = options.rows == 0 ? listed : std::min(options.rows, listed);
   out << std::setprecision(5);
   for (std::size_t r = 0, printed = 0; r < table.rows && printed < shown; ++r) {
-    if (options.body && table.at(r, body) != static_cast<double>(*options.body)) continue;
+    if (!listed_row(r)) continue;
     ++printed;
     out << "  " << std::setw(6) << r << std::setw(6) << table.at(r, body) << std::setw(10)
         << table.at(r, count) << std::setw(13) << table.at(r, mass);
@@ -99,8 +101,7 @@ void print_fragment_report(const std::filesystem::path& h5, const FragmentReport
   // The cumulative distribution at a few masses, and the fit.
   std::vector<double> fitted;
   for (std::size_t r = 0; r < table.rows; ++r)
-    if (table.at(r, count) >= static_cast<double>(options.min_particles) &&
-        (!options.body || table.at(r, body) == static_cast<double>(*options.body)))
+    if (table.at(r, count) >= static_cast<double>(options.min_particles) && listed_row(r))
       fitted.push_back(table.at(r, mass));
   out << "  cumulative distribution N(>=m), fragments of at least " << options.min_particles
       << " particle(s)";
@@ -108,13 +109,6 @@ void print_fragment_report(const std::filesystem::path& h5, const FragmentReport
   out << ":\n";
   out << "  " << std::setw(13) << std::string("m[").append(mass_unit).append("]") << std::setw(10)
       << "N(>=m)" << std::setw(16) << "mass fraction" << '\n';
-  // Mass fractions of the mass the listing covers: every particle, or the body's fragments.
-  double covered = particles_total;
-  if (options.body) {
-    covered = 0.0;
-    for (std::size_t r = 0; r < table.rows; ++r)
-      if (table.at(r, body) == static_cast<double>(*options.body)) covered += table.at(r, mass);
-  }
   double cumulative = 0.0;
   const std::size_t n = fitted.size();
   const std::size_t stride = std::max<std::size_t>(1, n / 10);

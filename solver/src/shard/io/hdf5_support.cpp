@@ -99,6 +99,19 @@ std::vector<std::string> read_attribute_strings(hid_t object, const std::string&
       "attribute " + name);
 }
 
+/// Every value of a dataset converted (by HDF5, on read) to memory type `type`, in C order.
+template <class T>
+std::vector<T> read_all(hid_t dataset, hid_t type, const char* what) {
+  hsize_t count = 1;
+  for (hsize_t d : dataset_shape(dataset))
+    count *= d;
+  std::vector<T> values(count);
+  if (count > 0)
+    check(H5Dread(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+          std::string("HDF5: cannot read a dataset as ") + what);
+  return values;
+}
+
 }  // namespace
 
 Handle& Handle::operator=(Handle&& other) noexcept {
@@ -196,25 +209,11 @@ std::vector<hsize_t> dataset_shape(hid_t dataset) {
 }
 
 std::vector<double> read_doubles(hid_t dataset) {
-  hsize_t count = 1;
-  for (hsize_t d : dataset_shape(dataset))
-    count *= d;
-  std::vector<double> values(count);
-  if (count > 0)
-    check(H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
-          "HDF5: cannot read a dataset as double");
-  return values;
+  return read_all<double>(dataset, H5T_NATIVE_DOUBLE, "double");
 }
 
 std::vector<std::int64_t> read_int64s(hid_t dataset) {
-  hsize_t count = 1;
-  for (hsize_t d : dataset_shape(dataset))
-    count *= d;
-  std::vector<std::int64_t> values(count);
-  if (count > 0)
-    check(H5Dread(dataset, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
-          "HDF5: cannot read a dataset as int64");
-  return values;
+  return read_all<std::int64_t>(dataset, H5T_NATIVE_INT64, "int64");
 }
 
 bool is_integer_dataset(hid_t dataset) {
