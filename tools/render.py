@@ -60,6 +60,16 @@ def parse_arguments(argv):
     return parser.parse_args(argv)
 
 
+def behind_mid_plane(proxy, centre, normal):
+    """The whole cells of `proxy` behind the plane through `centre` with `normal` (--cut)."""
+    clip = simple.Clip(Input=proxy, ClipType="Plane")
+    clip.ClipType.Origin = centre
+    clip.ClipType.Normal = normal
+    clip.Invert = 0
+    clip.Crinkleclip = 1
+    return clip
+
+
 def distinct_colour(k):
     """The k-th of a sequence of well-separated colours: hues a golden-ratio turn apart."""
     hue = (0.61803398875 * k) % 1.0
@@ -128,11 +138,7 @@ def main(argv):
     if args.cut:
         normal = [0.0, 0.0, 0.0]
         normal[axis] = sign
-        source = simple.Clip(Input=reader, ClipType="Plane")
-        source.ClipType.Origin = centre
-        source.ClipType.Normal = normal
-        source.Invert = 0
-        source.Crinkleclip = 1
+        source = behind_mid_plane(reader, centre, normal)
     count = max(1, reader.GetDataInformation().GetNumberOfPoints())
     extents = [bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]]
     used = [e for e in extents if e > 0.0]
@@ -189,11 +195,7 @@ def main(argv):
         cracks = simple.ShardCrackSurfaces(Input=simple.OutputPort(reader, 1))
         cracks.FragmentBoundariesOnly = 1 if args.cracks == "boundaries" else 0
         if args.cut:
-            cracks = simple.Clip(Input=cracks, ClipType="Plane")
-            cracks.ClipType.Origin = centre
-            cracks.ClipType.Normal = normal
-            cracks.Invert = 0
-            cracks.Crinkleclip = 1
+            cracks = behind_mid_plane(cracks, centre, normal)
         crack_display = simple.Show(cracks, view)
         crack_display.ColorArrayName = ["CELLS", ""]
         crack_display.AmbientColor = crack_display.DiffuseColor = [0.0, 0.0, 0.0]
