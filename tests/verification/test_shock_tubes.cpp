@@ -54,6 +54,12 @@ struct Variant {
   bool variable_h = true;
   double momentum_bound = 1e-12;  ///< on the momentum change relative to sum m |v|
   double energy_bound = 1e-3;     ///< on the relative energy change
+  /// The sample's case with this variant's formulation, density and smoothing length.
+  void apply_to(CaseSpec& spec) const {
+    spec.run.formulation = formulation;
+    spec.run.density = density;
+    spec.run.variable_smoothing_length = variable_h;
+  }
   std::string label() const {
     return formulation + ", " + density + " density, " + (variable_h ? "variable" : "constant") +
            " h";
@@ -64,9 +70,7 @@ void check_tube(const Expectation& expected, const std::string& viscosity,
                 const Variant& variant = {}) {
   CaseSpec spec = read_case_file(sample_path(expected.sample));
   spec.artificial_viscosity.type = viscosity;
-  spec.run.formulation = variant.formulation;
-  spec.run.density = variant.density;
-  spec.run.variable_smoothing_length = variant.variable_h;
+  variant.apply_to(spec);
   const auto exact = exact_solution_of(spec);
   const double t = spec.run.end_time;
   EXPECT_NEAR(exact.right_wave(t), expected.exact_shock, 1e-5);
@@ -131,9 +135,7 @@ void check_convergence(const char* sample, const std::string& viscosity, double 
                        double x_max = 1.0, const Variant& variant = {}) {
   CaseSpec spec = read_case_file(sample_path(sample));
   spec.artificial_viscosity.type = viscosity;
-  spec.run.formulation = variant.formulation;
-  spec.run.density = variant.density;
-  spec.run.variable_smoothing_length = variant.variable_h;
+  variant.apply_to(spec);
   const auto exact = exact_solution_of(spec);
   const double spacings[] = {0.005, 0.0025, 0.00125};
   double errors[3];
