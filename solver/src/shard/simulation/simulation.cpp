@@ -15,10 +15,11 @@ namespace {
 /// Particles are re-sorted by cell after this many neighbour rebuilds (DESIGN.md section 4).
 constexpr long kRebuildsPerReorder = 20;
 
-/// Solids need grad v from the formulation for their stress rate; the artificial stress measures
-/// f_ij against the mean spacing h / eta.
+/// The formulation settings that follow from the rest of the model: solids need grad v for their
+/// stress rate; the artificial stress measures f_ij against the mean spacing h / eta;
+/// moving-referential's control volume dilates with h only when h varies.
 template <int Dim>
-Model<Dim> with_velocity_gradient_if_solid(Model<Dim> model) {
+Model<Dim> with_derived_formulation_settings(Model<Dim> model) {
   if (has_strength(model.materials)) model.formulation_settings.velocity_gradient = true;
   model.formulation_settings.artificial_stress.spacing_over_h = 1.0 / model.smoothing_length.factor;
   model.formulation_settings.variable_smoothing_length = model.smoothing_length.variable;
@@ -36,7 +37,7 @@ std::vector<std::optional<PairDamageModel>> pair_damage_models(
 
 template <int Dim>
 Simulation<Dim>::Simulation(Model<Dim> model)
-    : model_(with_velocity_gradient_if_solid(std::move(model))),
+    : model_(with_derived_formulation_settings(std::move(model))),
       formulation_(make_formulation<Dim>(model_.formulation, model_.formulation_settings)),
       neighbours_(NeighbourSearchSettings{Kernel<Dim>::support(), model_.neighbour_skin_fraction}),
       damage_(pair_damage_models(model_.materials)),
