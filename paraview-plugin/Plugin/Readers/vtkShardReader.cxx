@@ -295,9 +295,17 @@ int vtkShardReader::RequestData(vtkInformation*, vtkInformationVector**,
   auto* fragments = vtkTable::GetData(outputs, kFragmentsPort);
   try {
     const std::vector<shard::ResultField> fields = file.fields(step);
-    const shard::FieldData position3 = file.read_field(step, "position3");
-    const shard::FieldData body = file.read_field(step, "body");
-    const shard::FieldData material = file.read_field(step, "material");
+    // Each dataset of the step read once, however many outputs use it.
+    std::map<std::string, shard::FieldData> datasets;
+    const auto dataset = [&](const std::string& name) -> const shard::FieldData& {
+      auto found = datasets.find(name);
+      if (found == datasets.end())
+        found = datasets.emplace(name, file.read_field(step, name)).first;
+      return found->second;
+    };
+    const shard::FieldData& position3 = dataset("position3");
+    const shard::FieldData& body = dataset("body");
+    const shard::FieldData& material = dataset("material");
     const std::size_t n = file.particle_count(step);
 
     // The particles of the loaded bodies, by body and material.
@@ -315,16 +323,16 @@ int vtkShardReader::RequestData(vtkInformation*, vtkInformationVector**,
     }
 
     // Every selected field once, and the particle radius from mass and density.
-    std::vector<std::pair<const shard::ResultField*, shard::FieldData>> selected;
+    std::vector<std::pair<const shard::ResultField*, const shard::FieldData*>> selected;
     for (const shard::ResultField& field : fields)
       if (field.name != "position" && this->PointArraySelection->ArrayIsEnabled(field.name.c_str()))
-        selected.emplace_back(&field, file.read_field(step, field.name));
+        selected.emplace_back(&field, &dataset(field.name));
     shard::ResultField radius_field{"particle_radius", "r", "m",
                                     "radius of the sphere of the particle's volume m/rho"};
     shard::FieldData radius;
     if (file.has_dataset(step, "mass") && file.has_dataset(step, "density")) {
-      const shard::FieldData mass = file.read_field(step, "mass");
-      const shard::FieldData density = file.read_field(step, "density");
+      const shard::FieldData& mass = dataset("mass");
+      const shard::FieldData& density = dataset("density");
       radius.shape = {n};
       radius.values.resize(n);
       constexpr double pi = 3.14159265358979323846;
@@ -350,7 +358,7 @@ int vtkShardReader::RequestData(vtkInformation*, vtkInformationVector**,
       for (const auto& [m, indices] : by_material) {
         vtkSmartPointer<vtkPolyData> cloud = particle_cloud(position3, indices);
         for (const auto& [field, data] : selected)
-          cloud->GetPointData()->AddArray(gather(*field, data, indices, dim));
+          cloud->GetPointData()->AddArray(gather(*field, *data, indices, dim));
         if (!radius.values.empty())
           cloud->GetPointData()->AddArray(gather(radius_field, radius, indices, dim));
         add_step_information(cloud, dim, time);
@@ -369,7 +377,7 @@ int vtkShardReader::RequestData(vtkInformation*, vtkInformationVector**,
     // Broken bonds: line cells between the loaded particles.
     vtkSmartPointer<vtkPolyData> bond_cloud = particle_cloud(position3, loaded);
     bonds->SetPoints(bond_cloud->GetPoints());
-    const shard::FieldData id = file.read_field(step, "id");
+    const shard::FieldData& id = dataset("id");
     std::unordered_map<std::int64_t, vtkIdType> local_of;
     local_of.reserve(loaded.size());
     for (std::size_t k = 0; k < loaded.size(); ++k)
@@ -396,8 +404,7 @@ int vtkShardReader::RequestData(vtkInformation*, vtkInformationVector**,
     for (const shard::ResultField& field : fields)
       if (field.name == "id" || field.name == "body" || field.name == "damage" ||
           field.name == "fragment")
-        bonds->GetPointData()->AddArray(gather(
-            field, field.name == "id" ? id : file.read_field(step, field.name), loaded, dim));
+        bonds->GetPointData()->AddArray(gather(field, dataset(field.name), loaded, dim));
     if (!radius.values.empty())
       bonds->GetPointData()->AddArray(gather(radius_field, radius, loaded, dim));
     add_step_information(bonds, dim, time);
