@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "../Common/ShardVertexCells.h"
 #include "ShardArrayNames.h"
 #include "vtkCellArray.h"
 #include "vtkCompositeDataIterator.h"
@@ -244,17 +245,8 @@ int vtkShardFragments::RequestData(vtkInformation*, vtkInformationVector** input
     }
   }
   const vtkIdType n = points->GetNumberOfPoints();
-  vtkNew<vtkIdTypeArray> offsets, connectivity;
-  offsets->SetNumberOfValues(n + 1);
-  connectivity->SetNumberOfValues(n);
-  for (vtkIdType k = 0; k <= n; ++k) {
-    offsets->SetValue(k, k);
-    if (k < n) connectivity->SetValue(k, k);
-  }
-  vtkNew<vtkCellArray> vertices;
-  vertices->SetData(offsets, connectivity);
   particles->SetPoints(points);
-  particles->SetVerts(vertices);
+  particles->SetVerts(shard_paraview::vertex_cells(n));
   out->AddArray(rank_array);
   particles->GetFieldData()->PassData(leaves.front()->GetFieldData());
   table->GetFieldData()->PassData(leaves.front()->GetFieldData());

@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "../Common/ShardVertexCells.h"
 #include "shard/io/result_file.hpp"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -96,22 +97,14 @@ vtkSmartPointer<vtkPolyData> particle_cloud(const shard::FieldData& position3,
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
-  vtkNew<vtkIdTypeArray> offsets, connectivity;
-  offsets->SetNumberOfValues(n + 1);
-  connectivity->SetNumberOfValues(n);
   for (vtkIdType k = 0; k < n; ++k) {
     const auto i = static_cast<std::size_t>(indices[k]);
     points->SetPoint(k, position3.values[3 * i], position3.values[3 * i + 1],
                      position3.values[3 * i + 2]);
-    offsets->SetValue(k, k);
-    connectivity->SetValue(k, k);
   }
-  offsets->SetValue(n, n);
-  vtkNew<vtkCellArray> vertices;
-  vertices->SetData(offsets, connectivity);
   auto cloud = vtkSmartPointer<vtkPolyData>::New();
   cloud->SetPoints(points);
-  cloud->SetVerts(vertices);
+  cloud->SetVerts(shard_paraview::vertex_cells(n));
   return cloud;
 }
 
