@@ -44,8 +44,39 @@ Material steel() {
   return m;
 }
 
-/// A bar [0, length] of `cells` cells: staggered sets for stress-point, one particle per cell
-/// for standard; velocity v0(x) on the velocity (or ordinary) particles.
+/// Steel particles filling the box [lo, hi] at spacing dx: the staggered sets for stress-point
+/// (`points` stress particles per cell direction), one particle per cell otherwise; the velocity
+/// v(x) on the velocity (or ordinary) particles.
+template <int Dim, class Velocity>
+Particles<Dim> steel_box(const std::string& formulation, const Vec<Dim>& lo, const Vec<Dim>& hi,
+                         double dx, int points, Velocity v) {
+  Particles<Dim> p;
+  const auto add = [&](const Vec<Dim>& x, double volume, bool stress) {
+    const std::size_t i = p.size();
+    p.resize(i + 1);
+    p.x[i] = x;
+    p.m[i] = rho0 * volume;
+    p.rho[i] = rho0;
+    p.T[i] = 298.0;
+    p.stress_point[i] = stress ? 1 : 0;
+    p.id[i] = static_cast<std::int64_t>(i);
+    if (!stress) p.v[i] = v(x);
+  };
+  if (formulation == "stress-point") {
+    const auto fill = stagger_box<Dim>(lo, hi, dx, points);
+    for (std::size_t k = 0; k < fill.velocity_x.size(); ++k)
+      add(fill.velocity_x[k], fill.velocity_volume[k], false);
+    for (const Vec<Dim>& x : fill.stress_x)
+      add(x, fill.stress_volume, true);
+  } else {
+    const auto fill = fill_box<Dim>(lo, hi, dx);
+    for (const Vec<Dim>& x : fill.x)
+      add(x, fill.particle_volume, false);
+  }
+  return p;
+}
+
+/// A bar [0, length] of `cells` cells (steel_box), velocity v0(x) along it.
 template <class Velocity>
 Model<1> bar(const std::string& formulation, double length, int cells, Velocity v0) {
   Model<1> model;
@@ -53,30 +84,8 @@ Model<1> bar(const std::string& formulation, double length, int cells, Velocity 
   model.materials = {steel()};
   model.body_names = {"bar"};
   model.formulation_settings.viscosity.type = ArtificialViscosityType::none;
-  auto& p = model.particles;
-  const double dx = length / cells;
-  const auto add = [&](double x, double volume, bool stress) {
-    const std::size_t i = p.size();
-    p.resize(i + 1);
-    p.x[i][0] = x;
-    p.m[i] = rho0 * volume;
-    p.rho[i] = rho0;
-    p.T[i] = 298.0;
-    p.stress_point[i] = stress ? 1 : 0;
-    p.id[i] = static_cast<std::int64_t>(i);
-    if (!stress) p.v[i][0] = v0(x, static_cast<int>(i));
-  };
-  if (formulation == "stress-point") {
-    const auto fill = stagger_box<1>(Vec<1>(0.0), Vec<1>(length), dx);
-    for (std::size_t k = 0; k < fill.velocity_x.size(); ++k)
-      add(fill.velocity_x[k][0], fill.velocity_volume[k], false);
-    for (const Vec<1>& x : fill.stress_x)
-      add(x[0], fill.stress_volume, true);
-  } else {
-    const auto fill = fill_box<1>(Vec<1>(0.0), Vec<1>(length), dx);
-    for (const Vec<1>& x : fill.x)
-      add(x[0], fill.particle_volume, false);
-  }
+  model.particles = steel_box<1>(formulation, Vec<1>(0.0), Vec<1>(length), length / cells, 1,
+                                 [&](const Vec<1>& x) { return Vec<1>(v0(x[0])); });
   return model;
 }
 
@@ -124,7 +133,7 @@ struct ModeRun {
 ModeRun run_alternating_mode(const std::string& formulation, bool viscosity) {
   constexpr double length = 1.0, amplitude = 0.1, from = 0.3, to = 0.7;
   constexpr int cells = 2000;
-  Model<1> model = bar(formulation, length, cells, [&](double x, int) {
+  Model<1> model = bar(formulation, length, cells, [&](double x) {
     return amplitude *
            (std::lround(x / (length / cells) - (formulation == "stress-point" ? 0.0 : 0.5)) % 2 == 0
                 ? 1.0
@@ -225,32 +234,13 @@ Mode checkerboard_mode(const std::string& formulation, double duration, int poin
   model.materials = {steel()};
   model.body_names = {"block"};
   model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
-  auto& p = model.particles;
   const double offset = formulation == "stress-point" ? 0.0 : 0.5;
-  const auto add = [&](const Vec<2>& x, double volume, bool stress) {
-    const std::size_t i = p.size();
-    p.resize(i + 1);
-    p.x[i] = x;
-    p.m[i] = rho0 * volume;
-    p.rho[i] = rho0;
-    p.T[i] = 298.0;
-    p.stress_point[i] = stress ? 1 : 0;
-    p.id[i] = static_cast<std::int64_t>(i);
-    const long parity = std::lround(x[0] / dx - offset) + std::lround(x[1] / dx - offset);
-    if (!stress) p.v[i][0] = amplitude * (parity % 2 == 0 ? 1.0 : -1.0);
-  };
-  const Vec<2> lo(0.0, 0.0), hi(n * dx, n * dx);
-  if (formulation == "stress-point") {
-    const auto fill = stagger_box<2>(lo, hi, dx, points);
-    for (std::size_t k = 0; k < fill.velocity_x.size(); ++k)
-      add(fill.velocity_x[k], fill.velocity_volume[k], false);
-    for (const Vec<2>& x : fill.stress_x)
-      add(x, fill.stress_volume, true);
-  } else {
-    const auto fill = fill_box<2>(lo, hi, dx);
-    for (const Vec<2>& x : fill.x)
-      add(x, fill.particle_volume, false);
-  }
+  model.particles = steel_box<2>(
+      formulation, Vec<2>(0.0, 0.0), Vec<2>(n * dx, n * dx), dx, points, [&](const Vec<2>& x) {
+        const long parity = std::lround(x[0] / dx - offset) + std::lround(x[1] / dx - offset);
+        return Vec<2>(amplitude * (parity % 2 == 0 ? 1.0 : -1.0), 0.0);
+      });
+  auto& p = model.particles;
   model.end_time = duration;
   std::vector<Vec<2>> x0(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -309,7 +299,7 @@ TEST(StressPoint, GaussPointStressParticlesResistTheCheckerboardOfA2DPlate) {
 // or c_L / (2 L) free-free [computed]. Returns the measured f over f1.
 double bar_frequency(int cells, bool clamped) {
   constexpr double length = 0.1, V0 = 0.1;
-  Model<1> model = bar("stress-point", length, cells, [&](double x, int) {
+  Model<1> model = bar("stress-point", length, cells, [&](double x) {
     return clamped ? V0 * std::sin(std::numbers::pi * x / (2.0 * length))
                    : V0 * std::cos(std::numbers::pi * x / length);
   });
