@@ -188,6 +188,7 @@ Model<Dim> build_model(const CaseSpec& spec) {
     model.materials.push_back(make_case_material(m));
   }
   std::map<std::string, int> continuum_index;
+  const bool staggered = spec.run.formulation == "stress-point";
   for (const auto& body : spec.bodies) {
     const auto found = material_index.find(body.material);
     if (found == material_index.end())
@@ -202,12 +203,11 @@ Model<Dim> build_model(const CaseSpec& spec) {
     const int body_index = static_cast<int>(model.body_names.size());
     model.body_names.push_back(body.name);
 
-    // Stress-point bodies: velocity particles on the lattice nodes, stress particles at the
-    // cell centres (staggered_fill.hpp); the reader allows only boxes for them.
+    // Stress-point bodies: velocity particles on the lattice nodes, stress particles in the
+    // cells (staggered_body_fill); the reader allows only boxes for them.
     std::vector<std::int32_t> stress;
-    const BodyFill<Dim> fill = spec.run.formulation == "stress-point"
-                                   ? staggered_body_fill<Dim>(body, stress)
-                                   : fill_body<Dim>(body);
+    const BodyFill<Dim> fill =
+        staggered ? staggered_body_fill<Dim>(body, stress) : fill_body<Dim>(body);
     stress.resize(fill.x.size(), 0);
     const EquationOfState& eos = *model.materials[material].eos;
     const double e = body.pressure ? eos.specific_energy_for_pressure(body.density, *body.pressure)
@@ -224,7 +224,7 @@ Model<Dim> build_model(const CaseSpec& spec) {
       added.rho[i] = body.density;
       added.stress_point[i] = stress[i];
       // A velocity particle carries no thermodynamic state (formulations/stress_point.hpp).
-      added.e[i] = spec.run.formulation == "stress-point" && stress[i] == 0 ? 0.0 : e;
+      added.e[i] = staggered && stress[i] == 0 ? 0.0 : e;
       added.T[i] = temperature;
       added.body[i] = body_index;
       added.material[i] = material;
