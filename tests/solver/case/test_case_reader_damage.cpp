@@ -85,6 +85,30 @@ TEST(CaseReaderDamage, ReadsJohnsonCookFailureWithTheStrengthsTemperatures) {
   expect_refused_at(gas, "[materials.failure]", "materials[0].failure", "without strength");
 }
 
+TEST(CaseReaderDamage, ReadsGradyKippTensileDamageAndRefusesForeignKeys) {
+  CaseSpec spec = read_case_string(
+      with_failure("model = \"grady-kipp\"\nweibull_k = 4e35\nweibull_m = 9\nseed = 3"),
+      "case.toml");
+  EXPECT_FALSE(spec.materials[1].failure.has_value());
+  ASSERT_TRUE(spec.materials[1].tensile_damage.has_value());
+  EXPECT_EQ(spec.materials[1].tensile_damage->weibull_k, 4e35);
+  EXPECT_EQ(spec.materials[1].tensile_damage->weibull_m, 9.0);
+  EXPECT_EQ(spec.materials[1].tensile_damage->crack_speed_factor, 0.4);
+  EXPECT_EQ(spec.materials[1].tensile_damage->seed, 3u);
+  expect_refused_at(with_failure("model = \"grady-kipp\"\nweibull_m = 9"), "[materials.failure]",
+                    "materials[1].failure.weibull_k", "missing");
+  expect_refused_at(with_failure("model = \"grady-kipp\"\nweibull_k = 4e35\nweibull_m = 9\nD1 = 1"),
+                    "D1 = 1", "materials[1].failure.D1", "not a parameter of model = 'grady-kipp'");
+  expect_refused_at(with_failure("D1 = 0.05\nD2 = 3.44\nD3 = -2.12\nD4 = 0.002\nD5 = 0.61\n"
+                                 "weibull_m = 9"),
+                    "weibull_m = 9", "materials[1].failure.weibull_m",
+                    "not a parameter of model = 'johnson-cook'");
+  expect_refused_at(
+      with_failure("model = \"grady-kipp\"\nweibull_k = 4e35\nweibull_m = 9\n"
+                   "crack_speed_factor = 2"),
+      "[materials.failure]", "materials[1].failure", "crack_speed_factor must be in (0, 1]");
+}
+
 // [[initial_cracks]]: a plane (and an optional extent) of bonds broken at the start; refused
 // without a material with pair damage, with a zero normal or a bad extent.
 TEST(CaseReaderDamage, ReadsInitialCracks) {

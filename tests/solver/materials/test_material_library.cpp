@@ -26,7 +26,7 @@ TEST(MaterialLibrary, HoldsTheRequiredPresets) {
   for (const char* name :
        {"ofhc-copper", "armco-iron", "4340-steel", "al-6061-t6", "al-2024", "pmma", "rubber",
         "water", "taylor-bar-copper", "ofhc-copper-steinberg-guinan", "al-6061-t6-steinberg-guinan",
-        "aluminium-tillotson", "comp-b", "tnt"}) {
+        "aluminium-tillotson", "comp-b", "tnt", "basalt"}) {
     EXPECT_EQ(find_material_preset(name).name, name);
   }
 }

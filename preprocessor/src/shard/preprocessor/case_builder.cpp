@@ -30,6 +30,7 @@ Material make_case_material(const MaterialSpec& m) {
           : make_material(m.model, m.name);
   material.pair_damage = m.damage;
   material.failure = m.failure;
+  material.tensile_damage = m.tensile_damage;
   return material;
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "shard/damage/pair_damage_model.hpp"
+#include "shard/damage/grady_kipp_model.hpp"
 #include "shard/materials/johnson_cook_failure.hpp"
 #include "shard/materials/material_library.hpp"
 
@@ -70,6 +71,8 @@ struct MaterialSpec {
   std::optional<PairDamageModel> damage;
   /// [materials.failure]: Johnson-Cook fracture of the material's particles; absent: none.
   std::optional<JohnsonCookFailureParameters> failure;
+  /// [materials.failure] with model = "grady-kipp": flaw-based tensile damage; absent: none.
+  std::optional<GradyKippParameters> tensile_damage;
   SourcePosition where;
 };
 

@@ -1,3 +1,4 @@
+#include <span>
 #include <stdexcept>
 
 #include "shard/case/section_readers.hpp"
@@ -8,10 +9,24 @@ namespace {
 
 constexpr std::string_view material_keys[] = {"name",  "preset",     "eos",    "strength",
                                               "gamma", "parameters", "damage", "failure"};
-constexpr std::string_view failure_keys[] = {
-    "model",           "D1", "D2", "D3", "D4", "D5", "reference_strain_rate", "room_temperature",
-    "melt_temperature"};
-constexpr std::string_view failure_models[] = {"johnson-cook"};
+constexpr std::string_view johnson_cook_failure_keys[] = {
+    "D1", "D2", "D3", "D4", "D5", "reference_strain_rate", "room_temperature", "melt_temperature"};
+constexpr std::string_view grady_kipp_keys[] = {"weibull_k", "weibull_m", "crack_speed_factor",
+                                                "seed"};
+constexpr std::string_view failure_keys[] = {"model",
+                                             "D1",
+                                             "D2",
+                                             "D3",
+                                             "D4",
+                                             "D5",
+                                             "reference_strain_rate",
+                                             "room_temperature",
+                                             "melt_temperature",
+                                             "weibull_k",
+                                             "weibull_m",
+                                             "crack_speed_factor",
+                                             "seed"};
+constexpr std::string_view failure_models[] = {"johnson-cook", "grady-kipp"};
 constexpr std::string_view damage_keys[] = {"criterion",
                                             "strength",
                                             "strain",
@@ -187,16 +202,48 @@ void read_damage(const TableReader& reader, MaterialSpec& material) {
   material.damage = model;
 }
 
-/// [materials.failure]: Johnson-Cook fracture (johnson_cook_failure.hpp). D1..D5 are required; the
-/// reference strain rate and the temperatures default to those of a Johnson-Cook strength.
+/// model = "grady-kipp": flaw-based tensile damage (damage/grady_kipp_model.hpp). weibull_k and
+/// weibull_m are required.
+void read_grady_kipp(const TableReader& failure, MaterialSpec& material) {
+  GradyKippParameters parameters;
+  if (!failure.read("weibull_k", parameters.weibull_k, positive))
+    failure.fail_missing("weibull_k", "missing k of the Weibull flaws n = k eps^m (1/m^3)");
+  if (!failure.read("weibull_m", parameters.weibull_m, positive))
+    failure.fail_missing("weibull_m", "missing m of the Weibull flaws n = k eps^m");
+  failure.read("crack_speed_factor", parameters.crack_speed_factor, positive);
+  long seed = 1;
+  if (failure.read("seed", seed, 0)) parameters.seed = static_cast<std::uint64_t>(seed);
+  try {
+    parameters.validate();
+  } catch (const std::invalid_argument& error) {
+    failure.fail_here(error.what());
+  }
+  material.tensile_damage = parameters;
+}
+
+/// [materials.failure]: Johnson-Cook fracture (johnson_cook_failure.hpp) or Grady-Kipp damage.
+/// For Johnson-Cook D1..D5 are required; the reference strain rate and the temperatures default to
+/// those of a Johnson-Cook strength. A key of the other model is refused.
 void read_failure(const TableReader& reader, MaterialSpec& material) {
   const toml::table* table = reader.read_table("failure");
   if (!table) return;
   const TableReader failure(*table, reader.path_of("failure"), failure_keys, reader.file());
-  if (material.strength == "hydrodynamic")
-    failure.fail_here("a material without strength has no plastic strain to fail by");
   std::string model = "johnson-cook";
   failure.read("model", model, failure_models, "failure model");
+  const bool grady_kipp = model == "grady-kipp";
+  if (material.strength == "hydrodynamic")
+    failure.fail_here(grady_kipp
+                          ? "Grady-Kipp damage needs a solid with strength (E from K and G)"
+                          : "a material without strength has no plastic strain to fail by");
+  for (const std::string_view key : grady_kipp ? std::span<const std::string_view>(
+                                                     johnson_cook_failure_keys)
+                                               : std::span<const std::string_view>(grady_kipp_keys))
+    if (const toml::node* node = failure.find(key))
+      failure.fail_at(*node, key, "not a parameter of model = " + in_quotes(model));
+  if (grady_kipp) {
+    read_grady_kipp(failure, material);
+    return;
+  }
   JohnsonCookFailureParameters parameters;
   const bool johnson_cook_strength = material.strength == "johnson-cook";
   if (johnson_cook_strength) {

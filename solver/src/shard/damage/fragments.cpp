@@ -1,5 +1,7 @@
 #include "shard/damage/fragments.hpp"
 
+#include "shard/materials/material.hpp"
+
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
@@ -45,7 +47,7 @@ FragmentTable<Dim> find_fragments(const Particles<Dim>& p, const BondList<Dim>& 
     for (std::size_t k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k) {
       const std::size_t j = bonds.neighbours[k];
       if (j < i || bond_damage[k] >= 1.0 || p.body[i] != p.body[j]) continue;
-      if (p.D_f[i] >= 1.0 || p.D_f[j] >= 1.0) continue;  // a failed particle holds nothing
+      if (has_failed(p, i) || has_failed(p, j)) continue;  // a failed particle holds nothing
       const double reach = kappa * 0.5 * (p.h[i] + p.h[j]);
       if ((p.x[i] - p.x[j]).squaredNorm() < reach * reach) sets.unite(i, j);
     }

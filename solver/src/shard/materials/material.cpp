@@ -31,8 +31,11 @@ void update_thermodynamic_state(const std::vector<Material>& materials, Particle
   for (std::size_t i = 0; i < n; ++i) {
     const Material& material = materials[particles.material[i]];
     const auto state = material.eos->evaluate(particles.rho[i], particles.e[i]);
-    // A failed particle (Johnson-Cook fracture) carries compression only.
-    particles.p[i] = particles.D_f[i] >= 1.0 ? std::max(state.p, 0.0) : state.p;
+    // A failed particle carries compression only, a damaged one (Grady-Kipp) its intact part of
+    // a tension.
+    particles.p[i] = has_failed(particles, i) ? std::max(state.p, 0.0)
+                     : state.p < 0.0          ? intact_fraction(particles, i) * state.p
+                                              : state.p;
     // An explosive a detonation lights: p = F p_JWL, c the products' (programmed_burn.hpp).
     if (particles.detonation_velocity[i] > 0.0) particles.p[i] *= particles.burn_fraction[i];
     particles.c[i] = state.c;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "shard/damage/grady_kipp_model.hpp"
 #include "shard/damage/pair_damage_model.hpp"
 #include "shard/materials/equation_of_state.hpp"
 #include "shard/materials/johnson_cook_failure.hpp"
@@ -29,7 +30,24 @@ struct Material {
   /// Johnson-Cook fracture of a solid's particles (johnson_cook_failure.hpp); none: they never
   /// fail.
   std::optional<JohnsonCookFailureParameters> failure{};
+  /// Grady-Kipp flaw-based tensile damage of a brittle solid (damage/grady_kipp_model.hpp); none:
+  /// no tensile damage.
+  std::optional<GradyKippParameters> tensile_damage{};
 };
+
+/// 1 - D_t: the intact fraction of particle i, which carries its shear and its tension
+/// (damage/grady_kipp_model.hpp, "Effective stress").
+template <int Dim>
+double intact_fraction(const Particles<Dim>& particles, std::size_t i) {
+  return 1.0 - particles.D_t[i];
+}
+
+/// Whether particle i has failed (Johnson-Cook D_f >= 1 or Grady-Kipp D_t = 1): it keeps carrying
+/// compression, but no shear and no tension.
+template <int Dim>
+bool has_failed(const Particles<Dim>& particles, std::size_t i) {
+  return particles.D_f[i] >= 1.0 || particles.D_t[i] >= 1.0;
+}
 
 /// Whether any material has a strength model (the formulations then compute grad v).
 bool has_strength(const std::vector<Material>& materials);
@@ -40,7 +58,7 @@ StrengthState strength_state(const Material& material, const Particles<Dim>& par
                              std::size_t i);
 
 /// Sets p and c of every particle from its material's EOS at its current rho and e (a failed
-/// particle, D_f >= 1, carries no tension: p >= 0; p times the burn fraction F for an explosive a
+/// particle carries no tension: p >= 0, and a damaged one carries (1 - D_t) of a tension; p times the burn fraction F for an explosive a
 /// detonation lights: materials/programmed_burn.hpp); for a solid, c is the longitudinal wave speed
 /// sqrt(c_bulk^2 + 4 G / (3 rho)) (the signal speed of the time step and the viscosity) and
 /// sigma_eq the von Mises stress of S.

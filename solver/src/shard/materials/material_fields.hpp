@@ -22,5 +22,12 @@ inline constexpr FieldInfo failure_damage{
     "failure_damage", "D_f", "1",
     "Johnson-Cook damage, sum of d eps_p / eps_f; >= 1: failed (no shear, no tension)",
     FieldRank::scalar};
+inline constexpr FieldInfo tensile_damage{
+    "tensile_damage", "D_t", "1",
+    "Grady-Kipp tensile damage; shear and tension are carried by 1 - D_t, 1: failed",
+    FieldRank::scalar};
+inline constexpr FieldInfo activated_flaws{"activated_flaws", "n_a", "1",
+                                           "number of the particle's Grady-Kipp flaws activated",
+                                           FieldRank::scalar};
 
 }  // namespace shard::fields

@@ -283,6 +283,26 @@ MaterialPreset pmma() {
   return m;
 }
 
+MaterialPreset basalt() {
+  // The brittle rock of Benz & Asphaug's fragmentation studies; its Grady-Kipp flaws are given in
+  // the case ([materials.failure] model = "grady-kipp", k = 4e35 m^-3, m = 9 in B&A 1999).
+  MaterialPreset m;
+  m.name = "basalt";
+  m.description = "basalt (Benz & Asphaug 1999), linear EOS, von Mises; brittle with Grady-Kipp";
+  m.density = 2700.0;  // kg/m^3, Benz & Asphaug, Icarus 142, 5 (1999), Table II
+  m.eos = EosKind::linear;
+  m.linear.bulk_modulus = 26.7e9;  // Pa, idem (A of their Tillotson basalt)
+  m.strength = StrengthKind::von_mises;
+  m.von_mises.shear_modulus = 22.7e9;  // Pa, idem
+  m.von_mises.yield_stress = 3.5e9;    // Pa, idem (the von Mises limit Y0)
+  m.von_mises.hardening_modulus = 0.0;
+  m.sources = {"Benz & Asphaug 1999 (Icarus 142, 5), Table II, as quoted by OpenSPH and "
+               "miluphcuda; not yet checked against the paper in this project",
+               "idem: K = A = 26.7 GPa of their Tillotson basalt, taken linear",
+               "idem: G = 22.7 GPa, Y0 = 3.5 GPa"};
+  return m;
+}
+
 MaterialPreset rubber() {
   // CASES.md C3: rho0 = 1010, c0 = 852, K = rho0 c0^2, G = 0.22 rho0 c0^2.
   constexpr double rho0 = 1010.0;  // kg/m^3, CASES.md C3 (Spheral RubberCylinders-2d)
@@ -396,6 +416,7 @@ const std::vector<MaterialPreset>& presets() {
                                                   al_2024(),
                                                   pmma(),
                                                   rubber(),
+                                                  basalt(),
                                                   water(),
                                                   aluminium_tillotson(),
                                                   comp_b(),

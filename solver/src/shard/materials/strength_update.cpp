@@ -12,12 +12,14 @@ void set_deviatoric_stress_rate(const std::vector<Material>& materials, Particle
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::size_t i = 0; i < n; ++i) {
     const Material& material = materials[p.material[i]];
-    if (!material.strength || p.D_f[i] >= 1.0) {  // a fluid, or a failed particle
+    if (!material.strength || has_failed(p, i)) {  // a fluid, or a failed particle
       p.dS[i].setZero();
       continue;
     }
+    // S = (1 - D_t) S~ with S~ the intact part's: the elastic term scales with 1 - D_t, the
+    // rotation terms are linear in S.
     const double G = material.strength->shear_modulus(strength_state(material, p, i));
-    p.dS[i] = jaumann_deviatoric_stress_rate<Dim>(p.S[i], p.L[i], G);
+    p.dS[i] = jaumann_deviatoric_stress_rate<Dim>(p.S[i], p.L[i], intact_fraction(p, i) * G);
   }
 }
 
@@ -29,17 +31,20 @@ void return_to_yield_surface(const std::vector<Material>& materials, Particles<D
   for (std::size_t i = 0; i < n; ++i) {
     const Material& material = materials[p.material[i]];
     if (!material.strength) continue;
-    if (p.D_f[i] >= 1.0) {  // failed (Johnson-Cook fracture): no shear
+    if (has_failed(p, i)) {  // failed (Johnson-Cook or Grady-Kipp): no shear
       p.S[i].setZero();
       p.sigma_eq[i] = 0.0;
       continue;
     }
     const StrengthState state = strength_state(material, p, i);
     const double G = material.strength->shear_modulus(state);
-    const double trial = von_mises_stress<Dim>(p.S[i]);
+    // The intact part yields: its trial stress is sigma_eq(S) / (1 - D_t) (Lemaitre's strain
+    // equivalence), and the damaged particle's sigma_eq is (1 - D_t) times its return.
+    const double intact = intact_fraction(p, i);
+    const double trial = von_mises_stress<Dim>(p.S[i]) / intact;
     const RadialReturn result = radial_return(trial, G, *material.strength, state);
     p.S[i] *= result.scale;
-    p.sigma_eq[i] = result.equivalent_stress;
+    p.sigma_eq[i] = intact * result.equivalent_stress;
     if (!accumulate) continue;
     const double d_eps_p = result.plastic_strain_increment;
     p.eps_p[i] += d_eps_p;
@@ -48,8 +53,8 @@ void return_to_yield_surface(const std::vector<Material>& materials, Particles<D
       p.D_f[i] += d_eps_p / material.failure->failure_strain(p.p[i], result.equivalent_stress,
                                                              p.eps_p_rate[i], p.T[i]);
     if (material.heating.specific_heat > 0 && p.rho[i] > 0)
-      p.T[i] += plastic_heating_temperature_increment(material.heating, result.equivalent_stress,
-                                                      d_eps_p, p.rho[i]);
+      p.T[i] += plastic_heating_temperature_increment(material.heating, p.sigma_eq[i], d_eps_p,
+                                                      p.rho[i]);
   }
 }
 

@@ -11,11 +11,13 @@
 namespace shard {
 
 /// dS_i/dt = 2 G (D' ) + W S - S W (materials/deviatoric_stress.hpp) for every particle of a
-/// solid, from L_i and G at its state; zero for fluids.
+/// solid, from L_i and G at its state, G times 1 - D_t for a damaged one; zero for fluids and
+/// failed particles.
 template <int Dim>
 void set_deviatoric_stress_rate(const std::vector<Material>& materials, Particles<Dim>& particles);
 
-/// Returns every solid particle's S to its yield surface. With `accumulate`, after the final kick
+/// Returns every solid particle's S to its yield surface (a damaged particle's intact part,
+/// S / (1 - D_t), to it). With `accumulate`, after the final kick
 /// of a step of length dt: adds d eps_p to eps_p, sets the plastic strain rate d eps_p / dt and
 /// raises T by chi sigma_eq d eps_p / (rho c_p). Without it (the predicted state on which rates
 /// are evaluated) only the stress is scaled.

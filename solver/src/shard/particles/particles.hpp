@@ -40,6 +40,8 @@ struct Particles {
   std::vector<double> T;           ///< fields::temperature
   std::vector<double> sigma_eq;    ///< fields::von_mises_stress
   std::vector<double> D_f;         ///< fields::failure_damage
+  std::vector<double> D_t;         ///< fields::tensile_damage
+  std::vector<std::int32_t> flaws_active;  ///< fields::activated_flaws
   // Programmed burn of explosives (materials/programmed_burn.hpp, materials/burn_fields.hpp).
   std::vector<double> lighting_time;        ///< fields::lighting_time
   std::vector<double> detonation_velocity;  ///< fields::detonation_velocity
@@ -98,6 +100,8 @@ struct Particles {
     f(fields::temperature, s.T);
     f(fields::von_mises_stress, s.sigma_eq);
     f(fields::failure_damage, s.D_f);
+    f(fields::tensile_damage, s.D_t);
+    f(fields::activated_flaws, s.flaws_active);
     f(fields::lighting_time, s.lighting_time);
     f(fields::detonation_velocity, s.detonation_velocity);
     f(fields::burn_fraction, s.burn_fraction);

@@ -60,6 +60,7 @@ Simulation<Dim>::Simulation(Model<Dim> model)
   // Programmed burn: lighting times from the initial positions, F at t = 0 before any EOS call.
   burn_ = ProgrammedBurn<Dim>(model_.detonations, model_.materials, p, model_.burn);
   burn_.update(p, time_);
+  flaws_ = FlawDamage<Dim>(model_.materials, p, Kernel<Dim>::support());
   if (!model_.contacts.empty()) {
     // The default contact stiffness comes from rho c^2 at t = 0: the EOS goes first.
     update_thermodynamic_state(model_.materials, p);
@@ -132,6 +133,7 @@ void Simulation<Dim>::reorder_for_locality() {
   p.permute(order);
   formulation_->on_reorder(order);  // formulations with per-particle state of their own follow
   damage_.on_reorder(order);
+  flaws_.on_reorder(order);
   neighbours_.rebuild(p);
   rebuilds_at_last_reorder_ = neighbours_.rebuild_count();
 }
@@ -181,6 +183,7 @@ void Simulation<Dim>::step() {
   return_to_yield_surface(model_.materials, p, dt, true);
   update_thermodynamic_state(model_.materials, p);
   if (damage_.active()) damage_.advance(p, time_ + dt, dt);  // from the stress at the step's end
+  flaws_.advance(model_.materials, p, dt);
 
   time_ += dt;
   ++step_;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "shard/contact/body_contact.hpp"
+#include "shard/damage/flaw_damage.hpp"
 #include "shard/damage/pair_damage.hpp"
 #include "shard/formulations/formulation.hpp"
 #include "shard/integration/leapfrog.hpp"
@@ -38,6 +39,8 @@ class Simulation {
   /// The pair-damage package: bonds, their damage and the per-particle damage fields (inactive
   /// when no material has pair damage).
   const PairDamage<Dim>& damage() const { return damage_; }
+  /// The Grady-Kipp flaws of the brittle particles (inactive when no material has tensile damage).
+  const FlawDamage<Dim>& flaws() const { return flaws_; }
   double time() const { return time_; }
   long step_index() const { return step_; }
   /// The vote that set the last step (or, before the first step, the next one).
@@ -61,6 +64,7 @@ class Simulation {
   NeighbourSearch<Dim> neighbours_;
   BodyContact<Dim> contact_;
   PairDamage<Dim> damage_;
+  FlawDamage<Dim> flaws_;
   ProgrammedBurn<Dim> burn_;  // materials/programmed_burn.hpp
   Leapfrog<Dim> integrator_;
   TimeStepVote vote_;
