@@ -79,6 +79,9 @@ set_tests_properties(sample_bar_on_wall_summary PROPERTIES FIXTURES_REQUIRED bar
 # Spall 1D (CASES.md F1): the sample through the command line, then `shard fragments` on its result.
 # tests/verification/test_spall checks the spall plane and the strength threshold.
 shard_add_sample_test(spall_1d spall-1d/spall-1d.toml)
+# Grady-Kipp spall of a basalt target (3D, uniaxial strain); tests/verification/test_brittle_spall
+# checks the spall plane and that nothing breaks below the weakest flaw.
+shard_add_sample_test(brittle_spall brittle-spall/brittle-spall.toml)
 set_tests_properties(sample_spall_1d PROPERTIES FIXTURES_SETUP spall_1d_result)
 add_test(NAME sample_spall_1d_fragments
   COMMAND shard fragments ${CMAKE_CURRENT_BINARY_DIR}/spall_1d/spall-1d.h5)

@@ -18,3 +18,4 @@ shard_add_test(test_gurney_cylinder SOURCES test_gurney_cylinder.cpp LABELS veri
 shard_add_test(test_planar_detonation SOURCES test_planar_detonation.cpp LABELS verification)
 shard_add_test(test_hypervelocity SOURCES test_hypervelocity.cpp LABELS verification)
 shard_add_test(test_grady_kipp_rate SOURCES test_grady_kipp_rate.cpp LABELS verification)
+shard_add_test(test_brittle_spall SOURCES test_brittle_spall.cpp LABELS verification)

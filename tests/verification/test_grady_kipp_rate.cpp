@@ -28,7 +28,7 @@
 namespace shard {
 namespace {
 
-constexpr double kSpacing = 1e-3;    // m: particle spacing, V_p = spacing^3
+constexpr double kSpacing = 1e-3;     // m: particle spacing, V_p = spacing^3
 constexpr std::size_t kCount = 2000;  // particles of the block, V = 2 cm^3
 
 struct Fracture {
@@ -85,9 +85,9 @@ Fracture stretch(double eps_dot) {
       sigma += p.S[i](0, 0) - p.p[i];
       damage += p.D_t[i];
       const auto t = flaws.thresholds(i);
-      static_damage += static_cast<double>(std::upper_bound(t.begin(), t.end(), local_strain) -
-                                           t.begin()) /
-                       static_cast<double>(t.size());
+      static_damage +=
+          static_cast<double>(std::upper_bound(t.begin(), t.end(), local_strain) - t.begin()) /
+          static_cast<double>(t.size());
     }
     sigma /= kCount;
     peak.static_strength =
@@ -104,8 +104,9 @@ TEST(GradyKippRate, FractureStrengthHasTheQuasiStaticLimitAndTheGradyKippRateDep
   for (const double rate : rates) {
     results.push_back(stretch(rate));
     const Fracture& f = results.back();
-    std::printf("eps_dot %7.0e /s: sigma* %7.2f MPa at strain %.3e, mean D %.3f (static %.2f MPa)\n",
-                rate, f.strength / 1e6, f.strain, f.damage, f.static_strength / 1e6);
+    std::printf(
+        "eps_dot %7.0e /s: sigma* %7.2f MPa at strain %.3e, mean D %.3f (static %.2f MPa)\n", rate,
+        f.strength / 1e6, f.strain, f.damage, f.static_strength / 1e6);
   }
   std::vector<double> slopes;
   for (std::size_t k = 1; k < results.size(); ++k) {

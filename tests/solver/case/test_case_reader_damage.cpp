@@ -103,10 +103,10 @@ TEST(CaseReaderDamage, ReadsGradyKippTensileDamageAndRefusesForeignKeys) {
                                  "weibull_m = 9"),
                     "weibull_m = 9", "materials[1].failure.weibull_m",
                     "not a parameter of model = 'johnson-cook'");
-  expect_refused_at(
-      with_failure("model = \"grady-kipp\"\nweibull_k = 4e35\nweibull_m = 9\n"
-                   "crack_speed_factor = 2"),
-      "[materials.failure]", "materials[1].failure", "crack_speed_factor must be in (0, 1]");
+  expect_refused_at(with_failure("model = \"grady-kipp\"\nweibull_k = 4e35\nweibull_m = 9\n"
+                                 "crack_speed_factor = 2"),
+                    "[materials.failure]", "materials[1].failure",
+                    "crack_speed_factor must be in (0, 1]");
 }
 
 // [[initial_cracks]]: a plane (and an optional extent) of bonds broken at the start; refused

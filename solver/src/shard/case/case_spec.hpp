@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "shard/damage/pair_damage_model.hpp"
 #include "shard/damage/grady_kipp_model.hpp"
+#include "shard/damage/pair_damage_model.hpp"
 #include "shard/materials/johnson_cook_failure.hpp"
 #include "shard/materials/material_library.hpp"
 

@@ -232,12 +232,11 @@ void read_failure(const TableReader& reader, MaterialSpec& material) {
   failure.read("model", model, failure_models, "failure model");
   const bool grady_kipp = model == "grady-kipp";
   if (material.strength == "hydrodynamic")
-    failure.fail_here(grady_kipp
-                          ? "Grady-Kipp damage needs a solid with strength (E from K and G)"
-                          : "a material without strength has no plastic strain to fail by");
-  for (const std::string_view key : grady_kipp ? std::span<const std::string_view>(
-                                                     johnson_cook_failure_keys)
-                                               : std::span<const std::string_view>(grady_kipp_keys))
+    failure.fail_here(grady_kipp ? "Grady-Kipp damage needs a solid with strength (E from K and G)"
+                                 : "a material without strength has no plastic strain to fail by");
+  for (const std::string_view key :
+       grady_kipp ? std::span<const std::string_view>(johnson_cook_failure_keys)
+                  : std::span<const std::string_view>(grady_kipp_keys))
     if (const toml::node* node = failure.find(key))
       failure.fail_at(*node, key, "not a parameter of model = " + in_quotes(model));
   if (grady_kipp) {

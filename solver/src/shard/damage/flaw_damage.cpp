@@ -79,7 +79,8 @@ FlawDamage<Dim>::FlawDamage(const std::vector<Material>& materials, const Partic
   active_ = !groups.empty();
   std::vector<std::vector<double>> flaws_of(n);
   for (auto& [key, members] : groups) {
-    const GradyKippParameters& model = *materials[static_cast<std::size_t>(key.first)].tensile_damage;
+    const GradyKippParameters& model =
+        *materials[static_cast<std::size_t>(key.first)].tensile_damage;
     std::sort(members.begin(), members.end(),
               [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
     std::vector<double> cumulative_volume(members.size());
@@ -98,7 +99,8 @@ FlawDamage<Dim>::FlawDamage(const std::vector<Material>& materials, const Partic
     std::size_t uncovered = members.size();
     for (std::size_t j = 1; uncovered > 0; ++j) {
       const double target = random.uniform() * V;
-      const auto found = std::upper_bound(cumulative_volume.begin(), cumulative_volume.end(), target);
+      const auto found =
+          std::upper_bound(cumulative_volume.begin(), cumulative_volume.end(), target);
       const std::size_t k =
           std::min(static_cast<std::size_t>(found - cumulative_volume.begin()), members.size() - 1);
       std::vector<double>& flaws = flaws_of[members[k]];
@@ -163,8 +165,8 @@ template <int Dim>
 std::span<const double> FlawDamage<Dim>::thresholds(std::size_t i) const {
   if (i >= row_.size() || row_[i] < 0) return {};
   const auto row = static_cast<std::size_t>(row_[i]);
-  return std::span<const double>(thresholds_).subspan(offsets_[row],
-                                                      offsets_[row + 1] - offsets_[row]);
+  return std::span<const double>(thresholds_)
+      .subspan(offsets_[row], offsets_[row + 1] - offsets_[row]);
 }
 
 template <int Dim>

@@ -48,10 +48,10 @@
 namespace shard {
 
 struct GradyKippParameters {
-  double weibull_k = 0.0;            ///< k of n(eps) = k eps^m, flaws per m^3
-  double weibull_m = 0.0;            ///< m, 1, > 0
-  double crack_speed_factor = 0.4;   ///< c_g / c_l, 1, in (0, 1]
-  std::uint64_t seed = 1;            ///< of the flaws' draw
+  double weibull_k = 0.0;           ///< k of n(eps) = k eps^m, flaws per m^3
+  double weibull_m = 0.0;           ///< m, 1, > 0
+  double crack_speed_factor = 0.4;  ///< c_g / c_l, 1, in (0, 1]
+  std::uint64_t seed = 1;           ///< of the flaws' draw
 
   /// Throws std::invalid_argument naming the first parameter out of range.
   void validate() const {
@@ -71,7 +71,9 @@ inline double flaw_threshold(const GradyKippParameters& model, double j, double 
 }
 
 /// E = 9 K G / (3 K + G), Pa: Young's modulus from the bulk and shear moduli.
-inline double youngs_modulus(double K, double G) { return 9.0 * K * G / (3.0 * K + G); }
+inline double youngs_modulus(double K, double G) {
+  return 9.0 * K * G / (3.0 * K + G);
+}
 
 /// D after a step of dt (s) from D, with n_active of n_total flaws active, crack speed c_g (m/s)
 /// and radius R_s (m), in Dim dimensions: D^(1/d) grows by dt n_a c_g / R_s, capped so that

@@ -58,10 +58,10 @@ StrengthState strength_state(const Material& material, const Particles<Dim>& par
                              std::size_t i);
 
 /// Sets p and c of every particle from its material's EOS at its current rho and e (a failed
-/// particle carries no tension: p >= 0, and a damaged one carries (1 - D_t) of a tension; p times the burn fraction F for an explosive a
-/// detonation lights: materials/programmed_burn.hpp); for a solid, c is the longitudinal wave speed
-/// sqrt(c_bulk^2 + 4 G / (3 rho)) (the signal speed of the time step and the viscosity) and
-/// sigma_eq the von Mises stress of S.
+/// particle carries no tension: p >= 0, and a damaged one carries (1 - D_t) of a tension; p times
+/// the burn fraction F for an explosive a detonation lights: materials/programmed_burn.hpp); for a
+/// solid, c is the longitudinal wave speed sqrt(c_bulk^2 + 4 G / (3 rho)) (the signal speed of the
+/// time step and the viscosity) and sigma_eq the von Mises stress of S.
 template <int Dim>
 void update_thermodynamic_state(const std::vector<Material>& materials, Particles<Dim>& particles);
 

@@ -296,10 +296,11 @@ MaterialPreset basalt() {
   m.von_mises.shear_modulus = 22.7e9;  // Pa, idem
   m.von_mises.yield_stress = 3.5e9;    // Pa, idem (the von Mises limit Y0)
   m.von_mises.hardening_modulus = 0.0;
-  m.sources = {"Benz & Asphaug 1999 (Icarus 142, 5), Table II, as quoted by OpenSPH and "
-               "miluphcuda; not yet checked against the paper in this project",
-               "idem: K = A = 26.7 GPa of their Tillotson basalt, taken linear",
-               "idem: G = 22.7 GPa, Y0 = 3.5 GPa"};
+  m.sources = {
+      "Benz & Asphaug 1999 (Icarus 142, 5), Table II, as quoted by OpenSPH and "
+      "miluphcuda; not yet checked against the paper in this project",
+      "idem: K = A = 26.7 GPa of their Tillotson basalt, taken linear",
+      "idem: G = 22.7 GPa, Y0 = 3.5 GPa"};
   return m;
 }
 

@@ -53,8 +53,8 @@ void return_to_yield_surface(const std::vector<Material>& materials, Particles<D
       p.D_f[i] += d_eps_p / material.failure->failure_strain(p.p[i], result.equivalent_stress,
                                                              p.eps_p_rate[i], p.T[i]);
     if (material.heating.specific_heat > 0 && p.rho[i] > 0)
-      p.T[i] += plastic_heating_temperature_increment(material.heating, p.sigma_eq[i], d_eps_p,
-                                                      p.rho[i]);
+      p.T[i] +=
+          plastic_heating_temperature_increment(material.heating, p.sigma_eq[i], d_eps_p, p.rho[i]);
   }
 }
 

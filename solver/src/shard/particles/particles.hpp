@@ -35,12 +35,12 @@ struct Particles {
   std::vector<Mat<Dim>> dS;  ///< fields::deviatoric_stress_rate
   std::vector<Mat<Dim>> L;   ///< fields::velocity_gradient
   // Material state of solids (materials/material_fields.hpp).
-  std::vector<double> eps_p;       ///< fields::equivalent_plastic_strain
-  std::vector<double> eps_p_rate;  ///< fields::plastic_strain_rate
-  std::vector<double> T;           ///< fields::temperature
-  std::vector<double> sigma_eq;    ///< fields::von_mises_stress
-  std::vector<double> D_f;         ///< fields::failure_damage
-  std::vector<double> D_t;         ///< fields::tensile_damage
+  std::vector<double> eps_p;               ///< fields::equivalent_plastic_strain
+  std::vector<double> eps_p_rate;          ///< fields::plastic_strain_rate
+  std::vector<double> T;                   ///< fields::temperature
+  std::vector<double> sigma_eq;            ///< fields::von_mises_stress
+  std::vector<double> D_f;                 ///< fields::failure_damage
+  std::vector<double> D_t;                 ///< fields::tensile_damage
   std::vector<std::int32_t> flaws_active;  ///< fields::activated_flaws
   // Programmed burn of explosives (materials/programmed_burn.hpp, materials/burn_fields.hpp).
   std::vector<double> lighting_time;        ///< fields::lighting_time
