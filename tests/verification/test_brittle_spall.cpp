@@ -142,8 +142,9 @@ TEST(BrittleSpall, TheTargetSpallsAtItsMidPlaneAndNotBelowItsWeakestFlaw) {
     EXPECT_NEAR(run->first_activation_x, run->mid_plane, 2 * run->spacing);
     EXPECT_NEAR(*run->first_failure_x, run->mid_plane, 2 * run->spacing);
     // The flyer is loaded in tension only by what the spall leaves ringing in it.
-    if (run->flyer_activation_time)
+    if (run->flyer_activation_time) {
       EXPECT_GT(*run->flyer_activation_time, *run->first_failure_time);
+    }
     EXPECT_GT(run->scab_velocity, run->front_velocity + 1.0);
   }
   // The tension at the mid-plane rises over the smeared release fronts, so the weakest flaw
