@@ -10,29 +10,12 @@
 
 #include "shard/core/parallel.hpp"
 #include "shard/core/permutation.hpp"
+#include "shard/core/splitmix64.hpp"
 #include "shard/damage/grady_kipp_model.hpp"
 
 namespace shard {
 
 namespace {
-
-/// splitmix64 (Steele, Lea & Flood, OOPSLA 2014): a small generator whose stream is the same on
-/// every platform, unlike the standard library's distributions.
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in [0, 1).
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-
- private:
-  std::uint64_t state_;
-};
 
 /// The largest principal value of the Cauchy stress sigma = -p I + S, Pa (tension positive), over
 /// the full 3 x 3 tensor: below three dimensions the out-of-plane normal stresses

@@ -38,6 +38,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "shard/core/splitmix64.hpp"
+
 namespace shard {
 
 enum class PairDamageCriterion { stress, strain, tuler_butcher };
@@ -100,12 +102,10 @@ struct BondDamageState {
 inline double bond_threshold_factor(const PairDamageModel& model, std::int64_t a, std::int64_t b) {
   if (!(model.weibull_modulus > 0.0)) return 1.0;
   // splitmix64 of the ordered pair and the seed: a well-mixed 64-bit value per bond.
-  std::uint64_t z = (static_cast<std::uint64_t>(std::min(a, b)) * 0x9E3779B97F4A7C15ULL) ^
-                    (static_cast<std::uint64_t>(std::max(a, b)) + 0x632BE59BD9B4E019ULL) ^
-                    (model.seed * 0xD1B54A32D192ED03ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  z ^= z >> 31;
+  const std::uint64_t z =
+      splitmix64_mix((static_cast<std::uint64_t>(std::min(a, b)) * 0x9E3779B97F4A7C15ULL) ^
+                     (static_cast<std::uint64_t>(std::max(a, b)) + 0x632BE59BD9B4E019ULL) ^
+                     (model.seed * 0xD1B54A32D192ED03ULL));
   const double U = (static_cast<double>(z >> 11) + 0.5) * 0x1.0p-53;  // in (0, 1)
   const double inverse_m = 1.0 / model.weibull_modulus;
   return std::pow(-std::log1p(-U), inverse_m) / std::tgamma(1.0 + inverse_m);
