@@ -79,9 +79,18 @@ set_tests_properties(sample_bar_on_wall_summary PROPERTIES FIXTURES_REQUIRED bar
 # Spall 1D (CASES.md F1): the sample through the command line, then `shard fragments` on its result.
 # tests/verification/test_spall checks the spall plane and the strength threshold.
 shard_add_sample_test(spall_1d spall-1d/spall-1d.toml)
-# Grady-Kipp spall of a basalt target (3D, uniaxial strain); tests/verification/test_brittle_spall
-# checks the spall plane and that nothing breaks below the weakest flaw.
+# Grady-Kipp spall of a basalt target (3D, uniaxial strain), then `shard fragments` on its result
+# (the flyer, the target's front part and the scab, beside the failed particles);
+# tests/verification/test_brittle_spall checks the spall plane and that nothing breaks below the
+# weakest flaw.
 shard_add_sample_test(brittle_spall brittle-spall/brittle-spall.toml)
+set_tests_properties(sample_brittle_spall PROPERTIES FIXTURES_SETUP brittle_spall_result)
+add_test(NAME sample_brittle_spall_fragments
+  COMMAND shard fragments ${CMAKE_CURRENT_BINARY_DIR}/brittle_spall/brittle-spall.h5
+    --min-particles 10)
+set_tests_properties(sample_brittle_spall_fragments PROPERTIES
+  FIXTURES_REQUIRED brittle_spall_result LABELS "sample" TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "relative difference -?[0-9.]+e-1[3-7].*Mott fit .* over 3 fragments")
 set_tests_properties(sample_spall_1d PROPERTIES FIXTURES_SETUP spall_1d_result)
 add_test(NAME sample_spall_1d_fragments
   COMMAND shard fragments ${CMAKE_CURRENT_BINARY_DIR}/spall_1d/spall-1d.h5)

@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   std::string fragments_step = "last";
   shard::FragmentReportOptions fragments;
   auto* fragments_cmd = app.add_subcommand(
-      "fragments", "Print the fragments of one output step of a run with pair damage");
+      "fragments", "Print the fragments of one output step of a run with damage");
   fragments_cmd->add_option("result", fragments_file, "result file (.h5)")
       ->required()
       ->check(CLI::ExistingFile);

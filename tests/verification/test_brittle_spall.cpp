@@ -20,6 +20,7 @@
 #include <optional>
 
 #include "shard/case/case_reader.hpp"
+#include "shard/damage/fragments.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/sample_path.hpp"
@@ -41,8 +42,11 @@ struct SpallRun {
   std::optional<double> first_failure_x;        ///< m, mean initial x of the first failed
   std::optional<double> first_failure_time;     ///< s after impact
   std::optional<double> flyer_activation_time;  ///< s: the first flaw activated in the flyer
-  double scab_velocity = 0.0;   ///< m/s, mean v_x of the target beyond the mid-plane + 2 spacings
-  double front_velocity = 0.0;  ///< m/s, mean v_x of the target before the mid-plane - 2 spacings
+  double scab_velocity = 0.0;     ///< m/s, mean v_x of the target beyond the mid-plane + 2 spacings
+  double front_velocity = 0.0;    ///< m/s, mean v_x of the target before the mid-plane - 2 spacings
+  int target_pieces = 0;          ///< fragments of the target of 10 particles or more
+  double scab_piece_front = 0.0;  ///< m: lowest initial x of the piece with the target's back face
+  double fragment_mass_error = 0.0;  ///< |sum of the fragments' masses / total - 1|
 };
 
 SpallRun run_spall(std::optional<double> flyer_speed, std::optional<double> spacing = {}) {
@@ -117,6 +121,26 @@ SpallRun run_spall(std::optional<double> flyer_speed, std::optional<double> spac
   }
   run.scab_velocity = scab / scab_count;
   run.front_velocity = front / front_count;
+  // The fragments, through the bonds the damage package keeps for Grady-Kipp damage.
+  const PairDamage<3>& damage = simulation.damage();
+  const FragmentTable<3> table =
+      find_fragments(p, damage.bonds(), damage.bond_damage(), Kernel<3>::support());
+  double fragment_mass = 0.0, total_mass = 0.0;
+  for (const Fragment<3>& f : table.fragments) {
+    fragment_mass += f.mass;
+    if (f.body == 1 && f.particle_count >= 10) ++run.target_pieces;
+  }
+  std::size_t back = 0;  // the target's particle farthest along x
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    total_mass += p.m[i];
+    if (p.body[i] == 1 && p.x[i][0] > p.x[back][0]) back = i;
+  }
+  run.fragment_mass_error = std::abs(fragment_mass / total_mass - 1.0);
+  run.scab_piece_front = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (table.fragment_of[i] == table.fragment_of[back])
+      run.scab_piece_front =
+          std::min(run.scab_piece_front, x0.at(static_cast<std::size_t>(p.id[i])));
   return run;
 }
 
@@ -124,11 +148,14 @@ void print(const char* label, const SpallRun& run) {
   std::printf(
       "%s (spacing %.2f mm): impact stress %.1f MPa, weakest flaw of the target %.1f MPa; first "
       "activation at t = %.3f us, x = %.2f mm; first failures at t = %.3f us, x = %.2f mm; flyer's "
-      "first activation %.3f us; scab %.2f m/s, target front %.2f m/s\n",
+      "first activation %.3f us; scab %.2f m/s, target front %.2f m/s; %d target pieces, the "
+      "scab's "
+      "from x = %.2f mm\n",
       label, run.spacing * 1e3, run.impact_stress / 1e6, run.weakest_flaw_stress / 1e6,
       run.first_activation_time.value_or(-1) * 1e6, run.first_activation_x * 1e3,
       run.first_failure_time.value_or(-1) * 1e6, run.first_failure_x.value_or(-1) * 1e3,
-      run.flyer_activation_time.value_or(-1) * 1e6, run.scab_velocity, run.front_velocity);
+      run.flyer_activation_time.value_or(-1) * 1e6, run.scab_velocity, run.front_velocity,
+      run.target_pieces, run.scab_piece_front * 1e3);
 }
 
 TEST(BrittleSpall, TheTargetSpallsAtItsMidPlaneAndNotBelowItsWeakestFlaw) {
@@ -146,6 +173,11 @@ TEST(BrittleSpall, TheTargetSpallsAtItsMidPlaneAndNotBelowItsWeakestFlaw) {
       EXPECT_GT(*run->flyer_activation_time, *run->first_failure_time);
     }
     EXPECT_GT(run->scab_velocity, run->front_velocity + 1.0);
+    // The spall cuts the target in two: the scab, which starts beyond the failed layer, and the
+    // part against the flyer; the fragments hold the whole mass.
+    EXPECT_EQ(run->target_pieces, 2);
+    EXPECT_GT(run->scab_piece_front, run->mid_plane);
+    EXPECT_LT(run->fragment_mass_error, 1e-12);
   }
   // The tension at the mid-plane rises over the smeared release fronts, so the weakest flaw
   // activates late by a time proportional to the spacing (measured 3.220 and 2.925 us against

@@ -87,6 +87,28 @@ TEST(PairDamage, WithoutBrokenBondsThePairsAreTheSearchsWithWeightOne) {
     ASSERT_EQ(w, 1.0);
 }
 
+TEST(PairDamage, KeepsUnbreakableBondsForTheFragmentsOfParticleDamage) {
+  // No material with pair damage, bonds kept (Grady-Kipp): active, nothing breaks, every pair
+  // interacts with weight 1, and a cut breaks nothing.
+  Particles<2> p = stressed_particles(5);
+  NeighbourSearch<2> search;
+  search.rebuild(p);
+  PairDamage<2> damage({std::nullopt}, true);
+  EXPECT_TRUE(damage.active());
+  EXPECT_FALSE(damage.breaks_bonds());
+  damage.initialise(p, Kernel<2>(KernelType::cubic_spline));
+  EXPECT_GT(damage.bonds().bond_entries(), 0u);
+  testing::jitter(p, 5e-5, 0.0, 9);
+  damage.advance(p, 1e-6, 1e-8);
+  EXPECT_EQ(damage.break_bonds_crossing(Vec<2>(6e-3, 0.0), Vec<2>(1.0, 0.0)), 0u);
+  EXPECT_EQ(damage.broken_bond_count(), 0u);
+  const PairList& pairs = damage.interaction_pairs(search.pairs(), p);
+  EXPECT_EQ(pairs.neighbours, search.pairs().neighbours);
+  for (const double w : damage.pair_weights())
+    ASSERT_EQ(w, 1.0);
+  EXPECT_FALSE(PairDamage<2>({std::nullopt}).active());
+}
+
 TEST(PairDamage, ACutLeavesNoPairAcrossItAndAReorderKeepsEveryBond) {
   Particles<2> p = testing::lattice_particles<2>(12, 1e-3, 1.3, 1000.0);
   const double cut = 6e-3;

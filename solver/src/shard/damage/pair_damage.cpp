@@ -34,13 +34,14 @@ double pair_normal_stress(const Particles<Dim>& p, std::size_t i, std::size_t j)
 }  // namespace
 
 template <int Dim>
-PairDamage<Dim>::PairDamage(std::vector<std::optional<PairDamageModel>> models)
+PairDamage<Dim>::PairDamage(std::vector<std::optional<PairDamageModel>> models, bool keep_bonds)
     : models_(std::move(models)) {
   for (const auto& model : models_) {
     if (!model) continue;
     model->validate();
-    active_ = true;
+    breaks_bonds_ = true;
   }
+  active_ = breaks_bonds_ || keep_bonds;
 }
 
 template <int Dim>

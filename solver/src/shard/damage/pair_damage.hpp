@@ -49,12 +49,16 @@ template <int Dim>
 class PairDamage {
  public:
   PairDamage() = default;
-  /// models[k]: the pair-damage model of material k, or none. Throws std::invalid_argument for a
-  /// model that fails PairDamageModel::validate().
-  explicit PairDamage(std::vector<std::optional<PairDamageModel>> models);
+  /// models[k]: the pair-damage model of material k, or none. With keep_bonds the package is
+  /// active even when no material has a model: it keeps the bonds (none breakable), through which
+  /// the fragments of particle-level damage (Grady-Kipp) are found. Throws std::invalid_argument
+  /// for a model that fails PairDamageModel::validate().
+  explicit PairDamage(std::vector<std::optional<PairDamageModel>> models, bool keep_bonds = false);
 
-  /// Whether any material has a model (otherwise the package does nothing).
+  /// Whether any material has a model or the bonds are kept (otherwise the package does nothing).
   bool active() const { return active_; }
+  /// Whether any material has a model, so that bonds can break.
+  bool breaks_bonds() const { return breaks_bonds_; }
   bool initialised() const { return bonds_.particle_count() > 0 || particle_count_ > 0; }
 
   /// Builds the bonds from the current positions and smoothing lengths (those total-lagrangian
@@ -106,6 +110,7 @@ class PairDamage {
 
   std::vector<std::optional<PairDamageModel>> models_;
   bool active_ = false;
+  bool breaks_bonds_ = false;
   std::size_t particle_count_ = 0;
   BondList<Dim> bonds_;
   std::vector<Vec<Dim>> X0_;                ///< initial positions, per particle

@@ -1,5 +1,6 @@
 #include "shard/simulation/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -26,6 +27,13 @@ Model<Dim> with_derived_formulation_settings(Model<Dim> model) {
   return model;
 }
 
+/// Whether a material has Grady-Kipp damage: its fragments are found through the bonds, which the
+/// pair-damage package then keeps.
+bool has_tensile_damage(const std::vector<Material>& materials) {
+  return std::any_of(materials.begin(), materials.end(),
+                     [](const Material& m) { return m.tensile_damage.has_value(); });
+}
+
 std::vector<std::optional<PairDamageModel>> pair_damage_models(
     const std::vector<Material>& materials) {
   std::vector<std::optional<PairDamageModel>> models;
@@ -40,7 +48,7 @@ Simulation<Dim>::Simulation(Model<Dim> model)
     : model_(with_derived_formulation_settings(std::move(model))),
       formulation_(make_formulation<Dim>(model_.formulation, model_.formulation_settings)),
       neighbours_(NeighbourSearchSettings{Kernel<Dim>::support(), model_.neighbour_skin_fraction}),
-      damage_(pair_damage_models(model_.materials)),
+      damage_(pair_damage_models(model_.materials), has_tensile_damage(model_.materials)),
       integrator_(formulation_->integrates_density()),
       plane_forces_(model_.boundaries.planes.size(), Vec<Dim>::Zero()),
       surface_forces_(model_.boundaries.surfaces.size(), Vec<Dim>::Zero()) {
@@ -73,13 +81,13 @@ Simulation<Dim>::Simulation(Model<Dim> model)
   }
   neighbours_.rebuild(p);
   reorder_for_locality();
+  if (!model_.initial_cracks.empty() && !damage_.breaks_bonds())
+    throw std::invalid_argument("initial cracks need a material with pair damage");
   if (damage_.active()) {
     // The bonds of the configuration total-lagrangian takes as its reference (the same state).
     damage_.initialise(p, Kernel<Dim>(model_.formulation_settings.kernel));
     for (const InitialCrack<Dim>& crack : model_.initial_cracks)
       damage_.break_bonds_crossing(crack.point, crack.normal, crack.extent);
-  } else if (!model_.initial_cracks.empty()) {
-    throw std::invalid_argument("initial cracks need a material with pair damage");
   }
   evaluate_rates();
   vote_ = vote_time_step(p, model_.time_step, beta_for_signal_speed(), 0.0,
