@@ -51,7 +51,7 @@ class PairDamage {
   PairDamage() = default;
   /// models[k]: the pair-damage model of material k, or none. With keep_bonds the package is
   /// active even when no material has a model: it keeps the bonds (none breakable), through which
-  /// the fragments of particle-level damage (Grady-Kipp) are found. Throws std::invalid_argument
+  /// the fragments of particle-level damage (Johnson-Cook fracture, Grady-Kipp) are found. Throws std::invalid_argument
   /// for a model that fails PairDamageModel::validate().
   explicit PairDamage(std::vector<std::optional<PairDamageModel>> models, bool keep_bonds = false);
 

@@ -27,11 +27,12 @@ Model<Dim> with_derived_formulation_settings(Model<Dim> model) {
   return model;
 }
 
-/// Whether a material has Grady-Kipp damage: its fragments are found through the bonds, which the
-/// pair-damage package then keeps.
-bool has_tensile_damage(const std::vector<Material>& materials) {
-  return std::any_of(materials.begin(), materials.end(),
-                     [](const Material& m) { return m.tensile_damage.has_value(); });
+/// Whether a material has particle-level damage (Johnson-Cook fracture or Grady-Kipp): its
+/// fragments are found through the bonds, which the pair-damage package then keeps.
+bool has_particle_damage(const std::vector<Material>& materials) {
+  return std::any_of(materials.begin(), materials.end(), [](const Material& m) {
+    return m.failure.has_value() || m.tensile_damage.has_value();
+  });
 }
 
 std::vector<std::optional<PairDamageModel>> pair_damage_models(
@@ -48,7 +49,7 @@ Simulation<Dim>::Simulation(Model<Dim> model)
     : model_(with_derived_formulation_settings(std::move(model))),
       formulation_(make_formulation<Dim>(model_.formulation, model_.formulation_settings)),
       neighbours_(NeighbourSearchSettings{Kernel<Dim>::support(), model_.neighbour_skin_fraction}),
-      damage_(pair_damage_models(model_.materials), has_tensile_damage(model_.materials)),
+      damage_(pair_damage_models(model_.materials), has_particle_damage(model_.materials)),
       integrator_(formulation_->integrates_density()),
       plane_forces_(model_.boundaries.planes.size(), Vec<Dim>::Zero()),
       surface_forces_(model_.boundaries.surfaces.size(), Vec<Dim>::Zero()) {
