@@ -37,6 +37,7 @@ add_library(shard_solver
   src/shard/damage/pair_damage.cpp
   src/shard/damage/fragments.cpp
   src/shard/damage/flaw_damage.cpp
+  src/shard/contact/crack_contact.cpp
   src/shard/simulation/time_step.cpp
   src/shard/simulation/diagnostics.cpp
   src/shard/simulation/simulation.cpp

@@ -24,6 +24,11 @@ TEST(CaseReaderDamage, ReadsEachCriterionAndEvolution) {
   EXPECT_EQ(spec.materials[1].damage->criterion, PairDamageCriterion::stress);
   EXPECT_EQ(spec.materials[1].damage->evolution, PairDamageEvolution::instantaneous);
   EXPECT_EQ(spec.materials[1].damage->strength, 1.35e9);
+  EXPECT_EQ(spec.materials[1].damage->closure, CrackClosure::sph);
+  spec = read_case_string(with_damage("strength = 1.35e9\nclosure = \"contact\""), "case.toml");
+  EXPECT_EQ(spec.materials[1].damage->closure, CrackClosure::contact);
+  expect_refused_at(with_damage("strength = 1.35e9\nclosure = \"penalty\""), "closure",
+                    "materials[1].damage.closure", "contact");
 
   spec = read_case_string(
       with_damage("criterion = \"strain\"\nstrain = 0.05\nevolution = \"linear-strain\"\n"

@@ -1,2 +1,3 @@
 shard_add_test(test_contact_potential SOURCES test_contact_potential.cpp LABELS unit)
 shard_add_test(test_body_contact SOURCES test_body_contact.cpp LABELS unit)
+shard_add_test(test_crack_contact SOURCES test_crack_contact.cpp LABELS unit)

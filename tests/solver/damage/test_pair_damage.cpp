@@ -201,6 +201,39 @@ TEST(PairDamage, ACutClosedInCompressionCarriesItAgain) {
     ASSERT_EQ(w, 1.0);
 }
 
+TEST(PairDamage, ByContactASeparatedPairLeavesTheSphSumsForTheCrackContact) {
+  Particles<2> p = testing::lattice_particles<2>(12, 1e-3, 1.3, 1000.0);
+  NeighbourSearch<2> search;
+  search.rebuild(p);
+  PairDamageModel model = stress_model(1e9);
+  model.closure = CrackClosure::contact;
+  PairDamage<2> damage({model});
+  damage.initialise(p, Kernel<2>(KernelType::cubic_spline));
+  damage.break_bonds_crossing(Vec<2>(6e-3, 0.0), Vec<2>(1.0, 0.0));
+  for (double& pressure : p.p)
+    pressure = 1e8;  // in compression: still no SPH interaction across the cut
+  const PairList& pairs = damage.interaction_pairs(search.pairs(), p);
+  const PairList& separated = damage.separated_pairs();
+  ASSERT_EQ(separated.particle_count(), p.size());
+  EXPECT_EQ(pairs.pair_entries() + separated.pair_entries(), search.pairs().pair_entries());
+  EXPECT_GT(separated.pair_entries(), 0u);
+  // Every pair across the cut is separated (beside it, the pairs of the cut's particles that
+  // were not bonded at the start are too).
+  std::set<std::pair<std::size_t, std::size_t>> listed;
+  std::size_t across = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (const std::uint32_t j : pairs.of(i))
+      ASSERT_EQ(p.x[i][0] < 6e-3, p.x[j][0] < 6e-3) << "an SPH pair across the cut";
+    for (const std::uint32_t j : separated.of(i)) {
+      across += (p.x[i][0] < 6e-3) != (p.x[j][0] < 6e-3);
+      listed.insert({i, j});
+    }
+  }
+  EXPECT_GT(across, 0u);
+  for (const auto& [i, j] : listed)
+    ASSERT_TRUE(listed.count({j, i})) << "both entries of every separated pair";
+}
+
 TEST(PairDamage, ItsBondsAreThoseOfTotalLagrangian) {
   Particles<2> p = stressed_particles(11);
   PairDamage<2> damage({stress_model(1e9)});
@@ -216,7 +249,8 @@ TEST(PairDamage, ItsBondsAreThoseOfTotalLagrangian) {
 /// A 2D elastic plate stretched apart (v_x = +-V on the two halves) with strain-softening bonds:
 /// the bonds at the middle damage partly and then break; momentum is exact and the energy
 /// (kinetic + internal) is conserved to the time integration's error.
-void check_conservation_while_bonds_break(const std::string& formulation) {
+void check_conservation_while_bonds_break(const std::string& formulation,
+                                          CrackClosure closure = CrackClosure::sph) {
   Model<2> model;
   model.particles = testing::lattice_particles<2>(24, 1e-3, 1.3, 2700.0);
   auto& p = model.particles;
@@ -229,6 +263,7 @@ void check_conservation_while_bonds_break(const std::string& formulation) {
   law.strain = 0.002;
   law.evolution = PairDamageEvolution::linear_strain;
   law.softening_strain = 0.004;
+  law.closure = closure;
   material.pair_damage = law;
   model.materials = {material};
   constexpr double V = 40.0;
@@ -274,6 +309,75 @@ TEST(PairDamage, CnsphConservesWhileBondsBreak) {
 }
 TEST(PairDamage, TotalLagrangianConservesWhileBondsBreak) {
   check_conservation_while_bonds_break("total-lagrangian");
+}
+TEST(PairDamage, StandardConservesWhileBondsBreakWithCrackClosureByContact) {
+  check_conservation_while_bonds_break("standard", CrackClosure::contact);
+}
+
+/// The two halves of a pre-cut elastic plate driven into each other at +-V (closure by contact):
+/// the crack contact stops and returns them (no particle crosses the cut), momentum is exact and
+/// kinetic + internal + contact energy is conserved to the time integration's error.
+TEST(PairDamage, ACutPressedShutByContactPushesTheHalvesApartAgain) {
+  Model<2> model;
+  model.particles = testing::lattice_particles<2>(24, 1e-3, 1.3, 2700.0);
+  auto& p = model.particles;
+  MaterialPreset preset = find_material_preset("al-6061-t6");
+  preset.strength = StrengthKind::elastic;
+  preset.elastic.shear_modulus = 26e9;
+  Material material = make_material(preset, "aluminium");
+  PairDamageModel law = stress_model(1e12);  // nothing breaks but the cut
+  law.closure = CrackClosure::contact;
+  material.pair_damage = law;
+  model.materials = {material};
+  constexpr double V = 20.0, cut = 12e-3;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.rho[i] = preset.density;
+    p.m[i] = preset.density * 1e-6;
+    p.v[i][0] = p.x[i][0] < cut ? V : -V;
+    p.T[i] = 298.0;
+  }
+  model.initial_cracks.push_back({Vec<2>(cut, 0.0), Vec<2>(1.0, 0.0)});
+  model.end_time = 6e-6;  // beyond the 2 L / c = 4 us of the halves' rebound
+  // The side of the cut of each particle (by id), and the two columns that face each other.
+  std::vector<int> side(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double x = p.x[i][0];
+    side[static_cast<std::size_t>(p.id[i])] =
+        x < cut - 1e-3 ? -2 : (x < cut ? -1 : (x < cut + 1e-3 ? 1 : 2));
+  }
+  Simulation<2> simulation(std::move(model));
+  const Diagnostics start = simulation.diagnostics();
+  double closest = 1.0, peak_contact = 0.0;
+  while (!simulation.finished()) {
+    simulation.step();
+    const auto& q = simulation.particles();
+    double left = 0.0, right = 0.0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const int s = side[static_cast<std::size_t>(q.id[i])];
+      if (s == -1) left += q.x[i][0] / 24.0;  // the mean x of the column left of the cut
+      if (s == 1) right += q.x[i][0] / 24.0;
+    }
+    closest = std::min(closest, right - left);
+    peak_contact = std::max(peak_contact, simulation.diagnostics().potential_energy);
+  }
+  const Diagnostics end = simulation.diagnostics();
+  const double energy_error =
+      std::abs(end.total_energy() - start.total_energy()) / start.kinetic_energy;
+  double left_velocity = 0.0;
+  const auto& q = simulation.particles();
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (side[static_cast<std::size_t>(q.id[i])] < 0) left_velocity += q.v[i][0] / (q.size() / 2.0);
+  std::printf(
+      "closest approach %.3f mm, peak contact energy %.3e J/m, left half at %.2f m/s, "
+      "energy error %.2e\n",
+      closest * 1e3, peak_contact, left_velocity, energy_error);
+  EXPECT_GT(closest, 0.5e-3);
+  EXPECT_GT(peak_contact, 0.0);
+  EXPECT_LT(left_velocity, 0.0);  // returned: moving back to the left
+  const double momentum_error =
+      std::hypot(end.momentum[0], end.momentum[1], end.momentum[2]) / end.momentum_scale;
+  EXPECT_LT(momentum_error, 1e-12);
+  EXPECT_LT(energy_error, 5e-3);
 }
 
 }  // namespace

@@ -36,7 +36,9 @@ constexpr std::string_view damage_keys[] = {"criterion",
                                             "softening_strain",
                                             "failure_time",
                                             "weibull_modulus",
-                                            "seed"};
+                                            "seed",
+                                            "closure"};
+constexpr std::string_view crack_closures[] = {"sph", "contact"};
 constexpr std::string_view damage_criteria[] = {"stress", "strain", "tuler-butcher"};
 constexpr std::string_view damage_evolutions[] = {"instantaneous", "linear-strain", "linear-time"};
 constexpr std::string_view equations_of_state[] = {"ideal-gas",     "linear",    "polynomial",
@@ -196,6 +198,9 @@ void read_damage(const TableReader& reader, MaterialSpec& material) {
   if (model.evolution == PairDamageEvolution::linear_time)
     required("failure_time", model.failure_time, positive, "the time from the onset to D = 1 (s)");
   damage.read("weibull_modulus", model.weibull_modulus, non_negative);
+  std::string closure = "sph";
+  damage.read("closure", closure, crack_closures, "crack closure");
+  model.closure = closure == "contact" ? CrackClosure::contact : CrackClosure::sph;
   long seed = 1;
   if (damage.read("seed", seed, 0)) model.seed = static_cast<std::uint64_t>(seed);
   model.validate();

@@ -171,8 +171,11 @@ const PairList& PairDamage<Dim>::interaction_pairs(const PairList& in, const Par
   if (bond_slot_.size() < static_cast<std::size_t>(threads)) bond_slot_.resize(threads);
   staged_neighbours_.resize(in.neighbours.size());
   staged_weights_.resize(in.neighbours.size());
+  staged_separated_.resize(in.neighbours.size());
   counts_.resize(n + 1);
   counts_[0] = 0;
+  separated_counts_.resize(n + 1);
+  separated_counts_[0] = 0;
   // Each row is written, filtered, where it stands in `in`, then the rows are packed.
 #pragma omp parallel if (parallel_worth_pairs(in.pair_entries()))
   {
@@ -185,6 +188,7 @@ const PairList& PairDamage<Dim>::interaction_pairs(const PairList& in, const Par
       for (std::size_t k = bond_first; k < bond_last; ++k)
         slot[bonds_.neighbours[k]] = static_cast<std::uint32_t>(k + 1);
       std::size_t out = in.offsets[i];
+      std::size_t separated = in.offsets[i];
       for (std::size_t e = in.offsets[i]; e < in.offsets[i + 1]; ++e) {
         const std::uint32_t j = in.neighbours[e];
         double weight = 1.0;
@@ -195,16 +199,24 @@ const PairList& PairDamage<Dim>::interaction_pairs(const PairList& in, const Par
             weight = bond_weights_[bond - 1];
           else if (broken_count_[i] > 0 || broken_count_[j] > 0)
             weight = 0.0;
-          // Separated (a broken bond, or never bonded across a crack): the pair still interacts,
-          // fully, while it is in compression: a closed crack and colliding fragments push.
-          if (weight <= 0.0 && !(pair_normal_stress(p, i, j) < 0.0)) continue;
-          if (weight <= 0.0) weight = 1.0;
+          if (weight <= 0.0) {
+            // Separated (a broken bond, or never bonded across a crack). By contact: listed for
+            // the crack contact only. Through the SPH sums: the pair interacts, fully, while it
+            // is in compression: a closed crack and colliding fragments push.
+            if (model_of(material_[i], material_[j])->closure == CrackClosure::contact) {
+              staged_separated_[separated++] = j;
+              continue;
+            }
+            if (!(pair_normal_stress(p, i, j) < 0.0)) continue;
+            weight = 1.0;
+          }
         }
         staged_neighbours_[out] = j;
         staged_weights_[out] = weight;
         ++out;
       }
       counts_[i + 1] = out - in.offsets[i];
+      separated_counts_[i + 1] = separated - in.offsets[i];
       for (std::size_t k = bond_first; k < bond_last; ++k)
         slot[bonds_.neighbours[k]] = kNoBond;
     }
@@ -213,6 +225,9 @@ const PairList& PairDamage<Dim>::interaction_pairs(const PairList& in, const Par
   std::partial_sum(counts_.begin(), counts_.end(), pairs_.offsets.begin());
   pairs_.neighbours.resize(pairs_.offsets[n]);
   pair_weights_.resize(pairs_.offsets[n]);
+  separated_.offsets.resize(n + 1);
+  std::partial_sum(separated_counts_.begin(), separated_counts_.end(), separated_.offsets.begin());
+  separated_.neighbours.resize(separated_.offsets[n]);
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::size_t i = 0; i < n; ++i) {
     const auto from = static_cast<std::ptrdiff_t>(in.offsets[i]);
@@ -222,6 +237,9 @@ const PairList& PairDamage<Dim>::interaction_pairs(const PairList& in, const Par
               pairs_.neighbours.begin() + to);
     std::copy(staged_weights_.begin() + from, staged_weights_.begin() + from + count,
               pair_weights_.begin() + to);
+    const auto separated = static_cast<std::ptrdiff_t>(separated_counts_[i + 1]);
+    std::copy(staged_separated_.begin() + from, staged_separated_.begin() + from + separated,
+              separated_.neighbours.begin() + static_cast<std::ptrdiff_t>(separated_.offsets[i]));
   }
   return pairs_;
 }

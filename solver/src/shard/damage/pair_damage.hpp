@@ -12,8 +12,11 @@
 //     has a broken bond: a crack does not heal, and fragments that touch do not weld. While no bond
 //     of either is broken such pairs interact, so that a body with a damage model and no damage
 //     behaves exactly as one without.
-// A separated pair in compression interacts fully: a closed crack carries compression and
-// colliding fragments push each other (through the SPH sums, not the contact package).
+// With closure = sph (the default) a separated pair in compression interacts fully: a closed
+// crack carries compression and colliding fragments push each other through the SPH sums. With
+// closure = contact a separated pair never interacts through the SPH sums; the pairs within the
+// crack contact's reach are listed apart (separated_pairs()), and the crack contact
+// (contact/crack_contact.hpp) pushes them apart once they come closer than the spacing.
 // Each kept pair carries the weight 1 - D_ij (1 for pairs that are not bonds), by which the
 // formulations scale its stress force and the matching work (Formulation::set_pair_weights). For
 // total-lagrangian, whose own bonds are the same list built from the same positions, the weights
@@ -51,8 +54,8 @@ class PairDamage {
   PairDamage() = default;
   /// models[k]: the pair-damage model of material k, or none. With keep_bonds the package is
   /// active even when no material has a model: it keeps the bonds (none breakable), through which
-  /// the fragments of particle-level damage (Johnson-Cook fracture, Grady-Kipp) are found. Throws std::invalid_argument
-  /// for a model that fails PairDamageModel::validate().
+  /// the fragments of particle-level damage (Johnson-Cook fracture, Grady-Kipp) are found. Throws
+  /// std::invalid_argument for a model that fails PairDamageModel::validate().
   explicit PairDamage(std::vector<std::optional<PairDamageModel>> models, bool keep_bonds = false);
 
   /// Whether any material has a model or the bonds are kept (otherwise the package does nothing).
@@ -81,6 +84,9 @@ class PairDamage {
   /// the particles' stress decides whether a separated pair is in compression. Allocation-free
   /// once the buffers have grown to the list's size.
   const PairList& interaction_pairs(const PairList& search_pairs, const Particles<Dim>& p);
+  /// The separated pairs of search_pairs whose model closes cracks by contact, as of the last
+  /// interaction_pairs (both entries of each pair; empty rows for the others).
+  const PairList& separated_pairs() const { return separated_; }
   std::span<const double> pair_weights() const { return pair_weights_; }
   /// 1 - D per entry of bonds() (1 for bonds that cannot break).
   std::span<const double> bond_weights() const { return bond_weights_; }
@@ -126,8 +132,11 @@ class PairDamage {
   mutable std::vector<double> bond_damage_;
   // interaction_pairs() buffers.
   PairList pairs_;
+  PairList separated_;
   std::vector<double> pair_weights_;
   std::vector<std::uint32_t> staged_neighbours_;
+  std::vector<std::uint32_t> staged_separated_;
+  std::vector<std::size_t> separated_counts_;
   std::vector<double> staged_weights_;
   std::vector<std::size_t> counts_;
   std::vector<std::vector<std::uint32_t>> bond_slot_;  ///< per thread, per particle: bond + 1

@@ -43,6 +43,10 @@
 namespace shard {
 
 enum class PairDamageCriterion { stress, strain, tuler_butcher };
+/// How the particles of a separated pair (a broken bond, or a pair across a crack) meet again:
+/// through the SPH sums while the pair is in compression (sph), or only through the crack
+/// contact's penalty force (contact; contact/crack_contact.hpp).
+enum class CrackClosure { sph, contact };
 enum class PairDamageEvolution { instantaneous, linear_strain, linear_time };
 
 struct PairDamageModel {
@@ -56,6 +60,7 @@ struct PairDamageModel {
   double failure_time = 0.0;      ///< s: time from the onset to D = 1 (linear-time)
   double weibull_modulus = 0.0;   ///< m of the bonds' threshold scatter; 0: every bond alike
   std::uint64_t seed = 1;         ///< of the bonds' draws
+  CrackClosure closure = CrackClosure::sph;
 
   /// Throws std::invalid_argument naming the first parameter out of range for the chosen
   /// criterion and evolution.

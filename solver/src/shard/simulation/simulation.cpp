@@ -35,6 +35,13 @@ bool has_particle_damage(const std::vector<Material>& materials) {
   });
 }
 
+/// Whether a material's pair damage closes its cracks by contact (contact/crack_contact.hpp).
+bool closes_cracks_by_contact(const std::vector<Material>& materials) {
+  return std::any_of(materials.begin(), materials.end(), [](const Material& m) {
+    return m.pair_damage && m.pair_damage->closure == CrackClosure::contact;
+  });
+}
+
 std::vector<std::optional<PairDamageModel>> pair_damage_models(
     const std::vector<Material>& materials) {
   std::vector<std::optional<PairDamageModel>> models;
@@ -82,6 +89,11 @@ Simulation<Dim>::Simulation(Model<Dim> model)
   }
   neighbours_.rebuild(p);
   reorder_for_locality();
+  if (closes_cracks_by_contact(model_.materials)) {
+    // The crack contact's moduli come from rho c^2 at t = 0: the EOS goes first.
+    update_thermodynamic_state(model_.materials, p);
+    crack_contact_ = CrackContact<Dim>(model_.materials, p, model_.formulation_settings.kernel);
+  }
   if (!model_.initial_cracks.empty() && !damage_.breaks_bonds())
     throw std::invalid_argument("initial cracks need a material with pair damage");
   if (damage_.active()) {
@@ -110,6 +122,7 @@ void Simulation<Dim>::evaluate_rates() {
   update_thermodynamic_state(model_.materials, p);
   formulation_->compute_rates(p, *pairs);
   if (!contact_.empty()) contact_.add_rates(p, neighbours_.contact_pairs(), vote_.dt);
+  if (crack_contact_.active()) crack_contact_.add_rates(p, damage_.separated_pairs());
   if (model_.gravity != Vec<Dim>::Zero()) {
     const Vec<Dim> g = model_.gravity;
 #pragma omp parallel for schedule(static) if (parallel_worth(p.size()))
@@ -207,7 +220,7 @@ bool Simulation<Dim>::finished() const {
 template <int Dim>
 Diagnostics Simulation<Dim>::diagnostics() const {
   Diagnostics d = measure_diagnostics(model_.particles, model_.gravity);
-  d.potential_energy += contact_.energy();
+  d.potential_energy += contact_.energy() + crack_contact_.energy();
   d.time = time_;
   d.dt = step_ > 0 ? vote_.dt : 0.0;
   d.step = step_;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "shard/contact/body_contact.hpp"
+#include "shard/contact/crack_contact.hpp"
 #include "shard/damage/flaw_damage.hpp"
 #include "shard/damage/pair_damage.hpp"
 #include "shard/formulations/formulation.hpp"
@@ -65,7 +66,8 @@ class Simulation {
   BodyContact<Dim> contact_;
   PairDamage<Dim> damage_;
   FlawDamage<Dim> flaws_;
-  ProgrammedBurn<Dim> burn_;  // materials/programmed_burn.hpp
+  CrackContact<Dim> crack_contact_;  // closure = contact of the pair damage
+  ProgrammedBurn<Dim> burn_;         // materials/programmed_burn.hpp
   Leapfrog<Dim> integrator_;
   TimeStepVote vote_;
   double time_ = 0.0;
