@@ -249,8 +249,9 @@ TEST(PairDamage, ItsBondsAreThoseOfTotalLagrangian) {
 /// A 2D elastic plate stretched apart (v_x = +-V on the two halves) with strain-softening bonds:
 /// the bonds at the middle damage partly and then break; momentum is exact and the energy
 /// (kinetic + internal) is conserved to the time integration's error.
-void check_conservation_while_bonds_break(const std::string& formulation,
-                                          CrackClosure closure = CrackClosure::sph) {
+/// A 24 mm square elastic aluminium plate (1 mm spacing) whose bonds damage by `law`, its two
+/// halves moving at v_x = -V (x < 12 mm) and +V: apart for V > 0, together for V < 0.
+Model<2> aluminium_plate_in_halves(const PairDamageModel& law, double V) {
   Model<2> model;
   model.particles = testing::lattice_particles<2>(24, 1e-3, 1.3, 2700.0);
   auto& p = model.particles;
@@ -258,21 +259,26 @@ void check_conservation_while_bonds_break(const std::string& formulation,
   preset.strength = StrengthKind::elastic;
   preset.elastic.shear_modulus = 26e9;
   Material material = make_material(preset, "aluminium");
-  PairDamageModel law;
-  law.criterion = PairDamageCriterion::strain;
-  law.strain = 0.002;
-  law.evolution = PairDamageEvolution::linear_strain;
-  law.softening_strain = 0.004;
-  law.closure = closure;
   material.pair_damage = law;
   model.materials = {material};
-  constexpr double V = 40.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.rho[i] = preset.density;
     p.m[i] = preset.density * 1e-6;
     p.v[i][0] = p.x[i][0] < 12e-3 ? -V : V;
     p.T[i] = 298.0;
   }
+  return model;
+}
+
+void check_conservation_while_bonds_break(const std::string& formulation,
+                                          CrackClosure closure = CrackClosure::sph) {
+  PairDamageModel law;
+  law.criterion = PairDamageCriterion::strain;
+  law.strain = 0.002;
+  law.evolution = PairDamageEvolution::linear_strain;
+  law.softening_strain = 0.004;
+  law.closure = closure;
+  Model<2> model = aluminium_plate_in_halves(law, 40.0);
   model.formulation = formulation;
   model.end_time = 4e-6;
   Simulation<2> simulation(std::move(model));
@@ -318,24 +324,11 @@ TEST(PairDamage, StandardConservesWhileBondsBreakWithCrackClosureByContact) {
 /// the crack contact stops and returns them (no particle crosses the cut), momentum is exact and
 /// kinetic + internal + contact energy is conserved to the time integration's error.
 TEST(PairDamage, ACutPressedShutByContactPushesTheHalvesApartAgain) {
-  Model<2> model;
-  model.particles = testing::lattice_particles<2>(24, 1e-3, 1.3, 2700.0);
-  auto& p = model.particles;
-  MaterialPreset preset = find_material_preset("al-6061-t6");
-  preset.strength = StrengthKind::elastic;
-  preset.elastic.shear_modulus = 26e9;
-  Material material = make_material(preset, "aluminium");
   PairDamageModel law = stress_model(1e12);  // nothing breaks but the cut
   law.closure = CrackClosure::contact;
-  material.pair_damage = law;
-  model.materials = {material};
   constexpr double V = 20.0, cut = 12e-3;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.rho[i] = preset.density;
-    p.m[i] = preset.density * 1e-6;
-    p.v[i][0] = p.x[i][0] < cut ? V : -V;
-    p.T[i] = 298.0;
-  }
+  Model<2> model = aluminium_plate_in_halves(law, -V);
+  const auto& p = model.particles;
   model.initial_cracks.push_back({Vec<2>(cut, 0.0), Vec<2>(1.0, 0.0)});
   model.end_time = 6e-6;  // beyond the 2 L / c = 4 us of the halves' rebound
   // The side of the cut of each particle (by id), and the two columns that face each other.
