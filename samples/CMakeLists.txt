@@ -8,6 +8,16 @@ function(shard_add_sample_test name case_file)
   set_tests_properties(sample_${name} PROPERTIES LABELS "sample" TIMEOUT 600)
 endfunction()
 
+# `shard fragments RESULT ARGN` on the result of sample `sample` (a test sample_<label>_fragments
+# run after it), passing when its output matches `pattern`.
+function(shard_add_sample_fragments_test label sample result pattern)
+  set_tests_properties(sample_${sample} PROPERTIES FIXTURES_SETUP ${sample}_result)
+  add_test(NAME sample_${label}_fragments
+    COMMAND shard fragments ${CMAKE_CURRENT_BINARY_DIR}/${sample}/${result} ${ARGN})
+  set_tests_properties(sample_${label}_fragments PROPERTIES FIXTURES_REQUIRED ${sample}_result
+    LABELS "sample" TIMEOUT 60 PASS_REGULAR_EXPRESSION "${pattern}")
+endfunction()
+
 shard_add_sample_test(shock_tube_sod shock-tube/sod.toml)
 shard_add_sample_test(shock_tube_mild shock-tube/mild.toml)
 shard_add_sample_test(shock_tube_mild_moving_referential shock-tube/mild-moving-referential.toml)
@@ -84,30 +94,16 @@ shard_add_sample_test(spall_1d spall-1d/spall-1d.toml)
 # tests/verification/test_brittle_spall checks the spall plane and that nothing breaks below the
 # weakest flaw.
 shard_add_sample_test(brittle_spall brittle-spall/brittle-spall.toml)
-set_tests_properties(sample_brittle_spall PROPERTIES FIXTURES_SETUP brittle_spall_result)
-add_test(NAME sample_brittle_spall_fragments
-  COMMAND shard fragments ${CMAKE_CURRENT_BINARY_DIR}/brittle_spall/brittle-spall.h5
-    --min-particles 10)
-set_tests_properties(sample_brittle_spall_fragments PROPERTIES
-  FIXTURES_REQUIRED brittle_spall_result LABELS "sample" TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "relative difference -?[0-9.]+e-1[3-7].*Mott fit .* over 3 fragments")
-set_tests_properties(sample_spall_1d PROPERTIES FIXTURES_SETUP spall_1d_result)
-add_test(NAME sample_spall_1d_fragments
-  COMMAND shard fragments ${CMAKE_CURRENT_BINARY_DIR}/spall_1d/spall-1d.h5)
-set_tests_properties(sample_spall_1d_fragments PROPERTIES FIXTURES_REQUIRED spall_1d_result
-  LABELS "sample" TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "[3-9] fragments, mass .*relative difference -?[0-9.]+e-1[3-7].*Mott fit")
+shard_add_sample_fragments_test(brittle_spall brittle_spall brittle-spall.h5
+  "relative difference -?[0-9.]+e-1[3-7].*Mott fit .* over 3 fragments" --min-particles 10)
+shard_add_sample_fragments_test(spall_1d spall_1d spall-1d.h5
+  "[3-9] fragments, mass .*relative difference -?[0-9.]+e-1[3-7].*Mott fit")
 
 # Expanding-ring fragmentation (CASES.md F3): the sample (1558 particles, about 10 s on one thread),
 # then `shard fragments`; tests/verification/test_expanding_ring checks it at two spacings.
 shard_add_sample_test(expanding_ring expanding-ring/expanding-ring.toml)
-set_tests_properties(sample_expanding_ring PROPERTIES FIXTURES_SETUP expanding_ring_result)
-add_test(NAME sample_expanding_ring_fragments
-  COMMAND shard fragments ${CMAKE_CURRENT_BINARY_DIR}/expanding_ring/expanding-ring.h5
-    --min-particles 3)
-set_tests_properties(sample_expanding_ring_fragments PROPERTIES
-  FIXTURES_REQUIRED expanding_ring_result LABELS "sample" TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "[1-9][0-9] fragments, mass .*Mott fit N.*over [1-9][0-9]* fragments")
+shard_add_sample_fragments_test(expanding_ring expanding_ring expanding-ring.h5
+  "[1-9][0-9] fragments, mass .*Mott fit N.*over [1-9][0-9]* fragments" --min-particles 3)
 
 # Copper onto PMMA (CASES.md F2): the sample end to end; tests/verification/test_copper_pmma checks
 # the interface pressure against impedance matching and the separation.
@@ -116,23 +112,15 @@ shard_add_sample_test(copper_pmma copper-pmma/copper-pmma.toml)
 # Exploding cylinder (CASES.md F5): the sample (7238 particles, about 8 s on one thread), then
 # `shard fragments --body 1` on the wall; test_gurney_cylinder and test_exploding_cylinder check it.
 shard_add_sample_test(exploding_cylinder exploding-cylinder/exploding-cylinder.toml)
-set_tests_properties(sample_exploding_cylinder PROPERTIES FIXTURES_SETUP exploding_cylinder_result)
-add_test(NAME sample_exploding_cylinder_fragments
-  COMMAND shard fragments ${CMAKE_CURRENT_BINARY_DIR}/exploding_cylinder/exploding-cylinder.h5
-    --body 1 --min-particles 3)
-set_tests_properties(sample_exploding_cylinder_fragments PROPERTIES
-  FIXTURES_REQUIRED exploding_cylinder_result LABELS "sample" TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "[1-9][0-9] of them of body 1, mass .*of body 1:.*Mott fit N.*over [1-9][0-9]* fragments")
+shard_add_sample_fragments_test(exploding_cylinder exploding_cylinder exploding-cylinder.h5
+  "[1-9][0-9] of them of body 1, mass .*of body 1:.*Mott fit N.*over [1-9][0-9]* fragments"
+  --body 1 --min-particles 3)
 
 # Hypervelocity impact (CASES.md F4): the CI case (7824 particles, about 10 s on one thread), then
 # `shard fragments` on its result (the sphere breaks into hundreds of fragments); tests/verification/
 # test_hypervelocity measures the hole and the debris cloud against time.
 shard_add_sample_test(hypervelocity_ci hypervelocity/hypervelocity-ci.toml)
-set_tests_properties(sample_hypervelocity_ci PROPERTIES FIXTURES_SETUP hypervelocity_result)
-add_test(NAME sample_hypervelocity_fragments
-  COMMAND shard fragments ${CMAKE_CURRENT_BINARY_DIR}/hypervelocity_ci/hypervelocity-ci.h5)
-set_tests_properties(sample_hypervelocity_fragments PROPERTIES
-  FIXTURES_REQUIRED hypervelocity_result LABELS "sample" TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "[1-9][0-9][0-9]+ fragments, mass .*relative difference (0|-?[0-9.]+e-1[1-9]).*Mott fit")
+shard_add_sample_fragments_test(hypervelocity hypervelocity_ci hypervelocity-ci.h5
+  "[1-9][0-9][0-9]+ fragments, mass .*relative difference (0|-?[0-9.]+e-1[1-9]).*Mott fit")
 
 shard_limit_test_threads()

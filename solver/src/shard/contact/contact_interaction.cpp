@@ -5,29 +5,22 @@
 
 namespace shard {
 
-namespace {
-
-/// Per-body means at t = 0: spacing (m/rho)^(1/Dim), h and rho c^2, and the particle count.
-struct BodyMeans {
-  double spacing = 0.0;
-  double smoothing_length = 0.0;
-  double modulus = 0.0;
-  std::size_t count = 0;
-};
-
 template <int Dim>
-std::vector<BodyMeans> body_means(const Particles<Dim>& p, std::size_t body_count) {
-  std::vector<BodyMeans> means(body_count);
+std::vector<ParticleGroupMeans> particle_group_means(const Particles<Dim>& p,
+                                                     std::span<const std::int32_t> group,
+                                                     std::size_t group_count) {
+  std::vector<ParticleGroupMeans> means(group_count);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const auto b = static_cast<std::size_t>(p.body[i]);
-    if (b >= body_count) throw std::invalid_argument("contact: a particle's body index is unnamed");
-    BodyMeans& m = means[b];
+    const auto b = static_cast<std::size_t>(group[i]);
+    if (b >= group_count)
+      throw std::invalid_argument("contact: a particle's group index is unnamed");
+    ParticleGroupMeans& m = means[b];
     m.spacing += std::pow(p.m[i] / p.rho[i], 1.0 / Dim);
     m.smoothing_length += p.h[i];
     m.modulus += p.rho[i] * p.c[i] * p.c[i];
     ++m.count;
   }
-  for (BodyMeans& m : means) {
+  for (ParticleGroupMeans& m : means) {
     if (m.count == 0) continue;
     const double n = static_cast<double>(m.count);
     m.spacing /= n;
@@ -36,6 +29,8 @@ std::vector<BodyMeans> body_means(const Particles<Dim>& p, std::size_t body_coun
   }
   return means;
 }
+
+namespace {
 
 /// lambda = -W'(dp) dp / W(dp), the kernel's logarithmic slope at the spacing.
 template <int Dim>
@@ -63,7 +58,8 @@ std::vector<ContactInteraction> resolve_contacts(const std::vector<ContactDefini
                                                  const Kernel<Dim>& kernel) {
   std::vector<ContactInteraction> interactions;
   if (definitions.empty()) return interactions;
-  const auto means = body_means(p, body_names.size());
+  const auto means =
+      particle_group_means(p, std::span<const std::int32_t>(p.body), body_names.size());
   std::vector<int> continuum_of(body_names.size(), -1);
   for (std::size_t i = 0; i < p.size(); ++i)
     continuum_of[static_cast<std::size_t>(p.body[i])] = p.continuum[i];
@@ -76,8 +72,8 @@ std::vector<ContactInteraction> resolve_contacts(const std::vector<ContactDefini
       throw std::invalid_argument("contact: a body index names no body");
     const std::string pair = "contact between bodies '" + body_names[d.body_a] + "' and '" +
                              body_names[d.body_b] + "': ";
-    const BodyMeans& a = means[d.body_a];
-    const BodyMeans& b = means[d.body_b];
+    const ParticleGroupMeans& a = means[d.body_a];
+    const ParticleGroupMeans& b = means[d.body_b];
     if (d.body_a == d.body_b) throw std::invalid_argument(pair + "a body with itself");
     if (a.count == 0 || b.count == 0) throw std::invalid_argument(pair + "a body has no particles");
     if (continuum_of[d.body_a] == continuum_of[d.body_b])
@@ -124,6 +120,15 @@ std::vector<ContactInteraction> resolve_contacts(const std::vector<ContactDefini
   return interactions;
 }
 
+template std::vector<ParticleGroupMeans> particle_group_means(const Particles<1>&,
+                                                              std::span<const std::int32_t>,
+                                                              std::size_t);
+template std::vector<ParticleGroupMeans> particle_group_means(const Particles<2>&,
+                                                              std::span<const std::int32_t>,
+                                                              std::size_t);
+template std::vector<ParticleGroupMeans> particle_group_means(const Particles<3>&,
+                                                              std::span<const std::int32_t>,
+                                                              std::size_t);
 template double contact_stiffness_rule(double, double, double, double, const Kernel<1>&);
 template double contact_stiffness_rule(double, double, double, double, const Kernel<2>&);
 template double contact_stiffness_rule(double, double, double, double, const Kernel<3>&);

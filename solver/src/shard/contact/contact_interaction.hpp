@@ -19,6 +19,8 @@
 //   same order.) For the cubic spline at h = 1.3 dp and n = 4, K = M / 19.86, and the contact
 //   pressure of two facing lattice layers one spacing apart is 0.86 K.
 
+#include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,22 @@ struct ContactInteraction {
   double modulus = 0.0;
   CoulombFriction friction;
 };
+
+/// Means over a group of particles (a body, or a material) at t = 0: spacing (m/rho)^(1/Dim), h
+/// and rho c^2, and the particle count; the defaults above come from them.
+struct ParticleGroupMeans {
+  double spacing = 0.0;
+  double smoothing_length = 0.0;
+  double modulus = 0.0;
+  std::size_t count = 0;
+};
+
+/// The means of each group k < group_count, group[i] naming particle i's. Throws
+/// std::invalid_argument for a group index out of range.
+template <int Dim>
+std::vector<ParticleGroupMeans> particle_group_means(const Particles<Dim>& particles,
+                                                     std::span<const std::int32_t> group,
+                                                     std::size_t group_count);
 
 /// K = M / (n (n - 1) lambda) of the stiffness rule above.
 template <int Dim>

@@ -17,23 +17,13 @@ template <int Dim>
 CrackContact<Dim>::CrackContact(const std::vector<Material>& materials, const Particles<Dim>& p,
                                 KernelType kernel)
     : closure_of_(materials.size(), -1), kernel_(kernel) {
+  const auto means =
+      particle_group_means(p, std::span<const std::int32_t>(p.material), materials.size());
   for (std::size_t k = 0; k < materials.size(); ++k) {
     const auto& damage = materials[k].pair_damage;
-    if (!damage || damage->closure != CrackClosure::contact) continue;
-    double spacing = 0.0, h = 0.0, modulus = 0.0;
-    std::size_t count = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (static_cast<std::size_t>(p.material[i]) != k) continue;
-      spacing += std::pow(p.m[i] / p.rho[i], 1.0 / Dim);
-      h += p.h[i];
-      modulus += p.rho[i] * p.c[i] * p.c[i];
-      ++count;
-    }
-    if (count == 0) continue;
-    const double n = static_cast<double>(count);
-    spacing /= n;
-    h /= n;
-    modulus /= n;
+    if (!damage || damage->closure != CrackClosure::contact || means[k].count == 0) continue;
+    const double spacing = means[k].spacing, h = means[k].smoothing_length;
+    const double modulus = means[k].modulus;
     if (!(modulus > 0.0))
       throw std::invalid_argument("material '" + materials[k].name +
                                   "': crack closure by contact needs rho c^2 > 0 at t = 0");

@@ -77,9 +77,11 @@ Simulation<Dim>::Simulation(Model<Dim> model)
   burn_ = ProgrammedBurn<Dim>(model_.detonations, model_.materials, p, model_.burn);
   burn_.update(p, time_);
   flaws_ = FlawDamage<Dim>(model_.materials, p, Kernel<Dim>::support());
-  if (!model_.contacts.empty()) {
-    // The default contact stiffness comes from rho c^2 at t = 0: the EOS goes first.
+  const bool closes_by_contact = closes_cracks_by_contact(model_.materials);
+  // The default contact stiffnesses come from rho c^2 at t = 0: the EOS goes first.
+  if (!model_.contacts.empty() || closes_by_contact)
     update_thermodynamic_state(model_.materials, p);
+  if (!model_.contacts.empty()) {
     const KernelType kernel = model_.formulation_settings.kernel;
     contact_ = BodyContact<Dim>(
         resolve_contacts(model_.contacts, p, model_.body_names, Kernel<Dim>(kernel)),
@@ -89,11 +91,8 @@ Simulation<Dim>::Simulation(Model<Dim> model)
   }
   neighbours_.rebuild(p);
   reorder_for_locality();
-  if (closes_cracks_by_contact(model_.materials)) {
-    // The crack contact's moduli come from rho c^2 at t = 0: the EOS goes first.
-    update_thermodynamic_state(model_.materials, p);
+  if (closes_by_contact)
     crack_contact_ = CrackContact<Dim>(model_.materials, p, model_.formulation_settings.kernel);
-  }
   if (!model_.initial_cracks.empty() && !damage_.breaks_bonds())
     throw std::invalid_argument("initial cracks need a material with pair damage");
   if (damage_.active()) {
