@@ -40,6 +40,8 @@ class MovingReferentialSph final : public Formulation<Dim> {
         variable_h_(settings.variable_smoothing_length) {}
   std::string_view name() const override { return "moving-referential"; }
   bool integrates_density() const override { return true; }
+  /// The referential term uses the particle's own dh/dt only.
+  int supports_read() const override { return 1; }
   void compute_rates(Particles<Dim>& particles, const PairList& pairs) override;
 
  private:

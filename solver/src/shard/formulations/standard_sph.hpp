@@ -27,6 +27,8 @@ class StandardSph final : public Formulation<Dim> {
         artificial_stress_(settings.artificial_stress) {}
   std::string_view name() const override { return "standard"; }
   bool integrates_density() const override { return density_ == DensityMethod::continuity; }
+  /// Summation density: the neighbours' rho are sums over their neighbours.
+  int supports_read() const override { return integrates_density() ? 1 : 2; }
   void update_density(Particles<Dim>& particles, const PairList& pairs) override;
   void compute_rates(Particles<Dim>& particles, const PairList& pairs) override;
 

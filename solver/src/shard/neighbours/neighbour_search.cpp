@@ -38,8 +38,13 @@ bool NeighbourSearch<Dim>::skin_exceeded(const Particles<Dim>& p) const {
 }
 
 template <int Dim>
+bool NeighbourSearch<Dim>::needs_rebuild(const Particles<Dim>& particles) const {
+  return rebuilds_ == 0 || skin_exceeded(particles);
+}
+
+template <int Dim>
 bool NeighbourSearch<Dim>::update(const Particles<Dim>& particles) {
-  if (rebuilds_ > 0 && !skin_exceeded(particles)) return false;
+  if (!needs_rebuild(particles)) return false;
   rebuild(particles);
   return true;
 }

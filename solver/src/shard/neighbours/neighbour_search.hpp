@@ -36,6 +36,9 @@ class NeighbourSearch {
   /// Rebuilds the pair list if the skin bound is crossed (or nothing was built yet).
   /// Returns true when it rebuilt.
   bool update(const Particles<Dim>& particles);
+  /// Whether update() would rebuild: the skin bound is crossed, the particle count changed or
+  /// nothing was built yet.
+  bool needs_rebuild(const Particles<Dim>& particles) const;
   /// Rebuilds unconditionally.
   void rebuild(const Particles<Dim>& particles);
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "shard/boundaries/boundary_conditions.hpp"
+#include "shard/boundaries/symmetry_plane.hpp"
 #include "shard/contact/contact_definition.hpp"
 #include "shard/formulations/formulation.hpp"
 #include "shard/materials/material.hpp"
@@ -47,6 +48,9 @@ struct Model {
   /// Rigid planes, rigid surfaces and prescribed-velocity sets (Particles::constraint indexes the
   /// last).
   BoundaryConditions<Dim> boundaries;
+  /// The model is the half (quarter, eighth) of a symmetric problem on the normals' side of
+  /// these planes (boundaries/symmetry_plane.hpp; the Simulation mirrors the particles).
+  std::vector<SymmetryPlane<Dim>> symmetry_planes;
   /// Body pairs in contact (contact/body_contact.hpp), at most one entry per pair.
   std::vector<ContactDefinition> contacts;
   /// Planes of broken bonds at the start, for materials with pair damage.

@@ -42,6 +42,22 @@ bool closes_cracks_by_contact(const std::vector<Material>& materials) {
   });
 }
 
+/// Throws std::invalid_argument when the model has symmetry planes and a part that mirrored
+/// particles cannot serve: a formulation with per-particle reference state (total-lagrangian's
+/// reference configuration, stress-point's two particle sets), bonds (pair damage, and the bonds
+/// that particle-level damage keeps for its fragments) or contact pairs.
+template <int Dim>
+void check_symmetry_planes(const Model<Dim>& model, bool has_bonds) {
+  if (model.symmetry_planes.empty()) return;
+  const std::string why = "symmetry planes (mirrored particles) do not work with ";
+  if (model.formulation == "total-lagrangian" || model.formulation == "stress-point")
+    throw std::invalid_argument(why + "the " + model.formulation +
+                                " formulation yet: use standard, cnsph or moving-referential");
+  if (has_bonds)
+    throw std::invalid_argument(why + "damage yet (its bonds would join mirrored particles)");
+  if (!model.contacts.empty()) throw std::invalid_argument(why + "contacts yet");
+}
+
 std::vector<std::optional<PairDamageModel>> pair_damage_models(
     const std::vector<Material>& materials) {
   std::vector<std::optional<PairDamageModel>> models;
@@ -62,6 +78,8 @@ Simulation<Dim>::Simulation(Model<Dim> model)
       surface_forces_(model_.boundaries.surfaces.size(), Vec<Dim>::Zero()) {
   auto& p = model_.particles;
   model_.boundaries.validate();
+  check_symmetry_planes(model_, damage_.active());
+  mirrors_ = MirrorParticles<Dim>(model_.symmetry_planes, p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     const int set = p.constraint[i];
     if (set < 0 || set > static_cast<int>(model_.boundaries.prescribed.size()))
@@ -89,7 +107,7 @@ Simulation<Dim>::Simulation(Model<Dim> model)
     neighbours_.set_contact_reach(contact_.reach_table(),
                                   static_cast<int>(model_.body_names.size()));
   }
-  neighbours_.rebuild(p);
+  refresh_neighbours(true);
   reorder_for_locality();
   if (closes_by_contact)
     crack_contact_ = CrackContact<Dim>(model_.materials, p, model_.formulation_settings.kernel);
@@ -102,8 +120,7 @@ Simulation<Dim>::Simulation(Model<Dim> model)
       damage_.break_bonds_crossing(crack.point, crack.normal, crack.extent);
   }
   evaluate_rates();
-  vote_ = vote_time_step(p, model_.time_step, beta_for_signal_speed(), 0.0,
-                         formulation_->signal_speed_factors());
+  vote_ = vote_time_step(p, model_.time_step, beta_for_signal_speed(), 0.0, signal_speed_factors());
   if (!contact_.empty()) contact_.limit_time_step(p, model_.time_step.cfl, vote_);
 }
 
@@ -130,6 +147,46 @@ void Simulation<Dim>::evaluate_rates() {
   }
   set_smoothing_length_rate(p, model_.smoothing_length.variable);
   set_deviatoric_stress_rate(model_.materials, p);
+  if (mirrors_.active()) mirrors_.remove(p);  // the rates of the real particles are complete
+}
+
+template <int Dim>
+void Simulation<Dim>::refresh_neighbours(bool rebuild) {
+  auto& p = model_.particles;
+  if (!mirrors_.active()) {
+    if (rebuild) {
+      neighbours_.rebuild(p);
+    } else {
+      neighbours_.update(p);
+    }
+    return;
+  }
+  mirrors_.refresh(p);  // the ghosts of the sources picked at the last rebuild
+  if (!rebuild && !neighbours_.needs_rebuild(p)) return;
+  mirrors_.select(p, mirror_layer());
+  neighbours_.rebuild(p);
+}
+
+template <int Dim>
+std::span<const double> Simulation<Dim>::signal_speed_factors() const {
+  const std::span<const double> factors = formulation_->signal_speed_factors();
+  // The formulation also rated the mirrored particles, after the real ones.
+  return factors.empty() ? factors : factors.first(model_.particles.size());
+}
+
+template <int Dim>
+double Simulation<Dim>::mirror_layer() const {
+  const auto& p = model_.particles;
+  double h_max = 0.0;
+  for (std::size_t i = 0; i < mirrors_.real_count(); ++i)
+    h_max = std::max(h_max, p.h[i]);
+  // The supports the formulation's rates read (one, or two for what the neighbours computed
+  // from theirs: mirror_particles.hpp), plus three skins: the drift towards the plane (at most
+  // half a skin) and kappa times the growth of h (at most a skin per support) before the next
+  // rebuild.
+  const double kappa = Kernel<Dim>::support();
+  const double supports = formulation_->supports_read();
+  return kappa * h_max * (supports + (1.0 + supports) * model_.neighbour_skin_fraction);
 }
 
 template <int Dim>
@@ -149,13 +206,17 @@ double Simulation<Dim>::beta_for_signal_speed() const {
 template <int Dim>
 void Simulation<Dim>::reorder_for_locality() {
   auto& p = model_.particles;
+  if (mirrors_.active()) mirrors_.remove(p);
   const auto sorted = neighbours_.cells().sorted_particles();
-  std::vector<std::size_t> order(sorted.begin(), sorted.end());
+  std::vector<std::size_t> order;
+  order.reserve(p.size());
+  for (const std::size_t i : sorted)
+    if (i < p.size()) order.push_back(i);  // the real particles, in the cells' order
   p.permute(order);
   formulation_->on_reorder(order);  // formulations with per-particle state of their own follow
   damage_.on_reorder(order);
   flaws_.on_reorder(order);
-  neighbours_.rebuild(p);
+  refresh_neighbours(true);
   rebuilds_at_last_reorder_ = neighbours_.rebuild_count();
 }
 
@@ -168,7 +229,7 @@ void Simulation<Dim>::step() {
   }
 
   vote_ = vote_time_step(p, model_.time_step, beta_for_signal_speed(), vote_.dt,
-                         formulation_->signal_speed_factors());
+                         signal_speed_factors());
   if (!contact_.empty()) contact_.limit_time_step(p, model_.time_step.cfl, vote_);
   if (!(vote_.dt > 0.0) || !std::isfinite(vote_.dt)) {
     std::ostringstream message;
@@ -191,8 +252,8 @@ void Simulation<Dim>::step() {
   integrator_.drift_predict(p, dt);
   if (!boundaries.empty()) boundaries.constrain_velocity(p, time_ + dt, {}, {});
   return_to_yield_surface(model_.materials, p, dt, false);
-  neighbours_.update(p);
   burn_.update(p, time_ + dt);  // the burn fraction at the new time, before the EOS
+  refresh_neighbours(false);
   evaluate_rates();
   integrator_.kick(p, dt);
   if (!boundaries.empty()) {

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "shard/boundaries/mirror_particles.hpp"
 #include "shard/contact/body_contact.hpp"
 #include "shard/contact/crack_contact.hpp"
 #include "shard/damage/flaw_damage.hpp"
@@ -31,6 +32,8 @@ class Simulation {
 
   const Particles<Dim>& particles() const { return model_.particles; }
   const Model<Dim>& model() const { return model_; }
+  /// The pair list of the last rate evaluation. With symmetry planes its indices from
+  /// particles().size() on are mirrored particles, which exist only during the evaluation.
   const PairList& pairs() const { return neighbours_.pairs(); }
   /// Pairs of particles of bodies in contact (empty without contacts).
   const PairList& contact_pairs() const { return neighbours_.contact_pairs(); }
@@ -42,6 +45,8 @@ class Simulation {
   const PairDamage<Dim>& damage() const { return damage_; }
   /// The Grady-Kipp flaws of the brittle particles (inactive when no material has tensile damage).
   const FlawDamage<Dim>& flaws() const { return flaws_; }
+  /// The mirrored particles of the symmetry planes (inactive without planes).
+  const MirrorParticles<Dim>& mirrors() const { return mirrors_; }
   double time() const { return time_; }
   long step_index() const { return step_; }
   /// The vote that set the last step (or, before the first step, the next one).
@@ -58,6 +63,14 @@ class Simulation {
  private:
   void evaluate_rates();
   void reorder_for_locality();
+  /// Brings the pair list up to date (rebuilt when `rebuild` or the skin is crossed); with
+  /// symmetry planes, first appends the mirrored particles, picked again at each rebuild.
+  void refresh_neighbours(bool rebuild);
+  /// The formulation's signal-speed factors of the real particles (time_step.hpp).
+  std::span<const double> signal_speed_factors() const;
+  /// The depth of the mirrored layer (m): the kernel supports the formulation's rates read and
+  /// the skin's margin.
+  double mirror_layer() const;
   double beta_for_signal_speed() const;
 
   Model<Dim> model_;
@@ -66,6 +79,7 @@ class Simulation {
   BodyContact<Dim> contact_;
   PairDamage<Dim> damage_;
   FlawDamage<Dim> flaws_;
+  MirrorParticles<Dim> mirrors_;     // symmetry planes
   CrackContact<Dim> crack_contact_;  // closure = contact of the pair damage
   ProgrammedBurn<Dim> burn_;         // materials/programmed_burn.hpp
   Leapfrog<Dim> integrator_;
