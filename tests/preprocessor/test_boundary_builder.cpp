@@ -184,3 +184,55 @@ TEST(BoundaryBuilder, RefusesAnUnreadableSurfaceFileAtTheFileKey) {
 
 }  // namespace
 }  // namespace shard
+
+namespace shard {
+namespace {
+
+constexpr const char* kHalfBar = R"([run]
+dimension = 2
+end_time = 1e-3
+
+[[materials]]
+name = "al"
+preset = "al-6061-t6"
+
+[[bodies]]
+name = "bar"
+material = "al"
+shape = { min = [-0.01, 0], max = [0.01, 0.05] }
+spacing = 0.001
+
+[[boundaries]]
+type = "symmetry-plane"
+point = [0, 0]
+normal = [2, 0]
+)";
+
+TEST(BoundaryBuilder, SymmetryPlanesKeepTheModelledSideOfTheBodies) {
+  const Model<2> model = build_model<2>(read_case_string(kHalfBar, "case.toml"));
+  ASSERT_EQ(model.symmetry_planes.size(), 1u);
+  EXPECT_DOUBLE_EQ(model.symmetry_planes[0].normal[0], 1.0) << "normalised";
+  EXPECT_TRUE(model.boundaries.planes.empty()) << "not a rigid wall";
+  EXPECT_EQ(model.particles.size(), 10u * 50u) << "the half x > 0 of the 20 x 50 bar";
+  double smallest_x = 1.0;
+  for (std::size_t i = 0; i < model.particles.size(); ++i)
+    smallest_x = std::min(smallest_x, model.particles.x[i][0]);
+  EXPECT_DOUBLE_EQ(smallest_x, 0.0005);
+}
+
+TEST(BoundaryBuilder, RefusesASymmetryPlaneThroughALayerOfParticles) {
+  // 21 columns: the middle one lies on the plane.
+  std::string odd = kHalfBar;
+  odd.replace(odd.find("max = [0.01, 0.05]"), 18, "max = [0.0105, 0.05]");
+  odd.replace(odd.find("min = [-0.01, 0]"), 16, "min = [-0.0105, 0]");
+  try {
+    build_model<2>(read_case_string(odd, "case.toml"));
+    FAIL() << "a plane through a layer of particles was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("within a quarter spacing"), std::string::npos)
+        << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace shard

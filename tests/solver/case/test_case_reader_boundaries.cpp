@@ -206,3 +206,55 @@ TEST(CaseReaderBoundaries, RefusesDegenerateOrMalformedPolylines) {
 
 }  // namespace
 }  // namespace shard
+
+namespace shard {
+namespace {
+
+using namespace case_testing;
+
+TEST(CaseReaderSymmetryPlanes, TakesAPointAndANormal) {
+  const CaseSpec spec = read_case_string(
+      std::string(minimal_case) +
+          "\n[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0.5, 0]\nnormal = [-2, 0]\n",
+      "case.toml");
+  const BoundarySpec& b = spec.boundaries.at(0);
+  EXPECT_EQ(b.type, "symmetry-plane");
+  EXPECT_EQ(b.point[0], 0.5);
+  EXPECT_EQ(b.normal[0], -2.0);
+  const std::string friction = std::string(minimal_case) +
+                               "\n[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, 0]\n"
+                               "normal = [1, 0]\nfriction = 0.1\n";
+  expect_refused_at(friction, "friction", "boundaries[0].friction",
+                    "not a key of type = 'symmetry-plane'");
+}
+
+TEST(CaseReaderSymmetryPlanes, RefusesWhatMirroredParticlesCannotServe) {
+  const std::string plane =
+      "\n[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, 0]\nnormal = [1, 0]\n";
+  const std::string solid = R"([run]
+dimension = 2
+end_time = 1e-3
+formulation = "standard"
+
+[[materials]]
+name = "al"
+preset = "al-6061-t6"
+
+[[bodies]]
+name = "block"
+material = "al"
+shape = { min = [-1, 0], max = [1, 2] }
+spacing = 0.1
+)";
+  expect_refused_at(replace(solid, "\"standard\"", "\"total-lagrangian\"") + plane,
+                    "total-lagrangian", "run.formulation",
+                    "its mirrored particles do not carry its per-particle reference state");
+  expect_refused_at(replace(solid, "preset = \"al-6061-t6\"",
+                            "preset = \"al-6061-t6\"\n[materials.damage]\ncriterion = "
+                            "\"strain\"\nstrain = 0.1\nevolution = \"instantaneous\"") +
+                        plane,
+                    "[[materials]]", "materials[0].damage", "joined to the real ones by bonds");
+}
+
+}  // namespace
+}  // namespace shard

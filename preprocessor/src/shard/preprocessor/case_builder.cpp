@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "shard/materials/ideal_gas.hpp"
@@ -151,6 +152,60 @@ void build_detonations(const CaseSpec& spec, Model<Dim>& model) {
   }
 }
 
+/// The model's symmetry planes, from the [[boundaries]] entries of type "symmetry-plane".
+template <int Dim>
+std::vector<SymmetryPlane<Dim>> symmetry_planes(const CaseSpec& spec) {
+  std::vector<SymmetryPlane<Dim>> planes;
+  for (const BoundarySpec& boundary : spec.boundaries)
+    if (boundary.type == "symmetry-plane")
+      planes.push_back({first_components<Dim>(boundary.point),
+                        first_components<Dim>(boundary.normal).normalized()});
+  return planes;
+}
+
+/// Keeps the part of a body's fill on the modelled side of every symmetry plane: a case gives
+/// whole bodies and models their half (quarter, eighth). Throws std::invalid_argument, naming the
+/// boundary entry, when a particle lies within a quarter spacing of a plane (its image would
+/// nearly coincide with it: the plane must lie between two layers of particles), and when
+/// nothing of the body is left.
+template <int Dim>
+void keep_modelled_side(const BodySpec& body, const CaseSpec& spec, BodyFill<Dim>& fill) {
+  std::vector<std::pair<SymmetryPlane<Dim>, const BoundarySpec*>> planes;
+  for (const BoundarySpec& boundary : spec.boundaries)
+    if (boundary.type == "symmetry-plane")
+      planes.push_back({{first_components<Dim>(boundary.point),
+                         first_components<Dim>(boundary.normal).normalized()},
+                        &boundary});
+  if (planes.empty()) return;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < fill.x.size(); ++i) {
+    bool modelled = true;
+    for (const auto& [plane, boundary] : planes) {
+      const double d = plane.distance(fill.x[i]);
+      if (std::abs(d) < 0.25 * body.spacing) {
+        std::ostringstream message;
+        message << "body '" << body.name << "': a particle lies " << d
+                << " m from the symmetry plane of " << boundary->where.file.filename().string()
+                << " line " << boundary->where.line
+                << ", within a quarter spacing; shift the body or the plane by half a spacing so "
+                   "that the plane lies between two layers of particles (a polar fill has "
+                   "particles on the planes through its axis: use a lattice fill)";
+        throw std::invalid_argument(message.str());
+      }
+      modelled = modelled && d > 0.0;
+    }
+    if (!modelled) continue;
+    fill.x[kept] = fill.x[i];
+    fill.volume[kept] = fill.volume[i];
+    ++kept;
+  }
+  if (kept == 0)
+    throw std::invalid_argument("body '" + body.name +
+                                "' lies wholly behind the symmetry planes: nothing is modelled");
+  fill.x.resize(kept);
+  fill.volume.resize(kept);
+}
+
 }  // namespace
 
 template <int Dim>
@@ -190,6 +245,7 @@ Model<Dim> build_model(const CaseSpec& spec) {
   }
   std::map<std::string, int> continuum_index;
   const bool staggered = spec.run.formulation == "stress-point";
+  model.symmetry_planes = symmetry_planes<Dim>(spec);
   for (const auto& body : spec.bodies) {
     const auto found = material_index.find(body.material);
     if (found == material_index.end())
@@ -207,8 +263,8 @@ Model<Dim> build_model(const CaseSpec& spec) {
     // Stress-point bodies: velocity particles on the lattice nodes, stress particles in the
     // cells (staggered_body_fill); the reader allows only boxes for them.
     std::vector<std::int32_t> stress;
-    const BodyFill<Dim> fill =
-        staggered ? staggered_body_fill<Dim>(body, stress) : fill_body<Dim>(body);
+    BodyFill<Dim> fill = staggered ? staggered_body_fill<Dim>(body, stress) : fill_body<Dim>(body);
+    if (!staggered) keep_modelled_side(body, spec, fill);  // (the reader refuses stress-point)
     stress.resize(fill.x.size(), 0);
     const EquationOfState& eos = *model.materials[material].eos;
     const double e = body.pressure ? eos.specific_energy_for_pressure(body.density, *body.pressure)

@@ -10,12 +10,13 @@ constexpr std::string_view boundary_keys[] = {
     "type",      "point",    "normal", "file",     "points", "closed", "scale",
     "translate", "friction", "bodies", "velocity", "body",   "region", "components"};
 constexpr std::string_view boundary_types[] = {"rigid-plane", "rigid-surface", "fixed",
-                                               "prescribed-velocity"};
+                                               "prescribed-velocity", "symmetry-plane"};
 // The keys each type takes besides "type".
 constexpr std::string_view rigid_plane_keys[] = {"point", "normal", "velocity", "friction",
                                                  "bodies"};
 constexpr std::string_view rigid_surface_keys[] = {"file",      "points",   "closed",   "scale",
                                                    "translate", "velocity", "friction", "bodies"};
+constexpr std::string_view symmetry_plane_keys[] = {"point", "normal"};
 constexpr std::string_view fixed_keys[] = {"body", "region", "components"};
 constexpr std::string_view prescribed_keys[] = {"body", "region", "velocity", "components"};
 constexpr std::string_view region_keys[] = {"min", "max"};
@@ -24,6 +25,7 @@ constexpr std::string_view axis_names[] = {"x", "y", "z"};
 Names keys_of(std::string_view type) {
   if (type == "rigid-plane") return rigid_plane_keys;
   if (type == "rigid-surface") return rigid_surface_keys;
+  if (type == "symmetry-plane") return symmetry_plane_keys;
   if (type == "fixed") return fixed_keys;
   return prescribed_keys;
 }
@@ -205,6 +207,9 @@ std::vector<BoundarySpec> read_boundaries(const TableReader& document, int dimen
     }
     if (boundary.type == "rigid-plane") {
       read_plane(reader, dimension, body_names, boundary);
+    } else if (boundary.type == "symmetry-plane") {
+      reader.read_required("point", boundary.point, dimension);
+      read_required_direction(reader, "normal", dimension, boundary.normal);
     } else if (boundary.type == "rigid-surface") {
       read_surface(reader, dimension, body_names, boundary);
     } else {

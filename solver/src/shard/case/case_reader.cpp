@@ -290,6 +290,40 @@ void check_stress_point_case(const TableReader& document, const CaseSpec& spec) 
   }
 }
 
+/// What symmetry planes (boundaries/mirror_particles.hpp) cannot serve yet: formulations with
+/// per-particle reference state, bonds (pair damage, and the bonds of particle-level damage) and
+/// contact pairs. Refused at the key that asks for them.
+void check_symmetry_plane_case(const TableReader& document, const CaseSpec& spec) {
+  const auto plane = std::find_if(spec.boundaries.begin(), spec.boundaries.end(),
+                                  [](const BoundarySpec& b) { return b.type == "symmetry-plane"; });
+  if (plane == spec.boundaries.end()) return;
+  const std::string why = " with the symmetry plane at " + plane->where.file.filename().string() +
+                          " line " + std::to_string(plane->where.line) +
+                          ": its mirrored particles ";
+  const std::string& formulation = spec.run.formulation;
+  if (formulation == "total-lagrangian" || formulation == "stress-point") {
+    const TableReader run(*document.read_table("run"), "run", run_keys, document.file());
+    run.fail_at(*run.find("formulation"), "formulation",
+                in_quotes(formulation) + why +
+                    "do not carry its per-particle reference state yet; use \"standard\", "
+                    "\"cnsph\" or \"moving-referential\"");
+  }
+  for (std::size_t k = 0; k < spec.materials.size(); ++k) {
+    const MaterialSpec& material = spec.materials[k];
+    if (material.damage || material.failure || material.tensile_damage)
+      throw CaseError(material.where.file, material.where.line, material.where.column,
+                      indexed("materials", k) + (material.damage ? ".damage" : ".failure"),
+                      "damage" + why +
+                          "would be joined to the real ones by bonds; not supported "
+                          "yet");
+  }
+  if (!spec.contacts.empty()) {
+    const SourcePosition& where = spec.contacts.front().where;
+    throw CaseError(where.file, where.line, where.column, "contacts[0]",
+                    "contact" + why + "do not take part in contact yet");
+  }
+}
+
 OutputSpec read_output(const TableReader& document) {
   OutputSpec output;
   const toml::table* table = document.read_table("output");
@@ -329,6 +363,7 @@ CaseSpec read_case_string(std::string_view toml_text,
   spec.burn = read_burn(reader, spec.detonations);
   spec.initial_cracks = read_initial_cracks(reader, spec.run.dimension, spec.materials);
   if (spec.run.formulation == "stress-point") check_stress_point_case(reader, spec);
+  check_symmetry_plane_case(reader, spec);
   spec.output = read_output(reader);
   return spec;
 }

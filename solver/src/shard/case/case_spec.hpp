@@ -150,7 +150,8 @@ struct BodySpec {
 /// [[boundaries]]: a rigid plane or a rigid triangulated surface the bodies hit, or a set of
 /// particles whose velocity is prescribed (boundaries/*.hpp).
 struct BoundarySpec {
-  std::string type;  ///< "rigid-plane" | "rigid-surface" | "fixed" | "prescribed-velocity"
+  /// "rigid-plane" | "rigid-surface" | "fixed" | "prescribed-velocity" | "symmetry-plane"
+  std::string type;
   // Planes.
   std::array<double, 3> point{0, 0, 0};   ///< m, a point of the plane at t = 0
   std::array<double, 3> normal{0, 0, 0};  ///< towards the bodies (normalised by the solver)
