@@ -57,6 +57,15 @@ add_test(NAME sample_taylor_bar_summary
     ${CMAKE_CURRENT_BINARY_DIR}/taylor_bar_ci/taylor-bar-coarse.h5 0.0008)
 set_tests_properties(sample_taylor_bar_summary PROPERTIES DEPENDS sample_taylor_bar_ci
   LABELS "sample" PASS_REGULAR_EXPRESSION "final length +[0-9.]+ mm.*mushroom radius +[0-9.]+ mm")
+# The quarter model with symmetry planes; tests/verification/test_taylor_bar checks that it
+# equals the whole bar.
+shard_add_sample_test(taylor_bar_quarter_ci taylor-bar/taylor-bar-quarter-ci.toml)
+add_test(NAME sample_taylor_bar_quarter_summary
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/taylor-bar/measure.sh $<TARGET_FILE:shard>
+    ${CMAKE_CURRENT_BINARY_DIR}/taylor_bar_quarter_ci/taylor-bar-quarter.h5 0.0008)
+set_tests_properties(sample_taylor_bar_quarter_summary PROPERTIES
+  DEPENDS sample_taylor_bar_quarter_ci LABELS "sample"
+  PASS_REGULAR_EXPRESSION "final length +2[01][.][0-9]+ mm.*mushroom radius +[67][.][0-9]+ mm")
 
 # oscillating-plate (CASES.md C2): the CI case (1.6 periods); tests/verification/
 # test_oscillating_plate checks the period.

@@ -29,9 +29,14 @@ struct TaylorBarResult {
   double lowest_gap = 0.0;              ///< m, the wall's smallest gap to a particle at the end
 };
 
-TaylorBarResult run_taylor_bar(const std::string& case_file, const std::string& formulation) {
+/// Runs the case, with its symmetry planes unless `whole`: then without them, the whole body.
+TaylorBarResult run_taylor_bar(const std::string& case_file, const std::string& formulation,
+                               bool whole = false) {
   CaseSpec spec = read_case_file(testing::sample_path("taylor-bar/" + case_file));
   spec.run.formulation = formulation;
+  if (whole)
+    std::erase_if(spec.boundaries,
+                  [](const BoundarySpec& b) { return b.type == "symmetry-plane"; });
   const double spacing = spec.bodies.at(0).spacing;
   Simulation<3> simulation(build_model<3>(spec));
   TaylorBarResult result;
@@ -74,6 +79,23 @@ TEST(TaylorBar, StandardSphAtCiResolution) {
   // finer resolutions).
   EXPECT_NEAR(bar.length / 0.0215, 1.0, 0.03);
   EXPECT_NEAR(bar.radius / 0.0071, 1.0, 0.10);
+}
+
+// D1 as a quarter model (samples/taylor-bar/taylor-bar-quarter-ci.toml): symmetry planes x = 0
+// and y = 0 (boundaries/mirror_particles.hpp) and the rigid wall. The quarter must give the whole
+// lattice bar's length and radius (measured: 20.86 mm and 7.02 mm for both, to round-off), with
+// a quarter of its kinetic energy.
+TEST(TaylorBar, AQuarterModelWithSymmetryPlanesGivesTheWholeBar) {
+  const TaylorBarResult quarter = run_taylor_bar("taylor-bar-quarter-ci.toml", "standard");
+  const TaylorBarResult whole = run_taylor_bar("taylor-bar-quarter-ci.toml", "standard", true);
+  EXPECT_NEAR(quarter.length, whole.length, 1e-9);
+  EXPECT_NEAR(quarter.radius, whole.radius, 1e-9);
+  EXPECT_NEAR(4.0 * quarter.initial_kinetic_energy / whole.initial_kinetic_energy, 1.0, 1e-12);
+  EXPECT_NEAR(4.0 * quarter.final_kinetic_energy, whole.final_kinetic_energy,
+              1e-6 * whole.initial_kinetic_energy);
+  EXPECT_GT(quarter.lowest_gap, -1e-12) << "no particle through the wall";
+  EXPECT_NEAR(whole.length / 0.0215, 1.0, 0.03);
+  EXPECT_NEAR(whole.radius / 0.0071, 1.0, 0.10);
 }
 
 // D1 with moving-referential SPH (formulations/moving_referential.hpp), 3D solid with strength:
