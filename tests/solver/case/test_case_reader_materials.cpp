@@ -240,6 +240,25 @@ TEST(CaseReaderMaterials, RefusesGammaForAnotherEos) {
   expect_refused_at(text, "gamma", "materials[0].gamma", "ideal gas");
 }
 
+TEST(CaseReaderMaterials, TakesTotalLagrangianSettingsForThatFormulationOnly) {
+  const std::string tl =
+      replace(minimal_case, "end_time = 1e-3\n",
+              "end_time = 1e-3\nformulation = \"total-lagrangian\"\n") +
+      "[total_lagrangian]\nhourglass_coefficient = 0.5\nreference_update_strain = 0.2\n";
+  const CaseSpec spec = read_case_string(tl, "case.toml");
+  EXPECT_EQ(spec.total_lagrangian.hourglass_coefficient, 0.5);
+  EXPECT_EQ(spec.total_lagrangian.reference_update_strain, 0.2);
+  EXPECT_EQ(read_case_string(minimal_case, "case.toml").total_lagrangian.reference_update_strain,
+            0.0)
+      << "no updates by default";
+  const std::string standard =
+      std::string(minimal_case) + "[total_lagrangian]\nreference_update_strain = 0.2\n";
+  expect_refused_at(standard, "[total_lagrangian]", "total_lagrangian",
+                    "settings of the 'total-lagrangian' formulation");
+  expect_refused_at(replace(tl, "= 0.2", "= -0.2"), "reference_update_strain",
+                    "total_lagrangian.reference_update_strain", "must be >= 0");
+}
+
 TEST(CaseReaderMaterials, RefusesTheArtificialStressWithOtherFormulations) {
   const std::string text =
       replace(minimal_case, "end_time = 1e-3\n", "end_time = 1e-3\nformulation = \"cnsph\"\n") +

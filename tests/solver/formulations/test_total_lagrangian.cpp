@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
+#include <numbers>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -480,6 +481,83 @@ TEST(TotalLagrangian, FreeSpinningBlockConservesMomentaAndEnergyAcrossReorders) 
   EXPECT_LT(momentum_drift(start, end), 1e-12 * end.momentum_scale);
   EXPECT_LT(std::abs(L - L0), 1e-10 * scale);
   EXPECT_LT(std::abs(end.total_energy() - start.total_energy()), 5e-4 * start.total_energy());
+}
+
+}  // namespace
+}  // namespace shard
+
+namespace shard {
+namespace {
+
+/// Moves p to x = F X about the block's reference positions X, with v = Fdot X.
+void place_affinely(Particles<2>& p, const std::vector<Vec<2>>& X, const Mat<2>& F,
+                    const Mat<2>& Fdot) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.x[i] = F * X[i];
+    p.v[i] = Fdot * X[i];
+  }
+}
+
+// Reference updates (FormulationSettings::reference_update_strain): along an affine path to a
+// stretch of 2.2 with shear, every particle's velocity gradient must stay the exact one,
+// Fdot F^-1, and its density rho0 / det F, through the updates (free surfaces and corners
+// included, by the corrected gradient); after an update F is the increment since it. A rigid
+// rotation never triggers an update.
+TEST(TotalLagrangian, ReferenceUpdatesKeepTheKinematicsOfAnAffineFlowExact) {
+  constexpr double dx = 1.0e-3, rho0 = 7850;
+  auto p = testing::lattice_particles<2>(12, dx, 1.3, rho0);
+  const std::vector<Vec<2>> X(p.x.begin(), p.x.end());
+  FormulationSettings settings;
+  settings.velocity_gradient = true;
+  settings.reference_update_strain = 0.1;
+  TotalLagrangianSph<2> tl(settings);
+  const auto deformation = [](double s) {
+    Mat<2> F;
+    F << 1.0 + 1.2 * s, 0.4 * s, 0.0, 1.0 / (1.0 + 0.5 * s);
+    return F;
+  };
+  const auto rate = [](double s) {
+    Mat<2> Fdot;
+    Fdot << 1.2, 0.4, 0.0, -0.5 / ((1.0 + 0.5 * s) * (1.0 + 0.5 * s));
+    return Fdot;
+  };
+  double worst_L = 0.0, worst_rho = 0.0;
+  Mat<2> F_at_update = Mat<2>::Identity();
+  long updates = 0;
+  for (int k = 0; k <= 100; ++k) {
+    const double s = 0.01 * k;
+    const Mat<2> F = deformation(s), Fdot = rate(s), L = Fdot * F.inverse();
+    place_affinely(p, X, F, Fdot);
+    tl.update_density(p, kNoPairs);
+    if (tl.reference_updates() != updates) {
+      updates = tl.reference_updates();
+      F_at_update = F;
+    }
+    tl.compute_rates(p, kNoPairs);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      worst_L = std::max(worst_L, (p.L[i] - L).norm() / L.norm());
+      worst_rho = std::max(worst_rho, std::abs(p.rho[i] * F.determinant() / rho0 - 1.0));
+      EXPECT_LT((tl.deformation_gradient(i) - F * F_at_update.inverse()).norm(), 1e-10);
+    }
+  }
+  std::printf("affine path to F_xx = 2.2: %ld reference updates, L error %.2e, rho error %.2e\n",
+              updates, worst_L, worst_rho);
+  EXPECT_GE(updates, 4);
+  EXPECT_LT(worst_L, 1e-10);
+  EXPECT_LT(worst_rho, 1e-12);
+
+  // A rigid rotation by 90 degrees: E = 0, no update.
+  TotalLagrangianSph<2> spinning(settings);
+  for (int k = 0; k <= 20; ++k) {
+    const double angle = 0.5 * std::numbers::pi * k / 20.0, omega = 1.0;
+    const Mat<2> R = Eigen::Rotation2Dd(angle).toRotationMatrix();
+    Mat<2> W;
+    W << 0.0, -omega, omega, 0.0;
+    place_affinely(p, X, R, W * R);
+    spinning.update_density(p, kNoPairs);
+    spinning.compute_rates(p, kNoPairs);
+  }
+  EXPECT_EQ(spinning.reference_updates(), 0);
 }
 
 }  // namespace

@@ -229,6 +229,9 @@ Model<Dim> build_model(const CaseSpec& spec) {
     stress.epsilon = spec.artificial_stress->epsilon;
     stress.exponent = spec.artificial_stress->exponent;
   }
+  model.formulation_settings.hourglass_coefficient = spec.total_lagrangian.hourglass_coefficient;
+  model.formulation_settings.reference_update_strain =
+      spec.total_lagrangian.reference_update_strain;
   model.time_step.cfl = spec.run.cfl;
   model.time_step.force_factor = spec.run.force_factor;
   model.time_step.max_time_step = spec.run.max_time_step;

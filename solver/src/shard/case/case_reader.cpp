@@ -17,7 +17,7 @@ using namespace case_reading;
 constexpr std::string_view top_level_keys[] = {
     "title",       "run",    "artificial_viscosity", "artificial_stress",
     "materials",   "bodies", "boundaries",           "contacts",
-    "detonations", "burn",   "initial_cracks",       "output"};
+    "detonations", "burn",   "initial_cracks",       "output", "total_lagrangian"};
 constexpr std::string_view run_keys[] = {"dimension",
                                          "end_time",
                                          "max_steps",
@@ -34,6 +34,8 @@ constexpr std::string_view run_keys[] = {"dimension",
 constexpr std::string_view artificial_viscosity_keys[] = {"type", "alpha", "beta", "quadratic",
                                                           "linear"};
 constexpr std::string_view artificial_stress_keys[] = {"epsilon", "exponent"};
+constexpr std::string_view total_lagrangian_keys[] = {"hourglass_coefficient",
+                                                      "reference_update_strain"};
 constexpr std::string_view body_keys[] = {"name",
                                           "material",
                                           "continuum",
@@ -247,6 +249,29 @@ std::optional<ArtificialStressSpec> read_artificial_stress(const TableReader& do
   return stress;
 }
 
+TotalLagrangianSpec read_total_lagrangian(const TableReader& document, const CaseSpec& spec) {
+  TotalLagrangianSpec settings;
+  const toml::table* table = document.read_table("total_lagrangian");
+  if (!table) return settings;
+  const TableReader reader(*table, "total_lagrangian", total_lagrangian_keys, document.file());
+  if (spec.run.formulation != "total-lagrangian") {
+    reader.fail_here("settings of the 'total-lagrangian' formulation (run.formulation = " +
+                     in_quotes(spec.run.formulation) + ")");
+  }
+  reader.read("hourglass_coefficient", settings.hourglass_coefficient, non_negative);
+  reader.read("reference_update_strain", settings.reference_update_strain, non_negative);
+  if (settings.reference_update_strain > 0.0) {
+    for (std::size_t k = 0; k < spec.materials.size(); ++k) {
+      if (spec.materials[k].damage || spec.materials[k].failure ||
+          spec.materials[k].tensile_damage)
+        reader.fail_at(*reader.find("reference_update_strain"), "reference_update_strain",
+                       "reference updates rebuild the bonds, which damage keeps (materials[" +
+                           std::to_string(k) + "] has damage); not supported yet");
+    }
+  }
+  return settings;
+}
+
 /// What the stress-point formulation (formulations/stress_point.hpp) needs of a case: a bulk
 /// viscosity at its stress particles (not Monaghan's pair viscosity), box bodies (staggered
 /// lattices, preprocessor/staggered_fill.hpp), and neither pair damage nor contact, which work
@@ -362,6 +387,7 @@ CaseSpec read_case_string(std::string_view toml_text,
   spec.detonations = read_detonations(reader, spec.run.dimension, spec.bodies, spec.materials);
   spec.burn = read_burn(reader, spec.detonations);
   spec.initial_cracks = read_initial_cracks(reader, spec.run.dimension, spec.materials);
+  spec.total_lagrangian = read_total_lagrangian(reader, spec);
   if (spec.run.formulation == "stress-point") check_stress_point_case(reader, spec);
   check_symmetry_plane_case(reader, spec);
   spec.output = read_output(reader);

@@ -57,6 +57,13 @@ struct ArtificialStressSpec {
   double exponent = 4.0;  ///< n of f_ij^n
 };
 
+/// [total_lagrangian]: settings of the total-lagrangian formulation
+/// (formulations/total_lagrangian.hpp).
+struct TotalLagrangianSpec {
+  double hourglass_coefficient = 1.0;    ///< alpha of the hourglass control (Ganzenmueller 2015)
+  double reference_update_strain = 0.0;  ///< |E| that takes the reference again; 0: never
+};
+
 /// [[materials]]: a library preset with single parameters overridden, or a material defined in
 /// the case by its equation of state, strength model and their parameters (docs/materials.md).
 struct MaterialSpec {
@@ -227,6 +234,7 @@ struct CaseSpec {
   RunSpec run;
   ArtificialViscositySpec artificial_viscosity;
   std::optional<ArtificialStressSpec> artificial_stress;
+  TotalLagrangianSpec total_lagrangian;
   std::vector<MaterialSpec> materials;
   std::vector<BodySpec> bodies;
   std::vector<BoundarySpec> boundaries;

@@ -88,6 +88,10 @@ struct FormulationSettings {
   /// Default 1: restores the 2D lattice checkerboard mode at omega = c / h, inside the Courant
   /// step; 0.5 to 5 is the useful range (20 is unstable at cfl 0.3, tests/verification C1).
   double hourglass_coefficient = 1.0;
+  /// total-lagrangian: the reference configuration is taken again from the current one when a
+  /// particle's Green-Lagrange strain E = (F^T F - I) / 2 reaches this size (Frobenius norm);
+  /// 0: never (formulations/total_lagrangian.hpp, "Reference updates").
+  double reference_update_strain = 0.0;
   /// Whether h evolves with the density (SmoothingLengthSettings::variable; the Simulation copies
   /// it here): moving-referential's control volume dilates with h.
   bool variable_smoothing_length = true;

@@ -31,6 +31,11 @@ void TotalLagrangianSph<Dim>::ensure_reference(const Particles<Dim>& p) {
     check_order(p);
     return;
   }
+  take_reference(p);
+}
+
+template <int Dim>
+void TotalLagrangianSph<Dim>::take_reference(const Particles<Dim>& p) {
   const std::size_t n = p.size();
   X0_.assign(p.x.begin(), p.x.end());
   id_.assign(p.id.begin(), p.id.end());
@@ -159,6 +164,20 @@ void TotalLagrangianSph<Dim>::kinematics(const Particles<Dim>& p, bool rate) {
 }
 
 template <int Dim>
+bool TotalLagrangianSph<Dim>::strain_exceeds_threshold() const {
+  const std::size_t n = F_.size();
+  const double threshold = reference_update_strain_;
+  bool exceeds = false;
+#pragma omp parallel for reduction(|| : exceeds) schedule(static) if (parallel_worth(n))
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!regular_[i]) continue;
+    const Mat<Dim> E = 0.5 * (F_[i].transpose() * F_[i] - Mat<Dim>::Identity());
+    exceeds = exceeds || E.norm() >= threshold;
+  }
+  return exceeds;
+}
+
+template <int Dim>
 void TotalLagrangianSph<Dim>::update_density(Particles<Dim>& p, const PairList& /*pairs*/) {
   ensure_reference(p);
   // Bonds broke or weakened since the last correction: B_i over the intact bonds again.
@@ -180,6 +199,15 @@ void TotalLagrangianSph<Dim>::update_density(Particles<Dim>& p, const PairList& 
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::size_t i = 0; i < n; ++i)
     p.rho[i] = rho0_[i] / J_[i];
+  if (reference_update_due_) {
+    // The configuration and the density just computed become the reference: rho is continuous
+    // and F restarts at I (compute_rates() takes F and Fdot from the new bonds).
+    if (!this->bond_weights_.empty())
+      throw std::logic_error("total-lagrangian: reference updates do not work with damage");
+    take_reference(p);
+    reference_update_due_ = false;
+    ++reference_updates_;
+  }
 }
 
 template <int Dim>
@@ -266,6 +294,7 @@ void TotalLagrangianSph<Dim>::compute_rates(Particles<Dim>& p, const PairList& /
   kinematics(p, true);
   stress(p);
   forces(p);
+  if (reference_update_strain_ > 0.0 && strain_exceeds_threshold()) reference_update_due_ = true;
 }
 
 template class TotalLagrangianSph<1>;

@@ -49,6 +49,17 @@
 // update_density() or compute_rates() and kept for the run. It follows a reorder of the particles
 // through on_reorder() (Simulation::reorder_for_locality calls it); every call checks that the
 // particles' ids are in the order the formulation knows, and throws std::logic_error otherwise.
+// Reference updates (FormulationSettings::reference_update_strain > 0): at large strain the
+// reference bonds no longer span the particle's current neighbourhood and the hourglass control,
+// measured against the reference, resists the flow itself (the Taylor bar, samples/taylor-bar).
+// As the reference configuration update of Ganzenmueller's Smooth Mach Dynamics (LAMMPS
+// smd/tlsph, its update threshold), the current configuration then becomes the reference: once a
+// rate evaluation finds max_i |E_i| >= the threshold, E_i = (F_i^T F_i - I) / 2, the next
+// update_density() takes X0 = x, rho0 = rho, V0 = m / rho and builds the bonds, B_i and h0 from
+// the current positions and h. The state carried over is the particles' own: S is the Cauchy
+// deviator, integrated with the Jaumann rate of L, and rho is continuous (F restarts at I with
+// J = 1), so no stress or density jumps; the hourglass errors restart at zero. A rigid motion
+// never triggers an update (E = 0). Not with damage, whose bonds are the reference bonds.
 // Where a particle's reference correction is singular (fewer than Dim + 1 bonds spanning space:
 // an isolated particle or a line) its F is set to I and Fdot to 0 and its own stress takes no part
 // in the momentum sums, which keeps the balances exact; uncorrected_count() reports them.
@@ -70,7 +81,8 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   explicit TotalLagrangianSph(const FormulationSettings& settings)
       : kernel_(settings.kernel),
         viscosity_(settings.viscosity),
-        hourglass_coefficient_(settings.hourglass_coefficient) {}
+        hourglass_coefficient_(settings.hourglass_coefficient),
+        reference_update_strain_(settings.reference_update_strain) {}
   std::string_view name() const override { return "total-lagrangian"; }
   bool integrates_density() const override { return false; }
   /// rho_i = rho0_i / det F_i at the current positions.
@@ -90,9 +102,15 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   const Vec<Dim>& reference_position(std::size_t i) const { return X0_[i]; }
   /// Particles whose reference correction B_i is singular (see above).
   std::size_t uncorrected_count() const { return uncorrected_; }
+  /// How many times the reference configuration was taken again (see "Reference updates").
+  long reference_updates() const { return reference_updates_; }
 
  private:
   void ensure_reference(const Particles<Dim>& p);
+  /// The current configuration of p becomes the reference.
+  void take_reference(const Particles<Dim>& p);
+  /// Whether some regular particle's |E_i| reached reference_update_strain_ (after kinematics).
+  bool strain_exceeds_threshold() const;
   void check_order(const Particles<Dim>& p) const;
   /// B_i over the intact bonds (all bonds without damage), the flags and amplifications with it.
   void compute_correction();
@@ -110,6 +128,9 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   Kernel<Dim> kernel_;
   ArtificialViscosity viscosity_;
   double hourglass_coefficient_;
+  double reference_update_strain_;
+  bool reference_update_due_ = false;
+  long reference_updates_ = 0;
   // Reference configuration, per particle (permuted by on_reorder).
   BondList<Dim> bonds_;
   std::vector<Vec<Dim>> X0_;
