@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <vector>
 
 #include "shard/case/case_reader.hpp"
@@ -107,6 +108,59 @@ TEST(ContactPlateImpact, MomentumNoInterpenetrationAndMirrorSymmetry) {
     EXPECT_LT(f.rebound, 0.0) << formulation << ": the blocks separate";
     EXPECT_LT(f.energy_drift, 1e-2) << formulation;
   }
+}
+
+// Symmetry planes with contact: the half y > 0 of the E1 impact (a symmetry plane at y = 0,
+// which cuts both blocks; the mirrored particles of each block are contact partners of the other)
+// must follow the whole impact, and its contact energy be half the whole's, to round-off.
+TEST(ContactPlateImpact, AHalfModelWithASymmetryPlaneFollowsTheWholeImpact) {
+  const CaseSpec whole_spec =
+      read_case_file(testing::sample_path("plate-impact-2d/plate-impact-2d.toml"));
+  CaseSpec half_spec = whole_spec;
+  BoundarySpec plane;
+  plane.type = "symmetry-plane";
+  plane.normal = {0.0, 1.0, 0.0};
+  half_spec.boundaries.push_back(plane);
+  Simulation<2> whole(build_model<2>(whole_spec));
+  Simulation<2> half(build_model<2>(half_spec));
+  ASSERT_EQ(2 * half.particles().size(), whole.particles().size());
+  // The whole block's particle at each half particle's initial position, by id.
+  std::map<std::int64_t, std::int64_t> whole_id_of;
+  for (std::size_t i = 0; i < half.particles().size(); ++i)
+    for (std::size_t j = 0; j < whole.particles().size(); ++j)
+      if ((half.particles().x[i] - whole.particles().x[j]).norm() < 1e-12)
+        whole_id_of[half.particles().id[i]] = whole.particles().id[j];
+  ASSERT_EQ(whole_id_of.size(), half.particles().size());
+  double worst_x = 0.0, worst_v = 0.0, worst_energy = 0.0, peak_contact_energy = 0.0;
+  while (!whole.finished()) {
+    whole.step();
+    half.step();
+    ASSERT_NEAR(half.time(), whole.time(), 1e-12 * whole.time());  // dt from round-off a
+    const auto& w = whole.particles();
+    const auto& p = half.particles();
+    std::map<std::int64_t, std::size_t> index_of;
+    for (std::size_t j = 0; j < w.size(); ++j)
+      index_of[w.id[j]] = j;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const std::size_t j = index_of.at(whole_id_of.at(p.id[i]));
+      worst_x = std::max(worst_x, (p.x[i] - w.x[j]).norm() / 1e-3);
+      worst_v = std::max(worst_v, (p.v[i] - w.v[j]).norm() / 200.0);
+    }
+    const double e_whole = whole.contact().energy();
+    peak_contact_energy = std::max(peak_contact_energy, e_whole);
+    worst_energy = std::max(worst_energy, std::abs(2.0 * half.contact().energy() - e_whole));
+  }
+  worst_energy /= peak_contact_energy;
+  std::printf(
+      "half impact against the whole: x %.2e dp, v %.2e V, contact energy %.2e of its "
+      "peak (%.3g J/m)\n",
+      worst_x, worst_v, worst_energy, peak_contact_energy);
+  EXPECT_GT(peak_contact_energy, 0.0);
+  EXPECT_LT(worst_x, 1e-9);
+  EXPECT_LT(worst_v, 1e-8);
+  EXPECT_LT(worst_energy, 1e-9);
+  EXPECT_NEAR(2.0 * half.diagnostics().total_energy(), whole.diagnostics().total_energy(),
+              1e-9 * whole.diagnostics().total_energy());
 }
 
 }  // namespace

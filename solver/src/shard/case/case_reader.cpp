@@ -15,9 +15,10 @@ using namespace case_reading;
 
 // The keys of each table (equal to the CaseSpec field names, see case_spec.hpp) ...
 constexpr std::string_view top_level_keys[] = {
-    "title",       "run",    "artificial_viscosity", "artificial_stress",
-    "materials",   "bodies", "boundaries",           "contacts",
-    "detonations", "burn",   "initial_cracks",       "output", "total_lagrangian"};
+    "title",           "run",    "artificial_viscosity", "artificial_stress",
+    "materials",       "bodies", "boundaries",           "contacts",
+    "detonations",     "burn",   "initial_cracks",       "output",
+    "total_lagrangian"};
 constexpr std::string_view run_keys[] = {"dimension",
                                          "end_time",
                                          "max_steps",
@@ -262,8 +263,7 @@ TotalLagrangianSpec read_total_lagrangian(const TableReader& document, const Cas
   reader.read("reference_update_strain", settings.reference_update_strain, non_negative);
   if (settings.reference_update_strain > 0.0) {
     for (std::size_t k = 0; k < spec.materials.size(); ++k) {
-      if (spec.materials[k].damage || spec.materials[k].failure ||
-          spec.materials[k].tensile_damage)
+      if (spec.materials[k].damage || spec.materials[k].failure || spec.materials[k].tensile_damage)
         reader.fail_at(*reader.find("reference_update_strain"), "reference_update_strain",
                        "reference updates rebuild the bonds, which damage keeps (materials[" +
                            std::to_string(k) + "] has damage); not supported yet");
@@ -316,8 +316,8 @@ void check_stress_point_case(const TableReader& document, const CaseSpec& spec) 
 }
 
 /// What symmetry planes (boundaries/mirror_particles.hpp) cannot serve yet: formulations with
-/// per-particle reference state, bonds (pair damage, and the bonds of particle-level damage) and
-/// contact pairs. Refused at the key that asks for them.
+/// per-particle reference state and bonds (pair damage, and the bonds of particle-level damage).
+/// Refused at the key that asks for them.
 void check_symmetry_plane_case(const TableReader& document, const CaseSpec& spec) {
   const auto plane = std::find_if(spec.boundaries.begin(), spec.boundaries.end(),
                                   [](const BoundarySpec& b) { return b.type == "symmetry-plane"; });
@@ -341,11 +341,6 @@ void check_symmetry_plane_case(const TableReader& document, const CaseSpec& spec
                       "damage" + why +
                           "would be joined to the real ones by bonds; not supported "
                           "yet");
-  }
-  if (!spec.contacts.empty()) {
-    const SourcePosition& where = spec.contacts.front().where;
-    throw CaseError(where.file, where.line, where.column, "contacts[0]",
-                    "contact" + why + "do not take part in contact yet");
   }
 }
 

@@ -38,8 +38,9 @@ std::vector<double> BodyContact<Dim>::reach_table() const {
 }
 
 template <int Dim>
-void BodyContact<Dim>::add_rates(Particles<Dim>& p, const PairList& contact_pairs, double dt) {
-  const std::size_t n = p.size();
+void BodyContact<Dim>::add_rates(Particles<Dim>& p, const PairList& contact_pairs, double dt,
+                                 std::size_t rated) {
+  const std::size_t n = std::min(p.size(), rated);
   particle_force_.assign(n, Vec<Dim>::Zero());
   particle_pressure_.assign(n, 0.0);
   particle_energy_.assign(n, 0.0);
@@ -47,7 +48,7 @@ void BodyContact<Dim>::add_rates(Particles<Dim>& p, const PairList& contact_pair
   const std::size_t count = interactions_.size();
   const int threads = omp_get_max_threads();
   thread_forces_.assign(static_cast<std::size_t>(threads) * count, Vec<Dim>::Zero());
-  if (contact_pairs.particle_count() != n) {
+  if (contact_pairs.particle_count() != p.size()) {
     energy_ = 0.0;
     for (Vec<Dim>& f : interaction_forces_)
       f.setZero();

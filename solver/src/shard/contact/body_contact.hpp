@@ -51,7 +51,12 @@ class BodyContact {
 
   /// Adds the contact and friction forces of the pairs to p.a and the friction heat to p.de;
   /// dt (s) is the step the friction's stick cap uses (0: no cap). Sets the outputs below.
-  void add_rates(Particles<Dim>& p, const PairList& contact_pairs, double dt);
+  /// Only the first `rated` particles are rated (all by default): with symmetry planes the
+  /// mirrored particles after them are partners only, and the energy, the interaction forces and
+  /// the per-particle outputs are then the modelled half's (each pair with a mirrored partner
+  /// counts its half share, as in the whole problem).
+  void add_rates(Particles<Dim>& p, const PairList& contact_pairs, double dt,
+                 std::size_t rated = static_cast<std::size_t>(-1));
 
   /// The contact's Courant limit: over the particles that carried a contact force at the last
   /// add_rates, dt_i = cfl h_c / sqrt(M_c / rho_i), M_c the interaction's modulus (the stiffness

@@ -44,8 +44,8 @@ bool closes_cracks_by_contact(const std::vector<Material>& materials) {
 
 /// Throws std::invalid_argument when the model has symmetry planes and a part that mirrored
 /// particles cannot serve: a formulation with per-particle reference state (total-lagrangian's
-/// reference configuration, stress-point's two particle sets), bonds (pair damage, and the bonds
-/// that particle-level damage keeps for its fragments) or contact pairs.
+/// reference configuration, stress-point's two particle sets) or bonds (pair damage, and the
+/// bonds that particle-level damage keeps for its fragments).
 template <int Dim>
 void check_symmetry_planes(const Model<Dim>& model, bool has_bonds) {
   if (model.symmetry_planes.empty()) return;
@@ -55,7 +55,6 @@ void check_symmetry_planes(const Model<Dim>& model, bool has_bonds) {
                                 " formulation yet: use standard, cnsph or moving-referential");
   if (has_bonds)
     throw std::invalid_argument(why + "damage yet (its bonds would join mirrored particles)");
-  if (!model.contacts.empty()) throw std::invalid_argument(why + "contacts yet");
 }
 
 std::vector<std::optional<PairDamageModel>> pair_damage_models(
@@ -137,7 +136,9 @@ void Simulation<Dim>::evaluate_rates() {
   formulation_->update_density(p, *pairs);
   update_thermodynamic_state(model_.materials, p);
   formulation_->compute_rates(p, *pairs);
-  if (!contact_.empty()) contact_.add_rates(p, neighbours_.contact_pairs(), vote_.dt);
+  if (!contact_.empty())
+    contact_.add_rates(p, neighbours_.contact_pairs(), vote_.dt,
+                       mirrors_.active() ? mirrors_.real_count() : p.size());
   if (crack_contact_.active()) crack_contact_.add_rates(p, damage_.separated_pairs());
   if (model_.gravity != Vec<Dim>::Zero()) {
     const Vec<Dim> g = model_.gravity;
