@@ -60,6 +60,9 @@ PlateRun run_plate(const std::string& formulation, double end_time, double spaci
                    bool artificial_stress) {
   CaseSpec spec = read_case_file(sample_case());
   spec.run.formulation = formulation;
+  // Stress-point SPH takes the bulk viscosity at its stress particles (formulations/
+  // stress_point.hpp), with the case's quadratic and linear coefficients.
+  if (formulation == "stress-point") spec.artificial_viscosity.type = "von-neumann-richtmyer";
   spec.run.end_time = end_time;
   spec.bodies[0].spacing = spacing;
   if (artificial_stress) spec.artificial_stress = ArtificialStressSpec{};
@@ -79,7 +82,8 @@ PlateRun run_plate(const std::string& formulation, double end_time, double spaci
     const auto id = static_cast<std::size_t>(p0.id[i]);
     x0[id] = p0.x[i];
     is_tip[id] = p0.x[i][0] > x_max - 0.25 * spec.bodies[0].spacing;
-    is_clamp[id] = p0.x[i][0] < 0.0;
+    // Stress-point's stress particles follow the velocity particles, which the clamp holds.
+    is_clamp[id] = p0.x[i][0] < 0.0 && p0.stress_point[i] == 0;
     tip_count += is_tip[id];
   }
   PlateRun run;
@@ -167,6 +171,18 @@ TEST(OscillatingPlate, TotalLagrangianPeriodConvergesToTheoryWithinFivePercent) 
   EXPECT_NEAR(extrapolated / T, 1.0, 0.05);
 }
 
+// Stress-point SPH (formulations/stress_point.hpp; issue: C2 within 5 %): velocity particles on
+// the lattice nodes, the clamp holding exactly those at x <= 0, stress particles at the cells'
+// 2 x 2 Gauss points, the bulk viscosity at them. Over the first half-period at H / 10 (130 x 10
+// cells, 6641 particles; the crossing is at T / 2 = 0.131 s, the run ends at 0.14 s) the period
+// is within 5 % of theory: measured +3.34 %, and +3.33 % over 1.6 periods (README); H / 5 gives
+// +10.2 %. About 3 minutes on one thread.
+TEST(OscillatingPlate, StressPointPeriodIsWithinFivePercentAtTheSamplesResolution) {
+  const double T = theoretical_period();
+  const double fine = period_of(run_plate("stress-point", 0.14, H / 10, false), "H / 10");
+  EXPECT_NEAR(fine / T, 1.0, 0.05);
+}
+
 // Measurements for the README (samples/oscillating-plate), not run in CI: each formulation over
 // 1.6 periods at SHARD_PLATE_SPACING (default H / 10); they assert only that the tip swung and
 // the clamp held. Run with --gtest_also_run_disabled_tests.
@@ -184,6 +200,9 @@ TEST(OscillatingPlate, DISABLED_CnsphMeasurement) {
 }
 TEST(OscillatingPlate, DISABLED_StandardMeasurement) {
   period_of(run_plate("standard", readme_end_time, spacing_or(H / 10), false), "standard");
+}
+TEST(OscillatingPlate, DISABLED_StressPointMeasurement) {
+  period_of(run_plate("stress-point", readme_end_time, spacing_or(H / 10), false), "stress-point");
 }
 TEST(OscillatingPlate, DISABLED_StandardWithArtificialStressMeasurement) {
   period_of(run_plate("standard", readme_end_time, spacing_or(H / 10), true), "standard + AS");

@@ -95,6 +95,22 @@ TEST(NeighbourSearch, RebuildsOnlyWhenTheSkinIsUsedUp) {
   EXPECT_TRUE(search.update(p));
 }
 
+TEST(NeighbourSearch, ARowLimitLeavesTheLaterRowsEmptyAndTheOthersWhole) {
+  auto p = testing::lattice_particles<2>(20, 0.01, 1.3);
+  testing::jitter(p, 0.002, 0.1, 3);
+  NeighbourSearch<2> search({2.0, 0.1});
+  search.set_row_limit(150);
+  search.rebuild(p);
+  const auto full = brute_force_pairs(p, 2.0, search.skin());
+  std::set<std::pair<std::size_t, std::size_t>> expected;
+  for (const auto& [i, j] : pair_set(full))
+    if (i < 150) expected.emplace(i, j);
+  EXPECT_EQ(pair_set(search.pairs()), expected);
+  ASSERT_EQ(search.pairs().particle_count(), p.size());
+  for (std::size_t i = 150; i < p.size(); ++i)
+    EXPECT_TRUE(search.pairs().of(i).empty()) << i;
+}
+
 TEST(NeighbourSearch, ListStaysValidWhileWithinTheSkin) {
   // Every pair inside the support after moves below the skin bound is in the old list.
   auto p = testing::lattice_particles<3>(10, 0.01, 1.3);

@@ -98,6 +98,7 @@ void NeighbourSearch<Dim>::rebuild(const Particles<Dim>& p) {
 #pragma omp for schedule(static) nowait
     for (std::size_t i = 0; i < n; ++i) {
       if (first == n) first = i;
+      if (i >= row_limit_) continue;  // an empty row (its counts stay 0)
       const std::size_t before = list.size(), contacts_before = contacts.size();
       cells_.for_each_nearby(cells_.cell_of(p.x[i]), [&](std::size_t j) {
         if (within_reach(p, i, j, kappa, skin_)) {

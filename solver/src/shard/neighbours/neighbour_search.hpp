@@ -33,6 +33,11 @@ class NeighbourSearch {
   /// for no contact. Takes effect at the next build.
   void set_contact_reach(std::vector<double> reach, int body_count);
 
+  /// Lists neighbours for the first `rows` particles only from the next build on (the others get
+  /// empty rows, though they are still neighbours of the first): the mirrored particles of
+  /// symmetry planes, when the formulation reads only their state. Default: every particle.
+  void set_row_limit(std::size_t rows) { row_limit_ = rows; }
+
   /// Rebuilds the pair list if the skin bound is crossed (or nothing was built yet).
   /// Returns true when it rebuilt.
   bool update(const Particles<Dim>& particles);
@@ -67,6 +72,7 @@ class NeighbourSearch {
   std::vector<double> h_at_build_;
   double skin_ = 0.0;
   long rebuilds_ = 0;
+  std::size_t row_limit_ = static_cast<std::size_t>(-1);
 };
 
 /// Every pair with r_ij < kappa h_ij + skin within one continuum, by testing all pairs: the

@@ -165,6 +165,9 @@ void Simulation<Dim>::refresh_neighbours(bool rebuild) {
   mirrors_.refresh(p);  // the ghosts of the sources picked at the last rebuild
   if (!rebuild && !neighbours_.needs_rebuild(p)) return;
   mirrors_.select(p, mirror_layer());
+  // A formulation that reads only its neighbours' state needs no rows for the mirrored
+  // particles: they are neighbours of the real ones, and their rates are not used.
+  neighbours_.set_row_limit(formulation_->supports_read() == 1 ? mirrors_.real_count() : p.size());
   neighbours_.rebuild(p);
 }
 
