@@ -12,3 +12,4 @@ shard_add_test(test_primitive_shape_case SOURCES test_primitive_shape_case.cpp L
 shard_add_test(test_boundary_builder SOURCES test_boundary_builder.cpp LABELS unit
   LIBRARIES Gmsh::Gmsh)
 shard_add_test(test_velocity_profile SOURCES test_velocity_profile.cpp LABELS unit)
+shard_add_test(test_staggered_fill SOURCES test_staggered_fill.cpp LABELS unit)

@@ -47,18 +47,22 @@ struct BodyFill {
   std::vector<double> volume;  ///< m^Dim
 };
 
-/// The staggered sets of a box body (staggered_fill.hpp): velocity particles, then stress
-/// particles, whose flags go to `stress`.
+/// The staggered sets of a body (staggered_fill.hpp): velocity particles, then stress particles,
+/// whose flags go to `stress`. A box on its own lattice (nodes on its faces), other primitive
+/// shapes as the lattice cells inside them.
 template <int Dim>
 BodyFill<Dim> staggered_body_fill(const BodySpec& body, std::vector<std::int32_t>& stress) {
-  if (body.shape.type != "box")
+  if (!is_primitive_shape(body.shape.type))
     throw std::invalid_argument("body '" + body.name +
-                                "': the stress-point formulation fills box shapes only");
+                                "': the stress-point formulation fills primitive shapes only");
   // In 2D and 3D the stress particles sit at each cell's Gauss points: one at the centre leaves
   // the checkerboard of the velocity particles free (tests/verification/test_stress_point_bar).
+  const int points = Dim == 1 ? 1 : 2;
   const StaggeredFill<Dim> staggered =
-      stagger_box<Dim>(first_components<Dim>(body.shape.min), first_components<Dim>(body.shape.max),
-                       body.spacing, Dim == 1 ? 1 : 2);
+      body.shape.type == "box"
+          ? stagger_box<Dim>(first_components<Dim>(body.shape.min),
+                             first_components<Dim>(body.shape.max), body.spacing, points)
+          : stagger_primitive_body<Dim>(body, points);
   BodyFill<Dim> fill;
   fill.x = staggered.velocity_x;
   fill.volume = staggered.velocity_volume;

@@ -7,6 +7,7 @@
 
 #include "shard/case/case_spec.hpp"
 #include "shard/preprocessor/primitive_fill.hpp"
+#include "shard/preprocessor/staggered_fill.hpp"
 
 namespace shard {
 
@@ -22,5 +23,12 @@ bool is_primitive_shape(std::string_view type);
 /// does not resolve the shape.
 template <int Dim>
 PrimitiveFill<Dim> fill_primitive_body(const BodySpec& body);
+
+/// The staggered sets of the stress-point formulation for a body with a primitive shape: the
+/// cubic lattice's cells inside the shape (stagger_cells, staggered_fill.hpp), laid over the
+/// shape's bounds at the body's spacing. Throws std::invalid_argument naming the body as
+/// fill_primitive_body does.
+template <int Dim>
+StaggeredFill<Dim> stagger_primitive_body(const BodySpec& body, int points_per_direction);
 
 }  // namespace shard

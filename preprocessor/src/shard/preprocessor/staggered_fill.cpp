@@ -55,8 +55,82 @@ StaggeredFill<Dim> stagger_box(const Vec<Dim>& min, const Vec<Dim>& max, double 
   return fill;
 }
 
+template <int Dim>
+StaggeredFill<Dim> stagger_cells(const std::function<bool(const Vec<Dim>&)>& inside,
+                                 const Vec<Dim>& min, const Vec<Dim>& max, double spacing,
+                                 int points_per_direction) {
+  if (points_per_direction != 1 && points_per_direction != 2)
+    throw std::invalid_argument("stagger_cells: 1 or 2 stress particles per cell direction");
+  const LatticeFill<Dim> lattice = fill_box<Dim>(min, max, spacing);
+  StaggeredFill<Dim> fill;
+  fill.spacing = lattice.spacing;
+  std::array<long, Dim> cells, nodes;
+  long node_total = 1;
+  for (int d = 0; d < Dim; ++d) {
+    cells[d] = std::lround((max[d] - min[d]) / lattice.spacing[d]);
+    nodes[d] = cells[d] + 1;
+    node_total *= nodes[d];
+  }
+  // fill_box lists the cell centres with the first coordinate fastest: cell k has the integer
+  // coordinates of its lowest corner node.
+  std::vector<long> node_of(static_cast<std::size_t>(node_total), -1);
+  const int corners = 1 << Dim;
+  const double corner_volume = lattice.particle_volume / corners;
+  const double stress_volume =
+      points_per_direction == 1 ? lattice.particle_volume : lattice.particle_volume / corners;
+  fill.stress_volume = stress_volume;
+  std::array<long, Dim> k{};
+  for (std::size_t c = 0; c < lattice.x.size(); ++c) {
+    const Vec<Dim>& centre = lattice.x[c];
+    if (inside(centre)) {
+      if (points_per_direction == 1) {
+        fill.stress_x.push_back(centre);
+      } else {
+        for (int corner = 0; corner < corners; ++corner) {
+          Vec<Dim> x = centre;
+          for (int d = 0; d < Dim; ++d)
+            x[d] += ((corner >> d) & 1 ? 1.0 : -1.0) * lattice.spacing[d] / (2.0 * std::sqrt(3.0));
+          fill.stress_x.push_back(x);
+        }
+      }
+      for (int corner = 0; corner < corners; ++corner) {
+        long index = 0, stride = 1;
+        Vec<Dim> x;
+        for (int d = 0; d < Dim; ++d) {
+          const long node = k[d] + ((corner >> d) & 1);
+          index += node * stride;
+          stride *= nodes[d];
+          x[d] = node == nodes[d] - 1 ? max[d]
+                                      : min[d] + static_cast<double>(node) * lattice.spacing[d];
+        }
+        long& id = node_of[static_cast<std::size_t>(index)];
+        if (id < 0) {
+          id = static_cast<long>(fill.velocity_x.size());
+          fill.velocity_x.push_back(x);
+          fill.velocity_volume.push_back(0.0);
+        }
+        fill.velocity_volume[static_cast<std::size_t>(id)] += corner_volume;
+      }
+    }
+    for (int d = 0; d < Dim; ++d) {
+      if (++k[d] < cells[d]) break;
+      k[d] = 0;
+    }
+  }
+  if (fill.stress_x.empty())
+    throw std::invalid_argument("stagger_cells: no lattice cell centre lies in the shape");
+  return fill;
+}
+
 template StaggeredFill<1> stagger_box(const Vec<1>&, const Vec<1>&, double, int);
 template StaggeredFill<2> stagger_box(const Vec<2>&, const Vec<2>&, double, int);
 template StaggeredFill<3> stagger_box(const Vec<3>&, const Vec<3>&, double, int);
+
+template StaggeredFill<1> stagger_cells(const std::function<bool(const Vec<1>&)>&, const Vec<1>&,
+                                        const Vec<1>&, double, int);
+template StaggeredFill<2> stagger_cells(const std::function<bool(const Vec<2>&)>&, const Vec<2>&,
+                                        const Vec<2>&, double, int);
+template StaggeredFill<3> stagger_cells(const std::function<bool(const Vec<3>&)>&, const Vec<3>&,
+                                        const Vec<3>&, double, int);
 
 }  // namespace shard

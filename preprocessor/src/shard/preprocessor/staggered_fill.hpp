@@ -2,8 +2,10 @@
 // The two staggered particle sets of the stress-point formulation (formulations/stress_point.hpp)
 // in a box: velocity particles on the nodes of a lattice that spans the box, faces included (so
 // that a clamped face is clamped exactly, as an FE mesh's nodes), and stress particles at the
-// centres of its cells. The lattice is that of fill_box (round(L / spacing) cells per direction).
+// centres of its cells (or their Gauss points). The lattice is that of fill_box (round(L / spacing)
+// cells per direction). Other shapes: the lattice cells inside them (stagger_cells).
 
+#include <functional>
 #include <vector>
 
 #include "shard/core/tensor_types.hpp"
@@ -26,5 +28,17 @@ struct StaggeredFill {
 template <int Dim>
 StaggeredFill<Dim> stagger_box(const Vec<Dim>& min, const Vec<Dim>& max, double spacing,
                                int points_per_direction = 1);
+
+/// The staggered sets of any shape: the cells of the lattice laid over [min, max] as fill_box
+/// lays it whose centres `inside` accepts, as the elements of a voxel mesh; velocity particles
+/// on their corner nodes (each with the lumped volume, cell volume / 2^Dim from each kept cell
+/// it is a corner of) and stress particles in them as stress_box places them. The body is the
+/// union of the kept cells (a staircase of the shape's boundary): both sets' volumes add up to
+/// the cells' volume. For a box [min, max] it equals stagger_box. Throws std::invalid_argument
+/// when no cell is kept, as stagger_box does for its arguments.
+template <int Dim>
+StaggeredFill<Dim> stagger_cells(const std::function<bool(const Vec<Dim>&)>& inside,
+                                 const Vec<Dim>& min, const Vec<Dim>& max, double spacing,
+                                 int points_per_direction = 1);
 
 }  // namespace shard

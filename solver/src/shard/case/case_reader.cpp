@@ -273,9 +273,9 @@ TotalLagrangianSpec read_total_lagrangian(const TableReader& document, const Cas
 }
 
 /// What the stress-point formulation (formulations/stress_point.hpp) needs of a case: a bulk
-/// viscosity at its stress particles (not Monaghan's pair viscosity), box bodies (staggered
-/// lattices, preprocessor/staggered_fill.hpp), and neither pair damage nor contact, which work
-/// on particles of one kind.
+/// viscosity at its stress particles (not Monaghan's pair viscosity), primitive shapes on the
+/// cubic lattice (staggered sets, preprocessor/staggered_fill.hpp), and neither pair damage nor
+/// contact, which work on particles of one kind.
 void check_stress_point_case(const TableReader& document, const CaseSpec& spec) {
   const std::string why = "; the stress-point formulation ";
   if (spec.artificial_viscosity.type == "monaghan") {
@@ -293,12 +293,17 @@ void check_stress_point_case(const TableReader& document, const CaseSpec& spec) 
   }
   for (std::size_t k = 0; k < spec.bodies.size(); ++k) {
     const BodySpec& body = spec.bodies[k];
-    if (body.shape.type != "box")
+    if (body.shape.type == "file" || body.shape.type == "particles")
       throw CaseError(body.where.file, body.where.line, body.where.column,
                       indexed("bodies", k) + ".shape",
                       "shape type " + in_quotes(body.shape.type) + why +
-                          "fills box shapes only (staggered lattices of velocity and stress "
-                          "particles)");
+                          "fills primitive shapes only (the lattice cells inside them, with "
+                          "velocity particles on their nodes and stress particles in them)");
+    if (body.shape.type != "box" && body.shape.fill != "lattice")
+      throw CaseError(body.where.file, body.where.line, body.where.column,
+                      indexed("bodies", k) + ".shape.fill",
+                      "fill " + in_quotes(body.shape.fill) + why +
+                          "takes the cubic lattice's cells (fill = \"lattice\")");
   }
   for (std::size_t k = 0; k < spec.materials.size(); ++k) {
     const MaterialSpec& material = spec.materials[k];
