@@ -143,6 +143,11 @@ TEST(MirrorParticles, RefusesPlanesWhoseImagesDoNotClose) {
                std::invalid_argument);
   EXPECT_THROW(MirrorParticles<2>(Planes{{Vec<2>::Zero(), Vec<2>(2.0, 0.0)}}, 10),
                std::invalid_argument);
+  EXPECT_THROW(MirrorParticles<2>(Planes{plane_2d(Vec<2>::Zero(), Vec<2>(1, 0)),
+                                         plane_2d(Vec<2>(0.5, 0.0), Vec<2>(1, 0))},
+                                  10),
+               std::invalid_argument)
+      << "parallel planes with the same normal";
   // Facing parallel planes closer than the layer.
   auto p = block();
   MirrorParticles<2> facing(
@@ -163,6 +168,9 @@ TEST(MirrorParticles, RefusesARealParticleBehindAPlane) {
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find("particle id 17"), std::string::npos) << error.what();
   }
+  EXPECT_THROW(mirrors.check_sides(p), std::runtime_error);
+  p.x[17][0] = 0.01;
+  EXPECT_NO_THROW(mirrors.check_sides(p));
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ constexpr double kSqueeze = 50.0;     // m/s, V
 struct Variant {
   std::string formulation;
   DensityMethod density = DensityMethod::continuity;
+  ArtificialViscosityType viscosity = ArtificialViscosityType::monaghan;
 };
 
 /// The whole block (planes = 0) or its part on the positive side of the first `planes`
@@ -61,6 +62,7 @@ Model<Dim> squeezed_block(const Variant& variant, int per_side, int planes) {
     model.symmetry_planes.push_back({Vec<Dim>::Zero(), Vec<Dim>::Unit(d)});
   model.formulation = variant.formulation;
   model.formulation_settings.density = variant.density;
+  model.formulation_settings.viscosity.type = variant.viscosity;
   model.formulation_settings.viscosity.monaghan = {0.5, 1.0};
   model.end_time = 4.0e-6;
   // A thin skin: many rebuilds, so the mirrored particles are picked again many times and the
@@ -143,18 +145,25 @@ TEST_P(SymmetryPlanes, AHalfAndAQuarterFollowTheWholeBlockIn2D) {
   expect_exact(compare_with_whole<2>(GetParam(), 24, 2), GetParam().formulation + " 2D quarter");
 }
 
-INSTANTIATE_TEST_SUITE_P(Formulations, SymmetryPlanes,
-                         ::testing::Values(Variant{"standard"},
-                                           Variant{"standard", DensityMethod::summation},
-                                           Variant{"cnsph"}, Variant{"moving-referential"}),
-                         [](const ::testing::TestParamInfo<Variant>& info) {
-                           std::string name =
-                               info.param.formulation +
-                               (info.param.density == DensityMethod::summation ? "_summation" : "");
-                           for (char& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Formulations, SymmetryPlanes,
+    ::testing::Values(Variant{"standard"}, Variant{"standard", DensityMethod::summation},
+                      Variant{"cnsph"}, Variant{"moving-referential"},
+                      // The bulk viscosity q_j comes from the neighbour's own div v: two supports.
+                      Variant{"standard", DensityMethod::continuity,
+                              ArtificialViscosityType::von_neumann_richtmyer},
+                      Variant{"moving-referential", DensityMethod::continuity,
+                              ArtificialViscosityType::von_neumann_richtmyer}),
+    [](const ::testing::TestParamInfo<Variant>& info) {
+      std::string name = info.param.formulation +
+                         (info.param.density == DensityMethod::summation ? "_summation" : "") +
+                         (info.param.viscosity == ArtificialViscosityType::von_neumann_richtmyer
+                              ? "_bulk_viscosity"
+                              : "");
+      for (char& c : name)
+        if (c == '-') c = '_';
+      return name;
+    });
 
 TEST(SymmetryPlanes, AnEighthFollowsTheWhole3DBlock) {
   expect_exact(compare_with_whole<3>(Variant{"standard"}, 12, 3), "standard 3D eighth");

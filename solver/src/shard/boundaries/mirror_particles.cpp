@@ -1,6 +1,7 @@
 #include "shard/boundaries/mirror_particles.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -28,6 +29,11 @@ MirrorParticles<Dim>::MirrorParticles(std::vector<SymmetryPlane<Dim>> planes,
                                     std::to_string(k) +
                                     " are neither parallel nor perpendicular: their mirror images "
                                     "do not close");
+      if (planes_[k].normal.dot(planes_[l].normal) > 1.0 - kDirectionTolerance)
+        throw std::invalid_argument("symmetry planes " + std::to_string(l) + " and " +
+                                    std::to_string(k) +
+                                    " are parallel with the same normal: one of them models "
+                                    "nothing (or they coincide)");
     }
   }
 }
@@ -46,13 +52,7 @@ void MirrorParticles<Dim>::select(Particles<Dim>& p, double layer) {
             " m apart, less than the mirrored layer (" + std::to_string(layer) + " m)");
     }
   }
-  for (std::size_t i = 0; i < real_count_; ++i)
-    for (std::size_t k = 0; k < planes_.size(); ++k)
-      if (!(planes_[k].distance(p.x[i]) > 0.0))
-        throw std::runtime_error("particle id " + std::to_string(p.id[i]) +
-                                 " is on or behind symmetry plane " + std::to_string(k) +
-                                 " (distance " + std::to_string(planes_[k].distance(p.x[i])) +
-                                 " m)");
+  check_sides(p);
   source_.clear();
   plane_.clear();
   ghost_x_.clear();
@@ -69,6 +69,22 @@ void MirrorParticles<Dim>::select(Particles<Dim>& p, double layer) {
     }
   }
   refresh(p);
+}
+
+template <int Dim>
+void MirrorParticles<Dim>::check_sides(const Particles<Dim>& p) const {
+  for (std::size_t k = 0; k < planes_.size(); ++k) {
+    const SymmetryPlane<Dim>& plane = planes_[k];
+    std::size_t behind = real_count_;
+    for (std::size_t i = 0; i < real_count_ && behind == real_count_; ++i)
+      if (!(plane.distance(p.x[i]) > 0.0)) behind = i;
+    if (behind != real_count_) {
+      std::ostringstream message;
+      message << "particle id " << p.id[behind] << " is on or behind symmetry plane " << k
+              << " (distance " << plane.distance(p.x[behind]) << " m)";
+      throw std::runtime_error(message.str());
+    }
+  }
 }
 
 template <int Dim>

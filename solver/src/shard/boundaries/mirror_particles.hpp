@@ -31,8 +31,9 @@ class MirrorParticles {
  public:
   MirrorParticles() = default;
   /// Mirrors across `planes` for a particle set of real_count real particles. Throws
-  /// std::invalid_argument for a normal that is not a unit vector, or two planes that are neither
-  /// parallel nor perpendicular (their images would not close).
+  /// std::invalid_argument for a normal that is not a unit vector, two planes that are neither
+  /// parallel nor perpendicular (their images would not close), or two parallel planes with the
+  /// same normal (one of them would model nothing, or they coincide).
   MirrorParticles(std::vector<SymmetryPlane<Dim>> planes, std::size_t real_count);
 
   bool active() const { return !planes_.empty(); }
@@ -45,6 +46,9 @@ class MirrorParticles {
   /// id, when a real particle is on or behind a plane, and when two facing planes are closer
   /// than the layer.
   void select(Particles<Dim>& p, double layer);
+  /// Throws std::runtime_error, naming the particle id and the plane, when a real particle of p
+  /// is on or behind a plane (select() checks this too).
+  void check_sides(const Particles<Dim>& p) const;
   /// Writes the ghosts of the current sources from the real particles' state (p grows to
   /// real_count() + ghost_count() if the ghosts were removed).
   void refresh(Particles<Dim>& p) const;

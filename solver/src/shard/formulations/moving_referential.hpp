@@ -40,8 +40,11 @@ class MovingReferentialSph final : public Formulation<Dim> {
         variable_h_(settings.variable_smoothing_length) {}
   std::string_view name() const override { return "moving-referential"; }
   bool integrates_density() const override { return true; }
-  /// The referential term uses the particle's own dh/dt only.
-  int supports_read() const override { return 1; }
+  /// The referential term uses the particle's own dh/dt only; the von Neumann-Richtmyer
+  /// viscosity's q_j comes from the neighbour's own div v, a sum over its neighbours.
+  int supports_read() const override {
+    return viscosity_.type == ArtificialViscosityType::von_neumann_richtmyer ? 2 : 1;
+  }
   void compute_rates(Particles<Dim>& particles, const PairList& pairs) override;
 
  private:

@@ -27,8 +27,12 @@ class StandardSph final : public Formulation<Dim> {
         artificial_stress_(settings.artificial_stress) {}
   std::string_view name() const override { return "standard"; }
   bool integrates_density() const override { return density_ == DensityMethod::continuity; }
-  /// Summation density: the neighbours' rho are sums over their neighbours.
-  int supports_read() const override { return integrates_density() ? 1 : 2; }
+  /// Summation density and the von Neumann-Richtmyer viscosity (q_j from the neighbour's own
+  /// div v) read what the neighbours summed over theirs.
+  int supports_read() const override {
+    const bool bulk = viscosity_.type == ArtificialViscosityType::von_neumann_richtmyer;
+    return integrates_density() && !bulk ? 1 : 2;
+  }
   void update_density(Particles<Dim>& particles, const PairList& pairs) override;
   void compute_rates(Particles<Dim>& particles, const PairList& pairs) override;
 

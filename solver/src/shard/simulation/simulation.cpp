@@ -103,8 +103,9 @@ Simulation<Dim>::Simulation(Model<Dim> model)
     contact_ = BodyContact<Dim>(
         resolve_contacts(model_.contacts, p, model_.body_names, Kernel<Dim>(kernel)),
         model_.body_names.size(), kernel);
-    neighbours_.set_contact_reach(contact_.reach_table(),
-                                  static_cast<int>(model_.body_names.size()));
+    const std::vector<double> reach = contact_.reach_table();
+    contact_reach_ = *std::max_element(reach.begin(), reach.end());
+    neighbours_.set_contact_reach(reach, static_cast<int>(model_.body_names.size()));
   }
   refresh_neighbours(true);
   reorder_for_locality();
@@ -125,6 +126,18 @@ Simulation<Dim>::Simulation(Model<Dim> model)
 
 template <int Dim>
 void Simulation<Dim>::evaluate_rates() {
+  try {
+    evaluate_rates_with_mirrors();
+  } catch (...) {
+    // A failed evaluation (an EOS out of its range, an inverted particle) must not leave the
+    // mirrored particles in what the run's last state is written from.
+    if (mirrors_.active()) mirrors_.remove(model_.particles);
+    throw;
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::evaluate_rates_with_mirrors() {
   auto& p = model_.particles;
   const PairList* pairs = &neighbours_.pairs();
   if (damage_.active()) {
@@ -162,7 +175,8 @@ void Simulation<Dim>::refresh_neighbours(bool rebuild) {
     }
     return;
   }
-  mirrors_.refresh(p);  // the ghosts of the sources picked at the last rebuild
+  mirrors_.check_sides(p);  // a real particle that crossed a plane stops the run at once
+  mirrors_.refresh(p);      // the ghosts of the sources picked at the last rebuild
   if (!rebuild && !neighbours_.needs_rebuild(p)) return;
   mirrors_.select(p, mirror_layer());
   // A formulation that reads only its neighbours' state needs no rows for the mirrored
@@ -174,8 +188,10 @@ void Simulation<Dim>::refresh_neighbours(bool rebuild) {
 template <int Dim>
 std::span<const double> Simulation<Dim>::signal_speed_factors() const {
   const std::span<const double> factors = formulation_->signal_speed_factors();
-  // The formulation also rated the mirrored particles, after the real ones.
-  return factors.empty() ? factors : factors.first(model_.particles.size());
+  // The formulation also rated the mirrored particles, after the real ones (vote_time_step
+  // checks the count that is left).
+  const std::size_t n = model_.particles.size();
+  return factors.size() <= n ? factors : factors.first(n);
 }
 
 template <int Dim>
@@ -190,7 +206,9 @@ double Simulation<Dim>::mirror_layer() const {
   // rebuild.
   const double kappa = Kernel<Dim>::support();
   const double supports = formulation_->supports_read();
-  return kappa * h_max * (supports + (1.0 + supports) * model_.neighbour_skin_fraction);
+  // A contact's reach (fixed at the start) may exceed the kernel's where h has shrunk.
+  const double reach = std::max(kappa * h_max, contact_reach_);
+  return supports * reach + (1.0 + supports) * model_.neighbour_skin_fraction * kappa * h_max;
 }
 
 template <int Dim>

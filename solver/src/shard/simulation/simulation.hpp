@@ -61,7 +61,9 @@ class Simulation {
   Diagnostics diagnostics() const;
 
  private:
+  /// The rates at the current state; the mirrored particles are removed even if it throws.
   void evaluate_rates();
+  void evaluate_rates_with_mirrors();
   void reorder_for_locality();
   /// Brings the pair list up to date (rebuilt when `rebuild` or the skin is crossed); with
   /// symmetry planes, first appends the mirrored particles, picked again at each rebuild.
@@ -80,6 +82,7 @@ class Simulation {
   PairDamage<Dim> damage_;
   FlawDamage<Dim> flaws_;
   MirrorParticles<Dim> mirrors_;     // symmetry planes
+  double contact_reach_ = 0.0;       // m, the largest contact reach (0 without contacts)
   CrackContact<Dim> crack_contact_;  // closure = contact of the pair damage
   ProgrammedBurn<Dim> burn_;         // materials/programmed_burn.hpp
   Leapfrog<Dim> integrator_;
