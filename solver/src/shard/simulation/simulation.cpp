@@ -201,9 +201,9 @@ double Simulation<Dim>::mirror_layer() const {
   for (std::size_t i = 0; i < mirrors_.real_count(); ++i)
     h_max = std::max(h_max, p.h[i]);
   // The supports the formulation's rates read (one, or two for what the neighbours computed
-  // from theirs: mirror_particles.hpp), plus three skins: the drift towards the plane (at most
-  // half a skin) and kappa times the growth of h (at most a skin per support) before the next
-  // rebuild.
+  // from theirs: mirror_particles.hpp), plus (1 + supports) skins: the drift towards the plane
+  // (at most half a skin) and kappa times the growth of h (at most a skin per support) before the
+  // next rebuild.
   const double kappa = Kernel<Dim>::support();
   const double supports = formulation_->supports_read();
   // A contact's reach (fixed at the start) may exceed the kernel's where h has shrunk.
