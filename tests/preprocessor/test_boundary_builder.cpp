@@ -220,6 +220,20 @@ TEST(BoundaryBuilder, SymmetryPlanesKeepTheModelledSideOfTheBodies) {
   EXPECT_DOUBLE_EQ(smallest_x, 0.0005);
 }
 
+TEST(BoundaryBuilder, SaysWhenTheSymmetryPlanesLeftARegionEmpty) {
+  const std::string clamped = std::string(kHalfBar) +
+                              "\n[[boundaries]]\ntype = \"fixed\"\nbody = \"bar\"\n"
+                              "region = { min = [-0.01, 0], max = [-0.002, 0.05] }\n";
+  try {
+    build_model<2>(read_case_string(clamped, "case.toml"));
+    FAIL() << "a region behind the plane was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("on the modelled side of the symmetry planes"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
 TEST(BoundaryBuilder, RefusesASymmetryPlaneThroughALayerOfParticles) {
   // 21 columns: the middle one lies on the plane.
   std::string odd = kHalfBar;

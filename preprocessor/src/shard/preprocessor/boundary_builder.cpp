@@ -163,8 +163,10 @@ void build_boundaries(const CaseSpec& spec, Model<Dim>& model) {
       ++selected;
     }
     if (selected == 0) {
+      const bool clipped = !model.symmetry_planes.empty();
       throw std::invalid_argument(set.name + ": the region selects no particle of body '" +
-                                  boundary.body + "'");
+                                  boundary.body + "'" +
+                                  (clipped ? " on the modelled side of the symmetry planes" : ""));
     }
   }
 }
