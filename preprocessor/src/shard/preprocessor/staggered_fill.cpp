@@ -8,6 +8,26 @@
 
 namespace shard {
 
+namespace {
+
+/// The stress particles of one cell: its centre, or its 2^Dim Gauss points x_c +- dx / (2 sqrt 3).
+template <int Dim>
+void add_stress_particles(const Vec<Dim>& centre, const Vec<Dim>& spacing, int points_per_direction,
+                          std::vector<Vec<Dim>>& stress_x) {
+  if (points_per_direction == 1) {
+    stress_x.push_back(centre);
+    return;
+  }
+  for (int corner = 0; corner < (1 << Dim); ++corner) {
+    Vec<Dim> x = centre;
+    for (int d = 0; d < Dim; ++d)
+      x[d] += ((corner >> d) & 1 ? 1.0 : -1.0) * spacing[d] / (2.0 * std::sqrt(3.0));
+    stress_x.push_back(x);
+  }
+}
+
+}  // namespace
+
 template <int Dim>
 StaggeredFill<Dim> stagger_box(const Vec<Dim>& min, const Vec<Dim>& max, double spacing,
                                int points_per_direction) {
@@ -23,12 +43,7 @@ StaggeredFill<Dim> stagger_box(const Vec<Dim>& min, const Vec<Dim>& max, double 
     const int corners = 1 << Dim;
     fill.stress_volume = cells.particle_volume / corners;
     for (const Vec<Dim>& centre : cells.x)
-      for (int corner = 0; corner < corners; ++corner) {
-        Vec<Dim> x = centre;
-        for (int d = 0; d < Dim; ++d)
-          x[d] += ((corner >> d) & 1 ? 1.0 : -1.0) * cells.spacing[d] / (2.0 * std::sqrt(3.0));
-        fill.stress_x.push_back(x);
-      }
+      add_stress_particles(centre, cells.spacing, points_per_direction, fill.stress_x);
   }
   std::array<long, Dim> nodes;
   long total = 1;
@@ -83,16 +98,7 @@ StaggeredFill<Dim> stagger_cells(const std::function<bool(const Vec<Dim>&)>& ins
   for (std::size_t c = 0; c < lattice.x.size(); ++c) {
     const Vec<Dim>& centre = lattice.x[c];
     if (inside(centre)) {
-      if (points_per_direction == 1) {
-        fill.stress_x.push_back(centre);
-      } else {
-        for (int corner = 0; corner < corners; ++corner) {
-          Vec<Dim> x = centre;
-          for (int d = 0; d < Dim; ++d)
-            x[d] += ((corner >> d) & 1 ? 1.0 : -1.0) * lattice.spacing[d] / (2.0 * std::sqrt(3.0));
-          fill.stress_x.push_back(x);
-        }
-      }
+      add_stress_particles(centre, lattice.spacing, points_per_direction, fill.stress_x);
       for (int corner = 0; corner < corners; ++corner) {
         long index = 0, stride = 1;
         Vec<Dim> x;
