@@ -272,6 +272,133 @@ Mode checkerboard_mode(const std::string& formulation, double duration, int poin
   return mode;
 }
 
+/// The checkerboard of checkerboard_mode on an infinite plate: the periodic cell [0, n dx]^2 with
+/// periodic boundaries along x and y (boundaries/periodic_boundary.hpp), so no wave from an edge
+/// ever reaches it and it can run as long as needed. For stress-point the velocity particles sit
+/// on the nodes i dx, 0 <= i < n, each with the full cell volume (the nodes of the upper faces
+/// are the images of those of the lower ones), and the stress particles at every cell's Gauss
+/// points; otherwise one particle at each cell centre. The mode is measured over the whole cell;
+/// `samples` > 0 prints its kinetic energy that many times during the run.
+struct PeriodicMode {
+  Mode end;
+  double max_displacement = 0.0;  ///< m, the largest |displacement| of the mode during the run
+  double energy_change = 0.0;     ///< relative change of the total energy
+  double momentum = 0.0;          ///< |P| / sum m |v| at the end
+};
+
+PeriodicMode periodic_checkerboard_mode(const std::string& formulation, double duration,
+                                        int samples = 0) {
+  constexpr int n = 16;
+  constexpr double dx = 1e-3, amplitude = 0.1, L = n * dx;
+  Model<2> model;
+  model.formulation = formulation;
+  model.materials = {steel()};
+  model.body_names = {"plate"};
+  model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
+  const bool staggered = formulation == "stress-point";
+  const double offset = staggered ? 0.0 : 0.5;
+  const auto sign_at = [&](const Vec<2>& x) {
+    const long parity = std::lround(x[0] / dx - offset) + std::lround(x[1] / dx - offset);
+    return parity % 2 == 0 ? 1.0 : -1.0;
+  };
+  model.particles =
+      steel_box<2>(formulation, Vec<2>(0.0, 0.0), Vec<2>(L, L), dx, 2,
+                   [&](const Vec<2>& x) { return Vec<2>(amplitude * sign_at(x), 0.0); });
+  auto& p = model.particles;
+  if (staggered) {  // drop the nodes of the upper faces; the others get the full cell volume
+    Particles<2> kept;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.stress_point[i] == 0 && p.x[i].maxCoeff() > L - 0.5 * dx) continue;
+      const std::size_t k = kept.size();
+      kept.resize(k + 1);
+      kept.x[k] = p.x[i];
+      kept.v[k] = p.v[i];
+      kept.m[k] = p.stress_point[i] == 0 ? rho0 * dx * dx : p.m[i];
+      kept.rho[k] = p.rho[i];
+      kept.T[k] = p.T[i];
+      kept.stress_point[k] = p.stress_point[i];
+      kept.id[k] = static_cast<std::int64_t>(k);
+    }
+    p = std::move(kept);
+  }
+  for (int d = 0; d < 2; ++d)
+    model.periodic_boundaries.push_back({Vec<2>::Zero(), Vec<2>::Unit(d), L});
+  model.end_time = duration;
+  std::vector<Vec<2>> x0(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    x0[static_cast<std::size_t>(p.id[i])] = p.x[i];
+  Simulation<2> simulation(std::move(model));
+  const auto measure = [&] {
+    const auto& q = simulation.particles();
+    Mode mode;
+    double mass = 0.0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      if (q.stress_point[i] != 0) continue;
+      const Vec<2>& X = x0[static_cast<std::size_t>(q.id[i])];
+      // The displacement modulo the period: a particle may have been wrapped.
+      const double u = q.x[i][0] - X[0];
+      const double sign = sign_at(X);
+      mode.velocity += sign * q.m[i] * q.v[i][0];
+      mode.displacement += sign * q.m[i] * (u - L * std::round(u / L));
+      mass += q.m[i];
+    }
+    mode.velocity /= mass;
+    mode.displacement /= mass;
+    mode.energy = 0.5 * mass * mode.velocity * mode.velocity;
+    return mode;
+  };
+  PeriodicMode run;
+  const double e0 = simulation.diagnostics().total_energy();
+  const double mode_energy0 = measure().energy;
+  int printed = 0;
+  while (!simulation.finished()) {
+    simulation.step();
+    const Mode m = measure();
+    run.max_displacement = std::max(run.max_displacement, std::abs(m.displacement));
+    if (samples > 0 && simulation.time() >= duration * (printed + 1) / samples) {
+      ++printed;
+      std::printf("  t = %.1f dx/c_L: mode kinetic energy %.4f of the start, displacement %.3e m\n",
+                  simulation.time() * c_L / dx, m.energy / mode_energy0, m.displacement);
+    }
+  }
+  run.end = measure();
+  run.energy_change = (simulation.diagnostics().total_energy() - e0) / e0;
+  const Diagnostics d = simulation.diagnostics();
+  run.momentum = std::hypot(d.momentum[0], d.momentum[1]) / d.momentum_scale;
+  std::printf(
+      "periodic 2D checkerboard mode, %s, %ld steps to %.0f dx/c_L: mode velocity %.4f m/s (start "
+      "%.1f), displacement at most %.3e m (end %.3e), energy change %.2e, momentum %.1e\n",
+      formulation.c_str(), simulation.step_index(), duration * c_L / dx, run.end.velocity,
+      amplitude, run.max_displacement, run.end.displacement, run.energy_change, run.momentum);
+  return run;
+}
+
+// The infinite plate over ten times the free plate's duration (400 dx / c_L): collocated SPH
+// keeps the checkerboard's velocity (no edge disturbs it: the zero-energy mode; measured 0.0998
+// m/s at the end, the uneven spacing's slow coupling) and drifts at A t (6.860e-6 m against
+// 6.862e-6). Stress-point with Gauss-point stress particles turns it into an oscillation of
+// period about 30 dx / c_L whose displacement stays bounded (measured at most 8.0e-8 m, 1.2 % of
+// the collocated drift) for the whole run, with momentum to round-off (3e-16) and the total
+// energy within 1.0e-3. Its energy is exchanged, not dissipated:
+// the mode's kinetic energy still peaks at about half the start's at the end (its strain is
+// mostly deviatoric, which the bulk viscosity does not damp), so the issue's "energy in the mode
+// below 1 %" is met by the 1D bar (above), not by this 2D mode.
+TEST(StressPoint, TheCheckerboardOfAnInfinitePlateStaysBoundedOverALongRun) {
+  const double duration = 400.0 * 1e-3 / c_L;
+  const double drift = 0.1 * duration;  // A t [computed]
+  const PeriodicMode collocated = periodic_checkerboard_mode("standard", duration);
+  const PeriodicMode staggered = periodic_checkerboard_mode("stress-point", duration);
+  EXPECT_NEAR(collocated.end.velocity, 0.1, 1e-3);
+  EXPECT_NEAR(collocated.end.displacement, drift, 1e-3 * drift);
+  EXPECT_LT(staggered.max_displacement, 0.02 * drift);
+  EXPECT_LT(staggered.momentum, 1e-12);
+  EXPECT_LT(std::abs(staggered.energy_change), 3e-3);
+}
+
+TEST(StressPoint, DISABLED_PeriodicCheckerboardMeasurement) {
+  periodic_checkerboard_mode("stress-point", 400.0 * 1e-3 / c_L, 40);
+}
+
 // The 2D plate of the issue (100 x 100 cells, 40 dx / c_L, bulk viscosity): the checkerboard
 // keeps its velocity in collocated SPH and drifts at A t. It does with one stress particle at each
 // cell centre too: by symmetry the checkerboard gives L = 0 at every cell centre, the hourglass
@@ -350,7 +477,9 @@ TEST(StressPoint, TheClampedBarSampleRingsAtItsPeriod) {
   for (std::size_t i = 0; i < model.particles.size(); ++i) {
     held += model.particles.constraint[i] != 0 ? 1 : 0;
     stress += model.particles.stress_point[i] != 0 ? 1 : 0;
-    if (model.particles.constraint[i] != 0) EXPECT_EQ(model.particles.stress_point[i], 0);
+    if (model.particles.constraint[i] != 0) {
+      EXPECT_EQ(model.particles.stress_point[i], 0);
+    }
   }
   EXPECT_EQ(held, 1u);
   EXPECT_EQ(stress, 40u);

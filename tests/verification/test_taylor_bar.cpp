@@ -82,7 +82,7 @@ TEST(TaylorBar, StandardSphAtCiResolution) {
 }
 
 // D1 as a quarter model (samples/taylor-bar/taylor-bar-quarter-ci.toml): symmetry planes x = 0
-// and y = 0 (boundaries/mirror_particles.hpp) and the rigid wall. The quarter must give the whole
+// and y = 0 (boundaries/image_particles.hpp) and the rigid wall. The quarter must give the whole
 // lattice bar's length and radius (measured: 20.86 mm and 7.02 mm for both, to round-off), with
 // a quarter of its kinetic energy.
 TEST(TaylorBar, AQuarterModelWithSymmetryPlanesGivesTheWholeBar) {

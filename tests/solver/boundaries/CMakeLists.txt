@@ -3,4 +3,4 @@ shard_add_test(test_prescribed_velocity SOURCES test_prescribed_velocity.cpp LAB
 shard_add_test(test_closest_point SOURCES test_closest_point.cpp LABELS unit)
 shard_add_test(test_facet_grid SOURCES test_facet_grid.cpp LABELS unit)
 shard_add_test(test_rigid_surface SOURCES test_rigid_surface.cpp LABELS unit)
-shard_add_test(test_mirror_particles SOURCES test_mirror_particles.cpp LABELS unit)
+shard_add_test(test_image_particles SOURCES test_image_particles.cpp LABELS unit)

@@ -1,4 +1,4 @@
-// Symmetry planes (boundaries/symmetry_plane.hpp, mirror_particles.hpp): a model of the half,
+// Symmetry planes (boundaries/symmetry_plane.hpp, image_particles.hpp): a model of the half,
 // quarter or eighth of a symmetric problem must follow the whole problem's particles exactly,
 // up to the round-off of a different summation order. The problem: an elastic-plastic aluminium
 // block [-L, L]^Dim squeezed by a velocity field with both normal and shear components, even
@@ -87,7 +87,7 @@ Mismatch compare_with_whole(const Variant& variant, int per_side, int planes) {
   Simulation<Dim> whole(squeezed_block<Dim>(variant, per_side, 0));
   Simulation<Dim> part(squeezed_block<Dim>(variant, per_side, planes));
   Mismatch m;
-  m.ghosts = part.mirrors().ghost_count();
+  m.ghosts = part.images().ghost_count();
   const double e0_whole = whole.diagnostics().total_energy();
   m.energy =
       std::abs(part.diagnostics().total_energy() * std::pow(2.0, planes) - e0_whole) / e0_whole;

@@ -1,7 +1,7 @@
 #pragma once
 // A symmetry plane: the model is the half of a symmetric problem on the side the normal points
 // to. The particles within reach of the plane are mirrored across it (boundaries/
-// mirror_particles.hpp), so that the SPH sums of the particles next to it are those of the whole
+// image_particles.hpp), so that the SPH sums of the particles next to it are those of the whole
 // symmetric problem (ghost or image particles: Libersky, Petschek, Carney, Hipp & Allahdadi
 // 1993, J. Comput. Phys. 109, 67; Randles & Libersky 1996, Comput. Methods Appl. Mech. Eng. 139,
 // 375, section 3.3). The reflection R = I - 2 n n^T maps a point x to x - 2 ((x - x0) . n) n,

@@ -320,7 +320,7 @@ void check_stress_point_case(const TableReader& document, const CaseSpec& spec) 
   }
 }
 
-/// What symmetry planes (boundaries/mirror_particles.hpp) cannot serve yet: formulations with
+/// What symmetry planes (boundaries/image_particles.hpp) cannot serve yet: formulations with
 /// per-particle reference state and bonds (pair damage, and the bonds of particle-level damage).
 /// Refused at the key that asks for them.
 void check_symmetry_plane_case(const TableReader& document, const CaseSpec& spec) {

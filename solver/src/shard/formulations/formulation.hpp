@@ -36,7 +36,7 @@ class Formulation {
   /// How many kernel supports deep a particle's rates read: 1 when they read only the
   /// neighbours' state, 2 when they also read what each neighbour summed over its own neighbours
   /// (summation density, corrected gradients). Symmetry planes mirror that deep
-  /// (boundaries/mirror_particles.hpp); test_symmetry_planes fails with 1 for those that say 2.
+  /// (boundaries/image_particles.hpp); test_symmetry_planes fails with 1 for those that say 2.
   virtual int supports_read() const { return 2; }
   /// Called by whoever reorders the particles (Simulation::reorder_for_locality), right after
   /// Particles::permute(new_to_old): new particle k is old particle new_to_old[k]. Formulations

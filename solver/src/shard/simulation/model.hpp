@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "shard/boundaries/boundary_conditions.hpp"
+#include "shard/boundaries/periodic_boundary.hpp"
 #include "shard/boundaries/symmetry_plane.hpp"
 #include "shard/contact/contact_definition.hpp"
 #include "shard/formulations/formulation.hpp"
@@ -51,6 +52,9 @@ struct Model {
   /// The model is the half (quarter, eighth) of a symmetric problem on the normals' side of
   /// these planes (boundaries/symmetry_plane.hpp; the Simulation mirrors the particles).
   std::vector<SymmetryPlane<Dim>> symmetry_planes;
+  /// The model repeats along these directions (boundaries/periodic_boundary.hpp; the Simulation
+  /// copies the particles next to each face beyond the other and wraps those that leave).
+  std::vector<PeriodicBoundary<Dim>> periodic_boundaries;
   /// Body pairs in contact (contact/body_contact.hpp), at most one entry per pair.
   std::vector<ContactDefinition> contacts;
   /// Planes of broken bonds at the start, for materials with pair damage.

@@ -42,19 +42,25 @@ bool closes_cracks_by_contact(const std::vector<Material>& materials) {
   });
 }
 
-/// Throws std::invalid_argument when the model has symmetry planes and a part that mirrored
-/// particles cannot serve: a formulation with per-particle reference state (total-lagrangian's
-/// reference configuration, stress-point's two particle sets) or bonds (pair damage, and the
-/// bonds that particle-level damage keeps for its fragments).
+/// Throws std::invalid_argument when the model has symmetry planes or periodic boundaries and a
+/// part that image particles cannot serve: total-lagrangian's per-particle reference
+/// configuration, and bonds (pair damage, and the bonds that particle-level damage keeps for its
+/// fragments), which would join real particles to images.
 template <int Dim>
-void check_symmetry_planes(const Model<Dim>& model, bool has_bonds) {
-  if (model.symmetry_planes.empty()) return;
-  const std::string why = "symmetry planes (mirrored particles) do not work with ";
-  if (model.formulation == "total-lagrangian" || model.formulation == "stress-point")
-    throw std::invalid_argument(why + "the " + model.formulation +
-                                " formulation yet: use standard, cnsph or moving-referential");
+void check_image_boundaries(const Model<Dim>& model, bool has_bonds) {
+  if (model.symmetry_planes.empty() && model.periodic_boundaries.empty()) return;
+  const std::string why =
+      "symmetry planes and periodic boundaries (image particles) do not work with ";
+  if (model.formulation == "total-lagrangian")
+    throw std::invalid_argument(why +
+                                "the total-lagrangian formulation yet: use standard, "
+                                "cnsph, moving-referential or stress-point");
+  if (model.formulation == "stress-point" && !model.symmetry_planes.empty())
+    throw std::invalid_argument(
+        "symmetry planes do not work with the stress-point formulation yet (periodic boundaries "
+        "do)");
   if (has_bonds)
-    throw std::invalid_argument(why + "damage yet (its bonds would join mirrored particles)");
+    throw std::invalid_argument(why + "damage yet (its bonds would join image particles)");
 }
 
 std::vector<std::optional<PairDamageModel>> pair_damage_models(
@@ -77,8 +83,8 @@ Simulation<Dim>::Simulation(Model<Dim> model)
       surface_forces_(model_.boundaries.surfaces.size(), Vec<Dim>::Zero()) {
   auto& p = model_.particles;
   model_.boundaries.validate();
-  check_symmetry_planes(model_, damage_.active());
-  mirrors_ = MirrorParticles<Dim>(model_.symmetry_planes, p.size());
+  check_image_boundaries(model_, damage_.active());
+  images_ = ImageParticles<Dim>(model_.symmetry_planes, model_.periodic_boundaries, p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     const int set = p.constraint[i];
     if (set < 0 || set > static_cast<int>(model_.boundaries.prescribed.size()))
@@ -127,17 +133,17 @@ Simulation<Dim>::Simulation(Model<Dim> model)
 template <int Dim>
 void Simulation<Dim>::evaluate_rates() {
   try {
-    evaluate_rates_with_mirrors();
+    evaluate_rates_with_images();
   } catch (...) {
     // A failed evaluation (an EOS out of its range, an inverted particle) must not leave the
-    // mirrored particles in what the run's last state is written from.
-    if (mirrors_.active()) mirrors_.remove(model_.particles);
+    // image particles in what the run's last state is written from.
+    if (images_.active()) images_.remove(model_.particles);
     throw;
   }
 }
 
 template <int Dim>
-void Simulation<Dim>::evaluate_rates_with_mirrors() {
+void Simulation<Dim>::evaluate_rates_with_images() {
   auto& p = model_.particles;
   const PairList* pairs = &neighbours_.pairs();
   if (damage_.active()) {
@@ -151,7 +157,7 @@ void Simulation<Dim>::evaluate_rates_with_mirrors() {
   formulation_->compute_rates(p, *pairs);
   if (!contact_.empty())
     contact_.add_rates(p, neighbours_.contact_pairs(), vote_.dt,
-                       mirrors_.active() ? mirrors_.real_count() : p.size());
+                       images_.active() ? images_.real_count() : p.size());
   if (crack_contact_.active()) crack_contact_.add_rates(p, damage_.separated_pairs());
   if (model_.gravity != Vec<Dim>::Zero()) {
     const Vec<Dim> g = model_.gravity;
@@ -161,13 +167,13 @@ void Simulation<Dim>::evaluate_rates_with_mirrors() {
   }
   set_smoothing_length_rate(p, model_.smoothing_length.variable);
   set_deviatoric_stress_rate(model_.materials, p);
-  if (mirrors_.active()) mirrors_.remove(p);  // the rates of the real particles are complete
+  if (images_.active()) images_.remove(p);  // the rates of the real particles are complete
 }
 
 template <int Dim>
 void Simulation<Dim>::refresh_neighbours(bool rebuild) {
   auto& p = model_.particles;
-  if (!mirrors_.active()) {
+  if (!images_.active()) {
     if (rebuild) {
       neighbours_.rebuild(p);
     } else {
@@ -175,33 +181,33 @@ void Simulation<Dim>::refresh_neighbours(bool rebuild) {
     }
     return;
   }
-  mirrors_.check_sides(p);  // a real particle that crossed a plane stops the run at once
-  mirrors_.refresh(p);      // the ghosts of the sources picked at the last rebuild
+  images_.check_sides(p);  // a real particle that crossed a plane stops the run at once
+  images_.refresh(p);      // the images of the sources picked at the last rebuild
   if (!rebuild && !neighbours_.needs_rebuild(p)) return;
-  mirrors_.select(p, mirror_layer());
-  // A formulation that reads only its neighbours' state needs no rows for the mirrored
-  // particles: they are neighbours of the real ones, and their rates are not used.
-  neighbours_.set_row_limit(formulation_->supports_read() == 1 ? mirrors_.real_count() : p.size());
+  images_.select(p, image_layer());  // wraps the real particles into the periodic cell first
+  // A formulation that reads only its neighbours' state needs no rows for the image particles:
+  // they are neighbours of the real ones, and their rates are not used.
+  neighbours_.set_row_limit(formulation_->supports_read() == 1 ? images_.real_count() : p.size());
   neighbours_.rebuild(p);
 }
 
 template <int Dim>
 std::span<const double> Simulation<Dim>::signal_speed_factors() const {
   const std::span<const double> factors = formulation_->signal_speed_factors();
-  // The formulation also rated the mirrored particles, after the real ones (vote_time_step
+  // The formulation also rated the image particles, after the real ones (vote_time_step
   // checks the count that is left).
   const std::size_t n = model_.particles.size();
   return factors.size() <= n ? factors : factors.first(n);
 }
 
 template <int Dim>
-double Simulation<Dim>::mirror_layer() const {
+double Simulation<Dim>::image_layer() const {
   const auto& p = model_.particles;
   double h_max = 0.0;
-  for (std::size_t i = 0; i < mirrors_.real_count(); ++i)
+  for (std::size_t i = 0; i < images_.real_count(); ++i)
     h_max = std::max(h_max, p.h[i]);
   // The supports the formulation's rates read (one, or two for what the neighbours computed
-  // from theirs: mirror_particles.hpp), plus (1 + supports) skins: the drift towards the plane
+  // from theirs: image_particles.hpp), plus (1 + supports) skins: the drift towards the face
   // (at most half a skin) and kappa times the growth of h (at most a skin per support) before the
   // next rebuild.
   const double kappa = Kernel<Dim>::support();
@@ -228,7 +234,7 @@ double Simulation<Dim>::beta_for_signal_speed() const {
 template <int Dim>
 void Simulation<Dim>::reorder_for_locality() {
   auto& p = model_.particles;
-  if (mirrors_.active()) mirrors_.remove(p);
+  if (images_.active()) images_.remove(p);
   const auto sorted = neighbours_.cells().sorted_particles();
   std::vector<std::size_t> order;
   order.reserve(p.size());

@@ -5,7 +5,7 @@
 #include <span>
 #include <vector>
 
-#include "shard/boundaries/mirror_particles.hpp"
+#include "shard/boundaries/image_particles.hpp"
 #include "shard/contact/body_contact.hpp"
 #include "shard/contact/crack_contact.hpp"
 #include "shard/damage/flaw_damage.hpp"
@@ -32,8 +32,9 @@ class Simulation {
 
   const Particles<Dim>& particles() const { return model_.particles; }
   const Model<Dim>& model() const { return model_; }
-  /// The pair list of the last rate evaluation. With symmetry planes its indices from
-  /// particles().size() on are mirrored particles, which exist only during the evaluation.
+  /// The pair list of the last rate evaluation. With symmetry planes or periodic boundaries its
+  /// indices from particles().size() on are image particles, which exist only during the
+  /// evaluation.
   const PairList& pairs() const { return neighbours_.pairs(); }
   /// Pairs of particles of bodies in contact (empty without contacts).
   const PairList& contact_pairs() const { return neighbours_.contact_pairs(); }
@@ -45,8 +46,8 @@ class Simulation {
   const PairDamage<Dim>& damage() const { return damage_; }
   /// The Grady-Kipp flaws of the brittle particles (inactive when no material has tensile damage).
   const FlawDamage<Dim>& flaws() const { return flaws_; }
-  /// The mirrored particles of the symmetry planes (inactive without planes).
-  const MirrorParticles<Dim>& mirrors() const { return mirrors_; }
+  /// The image particles of the symmetry planes and periodic boundaries (inactive without them).
+  const ImageParticles<Dim>& images() const { return images_; }
   double time() const { return time_; }
   long step_index() const { return step_; }
   /// The vote that set the last step (or, before the first step, the next one).
@@ -61,18 +62,19 @@ class Simulation {
   Diagnostics diagnostics() const;
 
  private:
-  /// The rates at the current state; the mirrored particles are removed even if it throws.
+  /// The rates at the current state; the image particles are removed even if it throws.
   void evaluate_rates();
-  void evaluate_rates_with_mirrors();
+  void evaluate_rates_with_images();
   void reorder_for_locality();
   /// Brings the pair list up to date (rebuilt when `rebuild` or the skin is crossed); with
-  /// symmetry planes, first appends the mirrored particles, picked again at each rebuild.
+  /// symmetry planes or periodic boundaries, first appends the image particles, picked again
+  /// at each rebuild (when the real particles are also wrapped into the periodic cell).
   void refresh_neighbours(bool rebuild);
   /// The formulation's signal-speed factors of the real particles (time_step.hpp).
   std::span<const double> signal_speed_factors() const;
-  /// The depth of the mirrored layer (m): the kernel supports the formulation's rates read and
+  /// The depth of the layer of images (m): the kernel supports the formulation's rates read and
   /// the skin's margin.
-  double mirror_layer() const;
+  double image_layer() const;
   double beta_for_signal_speed() const;
 
   Model<Dim> model_;
@@ -81,7 +83,7 @@ class Simulation {
   BodyContact<Dim> contact_;
   PairDamage<Dim> damage_;
   FlawDamage<Dim> flaws_;
-  MirrorParticles<Dim> mirrors_;     // symmetry planes
+  ImageParticles<Dim> images_;       // symmetry planes and periodic boundaries
   double contact_reach_ = 0.0;       // m, the largest contact reach (0 without contacts)
   CrackContact<Dim> crack_contact_;  // closure = contact of the pair damage
   ProgrammedBurn<Dim> burn_;         // materials/programmed_burn.hpp
