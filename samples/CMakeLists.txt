@@ -22,6 +22,9 @@ shard_add_sample_test(shock_tube_sod shock-tube/sod.toml)
 shard_add_sample_test(shock_tube_mild shock-tube/mild.toml)
 shard_add_sample_test(shock_tube_mild_moving_referential shock-tube/mild-moving-referential.toml)
 shard_add_sample_test(shock_tube_monaghan_gingold shock-tube/monaghan-gingold.toml)
+# Periodic lateral faces: a 3D plate impact in uniaxial strain; tests/verification/
+# test_plate_impact_periodic checks it against the two-wave solution.
+shard_add_sample_test(plate_impact_periodic plate-impact-periodic/plate-impact-periodic.toml)
 # Stress-point SPH: a clamped-free bar; tests/verification/test_stress_point_bar checks its period.
 shard_add_sample_test(stress_point_clamped_bar stress-point/clamped-bar.toml)
 

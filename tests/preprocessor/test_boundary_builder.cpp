@@ -250,3 +250,85 @@ TEST(BoundaryBuilder, RefusesASymmetryPlaneThroughALayerOfParticles) {
 
 }  // namespace
 }  // namespace shard
+
+namespace shard {
+namespace {
+
+constexpr const char* kPeriodicStrip = R"([run]
+dimension = 2
+end_time = 1e-3
+
+[[materials]]
+name = "al"
+preset = "al-6061-t6"
+
+[[bodies]]
+name = "strip"
+material = "al"
+shape = { min = [0, 0], max = [0.01, 0.005] }
+spacing = 0.001
+
+[[boundaries]]
+type = "periodic"
+point = [0, 0]
+normal = [2, 0]
+period = 0.01
+)";
+
+TEST(BoundaryBuilder, PeriodicBoundariesTakeTheBodiesInTheirCell) {
+  const Model<2> model = build_model<2>(read_case_string(kPeriodicStrip, "case.toml"));
+  ASSERT_EQ(model.periodic_boundaries.size(), 1u);
+  EXPECT_DOUBLE_EQ(model.periodic_boundaries[0].normal[0], 1.0) << "normalised";
+  EXPECT_DOUBLE_EQ(model.periodic_boundaries[0].period, 0.01);
+  EXPECT_TRUE(model.boundaries.planes.empty()) << "not a rigid wall";
+  EXPECT_EQ(model.particles.size(), 10u * 5u);
+  // A body longer than the cell is cut to it.
+  std::string longer = kPeriodicStrip;
+  longer.replace(longer.find("max = [0.01, 0.005]"), 19, "max = [0.02, 0.005]");
+  EXPECT_EQ(build_model<2>(read_case_string(longer, "case.toml")).particles.size(), 10u * 5u);
+}
+
+TEST(BoundaryBuilder, RefusesABodyThatDoesNotTileThePeriod) {
+  std::string gap = kPeriodicStrip;
+  gap.replace(gap.find("period = 0.01"), 13, "period = 0.0105");
+  try {
+    build_model<2>(read_case_string(gap, "case.toml"));
+    FAIL() << "a lattice with a gap of 1.5 spacings across the faces was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find("does not tile the period of the periodic boundary "
+                        "of case.toml line"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+TEST(BoundaryBuilder, StressPointNodesOnTheUpperFaceJoinTheirImages) {
+  std::string staggered = kPeriodicStrip;
+  staggered.replace(staggered.find("end_time = 1e-3"), 15,
+                    "end_time = 1e-3\nformulation = \"stress-point\"");
+  staggered += "\n[artificial_viscosity]\ntype = \"von-neumann-richtmyer\"\n";
+  const Model<2> model = build_model<2>(read_case_string(staggered, "case.toml"));
+  const auto& p = model.particles;
+  std::size_t nodes = 0, stress = 0;
+  double node_volume = 0.0, stress_volume = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double volume = p.m[i] / p.rho[i];
+    if (p.stress_point[i] != 0) {
+      ++stress;
+      stress_volume += volume;
+      continue;
+    }
+    ++nodes;
+    node_volume += volume;
+    EXPECT_LT(p.x[i][0], 0.01 - 1e-9) << "no node on the upper face";
+  }
+  // 10 columns of 6 nodes (the 11th column joined the first), 10 x 5 cells of 4 Gauss points.
+  EXPECT_EQ(nodes, 10u * 6u);
+  EXPECT_EQ(stress, 10u * 5u * 4u);
+  EXPECT_NEAR(node_volume, 0.01 * 0.005, 1e-15);
+  EXPECT_NEAR(stress_volume, 0.01 * 0.005, 1e-15);
+}
+
+}  // namespace
+}  // namespace shard

@@ -228,7 +228,7 @@ TEST(CaseReaderSymmetryPlanes, TakesAPointAndANormal) {
                     "not a key of type = 'symmetry-plane'");
 }
 
-TEST(CaseReaderSymmetryPlanes, RefusesWhatMirroredParticlesCannotServe) {
+TEST(CaseReaderSymmetryPlanes, RefusesWhatImageParticlesCannotServe) {
   const std::string plane =
       "\n[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, 0]\nnormal = [1, 0]\n";
   const std::string solid = R"([run]
@@ -248,11 +248,87 @@ spacing = 0.1
 )";
   expect_refused_at(replace(solid, "\"standard\"", "\"total-lagrangian\"") + plane,
                     "total-lagrangian", "run.formulation",
-                    "its mirrored particles do not carry its per-particle reference state");
+                    "its image particles do not carry its per-particle reference state");
   expect_refused_at(replace(solid, "preset = \"al-6061-t6\"",
                             "preset = \"al-6061-t6\"\n[materials.damage]\ncriterion = "
                             "\"strain\"\nstrain = 0.1\nevolution = \"instantaneous\"") +
                         plane,
+                    "[[materials]]", "materials[0].damage", "joined to the real ones by bonds");
+}
+
+}  // namespace
+}  // namespace shard
+
+namespace shard {
+namespace {
+
+using namespace case_testing;
+
+TEST(CaseReaderPeriodicBoundaries, TakesAPointANormalAndAPeriod) {
+  const CaseSpec spec = read_case_string(
+      std::string(minimal_case) +
+          "\n[[boundaries]]\ntype = \"periodic\"\npoint = [0, 0]\nnormal = [0, 3]\nperiod = 2\n",
+      "case.toml");
+  const BoundarySpec& b = spec.boundaries.at(0);
+  EXPECT_EQ(b.type, "periodic");
+  EXPECT_EQ(b.normal[1], 3.0);
+  EXPECT_EQ(b.period, 2.0);
+  expect_refused_at(std::string(minimal_case) +
+                        "\n[[boundaries]]\ntype = \"periodic\"\npoint = [0, 0]\nnormal = [1, 0]\n",
+                    "[[boundaries]]", "boundaries[0].period", "required");
+  expect_refused_at(std::string(minimal_case) +
+                        "\n[[boundaries]]\ntype = \"periodic\"\npoint = [0, 0]\nnormal = [1, "
+                        "0]\nperiod = -1\n",
+                    "period = -1", "boundaries[0].period", "");
+  expect_refused_at(std::string(minimal_case) +
+                        "\n[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, 0]\nnormal = "
+                        "[1, 0]\nperiod = 1\n",
+                    "period = 1", "boundaries[0].period", "not a key of type = 'symmetry-plane'");
+}
+
+TEST(CaseReaderPeriodicBoundaries, RefusesDirectionsThatDoNotTile) {
+  const std::string periodic_x =
+      "\n[[boundaries]]\ntype = \"periodic\"\npoint = [0, 0]\nnormal = [1, 0]\nperiod = 2\n";
+  // A second period oblique to the first, and a symmetry plane across the period.
+  expect_refused_at(std::string(minimal_case) + periodic_x +
+                        "\n[[boundaries]]\ntype = \"periodic\"\npoint = [0, 0]\nnormal = [1, "
+                        "1]\nperiod = 2\n",
+                    "normal = [1, 1]", "boundaries[1].normal", "must be perpendicular");
+  expect_refused_at(std::string(minimal_case) + periodic_x +
+                        "\n[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [1, 0]\nnormal = "
+                        "[-1, 0]\n",
+                    "normal = [-1, 0]", "boundaries[1].normal", "type = 'periodic', line");
+  EXPECT_NO_THROW(read_case_string(std::string(minimal_case) + periodic_x +
+                                       "\n[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, "
+                                       "0]\nnormal = [0, 1]\n",
+                                   "case.toml"));
+}
+
+TEST(CaseReaderPeriodicBoundaries, RefusesWhatImageParticlesCannotServe) {
+  const std::string periodic =
+      "\n[[boundaries]]\ntype = \"periodic\"\npoint = [-1, 0]\nnormal = [1, 0]\nperiod = 2\n";
+  const std::string solid = R"([run]
+dimension = 2
+end_time = 1e-3
+formulation = "standard"
+
+[[materials]]
+name = "al"
+preset = "al-6061-t6"
+
+[[bodies]]
+name = "block"
+material = "al"
+shape = { min = [-1, 0], max = [1, 2] }
+spacing = 0.1
+)";
+  expect_refused_at(replace(solid, "\"standard\"", "\"total-lagrangian\"") + periodic,
+                    "total-lagrangian", "run.formulation",
+                    "with the periodic boundary at case.toml line");
+  expect_refused_at(replace(solid, "preset = \"al-6061-t6\"",
+                            "preset = \"al-6061-t6\"\n[materials.damage]\ncriterion = "
+                            "\"strain\"\nstrain = 0.1\nevolution = \"instantaneous\"") +
+                        periodic,
                     "[[materials]]", "materials[0].damage", "joined to the real ones by bonds");
 }
 

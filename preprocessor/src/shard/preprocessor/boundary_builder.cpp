@@ -139,7 +139,8 @@ void build_boundaries(const CaseSpec& spec, Model<Dim>& model) {
           make_surface<Dim>(boundary, k, spec.bodies, model.body_names));
       continue;
     }
-    if (boundary.type == "symmetry-plane") continue;  // build_model: Model::symmetry_planes
+    // build_model: Model::symmetry_planes and Model::periodic_boundaries
+    if (boundary.type == "symmetry-plane" || boundary.type == "periodic") continue;
     PrescribedVelocity<Dim> set;
     set.name = entry_name(boundary, k);
     if (boundary.type == "prescribed-velocity")

@@ -1,6 +1,7 @@
 #include "shard/preprocessor/case_builder.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -210,6 +211,112 @@ void keep_modelled_side(const BodySpec& body, const CaseSpec& spec, BodyFill<Dim
   fill.volume.resize(kept);
 }
 
+/// The model's periodic boundaries, from the [[boundaries]] entries of type "periodic".
+template <int Dim>
+std::vector<PeriodicBoundary<Dim>> periodic_boundaries(const CaseSpec& spec) {
+  std::vector<PeriodicBoundary<Dim>> periodic;
+  for (const BoundarySpec& boundary : spec.boundaries)
+    if (boundary.type == "periodic")
+      periodic.push_back({first_components<Dim>(boundary.point),
+                          first_components<Dim>(boundary.normal).normalized(), boundary.period});
+  return periodic;
+}
+
+/// Fits a body's fill to the cell of every periodic boundary: a case gives the body over the
+/// cell, 0 <= (x - point) . n < period. A collocated fill keeps its particles inside the cell.
+/// A stress-point fill has velocity particles on the nodes of both faces: each node of the upper
+/// face is merged into its image on the lower face, their lumped volumes added (the node then
+/// has the volume of the cells on both sides). Throws std::invalid_argument, naming the boundary
+/// entry, when the body comes within 2.5 spacings of its own images across the faces but the gap
+/// is not one spacing (the lattice does not tile the period), when an upper node has no image,
+/// or when nothing of the body is left.
+template <int Dim>
+void fit_to_periodic_cells(const BodySpec& body, const CaseSpec& spec, BodyFill<Dim>& fill,
+                           std::vector<std::int32_t>& stress) {
+  const double spacing = body.spacing;
+  const bool staggered =
+      std::any_of(stress.begin(), stress.end(), [](std::int32_t s) { return s != 0; });
+  for (const BoundarySpec& entry : spec.boundaries) {
+    if (entry.type != "periodic") continue;
+    const PeriodicBoundary<Dim> cell{first_components<Dim>(entry.point),
+                                     first_components<Dim>(entry.normal).normalized(),
+                                     entry.period};
+    const std::string where = "the periodic boundary of " + entry.where.file.filename().string() +
+                              " line " + std::to_string(entry.where.line);
+    const double L = cell.period;
+    std::vector<bool> dropped(fill.x.size(), false);
+    // Stress-point: the nodes of the upper face join their images on the lower face.
+    const auto key = [&](const Vec<Dim>& x) {
+      std::array<long, 3> k{0, 0, 0};
+      for (int d = 0; d < Dim; ++d)
+        k[d] = std::lround(x[d] / (0.5 * spacing));
+      return k;
+    };
+    std::map<std::array<long, 3>, std::size_t> lower_nodes;
+    for (std::size_t i = 0; staggered && i < fill.x.size(); ++i)
+      if (stress[i] == 0 && std::abs(cell.coordinate(fill.x[i])) < 0.25 * spacing)
+        lower_nodes[key(fill.x[i])] = i;
+    for (std::size_t i = 0; staggered && i < fill.x.size(); ++i) {
+      if (stress[i] != 0 || std::abs(cell.coordinate(fill.x[i]) - L) >= 0.25 * spacing) continue;
+      // The lower node at the image position: in its key's bin or a neighbouring one (a
+      // position may round either way).
+      const Vec<Dim> image_x = fill.x[i] - cell.translation();
+      std::size_t image = fill.x.size();
+      const auto centre = key(image_x);
+      for (int offset = 0; offset < 27 && image == fill.x.size(); ++offset) {
+        auto k = centre;
+        for (int d = 0, rest = offset; d < Dim; ++d, rest /= 3)
+          k[d] += rest % 3 - 1;
+        const auto found = lower_nodes.find(k);
+        if (found != lower_nodes.end() && (fill.x[found->second] - image_x).norm() < 1e-6 * spacing)
+          image = found->second;
+      }
+      if (image == fill.x.size()) {
+        std::ostringstream message;
+        message << "body '" << body.name << "': the velocity particle at " << fill.x[i].transpose()
+                << " on the upper face of " << where
+                << " has no image on the lower face; the stress-point lattice must span the "
+                   "period (a box from the lower face to the upper one)";
+        throw std::invalid_argument(message.str());
+      }
+      fill.volume[image] += fill.volume[i];
+      dropped[i] = true;
+    }
+    std::size_t kept = 0;
+    double lowest = L, highest = 0.0;
+    for (std::size_t i = 0; i < fill.x.size(); ++i) {
+      const double d = cell.coordinate(fill.x[i]);
+      if (dropped[i] || !(d >= 0.0 && d < L)) continue;
+      if (stress[i] == 0) {  // the nodes of a stress-point lattice span it, face to face
+        lowest = std::min(lowest, d);
+        highest = std::max(highest, d);
+      }
+      fill.x[kept] = fill.x[i];
+      fill.volume[kept] = fill.volume[i];
+      stress[kept] = stress[i];
+      ++kept;
+    }
+    if (kept == 0)
+      throw std::invalid_argument("body '" + body.name + "' lies wholly outside the cell of " +
+                                  where + ": nothing is modelled");
+    fill.x.resize(kept);
+    fill.volume.resize(kept);
+    stress.resize(kept);
+    // A body whose images come within a kernel's reach of it across the faces (2.5 spacings)
+    // must continue its lattice there: the gap must be one spacing.
+    const double gap = lowest + (L - highest);
+    if (gap < 2.5 * spacing && std::abs(gap - spacing) > 0.05 * spacing) {
+      std::ostringstream message;
+      message << "body '" << body.name << "' does not tile the period of " << where
+              << ": across the faces its particles are " << gap << " m apart, its spacing is "
+              << spacing
+              << " m; make the period a whole number of spacings, fill the body on a "
+                 "lattice and span the cell from face to face";
+      throw std::invalid_argument(message.str());
+    }
+  }
+}
+
 }  // namespace
 
 template <int Dim>
@@ -253,6 +360,7 @@ Model<Dim> build_model(const CaseSpec& spec) {
   std::map<std::string, int> continuum_index;
   const bool staggered = spec.run.formulation == "stress-point";
   model.symmetry_planes = symmetry_planes<Dim>(spec);
+  model.periodic_boundaries = periodic_boundaries<Dim>(spec);
   for (const auto& body : spec.bodies) {
     const auto found = material_index.find(body.material);
     if (found == material_index.end())
@@ -273,6 +381,7 @@ Model<Dim> build_model(const CaseSpec& spec) {
     BodyFill<Dim> fill = staggered ? staggered_body_fill<Dim>(body, stress) : fill_body<Dim>(body);
     if (!staggered) keep_modelled_side(body, spec, fill);  // (the reader refuses stress-point)
     stress.resize(fill.x.size(), 0);
+    fit_to_periodic_cells(body, spec, fill, stress);
     const EquationOfState& eos = *model.materials[material].eos;
     const double e = body.pressure ? eos.specific_energy_for_pressure(body.density, *body.pressure)
                                    : body.specific_internal_energy.value_or(0.0);

@@ -7,16 +7,17 @@ namespace shard::case_reading {
 namespace {
 
 constexpr std::string_view boundary_keys[] = {
-    "type",      "point",    "normal", "file",     "points", "closed", "scale",
-    "translate", "friction", "bodies", "velocity", "body",   "region", "components"};
-constexpr std::string_view boundary_types[] = {"rigid-plane", "rigid-surface", "fixed",
-                                               "prescribed-velocity", "symmetry-plane"};
+    "type",     "point",  "normal",   "file", "points", "closed",     "scale", "translate",
+    "friction", "bodies", "velocity", "body", "region", "components", "period"};
+constexpr std::string_view boundary_types[] = {"rigid-plane",         "rigid-surface",  "fixed",
+                                               "prescribed-velocity", "symmetry-plane", "periodic"};
 // The keys each type takes besides "type".
 constexpr std::string_view rigid_plane_keys[] = {"point", "normal", "velocity", "friction",
                                                  "bodies"};
 constexpr std::string_view rigid_surface_keys[] = {"file",      "points",   "closed",   "scale",
                                                    "translate", "velocity", "friction", "bodies"};
 constexpr std::string_view symmetry_plane_keys[] = {"point", "normal"};
+constexpr std::string_view periodic_keys[] = {"point", "normal", "period"};
 constexpr std::string_view fixed_keys[] = {"body", "region", "components"};
 constexpr std::string_view prescribed_keys[] = {"body", "region", "velocity", "components"};
 constexpr std::string_view region_keys[] = {"min", "max"};
@@ -26,6 +27,7 @@ Names keys_of(std::string_view type) {
   if (type == "rigid-plane") return rigid_plane_keys;
   if (type == "rigid-surface") return rigid_surface_keys;
   if (type == "symmetry-plane") return symmetry_plane_keys;
+  if (type == "periodic") return periodic_keys;
   if (type == "fixed") return fixed_keys;
   return prescribed_keys;
 }
@@ -43,6 +45,32 @@ void read_plane(const TableReader& reader, int dimension,
   reader.read_required("point", boundary.point, dimension);
   read_required_direction(reader, "normal", dimension, boundary.normal);
   read_wall_motion(reader, dimension, body_names, boundary);
+}
+
+/// Refuses, at `normal`, a periodic direction that is not perpendicular to an earlier symmetry
+/// plane's normal or periodic direction, or a symmetry plane not perpendicular to an earlier
+/// periodic direction: their images would not tile (boundaries/image_particles.hpp).
+void check_image_directions(const TableReader& reader, const std::vector<BoundarySpec>& earlier,
+                            const BoundarySpec& boundary) {
+  const auto unit = [](const std::array<double, 3>& n) {
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    return std::array<double, 3>{n[0] / length, n[1] / length, n[2] / length};
+  };
+  const auto n = unit(boundary.normal);
+  for (std::size_t k = 0; k < earlier.size(); ++k) {
+    const BoundarySpec& other = earlier[k];
+    const bool periodic_pair = boundary.type == "periodic" || other.type == "periodic";
+    if (!periodic_pair || (other.type != "periodic" && other.type != "symmetry-plane")) continue;
+    const auto m = unit(other.normal);
+    const double cosine = n[0] * m[0] + n[1] * m[1] + n[2] * m[2];
+    if (std::abs(cosine) > 1e-9)
+      reader.fail_at(*reader.find("normal"), "normal",
+                     "must be perpendicular to the normal of boundaries[" + std::to_string(k) +
+                         "] (type = " + in_quotes(other.type) + ", line " +
+                         std::to_string(other.where.line) +
+                         "): periodic directions are perpendicular to each other and to the "
+                         "symmetry planes' normals");
+  }
 }
 
 /// Where a value is given.
@@ -207,9 +235,11 @@ std::vector<BoundarySpec> read_boundaries(const TableReader& document, int dimen
     }
     if (boundary.type == "rigid-plane") {
       read_plane(reader, dimension, body_names, boundary);
-    } else if (boundary.type == "symmetry-plane") {
+    } else if (boundary.type == "symmetry-plane" || boundary.type == "periodic") {
       reader.read_required("point", boundary.point, dimension);
       read_required_direction(reader, "normal", dimension, boundary.normal);
+      if (boundary.type == "periodic") reader.read_required("period", boundary.period, positive);
+      check_image_directions(reader, boundaries, boundary);
     } else if (boundary.type == "rigid-surface") {
       read_surface(reader, dimension, body_names, boundary);
     } else {

@@ -157,11 +157,13 @@ struct BodySpec {
 /// [[boundaries]]: a rigid plane or a rigid triangulated surface the bodies hit, or a set of
 /// particles whose velocity is prescribed (boundaries/*.hpp).
 struct BoundarySpec {
-  /// "rigid-plane" | "rigid-surface" | "fixed" | "prescribed-velocity" | "symmetry-plane"
+  /// "rigid-plane" | "rigid-surface" | "fixed" | "prescribed-velocity" | "symmetry-plane" |
+  /// "periodic"
   std::string type;
-  // Planes.
+  // Planes (for "periodic": the lower face, and the direction of the period).
   std::array<double, 3> point{0, 0, 0};   ///< m, a point of the plane at t = 0
   std::array<double, 3> normal{0, 0, 0};  ///< towards the bodies (normalised by the solver)
+  double period = 0.0;                    ///< m, "periodic": the cell's length along normal
   // Surfaces: a triangle mesh file (3D) or a polyline (2D), a point x of which is placed at
   // scale x + translate at t = 0.
   std::filesystem::path file;  ///< 3D: STL, OBJ, OFF or PLY, resolved against the case's directory
