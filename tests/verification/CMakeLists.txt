@@ -3,6 +3,7 @@ shard_add_test(test_shock_tubes SOURCES test_shock_tubes.cpp shock_tube_run.cpp
   LABELS verification)
 shard_add_test(test_elastic_bar SOURCES test_elastic_bar.cpp LABELS verification)
 shard_add_test(test_stress_point_bar SOURCES test_stress_point_bar.cpp LABELS verification)
+shard_add_test(test_stress_point_waves SOURCES test_stress_point_waves.cpp LABELS verification)
 shard_add_test(test_plate_impact SOURCES test_plate_impact.cpp LABELS verification)
 shard_add_test(test_plate_impact_periodic SOURCES test_plate_impact_periodic.cpp LABELS verification)
 shard_add_test(test_taylor_bar SOURCES test_taylor_bar.cpp LABELS verification)

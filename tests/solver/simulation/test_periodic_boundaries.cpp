@@ -7,7 +7,7 @@
 //     omega = c_L k (c_L = sqrt((K + 4G/3) / rho), uniaxial strain [computed]; conventional SPH
 //     at kappa c_L k, its lattice's gradient factor, below) while the whole bar drifts through
 //     the period at c_L / 2, so every particle is wrapped through a face, with momentum
-//     conserved to round-off and the total energy to the leapfrog's error.
+//     conserved to round-off and the wave's energy to the leapfrog's error.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -192,7 +192,7 @@ const double kWaveSpeed = std::sqrt((kK + 4.0 * kG / 3.0) / kRho);
 
 struct StandingWave {
   double frequency_error = 0.0;  ///< measured omega / (c_L k) - 1
-  double energy_change = 0.0;    ///< relative
+  double energy_change = 0.0;    ///< relative to the wave's energy
   double momentum_change = 0.0;  ///< |P - P0| / P0
   std::size_t wrapped = 0, particles = 0;
 };
@@ -252,6 +252,11 @@ StandingWave standing_wave(const std::string& formulation, int cells) {
   };
   const double e0 = simulation.diagnostics().total_energy();
   const double P0 = simulation.diagnostics().momentum[0];
+  // The wave's energy: the total less the drift's 1/2 M U^2 (sum m (v - U) = 0 stays exact).
+  double mass = 0.0;
+  for (std::size_t i = 0; i < simulation.particles().size(); ++i)
+    if (simulation.particles().stress_point[i] == 0) mass += simulation.particles().m[i];
+  const double wave_energy = e0 - 0.5 * mass * drift * drift;
   std::vector<double> crossings;
   double t_prev = simulation.time(), a_prev = wave_amplitude();
   while (!simulation.finished()) {
@@ -279,7 +284,7 @@ StandingWave standing_wave(const std::string& formulation, int cells) {
         q.x[i][0] < length)
       ++wave.wrapped;
   }
-  wave.energy_change = (simulation.diagnostics().total_energy() - e0) / e0;
+  wave.energy_change = (simulation.diagnostics().total_energy() - e0) / wave_energy;
   wave.momentum_change = std::abs(simulation.diagnostics().momentum[0] - P0) / P0;
   std::printf(
       "periodic bar, %s, %d cells, %ld steps: frequency error %+.3f %%, energy change %.1e, "
@@ -301,8 +306,9 @@ double lattice_gradient_factor() {
 }
 
 // Measured: standard +1.667 % at 40 cells, +2.202 % at 160 against kappa - 1 = +2.237 % (so
-// -0.56 % and -0.03 % from kappa c_L k); stress-point -0.514 % and -0.032 %. Energy within 6e-11,
-// momentum 1e-16 to 5e-16, every particle wrapped.
+// -0.56 % and -0.03 % from kappa c_L k); stress-point -0.514 % and -0.032 %. The wave's energy
+// changes by the leapfrog's error, 1.0e-3 and 2.2e-5 (standard), 9.0e-4 and 1.4e-5
+// (stress-point); momentum to 1e-16 - 5e-16; every particle wrapped.
 TEST(PeriodicBoundaries, APeriodicBarCarriesAStandingWaveAtTheExactFrequency) {
   const double kappa = lattice_gradient_factor();
   EXPECT_NEAR(kappa, 1.0224, 1e-4);
@@ -312,8 +318,9 @@ TEST(PeriodicBoundaries, APeriodicBarCarriesAStandingWaveAtTheExactFrequency) {
     const StandingWave fine = standing_wave(formulation, 160);
     EXPECT_LT(std::abs((1.0 + coarse.frequency_error) / expected - 1.0), 0.01) << formulation;
     EXPECT_LT(std::abs((1.0 + fine.frequency_error) / expected - 1.0), 0.001) << formulation;
+    EXPECT_LT(std::abs(coarse.energy_change), 2e-3) << formulation;
+    EXPECT_LT(std::abs(fine.energy_change), 1e-4) << formulation;
     for (const StandingWave& wave : {coarse, fine}) {
-      EXPECT_LT(std::abs(wave.energy_change), 1e-8) << formulation;
       EXPECT_LT(wave.momentum_change, 1e-12) << formulation;
       EXPECT_EQ(wave.wrapped, wave.particles) << formulation << ": every particle crossed a face";
     }

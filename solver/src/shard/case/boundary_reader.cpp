@@ -81,7 +81,13 @@ SourcePosition position_of(const TableReader& reader, const toml::node& node) {
 
 /// "[x, y]" for messages.
 std::string format_point(const std::array<double, 2>& point) {
-  return "[" + format_number(point[0]) + ", " + format_number(point[1]) + "]";
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "[" + string&&.
+  std::string text = "[";
+  text += format_number(point[0]);
+  text += ", ";
+  text += format_number(point[1]);
+  text += "]";
+  return text;
 }
 
 /// A 2D polyline: points = [[x, y], ...], at least two, no segment of zero length; closed = true
