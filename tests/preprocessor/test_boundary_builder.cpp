@@ -332,3 +332,32 @@ TEST(BoundaryBuilder, StressPointNodesOnTheUpperFaceJoinTheirImages) {
 
 }  // namespace
 }  // namespace shard
+
+namespace shard {
+namespace {
+
+// A stress-point box of 21 x 50 cells, [-10.5, 10.5] x [0, 50] mm: the plane x = 0 lies between
+// the node layers at -0.5 and 0.5 mm and cuts the middle column of cells between its Gauss points.
+TEST(BoundaryBuilder, SymmetryPlanesKeepTheModelledSideOfStressPointBodies) {
+  std::string staggered = kHalfBar;
+  staggered.replace(staggered.find("end_time = 1e-3"), 15,
+                    "end_time = 1e-3\nformulation = \"stress-point\"");
+  staggered.replace(staggered.find("max = [0.01, 0.05]"), 18, "max = [0.0105, 0.05]");
+  staggered.replace(staggered.find("min = [-0.01, 0]"), 16, "min = [-0.0105, 0]");
+  staggered += "\n[artificial_viscosity]\ntype = \"von-neumann-richtmyer\"\n";
+  const Model<2> model = build_model<2>(read_case_string(staggered, "case.toml"));
+  const auto& p = model.particles;
+  std::size_t nodes = 0, stress = 0;
+  double volume = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_GT(p.x[i][0], 0.0);
+    (p.stress_point[i] != 0 ? stress : nodes) += 1;
+    if (p.stress_point[i] != 0) volume += p.m[i] / p.rho[i];
+  }
+  EXPECT_EQ(nodes, 11u * 51u) << "the node columns x = 0.5 ... 10.5 mm";
+  EXPECT_EQ(stress, 21u * 50u * 2u) << "half of each cell row's Gauss points";
+  EXPECT_NEAR(volume, 0.0105 * 0.05, 1e-12);
+}
+
+}  // namespace
+}  // namespace shard

@@ -14,6 +14,7 @@
 
 #include "shard/materials/material_library.hpp"
 #include "shard/preprocessor/lattice_fill.hpp"
+#include "shard/preprocessor/staggered_fill.hpp"
 #include "shard/simulation/simulation.hpp"
 
 namespace shard {
@@ -30,11 +31,36 @@ struct Variant {
 
 /// The whole block (planes = 0) or its part on the positive side of the first `planes`
 /// coordinate planes, which become symmetry planes.
+/// For stress-point the staggered sets of a box of per_side + 1 cells, [-L - dx/2, L + dx/2]^Dim,
+/// so that the planes x_d = 0 lie between two layers of nodes (at -dx/2 and dx/2) and cut the
+/// middle cells between their Gauss points.
 template <int Dim>
 Model<Dim> squeezed_block(const Variant& variant, int per_side, int planes) {
   const double dx = 2.0 * kHalfWidth / per_side;
-  const auto fill =
-      fill_box<Dim>(Vec<Dim>::Constant(-kHalfWidth), Vec<Dim>::Constant(kHalfWidth), dx);
+  const bool staggered = variant.formulation == "stress-point";
+  struct {
+    std::vector<Vec<Dim>> x;
+    std::vector<double> volume;
+  } fill;
+  std::vector<std::int32_t> stress;
+  if (staggered) {
+    const double half = kHalfWidth + 0.5 * dx;
+    const auto sets = stagger_box<Dim>(Vec<Dim>::Constant(-half), Vec<Dim>::Constant(half), dx, 2);
+    fill.x = sets.velocity_x;
+    fill.volume = sets.velocity_volume;
+    stress.assign(fill.x.size(), 0);
+    for (const Vec<Dim>& x : sets.stress_x) {
+      fill.x.push_back(x);
+      fill.volume.push_back(sets.stress_volume);
+      stress.push_back(1);
+    }
+  } else {
+    const auto lattice =
+        fill_box<Dim>(Vec<Dim>::Constant(-kHalfWidth), Vec<Dim>::Constant(kHalfWidth), dx);
+    fill.x = lattice.x;
+    fill.volume.assign(lattice.x.size(), lattice.particle_volume);
+    stress.assign(lattice.x.size(), 0);
+  }
   Model<Dim> model;
   model.materials = {make_material(find_material_preset("al-6061-t6"), "al")};
   const Material& al = model.materials[0];
@@ -48,13 +74,14 @@ Model<Dim> squeezed_block(const Variant& variant, int per_side, int planes) {
     const std::size_t i = p.size();
     p.resize(i + 1);
     p.x[i] = x;
+    p.stress_point[i] = stress[k];
     const Vec<Dim> s = x / kHalfWidth;
     // Odd in x_d for component d, even in the other coordinates: symmetric about every plane.
     p.v[i] = -kSqueeze * s;
     p.v[i][0] *= 1.0 + 0.5 * s[1] * s[1];
     p.v[i][1] *= 1.0 + 0.5 * std::cos(std::numbers::pi * s[0]);
     p.rho[i] = al.reference_density;
-    p.m[i] = al.reference_density * fill.particle_volume;
+    p.m[i] = al.reference_density * fill.volume[k];
     p.T[i] = 293.0;
     p.id[i] = static_cast<std::int64_t>(k);
   }
@@ -153,6 +180,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Variant{"standard", DensityMethod::continuity,
                               ArtificialViscosityType::von_neumann_richtmyer},
                       Variant{"moving-referential", DensityMethod::continuity,
+                              ArtificialViscosityType::von_neumann_richtmyer},
+                      // The stress particles' stencils: two supports.
+                      Variant{"stress-point", DensityMethod::continuity,
                               ArtificialViscosityType::von_neumann_richtmyer}),
     [](const ::testing::TestParamInfo<Variant>& info) {
       std::string name = info.param.formulation +

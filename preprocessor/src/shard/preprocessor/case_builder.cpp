@@ -169,12 +169,14 @@ std::vector<SymmetryPlane<Dim>> symmetry_planes(const CaseSpec& spec) {
 }
 
 /// Keeps the part of a body's fill on the modelled side of every symmetry plane: a case gives
-/// whole bodies and models their half (quarter, eighth). Throws std::invalid_argument, naming the
-/// boundary entry, when a particle lies within a quarter spacing of a plane (its image would
-/// nearly coincide with it: the plane must lie between two layers of particles), and when
+/// whole bodies and models their half (quarter, eighth); `stress` (the stress-point flags) is
+/// kept alongside. Throws std::invalid_argument, naming the boundary entry, when a particle lies
+/// within a quarter spacing of a plane (its image would nearly coincide with it: the plane must
+/// lie between two layers of particles, for stress-point between two layers of nodes), and when
 /// nothing of the body is left.
 template <int Dim>
-void keep_modelled_side(const BodySpec& body, const CaseSpec& spec, BodyFill<Dim>& fill) {
+void keep_modelled_side(const BodySpec& body, const CaseSpec& spec, BodyFill<Dim>& fill,
+                        std::vector<std::int32_t>& stress) {
   std::vector<std::pair<SymmetryPlane<Dim>, const BoundarySpec*>> planes;
   for (const BoundarySpec& boundary : spec.boundaries)
     if (boundary.type == "symmetry-plane")
@@ -202,6 +204,7 @@ void keep_modelled_side(const BodySpec& body, const CaseSpec& spec, BodyFill<Dim
     if (!modelled) continue;
     fill.x[kept] = fill.x[i];
     fill.volume[kept] = fill.volume[i];
+    stress[kept] = stress[i];
     ++kept;
   }
   if (kept == 0)
@@ -209,6 +212,7 @@ void keep_modelled_side(const BodySpec& body, const CaseSpec& spec, BodyFill<Dim
                                 "' lies wholly behind the symmetry planes: nothing is modelled");
   fill.x.resize(kept);
   fill.volume.resize(kept);
+  stress.resize(kept);
 }
 
 /// The model's periodic boundaries, from the [[boundaries]] entries of type "periodic".
@@ -379,8 +383,8 @@ Model<Dim> build_model(const CaseSpec& spec) {
     // cells (staggered_body_fill); the reader allows only boxes for them.
     std::vector<std::int32_t> stress;
     BodyFill<Dim> fill = staggered ? staggered_body_fill<Dim>(body, stress) : fill_body<Dim>(body);
-    if (!staggered) keep_modelled_side(body, spec, fill);  // (the reader refuses stress-point)
     stress.resize(fill.x.size(), 0);
+    keep_modelled_side(body, spec, fill, stress);
     fit_to_periodic_cells(body, spec, fill, stress);
     const EquationOfState& eos = *model.materials[material].eos;
     const double e = body.pressure ? eos.specific_energy_for_pressure(body.density, *body.pressure)

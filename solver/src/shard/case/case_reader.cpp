@@ -321,32 +321,25 @@ void check_stress_point_case(const TableReader& document, const CaseSpec& spec) 
 }
 
 /// What symmetry planes and periodic boundaries (boundaries/image_particles.hpp) cannot serve
-/// yet: total-lagrangian's per-particle reference configuration, stress-point across a mirror,
-/// and bonds (pair damage, and the bonds of particle-level damage). Refused at the key that asks
-/// for them.
+/// yet: total-lagrangian's per-particle reference configuration and bonds (pair damage, and
+/// the bonds of particle-level damage). Refused at the key that asks for them.
 void check_image_boundary_case(const TableReader& document, const CaseSpec& spec) {
   const auto image_boundary = std::find_if(
       spec.boundaries.begin(), spec.boundaries.end(),
       [](const BoundarySpec& b) { return b.type == "symmetry-plane" || b.type == "periodic"; });
   if (image_boundary == spec.boundaries.end()) return;
-  const auto plane = std::find_if(spec.boundaries.begin(), spec.boundaries.end(),
-                                  [](const BoundarySpec& b) { return b.type == "symmetry-plane"; });
   const std::string why =
       " with the " +
       std::string(image_boundary->type == "periodic" ? "periodic boundary" : "symmetry plane") +
       " at " + image_boundary->where.file.filename().string() + " line " +
       std::to_string(image_boundary->where.line) + ": its image particles ";
   const std::string& formulation = spec.run.formulation;
-  if (formulation == "total-lagrangian" ||
-      (formulation == "stress-point" && plane != spec.boundaries.end())) {
+  if (formulation == "total-lagrangian") {
     const TableReader run(*document.read_table("run"), "run", run_keys, document.file());
-    run.fail_at(
-        *run.find("formulation"), "formulation",
-        in_quotes(formulation) + why +
-            "do not carry its per-particle reference state yet; use \"standard\", "
-            "\"cnsph\" or \"moving-referential\"" +
-            (formulation == "stress-point" ? " (stress-point works with periodic boundaries)"
-                                           : ""));
+    run.fail_at(*run.find("formulation"), "formulation",
+                in_quotes(formulation) + why +
+                    "do not carry its per-particle reference state yet; use \"standard\", "
+                    "\"cnsph\", \"moving-referential\" or \"stress-point\"");
   }
   for (std::size_t k = 0; k < spec.materials.size(); ++k) {
     const MaterialSpec& material = spec.materials[k];

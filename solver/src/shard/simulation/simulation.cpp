@@ -55,10 +55,6 @@ void check_image_boundaries(const Model<Dim>& model, bool has_bonds) {
     throw std::invalid_argument(why +
                                 "the total-lagrangian formulation yet: use standard, "
                                 "cnsph, moving-referential or stress-point");
-  if (model.formulation == "stress-point" && !model.symmetry_planes.empty())
-    throw std::invalid_argument(
-        "symmetry planes do not work with the stress-point formulation yet (periodic boundaries "
-        "do)");
   if (has_bonds)
     throw std::invalid_argument(why + "damage yet (its bonds would join image particles)");
 }
