@@ -286,6 +286,11 @@ TEST(BoundaryBuilder, PeriodicBoundariesTakeTheBodiesInTheirCell) {
   std::string longer = kPeriodicStrip;
   longer.replace(longer.find("max = [0.01, 0.005]"), 19, "max = [0.02, 0.005]");
   EXPECT_EQ(build_model<2>(read_case_string(longer, "case.toml")).particles.size(), 10u * 5u);
+  // A spacing that does not divide the period: the fill rounds to 33 columns of 0.303 mm, which
+  // tile it.
+  std::string rounded = kPeriodicStrip;
+  rounded.replace(rounded.find("spacing = 0.001"), 15, "spacing = 0.0003");
+  EXPECT_EQ(build_model<2>(read_case_string(rounded, "case.toml")).particles.size() % 33u, 0u);
 }
 
 TEST(BoundaryBuilder, RefusesABodyThatDoesNotTileThePeriod) {

@@ -260,6 +260,36 @@ TEST(ImageParticles, SelectWrapsTheRealParticlesThatLeftThePeriodicCell) {
     EXPECT_EQ(p.v[n + g], Vec<2>(3.0, 4.0));
 }
 
+TEST(PeriodicBoundary, WrapNeverRoundsAParticleOntoTheUpperFace) {
+  const auto boundary = periodic_2d(Vec<2>::Zero(), Vec<2>(1, 0), 0.1);
+  // -1e-19 + 0.1 rounds to 0.1: the particle stays just below the lower face instead.
+  const Vec<2> wrapped = boundary.wrap(Vec<2>(-1e-19, 0.0));
+  EXPECT_LT(boundary.coordinate(wrapped), boundary.period);
+  EXPECT_LE(boundary.coordinate(wrapped), 0.0);
+}
+
+// With the lower face at 0.7 and L = 0.1, a particle on the face (coordinate 0) has its image at
+// (0.7 + 0.1) - 0.7 = 0.09999999999999998, below L by round-off: it must not be imaged back onto
+// itself by the upper face's pass.
+TEST(ImageParticles, AnImageIsNeverTranslatedBackOntoItsSource) {
+  Particles<2> p;
+  for (int i = 0; i < 10; ++i) {
+    p.resize(p.size() + 1);
+    p.x.back() = Vec<2>(0.7 + 0.01 * i, 0.0);
+    p.id.back() = i;
+  }
+  const std::size_t n = p.size();
+  ImageParticles<2> images({}, {periodic_2d(Vec<2>(0.7, 0.0), Vec<2>(1, 0), 0.1)}, n);
+  images.select(p, 0.025);
+  // x = 0.70, 0.71, 0.72 near the lower face, 0.78, 0.79 near the upper one.
+  EXPECT_EQ(images.ghost_count(), 5u);
+  for (std::size_t g = 0; g < images.ghost_count(); ++g) {
+    EXPECT_LT(images.source(g), n) << "images of the real particles only";
+    for (std::size_t i = 0; i < n; ++i)
+      EXPECT_GT((p.x[n + g] - p.x[i]).norm(), 0.005);
+  }
+}
+
 TEST(ImageParticles, RefusesPeriodicBoundariesThatDoNotTile) {
   using Periodic = std::vector<PeriodicBoundary<2>>;
   using Planes = std::vector<SymmetryPlane<2>>;

@@ -334,3 +334,38 @@ spacing = 0.1
 
 }  // namespace
 }  // namespace shard
+
+namespace shard {
+namespace {
+
+using namespace case_testing;
+
+TEST(CaseReaderSymmetryPlanes, RefusesA1DStressPointBarWhoseLayersAreHalfASpacingApart) {
+  const std::string bar = R"([run]
+dimension = 1
+end_time = 1e-3
+formulation = "stress-point"
+
+[artificial_viscosity]
+type = "von-neumann-richtmyer"
+
+[[materials]]
+name = "al"
+preset = "al-6061-t6"
+
+[[bodies]]
+name = "bar"
+material = "al"
+shape = { min = [-0.0105], max = [0.0105] }
+spacing = 0.001
+
+[[boundaries]]
+type = "symmetry-plane"
+point = [0]
+normal = [1]
+)";
+  expect_refused_at(bar, "\"stress-point\"", "run.formulation", "model the whole bar");
+}
+
+}  // namespace
+}  // namespace shard

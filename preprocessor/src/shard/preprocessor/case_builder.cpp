@@ -287,10 +287,12 @@ void fit_to_periodic_cells(const BodySpec& body, const CaseSpec& spec, BodyFill<
       dropped[i] = true;
     }
     std::size_t kept = 0;
-    double lowest = L, highest = 0.0;
+    // Kept: the particles in [0, L), and those within a quarter spacing below the lower face
+    // (a node on it, by round-off; the Simulation wraps it).
+    double lowest = L, highest = -L;
     for (std::size_t i = 0; i < fill.x.size(); ++i) {
       const double d = cell.coordinate(fill.x[i]);
-      if (dropped[i] || !(d >= 0.0 && d < L)) continue;
+      if (dropped[i] || !(d >= -0.25 * spacing && d < L)) continue;
       if (stress[i] == 0) {  // the nodes of a stress-point lattice span it, face to face
         lowest = std::min(lowest, d);
         highest = std::max(highest, d);
@@ -307,16 +309,21 @@ void fit_to_periodic_cells(const BodySpec& body, const CaseSpec& spec, BodyFill<
     fill.volume.resize(kept);
     stress.resize(kept);
     // A body whose images come within a kernel's reach of it across the faces (2.5 spacings)
-    // must continue its lattice there: the gap must be one spacing.
-    const double gap = lowest + (L - highest);
-    if (gap < 2.5 * spacing && std::abs(gap - spacing) > 0.05 * spacing) {
-      std::ostringstream message;
-      message << "body '" << body.name << "' does not tile the period of " << where
-              << ": across the faces its particles are " << gap << " m apart, its spacing is "
-              << spacing
-              << " m; make the period a whole number of spacings, fill the body on a "
-                 "lattice and span the cell from face to face";
-      throw std::invalid_argument(message.str());
+    // must continue its lattice there: the gap must be the lattice's spacing along n, the one
+    // its layers have (the fill rounds the box to whole cells: (highest - lowest) / layers).
+    const double gap = std::max(lowest, 0.0) + (L - highest);
+    if (gap < 2.5 * spacing) {
+      const double layers = std::max(1.0, std::round((highest - lowest) / spacing));
+      const double layer_spacing = (highest - lowest) / layers;
+      if (!(std::abs(gap - layer_spacing) < 1e-6 * layer_spacing)) {
+        std::ostringstream message;
+        message << "body '" << body.name << "' does not tile the period of " << where
+                << ": across the faces its particles are " << gap
+                << " m apart, its lattice's layers " << layer_spacing
+                << " m; make the period a whole number of spacings, fill the body on a lattice "
+                   "and span the cell from face to face";
+        throw std::invalid_argument(message.str());
+      }
     }
   }
 }

@@ -1,6 +1,7 @@
 #include "shard/boundaries/image_particles.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -86,11 +87,16 @@ void ImageParticles<Dim>::select(Particles<Dim>& p, double layer) {
     }
   }
   for (std::size_t k = 0; k < periodic_.size(); ++k)
-    if (!(periodic_[k].period > layer))
-      throw std::runtime_error("periodic boundary " + std::to_string(k) + ": the period (" +
-                               std::to_string(periodic_[k].period) +
-                               " m) is not longer than the layer of images (" +
-                               std::to_string(layer) + " m) the kernel's reach needs");
+    if (!(periodic_[k].period > layer)) {
+      std::ostringstream message;
+      message << "periodic boundary " << k << " (along " << periodic_[k].normal.transpose()
+              << "): the period, " << periodic_[k].period
+              << " m, is not longer than the layer of images the rates read, " << layer
+              << " m (the formulation's kernel supports of 2 h and the Verlet skin): make the "
+                 "cell longer along it, or the spacing finer";
+      throw std::runtime_error(message.str());
+    }
+
   check_sides(p);
   for (const PeriodicBoundary<Dim>& boundary : periodic_)
     for (std::size_t i = 0; i < real_count_; ++i)
@@ -98,8 +104,10 @@ void ImageParticles<Dim>::select(Particles<Dim>& p, double layer) {
   source_.clear();
   transform_.clear();
   ghost_x_.clear();
-  const auto add_images = [&](int k, auto within) {
-    const std::size_t candidates = real_count_ + source_.size();
+  // Candidates: the real particles and the images made before `candidates` was taken.
+  const auto add_images = [&](int k, std::size_t candidates, auto within) {
+    if (candidates > std::numeric_limits<std::uint32_t>::max())
+      throw std::runtime_error("more particles and images than a 32-bit source index holds");
     for (std::size_t s = 0; s < candidates; ++s) {
       const Vec<Dim> x = s < real_count_ ? p.x[s] : ghost_x_[s - real_count_];
       if (!within(x)) continue;
@@ -110,18 +118,18 @@ void ImageParticles<Dim>::select(Particles<Dim>& p, double layer) {
   };
   int k = 0;
   for (const SymmetryPlane<Dim>& plane : planes_)
-    add_images(k++, [&](const Vec<Dim>& x) {
+    add_images(k++, real_count_ + source_.size(), [&](const Vec<Dim>& x) {
       const double d = plane.distance(x);
       return d > 0.0 && d < layer;
     });
   for (const PeriodicBoundary<Dim>& boundary : periodic_) {
     // Next to the lower face: an image one period up; next to the upper face: one period down.
-    // The second pass sees the first's images too, which lie beyond the upper face.
-    add_images(k++, [&](const Vec<Dim>& x) { return boundary.coordinate(x) < layer; });
-    add_images(k++, [&](const Vec<Dim>& x) {
-      const double d = boundary.coordinate(x);
-      return d > boundary.period - layer && d < boundary.period;
-    });
+    // Both passes take the same candidates, so the first's images (beyond the upper face, by
+    // their coordinate or by round-off just below it) are never translated back.
+    const std::size_t candidates = real_count_ + source_.size();
+    add_images(k++, candidates, [&](const Vec<Dim>& x) { return boundary.coordinate(x) < layer; });
+    add_images(k++, candidates,
+               [&](const Vec<Dim>& x) { return boundary.coordinate(x) > boundary.period - layer; });
   }
   refresh(p);
 }

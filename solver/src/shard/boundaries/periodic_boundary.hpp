@@ -24,10 +24,16 @@ struct PeriodicBoundary {
   double coordinate(const Vec<Dim>& x) const { return (x - point).dot(normal); }
   /// L n: a particle at x has images at x + L n and x - L n.
   Vec<Dim> translation() const { return period * normal; }
-  /// x moved by a whole number of periods into [0, L) along n.
+  /// x moved by a whole number of periods into the cell along n: its coordinate in [0, L), or a
+  /// round-off below 0 where moving it up would round it onto the upper face (a coordinate of
+  /// -1e-19 plus L is L). The images (image_particles.hpp) take a coordinate below 0 as next to
+  /// the lower face, never one of L or more.
   Vec<Dim> wrap(const Vec<Dim>& x) const {
     const double periods = std::floor(coordinate(x) / period);
-    return periods == 0.0 ? x : Vec<Dim>(x - periods * translation());
+    if (periods == 0.0) return x;
+    Vec<Dim> wrapped = x - periods * translation();
+    if (!(coordinate(wrapped) < period)) wrapped -= translation();
+    return wrapped;
   }
 };
 

@@ -334,6 +334,17 @@ void check_image_boundary_case(const TableReader& document, const CaseSpec& spec
       " at " + image_boundary->where.file.filename().string() + " line " +
       std::to_string(image_boundary->where.line) + ": its image particles ";
   const std::string& formulation = spec.run.formulation;
+  const auto plane = std::find_if(spec.boundaries.begin(), spec.boundaries.end(),
+                                  [](const BoundarySpec& b) { return b.type == "symmetry-plane"; });
+  if (formulation == "stress-point" && spec.run.dimension == 1 && plane != spec.boundaries.end()) {
+    const TableReader run(*document.read_table("run"), "run", run_keys, document.file());
+    run.fail_at(*run.find("formulation"), "formulation",
+                "\"stress-point\" in 1D with the symmetry plane at " +
+                    plane->where.file.filename().string() + " line " +
+                    std::to_string(plane->where.line) +
+                    ": its nodes and stress particles alternate half a spacing apart, so no plane "
+                    "lies between two layers of particles; model the whole bar");
+  }
   if (formulation == "total-lagrangian") {
     const TableReader run(*document.read_table("run"), "run", run_keys, document.file());
     run.fail_at(*run.find("formulation"), "formulation",

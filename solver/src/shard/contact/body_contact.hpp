@@ -51,10 +51,10 @@ class BodyContact {
 
   /// Adds the contact and friction forces of the pairs to p.a and the friction heat to p.de;
   /// dt (s) is the step the friction's stick cap uses (0: no cap). Sets the outputs below.
-  /// Only the first `rated` particles are rated (all by default): with symmetry planes the
-  /// mirrored particles after them are partners only, and the energy, the interaction forces and
-  /// the per-particle outputs are then the modelled half's (each pair with a mirrored partner
-  /// counts its half share, as in the whole problem).
+  /// Only the first `rated` particles are rated (all by default): with symmetry planes or
+  /// periodic boundaries the image particles after them are partners only, and the energy, the
+  /// interaction forces and the per-particle outputs are then the modelled part's (each pair
+  /// with an image partner counts its share, as in the whole problem).
   void add_rates(Particles<Dim>& p, const PairList& contact_pairs, double dt,
                  std::size_t rated = static_cast<std::size_t>(-1));
 
