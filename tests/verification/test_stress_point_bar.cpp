@@ -26,6 +26,7 @@
 #include "shard/preprocessor/staggered_fill.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/sample_path.hpp"
+#include "support/zero_crossings.hpp"
 
 namespace shard {
 namespace {
@@ -207,19 +208,14 @@ double tip_velocity_period(Simulation<1>& simulation) {
       if (q.id[i] == tip) return q.v[i][0];
     return 0.0;
   };
-  std::vector<double> crossings;
-  double t_prev = simulation.time(), v_prev = tip_velocity();
+  testing::ZeroCrossings crossings;
+  crossings.add(simulation.time(), tip_velocity());
   while (!simulation.finished()) {
     simulation.step();
-    const double t = simulation.time(), v = tip_velocity();
-    if ((v_prev > 0.0) != (v > 0.0))
-      crossings.push_back(t_prev + (t - t_prev) * v_prev / (v_prev - v));
-    t_prev = t;
-    v_prev = v;
+    crossings.add(simulation.time(), tip_velocity());
   }
-  EXPECT_EQ(crossings.size(), 5u);
-  if (crossings.size() < 2) return 0.0;
-  return 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  EXPECT_EQ(crossings.count(), 5u);
+  return crossings.period();
 }
 
 /// A free 2D steel block [0, n dx]^2 with the checkerboard velocity v_x = A (-1)^(i + j) on the
@@ -485,18 +481,15 @@ TEST(StressPoint, TheClampedBarSampleRingsAtItsPeriod) {
   EXPECT_EQ(stress, 40u);
   EXPECT_EQ(model.particles.size(), 81u);
   Simulation<1> simulation(model);
-  std::vector<double> crossings;
-  double t_prev = simulation.time(), P_prev = simulation.diagnostics().momentum[0];
+  testing::ZeroCrossings momentum_zeros;
+  momentum_zeros.add(simulation.time(), simulation.diagnostics().momentum[0]);
   while (!simulation.finished()) {
     simulation.step();
-    const double t = simulation.time(), P = simulation.diagnostics().momentum[0];
-    if ((P_prev > 0.0) != (P > 0.0))
-      crossings.push_back(t_prev + (t - t_prev) * P_prev / (P_prev - P));
-    t_prev = t;
-    P_prev = P;
+    momentum_zeros.add(simulation.time(), simulation.diagnostics().momentum[0]);
   }
+  const std::vector<double>& crossings = momentum_zeros.times();
   ASSERT_EQ(crossings.size(), 4u);
-  const double period = 2.0 * (crossings.back() - crossings.front()) / 3.0;
+  const double period = momentum_zeros.period();
   const double expected = 4.0 * 0.1 / c_L;
   std::printf(
       "clamped-bar sample: period %.3f us, 4 L / c_L = %.3f us, error %.2f %%; first "

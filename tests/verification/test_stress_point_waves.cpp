@@ -18,6 +18,7 @@
 #include "shard/materials/elastic_strength.hpp"
 #include "shard/materials/linear_eos.hpp"
 #include "shard/simulation/simulation.hpp"
+#include "support/zero_crossings.hpp"
 
 namespace shard {
 namespace {
@@ -99,22 +100,15 @@ Wave standing_wave(int cells, int component) {
     return 2.0 * sum / mass;
   };
   const double e0 = simulation.diagnostics().total_energy();
-  std::vector<double> crossings;
-  double t_prev = 0.0, a_prev = amplitude();
+  testing::ZeroCrossings crossings;
+  crossings.add(0.0, amplitude());
   while (!simulation.finished()) {
     simulation.step();
-    const double t = simulation.time(), a = amplitude();
-    if ((a_prev > 0.0) != (a > 0.0))
-      crossings.push_back(t_prev + (t - t_prev) * a_prev / (a_prev - a));
-    t_prev = t;
-    a_prev = a;
+    crossings.add(simulation.time(), amplitude());
   }
   Wave wave;
-  EXPECT_EQ(crossings.size(), 5u);
-  if (crossings.size() >= 2)
-    wave.frequency_error = period * static_cast<double>(crossings.size() - 1) /
-                               (2.0 * (crossings.back() - crossings.front())) -
-                           1.0;
+  EXPECT_EQ(crossings.count(), 5u);
+  if (crossings.count() >= 2) wave.frequency_error = period / crossings.period() - 1.0;
   const Diagnostics d = simulation.diagnostics();
   wave.energy_change = (d.total_energy() - e0) / e0;
   double momentum = 0.0;

@@ -24,6 +24,7 @@
 #include "shard/preprocessor/lattice_fill.hpp"
 #include "shard/preprocessor/staggered_fill.hpp"
 #include "shard/simulation/simulation.hpp"
+#include "support/zero_crossings.hpp"
 
 namespace shard {
 namespace {
@@ -257,23 +258,15 @@ StandingWave standing_wave(const std::string& formulation, int cells) {
   for (std::size_t i = 0; i < simulation.particles().size(); ++i)
     if (simulation.particles().stress_point[i] == 0) mass += simulation.particles().m[i];
   const double wave_energy = e0 - 0.5 * mass * drift * drift;
-  std::vector<double> crossings;
-  double t_prev = simulation.time(), a_prev = wave_amplitude();
+  testing::ZeroCrossings crossings;
+  crossings.add(simulation.time(), wave_amplitude());
   while (!simulation.finished()) {
     simulation.step();
-    const double t = simulation.time(), a = wave_amplitude();
-    if ((a_prev > 0.0) != (a > 0.0))
-      crossings.push_back(t_prev + (t - t_prev) * a_prev / (a_prev - a));
-    t_prev = t;
-    a_prev = a;
+    crossings.add(simulation.time(), wave_amplitude());
   }
   StandingWave wave;
-  EXPECT_EQ(crossings.size(), 5u) << formulation;
-  if (crossings.size() >= 2) {
-    const double measured =
-        2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
-    wave.frequency_error = period / measured - 1.0;
-  }
+  EXPECT_EQ(crossings.count(), 5u) << formulation;
+  if (crossings.count() >= 2) wave.frequency_error = period / crossings.period() - 1.0;
   const auto& q = simulation.particles();
   for (std::size_t i = 0; i < q.size(); ++i) {
     ++wave.particles;
