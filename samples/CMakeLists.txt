@@ -25,6 +25,8 @@ shard_add_sample_test(shock_tube_monaghan_gingold shock-tube/monaghan-gingold.to
 # Periodic lateral faces: a 3D plate impact in uniaxial strain; tests/verification/
 # test_plate_impact_periodic checks it against the two-wave solution.
 shard_add_sample_test(plate_impact_periodic plate-impact-periodic/plate-impact-periodic.toml)
+# Stress-point SPH on a rigid wall; tests/verification/test_bar_on_wall checks it.
+shard_add_sample_test(bar_on_wall_stress_point bar-on-wall/bar-on-wall-stress-point.toml)
 # Stress-point SPH: a clamped-free bar; tests/verification/test_stress_point_bar checks its period.
 shard_add_sample_test(stress_point_clamped_bar stress-point/clamped-bar.toml)
 

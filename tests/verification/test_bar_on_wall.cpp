@@ -89,19 +89,27 @@ Expected expected_for(const CaseSpec& spec) {
 Impact strike(const std::string& case_file, const Expected& expected) {
   const CaseSpec spec = read_case_file(testing::sample_path("bar-on-wall/" + case_file));
   Simulation<2> simulation(build_model<2>(spec));
-  EXPECT_EQ(simulation.model().boundaries.surfaces.size(), 1u) << "the wall is a rigid surface";
+  const bool plane = simulation.model().boundaries.surfaces.empty();
+  EXPECT_EQ(
+      simulation.model().boundaries.surfaces.size() + simulation.model().boundaries.planes.size(),
+      1u)
+      << "one wall, a rigid surface (or a plane)";
   Impact impact;
   impact.spacing = spec.bodies.at(0).spacing;
   const auto& p = simulation.particles();
+  // Stress-point: the velocity particles carry the mass and momentum, the stress particles the
+  // internal energy and stress (the velocity particles' e and S stay zero).
+  const auto carries_momentum = [&](std::size_t i) { return p.stress_point[i] == 0; };
   double mass = 0.0, KE0 = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!carries_momentum(i)) continue;
     mass += p.m[i];
     KE0 += 0.5 * p.m[i] * p.v[i].squaredNorm();
   }
   const auto centre_of_mass_velocity = [&]() -> Vec<2> {
     Vec<2> momentum = Vec<2>::Zero();
     for (std::size_t i = 0; i < p.size(); ++i)
-      momentum += p.m[i] * p.v[i];
+      if (carries_momentum(i)) momentum += p.m[i] * p.v[i];
     return momentum / mass;
   };
 
@@ -110,7 +118,7 @@ Impact strike(const std::string& case_file, const Expected& expected) {
   bool sampled_earlier = false;
   while (!simulation.finished()) {
     simulation.step();
-    const double F = simulation.surface_forces()[0][1];
+    const double F = (plane ? simulation.plane_forces() : simulation.surface_forces())[0][1];
     force.emplace_back(simulation.time(), F);
     if (F != 0.0) {
       if (first < 0.0) first = simulation.time() - simulation.last_vote().dt;
@@ -140,7 +148,7 @@ Impact strike(const std::string& case_file, const Expected& expected) {
   impact.rebound = v_cm[1];
   double KE = 0.0, internal = 0.0, stored = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    KE += 0.5 * p.m[i] * p.v[i].squaredNorm();
+    if (carries_momentum(i)) KE += 0.5 * p.m[i] * p.v[i].squaredNorm();
     internal += p.m[i] * p.e[i];
     const double rho = p.rho[i];
     const double e_vol = expected.K * (std::log(rho / expected.rho0) / expected.rho0 + 1.0 / rho -
@@ -210,6 +218,25 @@ TEST(BarOnWall, ContactTimeAndReboundOnARigidPolylineWall) {
       << "the contact time converges";
   EXPECT_LT(fine.heat, coarse.heat) << "the viscosity takes less at the finer spacing";
   EXPECT_NEAR(coarse.rebound / expected.V, 1.0, 0.05);
+}
+
+// Stress-point SPH on a rigid plane at the wall's place (the sample's 1 mm cells,
+// bar-on-wall-stress-point.toml): its velocity particles sit on the bar's faces, as the nodes of
+// a finite element mesh, so the wall holds them where they touch it (offset 0,
+// boundary_builder.cpp). Measured: see the printed line.
+TEST(BarOnWall, StressPointContactTimeAndReboundOnTheSameWall) {
+  const CaseSpec spec =
+      read_case_file(testing::sample_path("bar-on-wall/bar-on-wall-stress-point.toml"));
+  const Expected expected = expected_for(spec);
+  const Impact impact = strike("bar-on-wall-stress-point.toml", expected);
+  expect_physical(impact, expected);
+  // Measured: contact time +2.1 %, rebound -4.2 % (-3.0 % less the viscosity's 2.4 % of KE0),
+  // the wall 0.5 % of KE0. The wall's reported force is not checked: it also counts the impulses
+  // that stop the stress particles beside the wall (3.3 times rho c V W measured), which move with
+  // the nodes' interpolated velocity and carry no momentum of their own.
+  EXPECT_NEAR(impact.contact_time / expected.contact_time, 1.0, 0.05);
+  EXPECT_NEAR(impact.rebound / expected.V, 1.0, 0.05);
+  EXPECT_LT(impact.wall, 0.02);
 }
 
 }  // namespace

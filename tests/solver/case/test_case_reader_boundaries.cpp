@@ -369,3 +369,38 @@ normal = [1]
 
 }  // namespace
 }  // namespace shard
+
+namespace shard {
+namespace {
+
+using namespace case_testing;
+
+TEST(CaseReaderBoundaries, RefusesARigidSurfaceWithStressPoint) {
+  const std::string bar = R"([run]
+dimension = 2
+end_time = 1e-5
+formulation = "stress-point"
+
+[artificial_viscosity]
+type = "von-neumann-richtmyer"
+
+[[materials]]
+name = "al"
+preset = "al-6061-t6"
+
+[[bodies]]
+name = "bar"
+material = "al"
+shape = { min = [-0.005, 0.0], max = [0.005, 0.1] }
+spacing = 0.001
+
+[[boundaries]]
+type = "rigid-surface"
+points = [[-20.0, 0.0], [20.0, 0.0]]
+scale = 0.001
+)";
+  expect_refused_at(bar, "[[boundaries]]", "boundaries[0].type", "takes rigid planes");
+}
+
+}  // namespace
+}  // namespace shard

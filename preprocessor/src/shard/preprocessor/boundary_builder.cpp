@@ -37,9 +37,18 @@ double wall_spacing(const BoundarySpec& boundary, const std::vector<BodySpec>& b
   return spacing;
 }
 
+/// Where particles touch a wall, as a fraction of the spacing: half of it for the first layer of
+/// a fill (its centres half a spacing inside the body's face), none for the velocity particles of
+/// stress-point, which sit on the body's faces as the nodes of a finite element mesh (the stress
+/// particles inside never reach the wall before them).
+double wall_offset_fraction(const CaseSpec& spec) {
+  return spec.run.formulation == "stress-point" ? 0.0 : 0.5;
+}
+
 template <int Dim>
-RigidPlane<Dim> make_plane(const BoundarySpec& boundary, const std::vector<BodySpec>& bodies,
+RigidPlane<Dim> make_plane(const BoundarySpec& boundary, const CaseSpec& spec,
                            const std::vector<std::string>& names) {
+  const std::vector<BodySpec>& bodies = spec.bodies;
   RigidPlane<Dim> plane;
   plane.point = first_components<Dim>(boundary.point);
   plane.normal = first_components<Dim>(boundary.normal).normalized();
@@ -47,8 +56,7 @@ RigidPlane<Dim> make_plane(const BoundarySpec& boundary, const std::vector<BodyS
   plane.friction = boundary.friction;
   for (const std::string& body : boundary.bodies)
     plane.bodies.push_back(body_index(names, body));
-  // Particles touch the plane at half their spacing (the first layer of a fill).
-  plane.offset = 0.5 * wall_spacing(boundary, bodies);
+  plane.offset = wall_offset_fraction(spec) * wall_spacing(boundary, bodies);
   return plane;
 }
 
@@ -65,9 +73,9 @@ RigidPlane<Dim> make_plane(const BoundarySpec& boundary, const std::vector<BodyS
 /// The surface's vertices and facets at t = 0 (m): the file's triangles (3D) or the polyline's
 /// segments (2D), each point x placed at scale x + translate.
 template <int Dim>
-RigidSurface<Dim> make_surface(const BoundarySpec& boundary, std::size_t k,
-                               const std::vector<BodySpec>& bodies,
+RigidSurface<Dim> make_surface(const BoundarySpec& boundary, std::size_t k, const CaseSpec& spec,
                                const std::vector<std::string>& names) {
+  const std::vector<BodySpec>& bodies = spec.bodies;
   using Facet = typename RigidSurface<Dim>::Facet;
   std::vector<Vec<Dim>> vertices;
   std::vector<Facet> facets;
@@ -94,11 +102,11 @@ RigidSurface<Dim> make_surface(const BoundarySpec& boundary, std::size_t k,
   } else {
     throw std::invalid_argument("rigid surfaces are 2D or 3D (the case reader refuses 1D ones)");
   }
-  // Particles touch the surface at half their spacing, like a plane; the bucket grid's cells are
-  // about the distance within which particles are constrained: the offset and a couple of
-  // spacings (drifts are a fraction of a spacing per step).
+  // Particles touch the surface where they touch a plane; the bucket grid's cells are about the
+  // distance within which particles are constrained: the offset and a couple of spacings (drifts
+  // are a fraction of a spacing per step).
   const double spacing = wall_spacing(boundary, bodies);
-  const double offset = 0.5 * spacing;
+  const double offset = wall_offset_fraction(spec) * spacing;
   try {
     RigidSurface<Dim> surface(std::move(vertices), std::move(facets), offset + 2.0 * spacing);
     surface.velocity = first_components<Dim>(boundary.velocity);
@@ -131,12 +139,11 @@ void build_boundaries(const CaseSpec& spec, Model<Dim>& model) {
   for (std::size_t k = 0; k < spec.boundaries.size(); ++k) {
     const BoundarySpec& boundary = spec.boundaries[k];
     if (boundary.type == "rigid-plane") {
-      model.boundaries.planes.push_back(make_plane<Dim>(boundary, spec.bodies, model.body_names));
+      model.boundaries.planes.push_back(make_plane<Dim>(boundary, spec, model.body_names));
       continue;
     }
     if (boundary.type == "rigid-surface") {
-      model.boundaries.surfaces.push_back(
-          make_surface<Dim>(boundary, k, spec.bodies, model.body_names));
+      model.boundaries.surfaces.push_back(make_surface<Dim>(boundary, k, spec, model.body_names));
       continue;
     }
     // build_model: Model::symmetry_planes and Model::periodic_boundaries
