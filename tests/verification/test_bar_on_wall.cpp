@@ -231,11 +231,11 @@ TEST(BarOnWall, StressPointContactTimeAndReboundOnTheSameWall) {
   const Impact impact = strike("bar-on-wall-stress-point.toml", expected);
   expect_physical(impact, expected);
   // Measured: contact time +2.1 %, rebound -4.2 % (-3.0 % less the viscosity's 2.4 % of KE0),
-  // the wall 0.5 % of KE0. The wall's reported force is not checked: it also counts the impulses
-  // that stop the stress particles beside the wall (3.3 times rho c V W measured), which move with
-  // the nodes' interpolated velocity and carry no momentum of their own.
+  // mean wall force -0.5 % (the plane also holds the stress particles beside it, whose impulses it
+  // leaves out of its force: they carry no momentum), the wall 0.5 % of KE0.
   EXPECT_NEAR(impact.contact_time / expected.contact_time, 1.0, 0.05);
   EXPECT_NEAR(impact.rebound / expected.V, 1.0, 0.05);
+  EXPECT_NEAR(impact.mean_force / expected.force, 1.0, 0.03);
   EXPECT_LT(impact.wall, 0.02);
 }
 

@@ -37,7 +37,12 @@ Vec<Dim> constrain_against(const RigidPlane<Dim>& plane, const Particles<Dim>& p
                                                     plane.offset, plane.friction};
   return kinematic_constraint::sum_over_particles<Dim>(p.size(), [&](std::size_t i) -> Vec<Dim> {
     if (!plane.acts_on(p.body[i])) return Vec<Dim>::Zero();
-    return kinematic_constraint::constrain_particle<Dim>(local, p.x[i], p.m[i], p.h[i], v[i], rule);
+    const Vec<Dim> impulse =
+        kinematic_constraint::constrain_particle<Dim>(local, p.x[i], p.m[i], p.h[i], v[i], rule);
+    // A stress particle (stress-point) is held too, so that it does not drift ahead of the
+    // velocity particles the plane stops, but it carries no momentum of its own (its velocity is
+    // the nodes', interpolated): its impulse is not the wall's force on the body.
+    return p.stress_point[i] == 0 ? impulse : Vec<Dim>::Zero();
   });
 }
 
