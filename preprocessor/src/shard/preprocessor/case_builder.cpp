@@ -168,6 +168,24 @@ std::vector<SymmetryPlane<Dim>> symmetry_planes(const CaseSpec& spec) {
   return planes;
 }
 
+/// Keeps the particles of a fill, with their stress-point flags, for which keep(i) holds (called
+/// once per particle, in order); returns how many are left.
+template <int Dim, class Keep>
+std::size_t keep_particles(BodyFill<Dim>& fill, std::vector<std::int32_t>& stress, Keep keep) {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < fill.x.size(); ++i) {
+    if (!keep(i)) continue;
+    fill.x[kept] = fill.x[i];
+    fill.volume[kept] = fill.volume[i];
+    stress[kept] = stress[i];
+    ++kept;
+  }
+  fill.x.resize(kept);
+  fill.volume.resize(kept);
+  stress.resize(kept);
+  return kept;
+}
+
 /// Keeps the part of a body's fill on the modelled side of every symmetry plane: a case gives
 /// whole bodies and models their half (quarter, eighth); `stress` (the stress-point flags) is
 /// kept alongside. Throws std::invalid_argument, naming the boundary entry, when a particle lies
@@ -184,8 +202,7 @@ void keep_modelled_side(const BodySpec& body, const CaseSpec& spec, BodyFill<Dim
                          first_components<Dim>(boundary.normal).normalized()},
                         &boundary});
   if (planes.empty()) return;
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < fill.x.size(); ++i) {
+  const std::size_t kept = keep_particles(fill, stress, [&](std::size_t i) {
     bool modelled = true;
     for (const auto& [plane, boundary] : planes) {
       const double d = plane.distance(fill.x[i]);
@@ -201,18 +218,11 @@ void keep_modelled_side(const BodySpec& body, const CaseSpec& spec, BodyFill<Dim
       }
       modelled = modelled && d > 0.0;
     }
-    if (!modelled) continue;
-    fill.x[kept] = fill.x[i];
-    fill.volume[kept] = fill.volume[i];
-    stress[kept] = stress[i];
-    ++kept;
-  }
+    return modelled;
+  });
   if (kept == 0)
     throw std::invalid_argument("body '" + body.name +
                                 "' lies wholly behind the symmetry planes: nothing is modelled");
-  fill.x.resize(kept);
-  fill.volume.resize(kept);
-  stress.resize(kept);
 }
 
 /// The model's periodic boundaries, from the [[boundaries]] entries of type "periodic".
@@ -286,28 +296,21 @@ void fit_to_periodic_cells(const BodySpec& body, const CaseSpec& spec, BodyFill<
       fill.volume[image] += fill.volume[i];
       dropped[i] = true;
     }
-    std::size_t kept = 0;
     // Kept: the particles in [0, L), and those within a quarter spacing below the lower face
     // (a node on it, by round-off; the Simulation wraps it).
     double lowest = L, highest = -L;
-    for (std::size_t i = 0; i < fill.x.size(); ++i) {
+    const std::size_t kept = keep_particles(fill, stress, [&](std::size_t i) {
       const double d = cell.coordinate(fill.x[i]);
-      if (dropped[i] || !(d >= -0.25 * spacing && d < L)) continue;
+      if (dropped[i] || !(d >= -0.25 * spacing && d < L)) return false;
       if (stress[i] == 0) {  // the nodes of a stress-point lattice span it, face to face
         lowest = std::min(lowest, d);
         highest = std::max(highest, d);
       }
-      fill.x[kept] = fill.x[i];
-      fill.volume[kept] = fill.volume[i];
-      stress[kept] = stress[i];
-      ++kept;
-    }
+      return true;
+    });
     if (kept == 0)
       throw std::invalid_argument("body '" + body.name + "' lies wholly outside the cell of " +
                                   where + ": nothing is modelled");
-    fill.x.resize(kept);
-    fill.volume.resize(kept);
-    stress.resize(kept);
     // A body whose images come within a kernel's reach of it across the faces (2.5 spacings)
     // must continue its lattice there: the gap must be the lattice's spacing along n, the one
     // its layers have (the fill rounds the box to whole cells: (highest - lowest) / layers).
