@@ -81,6 +81,7 @@ shard_add_sample_test(oscillating_plate oscillating-plate/oscillating-plate-ci.t
 # (rings-ci.toml). tests/verification/test_rubber_rings checks the numbers of all three.
 shard_add_sample_test(rings_ci rings/rings-ci.toml)
 shard_add_sample_test(rings_contact_ci rings/rings-contact-ci.toml)
+shard_add_sample_test(rings_total_lagrangian_ci rings/rings-total-lagrangian-ci.toml)
 # The rings of a brittle material (pair damage): they crack and come apart (about 15 s).
 shard_add_sample_test(rings_fracture rings/rings-fracture.toml)
 

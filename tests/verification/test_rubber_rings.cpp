@@ -214,5 +214,15 @@ TEST(RubberRings, RingsInContactBounceAndSeparateIntact) {
   EXPECT_GT(r.gap, 0.5);
 }
 
+// Total-Lagrangian SPH (samples/rings/rings-total-lagrangian.toml): its particles interact through
+// the reference configuration's bonds, so it has no tensile instability and the rings must bounce
+// and separate intact without artificial stress. No bond joins the rings; they meet through the
+// penalty contact, which must keep them apart (no interpenetration below half a spacing).
+TEST(RubberRings, TotalLagrangianRingsBounceAndSeparateIntactWithoutArtificialStress) {
+  const RingsResult r = run_rings("rings-total-lagrangian.toml");
+  expect_bounce_intact(r);
+  EXPECT_GT(r.gap, 0.5);
+}
+
 }  // namespace
 }  // namespace shard
