@@ -58,6 +58,26 @@ TEST(RigidPlane, LeavesParticlesThatDoNotReachIt) {
   EXPECT_EQ(v_leaving[0], Vec<2>(0.0, 2.0)) << "a touching particle leaves freely";
 }
 
+// A particle that starts closer to the wall than a touching one (gap < 0, e.g. the centroid of a
+// mesh cell on the wall) is held where it is, not thrown out at -gap / dt: that would be 0.02 m /
+// 1e-9 s = 2e7 m/s here.
+TEST(RigidPlane, AParticleInsideTheOffsetIsHeldNotThrownOut) {
+  RigidPlane<2> wall;
+  wall.offset = 0.5;
+  wall.normal = Vec<2>(0.0, 1.0);
+  const auto p = one_particle(Vec<2>(0.0, 0.48), Vec<2>(1.5, -3.0));  // gap -0.02 m
+  std::vector<Vec<2>> v_half{p.v[0]};
+  const Vec<2> impulse = constrain_drift<2>(wall, p, v_half, 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(v_half[0][1], 0.0);
+  EXPECT_DOUBLE_EQ(v_half[0][0], 1.5);  // frictionless: the slip stays
+  EXPECT_DOUBLE_EQ(impulse[1], 3.0);
+  // Moving away it is left free, and it leaves.
+  const auto leaving = one_particle(Vec<2>(0.0, 0.48), Vec<2>(0.0, 2.0));
+  std::vector<Vec<2>> v_leaving{leaving.v[0]};
+  constrain_drift<2>(wall, leaving, v_leaving, 0.0, 1e-9);
+  EXPECT_EQ(v_leaving[0], Vec<2>(0.0, 2.0));
+}
+
 TEST(RigidPlane, CoulombFrictionReducesTheSlipByMuTimesTheNormalChange) {
   RigidPlane<2> wall;
   wall.offset = 0.5;
@@ -121,15 +141,18 @@ struct BarOnWall {
   double wall_stress = 0.0;       ///< Pa, mean force / area over the middle 80 % of contact
   double contact_time = 0.0;      ///< s, from first to last touch
   double rebound_velocity = 0.0;  ///< m/s, the mean velocity after separation
+  double energy_gain = 0.0;       ///< largest (E(t) - E(0)) / E(0) over the run
 };
 
-BarOnWall strike(const std::string& formulation, double alpha) {
+/// The bar of `length` at -V onto the wall x = 0, its first particle `shift` spacings nearer the
+/// wall than a touching one (0: touching).
+BarOnWall strike(const std::string& formulation, double alpha, double shift = 0.0) {
   Model<1> model;
   const auto fill = fill_box<1>(Vec<1>(0.0), Vec<1>(length), dx);
   auto& p = model.particles;
   p.resize(fill.x.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
-    p.x[i] = fill.x[i];
+    p.x[i][0] = fill.x[i][0] - shift * dx;
     p.v[i][0] = -V;
     p.m[i] = rho0 * fill.particle_volume;
     p.rho[i] = rho0;
@@ -148,6 +171,7 @@ BarOnWall strike(const std::string& formulation, double alpha) {
 
   Simulation<1> simulation(std::move(model));
   BarOnWall result;
+  const double energy0 = simulation.diagnostics().total_energy();
   double first_touch = -1.0, last_touch = -1.0;
   std::vector<std::pair<double, double>> history;  // (t, force per unit area: 1D)
   while (!simulation.finished()) {
@@ -158,6 +182,8 @@ BarOnWall strike(const std::string& formulation, double alpha) {
       last_touch = simulation.time();
     }
     history.emplace_back(simulation.time(), force);
+    result.energy_gain =
+        std::max(result.energy_gain, (simulation.diagnostics().total_energy() - energy0) / energy0);
   }
   result.contact_time = last_touch - first_touch;
   std::vector<double> middle;
@@ -196,6 +222,18 @@ TEST(RigidPlane, AnElasticBarReboundsAfterTwoWaveTransits) {
     // layer alternates between being stopped and being pushed back).
     EXPECT_NEAR(bar.wall_stress / (rho0 * c_L * V), 1.0, 0.03) << formulation;
   }
+}
+
+// The bar's first particle starts 0.3 spacings inside the wall's offset (as a mesh fill's cell
+// centroids next to a wall can). It is held there, not thrown out at 0.3 dx / dt (about 3 km/s
+// here, which gave the bar many times its kinetic energy): the run keeps its energy and the bar
+// still rebounds at about V after two wave transits.
+TEST(RigidPlane, ABarStartingInsideTheOffsetGainsNoEnergy) {
+  const BarOnWall bar = strike("standard", 1.0, 0.3);
+  std::printf("bar 0.3 dx inside the offset: energy gain %.3e, rebound %.4g m/s\n", bar.energy_gain,
+              bar.rebound_velocity);
+  EXPECT_LT(bar.energy_gain, 1e-3);
+  EXPECT_NEAR(bar.rebound_velocity, V, 0.06 * V);
 }
 
 }  // namespace

@@ -11,7 +11,12 @@
 // relative velocity u = v_i - v_w has the normal part u_n = u . n. A rule gives the least u_n
 // allowed (kFree: no constraint):
 //   - before the drift from t to t + dt (DriftRule): a drift that would end past the plane,
-//     g_i + dt u_n < 0, ends on it: u_n >= -g_i / dt;
+//     g_i + dt u_n < 0, ends on it: u_n >= -g_i / dt. A particle already past it (g_i < 0: it
+//     started closer to the wall than a touching particle, as the centroids of a mesh fill's
+//     cells next to the wall do) may not go deeper, u_n >= 0, but is not pushed out: raising
+//     u_n to -g_i / dt would throw it off the wall at a speed of order (offset / dt), far above
+//     any physical speed, and inject that kinetic energy into the body (a 0.8 mm mesh-filled
+//     Taylor bar gained 29 % of its energy, 290 % at a third of the step);
 //   - between drifts (ContactRule): a touching particle, g_i <= kTouchingFraction h_i, may not
 //     approach: u_n >= 0.
 // Where u_n is below that least value u_n' it is raised to it, and the tangential relative
@@ -37,11 +42,12 @@ inline constexpr double kFree = -std::numeric_limits<double>::infinity();
 inline constexpr double kTouchingFraction = 1e-9;
 
 /// Before the drift from t to t + dt: a drift that would cross the plane ends on it,
-/// u_n >= -g / dt.
+/// u_n >= -g / dt; a particle already past the plane may not go deeper, u_n >= 0.
 struct DriftRule {
   double dt = 0.0;  ///< s
   double operator()(double gap, double u_n, double /*h*/) const {
-    return gap + dt * u_n >= 0.0 ? kFree : -gap / dt;
+    if (gap + dt * u_n >= 0.0) return kFree;
+    return gap >= 0.0 ? -gap / dt : 0.0;
   }
 };
 
