@@ -1,7 +1,9 @@
 // The staggered sets of the stress-point formulation beyond boxes (staggered_fill.hpp,
 // stagger_cells): a box gives stagger_box's sets; a disc gives the lattice cells inside it, with
 // each node's lumped volume a quarter cell per kept cell around it; and a stress-point disc built
-// from a case breathes with momentum to round-off and energy within 1 %.
+// from a case breathes with momentum to round-off and energy within 1 %. A periodic cell
+// (stagger_periodic_box) has the box's nodes less those of its upper faces, each with a whole
+// cell's volume.
 #include "shard/preprocessor/staggered_fill.hpp"
 
 #include <gtest/gtest.h>
@@ -34,6 +36,22 @@ TEST(StaggerCells, ABoxGivesTheBoxSets) {
   const double total =
       std::accumulate(cells.velocity_volume.begin(), cells.velocity_volume.end(), 0.0);
   EXPECT_NEAR(total, 0.012 * 0.006, 1e-18);
+}
+
+TEST(StaggerPeriodicBox, LeavesTheUpperFacesNodesToTheImages) {
+  const Vec<2> min(-0.002, 0.0), max(0.010, 0.006);  // 12 x 6 cells of 1 mm
+  const auto box = stagger_box<2>(min, max, 0.001, 2);
+  const auto cell = stagger_periodic_box<2>(min, max, 0.001, 2);
+  EXPECT_EQ(box.velocity_x.size(), 13u * 7u);
+  ASSERT_EQ(cell.velocity_x.size(), 12u * 6u);  // one node per cell
+  for (const Vec<2>& x : cell.velocity_x) {
+    EXPECT_LT(x[0], max[0] - 0.5e-3);
+    EXPECT_LT(x[1], max[1] - 0.5e-3);
+  }
+  for (const double volume : cell.velocity_volume)
+    EXPECT_DOUBLE_EQ(volume, 1e-6);
+  EXPECT_EQ(keys(cell.stress_x, 1e-7), keys(box.stress_x, 1e-7));
+  EXPECT_DOUBLE_EQ(cell.stress_volume, box.stress_volume);
 }
 
 TEST(StaggerCells, ADiscIsTheLatticeCellsInsideIt) {

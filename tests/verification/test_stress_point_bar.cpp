@@ -47,10 +47,12 @@ Material steel() {
 
 /// Steel particles filling the box [lo, hi] at spacing dx: the staggered sets for stress-point
 /// (`points` stress particles per cell direction), one particle per cell otherwise; the velocity
-/// v(x) on the velocity (or ordinary) particles.
+/// v(x) on the velocity (or ordinary) particles. `periodic`: the box is a periodic cell, whose
+/// stress-point nodes on the upper faces are left to the images of the lower ones
+/// (stagger_periodic_box).
 template <int Dim, class Velocity>
 Particles<Dim> steel_box(const std::string& formulation, const Vec<Dim>& lo, const Vec<Dim>& hi,
-                         double dx, int points, Velocity v) {
+                         double dx, int points, Velocity v, bool periodic = false) {
   Particles<Dim> p;
   const auto add = [&](const Vec<Dim>& x, double volume, bool stress) {
     const std::size_t i = p.size();
@@ -64,7 +66,8 @@ Particles<Dim> steel_box(const std::string& formulation, const Vec<Dim>& lo, con
     if (!stress) p.v[i] = v(x);
   };
   if (formulation == "stress-point") {
-    const auto fill = stagger_box<Dim>(lo, hi, dx, points);
+    const auto fill = periodic ? stagger_periodic_box<Dim>(lo, hi, dx, points)
+                               : stagger_box<Dim>(lo, hi, dx, points);
     for (std::size_t k = 0; k < fill.velocity_x.size(); ++k)
       add(fill.velocity_x[k], fill.velocity_volume[k], false);
     for (const Vec<Dim>& x : fill.stress_x)
@@ -297,26 +300,10 @@ PeriodicMode periodic_checkerboard_mode(const std::string& formulation, double d
     const long parity = std::lround(x[0] / dx - offset) + std::lround(x[1] / dx - offset);
     return parity % 2 == 0 ? 1.0 : -1.0;
   };
-  model.particles =
-      steel_box<2>(formulation, Vec<2>(0.0, 0.0), Vec<2>(L, L), dx, 2,
-                   [&](const Vec<2>& x) { return Vec<2>(amplitude * sign_at(x), 0.0); });
+  model.particles = steel_box<2>(
+      formulation, Vec<2>(0.0, 0.0), Vec<2>(L, L), dx, 2,
+      [&](const Vec<2>& x) { return Vec<2>(amplitude * sign_at(x), 0.0); }, true);
   auto& p = model.particles;
-  if (staggered) {  // drop the nodes of the upper faces; the others get the full cell volume
-    Particles<2> kept;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.stress_point[i] == 0 && p.x[i].maxCoeff() > L - 0.5 * dx) continue;
-      const std::size_t k = kept.size();
-      kept.resize(k + 1);
-      kept.x[k] = p.x[i];
-      kept.v[k] = p.v[i];
-      kept.m[k] = p.stress_point[i] == 0 ? rho0 * dx * dx : p.m[i];
-      kept.rho[k] = p.rho[i];
-      kept.T[k] = p.T[i];
-      kept.stress_point[k] = p.stress_point[i];
-      kept.id[k] = static_cast<std::int64_t>(k);
-    }
-    p = std::move(kept);
-  }
   for (int d = 0; d < 2; ++d)
     model.periodic_boundaries.push_back({Vec<2>::Zero(), Vec<2>::Unit(d), L});
   model.end_time = duration;

@@ -17,6 +17,7 @@
 
 #include "shard/materials/elastic_strength.hpp"
 #include "shard/materials/linear_eos.hpp"
+#include "shard/preprocessor/staggered_fill.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/zero_crossings.hpp"
 
@@ -52,7 +53,6 @@ Wave standing_wave(int cells, int component) {
   const double length = cells * kSpacing, k = 2.0 * std::numbers::pi / length;
   const double speed = std::sqrt((component == 0 ? kK + 4.0 * kG / 3.0 : kG) / kRho);
   auto& p = model.particles;
-  const double cell_volume = std::pow(kSpacing, Dim);
   const auto add = [&](const Vec<Dim>& x, double volume, bool stress) {
     const std::size_t i = p.size();
     p.resize(i + 1);
@@ -65,22 +65,15 @@ Wave standing_wave(int cells, int component) {
     p.v[i][component] = kAmplitude * std::sin(k * x[0]);
   };
   std::array<int, 3> n{cells, Dim > 1 ? kAcross : 1, Dim > 2 ? kAcross : 1};
-  const double gauss = 0.5 / std::sqrt(3.0);
-  for (int i = 0; i < n[0]; ++i)
-    for (int j = 0; j < n[1]; ++j)
-      for (int l = 0; l < n[2]; ++l) {
-        const std::array<int, 3> index{i, j, l};
-        Vec<Dim> node;
-        for (int d = 0; d < Dim; ++d)
-          node[d] = index[d] * kSpacing;
-        add(node, cell_volume, false);  // each node has one cell's volume in a periodic lattice
-        for (int corner = 0; corner < (1 << Dim); ++corner) {
-          Vec<Dim> x = node;
-          for (int d = 0; d < Dim; ++d)
-            x[d] += (0.5 + ((corner >> d) & 1 ? gauss : -gauss)) * kSpacing;
-          add(x, cell_volume / (1 << Dim), true);
-        }
-      }
+  Vec<Dim> size;
+  for (int d = 0; d < Dim; ++d)
+    size[d] = n[d] * kSpacing;
+  // Stress particles at the cells' Gauss points; each node has one cell's volume.
+  const auto fill = stagger_periodic_box<Dim>(Vec<Dim>::Zero(), size, kSpacing, 2);
+  for (std::size_t q = 0; q < fill.velocity_x.size(); ++q)
+    add(fill.velocity_x[q], fill.velocity_volume[q], false);
+  for (const Vec<Dim>& x : fill.stress_x)
+    add(x, fill.stress_volume, true);
   for (int d = 0; d < Dim; ++d)
     model.periodic_boundaries.push_back({Vec<Dim>::Zero(), Vec<Dim>::Unit(d), n[d] * kSpacing});
   const double period = length / speed;

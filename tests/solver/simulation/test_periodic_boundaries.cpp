@@ -50,7 +50,7 @@ Vec<2> velocity(const Vec<2>& x) {
 /// Aluminium filling [0, cells dx]^2: one particle per lattice cell, or the staggered sets of
 /// stress-point (stress particles at the cells' Gauss points). `periodic`: the cell of the
 /// periodic boundaries along x and y, whose stress-point nodes on the upper faces are left to
-/// the images of those on the lower ones (the others then have the full cell volume).
+/// the images of those on the lower ones (stagger_periodic_box).
 Model<2> aluminium(const Variant& variant, int cells, bool periodic) {
   Model<2> model;
   model.materials = {make_material(find_material_preset("al-6061-t6"), "al")};
@@ -68,12 +68,11 @@ Model<2> aluminium(const Variant& variant, int cells, bool periodic) {
     if (!stress) p.v[i] = velocity(x);
   };
   if (variant.formulation == "stress-point") {
-    const auto fill = stagger_box<2>(Vec<2>::Zero(), Vec<2>::Constant(size), kSpacing, 2);
-    for (std::size_t k = 0; k < fill.velocity_x.size(); ++k) {
-      const Vec<2>& x = fill.velocity_x[k];
-      if (periodic && x.maxCoeff() > size - 0.5 * kSpacing) continue;
-      add(x, periodic ? kSpacing * kSpacing : fill.velocity_volume[k], false);
-    }
+    const Vec<2> min = Vec<2>::Zero(), max = Vec<2>::Constant(size);
+    const auto fill = periodic ? stagger_periodic_box<2>(min, max, kSpacing, 2)
+                               : stagger_box<2>(min, max, kSpacing, 2);
+    for (std::size_t k = 0; k < fill.velocity_x.size(); ++k)
+      add(fill.velocity_x[k], fill.velocity_volume[k], false);
     for (const Vec<2>& x : fill.stress_x)
       add(x, fill.stress_volume, true);
     model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;

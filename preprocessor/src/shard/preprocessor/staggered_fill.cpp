@@ -71,6 +71,24 @@ StaggeredFill<Dim> stagger_box(const Vec<Dim>& min, const Vec<Dim>& max, double 
 }
 
 template <int Dim>
+StaggeredFill<Dim> stagger_periodic_box(const Vec<Dim>& min, const Vec<Dim>& max, double spacing,
+                                        int points_per_direction) {
+  StaggeredFill<Dim> box = stagger_box<Dim>(min, max, spacing, points_per_direction);
+  StaggeredFill<Dim> cell;
+  cell.stress_x = std::move(box.stress_x);
+  cell.stress_volume = box.stress_volume;
+  cell.spacing = box.spacing;
+  const double cell_volume = box.spacing.prod();
+  for (const Vec<Dim>& x : box.velocity_x) {
+    // stagger_box puts the last layer of nodes exactly on max.
+    if ((x.array() == max.array()).any()) continue;
+    cell.velocity_x.push_back(x);
+    cell.velocity_volume.push_back(cell_volume);
+  }
+  return cell;
+}
+
+template <int Dim>
 StaggeredFill<Dim> stagger_cells(const std::function<bool(const Vec<Dim>&)>& inside,
                                  const Vec<Dim>& min, const Vec<Dim>& max, double spacing,
                                  int points_per_direction) {
@@ -131,6 +149,10 @@ StaggeredFill<Dim> stagger_cells(const std::function<bool(const Vec<Dim>&)>& ins
 template StaggeredFill<1> stagger_box(const Vec<1>&, const Vec<1>&, double, int);
 template StaggeredFill<2> stagger_box(const Vec<2>&, const Vec<2>&, double, int);
 template StaggeredFill<3> stagger_box(const Vec<3>&, const Vec<3>&, double, int);
+
+template StaggeredFill<1> stagger_periodic_box(const Vec<1>&, const Vec<1>&, double, int);
+template StaggeredFill<2> stagger_periodic_box(const Vec<2>&, const Vec<2>&, double, int);
+template StaggeredFill<3> stagger_periodic_box(const Vec<3>&, const Vec<3>&, double, int);
 
 template StaggeredFill<1> stagger_cells(const std::function<bool(const Vec<1>&)>&, const Vec<1>&,
                                         const Vec<1>&, double, int);

@@ -29,6 +29,14 @@ template <int Dim>
 StaggeredFill<Dim> stagger_box(const Vec<Dim>& min, const Vec<Dim>& max, double spacing,
                                int points_per_direction = 1);
 
+/// The staggered sets of a periodic cell [min, max) (boundaries/periodic_boundary.hpp, periodic
+/// along every axis): stagger_box's, less the nodes on the upper faces, which are the images of
+/// those on the lower ones; every node left has a whole cell's volume, so that both sets' volumes
+/// add up to the cell's. The periodic boundaries' images give the nodes of the upper faces.
+template <int Dim>
+StaggeredFill<Dim> stagger_periodic_box(const Vec<Dim>& min, const Vec<Dim>& max, double spacing,
+                                        int points_per_direction = 1);
+
 /// The staggered sets of any shape: the cells of the lattice laid over [min, max] as fill_box
 /// lays it whose centres `inside` accepts, as the elements of a voxel mesh; velocity particles
 /// on their corner nodes (each with the lumped volume, cell volume / 2^Dim from each kept cell
