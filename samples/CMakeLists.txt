@@ -62,6 +62,8 @@ add_test(NAME sample_taylor_bar_summary
     ${CMAKE_CURRENT_BINARY_DIR}/taylor_bar_ci/taylor-bar-coarse.h5 0.0008)
 set_tests_properties(sample_taylor_bar_summary PROPERTIES DEPENDS sample_taylor_bar_ci
   LABELS "sample" PASS_REGULAR_EXPRESSION "final length +[0-9.]+ mm.*mushroom radius +[0-9.]+ mm")
+# D1 on an unstructured fill: Gmsh's tetrahedral mesh of taylor-bar.geo, one particle per cell.
+shard_add_sample_test(taylor_bar_mesh_ci taylor-bar/taylor-bar-mesh-ci.toml)
 # The quarter model with symmetry planes; tests/verification/test_taylor_bar checks that it
 # equals the whole bar.
 shard_add_sample_test(taylor_bar_quarter_ci taylor-bar/taylor-bar-quarter-ci.toml)

@@ -27,6 +27,8 @@ struct TaylorBarResult {
   double final_kinetic_energy = 0.0;    ///< J
   double lateral_momentum = 0.0;        ///< |sum m v_xy| at the end, kg m/s
   double lowest_gap = 0.0;              ///< m, the wall's smallest gap to a particle at the end
+  double lowest_initial_gap = 0.0;      ///< m, the same at the start
+  double energy_change = 0.0;           ///< (E(80 us) - E(0)) / E(0), total energy
 };
 
 /// Runs the case, with its symmetry planes unless `whole`: then without them, the whole body.
@@ -41,6 +43,15 @@ TaylorBarResult run_taylor_bar(const std::string& case_file, const std::string& 
   Simulation<3> simulation(build_model<3>(spec));
   TaylorBarResult result;
   result.initial_kinetic_energy = simulation.diagnostics().kinetic_energy;
+  const double initial_energy = simulation.diagnostics().total_energy();
+  const RigidPlane<3>& wall = simulation.model().boundaries.planes.at(0);
+  const auto lowest_gap = [&] {
+    double gap = 1e300;
+    for (std::size_t i = 0; i < simulation.particles().size(); ++i)
+      gap = std::min(gap, plane_gap(wall, simulation.particles(), i, simulation.time()));
+    return gap;
+  };
+  result.lowest_initial_gap = lowest_gap();
   while (!simulation.finished())
     simulation.step();
   const auto& p = simulation.particles();
@@ -53,18 +64,17 @@ TaylorBarResult run_taylor_bar(const std::string& case_file, const std::string& 
   }
   result.length = top + 0.5 * spacing;
   result.radius = radius + 0.5 * spacing;
-  const RigidPlane<3>& wall = simulation.model().boundaries.planes.at(0);
-  result.lowest_gap = 1e300;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    result.lowest_gap = std::min(result.lowest_gap, plane_gap(wall, p, i, simulation.time()));
+  result.lowest_gap = lowest_gap();
+  result.energy_change =
+      (simulation.diagnostics().total_energy() - initial_energy) / initial_energy;
   result.final_kinetic_energy = simulation.diagnostics().kinetic_energy;
   result.lateral_momentum = std::hypot(momentum[0], momentum[1]);
   std::printf(
       "%s %s, spacing %.2f mm, %zu particles, %ld steps: length %.2f mm, radius %.2f mm, "
-      "kinetic energy %.2f J -> %.3f J\n",
+      "kinetic energy %.2f J -> %.3f J, total energy change %.4f\n",
       case_file.c_str(), formulation.c_str(), spacing * 1e3, p.size(), simulation.step_index(),
       result.length * 1e3, result.radius * 1e3, result.initial_kinetic_energy,
-      result.final_kinetic_energy);
+      result.final_kinetic_energy, result.energy_change);
   return result;
 }
 
@@ -79,6 +89,26 @@ TEST(TaylorBar, StandardSphAtCiResolution) {
   // finer resolutions).
   EXPECT_NEAR(bar.length / 0.0215, 1.0, 0.03);
   EXPECT_NEAR(bar.radius / 0.0071, 1.0, 0.10);
+}
+
+// D1 on an unstructured fill (samples/taylor-bar/taylor-bar-mesh-ci.toml): the bar is Gmsh's
+// tetrahedral mesh of taylor-bar.geo at 1.6 mm, one particle per cell (1537 particles). Cell
+// centroids start nearer the wall than half a spacing (the wall's offset); the wall must hold them
+// where they are. Before it did, it threw them off at about the offset over the time step and the
+// run ended with 29 % more energy than it started with (290 % at cfl 0.1). Measured now: -2.3 %
+// (the wall's inelastic stops, as the polar bar's -2.9 %), length 21.56 mm, radius 6.03 mm
+// (-15 %: a faceted bar 1.5 % thinner than the cylinder, at 0.88 mm mean spacing; the README
+// gives the finer mesh fills). The initial kinetic energy is the faceted volume's: 232.9 J.
+TEST(TaylorBar, AnUnstructuredMeshFillKeepsItsEnergyOnTheWall) {
+  const TaylorBarResult bar = run_taylor_bar("taylor-bar-mesh-ci.toml", "standard");
+  EXPECT_NEAR(bar.initial_kinetic_energy / 239.8, 1.0, 0.035);  // faceting: measured -2.9 %
+  EXPECT_LT(bar.energy_change, 0.0) << "the wall only takes energy";
+  EXPECT_GT(bar.energy_change, -0.05);
+  EXPECT_LT(bar.final_kinetic_energy, 0.01 * bar.initial_kinetic_energy) << "at rest at 80 us";
+  EXPECT_LT(bar.lowest_initial_gap, 0.0) << "the case must start with centroids inside the offset";
+  EXPECT_GT(bar.lowest_gap, bar.lowest_initial_gap - 1e-12) << "held, none pushed deeper";
+  EXPECT_NEAR(bar.length / 0.0215, 1.0, 0.03);
+  EXPECT_NEAR(bar.radius / 0.0071, 1.0, 0.20);
 }
 
 // D1 as a quarter model (samples/taylor-bar/taylor-bar-quarter-ci.toml): symmetry planes x = 0
