@@ -204,14 +204,6 @@ TEST(CaseReaderBoundaries, RefusesDegenerateOrMalformedPolylines) {
                  "repeats points[0] [0, 0]: closed = true joins the last point to the first");
 }
 
-}  // namespace
-}  // namespace shard
-
-namespace shard {
-namespace {
-
-using namespace case_testing;
-
 TEST(CaseReaderSymmetryPlanes, TakesAPointAndANormal) {
   const CaseSpec spec = read_case_string(
       std::string(minimal_case) +
@@ -255,14 +247,6 @@ spacing = 0.1
                         plane,
                     "[[materials]]", "materials[0].damage", "joined to the real ones by bonds");
 }
-
-}  // namespace
-}  // namespace shard
-
-namespace shard {
-namespace {
-
-using namespace case_testing;
 
 TEST(CaseReaderPeriodicBoundaries, TakesAPointANormalAndAPeriod) {
   const CaseSpec spec = read_case_string(
@@ -332,73 +316,28 @@ spacing = 0.1
                     "[[materials]]", "materials[0].damage", "joined to the real ones by bonds");
 }
 
-}  // namespace
-}  // namespace shard
-
-namespace shard {
-namespace {
-
-using namespace case_testing;
+/// A stress-point aluminium bar case in `dimension` D: the box `shape`, then `boundary`.
+std::string stress_point_bar(int dimension, const std::string& shape, const std::string& boundary) {
+  return "[run]\ndimension = " + std::to_string(dimension) +
+         "\nend_time = 1e-3\nformulation = \"stress-point\"\n\n"
+         "[artificial_viscosity]\ntype = \"von-neumann-richtmyer\"\n\n"
+         "[[materials]]\nname = \"al\"\npreset = \"al-6061-t6\"\n\n"
+         "[[bodies]]\nname = \"bar\"\nmaterial = \"al\"\nshape = " +
+         shape + "\nspacing = 0.001\n\n[[boundaries]]\n" + boundary;
+}
 
 TEST(CaseReaderSymmetryPlanes, RefusesA1DStressPointBarWhoseLayersAreHalfASpacingApart) {
-  const std::string bar = R"([run]
-dimension = 1
-end_time = 1e-3
-formulation = "stress-point"
-
-[artificial_viscosity]
-type = "von-neumann-richtmyer"
-
-[[materials]]
-name = "al"
-preset = "al-6061-t6"
-
-[[bodies]]
-name = "bar"
-material = "al"
-shape = { min = [-0.0105], max = [0.0105] }
-spacing = 0.001
-
-[[boundaries]]
-type = "symmetry-plane"
-point = [0]
-normal = [1]
-)";
+  const std::string bar =
+      stress_point_bar(1, "{ min = [-0.0105], max = [0.0105] }",
+                       "type = \"symmetry-plane\"\npoint = [0]\nnormal = [1]\n");
   expect_refused_at(bar, "\"stress-point\"", "run.formulation", "model the whole bar");
 }
 
-}  // namespace
-}  // namespace shard
-
-namespace shard {
-namespace {
-
-using namespace case_testing;
-
 TEST(CaseReaderBoundaries, RefusesARigidSurfaceWithStressPoint) {
-  const std::string bar = R"([run]
-dimension = 2
-end_time = 1e-5
-formulation = "stress-point"
-
-[artificial_viscosity]
-type = "von-neumann-richtmyer"
-
-[[materials]]
-name = "al"
-preset = "al-6061-t6"
-
-[[bodies]]
-name = "bar"
-material = "al"
-shape = { min = [-0.005, 0.0], max = [0.005, 0.1] }
-spacing = 0.001
-
-[[boundaries]]
-type = "rigid-surface"
-points = [[-20.0, 0.0], [20.0, 0.0]]
-scale = 0.001
-)";
+  const std::string bar =
+      stress_point_bar(2, "{ min = [-0.005, 0.0], max = [0.005, 0.1] }",
+                       "type = \"rigid-surface\"\npoints = [[-20.0, 0.0], [20.0, 0.0]]\n"
+                       "scale = 0.001\n");
   expect_refused_at(bar, "[[boundaries]]", "boundaries[0].type", "takes rigid planes");
 }
 
