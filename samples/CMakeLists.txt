@@ -84,6 +84,7 @@ shard_add_sample_test(oscillating_plate oscillating-plate/oscillating-plate-ci.t
 shard_add_sample_test(rings_ci rings/rings-ci.toml)
 shard_add_sample_test(rings_contact_ci rings/rings-contact-ci.toml)
 shard_add_sample_test(rings_total_lagrangian_ci rings/rings-total-lagrangian-ci.toml)
+shard_add_sample_test(rings_stress_point_ci rings/rings-stress-point-ci.toml)
 # The rings of a brittle material (pair damage): they crack and come apart (about 15 s).
 shard_add_sample_test(rings_fracture rings/rings-fracture.toml)
 

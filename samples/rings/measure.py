@@ -8,7 +8,8 @@ The second argument is the particle spacing (m) of the run. Prints, per ring (bo
 bridge (the longest edge of the minimum spanning tree of its particles, over the spacing: the
 smallest link length at which the ring is one piece; intact: <= 1.5), the count of particles with
 no particle of their own ring within 1.5 spacings, and the centre-of-mass position and velocity;
-and the gap between the closest particles of the two rings, over the spacing. Momentum and energy
+and the gap between the closest particles of the two rings, over the spacing. In a stress-point
+run the velocity particles are measured. Momentum and energy
 are in the run's summary (and its diagnostics table).
 """
 
@@ -58,7 +59,13 @@ v = field("velocity")[:, :2]
 m = field("mass")
 body = field("body")
 print("t = %g s, %d particles" % (time, len(x)))
-rings = [np.where(body == b)[0] for b in (0, 1)]
+# Stress-point runs: the velocity particles (the lattice's nodes) are the rings; the stress
+# particles inside them carry no momentum and are left out.
+try:
+    nodes = field("stress_point") == 0
+except KeyError:
+    nodes = np.ones(len(x), dtype=bool)
+rings = [np.where((body == b) & nodes)[0] for b in (0, 1)]
 for b, idx in enumerate(rings):
     xr = x[idx]
     d = np.linalg.norm(xr[:, None, :] - xr[None, :, :], axis=2)

@@ -89,11 +89,17 @@ double longest_spanning_edge(const std::vector<Vec<2>>& x) {
   return longest;
 }
 
+/// The particles a ring is measured by: all but the stress particles of stress-point SPH, whose
+/// velocity particles (the lattice's nodes) are the ring and carry its momentum.
+bool measured(const Particles<2>& p, std::size_t i) {
+  return p.stress_point[i] == 0;
+}
+
 RingMeasures measure_ring(const Particles<2>& p, int body, double spacing) {
   std::vector<Vec<2>> x;
   double mass = 0.0, momentum = 0.0, moment = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.body[i] != body) continue;
+    if (p.body[i] != body || !measured(p, i)) continue;
     x.push_back(p.x[i]);
     mass += p.m[i];
     momentum += p.m[i] * p.v[i][0];
@@ -150,7 +156,8 @@ RingsResult run_rings(const std::string& case_file) {
   double gap = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t j = 0; j < p.size(); ++j)
-      if (p.body[i] == left && p.body[j] == right) gap = std::min(gap, (p.x[i] - p.x[j]).norm());
+      if (p.body[i] == left && p.body[j] == right && measured(p, i) && measured(p, j))
+        gap = std::min(gap, (p.x[i] - p.x[j]).norm());
   result.gap = gap / result.spacing;
   std::printf(
       "C3 %s: dx %.4g m, %ld particles, %ld steps to t = %.4g s, %.1f s wall; momentum %.2e; "
@@ -220,6 +227,20 @@ TEST(RubberRings, RingsInContactBounceAndSeparateIntact) {
 // penalty contact, which must keep them apart (no interpenetration below half a spacing).
 TEST(RubberRings, TotalLagrangianRingsBounceAndSeparateIntactWithoutArtificialStress) {
   const RingsResult r = run_rings("rings-total-lagrangian.toml");
+  expect_bounce_intact(r);
+  EXPECT_GT(r.gap, 0.5);
+}
+
+// Stress-point SPH (samples/rings/rings-stress-point.toml; issue 8's tensile-instability test of
+// the rings): the velocity particles on the lattice's nodes and the stress particles at the
+// cells' Gauss points, no artificial stress, the rings two continua that meet through the contact
+// between their velocity particles. They must bounce and separate intact, and the contact must
+// keep them apart. Without StressPointSph::complete_rates (the stress particles then missed the
+// contact's forces on their velocity particles and ran on through the stopped nodes) and the
+// rank check of their interpolation, this case gained 83 % of KE0 and its momentum drifted by
+// 7 % of sum m abs(v) (measured at 2 mm).
+TEST(RubberRings, StressPointRingsBounceAndSeparateIntactWithoutArtificialStress) {
+  const RingsResult r = run_rings("rings-stress-point.toml");
   expect_bounce_intact(r);
   EXPECT_GT(r.gap, 0.5);
 }

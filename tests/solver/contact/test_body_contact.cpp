@@ -6,6 +6,7 @@
 // and back, so the contact lasts 2 L / c_L and the bars leave with their velocities reversed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -14,6 +15,7 @@
 #include "shard/materials/elastic_strength.hpp"
 #include "shard/materials/linear_eos.hpp"
 #include "shard/preprocessor/lattice_fill.hpp"
+#include "shard/preprocessor/staggered_fill.hpp"
 #include "shard/simulation/simulation.hpp"
 
 namespace shard {
@@ -116,29 +118,53 @@ struct BarCollision {
   double momentum_error = 0.0;     ///< largest |P| / sum m|v|
   double closest = 0.0;            ///< m, closest approach of particles of the two bars
   long contact_limited_steps = 0;  ///< steps whose time step the contact's Courant limit set
+  /// Stress-point bars: the farthest a stress particle got past its bar's face node (m, <= 0
+  /// while every stress particle stays inside its bar).
+  double stress_particle_overshoot = -1.0;
 };
 
-/// Two 1D elastic bars of length L at +-V, dp = L / 100, faces dp apart; Monaghan alpha; the
-/// potential's exponent n.
+/// Two 1D elastic bars of length L at +-V, dp = L / 100; Monaghan alpha; the potential's exponent
+/// n. Collocated bars have their particles at the cell centres, the faces dp apart; stress-point
+/// bars (`stress_point`: velocity particles on the cells' nodes, stress particles at the centres,
+/// the von Neumann-Richtmyer viscosity instead of Monaghan's) have their face nodes 2 dp apart,
+/// as far as the collocated bars' end particles.
 BarCollision collide_bars(double alpha, double V = 10.0, double n = 4.0,
-                          std::optional<double> stiffness = std::nullopt) {
+                          std::optional<double> stiffness = std::nullopt,
+                          bool stress_point = false) {
   const double L = 0.1, dp = 1e-3;
   Model<1> model;
   auto& p = model.particles;
   for (int bar = 0; bar < 2; ++bar) {
-    const double lo = bar == 0 ? -L - 0.5 * dp : 0.5 * dp;
-    const auto fill = fill_box<1>(Vec<1>(lo), Vec<1>(lo + L), dp);
     Particles<1> added;
-    added.resize(fill.x.size());
-    for (std::size_t i = 0; i < added.size(); ++i) {
-      added.x[i] = fill.x[i];
+    const auto add = [&](double x, double volume, bool stress) {
+      const std::size_t i = added.size();
+      added.resize(i + 1);
+      added.x[i][0] = x;
       added.v[i][0] = bar == 0 ? V : -V;
-      added.m[i] = rho0 * fill.particle_volume;
+      added.m[i] = rho0 * volume;
       added.rho[i] = rho0;
+      added.stress_point[i] = stress ? 1 : 0;
       added.body[i] = added.continuum[i] = bar;
       added.id[i] = static_cast<std::int64_t>(p.size() + i);
+    };
+    if (stress_point) {
+      const double lo = bar == 0 ? -L - dp : dp;
+      const auto fill = stagger_box<1>(Vec<1>(lo), Vec<1>(lo + L), dp);
+      for (std::size_t k = 0; k < fill.velocity_x.size(); ++k)
+        add(fill.velocity_x[k][0], fill.velocity_volume[k], false);
+      for (const Vec<1>& x : fill.stress_x)
+        add(x[0], fill.stress_volume, true);
+    } else {
+      const double lo = bar == 0 ? -L - 0.5 * dp : 0.5 * dp;
+      const auto fill = fill_box<1>(Vec<1>(lo), Vec<1>(lo + L), dp);
+      for (const Vec<1>& x : fill.x)
+        add(x[0], fill.particle_volume, false);
     }
     p.append(added);
+  }
+  if (stress_point) {
+    model.formulation = "stress-point";
+    model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
   }
   model.materials = {steel()};
   model.body_names = {"left", "right"};
@@ -171,12 +197,17 @@ BarCollision collide_bars(double alpha, double V = 10.0, double n = 4.0,
     result.momentum_error =
         std::max(result.momentum_error, std::abs(d.momentum[0]) / d.momentum_scale);
     const auto& q = simulation.particles();
-    double left_face = -1.0, right_face = 1.0;
+    double left_face = -1.0, right_face = 1.0, left_stress = -1.0, right_stress = 1.0;
     for (std::size_t i = 0; i < q.size(); ++i) {
-      if (q.body[i] == 0) left_face = std::max(left_face, q.x[i][0]);
-      if (q.body[i] == 1) right_face = std::min(right_face, q.x[i][0]);
+      double& left = q.stress_point[i] != 0 ? left_stress : left_face;
+      double& right = q.stress_point[i] != 0 ? right_stress : right_face;
+      if (q.body[i] == 0) left = std::max(left, q.x[i][0]);
+      if (q.body[i] == 1) right = std::min(right, q.x[i][0]);
     }
     result.closest = std::min(result.closest, right_face - left_face);
+    if (stress_point)
+      result.stress_particle_overshoot = std::max(
+          {result.stress_particle_overshoot, left_stress - left_face, right_face - right_stress});
   }
   result.contact_time = last - first;  // while the stress exceeds half of rho c_L V
   int samples = 0;
@@ -190,7 +221,7 @@ BarCollision collide_bars(double alpha, double V = 10.0, double n = 4.0,
   double momentum = 0.0, mass = 0.0;
   const auto& q = simulation.particles();
   for (std::size_t i = 0; i < q.size(); ++i) {
-    if (q.body[i] != 0) continue;
+    if (q.body[i] != 0 || q.stress_point[i] != 0) continue;  // stress particles carry no momentum
     momentum += q.m[i] * q.v[i][0];
     mass += q.m[i];
   }
@@ -248,6 +279,31 @@ TEST(BodyContact, AStifferContactLimitsTheTimeStepItself) {
   EXPECT_LT(stiff.energy_error, 3e-3);
   EXPECT_NEAR(stiff.rebound_velocity, -V, 0.05 * V);
   EXPECT_NEAR(stiff.contact_time, 2.0 * L / c_L, 0.05 * 2.0 * L / c_L);
+}
+
+// Stress-point bars (Vignjevic, Campbell & Libersky 2000: the velocity particles on the faces
+// meet through the contact; the stress particles follow them): the same exact solution. The
+// stress particles take the contact's forces on their velocity particles through the
+// formulation's complete_rates; when they did not, the end stress particle ran on at V while its
+// face node was stopped.
+TEST(BodyContact, StressPointBarsCollideAsTheExactSolutionSays) {
+  const double L = 0.1, dp = 1e-3, V = 100.0;
+  const double c_L = std::sqrt((K + 4.0 * G / 3.0) / rho0);
+  const BarCollision bars = collide_bars(0.0, V, 4.0, std::nullopt, true);
+  std::printf(
+      "stress-point, V = %g m/s: contact time %.4g us (exact %.4g), interface stress %.4g Pa "
+      "(exact %.4g), rebound %.4g m/s (exact %.4g), closest approach %.3g dp, stress particles "
+      "%.3g dp inside the face nodes at least, energy error %.2e, momentum error %.2e\n",
+      V, bars.contact_time * 1e6, 2e6 * L / c_L, bars.interface_stress, rho0 * c_L * V,
+      bars.rebound_velocity, -V, bars.closest / dp, -bars.stress_particle_overshoot / dp,
+      bars.energy_error, bars.momentum_error);
+  EXPECT_NEAR(bars.contact_time, 2.0 * L / c_L, 0.05 * 2.0 * L / c_L);
+  EXPECT_NEAR(bars.rebound_velocity, -V, 0.05 * V);
+  EXPECT_NEAR(bars.interface_stress, rho0 * c_L * V, 0.05 * rho0 * c_L * V);
+  EXPECT_GT(bars.closest, 0.5 * dp);
+  EXPECT_LT(bars.stress_particle_overshoot, -0.25 * dp) << "the end stress particles stay inside";
+  EXPECT_LT(bars.momentum_error, 1e-13);
+  EXPECT_LT(bars.energy_error, 3e-3);
 }
 
 }  // namespace

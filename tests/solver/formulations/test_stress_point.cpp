@@ -128,6 +128,68 @@ TEST(StressPoint, ForcesConserveMomentumAndBalanceTheStressPower) {
   EXPECT_NEAR(force_power + stress_power, 0.0, 1e-12 * std::abs(stress_power));
 }
 
+// A stress particle whose velocity neighbours lie on one line (a column of nodes beside it,
+// farther from it than its h, as after a large distortion): the moments of its linear reproducing
+// kernel are singular, though their rcond estimate is not small. It takes Shepard's weights then.
+// Solving the singular system instead gave psi = 0 (measured in the stress-point rings): the
+// particle stopped while its body moved on, and its forces did not sum to zero.
+TEST(StressPoint, AStressParticleBesideALineOfVelocityParticlesMovesWithThem) {
+  Particles<2> p;
+  p.resize(4);
+  const double column[3] = {-dx, 0.0, 1.5 * dx};  // unevenly spaced: no symmetry helps
+  for (int k = 0; k < 3; ++k) {
+    p.x[k] = Vec<2>(0.0, column[k]);
+    p.m[k] = rho0 * dx * dx;
+    p.stress_point[k] = 0;
+  }
+  p.x[3] = Vec<2>(1.0 * dx, 0.2 * dx);  // one spacing off, more than its h (set below)
+  p.m[3] = rho0 * dx * dx / 4.0;
+  p.stress_point[3] = 1;
+  p.p[3] = 1e8;
+  p.S[3] << 1e7, 2e7, 2e7, -1e7;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.rho[i] = rho0;
+    p.h[i] = (p.stress_point[i] != 0 ? 0.65 : 1.3) * dx;  // a Gauss point's quarter volume
+    p.v[i] = Vec<2>(3.0, -1.0);
+    p.id[i] = static_cast<std::int64_t>(i);
+  }
+  compute(p);
+  EXPECT_NEAR((p.v[3] - Vec<2>(3.0, -1.0)).norm(), 0.0, 1e-12);
+  Vec<2> momentum = Vec<2>::Zero();
+  double force_scale = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    momentum += p.m[k] * p.a[k];
+    force_scale += p.m[k] * p.a[k].norm();
+  }
+  EXPECT_GT(force_scale, 0.0);
+  EXPECT_LT(momentum.norm(), 1e-12 * force_scale);
+}
+
+// Forces added to the velocity particles after the rates (contact, gravity) reach the stress
+// particles through complete_rates: a uniform extra acceleration of the velocity particles is
+// the stress particles' too (the interpolation reproduces constants), except where a velocity
+// particle is held.
+TEST(StressPoint, CompleteRatesPassesLaterForcesOnToTheStressParticles) {
+  Particles<2> p = staggered_block(13, 2);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.stress_point[i] != 0) p.p[i] = 1e7 * std::sin(1e3 * p.x[i].x());
+  NeighbourSearch<2> search;
+  search.rebuild(p);
+  FormulationSettings settings;
+  settings.viscosity.type = ArtificialViscosityType::none;
+  StressPointSph<2> formulation(settings);
+  formulation.compute_rates(p, search.pairs());
+  const std::vector<Vec<2>> before = p.a;
+  const Vec<2> extra(250.0, -40.0);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.stress_point[i] == 0) p.a[i] += extra;
+  formulation.complete_rates(p);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.stress_point[i] == 0) continue;
+    EXPECT_NEAR((p.a[i] - before[i] - extra).norm(), 0.0, 1e-9 * extra.norm()) << i;
+  }
+}
+
 TEST(StressPoint, RefusesAModelWithOneParticleSetOnly) {
   Particles<2> p = staggered_block(7);
   for (auto& kind : p.stress_point)

@@ -274,8 +274,8 @@ TotalLagrangianSpec read_total_lagrangian(const TableReader& document, const Cas
 
 /// What the stress-point formulation (formulations/stress_point.hpp) needs of a case: a bulk
 /// viscosity at its stress particles (not Monaghan's pair viscosity), primitive shapes on the
-/// cubic lattice (staggered sets, preprocessor/staggered_fill.hpp), and neither pair damage nor
-/// contact, which work on particles of one kind.
+/// cubic lattice (staggered sets, preprocessor/staggered_fill.hpp), and no pair damage, which
+/// breaks bonds between particles of one kind. Contacts act between the velocity particles.
 void check_stress_point_case(const TableReader& document, const CaseSpec& spec) {
   const std::string why = "; the stress-point formulation ";
   if (spec.artificial_viscosity.type == "monaghan") {
@@ -312,11 +312,6 @@ void check_stress_point_case(const TableReader& document, const CaseSpec& spec) 
                       indexed("materials", k) + ".damage",
                       "pair damage breaks bonds between particles of one kind" + why +
                           "does not support it yet");
-  }
-  if (!spec.contacts.empty()) {
-    const SourcePosition& where = spec.contacts.front().where;
-    throw CaseError(where.file, where.line, where.column, "contacts[0]",
-                    "contact acts between particles of one kind" + why + "does not support it yet");
   }
   for (std::size_t k = 0; k < spec.boundaries.size(); ++k) {
     const BoundarySpec& boundary = spec.boundaries[k];

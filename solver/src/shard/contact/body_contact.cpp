@@ -61,7 +61,9 @@ void BodyContact<Dim>::add_rates(Particles<Dim>& p, const PairList& contact_pair
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : energy) if (parallel_worth_pairs(contact_pairs.pair_entries()))
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t first = contact_pairs.offsets[i], last = contact_pairs.offsets[i + 1];
-    if (first == last) continue;
+    // Stress particles carry no momentum of their own (formulations/stress_point.hpp): the
+    // contact acts on the velocity particles, and the stress particles follow them.
+    if (first == last || p.stress_point[i] != 0) continue;
     Vec<Dim>* sums = thread_forces_.data() + static_cast<std::size_t>(omp_get_thread_num()) * count;
     const double v_i = p.m[i] / p.rho[i];
     const std::size_t row = static_cast<std::size_t>(p.body[i]) * body_count_;
@@ -70,7 +72,7 @@ void BodyContact<Dim>::add_rates(Particles<Dim>& p, const PairList& contact_pair
     for (std::size_t slot = first; slot < last; ++slot) {
       const std::size_t j = contact_pairs.neighbours[slot];
       const int k = interaction_of_[row + static_cast<std::size_t>(p.body[j])];
-      if (k < 0) continue;
+      if (k < 0 || p.stress_point[j] != 0) continue;
       const ContactInteraction& c = interactions_[static_cast<std::size_t>(k)];
       const Vec<Dim> x_ij = p.x[i] - p.x[j];
       const double r = x_ij.norm();

@@ -14,6 +14,7 @@ std::vector<ParticleGroupMeans> particle_group_means(const Particles<Dim>& p,
     const auto b = static_cast<std::size_t>(group[i]);
     if (b >= group_count)
       throw std::invalid_argument("contact: a particle's group index is unnamed");
+    if (p.stress_point[i] != 0) continue;
     ParticleGroupMeans& m = means[b];
     m.spacing += std::pow(p.m[i] / p.rho[i], 1.0 / Dim);
     m.smoothing_length += p.h[i];

@@ -45,7 +45,9 @@ struct ContactInteraction {
 };
 
 /// Means over a group of particles (a body, or a material) at t = 0: spacing (m/rho)^(1/Dim), h
-/// and rho c^2, and the particle count; the defaults above come from them.
+/// and rho c^2, and the particle count; the defaults above come from them. Stress particles
+/// (formulations/stress_point.hpp) take no part in contact and are left out: the velocity
+/// particles, on the lattice's nodes, are the surface that meets the other body.
 struct ParticleGroupMeans {
   double spacing = 0.0;
   double smoothing_length = 0.0;

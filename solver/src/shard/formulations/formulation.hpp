@@ -33,6 +33,10 @@ class Formulation {
   /// signal speed over c (a corrected gradient's amplification near free surfaces), as of the last
   /// compute_rates(); empty when it is 1 everywhere. The Courant step divides by it.
   virtual std::span<const double> signal_speed_factors() const { return {}; }
+  /// Called at the end of every rate evaluation, once all forces (contact, gravity) are in p.a:
+  /// a formulation whose particles follow the motion of others (stress-point's stress particles)
+  /// completes their rates from the final ones here. The default has none.
+  virtual void complete_rates(Particles<Dim>& /*particles*/) {}
   /// How many kernel supports deep a particle's rates read: 1 when they read only the
   /// neighbours' state, 2 when they also read what each neighbour summed over its own neighbours
   /// (summation density, corrected gradients). Symmetry planes mirror that deep

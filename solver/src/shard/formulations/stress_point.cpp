@@ -78,9 +78,12 @@ void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairLis
       ++e;
     }
     // psi_sI = V_I W_sI (c_0 + c . x_Is) with M (c_0, c) = e_1; Shepard where M is singular.
+    // The rank is checked as well as rcond: the estimate of a singular M's rcond can be large
+    // (a surface stress particle with three velocity neighbours on one line), and solve() then
+    // returns c = 0, psi = 0: the particle stops, and sum_I B_sI = g is not zero (momentum).
     Row coefficients = Row::Zero();
     const Eigen::FullPivLU<Moment> lu(M);
-    if (M(0, 0) > 0.0 && lu.rcond() > 1e-8)
+    if (M(0, 0) > 0.0 && lu.rank() == Dim + 1 && lu.rcond() > 1e-8)
       coefficients = lu.solve(Row::Unit(0));
     else if (M(0, 0) > 0.0)
       coefficients[0] = 1.0 / M(0, 0);
@@ -155,16 +158,32 @@ void StressPointSph<Dim>::velocity_particle_rates(Particles<Dim>& p) {
       omega2 = std::max(omega2, stiffness_[I] / p.m[I]);
     }
     if (p.c[s] > 0.0) factors_[s] = std::max(1.0, 0.5 * p.h[s] * std::sqrt(omega2) / p.c[s]);
-    Vec<Dim> v = Vec<Dim>::Zero(), a = Vec<Dim>::Zero();
+    Vec<Dim> v = Vec<Dim>::Zero();
+    for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q)
+      v += entry_psi_[q] * p.v[entry_particle_[q]];
+    p.v[s] = v;
+  }
+  interpolate_stress_particle_accelerations(p);
+}
+
+template <int Dim>
+void StressPointSph<Dim>::complete_rates(Particles<Dim>& p) {
+  interpolate_stress_particle_accelerations(p);
+}
+
+template <int Dim>
+void StressPointSph<Dim>::interpolate_stress_particle_accelerations(Particles<Dim>& p) const {
+  const std::size_t ns = stress_particles_.size();
+#pragma omp parallel for schedule(static) if (parallel_worth(ns))
+  for (std::size_t k = 0; k < ns; ++k) {
+    Vec<Dim> a = Vec<Dim>::Zero();
     for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q) {
       const std::size_t I = entry_particle_[q];
-      v += entry_psi_[q] * p.v[I];
       // A velocity particle with a prescribed velocity does not accelerate: its acceleration is
       // the reaction of the support, which must not move the stress particles beside it.
       if (p.constraint[I] == 0) a += entry_psi_[q] * p.a[I];
     }
-    p.v[s] = v;
-    p.a[s] = a;
+    p.a[stress_particles_[k]] = a;
   }
 }
 

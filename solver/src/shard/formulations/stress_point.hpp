@@ -53,12 +53,18 @@ class StressPointSph final : public Formulation<Dim> {
   bool integrates_density() const override { return true; }
   void compute_rates(Particles<Dim>& particles, const PairList& pairs) override;
   std::span<const double> signal_speed_factors() const override { return factors_; }
+  /// a_s = sum_I psi_sI a_I again, from the velocity particles' final accelerations: the contact
+  /// forces act on the velocity particles after compute_rates, and a stress particle that missed
+  /// them would run on through the surface its velocity particles were stopped at.
+  void complete_rates(Particles<Dim>& particles) override;
 
  private:
   /// The entries (velocity particle, psi, B) of every stress particle, and L_s and its rates.
   void stress_particle_rates(Particles<Dim>& p, const PairList& pairs);
   /// m_I dv_I/dt = -sum_s V_s sigma_s B_sI, then the stress particles' interpolated v and a.
   void velocity_particle_rates(Particles<Dim>& p);
+  /// a_s = sum_I psi_sI a_I over the free velocity particles of each stress particle's stencil.
+  void interpolate_stress_particle_accelerations(Particles<Dim>& p) const;
 
   Kernel<Dim> kernel_;
   ArtificialViscosity viscosity_;

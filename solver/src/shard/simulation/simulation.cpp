@@ -161,6 +161,7 @@ void Simulation<Dim>::evaluate_rates_with_images() {
     for (std::size_t i = 0; i < p.size(); ++i)
       p.a[i] += g;
   }
+  formulation_->complete_rates(p);
   set_smoothing_length_rate(p, model_.smoothing_length.variable);
   set_deviatoric_stress_rate(model_.materials, p);
   if (images_.active()) images_.remove(p);  // the rates of the real particles are complete
