@@ -49,6 +49,10 @@ def parse_arguments(argv):
                              "(a section through the middle)")
     parser.add_argument("--plugin", default=os.environ.get("SHARD_PARAVIEW_PLUGIN"),
                         help="ShardPlugin.so, to read RESULT.h5 (default: $SHARD_PARAVIEW_PLUGIN)")
+    parser.add_argument("--where", nargs=3, metavar=("FIELD", "MIN", "MAX"),
+                        help="show only the particles whose FIELD lies in [MIN, MAX] (e.g. "
+                             "'--where stress_point 1 1': the stress particles of a stress-point "
+                             "run, which carry its stress)")
     parser.add_argument("--bodies", nargs="+", metavar="BODY",
                         help="with the plugin: load only these bodies (by name)")
     parser.add_argument("--fragments", type=int, metavar="N",
@@ -139,6 +143,16 @@ def main(argv):
         normal = [0.0, 0.0, 0.0]
         normal[axis] = sign
         source = behind_mid_plane(reader, centre, normal)
+    if args.where:
+        name, low, high = args.where
+        found = [a for a in arrays if a == name or a.startswith(name + " [")]
+        if not found:
+            sys.exit("render.py: no point array '%s' for --where; the result has: %s"
+                     % (name, ", ".join(arrays)))
+        # Every particle is a cell of its own (a vertex), so the cells kept are the particles.
+        source = simple.Threshold(Input=source, Scalars=["POINTS", found[0]],
+                                  LowerThreshold=float(low), UpperThreshold=float(high),
+                                  ThresholdMethod="Between")
     count = max(1, reader.GetDataInformation().GetNumberOfPoints())
     extents = [bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]]
     used = [e for e in extents if e > 0.0]
