@@ -29,6 +29,9 @@ shard_add_sample_test(plate_impact_periodic plate-impact-periodic/plate-impact-p
 shard_add_sample_test(bar_on_wall_stress_point bar-on-wall/bar-on-wall-stress-point.toml)
 # Stress-point SPH: a clamped-free bar; tests/verification/test_stress_point_bar checks its period.
 shard_add_sample_test(stress_point_clamped_bar stress-point/clamped-bar.toml)
+# Stress-point SPH: colliding elastic hoops at 2 mm (about 25 s); tests/verification/
+# test_rubber_rings checks them with the rings' acceptance.
+shard_add_sample_test(stress_point_hoops_ci stress-point/hoops-ci.toml)
 
 # cad-impact (issue 6): the gmsh binary writes the geometry (STEP and STL) into the build tree, the
 # CI case is copied beside it, `shard fill` fills both files, and the CI case runs.

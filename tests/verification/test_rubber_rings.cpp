@@ -54,10 +54,11 @@ double spacing_for_run() {
 }
 
 struct RingMeasures {
-  double bridge = 0.0;     ///< longest minimum-spanning-tree edge / spacing
-  long isolated = 0;       ///< particles with no particle of the ring within 1.5 spacings
-  double cm_velocity = 0;  ///< x component of the centre-of-mass velocity, m/s
-  double cm_x = 0;         ///< x of the centre of mass, m
+  double bridge = 0.0;       ///< longest minimum-spanning-tree edge / spacing
+  long isolated = 0;         ///< particles with no particle of the ring within 1.5 spacings
+  double cm_velocity = 0;    ///< x component of the centre-of-mass velocity, m/s
+  double cm_velocity_y = 0;  ///< y component: 0 by the set-up's mirror symmetry about y = 0
+  double cm_x = 0;           ///< x of the centre of mass, m
 };
 
 struct RingsResult {
@@ -97,12 +98,13 @@ bool measured(const Particles<2>& p, std::size_t i) {
 
 RingMeasures measure_ring(const Particles<2>& p, int body, double spacing) {
   std::vector<Vec<2>> x;
-  double mass = 0.0, momentum = 0.0, moment = 0.0;
+  double mass = 0.0, momentum = 0.0, momentum_y = 0.0, moment = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.body[i] != body || !measured(p, i)) continue;
     x.push_back(p.x[i]);
     mass += p.m[i];
     momentum += p.m[i] * p.v[i][0];
+    momentum_y += p.m[i] * p.v[i][1];
     moment += p.m[i] * p.x[i][0];
   }
   RingMeasures r;
@@ -114,12 +116,14 @@ RingMeasures measure_ring(const Particles<2>& p, int body, double spacing) {
     r.isolated += linked ? 0 : 1;
   }
   r.cm_velocity = momentum / mass;
+  r.cm_velocity_y = momentum_y / mass;
   r.cm_x = moment / mass;
   return r;
 }
 
-RingsResult run_rings(const std::string& case_file) {
-  CaseSpec spec = read_case_file(testing::sample_path("rings/" + case_file));
+/// Runs samples/`directory`/`case_file` (the rings' directory by default).
+RingsResult run_rings(const std::string& case_file, const std::string& directory = "rings") {
+  CaseSpec spec = read_case_file(testing::sample_path(directory + "/" + case_file));
   const double spacing = spacing_for_run();
   if (spacing > 0.0)
     for (auto& b : spec.bodies)
@@ -162,13 +166,13 @@ RingsResult run_rings(const std::string& case_file) {
   std::printf(
       "C3 %s: dx %.4g m, %ld particles, %ld steps to t = %.4g s, %.1f s wall; momentum %.2e; "
       "energy change max %.3e end %.3e of KE0; gap %.2f dx; left ring: bridge %.2f dx, %ld "
-      "isolated, v_cm %.3f m/s, x_cm %.4f m; right ring: bridge %.2f dx, %ld isolated, v_cm %.3f "
-      "m/s, x_cm %.4f m\n",
+      "isolated, v_cm (%.3f, %.2e) m/s, x_cm %.4f m; right ring: bridge %.2f dx, %ld isolated, "
+      "v_cm (%.3f, %.2e) m/s, x_cm %.4f m\n",
       case_file.c_str(), result.spacing, result.particles, result.steps, result.time, result.wall_s,
       result.momentum, result.energy, result.energy_end, result.gap, result.ring[0].bridge,
-      result.ring[0].isolated, result.ring[0].cm_velocity, result.ring[0].cm_x,
-      result.ring[1].bridge, result.ring[1].isolated, result.ring[1].cm_velocity,
-      result.ring[1].cm_x);
+      result.ring[0].isolated, result.ring[0].cm_velocity, result.ring[0].cm_velocity_y,
+      result.ring[0].cm_x, result.ring[1].bridge, result.ring[1].isolated,
+      result.ring[1].cm_velocity, result.ring[1].cm_velocity_y, result.ring[1].cm_x);
   return result;
 }
 
@@ -221,6 +225,15 @@ TEST(RubberRings, RingsInContactBounceAndSeparateIntact) {
   EXPECT_GT(r.gap, 0.5);
 }
 
+/// The set-up is mirror-symmetric about y = 0, so each ring's centre of mass must keep v_y = 0:
+/// below 5e-7 m/s, 1e-8 of C3's impact speed (round-off grows to about 1e-13 m/s in
+/// total-Lagrangian SPH, 3e-10 in stress-point SPH; rings that slid off each other sideways
+/// reached 2.3 m/s).
+void expect_mirror_symmetric(const RingsResult& r) {
+  for (const auto& ring : r.ring)
+    EXPECT_LT(std::abs(ring.cm_velocity_y), 1e-8 * 50.268);
+}
+
 // Total-Lagrangian SPH (samples/rings/rings-total-lagrangian.toml): its particles interact through
 // the reference configuration's bonds, so it has no tensile instability and the rings must bounce
 // and separate intact without artificial stress. No bond joins the rings; they meet through the
@@ -229,6 +242,7 @@ TEST(RubberRings, TotalLagrangianRingsBounceAndSeparateIntactWithoutArtificialSt
   const RingsResult r = run_rings("rings-total-lagrangian.toml");
   expect_bounce_intact(r);
   EXPECT_GT(r.gap, 0.5);
+  expect_mirror_symmetric(r);
 }
 
 // Stress-point SPH (samples/rings/rings-stress-point.toml; issue 8's tensile-instability test of
@@ -238,11 +252,25 @@ TEST(RubberRings, TotalLagrangianRingsBounceAndSeparateIntactWithoutArtificialSt
 // keep them apart. Without StressPointSph::complete_rates (the stress particles then missed the
 // contact's forces on their velocity particles and ran on through the stopped nodes) and the
 // rank check of their interpolation, this case gained 83 % of KE0 and its momentum drifted by
-// 7 % of sum m abs(v) (measured at 2 mm).
+// 7 % of sum m abs(v) (measured at 2 mm). The contact's exponent is 2: with the default 4 the
+// rings slide off each other sideways (2.3 m/s across at 2 mm), which the symmetry check catches.
 TEST(RubberRings, StressPointRingsBounceAndSeparateIntactWithoutArtificialStress) {
   const RingsResult r = run_rings("rings-stress-point.toml");
   expect_bounce_intact(r);
   EXPECT_GT(r.gap, 0.5);
+  expect_mirror_symmetric(r);
+}
+
+// The colliding elastic hoops of the reference presentation's stress-point examples
+// (samples/stress-point/hoops.toml): thin hoops of the C3 rubber (wall 4 mm, 2 cells at the CI
+// spacing), 10 m/s each, meeting through the contact. The rings' acceptance applies: they must
+// rebound and separate intact, with momentum to round-off, energy within 1 % and the mirror
+// symmetry kept.
+TEST(RubberRings, StressPointHoopsBounceAndSeparateIntact) {
+  const RingsResult r = run_rings("hoops.toml", "stress-point");
+  expect_bounce_intact(r);
+  EXPECT_GT(r.gap, 0.5);
+  expect_mirror_symmetric(r);
 }
 
 }  // namespace
