@@ -44,13 +44,15 @@ Particles<2> staggered_block(unsigned seed, int points = 1) {
   return p;
 }
 
-void compute(Particles<2>& p) {
+/// The rates of p, without viscosity; returns the formulation (for complete_rates).
+StressPointSph<2> compute(Particles<2>& p) {
   NeighbourSearch<2> search;
   search.rebuild(p);
   FormulationSettings settings;
   settings.viscosity.type = ArtificialViscosityType::none;
   StressPointSph<2> formulation(settings);
   formulation.compute_rates(p, search.pairs());
+  return formulation;
 }
 
 TEST(StaggeredFill, BothSetsFillTheBoxWithNodesOnItsFaces) {
@@ -167,18 +169,12 @@ TEST(StressPoint, AStressParticleBesideALineOfVelocityParticlesMovesWithThem) {
 
 // Forces added to the velocity particles after the rates (contact, gravity) reach the stress
 // particles through complete_rates: a uniform extra acceleration of the velocity particles is
-// the stress particles' too (the interpolation reproduces constants), except where a velocity
-// particle is held.
+// the stress particles' too (the interpolation reproduces constants).
 TEST(StressPoint, CompleteRatesPassesLaterForcesOnToTheStressParticles) {
   Particles<2> p = staggered_block(13, 2);
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.stress_point[i] != 0) p.p[i] = 1e7 * std::sin(1e3 * p.x[i].x());
-  NeighbourSearch<2> search;
-  search.rebuild(p);
-  FormulationSettings settings;
-  settings.viscosity.type = ArtificialViscosityType::none;
-  StressPointSph<2> formulation(settings);
-  formulation.compute_rates(p, search.pairs());
+  StressPointSph<2> formulation = compute(p);
   const std::vector<Vec<2>> before = p.a;
   const Vec<2> extra(250.0, -40.0);
   for (std::size_t i = 0; i < p.size(); ++i)
