@@ -98,13 +98,13 @@ bool measured(const Particles<2>& p, std::size_t i) {
 
 RingMeasures measure_ring(const Particles<2>& p, int body, double spacing) {
   std::vector<Vec<2>> x;
-  double mass = 0.0, momentum = 0.0, momentum_y = 0.0, moment = 0.0;
+  double mass = 0.0, moment = 0.0;
+  Vec<2> momentum = Vec<2>::Zero();
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.body[i] != body || !measured(p, i)) continue;
     x.push_back(p.x[i]);
     mass += p.m[i];
-    momentum += p.m[i] * p.v[i][0];
-    momentum_y += p.m[i] * p.v[i][1];
+    momentum += p.m[i] * p.v[i];
     moment += p.m[i] * p.x[i][0];
   }
   RingMeasures r;
@@ -115,8 +115,8 @@ RingMeasures measure_ring(const Particles<2>& p, int body, double spacing) {
       linked = j != i && (x[i] - x[j]).norm() <= intact_bridge * spacing;
     r.isolated += linked ? 0 : 1;
   }
-  r.cm_velocity = momentum / mass;
-  r.cm_velocity_y = momentum_y / mass;
+  r.cm_velocity = momentum[0] / mass;
+  r.cm_velocity_y = momentum[1] / mass;
   r.cm_x = moment / mass;
   return r;
 }
