@@ -110,12 +110,29 @@ TEST(ContactPlateImpact, MomentumNoInterpenetrationAndMirrorSymmetry) {
   }
 }
 
+/// The E1 sample as it ships, or with `formulation` and, for stress-point, the von
+/// Neumann-Richtmyer viscosity and blocks of 51 cells across (y in +-25.5 mm), so that the plane
+/// y = 0 lies between two node layers and cuts the middle cells between their Gauss points.
+CaseSpec plate_impact_spec(const std::string& formulation) {
+  CaseSpec spec = read_case_file(testing::sample_path("plate-impact-2d/plate-impact-2d.toml"));
+  spec.run.formulation = formulation;
+  if (formulation == "stress-point") {
+    spec.artificial_viscosity.type = "von-neumann-richtmyer";
+    for (BodySpec& body : spec.bodies) {
+      body.shape.min[1] = -0.0255;
+      body.shape.max[1] = 0.0255;
+    }
+  }
+  return spec;
+}
+
 // Symmetry planes with contact: the half y > 0 of the E1 impact (a symmetry plane at y = 0,
 // which cuts both blocks; the mirrored particles of each block are contact partners of the other)
-// must follow the whole impact, and its contact energy be half the whole's, to round-off.
-TEST(ContactPlateImpact, AHalfModelWithASymmetryPlaneFollowsTheWholeImpact) {
-  const CaseSpec whole_spec =
-      read_case_file(testing::sample_path("plate-impact-2d/plate-impact-2d.toml"));
+// must follow the whole impact, and its contact energy be half the whole's, to round-off. For
+// stress-point the stress particles beside the plane interpolate the accelerations of mirrored
+// velocity particles, which must include the contact's force on their sources.
+void expect_half_follows_whole(const std::string& formulation) {
+  const CaseSpec whole_spec = plate_impact_spec(formulation);
   CaseSpec half_spec = whole_spec;
   BoundarySpec plane;
   plane.type = "symmetry-plane";
@@ -152,15 +169,23 @@ TEST(ContactPlateImpact, AHalfModelWithASymmetryPlaneFollowsTheWholeImpact) {
   }
   worst_energy /= peak_contact_energy;
   std::printf(
-      "half impact against the whole: x %.2e dp, v %.2e V, contact energy %.2e of its "
-      "peak (%.3g J/m)\n",
-      worst_x, worst_v, worst_energy, peak_contact_energy);
+      "%s, half impact against the whole: %ld steps, x %.2e dp, v %.2e V, contact energy %.2e "
+      "of its peak (%.3g J/m)\n",
+      formulation.c_str(), whole.step_index(), worst_x, worst_v, worst_energy, peak_contact_energy);
   EXPECT_GT(peak_contact_energy, 0.0);
   EXPECT_LT(worst_x, 1e-9);
   EXPECT_LT(worst_v, 1e-8);
   EXPECT_LT(worst_energy, 1e-9);
   EXPECT_NEAR(2.0 * half.diagnostics().total_energy(), whole.diagnostics().total_energy(),
               1e-9 * whole.diagnostics().total_energy());
+}
+
+TEST(ContactPlateImpact, AHalfModelWithASymmetryPlaneFollowsTheWholeImpact) {
+  expect_half_follows_whole("standard");
+}
+
+TEST(ContactPlateImpact, AHalfStressPointModelWithASymmetryPlaneFollowsTheWholeImpact) {
+  expect_half_follows_whole("stress-point");
 }
 
 }  // namespace

@@ -178,6 +178,27 @@ PeriodicBoundary<2> periodic_2d(Vec<2> point, Vec<2> normal, double period) {
   return {point, normal.normalized(), period};
 }
 
+// refresh_vectors carries one vector field over as refresh() does the velocity: mirrored across a
+// plane, kept by a translation, through the images of images at a corner.
+TEST(ImageParticles, RefreshVectorsCarriesAFieldOverLikeTheVelocity) {
+  auto p = block();
+  const std::size_t n = p.size();
+  ImageParticles<2> images({plane_2d(Vec<2>::Zero(), Vec<2>(1, 0))},
+                           {periodic_2d(Vec<2>::Zero(), Vec<2>(0, 1), 1.0)}, n);
+  images.select(p, 0.25);
+  ASSERT_EQ(images.ghost_count(), 20u + 40u + 8u);  // a plane's 2 columns, 2 x 2 rows, corners
+  for (std::size_t i = 0; i < n; ++i) {
+    p.a[i] = Vec<2>(3.0 - p.x[i][1], 5.0 * p.x[i][0]);
+    p.v[i] = p.a[i];
+  }
+  images.refresh(p);  // the velocity of every image from the real particles' new one
+  for (std::size_t g = 0; g < images.ghost_count(); ++g)
+    p.a[n + g] = Vec<2>::Constant(-99.0);  // what a formulation left there
+  images.refresh_vectors(p.a);
+  for (std::size_t g = 0; g < images.ghost_count(); ++g)
+    EXPECT_EQ(p.a[n + g], p.v[n + g]) << "image " << g << ", transform " << images.transform(g);
+}
+
 TEST(PeriodicBoundary, WrapsByWholePeriods) {
   const auto boundary = periodic_2d(Vec<2>(1.0, 0.0), Vec<2>(1, 0), 2.0);
   EXPECT_EQ(boundary.translation(), Vec<2>(2.0, 0.0));

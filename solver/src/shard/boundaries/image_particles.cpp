@@ -190,6 +190,16 @@ void ImageParticles<Dim>::refresh(Particles<Dim>& p) const {
   });
 }
 
+template <int Dim>
+void ImageParticles<Dim>::refresh_vectors(std::vector<Vec<Dim>>& field) const {
+  const int planes = static_cast<int>(planes_.size());
+  for (std::size_t g = 0; g < source_.size(); ++g) {  // a corner image's source comes first
+    const int k = transform_[g];
+    const Vec<Dim>& value = field[source_[g]];
+    field[real_count_ + g] = k < planes ? planes_[k].mirror_vector(value) : value;
+  }
+}
+
 template class ImageParticles<1>;
 template class ImageParticles<2>;
 template class ImageParticles<3>;

@@ -62,6 +62,10 @@ class ImageParticles {
   /// Writes the images of the current sources from the real particles' state (p grows to
   /// real_count() + ghost_count() if the images were removed).
   void refresh(Particles<Dim>& p) const;
+  /// Writes the images' entries of a vector field of p (such as the accelerations, once forces
+  /// that act on the real particles only are in) from their sources': mirrored across a plane,
+  /// unchanged by a translation. field has real_count() + ghost_count() entries.
+  void refresh_vectors(std::vector<Vec<Dim>>& field) const;
   /// Drops the images: p keeps its real particles.
   void remove(Particles<Dim>& p) const { p.resize(real_count_); }
 

@@ -161,6 +161,10 @@ void Simulation<Dim>::evaluate_rates_with_images() {
     for (std::size_t i = 0; i < p.size(); ++i)
       p.a[i] += g;
   }
+  // The contact forces went to the real particles only: the images take their sources' complete
+  // accelerations before the formulation completes its rates from them (stress-point: a stress
+  // particle beside a symmetry plane interpolates mirrored velocity particles).
+  if (images_.active()) images_.refresh_vectors(p.a);
   formulation_->complete_rates(p);
   set_smoothing_length_rate(p, model_.smoothing_length.variable);
   set_deviatoric_stress_rate(model_.materials, p);
