@@ -106,6 +106,32 @@ TEST(BoundaryBuilder, APolylineBecomesARigidSurfaceOfSegments) {
   EXPECT_EQ(model.boundaries.planes.size(), 1u) << "the plane before it is still there";
 }
 
+// Stress-point nodes sit on the body's faces: a plane holds them on itself (offset 0), a surface a
+// thousandth of a spacing off it, where the side a node is on stays defined.
+TEST(BoundaryBuilder, AStressPointBodyTouchesASurfaceAThousandthOfASpacingOffIt) {
+  std::string text = std::string(kStrip) +
+                     "\n[[boundaries]]\ntype = \"rigid-surface\"\npoints = [[0, -0.0001], [0.1, "
+                     "-0.0001]]\n\n[artificial_viscosity]\ntype = \"von-neumann-richtmyer\"\n";
+  text.replace(text.find("end_time = 1e-3"), 15, "end_time = 1e-3\nformulation = \"stress-point\"");
+  const Model<2> model = build_model<2>(read_case_string(text, "case.toml"));
+  ASSERT_EQ(model.boundaries.surfaces.size(), 1u);
+  ASSERT_EQ(model.boundaries.planes.size(), 1u);
+  EXPECT_DOUBLE_EQ(model.boundaries.surfaces[0].offset, 1e-6);
+  EXPECT_DOUBLE_EQ(model.boundaries.planes[0].offset, 0.0);
+
+  // With the polyline at y = 0 the strip's lowest nodes lie on it: refused at its points key.
+  text.replace(text.find("[[0, -0.0001], [0.1, -0.0001]]"), 30, "[[0, 0], [0.1, 0]]");
+  try {
+    build_model<2>(read_case_string(text, "case.toml"));
+    ADD_FAILURE() << "took nodes on a rigid surface";
+  } catch (const CaseError& error) {
+    EXPECT_EQ(error.key(), "boundaries[2].points") << error.what();
+    EXPECT_NE(error.problem().find("body 'strip' has a particle on this surface, at (0, 0) m"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
 /// A 3D case with a 20 x 10 x 10 mm block above z = 0 and a rigid surface from file.
 std::string block_on_surface(const std::filesystem::path& file, std::string_view extra = "") {
   return "[run]\ndimension = 3\nend_time = 1e-3\n\n[[materials]]\nname = \"gel\"\npreset = "

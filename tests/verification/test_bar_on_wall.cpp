@@ -86,8 +86,7 @@ Expected expected_for(const CaseSpec& spec) {
   return x;
 }
 
-Impact strike(const std::string& case_file, const Expected& expected) {
-  const CaseSpec spec = read_case_file(testing::sample_path("bar-on-wall/" + case_file));
+Impact strike(const CaseSpec& spec, const Expected& expected) {
   Simulation<2> simulation(build_model<2>(spec));
   const bool plane = simulation.model().boundaries.surfaces.empty();
   EXPECT_EQ(
@@ -164,21 +163,25 @@ Impact strike(const std::string& case_file, const Expected& expected) {
   impact.wall = 1.0 - (KE + internal) / KE0;
   const double V_less_viscosity = expected.V * std::sqrt(1.0 - impact.heat);
   std::printf(
-      "E2 %s: spacing %.2g mm, %zu particles, %ld steps\n"
+      "E2 %s, %s wall: spacing %.2g mm, %zu particles, %ld steps\n"
       "  contact time %.3f us, 2 L / c = %.3f us (%+.2f %%)\n"
       "  mean wall force %.4g N/m, rho c V W = %.4g (%+.2f %%)\n"
       "  rebound %.4f m/s, V = %.4g (%+.2f %%); V less the viscosity's energy, V sqrt(1 - "
       "heat) = %.4f (%+.2f %%)\n"
       "  energy, of KE0 = %.4g J/m: centre of mass %.4f, vibration %.4f kinetic + %.4f elastic, "
       "artificial viscosity (heat) %.4f, wall constraint %.4f\n",
-      case_file.c_str(), impact.spacing * 1e3, impact.particles, impact.steps,
-      impact.contact_time * 1e6, expected.contact_time * 1e6,
+      spec.output.name.c_str(), spec.boundaries.at(0).type.c_str(), impact.spacing * 1e3,
+      impact.particles, impact.steps, impact.contact_time * 1e6, expected.contact_time * 1e6,
       100 * (impact.contact_time / expected.contact_time - 1), impact.mean_force, expected.force,
       100 * (impact.mean_force / expected.force - 1), impact.rebound, expected.V,
       100 * (impact.rebound / expected.V - 1), V_less_viscosity,
       100 * (impact.rebound / V_less_viscosity - 1), KE0, impact.centre_of_mass,
       impact.vibration_kinetic, impact.stored, impact.heat, impact.wall);
   return impact;
+}
+
+Impact strike(const std::string& case_file, const Expected& expected) {
+  return strike(read_case_file(testing::sample_path("bar-on-wall/" + case_file)), expected);
 }
 
 /// What holds at any resolution: the bar has left the wall and flies free, the energies add up
@@ -220,23 +223,55 @@ TEST(BarOnWall, ContactTimeAndReboundOnARigidPolylineWall) {
   EXPECT_NEAR(coarse.rebound / expected.V, 1.0, 0.05);
 }
 
-// Stress-point SPH on a rigid plane at the wall's place (the sample's 1 mm cells,
+// Stress-point SPH on the sample's rigid polyline wall (the sample's 1 mm cells,
 // bar-on-wall-stress-point.toml): its velocity particles sit on the bar's faces, as the nodes of
-// a finite element mesh, so the wall holds them where they touch it (offset 0,
-// boundary_builder.cpp). Measured: see the printed line.
+// a finite element mesh, and the surface holds them 1e-3 dx off itself (boundary_builder.cpp), so
+// the bar starts 1 um above it. A rigid plane 1 um above the polyline, which holds the nodes on
+// itself (offset 0), must give the same run to round-off. Measured: see the printed lines.
 TEST(BarOnWall, StressPointContactTimeAndReboundOnTheSameWall) {
   const CaseSpec spec =
       read_case_file(testing::sample_path("bar-on-wall/bar-on-wall-stress-point.toml"));
   const Expected expected = expected_for(spec);
-  const Impact impact = strike("bar-on-wall-stress-point.toml", expected);
+  const Impact impact = strike(spec, expected);
   expect_physical(impact, expected);
   // Measured: contact time +2.1 %, rebound -4.2 % (-3.0 % less the viscosity's 2.4 % of KE0),
-  // mean wall force -0.5 % (the plane also holds the stress particles beside it, whose impulses it
+  // mean wall force -0.5 % (the wall also holds the stress particles beside it, whose impulses it
   // leaves out of its force: they carry no momentum), the wall 0.5 % of KE0.
   EXPECT_NEAR(impact.contact_time / expected.contact_time, 1.0, 0.05);
   EXPECT_NEAR(impact.rebound / expected.V, 1.0, 0.05);
   EXPECT_NEAR(impact.mean_force / expected.force, 1.0, 0.03);
   EXPECT_LT(impact.wall, 0.02);
+
+  // The first 10 us (the wave's first trip up the bar), side by side.
+  CaseSpec on_plane = spec;
+  on_plane.run.end_time = 1e-5;
+  BoundarySpec& wall = on_plane.boundaries.at(0);
+  wall = BoundarySpec{};
+  wall.type = "rigid-plane";
+  wall.point = {0.0, 1e-6, 0.0};
+  wall.normal = {0.0, 1.0, 0.0};
+  CaseSpec on_surface = spec;
+  on_surface.run.end_time = on_plane.run.end_time;
+  Simulation<2> surface_run(build_model<2>(on_surface)), plane_run(build_model<2>(on_plane));
+  double worst_x = 0.0, worst_v = 0.0, worst_force = 0.0;
+  while (!surface_run.finished()) {
+    surface_run.step();
+    plane_run.step();
+    ASSERT_NEAR(surface_run.time(), plane_run.time(), 1e-12 * plane_run.time());
+    const auto &a = surface_run.particles(), &b = plane_run.particles();
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      worst_x = std::max(worst_x, (a.x[i] - b.x[i]).norm() / 1e-3);
+      worst_v = std::max(worst_v, (a.v[i] - b.v[i]).norm() / expected.V);
+    }
+    worst_force = std::max(
+        worst_force, std::abs(surface_run.surface_forces()[0][1] - plane_run.plane_forces()[0][1]) /
+                         expected.force);
+  }
+  std::printf("polyline against plane over %ld steps: x %.1e dx, v %.1e V, force %.1e rho c V W\n",
+              surface_run.step_index(), worst_x, worst_v, worst_force);
+  EXPECT_LT(worst_x, 1e-10);
+  EXPECT_LT(worst_v, 1e-9);
+  EXPECT_LT(worst_force, 1e-9);
 }
 
 }  // namespace

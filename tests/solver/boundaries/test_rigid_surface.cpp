@@ -209,6 +209,50 @@ TEST(RigidSurface, ActsOnlyOnItsBodies) {
   EXPECT_DOUBLE_EQ(p.v[0][1], 0.0);
 }
 
+// A particle on the surface has no side (the normal points from the surface to it): the
+// simulation refuses one that starts there, naming it; one off the surface, or of a body the
+// surface does not act on, passes.
+TEST(RigidSurface, RefusesAParticleThatLiesOnIt) {
+  RigidSurface<2> wall({{-1, 0}, {1, 0}}, {{0, 1}}, 0.2);
+  wall.offset = 0.001;
+  auto p = one_particle<2>(Vec<2>(0.25, 0.0), Vec<2>::Zero());
+  p.id[0] = 42;
+  try {
+    check_no_particle_on_surface(wall, 3, p, 0.0);
+    ADD_FAILURE() << "took a particle on the surface";
+  } catch (const std::invalid_argument& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find("particle id 42 lies on rigid surface 3"), std::string::npos) << what;
+    EXPECT_NE(what.find("offset (0.001 m)"), std::string::npos) << what;
+  }
+  p.x[0][1] = 1e-6;  // a millionth of a metre off it: its side is defined
+  EXPECT_NO_THROW(check_no_particle_on_surface(wall, 3, p, 0.0));
+  p.x[0][1] = 0.0;
+  wall.bodies = {1};
+  EXPECT_NO_THROW(check_no_particle_on_surface(wall, 3, p, 0.0)) << "not one of its bodies";
+  wall.bodies = {};
+  wall.velocity = Vec<2>(0.0, 2.0);  // at t = 0.5 s the surface is at y = 1
+  EXPECT_NO_THROW(check_no_particle_on_surface(wall, 3, p, 0.5));
+  p.x[0][1] = 1.0;
+  EXPECT_THROW(check_no_particle_on_surface(wall, 3, p, 0.5), std::invalid_argument);
+}
+
+// A stress particle (stress-point) is held like a velocity particle, but its impulse is left out
+// of the surface's force: it carries no momentum of its own.
+TEST(RigidSurface, HoldsAStressParticleButLeavesItsImpulseOut) {
+  RigidSurface<2> wall({{-1, 0}, {1, 0}}, {{0, 1}}, 0.2);
+  wall.offset = 0.05;
+  auto node = one_particle<2>(Vec<2>(0.0, 0.5), Vec<2>(0.0, -1.0));
+  auto stress = node;
+  stress.stress_point[0] = 1;
+  const Vec<2> node_impulse = throw_at(wall, node, 0.01, 100);
+  const Vec<2> stress_impulse = throw_at(wall, stress, 0.01, 100);
+  EXPECT_NEAR(node_impulse[1], 1.0, 1e-12) << "m v";
+  EXPECT_EQ(stress_impulse, Vec<2>::Zero());
+  EXPECT_NEAR(stress.x[0][1], 0.05, 1e-12) << "held off as the node is";
+  EXPECT_EQ(stress.x[0], node.x[0]);
+}
+
 TEST(RigidSurface, Refusals) {
   using Surface = RigidSurface<3>;
   const std::vector<Vec<3>> corners{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}};

@@ -333,12 +333,16 @@ TEST(CaseReaderSymmetryPlanes, RefusesA1DStressPointBarWhoseLayersAreHalfASpacin
   expect_refused_at(bar, "\"stress-point\"", "run.formulation", "model the whole bar");
 }
 
-TEST(CaseReaderBoundaries, RefusesARigidSurfaceWithStressPoint) {
+// A rigid surface holds stress-point nodes a thousandth of a spacing off it
+// (boundary_builder.cpp), so the reader takes one.
+TEST(CaseReaderBoundaries, TakesARigidSurfaceWithStressPoint) {
   const std::string bar =
       stress_point_bar(2, "{ min = [-0.005, 0.0], max = [0.005, 0.1] }",
                        "type = \"rigid-surface\"\npoints = [[-20.0, 0.0], [20.0, 0.0]]\n"
                        "scale = 0.001\n");
-  expect_refused_at(bar, "[[boundaries]]", "boundaries[0].type", "takes rigid planes");
+  const CaseSpec spec = read_case_string(bar, "case.toml");
+  ASSERT_EQ(spec.boundaries.size(), 1u);
+  EXPECT_EQ(spec.boundaries[0].type, "rigid-surface");
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "shard/preprocessor/boundary_builder.hpp"
 
 #include <algorithm>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -43,6 +44,15 @@ double wall_spacing(const BoundarySpec& boundary, const std::vector<BodySpec>& b
 /// particles inside never reach the wall before them).
 double wall_offset_fraction(const CaseSpec& spec) {
   return spec.run.formulation == "stress-point" ? 0.0 : 0.5;
+}
+
+/// The offset of a rigid surface, as a fraction of the spacing: a plane's, except for the
+/// velocity particles of stress-point, which a surface holds a thousandth of a spacing off it
+/// rather than on it. A surface's normal points from its nearest point to the particle
+/// (rigid_surface.hpp), so a particle held on the surface would have no side; 1e-3 dx shifts the
+/// contact by that much.
+double surface_offset_fraction(const CaseSpec& spec) {
+  return spec.run.formulation == "stress-point" ? 1e-3 : wall_offset_fraction(spec);
 }
 
 template <int Dim>
@@ -106,7 +116,7 @@ RigidSurface<Dim> make_surface(const BoundarySpec& boundary, std::size_t k, cons
   // distance within which particles are constrained: the offset and a couple of spacings (drifts
   // are a fraction of a spacing per step).
   const double spacing = wall_spacing(boundary, bodies);
-  const double offset = wall_offset_fraction(spec) * spacing;
+  const double offset = surface_offset_fraction(spec) * spacing;
   try {
     RigidSurface<Dim> surface(std::move(vertices), std::move(facets), offset + 2.0 * spacing);
     surface.velocity = first_components<Dim>(boundary.velocity);
@@ -131,6 +141,30 @@ bool in_region(const BoundarySpec& boundary, const Vec<Dim>& x) {
   return true;
 }
 
+/// Refuses, at the surface's geometry key, a particle that lies on the surface (within 1e-9 of
+/// the spacing): the side it is on, and so the way to hold it, is undefined (rigid_surface.hpp;
+/// Simulation checks the same with the smoothing length, for models built otherwise).
+template <int Dim>
+void refuse_particles_on_surface(const BoundarySpec& boundary, std::size_t k,
+                                 const RigidSurface<Dim>& surface, const Model<Dim>& model,
+                                 double spacing) {
+  const auto& p = model.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!surface.acts_on(p.body[i]) || !surface.nearest(p.x[i], 1e-9 * spacing)) continue;
+    std::ostringstream where;
+    where << "(";
+    for (int d = 0; d < Dim; ++d)
+      where << (d == 0 ? "" : ", ") << p.x[i][d];
+    where << ") m";
+    refuse_geometry(boundary, k,
+                    "body '" + model.body_names[static_cast<std::size_t>(p.body[i])] +
+                        "' has a particle on this surface, at " + where.str() +
+                        ": the side it is on is undefined, so the surface cannot hold it; start "
+                        "the body at least the surface's offset (" +
+                        std::to_string(surface.offset) + " m) off it");
+  }
+}
+
 }  // namespace
 
 template <int Dim>
@@ -144,6 +178,8 @@ void build_boundaries(const CaseSpec& spec, Model<Dim>& model) {
     }
     if (boundary.type == "rigid-surface") {
       model.boundaries.surfaces.push_back(make_surface<Dim>(boundary, k, spec, model.body_names));
+      refuse_particles_on_surface<Dim>(boundary, k, model.boundaries.surfaces.back(), model,
+                                       wall_spacing(boundary, spec.bodies));
       continue;
     }
     // build_model: Model::symmetry_planes and Model::periodic_boundaries

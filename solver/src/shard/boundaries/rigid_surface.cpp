@@ -122,6 +122,23 @@ std::optional<double> surface_gap(const RigidSurface<Dim>& surface, const Partic
   return nearest->distance - surface.offset;
 }
 
+template <int Dim>
+void check_no_particle_on_surface(const RigidSurface<Dim>& surface, std::size_t index,
+                                  const Particles<Dim>& p, double t) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!surface.acts_on(p.body[i])) continue;
+    const auto nearest = surface.nearest(p.x[i] - t * surface.velocity,
+                                         kinematic_constraint::kTouchingFraction * p.h[i]);
+    if (!nearest) continue;
+    std::ostringstream message;
+    message << "particle id " << p.id[i] << " lies on rigid surface " << index << " (distance "
+            << nearest->distance << " m at " << format_point<Dim>(p.x[i])
+            << "): the side it is on is undefined, so the surface cannot hold it; move its body off"
+            << " the surface by at least the surface's offset (" << surface.offset << " m)";
+    throw std::invalid_argument(message.str());
+  }
+}
+
 namespace {
 
 /// Further passes of the drift constraint at a concave edge or corner (see constrain_drift).
@@ -172,7 +189,7 @@ Vec<Dim> constrain_drift(const RigidSurface<Dim>& surface, const Particles<Dim>&
       impulse += constrain_particle<Dim>(local_plane(surface, y, c, end->facet, shift), p.x[i],
                                          p.m[i], p.h[i], v_half[i], rule);
     }
-    return impulse;
+    return p.stress_point[i] == 0 ? impulse : Vec<Dim>::Zero();  // see rigid_surface.hpp
   });
 }
 
@@ -195,13 +212,19 @@ Vec<Dim> constrain_contact_velocity(const RigidSurface<Dim>& surface, Particles<
       impulse += constrain_particle<Dim>(local_plane(surface, y, c, k, shift), p.x[i], p.m[i],
                                          p.h[i], p.v[i], rule);
     });
-    return impulse;
+    return p.stress_point[i] == 0 ? impulse : Vec<Dim>::Zero();  // see rigid_surface.hpp
   });
 }
 
 template class RigidSurface<1>;
+template void check_no_particle_on_surface(const RigidSurface<1>&, std::size_t, const Particles<1>&,
+                                           double);
 template class RigidSurface<2>;
+template void check_no_particle_on_surface(const RigidSurface<2>&, std::size_t, const Particles<2>&,
+                                           double);
 template class RigidSurface<3>;
+template void check_no_particle_on_surface(const RigidSurface<3>&, std::size_t, const Particles<3>&,
+                                           double);
 template std::optional<double> surface_gap(const RigidSurface<1>&, const Particles<1>&, std::size_t,
                                            double, double);
 template std::optional<double> surface_gap(const RigidSurface<2>&, const Particles<2>&, std::size_t,

@@ -11,12 +11,18 @@
 //   - the unit normal n_i = (y_i - c_i) / |y_i - c_i|, from the nearest point to the particle.
 //
 // So the gap is g_i = |y_i - c_i| - s, the distance to the surface less the offset s (half the
-// particle spacing, as for planes). The normal is that of the facet's plane where the nearest
-// point is inside a face, and turns around an edge or a corner where it is on one: convex edges
-// and corners push particles off along the direction to them. The surface is two-sided: a particle
-// is held off whichever side it is on, and an open surface (a sheet) works; a closed one need not
-// be oriented. A particle exactly on the surface (|y_i - c_i| = 0) takes the facet's own normal
-// (closest_point.hpp facet_normal).
+// particle spacing, as for planes; for stress-point, whose velocity particles sit on the body's
+// faces, a thousandth of it: boundary_builder.cpp). The normal is that of the facet's plane where
+// the nearest point is inside a face, and turns around an edge or a corner where it is on one:
+// convex edges and corners push particles off along the direction to them. The surface is
+// two-sided: a particle is held off whichever side it is on, and an open surface (a sheet) works; a
+// closed one need not be oriented. So a particle must not lie on the surface (|y_i - c_i| = 0, or
+// round-off of it), where its side, and the normal, are undefined: the simulation refuses one that
+// starts there (check_no_particle_on_surface), and an offset s > 0 keeps every held particle off
+// it. If one gets there all the same, it takes the facet's own normal (closest_point.hpp
+// facet_normal). A stress particle (stress-point) is held like the others, so that it does not
+// drift ahead of the velocity particles the surface stops, but its impulse is not part of the
+// surface's force: it carries no momentum of its own (its velocity is the nodes', interpolated).
 //
 // Concave edges and corners (the inside of a die): a drift held off the nearest facet can end
 // closer than s to another facet k; it is then also held off the local plane at k's point nearest
@@ -99,6 +105,13 @@ class RigidSurface {
 template <int Dim>
 std::optional<double> surface_gap(const RigidSurface<Dim>& surface, const Particles<Dim>& p,
                                   std::size_t i, double t, double r);
+
+/// Throws std::invalid_argument, naming the particle id, the surface (`index`, its place among
+/// the model's surfaces) and the distance, where a particle the surface acts on lies on it at time
+/// t (within the touching tolerance): the side it is on, and so the way to hold it, is undefined.
+template <int Dim>
+void check_no_particle_on_surface(const RigidSurface<Dim>& surface, std::size_t index,
+                                  const Particles<Dim>& p, double t);
 
 /// Constrains the half-step velocities v_half of the particles the surface acts on, for the
 /// drift from t to t + dt; returns the impulse (N s) the surface gives them.

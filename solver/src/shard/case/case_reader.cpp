@@ -313,15 +313,6 @@ void check_stress_point_case(const TableReader& document, const CaseSpec& spec) 
                       "pair damage breaks bonds between particles of one kind" + why +
                           "does not support it yet");
   }
-  for (std::size_t k = 0; k < spec.boundaries.size(); ++k) {
-    const BoundarySpec& boundary = spec.boundaries[k];
-    if (boundary.type == "rigid-surface")
-      throw CaseError(boundary.where.file, boundary.where.line, boundary.where.column,
-                      indexed("boundaries", k) + ".type",
-                      "a rigid surface has no direction to push a velocity particle that lies on "
-                      "it, as the nodes on a body's face do" +
-                          why + "takes rigid planes (type = \"rigid-plane\") as walls");
-  }
 }
 
 /// What symmetry planes and periodic boundaries (boundaries/image_particles.hpp) cannot serve

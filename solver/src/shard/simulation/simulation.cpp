@@ -92,6 +92,8 @@ Simulation<Dim>::Simulation(Model<Dim> model)
   apply_prescribed_velocities<Dim>(model_.boundaries.prescribed, p, p.v);
   for (std::size_t i = 0; i < p.size(); ++i)
     p.h[i] = smoothing_length_from_volume<Dim>(model_.smoothing_length.factor, p.m[i], p.rho[i]);
+  for (std::size_t k = 0; k < model_.boundaries.surfaces.size(); ++k)
+    check_no_particle_on_surface<Dim>(model_.boundaries.surfaces[k], k, p, time_);
   // Programmed burn: lighting times from the initial positions, F at t = 0 before any EOS call.
   burn_ = ProgrammedBurn<Dim>(model_.detonations, model_.materials, p, model_.burn);
   burn_.update(p, time_);
