@@ -234,9 +234,11 @@ TEST(BarOnWall, StressPointContactTimeAndReboundOnTheSameWall) {
   const Expected expected = expected_for(spec);
   const Impact impact = strike(spec, expected);
   expect_physical(impact, expected);
-  // Measured: contact time +2.1 %, rebound -4.2 % (-3.0 % less the viscosity's 2.4 % of KE0),
-  // mean wall force -0.5 % (the wall also holds the stress particles beside it, whose impulses it
-  // leaves out of its force: they carry no momentum), the wall 0.5 % of KE0.
+  // Measured: contact time +1.6 %, rebound -4.2 % (-3.1 % less the viscosity's 2.4 % of KE0),
+  // mean wall force +0.05 %, the wall 0.5 % of KE0. The stress particles take their velocity
+  // from the nodes the wall holds (Formulation::follow_velocities); when they integrated the
+  // nodes' accelerations instead, the lowest ones ran down onto the wall (+2.1 %, -4.2 %, -0.5 %,
+  // held there by the wall).
   EXPECT_NEAR(impact.contact_time / expected.contact_time, 1.0, 0.05);
   EXPECT_NEAR(impact.rebound / expected.V, 1.0, 0.05);
   EXPECT_NEAR(impact.mean_force / expected.force, 1.0, 0.03);

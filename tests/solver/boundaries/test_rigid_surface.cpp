@@ -17,6 +17,7 @@
 #include "shard/materials/elastic_strength.hpp"
 #include "shard/materials/linear_eos.hpp"
 #include "shard/preprocessor/lattice_fill.hpp"
+#include "shard/preprocessor/staggered_fill.hpp"
 #include "shard/simulation/simulation.hpp"
 
 namespace shard {
@@ -237,9 +238,9 @@ TEST(RigidSurface, RefusesAParticleThatLiesOnIt) {
   EXPECT_THROW(check_no_particle_on_surface(wall, 3, p, 0.5), std::invalid_argument);
 }
 
-// A stress particle (stress-point) is held like a velocity particle, but its impulse is left out
-// of the surface's force: it carries no momentum of its own.
-TEST(RigidSurface, HoldsAStressParticleButLeavesItsImpulseOut) {
+// A stress particle (stress-point) moves with its velocity particles
+// (Formulation::follow_velocities): the surface leaves it alone and gives it no impulse.
+TEST(RigidSurface, LeavesAStressParticleToItsVelocityParticles) {
   RigidSurface<2> wall({{-1, 0}, {1, 0}}, {{0, 1}}, 0.2);
   wall.offset = 0.05;
   auto node = one_particle<2>(Vec<2>(0.0, 0.5), Vec<2>(0.0, -1.0));
@@ -248,9 +249,9 @@ TEST(RigidSurface, HoldsAStressParticleButLeavesItsImpulseOut) {
   const Vec<2> node_impulse = throw_at(wall, node, 0.01, 100);
   const Vec<2> stress_impulse = throw_at(wall, stress, 0.01, 100);
   EXPECT_NEAR(node_impulse[1], 1.0, 1e-12) << "m v";
+  EXPECT_NEAR(node.x[0][1], 0.05, 1e-12);
   EXPECT_EQ(stress_impulse, Vec<2>::Zero());
-  EXPECT_NEAR(stress.x[0][1], 0.05, 1e-12) << "held off as the node is";
-  EXPECT_EQ(stress.x[0], node.x[0]);
+  EXPECT_NEAR(stress.x[0][1], -0.5, 1e-12) << "not held";
 }
 
 TEST(RigidSurface, Refusals) {
@@ -420,6 +421,49 @@ TEST(RigidSurface, TwoTrianglesGiveTheRigidPlanesBarRunToRoundOff) {
   RigidSurface<3> square({{-0.01, -0.01, 0}, {0.01, -0.01, 0}, {0.01, 0.01, 0}, {-0.01, 0.01, 0}},
                          {{0, 1, 2}, {0, 2, 3}}, 2.5 * dx);
   square.offset = 0.5 * dx;
+  expect_same_run<3>(setup, square, dx, V);
+}
+
+/// The block of block() as stress-point's staggered sets: velocity particles on the nodes of cells
+/// of dx, stress particles at the cells' Gauss points, the von Neumann-Richtmyer viscosity.
+template <int Dim>
+Model<Dim> stress_point_block(const Vec<Dim>& min, const Vec<Dim>& max, double dx,
+                              const Vec<Dim>& v) {
+  Model<Dim> model;
+  model.formulation = "stress-point";
+  model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
+  const auto fill = stagger_box<Dim>(min, max, dx, 2);
+  auto& p = model.particles;
+  const auto add = [&](const Vec<Dim>& x, double volume, bool stress) {
+    const std::size_t i = p.size();
+    p.resize(i + 1);
+    p.x[i] = x;
+    p.v[i] = stress ? Vec<Dim>::Zero() : v;
+    p.m[i] = rho0 * volume;
+    p.rho[i] = rho0;
+    p.stress_point[i] = stress ? 1 : 0;
+    p.id[i] = static_cast<std::int64_t>(i);
+  };
+  for (std::size_t k = 0; k < fill.velocity_x.size(); ++k)
+    add(fill.velocity_x[k], fill.velocity_volume[k], false);
+  for (const Vec<Dim>& x : fill.stress_x)
+    add(x, fill.stress_volume, true);
+  model.materials = {steel};
+  return model;
+}
+
+// Stress-point: the bar's lowest nodes start on the wall's offset (1e-3 dx, as the case builder
+// sets it for stress-point; a node on the surface itself would have no side), and the two
+// triangles must hold them, and the stress particles, as the plane does.
+TEST(RigidSurface, TwoTrianglesGiveTheRigidPlanesStressPointBarRunToRoundOff) {
+  constexpr double dx = 1e-3, V = 10.0, L = 0.02, s = 1e-3 * dx;
+  Model<3> setup = stress_point_block<3>(Vec<3>(-0.002, -0.002, s), Vec<3>(0.002, 0.002, L + s), dx,
+                                         Vec<3>(0, 0, -V));
+  const double c_L = std::sqrt((K + 4.0 * G / 3.0) / rho0);
+  setup.end_time = 3.0 * L / c_L;
+  RigidSurface<3> square({{-0.01, -0.01, 0}, {0.01, -0.01, 0}, {0.01, 0.01, 0}, {-0.01, 0.01, 0}},
+                         {{0, 1, 2}, {0, 2, 3}}, 2.5 * dx);
+  square.offset = s;
   expect_same_run<3>(setup, square, dx, V);
 }
 

@@ -186,6 +186,26 @@ TEST(StressPoint, CompleteRatesPassesLaterForcesOnToTheStressParticles) {
   }
 }
 
+// follow_velocities: the stress particles take v_s = sum_I psi_sI v_I from velocities that a
+// constraint set after the rates (here a linear field, which the moving-least-squares psi
+// reproduce exactly, at the boundary too), and leave the velocity particles' entries as they are.
+TEST(StressPoint, FollowVelocitiesInterpolatesTheConstrainedVelocities) {
+  Particles<2> p = staggered_block(13, 2);
+  StressPointSph<2> formulation = compute(p);
+  Mat<2> A;
+  A << 3.0, -1.0, 0.5, 2.0;  // 1/s
+  const Vec<2> b(0.7, -0.2);
+  std::vector<Vec<2>> v(p.size(), Vec<2>::Constant(99.0));
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.stress_point[i] == 0) v[i] = A * p.x[i] + b;
+  const std::vector<Vec<2>> nodes = v;
+  formulation.follow_velocities(v);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec<2> expected = p.stress_point[i] != 0 ? Vec<2>(A * p.x[i] + b) : nodes[i];
+    EXPECT_NEAR((v[i] - expected).norm(), 0.0, 1e-12) << i;
+  }
+}
+
 TEST(StressPoint, RefusesAModelWithOneParticleSetOnly) {
   Particles<2> p = staggered_block(7);
   for (auto& kind : p.stress_point)

@@ -36,13 +36,10 @@ Vec<Dim> constrain_against(const RigidPlane<Dim>& plane, const Particles<Dim>& p
                                                     plane.normal.normalized(), plane.velocity,
                                                     plane.offset, plane.friction};
   return kinematic_constraint::sum_over_particles<Dim>(p.size(), [&](std::size_t i) -> Vec<Dim> {
-    if (!plane.acts_on(p.body[i])) return Vec<Dim>::Zero();
-    const Vec<Dim> impulse =
-        kinematic_constraint::constrain_particle<Dim>(local, p.x[i], p.m[i], p.h[i], v[i], rule);
-    // A stress particle (stress-point) is held too, so that it does not drift ahead of the
-    // velocity particles the plane stops, but it carries no momentum of its own (its velocity is
-    // the nodes', interpolated): its impulse is not the wall's force on the body.
-    return p.stress_point[i] == 0 ? impulse : Vec<Dim>::Zero();
+    // A stress particle (stress-point) carries no momentum of its own: it moves with the
+    // velocity particles the plane holds (Formulation::follow_velocities), so it is left alone.
+    if (!plane.acts_on(p.body[i]) || p.stress_point[i] != 0) return Vec<Dim>::Zero();
+    return kinematic_constraint::constrain_particle<Dim>(local, p.x[i], p.m[i], p.h[i], v[i], rule);
   });
 }
 

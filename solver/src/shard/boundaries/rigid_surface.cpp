@@ -144,14 +144,30 @@ namespace {
 /// Further passes of the drift constraint at a concave edge or corner (see constrain_drift).
 constexpr int kCornerPasses = 3;
 
+/// Directions from the nearest point within this of the facet's normal (1 - cosine) are the
+/// normal's: an angle of 4.5e-5 rad.
+constexpr double kFaceNormalTolerance = 1e-9;
+
 /// The local plane through the surface point c (surface frame) as the particle at y (surface
 /// frame) sees it: normal from c to y, or the facet's own normal where y is on the surface.
+/// Where the direction from c is the facet's normal (y above the face, or above an edge between
+/// coplanar facets), to within kFaceNormalTolerance, the facet's own normal on y's side is taken:
+/// the direction carries the round-off of c over the distance |y - c|, which with a small offset
+/// (stress-point's 1e-3 dx) tilts it by 1e-13 and more (two triangles then held a bar's node on
+/// their shared edge measurably differently from a plane).
 template <int Dim>
 kinematic_constraint::LocalPlane<Dim> local_plane(const RigidSurface<Dim>& surface,
                                                   const Vec<Dim>& y, const Vec<Dim>& c,
                                                   std::size_t facet, const Vec<Dim>& shift) {
   const double d = (y - c).norm();
-  const Vec<Dim> n = d > 0.0 ? Vec<Dim>((y - c) / d) : facet_normal<Dim>(surface.corners(facet));
+  const Vec<Dim> n_facet = facet_normal<Dim>(surface.corners(facet));
+  Vec<Dim> n = n_facet;
+  if (d > 0.0) {
+    n = (y - c) / d;
+    const double cosine = n.dot(n_facet);
+    if (std::abs(cosine) > 1.0 - kFaceNormalTolerance)
+      n = cosine > 0.0 ? n_facet : Vec<Dim>(-n_facet);
+  }
   return {c + shift, n, surface.velocity, surface.offset, surface.friction};
 }
 
@@ -164,7 +180,8 @@ Vec<Dim> constrain_drift(const RigidSurface<Dim>& surface, const Particles<Dim>&
   const Vec<Dim> shift = t * surface.velocity;  // the surface's frame to the world's
   const DriftRule rule{dt};
   return sum_over_particles<Dim>(p.size(), [&](std::size_t i) -> Vec<Dim> {
-    if (!surface.acts_on(p.body[i])) return Vec<Dim>::Zero();
+    // A stress particle (stress-point) moves with its velocity particles: see rigid_surface.hpp.
+    if (!surface.acts_on(p.body[i]) || p.stress_point[i] != 0) return Vec<Dim>::Zero();
     const Vec<Dim> y = p.x[i] - shift;
     const double tolerance = kTouchingFraction * p.h[i];
     // A particle farther than s + dt |u| cannot reach the surface in the drift.
@@ -189,7 +206,7 @@ Vec<Dim> constrain_drift(const RigidSurface<Dim>& surface, const Particles<Dim>&
       impulse += constrain_particle<Dim>(local_plane(surface, y, c, end->facet, shift), p.x[i],
                                          p.m[i], p.h[i], v_half[i], rule);
     }
-    return p.stress_point[i] == 0 ? impulse : Vec<Dim>::Zero();  // see rigid_surface.hpp
+    return impulse;
   });
 }
 
@@ -199,7 +216,7 @@ Vec<Dim> constrain_contact_velocity(const RigidSurface<Dim>& surface, Particles<
   const Vec<Dim> shift = t * surface.velocity;
   const ContactRule rule;
   return sum_over_particles<Dim>(p.size(), [&](std::size_t i) -> Vec<Dim> {
-    if (!surface.acts_on(p.body[i])) return Vec<Dim>::Zero();
+    if (!surface.acts_on(p.body[i]) || p.stress_point[i] != 0) return Vec<Dim>::Zero();
     const Vec<Dim> y = p.x[i] - shift;
     const double touching = surface.offset + kTouchingFraction * p.h[i];
     // Every facet the particle touches (two or more in a concave corner) holds it: the local
@@ -212,7 +229,7 @@ Vec<Dim> constrain_contact_velocity(const RigidSurface<Dim>& surface, Particles<
       impulse += constrain_particle<Dim>(local_plane(surface, y, c, k, shift), p.x[i], p.m[i],
                                          p.h[i], p.v[i], rule);
     });
-    return p.stress_point[i] == 0 ? impulse : Vec<Dim>::Zero();  // see rigid_surface.hpp
+    return impulse;
   });
 }
 

@@ -20,9 +20,9 @@
 // round-off of it), where its side, and the normal, are undefined: the simulation refuses one that
 // starts there (check_no_particle_on_surface), and an offset s > 0 keeps every held particle off
 // it. If one gets there all the same, it takes the facet's own normal (closest_point.hpp
-// facet_normal). A stress particle (stress-point) is held like the others, so that it does not
-// drift ahead of the velocity particles the surface stops, but its impulse is not part of the
-// surface's force: it carries no momentum of its own (its velocity is the nodes', interpolated).
+// facet_normal). A stress particle (stress-point) is left alone: it carries no momentum of
+// its own and moves with the velocity particles the surface holds
+// (Formulation::follow_velocities).
 //
 // Concave edges and corners (the inside of a die): a drift held off the nearest facet can end
 // closer than s to another facet k; it is then also held off the local plane at k's point nearest

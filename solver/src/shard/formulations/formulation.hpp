@@ -37,6 +37,14 @@ class Formulation {
   /// a formulation whose particles follow the motion of others (stress-point's stress particles)
   /// completes their rates from the final ones here. The default has none.
   virtual void complete_rates(Particles<Dim>& /*particles*/) {}
+  /// Called whenever kinematic constraints (walls, prescribed velocities) have changed the
+  /// velocities v (the half-step ones before the drift, the final ones at the step's end): a
+  /// formulation whose particles move with others (stress-point's stress particles, v_s = sum_I
+  /// psi_sI v_I) sets their entries of v from the others' constrained ones, with the stencils of
+  /// the last compute_rates(). A constraint changes a velocity without a force, so the followers'
+  /// accelerations (complete_rates) do not see it. v has an entry for every particle of that
+  /// evaluation, images included. The default has no followers.
+  virtual void follow_velocities(std::span<Vec<Dim>> /*v*/) const {}
   /// How many kernel supports deep a particle's rates read: 1 when they read only the
   /// neighbours' state, 2 when they also read what each neighbour summed over its own neighbours
   /// (summation density, corrected gradients). Symmetry planes mirror that deep

@@ -172,6 +172,18 @@ void StressPointSph<Dim>::complete_rates(Particles<Dim>& p) {
 }
 
 template <int Dim>
+void StressPointSph<Dim>::follow_velocities(std::span<Vec<Dim>> v) const {
+  const std::size_t ns = stress_particles_.size();
+#pragma omp parallel for schedule(static) if (parallel_worth(ns))
+  for (std::size_t k = 0; k < ns; ++k) {
+    Vec<Dim> sum = Vec<Dim>::Zero();
+    for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q)
+      sum += entry_psi_[q] * v[entry_particle_[q]];
+    v[stress_particles_[k]] = sum;
+  }
+}
+
+template <int Dim>
 void StressPointSph<Dim>::interpolate_stress_particle_accelerations(Particles<Dim>& p) const {
   const std::size_t ns = stress_particles_.size();
 #pragma omp parallel for schedule(static) if (parallel_worth(ns))

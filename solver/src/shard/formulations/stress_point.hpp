@@ -57,6 +57,11 @@ class StressPointSph final : public Formulation<Dim> {
   /// forces act on the velocity particles after compute_rates, and a stress particle that missed
   /// them would run on through the surface its velocity particles were stopped at.
   void complete_rates(Particles<Dim>& particles) override;
+  /// v_s = sum_I psi_sI v_I from the constrained velocities of the velocity particles: a wall
+  /// stops a node by its velocity, not by a force, and a stress particle that integrated the
+  /// node's acceleration instead would run on into the wall (measured: the lowest stress particles
+  /// of a bar pressed on a wall reached it, 0.21 dx below their cell's Gauss point, in 3 us).
+  void follow_velocities(std::span<Vec<Dim>> v) const override;
 
  private:
   /// The entries (velocity particle, psi, B) of every stress particle, and L_s and its rates.

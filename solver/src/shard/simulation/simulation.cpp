@@ -174,6 +174,21 @@ void Simulation<Dim>::evaluate_rates_with_images() {
 }
 
 template <int Dim>
+void Simulation<Dim>::follow_velocities(std::span<Vec<Dim>> v) {
+  if (!images_.active()) {
+    formulation_->follow_velocities(v);
+    return;
+  }
+  // The stencils reach image particles, which the last evaluation removed: their velocities are
+  // their sources' (constrained) ones, mirrored or translated.
+  follow_buffer_.resize(images_.real_count() + images_.ghost_count());
+  std::copy(v.begin(), v.end(), follow_buffer_.begin());
+  images_.refresh_vectors(follow_buffer_);
+  formulation_->follow_velocities(follow_buffer_);
+  std::copy_n(follow_buffer_.begin(), v.size(), v.begin());
+}
+
+template <int Dim>
 void Simulation<Dim>::refresh_neighbours(bool rebuild) {
   auto& p = model_.particles;
   if (!images_.active()) {
@@ -280,6 +295,7 @@ void Simulation<Dim>::step() {
   integrator_.half_kick(p, dt);
   if (!boundaries.empty())
     boundaries.constrain_drift(p, integrator_.v_half(), time_, dt, plane_forces_, surface_forces_);
+  follow_velocities(integrator_.v_half());
   integrator_.drift_predict(p, dt);
   if (!boundaries.empty()) boundaries.constrain_velocity(p, time_ + dt, {}, {});
   return_to_yield_surface(model_.materials, p, dt, false);
@@ -292,6 +308,7 @@ void Simulation<Dim>::step() {
     for (auto* forces : {&plane_forces_, &surface_forces_})
       for (Vec<Dim>& force : *forces)
         force /= dt;  // the step's impulses, as forces
+    follow_velocities(p.v);
   }
   return_to_yield_surface(model_.materials, p, dt, true);
   update_thermodynamic_state(model_.materials, p);

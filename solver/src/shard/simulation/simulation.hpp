@@ -70,6 +70,9 @@ class Simulation {
   /// symmetry planes or periodic boundaries, first appends the image particles, picked again
   /// at each rebuild (when the real particles are also wrapped into the periodic cell).
   void refresh_neighbours(bool rebuild);
+  /// Formulation::follow_velocities on v (the real particles' velocities, after the kinematic
+  /// constraints), with the image particles' entries from their sources.
+  void follow_velocities(std::span<Vec<Dim>> v);
   /// The formulation's signal-speed factors of the real particles (time_step.hpp).
   std::span<const double> signal_speed_factors() const;
   /// The depth of the layer of images (m): the kernel supports the formulation's rates read and
@@ -92,6 +95,7 @@ class Simulation {
   double time_ = 0.0;
   long step_ = 0;
   long rebuilds_at_last_reorder_ = 0;
+  std::vector<Vec<Dim>> follow_buffer_;  // follow_velocities with images: real, then images
   std::vector<Vec<Dim>> plane_forces_;
   std::vector<Vec<Dim>> surface_forces_;
 };
