@@ -366,6 +366,17 @@ PeriodicMode periodic_checkerboard_mode(const std::string& formulation, double d
 // the mode's kinetic energy still peaks at about half the start's at the end (its strain is
 // mostly deviatoric, which the bulk viscosity does not damp), so the issue's "energy in the mode
 // below 1 %" is met by the 1D bar (above), not by this 2D mode.
+// The kernel's width decides how stiff the mode is: the corrected gradient at a stress particle
+// averages the alternating velocities over its support. Measured with smoothing_length_factor
+// (h = eta dx for the nodes, eta dx / 2 for the Gauss points) at 400 dx / c_L: mode kinetic
+// energy at the end 0.92 of the start at eta = 1.6 (nearly a zero-energy mode: displacement
+// 2.4e-6 m), 0.37 at 1.3 (this test), 2e-4 at 1.2, 3e-4 at 1.1 and 1e-5 at 1.0, where the bulk
+// viscosity then takes it. But the narrower kernels cost accuracy elsewhere: total energy change
+// 1.0e-3, 4.4e-3, 1.0e-2 and 2.2e-2 at 1.3, 1.2, 1.1 and 1.0; at 1.0 the undamped 1D mode of the
+// test above gains 77 % of its energy, the C3 stress-point rings lose their mirror symmetry
+// (1.2e-4 m/s across), and at 1.1 the stress-point D1 Taylor bar's time step fell to 8e-10 s by
+// 11 us (at 1.3 it stayed above 1e-8 s to 23 us; both measured before the stress particles
+// followed the constrained velocities). So the default stays 1.3.
 TEST(StressPoint, TheCheckerboardOfAnInfinitePlateStaysBoundedOverALongRun) {
   const double duration = 400.0 * 1e-3 / c_L;
   const double drift = 0.1 * duration;  // A t [computed]
