@@ -45,6 +45,9 @@ class Formulation {
   /// accelerations (complete_rates) do not see it. v has an entry for every particle of that
   /// evaluation, images included. The default has no followers.
   virtual void follow_velocities(std::span<Vec<Dim>> /*v*/) const {}
+  /// Whether some particles move with others (complete_rates and follow_velocities do work): the
+  /// simulation then gives the image particles their sources' accelerations and velocities first.
+  virtual bool has_followers() const { return false; }
   /// How many kernel supports deep a particle's rates read: 1 when they read only the
   /// neighbours' state, 2 when they also read what each neighbour summed over its own neighbours
   /// (summation density, corrected gradients). Symmetry planes mirror that deep

@@ -62,6 +62,7 @@ class StressPointSph final : public Formulation<Dim> {
   /// node's acceleration instead would run on into the wall (measured: the lowest stress particles
   /// of a bar pressed on a wall reached it, 0.21 dx below their cell's Gauss point, in 3 us).
   void follow_velocities(std::span<Vec<Dim>> v) const override;
+  bool has_followers() const override { return true; }
 
  private:
   /// The entries (velocity particle, psi, B) of every stress particle, and L_s and its rates.

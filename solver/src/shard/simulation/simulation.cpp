@@ -166,7 +166,7 @@ void Simulation<Dim>::evaluate_rates_with_images() {
   // The contact forces went to the real particles only: the images take their sources' complete
   // accelerations before the formulation completes its rates from them (stress-point: a stress
   // particle beside a symmetry plane interpolates mirrored velocity particles).
-  if (images_.active()) images_.refresh_vectors(p.a);
+  if (images_.active() && formulation_->has_followers()) images_.refresh_vectors(p.a);
   formulation_->complete_rates(p);
   set_smoothing_length_rate(p, model_.smoothing_length.variable);
   set_deviatoric_stress_rate(model_.materials, p);
@@ -175,6 +175,7 @@ void Simulation<Dim>::evaluate_rates_with_images() {
 
 template <int Dim>
 void Simulation<Dim>::follow_velocities(std::span<Vec<Dim>> v) {
+  if (!formulation_->has_followers()) return;
   if (!images_.active()) {
     formulation_->follow_velocities(v);
     return;
@@ -293,9 +294,10 @@ void Simulation<Dim>::step() {
 
   const auto& boundaries = model_.boundaries;
   integrator_.half_kick(p, dt);
-  if (!boundaries.empty())
+  if (!boundaries.empty()) {
     boundaries.constrain_drift(p, integrator_.v_half(), time_, dt, plane_forces_, surface_forces_);
-  follow_velocities(integrator_.v_half());
+    follow_velocities(integrator_.v_half());
+  }
   integrator_.drift_predict(p, dt);
   if (!boundaries.empty()) boundaries.constrain_velocity(p, time_ + dt, {}, {});
   return_to_yield_surface(model_.materials, p, dt, false);
