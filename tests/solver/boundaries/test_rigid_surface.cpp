@@ -351,6 +351,7 @@ struct Run {
   std::map<std::int64_t, std::pair<Vec<Dim>, Vec<Dim>>> state;  ///< id -> (x, v)
   std::vector<Vec<Dim>> forces;
   double rebound = 0.0;
+  double lowest_stress_particle = 1.0;  ///< m, over the run: the least height of a stress particle
 };
 
 template <int Dim>
@@ -371,6 +372,10 @@ Run<Dim> bar_on_wall(const Model<Dim>& setup, bool as_surface, const RigidSurfac
     simulation.step();
     run.forces.push_back(as_surface ? simulation.surface_forces()[0]
                                     : simulation.plane_forces()[0]);
+    const auto& q = simulation.particles();
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (q.stress_point[i] != 0)
+        run.lowest_stress_particle = std::min(run.lowest_stress_particle, q.x[i][Dim - 1]);
   }
   const auto& p = simulation.particles();
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -383,11 +388,12 @@ Run<Dim> bar_on_wall(const Model<Dim>& setup, bool as_surface, const RigidSurfac
 }
 
 template <int Dim>
-void expect_same_run(const Model<Dim>& setup, const RigidSurface<Dim>& surface, double dx,
-                     double V) {
+Run<Dim> expect_same_run(const Model<Dim>& setup, const RigidSurface<Dim>& surface, double dx,
+                         double V) {
   const Run<Dim> plane = bar_on_wall(setup, false, surface);
   const Run<Dim> facets = bar_on_wall(setup, true, surface);
-  ASSERT_EQ(plane.forces.size(), facets.forces.size());
+  EXPECT_EQ(plane.forces.size(), facets.forces.size());
+  if (plane.forces.size() != facets.forces.size()) return facets;
   double peak = 0.0, force_difference = 0.0, x_difference = 0.0, v_difference = 0.0;
   for (std::size_t k = 0; k < plane.forces.size(); ++k) {
     peak = std::max(peak, plane.forces[k].norm());
@@ -408,6 +414,7 @@ void expect_same_run(const Model<Dim>& setup, const RigidSurface<Dim>& surface, 
   EXPECT_LT(force_difference, 1e-9 * peak);
   EXPECT_LT(x_difference, 1e-12 * dx);
   EXPECT_LT(v_difference, 1e-9 * V);
+  return facets;
 }
 
 TEST(RigidSurface, TwoTrianglesGiveTheRigidPlanesBarRunToRoundOff) {
@@ -454,7 +461,7 @@ Model<Dim> stress_point_block(const Vec<Dim>& min, const Vec<Dim>& max, double d
 
 // Stress-point: the bar's lowest nodes start on the wall's offset (1e-3 dx, as the case builder
 // sets it for stress-point; a node on the surface itself would have no side), and the two
-// triangles must hold them, and the stress particles, as the plane does.
+// triangles must hold them as the plane does.
 TEST(RigidSurface, TwoTrianglesGiveTheRigidPlanesStressPointBarRunToRoundOff) {
   constexpr double dx = 1e-3, V = 10.0, L = 0.02, s = 1e-3 * dx;
   Model<3> setup = stress_point_block<3>(Vec<3>(-0.002, -0.002, s), Vec<3>(0.002, 0.002, L + s), dx,
@@ -464,7 +471,12 @@ TEST(RigidSurface, TwoTrianglesGiveTheRigidPlanesStressPointBarRunToRoundOff) {
   RigidSurface<3> square({{-0.01, -0.01, 0}, {0.01, -0.01, 0}, {0.01, 0.01, 0}, {-0.01, 0.01, 0}},
                          {{0, 1, 2}, {0, 2, 3}}, 2.5 * dx);
   square.offset = s;
-  expect_same_run<3>(setup, square, dx, V);
+  const auto run = expect_same_run<3>(setup, square, dx, V);
+  // The lowest stress particles, at their cells' Gauss points 0.211 dx above the lowest nodes,
+  // stay there (the bar is compressed by V / c_L = 0.2 %): they move with the nodes the wall holds
+  // (Formulation::follow_velocities). When they integrated the nodes' accelerations they reached
+  // the wall in 3 us (measured: 0.001 dx).
+  EXPECT_GT(run.lowest_stress_particle, 0.2 * dx);
 }
 
 TEST(RigidSurface, TwoSegmentsGiveTheRigidPlanesBarRunToRoundOff) {
