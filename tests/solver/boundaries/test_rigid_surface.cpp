@@ -17,8 +17,8 @@
 #include "shard/materials/elastic_strength.hpp"
 #include "shard/materials/linear_eos.hpp"
 #include "shard/preprocessor/lattice_fill.hpp"
-#include "shard/preprocessor/staggered_fill.hpp"
 #include "shard/simulation/simulation.hpp"
+#include "support/lattice.hpp"
 
 namespace shard {
 namespace {
@@ -439,22 +439,7 @@ Model<Dim> stress_point_block(const Vec<Dim>& min, const Vec<Dim>& max, double d
   Model<Dim> model;
   model.formulation = "stress-point";
   model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
-  const auto fill = stagger_box<Dim>(min, max, dx, 2);
-  auto& p = model.particles;
-  const auto add = [&](const Vec<Dim>& x, double volume, bool stress) {
-    const std::size_t i = p.size();
-    p.resize(i + 1);
-    p.x[i] = x;
-    p.v[i] = stress ? Vec<Dim>::Zero() : v;
-    p.m[i] = rho0 * volume;
-    p.rho[i] = rho0;
-    p.stress_point[i] = stress ? 1 : 0;
-    p.id[i] = static_cast<std::int64_t>(i);
-  };
-  for (std::size_t k = 0; k < fill.velocity_x.size(); ++k)
-    add(fill.velocity_x[k], fill.velocity_volume[k], false);
-  for (const Vec<Dim>& x : fill.stress_x)
-    add(x, fill.stress_volume, true);
+  model.particles = testing::staggered_particles<Dim>(stagger_box<Dim>(min, max, dx, 2), rho0, v);
   model.materials = {steel};
   return model;
 }

@@ -145,9 +145,9 @@ void StressPointSph<Dim>::velocity_particle_rates(Particles<Dim>& p) {
     p.q[i] = 0.0;
     p.L[i] = Mat<Dim>::Zero();
   }
-  // The stress particles move with the interpolated velocity (and its rate, for the integrator),
-  // and carry the Courant factor of their stencil: omega_s^2 = max_I stiffness_I / m_I, factor
-  // h_s omega_s / (2 c_s), so that dt <= cfl h_s / (c_s factor) = 2 cfl / omega_s.
+  // The stress particles carry the Courant factor of their stencil: omega_s^2 = max_I stiffness_I
+  // / m_I, factor h_s omega_s / (2 c_s), so that dt <= cfl h_s / (c_s factor) = 2 cfl / omega_s;
+  // and they move with the interpolated velocity and its rate (for the integrator).
   factors_.assign(n, 1.0);
 #pragma omp parallel for schedule(static) if (parallel_worth(ns))
   for (std::size_t k = 0; k < ns; ++k) {
@@ -158,11 +158,8 @@ void StressPointSph<Dim>::velocity_particle_rates(Particles<Dim>& p) {
       omega2 = std::max(omega2, stiffness_[I] / p.m[I]);
     }
     if (p.c[s] > 0.0) factors_[s] = std::max(1.0, 0.5 * p.h[s] * std::sqrt(omega2) / p.c[s]);
-    Vec<Dim> v = Vec<Dim>::Zero();
-    for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q)
-      v += entry_psi_[q] * p.v[entry_particle_[q]];
-    p.v[s] = v;
   }
+  follow_velocities(p.v);
   interpolate_stress_particle_accelerations(p);
 }
 
