@@ -134,7 +134,7 @@ struct ModeRun {
 
 // A bar of 2000 cells, the mode measured on its middle [0.3, 0.7] m, which the waves from the
 // free ends (500 cells deep by the end) do not reach.
-ModeRun run_alternating_mode(const std::string& formulation, bool viscosity) {
+ModeRun run_alternating_mode(const std::string& formulation, bool viscosity, double hourglass) {
   constexpr double length = 1.0, amplitude = 0.1, from = 0.3, to = 0.7;
   constexpr int cells = 2000;
   Model<1> model = bar(formulation, length, cells, [&](double x) {
@@ -145,6 +145,7 @@ ModeRun run_alternating_mode(const std::string& formulation, bool viscosity) {
   });
   if (viscosity)
     model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
+  model.formulation_settings.stress_point_hourglass_viscosity = hourglass;
   model.end_time = 500.0 * (length / cells) / c_L;
   std::vector<double> x0(model.particles.size());
   for (std::size_t i = 0; i < x0.size(); ++i)
@@ -164,18 +165,21 @@ ModeRun run_alternating_mode(const std::string& formulation, bool viscosity) {
   run.energy_change = (simulation.diagnostics().total_energy() - e0) / e0;
   run.momentum = std::abs(simulation.diagnostics().momentum[0]) / scale0;
   std::printf(
-      "zero-energy mode, %s%s, %ld steps: mode energy %.3e -> %.3e J/m^2 (%.4f of the start), "
-      "zigzag displacement at most %.3e m (end %.3e), energy change %.2e, momentum %.2e\n",
-      formulation.c_str(), viscosity ? " + bulk viscosity" : "", simulation.step_index(),
+      "zero-energy mode, %s%s, zero-energy-mode viscosity %.2f, %ld steps: mode energy %.3e -> "
+      "%.3e J/m^2 (%.2e of the start), zigzag displacement at most %.3e m (end %.3e), energy "
+      "change %.2e, momentum %.2e\n",
+      formulation.c_str(), viscosity ? " + bulk viscosity" : "", hourglass, simulation.step_index(),
       run.start.energy, run.end.energy, run.end.energy / run.start.energy, run.max_displacement,
       run.end.displacement, run.energy_change, run.momentum);
   return run;
 }
 
 TEST(StressPoint, ResistsTheZeroEnergyModeOfCollocatedSph) {
-  const ModeRun collocated = run_alternating_mode("standard", true);
-  const ModeRun staggered = run_alternating_mode("stress-point", true);
-  const ModeRun undamped = run_alternating_mode("stress-point", false);
+  const double default_hourglass = FormulationSettings{}.stress_point_hourglass_viscosity;
+  const ModeRun collocated = run_alternating_mode("standard", true, 0.0);
+  const ModeRun staggered = run_alternating_mode("stress-point", true, 0.0);
+  const ModeRun undamped = run_alternating_mode("stress-point", false, 0.0);
+  const ModeRun by_default = run_alternating_mode("stress-point", true, default_hourglass);
   constexpr double amplitude = 0.1, duration = 500.0 * 0.5e-3;  // m/s; c_L t, m
   const double drift = amplitude * duration / c_L;              // A t [computed]
   // Collocated: no strain rate, no force, no viscosity (div v = 0) while the lattice is regular:
@@ -188,6 +192,11 @@ TEST(StressPoint, ResistsTheZeroEnergyModeOfCollocatedSph) {
   // ... and with the bulk viscosity at the stress particles its energy is dissipated: below 1 % of
   // the collocated mode's at the end (measured 0.36 %; 1.2e-2 against 3.2 J/m^2).
   EXPECT_LT(staggered.end.energy, 0.01 * collocated.end.energy);
+  // The zero-energy-mode viscosity (on by default) takes the rest (measured 9e-17 J/m^2), and the
+  // heat it makes keeps the total energy (measured 1.3e-5, as the bulk viscosity alone).
+  EXPECT_LT(by_default.end.energy, 1e-6 * collocated.end.energy);
+  EXPECT_LT(std::abs(by_default.energy_change), 1e-4);
+  EXPECT_LT(by_default.momentum, 1e-12);
   // The adjoint gradient conserves momentum to round-off; without viscosity the energy changes
   // by the leapfrog's error on this, the shortest, mode (measured 6.2e-3).
   EXPECT_LT(undamped.momentum, 1e-12);
@@ -225,7 +234,8 @@ double tip_velocity_period(Simulation<1>& simulation) {
 /// velocity (or ordinary) particles of lattice cell (i, j): the 2D zero-energy mode of collocated
 /// SPH. Returns the mode's kinetic energy and its displacement amplitude over the block's middle
 /// [0.35, 0.65] n dx (beyond the reach of the waves from the free edges by the end), at the end.
-Mode checkerboard_mode(const std::string& formulation, double duration, int points = 1) {
+Mode checkerboard_mode(const std::string& formulation, double duration, int points,
+                       double hourglass) {
   constexpr int n = 100;
   constexpr double dx = 1e-3, amplitude = 0.1;
   Model<2> model;
@@ -233,6 +243,7 @@ Mode checkerboard_mode(const std::string& formulation, double duration, int poin
   model.materials = {steel()};
   model.body_names = {"block"};
   model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
+  model.formulation_settings.stress_point_hourglass_viscosity = hourglass;
   const double offset = formulation == "stress-point" ? 0.0 : 0.5;
   model.particles = steel_box<2>(
       formulation, Vec<2>(0.0, 0.0), Vec<2>(n * dx, n * dx), dx, points, [&](const Vec<2>& x) {
@@ -264,10 +275,13 @@ Mode checkerboard_mode(const std::string& formulation, double duration, int poin
   mode.displacement /= mass;
   mode.energy = 0.5 * mass * mode.velocity * mode.velocity;
   std::printf(
-      "2D checkerboard mode, %s, %ld steps: mode velocity %.4f m/s (start %.1f), energy "
-      "%.3e J/m, displacement %.3e m\n",
-      formulation.c_str(), simulation.step_index(), mode.velocity, amplitude, mode.energy,
-      mode.displacement);
+      "2D checkerboard mode, %s (%s, zero-energy-mode viscosity %.2f), %ld steps: mode velocity "
+      "%.4f m/s (start %.1f), energy %.3e J/m, displacement %.3e m\n",
+      formulation.c_str(),
+      formulation != "stress-point" ? "collocated"
+      : points == 1                 ? "stress particles at the cell centres"
+                                    : "stress particles at the Gauss points",
+      hourglass, simulation.step_index(), mode.velocity, amplitude, mode.energy, mode.displacement);
   return mode;
 }
 
@@ -282,11 +296,11 @@ struct PeriodicMode {
   Mode end;
   double max_displacement = 0.0;  ///< m, the largest |displacement| of the mode during the run
   double energy_change = 0.0;     ///< relative change of the total energy
-  double momentum = 0.0;          ///< |P| / sum m |v| at the end
+  double momentum = 0.0;          ///< |P| at the end / sum m |v| at the start
 };
 
 PeriodicMode periodic_checkerboard_mode(const std::string& formulation, double duration,
-                                        int samples = 0) {
+                                        double hourglass, int samples = 0) {
   constexpr int n = 16;
   constexpr double dx = 1e-3, amplitude = 0.1, L = n * dx;
   Model<2> model;
@@ -294,6 +308,7 @@ PeriodicMode periodic_checkerboard_mode(const std::string& formulation, double d
   model.materials = {steel()};
   model.body_names = {"plate"};
   model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
+  model.formulation_settings.stress_point_hourglass_viscosity = hourglass;
   const bool staggered = formulation == "stress-point";
   const double offset = staggered ? 0.0 : 0.5;
   const auto sign_at = [&](const Vec<2>& x) {
@@ -332,6 +347,7 @@ PeriodicMode periodic_checkerboard_mode(const std::string& formulation, double d
   };
   PeriodicMode run;
   const double e0 = simulation.diagnostics().total_energy();
+  const double scale0 = simulation.diagnostics().momentum_scale;
   const double mode_energy0 = measure().energy;
   int printed = 0;
   while (!simulation.finished()) {
@@ -347,12 +363,14 @@ PeriodicMode periodic_checkerboard_mode(const std::string& formulation, double d
   run.end = measure();
   run.energy_change = (simulation.diagnostics().total_energy() - e0) / e0;
   const Diagnostics d = simulation.diagnostics();
-  run.momentum = std::hypot(d.momentum[0], d.momentum[1]) / d.momentum_scale;
+  run.momentum = std::hypot(d.momentum[0], d.momentum[1]) / scale0;
   std::printf(
-      "periodic 2D checkerboard mode, %s, %ld steps to %.0f dx/c_L: mode velocity %.4f m/s (start "
-      "%.1f), displacement at most %.3e m (end %.3e), energy change %.2e, momentum %.1e\n",
-      formulation.c_str(), simulation.step_index(), duration * c_L / dx, run.end.velocity,
-      amplitude, run.max_displacement, run.end.displacement, run.energy_change, run.momentum);
+      "periodic 2D checkerboard mode, %s (zero-energy-mode viscosity %.2f), %ld steps to %.0f "
+      "dx/c_L: mode velocity %.4f m/s (start %.1f), mode kinetic energy %.2e of the start, "
+      "displacement at most %.3e m (end %.3e), energy change %.2e, momentum %.1e\n",
+      formulation.c_str(), hourglass, simulation.step_index(), duration * c_L / dx,
+      run.end.velocity, amplitude, run.end.energy / mode_energy0, run.max_displacement,
+      run.end.displacement, run.energy_change, run.momentum);
   return run;
 }
 
@@ -377,20 +395,30 @@ PeriodicMode periodic_checkerboard_mode(const std::string& formulation, double d
 // (1.2e-4 m/s across), and at 1.1 the stress-point D1 Taylor bar's time step fell to 8e-10 s by
 // 11 us (at 1.3 it stayed above 1e-8 s to 23 us; both measured before the stress particles
 // followed the constrained velocities). So the default stays 1.3.
+// With the zero-energy-mode viscosity (formulations/stress_point.hpp; the default 0.1) the mode's
+// energy becomes heat: its kinetic energy is 7e-4 of the start's by 40 dx / c_L and 1e-27 at the
+// end, its displacement 2.4e-11 m, momentum 3.4e-17, and the total energy within 1.9e-4 (the
+// leapfrog's error on a velocity-dependent force: 1.7e-3 at alpha = 0.3, 1.5e-2 at 1).
 TEST(StressPoint, TheCheckerboardOfAnInfinitePlateStaysBoundedOverALongRun) {
   const double duration = 400.0 * 1e-3 / c_L;
   const double drift = 0.1 * duration;  // A t [computed]
-  const PeriodicMode collocated = periodic_checkerboard_mode("standard", duration);
-  const PeriodicMode staggered = periodic_checkerboard_mode("stress-point", duration);
+  const PeriodicMode collocated = periodic_checkerboard_mode("standard", duration, 0.0);
+  const PeriodicMode staggered = periodic_checkerboard_mode("stress-point", duration, 0.0);
   EXPECT_NEAR(collocated.end.velocity, 0.1, 1e-3);
   EXPECT_NEAR(collocated.end.displacement, drift, 1e-3 * drift);
   EXPECT_LT(staggered.max_displacement, 0.02 * drift);
   EXPECT_LT(staggered.momentum, 1e-12);
   EXPECT_LT(std::abs(staggered.energy_change), 3e-3);
+  const PeriodicMode damped = periodic_checkerboard_mode(
+      "stress-point", duration, FormulationSettings{}.stress_point_hourglass_viscosity);
+  EXPECT_LT(damped.end.energy, 1e-6 * collocated.end.energy);
+  EXPECT_LT(damped.max_displacement, 0.01 * drift);
+  EXPECT_LT(damped.momentum, 1e-12);
+  EXPECT_LT(std::abs(damped.energy_change), 1e-3);
 }
 
 TEST(StressPoint, DISABLED_PeriodicCheckerboardMeasurement) {
-  periodic_checkerboard_mode("stress-point", 400.0 * 1e-3 / c_L, 40);
+  periodic_checkerboard_mode("stress-point", 400.0 * 1e-3 / c_L, 0.0, 40);
 }
 
 // The 2D plate of the issue (100 x 100 cells, 40 dx / c_L, bulk viscosity): the checkerboard
@@ -402,16 +430,32 @@ TEST(StressPoint, DISABLED_PeriodicCheckerboardMeasurement) {
 // (measured 8.9 % of the collocated drift at the end, mode velocity -0.059 m/s against 0.1). Its
 // energy is not yet below 1 % of the collocated one at this duration (measured 35 %: the bulk
 // viscosity damps the 2D mode slowly; the 1D test above meets 1 %).
+// These runs are without the zero-energy-mode viscosity; the next test has it.
 TEST(StressPoint, GaussPointStressParticlesResistTheCheckerboardOfA2DPlate) {
   const double duration = 40.0 * 1e-3 / c_L;
   const double drift = 0.1 * duration;  // A t [computed]
-  const Mode collocated = checkerboard_mode("standard", duration);
-  const Mode centred = checkerboard_mode("stress-point", duration, 1);
-  const Mode gauss = checkerboard_mode("stress-point", duration, 2);
+  const Mode collocated = checkerboard_mode("standard", duration, 1, 0.0);
+  const Mode centred = checkerboard_mode("stress-point", duration, 1, 0.0);
+  const Mode gauss = checkerboard_mode("stress-point", duration, 2, 0.0);
   EXPECT_GT(std::abs(collocated.displacement), 0.9 * drift);
   EXPECT_GT(std::abs(centred.displacement), 0.9 * drift) << "one-point quadrature's hourglass";
   EXPECT_LT(std::abs(gauss.displacement), 0.15 * std::abs(collocated.displacement));
   EXPECT_LT(std::abs(gauss.velocity), 0.1);
+}
+
+// The issue's acceptance on the same plate: stress-point as a case file sets it up (Gauss-point
+// stress particles, the default zero-energy-mode viscosity 0.1, bulk viscosity) takes the
+// checkerboard's energy below 1 % of the collocated mode's by 40 dx / c_L. Measured: 5.9e-6 J/m
+// against 1.005e-2 J/m (0.06 %), mode velocity -0.0024 m/s against 0.1000; displacement 4.3e-9 m
+// against the collocated drift of 6.9e-7 m. (With one stress particle at each cell centre the
+// viscosity takes it too, to 2.1e-5 J/m: it sees the misfit that one-point quadrature cannot.)
+TEST(StressPoint, TheDefaultStressPointTakesTheCheckerboardsEnergyBelowOnePercent) {
+  const double duration = 40.0 * 1e-3 / c_L;
+  const Mode collocated = checkerboard_mode("standard", duration, 1, 0.0);
+  const Mode staggered = checkerboard_mode("stress-point", duration, 2,
+                                           FormulationSettings{}.stress_point_hourglass_viscosity);
+  EXPECT_LT(staggered.energy, 0.01 * collocated.energy);
+  EXPECT_LT(std::abs(staggered.displacement), 0.02 * std::abs(collocated.displacement));
 }
 
 // A bar clamped at x = 0 (its end velocity particle held at v = 0) and free at x = L, started in

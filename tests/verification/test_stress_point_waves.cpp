@@ -32,6 +32,7 @@ struct Wave {
   double frequency_error = 0.0;  ///< omega / (c k) - 1
   double energy_change = 0.0;    ///< relative
   double momentum = 0.0;         ///< |P| / sum m |v|
+  double decay = 0.0;            ///< 1 - the largest |amplitude| over the last period / the start's
   long steps = 0;
   std::size_t particles = 0;
 };
@@ -94,10 +95,14 @@ Wave standing_wave(int cells, int component) {
   };
   const double e0 = simulation.diagnostics().total_energy();
   testing::ZeroCrossings crossings;
-  crossings.add(0.0, amplitude());
+  const double amplitude0 = amplitude();
+  crossings.add(0.0, amplitude0);
+  double last_peak = 0.0;
   while (!simulation.finished()) {
     simulation.step();
-    crossings.add(simulation.time(), amplitude());
+    const double a = amplitude();
+    crossings.add(simulation.time(), a);
+    if (simulation.time() > 1.5 * period) last_peak = std::max(last_peak, std::abs(a));
   }
   Wave wave;
   EXPECT_EQ(crossings.count(), 5u);
@@ -108,20 +113,25 @@ Wave standing_wave(int cells, int component) {
   for (int c = 0; c < Dim; ++c)
     momentum += d.momentum[c] * d.momentum[c];
   wave.momentum = std::sqrt(momentum) / d.momentum_scale;
+  wave.decay = 1.0 - last_peak / std::abs(amplitude0);
   wave.steps = simulation.step_index();
   wave.particles = simulation.particles().size();
   std::printf(
       "stress-point %dD, %s wave, %d cells per wavelength (%zu particles, %ld steps): frequency "
-      "error %+.3f %%, energy change %.1e, momentum %.1e\n",
+      "error %+.3f %%, amplitude decay over 2 periods %.2e, energy change %.1e, momentum %.1e\n",
       Dim, component == 0 ? "longitudinal" : "shear", cells, wave.particles, wave.steps,
-      100.0 * wave.frequency_error, wave.energy_change, wave.momentum);
+      100.0 * wave.frequency_error, wave.decay, wave.energy_change, wave.momentum);
   return wave;
 }
 
 // Measured (2D; 3D within 0.2 points of it): longitudinal -5.35, -1.35 % and shear -5.72, -1.45 %
 // at 10 and 20 cells per wavelength, second order. The energy changes by the leapfrog's error
 // on the rate form of the stress (7.9e-3 at 10 cells longitudinal, 9.1e-4 at 20; halving the
-// Courant number divides it by 6.5), momentum to round-off.
+// Courant number divides it by 6.5), momentum to round-off. The zero-energy-mode viscosity (on,
+// at its default 0.1) leaves the frequencies as they are to 0.001 points and damps the waves at
+// third order: amplitude lost over two periods 1.28e-2, 1.61e-3, 2.05e-4 (shear) and 4.2e-3,
+// 4.1e-4, 8.2e-5 (longitudinal, net of the leapfrog's gain: -4.0e-3, -6.9e-4, -3.4e-5 without
+// it) at 10, 20, 40 cells per wavelength; at alpha = 1, ten times as much.
 void expect_second_order(const Wave& coarse, const Wave& fine) {
   EXPECT_LT(std::abs(coarse.frequency_error), 0.07);
   EXPECT_LT(std::abs(fine.frequency_error), 0.015);
@@ -129,6 +139,7 @@ void expect_second_order(const Wave& coarse, const Wave& fine) {
       << "second order: a quarter of the error at twice the resolution";
   EXPECT_LT(std::abs(coarse.energy_change), 1e-2);
   EXPECT_LT(std::abs(fine.energy_change), 1.5e-3);
+  EXPECT_LT(std::abs(fine.decay), 5e-3) << "the zero-energy-mode viscosity damps a smooth wave";
   EXPECT_LT(coarse.momentum, 1e-12);
   EXPECT_LT(fine.momentum, 1e-12);
 }
@@ -137,6 +148,9 @@ TEST(StressPointWaves, LongitudinalAndShearWavesIn2DAtTheExactFrequencies) {
   for (const int component : {0, 1}) {
     const Wave coarse = standing_wave<2>(10, component), fine = standing_wave<2>(20, component);
     expect_second_order(coarse, fine);
+    if (component == 1) {
+      EXPECT_GT(coarse.decay, 4.0 * fine.decay) << "the viscosity's damping falls at third order";
+    }
     EXPECT_LT(std::abs(standing_wave<2>(40, component).frequency_error), 0.005);
   }
 }

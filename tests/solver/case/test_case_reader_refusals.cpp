@@ -394,6 +394,29 @@ TEST(CaseReader, RefusesWhatTheStressPointFormulationCannotTake) {
                  7, "run.density", "stress-point formulation integrates its own");
 }
 
+// [stress_point] sets the zero-energy-mode viscosity (formulations/stress_point.hpp), 0.1 when
+// absent, for the stress-point formulation only.
+TEST(CaseReader, TakesStressPointSettingsForThatFormulationOnly) {
+  const std::string bulk =
+      replace(replace(sod_case, "formulation = \"standard\"", "formulation = \"stress-point\""),
+              "type = \"monaghan\"", "type = \"von-neumann-richtmyer\"");
+  EXPECT_EQ(read_case_string(bulk, "bar.toml").stress_point.hourglass_viscosity, 0.1);
+  const std::string set = bulk + "\n[stress_point]\nhourglass_viscosity = 0.3\n";
+  EXPECT_EQ(read_case_string(set, "bar.toml").stress_point.hourglass_viscosity, 0.3);
+  EXPECT_EQ(read_case_string(replace(set, "hourglass_viscosity = 0.3", "hourglass_viscosity = 0"),
+                             "bar.toml")
+                .stress_point.hourglass_viscosity,
+            0.0)
+      << "0 switches it off";
+  expect_refused(replace(set, "hourglass_viscosity = 0.3", "hourglass_viscosity = -0.3"),
+                 line_of(set, "hourglass_viscosity"), "stress_point.hourglass_viscosity",
+                 "must be >= 0");
+  const std::string standard =
+      std::string(sod_case) + "\n[stress_point]\nhourglass_viscosity = 0.3\n";
+  expect_refused(standard, line_of(standard, "[stress_point]"), "stress_point",
+                 "settings of the 'stress-point' formulation");
+}
+
 TEST(CaseReader, RefusesNegativeArtificialViscosityCoefficients) {
   expect_refused(replace(sod_case, "alpha = 1.0", "alpha = -1.0"), 16, "artificial_viscosity.alpha",
                  "must be >= 0");

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -44,12 +45,15 @@ Particles<2> staggered_block(unsigned seed, int points = 1) {
   return p;
 }
 
-/// The rates of p, without viscosity; returns the formulation (for complete_rates).
-StressPointSph<2> compute(Particles<2>& p) {
+/// The rates of p, without viscosity, with the zero-energy-mode viscosity `hourglass`; returns
+/// the formulation (for complete_rates).
+StressPointSph<2> compute(
+    Particles<2>& p, double hourglass = FormulationSettings{}.stress_point_hourglass_viscosity) {
   NeighbourSearch<2> search;
   search.rebuild(p);
   FormulationSettings settings;
   settings.viscosity.type = ArtificialViscosityType::none;
+  settings.stress_point_hourglass_viscosity = hourglass;
   StressPointSph<2> formulation(settings);
   formulation.compute_rates(p, search.pairs());
   return formulation;
@@ -204,6 +208,84 @@ TEST(StressPoint, FollowVelocitiesInterpolatesTheConstrainedVelocities) {
     const Vec<2> expected = p.stress_point[i] != 0 ? Vec<2>(A * p.x[i] + b) : nodes[i];
     EXPECT_NEAR((v[i] - expected).norm(), 0.0, 1e-12) << i;
   }
+}
+
+/// Random velocities on the velocity particles of staggered_block(seed, 2), no stress, sound
+/// speed `c` at the stress particles: only the zero-energy-mode viscosity acts.
+Particles<2> randomly_moving_block(unsigned seed, double c) {
+  Particles<2> p = staggered_block(seed, 2);
+  std::mt19937_64 random(seed + 1);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.stress_point[i] == 0) p.v[i] = Vec<2>(u(random), u(random));
+    p.c[i] = c;
+  }
+  return p;
+}
+
+// The zero-energy-mode viscosity acts on the misfit of the velocity to its weighted least-squares
+// linear fit over each stencil, which is zero for a linear field: the rates are those without it.
+TEST(StressPoint, TheZeroEnergyModeViscosityLeavesALinearFieldAlone) {
+  Particles<2> with = staggered_block(17, 2);
+  Mat<2> grad;
+  grad << 120.0, -40.0, 25.0, -60.0;  // 1/s
+  for (std::size_t i = 0; i < with.size(); ++i) {
+    if (with.stress_point[i] == 0) with.v[i] = Vec<2>(3.0, -1.0) + grad * with.x[i];
+    with.c[i] = 5000.0;
+    if (with.stress_point[i] != 0) with.p[i] = 1e8 * std::sin(1e3 * with.x[i].x());
+  }
+  Particles<2> without = with;
+  compute(with, 0.1);
+  compute(without, 0.0);
+  double scale = 0.0;
+  for (std::size_t i = 0; i < with.size(); ++i)
+    scale = std::max(scale, without.a[i].norm());
+  ASSERT_GT(scale, 0.0);
+  for (std::size_t i = 0; i < with.size(); ++i) {
+    EXPECT_LT((with.a[i] - without.a[i]).norm(), 1e-9 * scale) << i;
+    EXPECT_NEAR(with.de[i], without.de[i], 1e-9 * std::abs(without.de[i]) + 1e-12) << i;
+  }
+}
+
+// On a velocity field that no linear field fits, the viscosity's forces on the velocity particles
+// sum to zero and have no moment (the misfit is orthogonal to constants and to linear fields in
+// the weights of the fit: linear and angular momentum), their power is negative, and what they
+// take from the kinetic energy heats the stress particles (energy), each by a non-negative amount.
+TEST(StressPoint, TheZeroEnergyModeViscosityConservesMomentumAndTurnsKineticEnergyIntoHeat) {
+  Particles<2> p = randomly_moving_block(19, 5000.0);
+  compute(p, 0.1);
+  Vec<2> momentum = Vec<2>::Zero();
+  double torque = 0.0, force_scale = 0.0, torque_scale = 0.0, power = 0.0, heating = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.stress_point[i] == 0) {
+      const Vec<2> f = p.m[i] * p.a[i];
+      momentum += f;
+      torque += p.x[i].x() * f.y() - p.x[i].y() * f.x();
+      force_scale += f.norm();
+      torque_scale += p.x[i].norm() * f.norm();
+      power += f.dot(p.v[i]);
+    } else {
+      EXPECT_GE(p.de[i], 0.0) << i;
+      heating += p.m[i] * p.de[i];
+    }
+  }
+  ASSERT_GT(force_scale, 0.0);
+  EXPECT_LT(momentum.norm(), 1e-12 * force_scale);
+  EXPECT_LT(std::abs(torque), 1e-12 * torque_scale);
+  EXPECT_LT(power, 0.0);
+  EXPECT_NEAR(power + heating, 0.0, 1e-12 * heating);
+  // Proportional to alpha: twice the coefficient, twice the forces.
+  Particles<2> doubled = randomly_moving_block(19, 5000.0);
+  compute(doubled, 0.2);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    EXPECT_LT((doubled.a[i] - 2.0 * p.a[i]).norm(), 1e-9 * force_scale / p.m[i]) << i;
+}
+
+TEST(StressPoint, RefusesANegativeZeroEnergyModeViscosity) {
+  FormulationSettings settings;
+  settings.viscosity.type = ArtificialViscosityType::none;
+  settings.stress_point_hourglass_viscosity = -0.1;
+  EXPECT_THROW(StressPointSph<2>{settings}, std::invalid_argument);
 }
 
 TEST(StressPoint, RefusesAModelWithOneParticleSetOnly) {

@@ -357,6 +357,8 @@ Model<Dim> build_model(const CaseSpec& spec) {
   model.formulation_settings.hourglass_coefficient = spec.total_lagrangian.hourglass_coefficient;
   model.formulation_settings.reference_update_strain =
       spec.total_lagrangian.reference_update_strain;
+  model.formulation_settings.stress_point_hourglass_viscosity =
+      spec.stress_point.hourglass_viscosity;
   model.time_step.cfl = spec.run.cfl;
   model.time_step.force_factor = spec.run.force_factor;
   model.time_step.max_time_step = spec.run.max_time_step;

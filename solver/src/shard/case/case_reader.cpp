@@ -14,11 +14,20 @@ namespace {
 using namespace case_reading;
 
 // The keys of each table (equal to the CaseSpec field names, see case_spec.hpp) ...
-constexpr std::string_view top_level_keys[] = {
-    "title",           "run",    "artificial_viscosity", "artificial_stress",
-    "materials",       "bodies", "boundaries",           "contacts",
-    "detonations",     "burn",   "initial_cracks",       "output",
-    "total_lagrangian"};
+constexpr std::string_view top_level_keys[] = {"title",
+                                               "run",
+                                               "artificial_viscosity",
+                                               "artificial_stress",
+                                               "materials",
+                                               "bodies",
+                                               "boundaries",
+                                               "contacts",
+                                               "detonations",
+                                               "burn",
+                                               "initial_cracks",
+                                               "output",
+                                               "total_lagrangian",
+                                               "stress_point"};
 constexpr std::string_view run_keys[] = {"dimension",
                                          "end_time",
                                          "max_steps",
@@ -37,6 +46,7 @@ constexpr std::string_view artificial_viscosity_keys[] = {"type", "alpha", "beta
 constexpr std::string_view artificial_stress_keys[] = {"epsilon", "exponent"};
 constexpr std::string_view total_lagrangian_keys[] = {"hourglass_coefficient",
                                                       "reference_update_strain"};
+constexpr std::string_view stress_point_keys[] = {"hourglass_viscosity"};
 constexpr std::string_view body_keys[] = {"name",
                                           "material",
                                           "continuum",
@@ -272,6 +282,19 @@ TotalLagrangianSpec read_total_lagrangian(const TableReader& document, const Cas
   return settings;
 }
 
+StressPointSpec read_stress_point(const TableReader& document, const CaseSpec& spec) {
+  StressPointSpec settings;
+  const toml::table* table = document.read_table("stress_point");
+  if (!table) return settings;
+  const TableReader reader(*table, "stress_point", stress_point_keys, document.file());
+  if (spec.run.formulation != "stress-point") {
+    reader.fail_here("settings of the 'stress-point' formulation (run.formulation = " +
+                     in_quotes(spec.run.formulation) + ")");
+  }
+  reader.read("hourglass_viscosity", settings.hourglass_viscosity, non_negative);
+  return settings;
+}
+
 /// What the stress-point formulation (formulations/stress_point.hpp) needs of a case: a bulk
 /// viscosity at its stress particles (not Monaghan's pair viscosity), primitive shapes on the
 /// cubic lattice (staggered sets, preprocessor/staggered_fill.hpp), and no pair damage, which
@@ -397,6 +420,7 @@ CaseSpec read_case_string(std::string_view toml_text,
   spec.burn = read_burn(reader, spec.detonations);
   spec.initial_cracks = read_initial_cracks(reader, spec.run.dimension, spec.materials);
   spec.total_lagrangian = read_total_lagrangian(reader, spec);
+  spec.stress_point = read_stress_point(reader, spec);
   if (spec.run.formulation == "stress-point") check_stress_point_case(reader, spec);
   check_image_boundary_case(reader, spec);
   spec.output = read_output(reader);

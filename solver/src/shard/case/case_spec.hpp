@@ -64,6 +64,11 @@ struct TotalLagrangianSpec {
   double reference_update_strain = 0.0;  ///< |E| that takes the reference again; 0: never
 };
 
+/// [stress_point]: settings of the stress-point formulation (formulations/stress_point.hpp).
+struct StressPointSpec {
+  double hourglass_viscosity = 0.1;  ///< alpha of the zero-energy-mode viscosity; 0: off
+};
+
 /// [[materials]]: a library preset with single parameters overridden, or a material defined in
 /// the case by its equation of state, strength model and their parameters (docs/materials.md).
 struct MaterialSpec {
@@ -237,6 +242,7 @@ struct CaseSpec {
   ArtificialViscositySpec artificial_viscosity;
   std::optional<ArtificialStressSpec> artificial_stress;
   TotalLagrangianSpec total_lagrangian;
+  StressPointSpec stress_point;
   std::vector<MaterialSpec> materials;
   std::vector<BodySpec> bodies;
   std::vector<BoundarySpec> boundaries;

@@ -107,6 +107,12 @@ struct FormulationSettings {
   /// particle's Green-Lagrange strain E = (F^T F - I) / 2 reaches this size (Frobenius norm);
   /// 0: never (formulations/total_lagrangian.hpp, "Reference updates").
   double reference_update_strain = 0.0;
+  /// stress-point: alpha of the zero-energy-mode viscosity (formulations/stress_point.hpp): the
+  /// part of the velocity that no linear field fits over a stress particle's stencil is damped at
+  /// the rate alpha c_s / h_s. 0 switches it off. Default 0.1: the 2D checkerboard's energy below
+  /// 1 % of the collocated mode's; a shear wave at 20 cells per wavelength loses 0.16 % of its
+  /// amplitude over two periods (tests/verification/test_stress_point_{bar,waves}.cpp).
+  double stress_point_hourglass_viscosity = 0.1;
   /// Whether h evolves with the density (SmoothingLengthSettings::variable; the Simulation copies
   /// it here): moving-referential's control volume dilates with h.
   bool variable_smoothing_length = true;

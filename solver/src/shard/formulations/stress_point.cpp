@@ -13,12 +13,17 @@ namespace shard {
 
 template <int Dim>
 StressPointSph<Dim>::StressPointSph(const FormulationSettings& settings)
-    : kernel_(settings.kernel), viscosity_(settings.viscosity) {
+    : kernel_(settings.kernel),
+      viscosity_(settings.viscosity),
+      hourglass_viscosity_(settings.stress_point_hourglass_viscosity) {
   if (viscosity_.type == ArtificialViscosityType::monaghan)
     throw std::invalid_argument(
         "the stress-point formulation takes the von Neumann-Richtmyer bulk viscosity at its "
         "stress particles (artificial_viscosity.type = \"von-neumann-richtmyer\" or \"none\"): "
         "Monaghan's viscosity acts between particles of one kind, which do not interact here");
+  if (!(hourglass_viscosity_ >= 0.0) || !std::isfinite(hourglass_viscosity_))
+    throw std::invalid_argument("the stress-point zero-energy-mode viscosity must be >= 0, not " +
+                                std::to_string(hourglass_viscosity_));
 }
 
 template <int Dim>
@@ -39,6 +44,7 @@ template <int Dim>
 void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairList& pairs) {
   using Moment = Eigen::Matrix<double, Dim + 1, Dim + 1>;
   using Row = Eigen::Matrix<double, Dim + 1, 1>;
+  using Fit = Eigen::Matrix<double, Dim + 1, Dim>;
   const std::size_t ns = stress_particles_.size();
   offsets_.assign(ns + 1, 0);
   for (std::size_t k = 0; k < ns; ++k) {
@@ -50,6 +56,8 @@ void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairLis
   entry_particle_.resize(offsets_[ns]);
   entry_psi_.resize(offsets_[ns]);
   entry_B_.resize(offsets_[ns]);
+  const bool hourglass = hourglass_viscosity_ > 0.0;
+  entry_hourglass_.resize(hourglass ? offsets_[ns] : 0);
   sigma_.resize(ns);
   const bool vnr = viscosity_.type == ArtificialViscosityType::von_neumann_richtmyer;
 
@@ -59,6 +67,7 @@ void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairLis
     // Moments of the neighbourhood: M (reproducing kernel) and A (gradient correction).
     Moment M = Moment::Zero();
     Mat<Dim> A = Mat<Dim>::Zero();
+    Fit moments_of_v = Fit::Zero();  // sum_I V_I W_sI p_I v_I^T
     std::size_t e = offsets_[k];
     for (const std::uint32_t j : pairs.of(s)) {
       if (p.stress_point[j] != 0) continue;
@@ -71,6 +80,7 @@ void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairLis
       basis[0] = 1.0;
       basis.template tail<Dim>() = x_js / p.h[s];
       M += (V * W) * basis * basis.transpose();
+      if (hourglass) moments_of_v += (V * W) * basis * p.v[j].transpose();
       A += V * x_js * dW.transpose();
       entry_particle_[e] = j;
       entry_psi_[e] = V * W;  // completed below
@@ -83,10 +93,18 @@ void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairLis
     // returns c = 0, psi = 0: the particle stops, and sum_I B_sI = g is not zero (momentum).
     Row coefficients = Row::Zero();
     const Eigen::FullPivLU<Moment> lu(M);
-    if (M(0, 0) > 0.0 && lu.rank() == Dim + 1 && lu.rcond() > 1e-8)
+    const bool full_rank = M(0, 0) > 0.0 && lu.rank() == Dim + 1 && lu.rcond() > 1e-8;
+    if (full_rank)
       coefficients = lu.solve(Row::Unit(0));
     else if (M(0, 0) > 0.0)
       coefficients[0] = 1.0 / M(0, 0);
+    // The zero-energy-mode viscosity (header): the weighted least-squares linear fit of the
+    // stencil's velocities, v_I ~ fit^T (1, x_Is / h_s), whose misfit it damps.
+    const Fit fit = hourglass && full_rank ? Fit(lu.solve(moments_of_v)) : Fit::Zero();
+    const double damping = hourglass && full_rank && p.h[s] > 0.0
+                               ? hourglass_viscosity_ * p.m[s] * p.c[s] / (p.h[s] * M(0, 0))
+                               : 0.0;
+    double dissipation = 0.0;
     // G = A^-T grad W where A is well conditioned, the plain gradient where not.
     const double det = A.determinant();
     const bool corrected = std::isfinite(det) && std::abs(det) > 1e-6;
@@ -97,6 +115,11 @@ void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairLis
       Row basis;
       basis[0] = 1.0;
       basis.template tail<Dim>() = (p.x[entry_particle_[q]] - p.x[s]) / p.h[s];
+      if (hourglass) {
+        const Vec<Dim> misfit = p.v[entry_particle_[q]] - fit.transpose() * basis;
+        entry_hourglass_[q] = -damping * entry_psi_[q] * misfit;
+        dissipation += damping * entry_psi_[q] * misfit.squaredNorm();
+      }
       entry_psi_[q] *= coefficients.dot(basis);
       entry_B_[q] = A_inverse_transpose * entry_B_[q];  // V_I G_sI
       g += entry_B_[q];
@@ -111,7 +134,7 @@ void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairLis
     p.drho[s] = -p.rho[s] * div_v;
     p.q[s] = vnr ? viscosity_.von_neumann_richtmyer.q(p.rho[s], p.h[s], p.c[s], div_v) : 0.0;
     sigma_[k] = p.S[s] - (p.p[s] + p.q[s]) * Mat<Dim>::Identity();
-    p.de[s] = sigma_[k].cwiseProduct(L).sum() / p.rho[s];
+    p.de[s] = sigma_[k].cwiseProduct(L).sum() / p.rho[s] + dissipation / p.m[s];
   }
 }
 
@@ -133,6 +156,7 @@ void StressPointSph<Dim>::velocity_particle_rates(Particles<Dim>& p) {
     const double modulus = V_s * p.rho[s] * p.c[s] * p.c[s] * B_sum;
     for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q) {
       force_[entry_particle_[q]] -= V_s * (sigma_[k] * entry_B_[q]);
+      if (!entry_hourglass_.empty()) force_[entry_particle_[q]] += entry_hourglass_[q];
       stiffness_[entry_particle_[q]] += modulus * entry_B_[q].norm();
     }
   }

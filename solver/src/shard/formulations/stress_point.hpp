@@ -27,6 +27,28 @@
 // -sum_s V_s sigma_s : L_s (energy conserved to round-off in the semi-discrete equations).
 // Artificial viscosity is the von Neumann-Richtmyer bulk viscosity q_s at the stress particles from
 // tr L_s (Monaghan's pair viscosity has no pairs of like particles here and is refused).
+// Zero-energy-mode viscosity (viscous hourglass control, as Flanagan & Belytschko 1981, IJNME
+// 17:679, damp the velocities orthogonal to the linear fields of an element). In 2D and 3D the
+// stress particles resist the checkerboard of the velocity particles only weakly (an oscillation
+// of period about 30 dx / c_L: the kernel averages it over the support), and nothing damps it:
+// its strain is mostly deviatoric, which the bulk viscosity does not see. So at each stress
+// particle the velocities of its stencil are fitted by the weighted least-squares linear field
+// (weights w_I = V_I W_sI, the moments M of the reproducing kernel; v ~ a + G x_Is), and their
+// misfit dv_I = v_I - a - G x_Is is damped:
+//   F_I += -alpha (m_s c_s / h_s) (w_I / sum_J w_J) dv_I,
+//   de_s/dt += alpha (c_s / h_s) sum_I (w_I / sum_J w_J) abs(dv_I)^2 >= 0.
+// The misfit of a least-squares fit is orthogonal to the fitted fields in its weights (sum_I w_I
+// dv_I = 0, sum_I w_I dv_I (x) x_Is = 0): the forces sum to zero and have no moment (linear and
+// angular momentum), a linear field (rigid motion, uniform strain rate) feels nothing, and their
+// power, -sum_I F_I . dv_I, is exactly the heat given to the stress particle (energy). A smooth
+// field of wavenumber k has a misfit of order (k h)^2 v, so a wave loses a fraction of order
+// alpha (k h)^3 of its amplitude per period (third order; measured below), while the checkerboard
+// is damped at the rate of order alpha c / h. alpha = FormulationSettings::
+// stress_point_hourglass_viscosity (case file: [stress_point] hourglass_viscosity), default 0.1;
+// measured (tests/verification/test_stress_point_bar.cpp, test_stress_point_waves.cpp): the 2D
+// checkerboard's energy falls below 1 % of the collocated mode's, a plane shear wave at 20 cells
+// per wavelength loses 0.16 % of its amplitude over two periods, and frequencies are unchanged.
+// A stress particle whose moments are singular (Shepard's weights above) is not damped.
 // Velocity particles carry no stress: their rho, e and S stay as set, their L is zero.
 // The time step: omega_I^2 = (1/m_I) sum_s V_s rho_s c_s^2 abs(B_sI) sum_J abs(B_sJ) bounds
 // (Gershgorin) the frequencies of the rows of the stiffness K_IJ = sum_s V_s rho_s c_s^2 B_sI .
@@ -47,7 +69,8 @@ namespace shard {
 template <int Dim>
 class StressPointSph final : public Formulation<Dim> {
  public:
-  /// Throws std::invalid_argument for Monaghan viscosity (see above).
+  /// Throws std::invalid_argument for Monaghan viscosity (see above) and a negative
+  /// zero-energy-mode viscosity.
   explicit StressPointSph(const FormulationSettings& settings);
   std::string_view name() const override { return "stress-point"; }
   bool integrates_density() const override { return true; }
@@ -74,12 +97,14 @@ class StressPointSph final : public Formulation<Dim> {
 
   Kernel<Dim> kernel_;
   ArtificialViscosity viscosity_;
+  double hourglass_viscosity_ = 0.0;  ///< alpha of the zero-energy-mode viscosity
   // Per stress particle s (in particle order), its entries [offsets_[s], offsets_[s + 1]).
   std::vector<std::size_t> stress_particles_;  ///< particle indices of the stress particles
   std::vector<std::size_t> offsets_;
   std::vector<std::size_t> entry_particle_;  ///< I
   std::vector<double> entry_psi_;            ///< psi_sI
   std::vector<Vec<Dim>> entry_B_;            ///< B_sI
+  std::vector<Vec<Dim>> entry_hourglass_;    ///< the zero-energy-mode viscosity's force on I
   std::vector<Mat<Dim>> sigma_;              ///< sigma_s, per stress particle
   std::vector<Vec<Dim>> force_;              ///< per particle, scratch
   std::vector<double> stiffness_;            ///< per particle: Gershgorin row sum of K, scratch
