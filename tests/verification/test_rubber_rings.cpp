@@ -253,7 +253,8 @@ TEST(RubberRings, TotalLagrangianRingsBounceAndSeparateIntactWithoutArtificialSt
 // contact's forces on their velocity particles and ran on through the stopped nodes) and the
 // rank check of their interpolation, this case gained 83 % of KE0 and its momentum drifted by
 // 7 % of sum m abs(v) (measured at 2 mm). The contact's exponent is 2: with the default 4 the
-// rings slide off each other sideways (2.3 m/s across at 2 mm), which the symmetry check catches.
+// rings slide off each other sideways (2.3 m/s across at 2 mm; 1.7 m/s with the zero-energy-mode
+// viscosity), which the symmetry check catches.
 TEST(RubberRings, StressPointRingsBounceAndSeparateIntactWithoutArtificialStress) {
   const RingsResult r = run_rings("rings-stress-point.toml");
   expect_bounce_intact(r);

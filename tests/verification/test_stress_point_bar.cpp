@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -291,9 +292,11 @@ Mode checkerboard_mode(const std::string& formulation, double duration, int poin
 /// on the nodes i dx, 0 <= i < n, each with the full cell volume (the nodes of the upper faces
 /// are the images of those of the lower ones), and the stress particles at every cell's Gauss
 /// points; otherwise one particle at each cell centre. The mode is measured over the whole cell;
-/// `samples` > 0 prints its kinetic energy that many times during the run.
+/// `samples` > 0 records its kinetic energy that many times during the run.
 struct PeriodicMode {
   Mode end;
+  /// (t c_L / dx, the mode's kinetic energy over the start's), `samples` times during the run
+  std::vector<std::array<double, 2>> history;
   double max_displacement = 0.0;  ///< m, the largest |displacement| of the mode during the run
   double energy_change = 0.0;     ///< relative change of the total energy
   double momentum = 0.0;          ///< |P| at the end / sum m |v| at the start
@@ -356,8 +359,7 @@ PeriodicMode periodic_checkerboard_mode(const std::string& formulation, double d
     run.max_displacement = std::max(run.max_displacement, std::abs(m.displacement));
     if (samples > 0 && simulation.time() >= duration * (printed + 1) / samples) {
       ++printed;
-      std::printf("  t = %.1f dx/c_L: mode kinetic energy %.4f of the start, displacement %.3e m\n",
-                  simulation.time() * c_L / dx, m.energy / mode_energy0, m.displacement);
+      run.history.push_back({simulation.time() * c_L / dx, m.energy / mode_energy0});
     }
   }
   run.end = measure();
@@ -417,8 +419,27 @@ TEST(StressPoint, TheCheckerboardOfAnInfinitePlateStaysBoundedOverALongRun) {
   EXPECT_LT(std::abs(damped.energy_change), 1e-3);
 }
 
+// The comparison plot of samples/stress-point/README.md: writes the three runs' mode kinetic
+// energy against time to zero-energy-mode.csv in the working directory, which
+// samples/stress-point/plot_zero_energy_mode.py draws.
 TEST(StressPoint, DISABLED_PeriodicCheckerboardMeasurement) {
-  periodic_checkerboard_mode("stress-point", 400.0 * 1e-3 / c_L, 0.0, 40);
+  const double duration = 400.0 * 1e-3 / c_L;
+  const struct {
+    const char* formulation;
+    double hourglass;
+  } runs[] = {{"standard", 0.0},
+              {"stress-point", 0.0},
+              {"stress-point", FormulationSettings{}.stress_point_hourglass_viscosity}};
+  std::FILE* csv = std::fopen("zero-energy-mode.csv", "w");
+  ASSERT_NE(csv, nullptr);
+  std::fprintf(csv, "formulation,hourglass_viscosity,time_c_L_over_dx,mode_kinetic_energy_ratio\n");
+  for (const auto& run : runs) {
+    const PeriodicMode mode =
+        periodic_checkerboard_mode(run.formulation, duration, run.hourglass, 400);
+    for (const auto& [t, ratio] : mode.history)
+      std::fprintf(csv, "%s,%g,%.4f,%.6e\n", run.formulation, run.hourglass, t, ratio);
+  }
+  std::fclose(csv);
 }
 
 // The 2D plate of the issue (100 x 100 cells, 40 dx / c_L, bulk viscosity): the checkerboard

@@ -101,10 +101,11 @@ void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairLis
     // The zero-energy-mode viscosity (header): the weighted least-squares linear fit of the
     // stencil's velocities, v_I ~ fit^T (1, x_Is / h_s), whose misfit it damps.
     const Fit fit = hourglass && full_rank ? Fit(lu.solve(moments_of_v)) : Fit::Zero();
-    const double damping = hourglass && full_rank && p.h[s] > 0.0
-                               ? hourglass_viscosity_ * p.m[s] * p.c[s] / (p.h[s] * M(0, 0))
-                               : 0.0;
-    double dissipation = 0.0;
+    // rate alpha c_s / h_s, per unit of the normalised weights w_I / sum_J w_J
+    const double rate = hourglass && full_rank && p.h[s] > 0.0
+                            ? hourglass_viscosity_ * p.c[s] / (p.h[s] * M(0, 0))
+                            : 0.0;
+    double heating = 0.0;  // J/(kg s): de_s/dt of the zero-energy-mode viscosity
     // G = A^-T grad W where A is well conditioned, the plain gradient where not.
     const double det = A.determinant();
     const bool corrected = std::isfinite(det) && std::abs(det) > 1e-6;
@@ -117,8 +118,8 @@ void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairLis
       basis.template tail<Dim>() = (p.x[entry_particle_[q]] - p.x[s]) / p.h[s];
       if (hourglass) {
         const Vec<Dim> misfit = p.v[entry_particle_[q]] - fit.transpose() * basis;
-        entry_hourglass_[q] = -damping * entry_psi_[q] * misfit;
-        dissipation += damping * entry_psi_[q] * misfit.squaredNorm();
+        entry_hourglass_[q] = -(p.m[s] * rate * entry_psi_[q]) * misfit;
+        heating += rate * entry_psi_[q] * misfit.squaredNorm();
       }
       entry_psi_[q] *= coefficients.dot(basis);
       entry_B_[q] = A_inverse_transpose * entry_B_[q];  // V_I G_sI
@@ -134,7 +135,7 @@ void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairLis
     p.drho[s] = -p.rho[s] * div_v;
     p.q[s] = vnr ? viscosity_.von_neumann_richtmyer.q(p.rho[s], p.h[s], p.c[s], div_v) : 0.0;
     sigma_[k] = p.S[s] - (p.p[s] + p.q[s]) * Mat<Dim>::Identity();
-    p.de[s] = sigma_[k].cwiseProduct(L).sum() / p.rho[s] + dissipation / p.m[s];
+    p.de[s] = sigma_[k].cwiseProduct(L).sum() / p.rho[s] + heating;
   }
 }
 
