@@ -1,7 +1,7 @@
 // One full time step of 3D stress-point SPH (formulations/stress_point.hpp): an elastic steel
 // cube of n^3 cells, velocity particles on the nodes and stress particles at the 8 Gauss points
 // of each cell, with a small random velocity field; particle-steps per second (both sets
-// counted), 1 and 2 threads.
+// counted), 1 and 2 threads, without and with the zero-energy-mode viscosity (its default).
 
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -17,12 +17,13 @@
 namespace shard::bench {
 namespace {
 
-Model<3> steel_cube(int cells) {
+Model<3> steel_cube(int cells, bool hourglass) {
   constexpr double dx = 1.0e-3, rho0 = 7850.0;
   const auto fill = stagger_box<3>(Vec<3>::Zero(), Vec<3>::Constant(cells * dx), dx, 2);
   Model<3> model;
   model.formulation = "stress-point";
   model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
+  if (!hourglass) model.formulation_settings.stress_point_hourglass_viscosity = 0.0;
   Material steel;
   steel.name = "steel";
   steel.eos = std::make_shared<LinearEos>(LinearEosParameters{rho0, 160e9});
@@ -53,7 +54,7 @@ Model<3> steel_cube(int cells) {
 
 void BM_StressPointStep3D(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
-  Simulation<3> simulation(steel_cube(static_cast<int>(state.range(0))));
+  Simulation<3> simulation(steel_cube(static_cast<int>(state.range(0)), state.range(2) != 0));
   simulation.step();  // warm-up: scratch arrays allocated once
   const long rebuilds_before = simulation.neighbour_rebuilds();
   const long steps_before = simulation.step_index();
@@ -65,8 +66,8 @@ void BM_StressPointStep3D(benchmark::State& state) {
   report_throughput(state, simulation.particles().size(), simulation.pairs(), "particle-steps/s");
 }
 BENCHMARK(BM_StressPointStep3D)
-    ->ArgsProduct({{12, 24}, {1, 2}})
-    ->ArgNames({"cells", "threads"})
+    ->ArgsProduct({{12, 24}, {1, 2}, {0, 1}})
+    ->ArgNames({"cells", "threads", "hourglass"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

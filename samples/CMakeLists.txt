@@ -21,6 +21,7 @@ endfunction()
 shard_add_sample_test(shock_tube_sod shock-tube/sod.toml)
 shard_add_sample_test(shock_tube_mild shock-tube/mild.toml)
 shard_add_sample_test(shock_tube_mild_moving_referential shock-tube/mild-moving-referential.toml)
+shard_add_sample_test(shock_tube_sod_moving_referential shock-tube/sod-moving-referential.toml)
 shard_add_sample_test(shock_tube_monaghan_gingold shock-tube/monaghan-gingold.toml)
 # Periodic lateral faces: a 3D plate impact in uniaxial strain; tests/verification/
 # test_plate_impact_periodic checks it against the two-wave solution.

@@ -50,7 +50,7 @@ def plot_formulations(runs, png, title):
             ax.plot(d["x"], d[key], "o", ms=1.3, color=colour, label=run_label)
         ax.set_xlabel("x")
         ax.set_title(label, fontsize=10)
-    axes[0].legend(fontsize=6, loc="lower left")
+    axes[0].legend(fontsize=6, loc="best")
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     fig.savefig(png)
@@ -69,3 +69,9 @@ if __name__ == "__main__":
           "moving-referential, constant h", "tab:green")],
         target / "mild-formulations.png",
         "Presentation tube (B2), t = 0.2, dx = 0.0025: standard and moving-referential SPH")
+    plot_formulations(
+        [(source / "sod-monaghan.csv", "standard (summation density), dx = 0.0025", "tab:red"),
+         (source / "sod-moving-referential-monaghan.csv",
+          "moving-referential (volume-weighted continuity), dx = 0.00125", "tab:blue")],
+        target / "sod-formulations.png",
+        "Sod (B1), t = 0.2: standard and moving-referential SPH")

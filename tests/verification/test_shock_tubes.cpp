@@ -54,15 +54,19 @@ struct Variant {
   bool variable_h = true;
   double momentum_bound = 1e-12;  ///< on the momentum change relative to sum m |v|
   double energy_bound = 1e-3;     ///< on the relative energy change
+  /// moving-referential's continuity form ([moving_referential] continuity)
+  std::string continuity = "mass-weighted";
   /// The sample's case with this variant's formulation, density and smoothing length.
   void apply_to(CaseSpec& spec) const {
     spec.run.formulation = formulation;
     spec.run.density = density;
     spec.run.variable_smoothing_length = variable_h;
+    spec.moving_referential.continuity = continuity;
   }
   std::string label() const {
-    return formulation + ", " + density + " density, " + (variable_h ? "variable" : "constant") +
-           " h";
+    return formulation + ", " + density + " density" +
+           (formulation == "moving-referential" ? " (" + continuity + ")" : "") + ", " +
+           (variable_h ? "variable" : "constant") + " h";
   }
 };
 
@@ -209,17 +213,42 @@ TEST(ShockTube, StandardContinuityPresentationTubeForComparison) {
   check_tube({"shock-tube/mild.toml", 0.74823, 0.51886}, "monaghan",
              {"standard", "continuity", true});
 }
-// B1 (Sod) with moving-referential does not pass (docs/solver.md, "SPH in a moving referential
-// coordinate system"): the first right-state particle at the contact, 8 times lighter than its
-// left neighbours, loses its density through drho_i/dt = sum_j m_j v_ij . grad W_ij (to 2e-4 by
-// t = 0.005, its h then spans the tube), and with equal masses the referential term, quadratic in
-// the velocity differences, sends a compression ahead of the rarefaction head. Kept as
-// measurements, run by hand with --gtest_also_run_disabled_tests.
+// B1 (Sod) with the presentation's mass-weighted continuity does not pass (docs/solver.md, "SPH in
+// a moving referential coordinate system"): the first right-state particle at the contact, 8
+// times lighter than its left neighbours, loses its density through drho_i/dt = sum_j m_j v_ij .
+// grad W_ij (to 2e-4 by t = 0.005, its h then spans the tube), and with equal masses the
+// referential term, quadratic in the velocity differences, sends a compression ahead of the
+// rarefaction head. Kept as measurements, run by hand with --gtest_also_run_disabled_tests, beside
+// conventional SPH with its continuity density on the same tube (measured: rho*L 2.83 % and
+// rho*R 2.02 % off at dx = 0.0025, outside the 2 %; summed density, the sample's, passes).
+
 TEST(ShockTube, DISABLED_MovingReferentialSodVariableH) {
   check_tube({"shock-tube/sod.toml", 0.85043, 0.68549}, "monaghan", kMovingVariableH);
 }
 TEST(ShockTube, DISABLED_MovingReferentialSodConstantH) {
   check_tube({"shock-tube/sod.toml", 0.85043, 0.68549}, "monaghan", kMovingConstantH);
+}
+TEST(ShockTube, DISABLED_StandardContinuitySodForComparison) {
+  check_tube({"shock-tube/sod.toml", 0.85043, 0.68549}, "monaghan",
+             {"standard", "continuity", true});
+}
+
+// B1 with the volume-weighted continuity (samples/shock-tube/sod-moving-referential.toml, dx =
+// 0.00125, variable h): within the acceptance. Measured: p* +1.50 %, u* +0.41 %, rho*L -0.98 %,
+// rho*R +1.65 %, shock 0.79 h, contact 0.03 h; momentum 2.4e-4, energy 5.5e-4 (the referential
+// term's). L1(rho) 1.106e-2, 6.27e-3, 3.95e-3 at dx = 0.005, 0.0025, 0.00125: order 0.74. At
+// 0.0025 rho*L is 3.0 % low, as conventional SPH's with continuity density above. With a constant
+// h the run's time step collapses (t = 0.167 at dx = 0.005 and at 0.00125), as it does not with
+// the mass-weighted form on B2.
+const Variant kMovingVolumeWeighted{"moving-referential", "continuity", true, 2e-3, 2e-3,
+                                    "volume-weighted"};
+TEST(ShockTube, MovingReferentialSodWithVolumeWeightedContinuity) {
+  check_tube({"shock-tube/sod-moving-referential.toml", 0.85043, 0.68549}, "monaghan",
+             kMovingVolumeWeighted);
+}
+TEST(ShockTube, MovingReferentialSodWithVolumeWeightedContinuityConverges) {
+  check_convergence("shock-tube/sod-moving-referential.toml", "monaghan", 0.0, 1.0,
+                    kMovingVolumeWeighted);
 }
 
 }  // namespace

@@ -417,6 +417,22 @@ TEST(CaseReader, TakesStressPointSettingsForThatFormulationOnly) {
                  "settings of the 'stress-point' formulation");
 }
 
+// [moving_referential] picks the continuity form (formulations/moving_referential.hpp), the
+// presentation's mass-weighted one when absent, for the moving-referential formulation only.
+TEST(CaseReader, TakesMovingReferentialSettingsForThatFormulationOnly) {
+  const std::string moving =
+      replace(sod_case, "formulation = \"standard\"", "formulation = \"moving-referential\"");
+  EXPECT_EQ(read_case_string(moving, "tube.toml").moving_referential.continuity, "mass-weighted");
+  const std::string set = moving + "\n[moving_referential]\ncontinuity = \"volume-weighted\"\n";
+  EXPECT_EQ(read_case_string(set, "tube.toml").moving_referential.continuity, "volume-weighted");
+  expect_refused(replace(set, "\"volume-weighted\"", "\"volume\""), line_of(set, "continuity ="),
+                 "moving_referential.continuity", "volume-weighted");
+  const std::string standard =
+      std::string(sod_case) + "\n[moving_referential]\ncontinuity = \"volume-weighted\"\n";
+  expect_refused(standard, line_of(standard, "[moving_referential]"), "moving_referential",
+                 "settings of the 'moving-referential' formulation");
+}
+
 TEST(CaseReader, RefusesNegativeArtificialViscosityCoefficients) {
   expect_refused(replace(sod_case, "alpha = 1.0", "alpha = -1.0"), 16, "artificial_viscosity.alpha",
                  "must be >= 0");

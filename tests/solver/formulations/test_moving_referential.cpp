@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 #include "shard/neighbours/neighbour_search.hpp"
@@ -15,19 +16,22 @@ namespace shard {
 namespace {
 
 template <int Dim>
-FormulationSettings settings(bool variable_h) {
+FormulationSettings settings(bool variable_h,
+                             ContinuityForm continuity = ContinuityForm::mass_weighted) {
   FormulationSettings s;
   s.viscosity.type = ArtificialViscosityType::none;
   s.velocity_gradient = true;
   s.variable_smoothing_length = variable_h;
+  s.moving_referential_continuity = continuity;
   return s;
 }
 
 template <int Dim>
-void compute(Particles<Dim>& p, bool variable_h) {
+void compute(Particles<Dim>& p, bool variable_h,
+             ContinuityForm continuity = ContinuityForm::mass_weighted) {
   NeighbourSearch<Dim> search;
   search.rebuild(p);
-  MovingReferentialSph<Dim> formulation(settings<Dim>(variable_h));
+  MovingReferentialSph<Dim> formulation(settings<Dim>(variable_h, continuity));
   formulation.compute_rates(p, search.pairs());
 }
 
@@ -129,6 +133,42 @@ TEST(MovingReferential, ADilatingControlVolumeCancelsTheReferentialTermOfAHomolo
   expect_dilation_cancels_the_referential_term<1>();
   expect_dilation_cancels_the_referential_term<2>();
   expect_dilation_cancels_the_referential_term<3>();
+}
+
+// A density jump at equal spacing (Sod's tube: masses 8 to 1) in a uniform expansion v = alpha x,
+// h = 2 dx (the 1D cubic spline's moments exact on the lattice): the volume-weighted continuity
+// gives every particle its own relative rate, drho_i/dt = -rho_i alpha, at the jump too; the
+// mass-weighted one gives the light particles beside the jump their heavy neighbours' rate
+// (measured: a light particle's rate off by 3.5 times its own; the volume-weighted 3e-15).
+TEST(MovingReferential, TheVolumeWeightedContinuityKeepsADensityJumpsRelativeRates) {
+  constexpr int n = 80;
+  constexpr double dx = 0.01, alpha = 50.0;
+  auto mass = testing::lattice_particles<1>(n, dx, 2.0);
+  for (std::size_t i = 0; i < mass.size(); ++i) {
+    if (mass.x[i][0] > 0.5 * n * dx) {
+      mass.rho[i] = 0.125;
+      mass.m[i] = 0.125 * dx;
+    }
+    mass.v[i][0] = alpha * mass.x[i][0];
+  }
+  auto volume = mass;
+  compute(mass, true, ContinuityForm::mass_weighted);
+  compute(volume, true, ContinuityForm::volume_weighted);
+  double volume_error = 0.0, light_error = 0.0;
+  for (std::size_t i = 0; i < mass.size(); ++i) {
+    const double x = mass.x[i][0];
+    if (x < 4.5 * dx || x > (n - 4.5) * dx) continue;  // beyond the ends' reach
+    const double exact = -mass.rho[i] * alpha;
+    volume_error = std::max(volume_error, std::abs(volume.drho[i] / exact - 1.0));
+    if (mass.rho[i] < 1.0)
+      light_error = std::max(light_error, std::abs(mass.drho[i] / exact - 1.0));
+  }
+  std::printf(
+      "density jump: volume-weighted largest relative rate error %.1e, mass-weighted on the "
+      "light side %.2f\n",
+      volume_error, light_error);
+  EXPECT_LT(volume_error, 1e-9);
+  EXPECT_GT(light_error, 1.0);
 }
 
 }  // namespace

@@ -359,6 +359,9 @@ Model<Dim> build_model(const CaseSpec& spec) {
       spec.total_lagrangian.reference_update_strain;
   model.formulation_settings.stress_point_hourglass_viscosity =
       spec.stress_point.hourglass_viscosity;
+  model.formulation_settings.moving_referential_continuity =
+      spec.moving_referential.continuity == "volume-weighted" ? ContinuityForm::volume_weighted
+                                                              : ContinuityForm::mass_weighted;
   model.time_step.cfl = spec.run.cfl;
   model.time_step.force_factor = spec.run.force_factor;
   model.time_step.max_time_step = spec.run.max_time_step;

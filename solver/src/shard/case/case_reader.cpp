@@ -27,7 +27,8 @@ constexpr std::string_view top_level_keys[] = {"title",
                                                "initial_cracks",
                                                "output",
                                                "total_lagrangian",
-                                               "stress_point"};
+                                               "stress_point",
+                                               "moving_referential"};
 constexpr std::string_view run_keys[] = {"dimension",
                                          "end_time",
                                          "max_steps",
@@ -47,6 +48,7 @@ constexpr std::string_view artificial_stress_keys[] = {"epsilon", "exponent"};
 constexpr std::string_view total_lagrangian_keys[] = {"hourglass_coefficient",
                                                       "reference_update_strain"};
 constexpr std::string_view stress_point_keys[] = {"hourglass_viscosity"};
+constexpr std::string_view moving_referential_keys[] = {"continuity"};
 constexpr std::string_view body_keys[] = {"name",
                                           "material",
                                           "continuum",
@@ -64,6 +66,7 @@ constexpr std::string_view formulations[] = {"standard", "cnsph", "total-lagrang
                                              "moving-referential", "stress-point"};
 constexpr std::string_view kernels[] = {"cubic-spline", "wendland-c2"};
 constexpr std::string_view density_methods[] = {"continuity", "summation"};
+constexpr std::string_view continuity_forms[] = {"mass-weighted", "volume-weighted"};
 constexpr std::string_view viscosity_types[] = {"monaghan", "von-neumann-richtmyer", "none"};
 
 RunSpec read_run(const TableReader& document) {
@@ -295,6 +298,19 @@ StressPointSpec read_stress_point(const TableReader& document, const CaseSpec& s
   return settings;
 }
 
+MovingReferentialSpec read_moving_referential(const TableReader& document, const CaseSpec& spec) {
+  MovingReferentialSpec settings;
+  const toml::table* table = document.read_table("moving_referential");
+  if (!table) return settings;
+  const TableReader reader(*table, "moving_referential", moving_referential_keys, document.file());
+  if (spec.run.formulation != "moving-referential") {
+    reader.fail_here("settings of the 'moving-referential' formulation (run.formulation = " +
+                     in_quotes(spec.run.formulation) + ")");
+  }
+  reader.read("continuity", settings.continuity, continuity_forms, "continuity form");
+  return settings;
+}
+
 /// What the stress-point formulation (formulations/stress_point.hpp) needs of a case: a bulk
 /// viscosity at its stress particles (not Monaghan's pair viscosity), primitive shapes on the
 /// cubic lattice (staggered sets, preprocessor/staggered_fill.hpp), and no pair damage, which
@@ -421,6 +437,7 @@ CaseSpec read_case_string(std::string_view toml_text,
   spec.initial_cracks = read_initial_cracks(reader, spec.run.dimension, spec.materials);
   spec.total_lagrangian = read_total_lagrangian(reader, spec);
   spec.stress_point = read_stress_point(reader, spec);
+  spec.moving_referential = read_moving_referential(reader, spec);
   if (spec.run.formulation == "stress-point") check_stress_point_case(reader, spec);
   check_image_boundary_case(reader, spec);
   spec.output = read_output(reader);

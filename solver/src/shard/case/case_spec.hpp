@@ -69,6 +69,12 @@ struct StressPointSpec {
   double hourglass_viscosity = 0.1;  ///< alpha of the zero-energy-mode viscosity; 0: off
 };
 
+/// [moving_referential]: settings of the moving-referential formulation
+/// (formulations/moving_referential.hpp).
+struct MovingReferentialSpec {
+  std::string continuity = "mass-weighted";  ///< or "volume-weighted" (ContinuityForm)
+};
+
 /// [[materials]]: a library preset with single parameters overridden, or a material defined in
 /// the case by its equation of state, strength model and their parameters (docs/materials.md).
 struct MaterialSpec {
@@ -243,6 +249,7 @@ struct CaseSpec {
   std::optional<ArtificialStressSpec> artificial_stress;
   TotalLagrangianSpec total_lagrangian;
   StressPointSpec stress_point;
+  MovingReferentialSpec moving_referential;
   std::vector<MaterialSpec> materials;
   std::vector<BodySpec> bodies;
   std::vector<BoundarySpec> boundaries;

@@ -90,6 +90,17 @@ enum class DensityMethod {
 /// "continuity" | "summation"; throws std::invalid_argument otherwise.
 DensityMethod density_method_from_name(std::string_view name);
 
+/// The continuity equation of `moving-referential` (formulations/moving_referential.hpp).
+enum class ContinuityForm {
+  /// drho_i/dt = sum_j m_j v_ij . grad W_ij: the reference presentation's, the rate of the
+  /// smoothed density.
+  mass_weighted,
+  /// drho_i/dt = rho_i sum_j (m_j / rho_j) v_ij . grad W_ij: conventional SPH's (Libersky et al.
+  /// 1993, eq. 9; the presentation's "Comparison", Conv. SPH), the relative rate, which a light
+  /// particle beside heavy ones (a density jump at equal spacing) does not lose to their masses.
+  volume_weighted
+};
+
 struct FormulationSettings {
   KernelType kernel = KernelType::cubic_spline;
   ArtificialViscosity viscosity;
@@ -116,6 +127,8 @@ struct FormulationSettings {
   /// Whether h evolves with the density (SmoothingLengthSettings::variable; the Simulation copies
   /// it here): moving-referential's control volume dilates with h.
   bool variable_smoothing_length = true;
+  /// moving-referential's continuity equation.
+  ContinuityForm moving_referential_continuity = ContinuityForm::mass_weighted;
 };
 
 /// The formulation named `name` ("standard", "cnsph", "total-lagrangian",

@@ -17,9 +17,10 @@ void MovingReferentialSph<Dim>::continuity(Particles<Dim>& p, const PairList& pa
       pairs, [](std::size_t) { return 0.0; },
       [&](std::size_t i, std::size_t j, double& sum) {
         const PairGeometry<Dim> g = pair_geometry(p, i, j);
-        sum += p.m[j] * (p.v[i] - p.v[j]).dot(kernel_.gradient(g.x_ij, g.r, g.h_ij));
+        const double weight = volume_weighted_ ? p.m[j] / p.rho[j] : p.m[j];
+        sum += weight * (p.v[i] - p.v[j]).dot(kernel_.gradient(g.x_ij, g.r, g.h_ij));
       },
-      [&](std::size_t i, double sum) { p.drho[i] = sum; });
+      [&](std::size_t i, double sum) { p.drho[i] = volume_weighted_ ? p.rho[i] * sum : sum; });
   const std::size_t n = p.size();
   dilation_.resize(n);
   sigma_.resize(n);

@@ -6,6 +6,7 @@
 // the velocity relative to the control volume v_R. With x_ij = x_i - x_j, v_ji = v_j - v_i,
 // V_j = m_j / rho_j, grad W_ij = grad_i W(x_ij, h_ij) (= -grad_x' W of the presentation):
 //   continuity  drho_i/dt = sum_j m_j v_ij . grad W_ij
+//               (or, ContinuityForm::volume_weighted, rho_i sum_j V_j v_ij . grad W_ij: see below)
 //   momentum    dv_i/dt   = (1/rho_i) sum_j V_j (sigma_i + sigma_j) grad W_ij
 //                         - sum_j V_j v_ji (v_R,ij . grad W_ij)      (the referential term)
 //   v_R,ij = v_j - v_i - (dh_i/dt / h_i) (x_j - x_i)
@@ -23,6 +24,13 @@
 // j) and has no energy counterpart: it changes momentum and energy where the density varies
 // (measured in tests/verification/test_shock_tubes.cpp). Artificial viscosity (Monaghan or von
 // Neumann-Richtmyer) as in `standard`; pair damage weights the stress force and its work.
+// The presentation's mass-weighted continuity is the rate of the smoothed density sum_j m_j W_ij.
+// Where particle masses jump (Sod's tube B1 at equal spacing: masses 8 to 1) a light particle
+// beside heavy ones takes their rate: the first right-state particle at the contact lost its
+// density to 2e-4 of it by t = 0.005, and the run failed. The volume-weighted form, conventional
+// SPH's, is the same integral discretised with rho_i taken out, so that it is the relative rate
+// rho_i div v; it passes B1 (tests/verification/test_shock_tubes.cpp, docs/solver.md).
+// Settings: FormulationSettings::moving_referential_continuity ([moving_referential] continuity).
 
 #include <vector>
 
@@ -37,7 +45,9 @@ class MovingReferentialSph final : public Formulation<Dim> {
       : kernel_(settings.kernel),
         viscosity_(settings.viscosity),
         velocity_gradient_(settings.velocity_gradient),
-        variable_h_(settings.variable_smoothing_length) {}
+        variable_h_(settings.variable_smoothing_length),
+        volume_weighted_(settings.moving_referential_continuity ==
+                         ContinuityForm::volume_weighted) {}
   std::string_view name() const override { return "moving-referential"; }
   bool integrates_density() const override { return true; }
   /// The referential term uses the particle's own dh/dt only; the von Neumann-Richtmyer
@@ -56,6 +66,7 @@ class MovingReferentialSph final : public Formulation<Dim> {
   ArtificialViscosity viscosity_;
   bool velocity_gradient_;
   bool variable_h_;
+  bool volume_weighted_;          ///< the continuity's form (ContinuityForm)
   std::vector<Mat<Dim>> sigma_;   ///< Cauchy stress S - (p + q) I, scratch
   std::vector<double> dilation_;  ///< (dh/dt) / h of each particle's control volume, scratch
 };
