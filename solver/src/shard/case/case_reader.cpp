@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <optional>
 
 #include "shard/case/section_readers.hpp"
 
@@ -263,23 +264,35 @@ std::optional<ArtificialStressSpec> read_artificial_stress(const TableReader& do
   return stress;
 }
 
+/// The table `name` of one formulation's settings (keys `keys`), or none when the case has no
+/// such table; refused at its header when the case runs another formulation than `formulation`.
+std::optional<TableReader> formulation_settings_table(const TableReader& document,
+                                                      const std::string& name, Names keys,
+                                                      const CaseSpec& spec,
+                                                      const std::string& formulation) {
+  const toml::table* table = document.read_table(name);
+  if (!table) return std::nullopt;
+  std::optional<TableReader> reader(std::in_place, *table, name, keys, document.file());
+  if (spec.run.formulation != formulation) {
+    reader->fail_here("settings of the '" + formulation +
+                      "' formulation (run.formulation = " + in_quotes(spec.run.formulation) + ")");
+  }
+  return reader;
+}
+
 TotalLagrangianSpec read_total_lagrangian(const TableReader& document, const CaseSpec& spec) {
   TotalLagrangianSpec settings;
-  const toml::table* table = document.read_table("total_lagrangian");
-  if (!table) return settings;
-  const TableReader reader(*table, "total_lagrangian", total_lagrangian_keys, document.file());
-  if (spec.run.formulation != "total-lagrangian") {
-    reader.fail_here("settings of the 'total-lagrangian' formulation (run.formulation = " +
-                     in_quotes(spec.run.formulation) + ")");
-  }
-  reader.read("hourglass_coefficient", settings.hourglass_coefficient, non_negative);
-  reader.read("reference_update_strain", settings.reference_update_strain, non_negative);
+  const auto reader = formulation_settings_table(document, "total_lagrangian",
+                                                 total_lagrangian_keys, spec, "total-lagrangian");
+  if (!reader) return settings;
+  reader->read("hourglass_coefficient", settings.hourglass_coefficient, non_negative);
+  reader->read("reference_update_strain", settings.reference_update_strain, non_negative);
   if (settings.reference_update_strain > 0.0) {
     for (std::size_t k = 0; k < spec.materials.size(); ++k) {
       if (spec.materials[k].damage || spec.materials[k].failure || spec.materials[k].tensile_damage)
-        reader.fail_at(*reader.find("reference_update_strain"), "reference_update_strain",
-                       "reference updates rebuild the bonds, which damage keeps (materials[" +
-                           std::to_string(k) + "] has damage); not supported yet");
+        reader->fail_at(*reader->find("reference_update_strain"), "reference_update_strain",
+                        "reference updates rebuild the bonds, which damage keeps (materials[" +
+                            std::to_string(k) + "] has damage); not supported yet");
     }
   }
   return settings;
@@ -287,27 +300,17 @@ TotalLagrangianSpec read_total_lagrangian(const TableReader& document, const Cas
 
 StressPointSpec read_stress_point(const TableReader& document, const CaseSpec& spec) {
   StressPointSpec settings;
-  const toml::table* table = document.read_table("stress_point");
-  if (!table) return settings;
-  const TableReader reader(*table, "stress_point", stress_point_keys, document.file());
-  if (spec.run.formulation != "stress-point") {
-    reader.fail_here("settings of the 'stress-point' formulation (run.formulation = " +
-                     in_quotes(spec.run.formulation) + ")");
-  }
-  reader.read("hourglass_viscosity", settings.hourglass_viscosity, non_negative);
+  const auto reader =
+      formulation_settings_table(document, "stress_point", stress_point_keys, spec, "stress-point");
+  if (reader) reader->read("hourglass_viscosity", settings.hourglass_viscosity, non_negative);
   return settings;
 }
 
 MovingReferentialSpec read_moving_referential(const TableReader& document, const CaseSpec& spec) {
   MovingReferentialSpec settings;
-  const toml::table* table = document.read_table("moving_referential");
-  if (!table) return settings;
-  const TableReader reader(*table, "moving_referential", moving_referential_keys, document.file());
-  if (spec.run.formulation != "moving-referential") {
-    reader.fail_here("settings of the 'moving-referential' formulation (run.formulation = " +
-                     in_quotes(spec.run.formulation) + ")");
-  }
-  reader.read("continuity", settings.continuity, continuity_forms, "continuity form");
+  const auto reader = formulation_settings_table(
+      document, "moving_referential", moving_referential_keys, spec, "moving-referential");
+  if (reader) reader->read("continuity", settings.continuity, continuity_forms, "continuity form");
   return settings;
 }
 
