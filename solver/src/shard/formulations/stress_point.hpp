@@ -39,8 +39,9 @@
 //   de_s/dt += alpha (c_s / h_s) sum_I (w_I / sum_J w_J) abs(dv_I)^2 >= 0.
 // The misfit of a least-squares fit is orthogonal to the fitted fields in its weights (sum_I w_I
 // dv_I = 0, sum_I w_I dv_I (x) x_Is = 0): the forces sum to zero and have no moment (linear and
-// angular momentum), a linear field (rigid motion, uniform strain rate) feels nothing, and their
-// power, -sum_I F_I . dv_I, is exactly the heat given to the stress particle (energy). A smooth
+// angular momentum), a linear field (rigid motion, uniform strain rate) feels nothing, and the
+// kinetic energy they take, -sum_I F_I . v_I = -sum_I F_I . dv_I, is exactly the heat given to the
+// stress particle (energy; at a held velocity particle the support takes the force). A smooth
 // field of wavenumber k has a misfit of order (k h)^2 v, so a wave loses a fraction of order
 // alpha (k h)^3 of its amplitude per period (third order; measured below), while the checkerboard
 // is damped at the rate of order alpha c / h. alpha = FormulationSettings::
