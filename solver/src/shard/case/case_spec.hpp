@@ -12,6 +12,7 @@
 
 #include "shard/damage/grady_kipp_model.hpp"
 #include "shard/damage/pair_damage_model.hpp"
+#include "shard/formulations/formulation.hpp"
 #include "shard/materials/johnson_cook_failure.hpp"
 #include "shard/materials/material_library.hpp"
 
@@ -66,7 +67,8 @@ struct TotalLagrangianSpec {
 
 /// [stress_point]: settings of the stress-point formulation (formulations/stress_point.hpp).
 struct StressPointSpec {
-  double hourglass_viscosity = 0.1;  ///< alpha of the zero-energy-mode viscosity; 0: off
+  /// alpha of the zero-energy-mode viscosity; 0: off
+  double hourglass_viscosity = FormulationSettings{}.stress_point_hourglass_viscosity;
 };
 
 /// [moving_referential]: settings of the moving-referential formulation

@@ -2,6 +2,7 @@
 
 #include "shard/core/parallel.hpp"
 #include "shard/physics/pair_geometry.hpp"
+#include "shard/physics/standard_sph_terms.hpp"
 
 namespace shard {
 
@@ -17,8 +18,9 @@ void MovingReferentialSph<Dim>::continuity(Particles<Dim>& p, const PairList& pa
       pairs, [](std::size_t) { return 0.0; },
       [&](std::size_t i, std::size_t j, double& sum) {
         const PairGeometry<Dim> g = pair_geometry(p, i, j);
-        const double weight = volume_weighted_ ? p.m[j] / p.rho[j] : p.m[j];
-        sum += weight * (p.v[i] - p.v[j]).dot(kernel_.gradient(g.x_ij, g.r, g.h_ij));
+        const Vec<Dim> v_ij = p.v[i] - p.v[j], dW = kernel_.gradient(g.x_ij, g.r, g.h_ij);
+        sum += volume_weighted_ ? standard_sph::continuity_term<Dim>(p.m[j], p.rho[j], v_ij, dW)
+                                : p.m[j] * v_ij.dot(dW);
       },
       [&](std::size_t i, double sum) { p.drho[i] = volume_weighted_ ? p.rho[i] * sum : sum; });
   const std::size_t n = p.size();

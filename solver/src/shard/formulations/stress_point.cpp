@@ -58,6 +58,7 @@ void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairLis
   entry_B_.resize(offsets_[ns]);
   const bool hourglass = hourglass_viscosity_ > 0.0;
   entry_force_.resize(offsets_[ns]);
+  entry_stiffness_.resize(offsets_[ns]);
   sigma_.resize(ns);
   const bool vnr = viscosity_.type == ArtificialViscosityType::von_neumann_richtmyer;
 
@@ -116,6 +117,7 @@ void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairLis
       Row basis;
       basis[0] = 1.0;
       basis.template tail<Dim>() = (p.x[entry_particle_[q]] - p.x[s]) / p.h[s];
+      entry_force_[q] = Vec<Dim>::Zero();
       if (hourglass) {
         const Vec<Dim> misfit = p.v[entry_particle_[q]] - fit.transpose() * basis;
         entry_force_[q] = -(p.m[s] * rate * entry_psi_[q]) * misfit;
@@ -136,13 +138,20 @@ void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairLis
     p.q[s] = vnr ? viscosity_.von_neumann_richtmyer.q(p.rho[s], p.h[s], p.c[s], div_v) : 0.0;
     sigma_[k] = p.S[s] - (p.p[s] + p.q[s]) * Mat<Dim>::Identity();
     p.de[s] = sigma_[k].cwiseProduct(L).sum() / p.rho[s] + heating;
-    // The forces on the stencil's velocity particles, -V_s sigma_s B_sI (plus the viscosity's),
-    // here in parallel; velocity_particle_rates only adds them up.
+    // What each velocity particle of the stencil gets, here in parallel: the force -V_s sigma_s
+    // B_sI (plus the viscosity's) and its share of the Gershgorin bound of the stiffness K_IJ =
+    // sum_s V_s rho_s c_s^2 B_sI . B_sJ, V_s rho_s c_s^2 abs(B_sI) sum_J abs(B_sJ);
+    // velocity_particle_rates only adds them up.
     const double V_s = p.m[s] / p.rho[s];
+    double B_sum = 0.0;
     for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q) {
-      const Vec<Dim> stress_force = -V_s * (sigma_[k] * entry_B_[q]);
-      entry_force_[q] = hourglass ? Vec<Dim>(entry_force_[q] + stress_force) : stress_force;
+      entry_force_[q] -= V_s * (sigma_[k] * entry_B_[q]);
+      entry_stiffness_[q] = entry_B_[q].norm();
+      B_sum += entry_stiffness_[q];
     }
+    const double modulus = V_s * p.rho[s] * p.c[s] * p.c[s] * B_sum;
+    for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q)
+      entry_stiffness_[q] *= modulus;
   }
 }
 
@@ -151,21 +160,11 @@ void StressPointSph<Dim>::velocity_particle_rates(Particles<Dim>& p) {
   const std::size_t n = p.size(), ns = stress_particles_.size();
   force_.assign(n, Vec<Dim>::Zero());
   stiffness_.assign(n, 0.0);
-  // Scatter the entries' forces onto the velocity particles (serial: entries of different stress
-  // particles share velocity particles), and the Gershgorin bound of each velocity particle's
-  // row of the stiffness K_IJ = sum_s V_s rho_s c_s^2 B_sI . B_sJ: sum_s V_s rho_s c_s^2
-  // abs(B_sI) sum_J abs(B_sJ).
-  for (std::size_t k = 0; k < ns; ++k) {
-    const std::size_t s = stress_particles_[k];
-    const double V_s = p.m[s] / p.rho[s];
-    double B_sum = 0.0;
-    for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q)
-      B_sum += entry_B_[q].norm();
-    const double modulus = V_s * p.rho[s] * p.c[s] * p.c[s] * B_sum;
-    for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q) {
-      force_[entry_particle_[q]] += entry_force_[q];
-      stiffness_[entry_particle_[q]] += modulus * entry_B_[q].norm();
-    }
+  // Scatter the entries' forces and stiffness bounds onto the velocity particles (serial: entries
+  // of different stress particles share velocity particles).
+  for (std::size_t q = 0; q < entry_particle_.size(); ++q) {
+    force_[entry_particle_[q]] += entry_force_[q];
+    stiffness_[entry_particle_[q]] += entry_stiffness_[q];
   }
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::size_t i = 0; i < n; ++i) {

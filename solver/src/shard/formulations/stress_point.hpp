@@ -106,6 +106,7 @@ class StressPointSph final : public Formulation<Dim> {
   std::vector<double> entry_psi_;            ///< psi_sI
   std::vector<Vec<Dim>> entry_B_;            ///< B_sI
   std::vector<Vec<Dim>> entry_force_;        ///< -V_s sigma_s B_sI + the viscosity's, on I
+  std::vector<double> entry_stiffness_;      ///< s's share of I's Gershgorin row sum of K
   std::vector<Mat<Dim>> sigma_;              ///< sigma_s, per stress particle
   std::vector<Vec<Dim>> force_;              ///< per particle, scratch
   std::vector<double> stiffness_;            ///< per particle: Gershgorin row sum of K, scratch
