@@ -61,8 +61,10 @@ struct ArtificialStressSpec {
 /// [total_lagrangian]: settings of the total-lagrangian formulation
 /// (formulations/total_lagrangian.hpp).
 struct TotalLagrangianSpec {
-  double hourglass_coefficient = 1.0;    ///< alpha of the hourglass control (Ganzenmueller 2015)
-  double reference_update_strain = 0.0;  ///< |E| that takes the reference again; 0: never
+  /// alpha of the hourglass control (Ganzenmueller 2015)
+  double hourglass_coefficient = FormulationSettings{}.hourglass_coefficient;
+  /// |E| that takes the reference again; 0: never
+  double reference_update_strain = FormulationSettings{}.reference_update_strain;
 };
 
 /// [stress_point]: settings of the stress-point formulation (formulations/stress_point.hpp).
