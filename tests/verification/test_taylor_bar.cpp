@@ -128,6 +128,26 @@ TEST(TaylorBar, AQuarterModelWithSymmetryPlanesGivesTheWholeBar) {
   EXPECT_NEAR(whole.radius / 0.0071, 1.0, 0.10);
 }
 
+// The same quarter with total-lagrangian SPH, which mirrors its own reference bonds across the
+// planes (formulations/total_lagrangian.hpp, "Symmetry planes"): again the whole lattice bar's
+// figures to round-off (measured: 21.54 mm and 5.11 mm for both, 5385 steps; the lattice bar,
+// total-lagrangian without reference updates, its radius too small: samples/taylor-bar).
+TEST(TaylorBar, ATotalLagrangianQuarterModelGivesTheWholeBar) {
+  const TaylorBarResult quarter = run_taylor_bar("taylor-bar-quarter-ci.toml", "total-lagrangian");
+  const TaylorBarResult whole =
+      run_taylor_bar("taylor-bar-quarter-ci.toml", "total-lagrangian", true);
+  EXPECT_NEAR(quarter.length, whole.length, 1e-9);
+  EXPECT_NEAR(quarter.radius, whole.radius, 1e-9);
+  EXPECT_NEAR(4.0 * quarter.initial_kinetic_energy / whole.initial_kinetic_energy, 1.0, 1e-12);
+  EXPECT_NEAR(4.0 * quarter.final_kinetic_energy, whole.final_kinetic_energy,
+              1e-6 * whole.initial_kinetic_energy);
+  EXPECT_NEAR(4.0 * quarter.energy_change * quarter.initial_kinetic_energy,
+              whole.energy_change * whole.initial_kinetic_energy,
+              1e-6 * whole.initial_kinetic_energy);
+  EXPECT_GT(quarter.lowest_gap, -1e-12) << "no particle through the wall";
+  EXPECT_LT(whole.final_kinetic_energy, 0.01 * whole.initial_kinetic_energy) << "at rest";
+}
+
 // D1 with moving-referential SPH (formulations/moving_referential.hpp), 3D solid with strength:
 // the same acceptance as standard at this resolution (measured 21.53 mm and 6.48 mm, against
 // standard's 21.52 and 6.50).

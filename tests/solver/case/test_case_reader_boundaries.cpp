@@ -238,9 +238,11 @@ material = "al"
 shape = { min = [-1, 0], max = [1, 2] }
 spacing = 0.1
 )";
-  expect_refused_at(replace(solid, "\"standard\"", "\"total-lagrangian\"") + plane,
-                    "total-lagrangian", "run.formulation",
-                    "its image particles do not carry its per-particle reference state");
+  // total-lagrangian mirrors its own reference bonds across symmetry planes.
+  const CaseSpec tl =
+      read_case_string(replace(solid, "\"standard\"", "\"total-lagrangian\"") + plane, "case.toml");
+  EXPECT_EQ(tl.run.formulation, "total-lagrangian");
+  EXPECT_EQ(tl.boundaries.at(0).type, "symmetry-plane");
   expect_refused_at(replace(solid, "preset = \"al-6061-t6\"",
                             "preset = \"al-6061-t6\"\n[materials.damage]\ncriterion = "
                             "\"strain\"\nstrain = 0.1\nevolution = \"instantaneous\"") +
@@ -308,7 +310,7 @@ spacing = 0.1
 )";
   expect_refused_at(replace(solid, "\"standard\"", "\"total-lagrangian\"") + periodic,
                     "total-lagrangian", "run.formulation",
-                    "with the periodic boundary at case.toml line");
+                    "a particle that leaves the cell comes back a period away");
   expect_refused_at(replace(solid, "preset = \"al-6061-t6\"",
                             "preset = \"al-6061-t6\"\n[materials.damage]\ncriterion = "
                             "\"strain\"\nstrain = 0.1\nevolution = \"instantaneous\"") +

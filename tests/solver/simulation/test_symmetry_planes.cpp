@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "shard/formulations/total_lagrangian.hpp"
 #include "shard/materials/material_library.hpp"
 #include "shard/preprocessor/lattice_fill.hpp"
 #include "shard/preprocessor/staggered_fill.hpp"
@@ -27,6 +28,8 @@ struct Variant {
   std::string formulation;
   DensityMethod density = DensityMethod::continuity;
   ArtificialViscosityType viscosity = ArtificialViscosityType::monaghan;
+  /// total-lagrangian: FormulationSettings::reference_update_strain (0: no updates).
+  double reference_update_strain = 0.0;
 };
 
 /// The whole block (planes = 0) or its part on the positive side of the first `planes`
@@ -91,6 +94,7 @@ Model<Dim> squeezed_block(const Variant& variant, int per_side, int planes) {
   model.formulation_settings.density = variant.density;
   model.formulation_settings.viscosity.type = variant.viscosity;
   model.formulation_settings.viscosity.monaghan = {0.5, 1.0};
+  model.formulation_settings.reference_update_strain = variant.reference_update_strain;
   model.end_time = 4.0e-6;
   // A thin skin: many rebuilds, so the mirrored particles are picked again many times and the
   // particles are re-sorted (every 20 rebuilds) during the run.
@@ -107,6 +111,8 @@ struct Mismatch {
   double plastic_strain = 0.0;  ///< the whole block's largest equivalent plastic strain
   long steps = 0, whole_steps = 0, rebuilds = 0;
   std::size_t ghosts = 0;
+  long reference_updates = 0;  ///< total-lagrangian's, in the part (the whole's must be equal)
+  long whole_reference_updates = 0;
 };
 
 template <int Dim>
@@ -125,6 +131,13 @@ Mismatch compare_with_whole(const Variant& variant, int per_side, int planes) {
   m.steps = part.step_index();
   m.whole_steps = whole.step_index();
   m.rebuilds = part.neighbour_rebuilds();
+  if (variant.formulation == "total-lagrangian") {
+    const auto reference_updates = [](const Simulation<Dim>& s) {
+      return dynamic_cast<const TotalLagrangianSph<Dim>&>(s.formulation()).reference_updates();
+    };
+    m.reference_updates = reference_updates(part);
+    m.whole_reference_updates = reference_updates(whole);
+  }
   const auto& w = whole.particles();
   const auto& p = part.particles();
   std::map<std::int64_t, std::size_t> index_of_id;
@@ -151,11 +164,12 @@ Mismatch compare_with_whole(const Variant& variant, int per_side, int planes) {
 void expect_exact(const Mismatch& m, const std::string& what) {
   std::printf(
       "%s: %ld steps (whole %ld), %ld rebuilds, %zu mirrored at t = 0, largest eps_p "
-      "%.3f; "
+      "%.3f, %ld reference updates; "
       "mismatch: x %.2e dx, v %.2e V, S %.2e, rho %.2e, energy %.2e\n",
-      what.c_str(), m.steps, m.whole_steps, m.rebuilds, m.ghosts, m.plastic_strain, m.position,
-      m.velocity, m.stress, m.density, m.energy);
+      what.c_str(), m.steps, m.whole_steps, m.rebuilds, m.ghosts, m.plastic_strain,
+      m.reference_updates, m.position, m.velocity, m.stress, m.density, m.energy);
   EXPECT_EQ(m.steps, m.whole_steps) << what;
+  EXPECT_EQ(m.reference_updates, m.whole_reference_updates) << what;
   EXPECT_GT(m.rebuilds, 20) << what << ": picked again many times, and re-sorted";
   EXPECT_GT(m.plastic_strain, 0.01) << what << ": the block must flow plastically";
   EXPECT_LT(m.position, 1e-10) << what;
@@ -168,8 +182,13 @@ void expect_exact(const Mismatch& m, const std::string& what) {
 class SymmetryPlanes : public ::testing::TestWithParam<Variant> {};
 
 TEST_P(SymmetryPlanes, AHalfAndAQuarterFollowTheWholeBlockIn2D) {
-  expect_exact(compare_with_whole<2>(GetParam(), 24, 1), GetParam().formulation + " 2D half");
-  expect_exact(compare_with_whole<2>(GetParam(), 24, 2), GetParam().formulation + " 2D quarter");
+  const Variant& variant = GetParam();
+  for (const int planes : {1, 2}) {
+    const Mismatch m = compare_with_whole<2>(variant, 24, planes);
+    expect_exact(m, variant.formulation + (planes == 1 ? " 2D half" : " 2D quarter"));
+    if (variant.reference_update_strain > 0.0)
+      EXPECT_GE(m.reference_updates, 3) << "the mirrored reference must be taken again";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -183,13 +202,20 @@ INSTANTIATE_TEST_SUITE_P(
                               ArtificialViscosityType::von_neumann_richtmyer},
                       // The stress particles' stencils: two supports.
                       Variant{"stress-point", DensityMethod::continuity,
-                              ArtificialViscosityType::von_neumann_richtmyer}),
+                              ArtificialViscosityType::von_neumann_richtmyer},
+                      // Its own mirrored reference bonds (formulations/total_lagrangian.hpp),
+                      // taken again at each reference update (the squeeze reaches a strain of
+                      // about 0.03: several updates).
+                      Variant{"total-lagrangian"},
+                      Variant{"total-lagrangian", DensityMethod::continuity,
+                              ArtificialViscosityType::monaghan, 0.005}),
     [](const ::testing::TestParamInfo<Variant>& info) {
       std::string name = info.param.formulation +
                          (info.param.density == DensityMethod::summation ? "_summation" : "") +
                          (info.param.viscosity == ArtificialViscosityType::von_neumann_richtmyer
                               ? "_bulk_viscosity"
-                              : "");
+                              : "") +
+                         (info.param.reference_update_strain > 0.0 ? "_reference_updates" : "");
       for (char& c : name)
         if (c == '-') c = '_';
       return name;
@@ -197,11 +223,20 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(SymmetryPlanes, AnEighthFollowsTheWhole3DBlock) {
   expect_exact(compare_with_whole<3>(Variant{"standard"}, 12, 3), "standard 3D eighth");
+  expect_exact(compare_with_whole<3>(Variant{"total-lagrangian"}, 12, 3),
+               "total-lagrangian 3D eighth");
 }
 
 TEST(SymmetryPlanes, AreRefusedWhereMirroredParticlesCannotServe) {
+  // total-lagrangian mirrors its bonds across symmetry planes, but a periodic wrap would move a
+  // particle by a whole period, which its deformation gradient would take as a stretch.
   auto model = squeezed_block<2>(Variant{"total-lagrangian"}, 8, 1);
+  model.symmetry_planes.clear();
+  model.periodic_boundaries.push_back(
+      {Vec<2>::Constant(-kHalfWidth), Vec<2>::Unit(1), 2.0 * kHalfWidth});
   EXPECT_THROW(Simulation<2>{model}, std::invalid_argument);
+  model.formulation = "standard";  // the same periodic block is valid with image particles
+  EXPECT_NO_THROW(Simulation<2>{model});
   model = squeezed_block<2>(Variant{"standard"}, 8, 1);
   model.materials[0].pair_damage = PairDamageModel{};
   EXPECT_THROW(Simulation<2>{model}, std::invalid_argument);

@@ -358,8 +358,10 @@ void check_stress_point_case(const TableReader& document, const CaseSpec& spec) 
 }
 
 /// What symmetry planes and periodic boundaries (boundaries/image_particles.hpp) cannot serve
-/// yet: total-lagrangian's per-particle reference configuration and bonds (pair damage, and
-/// the bonds of particle-level damage). Refused at the key that asks for them.
+/// yet: total-lagrangian with a periodic boundary (it mirrors its reference bonds across
+/// symmetry planes itself, but a periodic wrap would move a particle by a period, which its
+/// deformation gradient would take as a stretch), and bonds (pair damage, and the bonds of
+/// particle-level damage). Refused at the key that asks for them.
 void check_image_boundary_case(const TableReader& document, const CaseSpec& spec) {
   const auto image_boundary = std::find_if(
       spec.boundaries.begin(), spec.boundaries.end(),
@@ -382,12 +384,18 @@ void check_image_boundary_case(const TableReader& document, const CaseSpec& spec
                     ": its nodes and stress particles alternate half a spacing apart, so no plane "
                     "lies between two layers of particles; model the whole bar");
   }
-  if (formulation == "total-lagrangian") {
+  const auto periodic = std::find_if(spec.boundaries.begin(), spec.boundaries.end(),
+                                     [](const BoundarySpec& b) { return b.type == "periodic"; });
+  if (formulation == "total-lagrangian" && periodic != spec.boundaries.end()) {
     const TableReader run(*document.read_table("run"), "run", run_keys, document.file());
     run.fail_at(*run.find("formulation"), "formulation",
-                in_quotes(formulation) + why +
-                    "do not carry its per-particle reference state yet; use \"standard\", "
-                    "\"cnsph\", \"moving-referential\" or \"stress-point\"");
+                in_quotes(formulation) + " with the periodic boundary at " +
+                    periodic->where.file.filename().string() + " line " +
+                    std::to_string(periodic->where.line) +
+                    ": a particle that leaves the cell comes back a period away, which its "
+                    "deformation gradient would take as a stretch; not supported yet (symmetry "
+                    "planes are); use \"standard\", \"cnsph\", \"moving-referential\" or "
+                    "\"stress-point\"");
   }
   for (std::size_t k = 0; k < spec.materials.size(); ++k) {
     const MaterialSpec& material = spec.materials[k];

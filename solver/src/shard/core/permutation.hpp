@@ -12,13 +12,18 @@
 
 namespace shard {
 
-/// a[k] <- a[new_to_old[k]] for one value per particle.
+/// a[k] <- a[new_to_old[k]] for one value per particle. Entries after the particles' (a is
+/// longer than new_to_old: total-lagrangian's reference images) keep their place.
 template <class T>
 void permute_per_particle(std::vector<T>& a, std::vector<T>& scratch,
                           std::span<const std::size_t> new_to_old) {
   scratch.resize(a.size());
-  for (std::size_t k = 0; k < new_to_old.size(); ++k)
+  const std::size_t n = new_to_old.size();
+  for (std::size_t k = 0; k < n; ++k)
     scratch[k] = a[new_to_old[k]];
+  if (a.size() > n)
+    std::copy(a.begin() + static_cast<std::ptrdiff_t>(n), a.end(),
+              scratch.begin() + static_cast<std::ptrdiff_t>(n));
   a.swap(scratch);
 }
 

@@ -7,6 +7,7 @@
 #include <span>
 #include <string_view>
 
+#include "shard/boundaries/symmetry_plane.hpp"
 #include "shard/kernels/kernel.hpp"
 #include "shard/neighbours/pair_list.hpp"
 #include "shard/particles/particles.hpp"
@@ -53,6 +54,14 @@ class Formulation {
   /// (summation density, corrected gradients). Symmetry planes mirror that deep
   /// (boundaries/image_particles.hpp); test_symmetry_planes fails with 1 for those that say 2.
   virtual int supports_read() const { return 2; }
+  /// Called once by the Simulation before the first rate evaluation when the model has symmetry
+  /// planes: the first `real_count` particles are the real ones, and the image particles that
+  /// the Simulation appends after them (boundaries/image_particles.hpp) are mirrored across
+  /// `planes`. A formulation whose particles interact over bonds of their own (total-lagrangian)
+  /// mirrors its reference configuration and bonds across the planes itself and reads only the
+  /// real particles; the default reads the appended images like any neighbour, and ignores this.
+  virtual void set_symmetry_planes(std::span<const SymmetryPlane<Dim>> /*planes*/,
+                                   std::size_t /*real_count*/) {}
   /// Called by whoever reorders the particles (Simulation::reorder_for_locality), right after
   /// Particles::permute(new_to_old): new particle k is old particle new_to_old[k]. Formulations
   /// that keep per-particle state of their own (the reference configuration and bonds of

@@ -5,6 +5,7 @@
 #include "shard/physics/gradient_amplification.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -35,34 +36,93 @@ void TotalLagrangianSph<Dim>::ensure_reference(const Particles<Dim>& p) {
 }
 
 template <int Dim>
+void TotalLagrangianSph<Dim>::set_symmetry_planes(std::span<const SymmetryPlane<Dim>> planes,
+                                                  std::size_t real_count) {
+  if (has_reference())
+    throw std::logic_error("total-lagrangian: symmetry planes after the reference was taken");
+  planes_.assign(planes.begin(), planes.end());
+  real_count_ = planes_.empty() ? 0 : real_count;
+}
+
+template <int Dim>
 void TotalLagrangianSph<Dim>::take_reference(const Particles<Dim>& p) {
-  const std::size_t n = p.size();
-  X0_.assign(p.x.begin(), p.x.end());
-  id_.assign(p.id.begin(), p.id.end());
+  const std::size_t n = real_count(p);
+  X0_.assign(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(n));
+  id_.assign(p.id.begin(), p.id.begin() + static_cast<std::ptrdiff_t>(n));
   V0_.resize(n);
   rho0_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     V0_[i] = p.m[i] / p.rho[i];
     rho0_[i] = p.rho[i];
   }
-  bonds_.build(X0_, p.h, p.continuum, kernel_);
+  select_reference_images(p);
+  const std::size_t points = X0_.size();
+  reference_h_.resize(points);
+  reference_continuum_.resize(points);
+  for (std::size_t k = 0; k < points; ++k) {
+    reference_h_[k] = p.h[source(k)];
+    reference_continuum_[k] = p.continuum[source(k)];
+  }
+  bonds_.build(X0_, reference_h_, reference_continuum_, kernel_, n);  // rows: the real ones
   compute_correction();
-  F_.resize(n);
+  F_.resize(points);
   Fdot_.resize(n);
-  PB_.resize(n);
-  J_.resize(n);
+  PB_.resize(points);
+  J_.resize(points);
+}
+
+template <int Dim>
+void TotalLagrangianSph<Dim>::select_reference_images(const Particles<Dim>& p) {
+  image_source_.clear();
+  image_Q_.clear();
+  image_t_.clear();
+  if (planes_.empty()) return;
+  const std::size_t n = X0_.size();
+  double h_max = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    h_max = std::max(h_max, p.h[i]);
+  // A bond reaches kappa h0_ij <= kappa h_max: the points farther from a plane have no bond
+  // with their image.
+  const double layer = Kernel<Dim>::support() * h_max;
+  for (const SymmetryPlane<Dim>& plane : planes_) {
+    // The mirror point of Q x + t is R (Q x + t) + 2 (x0 . n) n.
+    const Mat<Dim> R = plane.reflection();
+    const Vec<Dim> shift = 2.0 * plane.point.dot(plane.normal) * plane.normal;
+    const std::size_t count = X0_.size();  // the real points and the earlier planes' images
+    for (std::size_t k = 0; k < count; ++k) {
+      if (plane.distance(X0_[k]) >= layer) continue;
+      const bool real = k < n;
+      image_source_.push_back(source(k));
+      image_Q_.push_back(real ? R : Mat<Dim>(R * image_Q_[k - n]));
+      image_t_.push_back(real ? shift : Vec<Dim>(R * image_t_[k - n] + shift));
+      X0_.push_back(plane.mirror_point(X0_[k]));
+      V0_.push_back(V0_[source(k)]);
+    }
+  }
+  image_x_.resize(image_source_.size());
+  image_v_.resize(image_source_.size());
+}
+
+template <int Dim>
+void TotalLagrangianSph<Dim>::refresh_images(const Particles<Dim>& p, bool rate) {
+  const std::size_t images = image_source_.size();
+  for (std::size_t g = 0; g < images; ++g) {
+    const std::size_t s = image_source_[g];
+    image_x_[g] = image_Q_[g] * p.x[s] + image_t_[g];
+    if (rate) image_v_[g] = image_Q_[g] * p.v[s];
+  }
 }
 
 template <int Dim>
 void TotalLagrangianSph<Dim>::compute_correction() {
-  const std::size_t n = X0_.size();
+  const std::size_t n = id_.size();
   if (!this->bond_weights_.empty() && this->bond_weights_.size() != bonds_.bond_entries())
     throw std::logic_error("total-lagrangian: the bond weights are not those of its bonds");
   // B_i = (sum_j V0_j grad0 W_ij (x) (X_j - X_i))^-1 (Bonet & Lok 1999, eq. 4.6), over the
   // intact bonds: a broken bond is a free surface, which the correction restores.
   B_.resize(n);
   amplification_.resize(n);
-  regular_.assign(n, 0);
+  regular_.assign(X0_.size(), 0);
 #pragma omp parallel for schedule(dynamic, 256) if (parallel_worth_pairs(bonds_.bond_entries()))
   for (std::size_t i = 0; i < n; ++i) {
     Mat<Dim> A = Mat<Dim>::Zero();
@@ -93,14 +153,16 @@ void TotalLagrangianSph<Dim>::compute_correction() {
     }
   }
   uncorrected_ = 0;
-  for (const auto flag : regular_)
-    uncorrected_ += flag ? 0 : 1;
+  for (std::size_t i = 0; i < n; ++i)
+    uncorrected_ += regular_[i] ? 0 : 1;
+  for (std::size_t g = 0; g < image_source_.size(); ++g)
+    regular_[n + g] = regular_[image_source_[g]];
 }
 
 template <int Dim>
 void TotalLagrangianSph<Dim>::check_order(const Particles<Dim>& p) const {
-  const std::size_t n = p.size();
-  bool same = n == id_.size();
+  const std::size_t n = id_.size();
+  bool same = real_count_ > 0 ? p.size() >= n : p.size() == n;
   for (std::size_t i = 0; same && i < n; ++i)
     same = p.id[i] == id_[i];
   if (!same)
@@ -112,9 +174,17 @@ void TotalLagrangianSph<Dim>::check_order(const Particles<Dim>& p) const {
 template <int Dim>
 void TotalLagrangianSph<Dim>::on_reorder(std::span<const std::size_t> new_to_old) {
   if (!has_reference()) return;
-  if (new_to_old.size() != X0_.size())
+  const std::size_t n = id_.size();
+  if (new_to_old.size() != n)
     throw std::invalid_argument("total-lagrangian: reorder of a different particle count");
   bonds_.permute(new_to_old);
+  // X0_, V0_ and regular_ keep their images' entries in place (permute_per_particle); the
+  // images' sources are renumbered.
+  old_to_new_.resize(n);
+  for (std::size_t k = 0; k < n; ++k)
+    old_to_new_[new_to_old[k]] = k;
+  for (std::size_t& s : image_source_)
+    s = old_to_new_[s];
   permute_per_particle(X0_, permute_vectors_, new_to_old);
   permute_per_particle(V0_, permute_scalars_, new_to_old);
   permute_per_particle(rho0_, permute_scalars_, new_to_old);
@@ -126,7 +196,8 @@ void TotalLagrangianSph<Dim>::on_reorder(std::span<const std::size_t> new_to_old
 
 template <int Dim>
 void TotalLagrangianSph<Dim>::kinematics(const Particles<Dim>& p, bool rate) {
-  const std::size_t n = p.size();
+  const std::size_t n = id_.size();
+  refresh_images(p, rate);
   const std::size_t* offsets = bonds_.offsets.data();
   const std::uint32_t* neighbours = bonds_.neighbours.data();
   // With damage the stress power takes the rate of F over the weighted bonds, the same weights as
@@ -149,9 +220,9 @@ void TotalLagrangianSph<Dim>::kinematics(const Particles<Dim>& p, bool rate) {
       if (w <= 0.0) continue;  // a broken bond, as in B_i
       const std::size_t j = neighbours[k];
       const Vec<Dim> V0_dW = V0_[j] * bonds_.dW0[k];
-      x_dW += (p.x[j] - p.x[i]) * V0_dW.transpose();
+      x_dW += (position(p, j) - p.x[i]) * V0_dW.transpose();
       if (rate) {
-        const Mat<Dim> v_term = (p.v[j] - p.v[i]) * V0_dW.transpose();
+        const Mat<Dim> v_term = (velocity(p, j) - p.v[i]) * V0_dW.transpose();
         v_dW += v_term;
         if (damaged) v_dW_weighted += w * v_term;
       }
@@ -161,11 +232,16 @@ void TotalLagrangianSph<Dim>::kinematics(const Particles<Dim>& p, bool rate) {
     if (rate) Fdot_[i] = v_dW * B_[i].transpose();
     if (rate && damaged) Fdot_work_[i] = v_dW_weighted * B_[i].transpose();
   }
+  for (std::size_t g = 0; g < image_source_.size(); ++g) {
+    const std::size_t s = image_source_[g];
+    F_[n + g] = image_Q_[g] * F_[s] * image_Q_[g].transpose();
+    J_[n + g] = J_[s];
+  }
 }
 
 template <int Dim>
 bool TotalLagrangianSph<Dim>::strain_exceeds_threshold() const {
-  const std::size_t n = F_.size();
+  const std::size_t n = id_.size();
   const double threshold = reference_update_strain_;
   bool exceeds = false;
 #pragma omp parallel for reduction(|| : exceeds) schedule(static) if (parallel_worth(n))
@@ -186,7 +262,7 @@ void TotalLagrangianSph<Dim>::update_density(Particles<Dim>& p, const PairList& 
     correction_revision_ = this->bond_weights_revision_;
   }
   kinematics(p, false);
-  const std::size_t n = p.size();
+  const std::size_t n = id_.size();
   std::size_t inverted = n;
   for (std::size_t i = 0; i < n && inverted == n; ++i)
     if (!(J_[i] > 0.0)) inverted = i;
@@ -212,7 +288,7 @@ void TotalLagrangianSph<Dim>::update_density(Particles<Dim>& p, const PairList& 
 
 template <int Dim>
 void TotalLagrangianSph<Dim>::stress(Particles<Dim>& p) {
-  const std::size_t n = p.size();
+  const std::size_t n = id_.size();
   const bool vnr = viscosity_.type == ArtificialViscosityType::von_neumann_richtmyer;
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::size_t i = 0; i < n; ++i) {
@@ -228,11 +304,13 @@ void TotalLagrangianSph<Dim>::stress(Particles<Dim>& p) {
     const Mat<Dim>& Fdot_work = this->bond_weights_.empty() ? Fdot_[i] : Fdot_work_[i];
     p.de[i] = P.cwiseProduct(Fdot_work).sum() / rho0_[i];
   }
+  for (std::size_t g = 0; g < image_source_.size(); ++g)
+    PB_[n + g] = image_Q_[g] * PB_[image_source_[g]] * image_Q_[g].transpose();
 }
 
 template <int Dim>
 void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) const {
-  const std::size_t n = p.size();
+  const std::size_t n = id_.size();
   const std::size_t* offsets = bonds_.offsets.data();
   const std::uint32_t* neighbours = bonds_.neighbours.data();
   const bool monaghan = viscosity_.type == ArtificialViscosityType::monaghan;
@@ -252,19 +330,20 @@ void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) const {
       const double w = bond_weight(k);
       if (w <= 0.0) continue;
       const std::size_t j = neighbours[k];
+      const std::size_t s = source(j);  // j itself, or the real particle j is an image of
       stress += (w * V0_[j]) * ((PB_[i] + PB_[j]) * bonds_.dW0[k]);
-      const Vec<Dim> x_ij = p.x[i] - p.x[j];
+      const Vec<Dim> x_ij = p.x[i] - position(p, j);
       const double r2 = x_ij.squaredNorm();
       const double r = std::sqrt(r2);
-      const Vec<Dim> v_ij = p.v[i] - p.v[j];
+      const Vec<Dim> v_ij = p.v[i] - velocity(p, j);
       if (monaghan) {
-        const double h_ij = 0.5 * (p.h[i] + p.h[j]);
+        const double h_ij = 0.5 * (p.h[i] + p.h[s]);
         const double pi =
-            av.pi(v_ij.dot(x_ij), r2, h_ij, 0.5 * (p.c[i] + p.c[j]), 0.5 * (p.rho[i] + p.rho[j]));
+            av.pi(v_ij.dot(x_ij), r2, h_ij, 0.5 * (p.c[i] + p.c[s]), 0.5 * (p.rho[i] + p.rho[s]));
         if (pi != 0.0) {
           const Vec<Dim> dW = kernel_.gradient(x_ij, r, h_ij);
-          viscous -= (p.m[j] * pi) * dW;
-          viscous_heating += 0.5 * p.m[j] * pi * v_ij.dot(dW);
+          viscous -= (p.m[s] * pi) * dW;
+          viscous_heating += 0.5 * p.m[s] * pi * v_ij.dot(dW);
         }
       }
       if (alpha > 0.0 && r > 0.0) {
@@ -274,7 +353,7 @@ void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) const {
         const Vec<Dim> e_ij = x_ij / r;
         const double delta_i = regular_[i] ? (F_[i] * X_ij - x_ij).dot(e_ij) : 0.0;
         const double delta_j = regular_[j] ? (F_[j] * X_ij - x_ij).dot(e_ij) : 0.0;
-        const double M_ij = 0.5 * (M_i + p.rho[j] * p.c[j] * p.c[j]);
+        const double M_ij = 0.5 * (M_i + p.rho[s] * p.c[s] * p.c[s]);
         const double magnitude = w * alpha * M_ij * V0_[i] * V0_[j] * bonds_.W0[k] /
                                  X_ij.squaredNorm() * 0.5 * (delta_i + delta_j);
         const Vec<Dim> f_ij = magnitude * e_ij;

@@ -60,6 +60,19 @@
 // deviator, integrated with the Jaumann rate of L, and rho is continuous (F restarts at I with
 // J = 1), so no stress or density jumps; the hourglass errors restart at zero. A rigid motion
 // never triggers an update (E = 0). Not with damage, whose bonds are the reference bonds.
+// Symmetry planes (set_symmetry_planes): the bonds are the reference configuration's, so the
+// Simulation's image particles, picked again at every rebuild of the pair list, cannot serve.
+// The formulation mirrors its reference configuration itself when it takes it: every reference
+// point within kappa h_max of a plane (the real particles, then the images of the earlier
+// planes, so that two perpendicular planes also give the corner's) gets an image X_g = Q_g X_s +
+// t_g of its real source s, Q_g the product of the planes' reflections R = I - 2 n n^T. Only the
+// real particles have bond rows; an image is a neighbour, whose state is its source's mirrored:
+// x_g = Q_g x_s + t_g, v_g = Q_g v_s, F_g = Q_g F_s Q_g^T and P_g B_g = Q_g P_s B_s Q_g^T (the
+// mirrored neighbourhood gives B_g = Q_g B_s Q_g^T), rho, c, h and m those of s. So every sum of a
+// real particle is that of the whole symmetric body, and the half conserves energy as the whole
+// does (tests/solver/simulation/test_symmetry_planes). Reference updates mirror the new
+// reference. Not with periodic boundaries (their wrap moves a particle by a period, which F
+// would take as a deformation) or damage (Simulation refuses both).
 // Where a particle's reference correction is singular (fewer than Dim + 1 bonds spanning space:
 // an isolated particle or a line) its F is set to I and Fdot to 0 and its own stress takes no part
 // in the momentum sums, which keeps the balances exact; uncorrected_count() reports them.
@@ -93,6 +106,15 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   /// max(1, ||B_i||_2) (physics/gradient_amplification.hpp); empty before the first rates.
   std::span<const double> signal_speed_factors() const override { return amplification_; }
   void on_reorder(std::span<const std::size_t> new_to_old) override;
+  /// Its rates read only the real particles (and its own images, above).
+  int supports_read() const override { return 1; }
+  /// Mirrors the reference configuration across `planes` (see "Symmetry planes"); the first
+  /// real_count particles of every call are the real ones. Throws std::logic_error once the
+  /// reference is taken.
+  void set_symmetry_planes(std::span<const SymmetryPlane<Dim>> planes,
+                           std::size_t real_count) override;
+  /// Reference images across the symmetry planes (see above).
+  std::size_t image_count() const { return image_source_.size(); }
 
   bool has_reference() const { return !X0_.empty(); }
   const BondList<Dim>& bonds() const { return bonds_; }
@@ -109,6 +131,27 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   void ensure_reference(const Particles<Dim>& p);
   /// The current configuration of p becomes the reference.
   void take_reference(const Particles<Dim>& p);
+  /// The images of the reference points X0_ across the symmetry planes, appended to X0_ and V0_.
+  void select_reference_images(const Particles<Dim>& p);
+  /// The current positions (and, with `rate`, velocities) of the images from their sources'.
+  void refresh_images(const Particles<Dim>& p, bool rate);
+  /// The real particles of p: all of them without symmetry planes.
+  std::size_t real_count(const Particles<Dim>& p) const {
+    return real_count_ > 0 ? real_count_ : p.size();
+  }
+  /// The real particle whose state bond neighbour j (a real particle or an image) has.
+  std::size_t source(std::size_t j) const {
+    const std::size_t n = id_.size();
+    return j < n ? j : image_source_[j - n];
+  }
+  const Vec<Dim>& position(const Particles<Dim>& p, std::size_t j) const {
+    const std::size_t n = id_.size();
+    return j < n ? p.x[j] : image_x_[j - n];
+  }
+  const Vec<Dim>& velocity(const Particles<Dim>& p, std::size_t j) const {
+    const std::size_t n = id_.size();
+    return j < n ? p.v[j] : image_v_[j - n];
+  }
   /// Whether some regular particle's |E_i| reached reference_update_strain_ (after kinematics).
   bool strain_exceeds_threshold() const;
   void check_order(const Particles<Dim>& p) const;
@@ -131,14 +174,25 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   double reference_update_strain_;
   bool reference_update_due_ = false;
   long reference_updates_ = 0;
-  // Reference configuration, per particle (permuted by on_reorder).
+  // Reference configuration, per particle (permuted by on_reorder). X0_, V0_, regular_ (and the
+  // scratch F_, J_, PB_) have the n real particles' entries, then the images'.
   BondList<Dim> bonds_;
   std::vector<Vec<Dim>> X0_;
   std::vector<double> V0_, rho0_;
   std::vector<Mat<Dim>> B_;
   std::vector<double> amplification_;   ///< max(1, ||B_i||_2), for the time step
   std::vector<unsigned char> regular_;  ///< B_i regular
-  std::vector<std::int64_t> id_;        ///< particle ids in the order of the arrays above
+  // Symmetry planes and the reference images: image g is Q_g x + t_g of real image_source_[g].
+  std::vector<SymmetryPlane<Dim>> planes_;
+  std::size_t real_count_ = 0;  ///< 0: every particle of p is real
+  std::vector<std::size_t> image_source_;
+  std::vector<Mat<Dim>> image_Q_;
+  std::vector<Vec<Dim>> image_t_;
+  std::vector<Vec<Dim>> image_x_, image_v_;  ///< their current positions and velocities
+  std::vector<double> reference_h_;          ///< h0 of the reference points, images included
+  std::vector<std::int32_t> reference_continuum_;
+  std::vector<std::size_t> old_to_new_;  ///< on_reorder's scratch
+  std::vector<std::int64_t> id_;         ///< particle ids in the order of the arrays above
   std::size_t uncorrected_ = 0;
   long correction_revision_ = 0;  ///< the bond weights' revision B_ was computed for
   // Per-step scratch, sized at the first call and reused.

@@ -11,12 +11,14 @@ namespace shard {
 
 template <int Dim>
 void BondList<Dim>::build(std::span<const Vec<Dim>> X, std::span<const double> h0,
-                          std::span<const std::int32_t> continuum, const Kernel<Dim>& kernel) {
-  const std::size_t n = X.size();
-  if (h0.size() != n || continuum.size() != n)
+                          std::span<const std::int32_t> continuum, const Kernel<Dim>& kernel,
+                          std::size_t rows) {
+  const std::size_t points = X.size();
+  if (h0.size() != points || continuum.size() != points)
     throw std::invalid_argument("BondList::build: X, h0 and continuum differ in length");
+  const std::size_t n = std::min(rows, points);
   const double kappa = Kernel<Dim>::support();
-  const double h_max = n == 0 ? 0.0 : *std::max_element(h0.begin(), h0.end());
+  const double h_max = points == 0 ? 0.0 : *std::max_element(h0.begin(), h0.end());
   CellList<Dim> cells;
   cells.build(X, kappa * h_max, 2);
 
@@ -81,7 +83,8 @@ void BondList<Dim>::permute(std::span<const std::size_t> new_to_old) {
     const std::size_t old = new_to_old[k];
     std::size_t to = offsets_scratch_[k];
     for (std::size_t from = offsets[old]; from < offsets[old + 1]; ++from, ++to) {
-      neighbours_scratch_[to] = static_cast<std::uint32_t>(old_to_new_[neighbours[from]]);
+      const std::size_t j = neighbours[from];
+      neighbours_scratch_[to] = static_cast<std::uint32_t>(j < n ? old_to_new_[j] : j);
       dW0_scratch_[to] = dW0[from];
       W0_scratch_[to] = W0[from];
     }

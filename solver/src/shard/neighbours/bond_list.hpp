@@ -19,6 +19,7 @@ namespace shard {
 
 template <int Dim>
 struct BondList {
+  static constexpr std::size_t kAllRows = static_cast<std::size_t>(-1);
   std::vector<std::size_t> offsets;       ///< size n + 1
   std::vector<std::uint32_t> neighbours;  ///< size offsets.back()
   std::vector<Vec<Dim>> dW0;              ///< grad0 W_ij per bond, 1/m^(Dim+1)
@@ -29,14 +30,18 @@ struct BondList {
 
   /// Bonds of reference positions X with smoothing lengths h0 (both of size n), within one
   /// continuum, |X_ij| < kernel.support() h0_ij. Built with a cell list (O(n)), in parallel;
-  /// the neighbours of each row are in ascending index order.
+  /// the neighbours of each row are in ascending index order. With `rows` < n only the first
+  /// `rows` points get rows: the points after them (the mirror images of a symmetry plane) are
+  /// neighbours only, and the list is full among the first `rows` alone.
   void build(std::span<const Vec<Dim>> X, std::span<const double> h0,
-             std::span<const std::int32_t> continuum, const Kernel<Dim>& kernel);
+             std::span<const std::int32_t> continuum, const Kernel<Dim>& kernel,
+             std::size_t rows = kAllRows);
 
   /// After the particles were reordered so that new particle k is old particle new_to_old[k]:
   /// rows move with their particle and neighbour indices are renumbered; the order of the bonds
-  /// within a row is kept, so sums over a row are bit for bit those before the reorder. Reuses
-  /// the scratch buffers of earlier calls.
+  /// within a row is kept, so sums over a row are bit for bit those before the reorder. The
+  /// indices of neighbours without a row (>= particle_count()) stay as they are. Reuses the
+  /// scratch buffers of earlier calls.
   void permute(std::span<const std::size_t> new_to_old);
 
  private:

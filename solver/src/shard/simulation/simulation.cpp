@@ -43,18 +43,21 @@ bool closes_cracks_by_contact(const std::vector<Material>& materials) {
 }
 
 /// Throws std::invalid_argument when the model has symmetry planes or periodic boundaries and a
-/// part that image particles cannot serve: total-lagrangian's per-particle reference
-/// configuration, and bonds (pair damage, and the bonds that particle-level damage keeps for its
-/// fragments), which would join real particles to images.
+/// part that image particles cannot serve: total-lagrangian with periodic boundaries (it mirrors
+/// its reference configuration across symmetry planes itself), and bonds (pair damage, and the
+/// bonds that particle-level damage keeps for its fragments), which would join real particles to
+/// images.
 template <int Dim>
 void check_image_boundaries(const Model<Dim>& model, bool has_bonds) {
   if (model.symmetry_planes.empty() && model.periodic_boundaries.empty()) return;
   const std::string why =
       "symmetry planes and periodic boundaries (image particles) do not work with ";
-  if (model.formulation == "total-lagrangian")
-    throw std::invalid_argument(why +
-                                "the total-lagrangian formulation yet: use standard, "
-                                "cnsph, moving-referential or stress-point");
+  // total-lagrangian mirrors its own reference bonds across symmetry planes; a periodic wrap
+  // would move a particle by a period, which its deformation gradient would take as a stretch.
+  if (model.formulation == "total-lagrangian" && !model.periodic_boundaries.empty())
+    throw std::invalid_argument(
+        "periodic boundaries do not work with the total-lagrangian formulation yet: use "
+        "standard, cnsph, moving-referential or stress-point (symmetry planes do work with it)");
   if (has_bonds)
     throw std::invalid_argument(why + "damage yet (its bonds would join image particles)");
 }
@@ -81,6 +84,8 @@ Simulation<Dim>::Simulation(Model<Dim> model)
   model_.boundaries.validate();
   check_image_boundaries(model_, damage_.active());
   images_ = ImageParticles<Dim>(model_.symmetry_planes, model_.periodic_boundaries, p.size());
+  if (!model_.symmetry_planes.empty())
+    formulation_->set_symmetry_planes(model_.symmetry_planes, p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     const int set = p.constraint[i];
     if (set < 0 || set > static_cast<int>(model_.boundaries.prescribed.size()))

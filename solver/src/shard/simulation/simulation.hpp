@@ -48,6 +48,8 @@ class Simulation {
   const FlawDamage<Dim>& flaws() const { return flaws_; }
   /// The image particles of the symmetry planes and periodic boundaries (inactive without them).
   const ImageParticles<Dim>& images() const { return images_; }
+  /// The formulation the model names (its own state: total-lagrangian's reference updates).
+  const Formulation<Dim>& formulation() const { return *formulation_; }
   double time() const { return time_; }
   long step_index() const { return step_; }
   /// The vote that set the last step (or, before the first step, the next one).
