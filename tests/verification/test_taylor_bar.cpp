@@ -130,7 +130,7 @@ TEST(TaylorBar, AQuarterModelWithSymmetryPlanesGivesTheWholeBar) {
 
 // The same quarter with total-lagrangian SPH, which mirrors its own reference bonds across the
 // planes (formulations/total_lagrangian.hpp, "Symmetry planes"): again the whole lattice bar's
-// figures to round-off (measured: 21.54 mm and 5.11 mm for both, 5385 steps; the lattice bar,
+// figures to round-off (measured: 21.54 mm and 5.12 mm for both, 11 761 steps; the lattice bar,
 // total-lagrangian without reference updates, its radius too small: samples/taylor-bar).
 TEST(TaylorBar, ATotalLagrangianQuarterModelGivesTheWholeBar) {
   const TaylorBarResult quarter = run_taylor_bar("taylor-bar-quarter-ci.toml", "total-lagrangian");

@@ -127,14 +127,19 @@ Particles<Dim> random_state(TotalLagrangianSph<Dim>& tl, unsigned seed) {
 }
 
 /// A3/A6: net force sum m a, net torque sum m x (x) a and net power sum m (v . a + de/dt) vanish
-/// to 1e-12 of sum m |a| (1 + |v|) (and of sum m |x| |a| for the torque).
+/// to 1e-12 of sum m |a| (1 + |v|) (and of sum m |x| |a| for the torque). With `plastic` every
+/// other particle has flowed plastically, so that bonds take the spring, the viscous hourglass
+/// control and a mix of the two.
 template <int Dim>
-void expect_balances(const std::string& viscosity, double hourglass) {
+void expect_balances(const std::string& viscosity, double hourglass, bool plastic = false) {
   FormulationSettings settings;
   settings.viscosity.type = artificial_viscosity_type_from_name(viscosity);
   settings.hourglass_coefficient = hourglass;
   TotalLagrangianSph<Dim> tl(settings);
   auto p = random_state<Dim>(tl, 11);
+  if (plastic)
+    for (std::size_t i = 0; i < p.size(); i += 2)
+      p.eps_p[i] = 0.01;
   tl.compute_rates(p, kNoPairs);
   ASSERT_EQ(tl.uncorrected_count(), 0u);
   Vec<Dim> force = Vec<Dim>::Zero();
@@ -154,10 +159,10 @@ void expect_balances(const std::string& viscosity, double hourglass) {
     viscous_q = std::max(viscous_q, p.q[i]);
   }
   std::printf(
-      "A3 %dD viscosity %s, hourglass %.1f: |sum m a| %.2e, |torque| %.2e, power %.2e "
+      "A3 %dD viscosity %s, hourglass %.1f%s: |sum m a| %.2e, |torque| %.2e, power %.2e "
       "(relative); max q %.3g Pa\n",
-      Dim, viscosity.c_str(), hourglass, force.norm() / scale, torque.norm() / torque_scale,
-      std::abs(power) / scale, viscous_q);
+      Dim, viscosity.c_str(), hourglass, plastic ? " (half plastic)" : "", force.norm() / scale,
+      torque.norm() / torque_scale, std::abs(power) / scale, viscous_q);
   EXPECT_LT(force.norm(), 1e-12 * scale) << Dim << "D " << viscosity;
   EXPECT_LT(torque.norm(), 1e-12 * torque_scale) << Dim << "D " << viscosity;
   EXPECT_LT(std::abs(power), 1e-12 * scale) << Dim << "D " << viscosity;
@@ -173,6 +178,8 @@ TEST(TotalLagrangian, RatesConserveMomentumAngularMomentumAndEnergy) {
   }
   expect_balances<2>("monaghan", 0.0);
   expect_balances<1>("monaghan", 1.0);
+  expect_balances<2>("monaghan", 1.0, true);
+  expect_balances<3>("none", 1.0, true);
 }
 
 /// The 2D rate balance of the shared support (tests/support/rate_balance.hpp) on its stressed
@@ -339,6 +346,70 @@ TEST(TotalLagrangian, HourglassControlResistsAZeroEnergyMode) {
       EXPECT_GT(min_omega2 * h * h / (c * c), 0.1);  // every interior particle is pushed back
     }
   }
+}
+
+/// Hourglass control in plastic flow (formulations/total_lagrangian.hpp): on a lattice whose
+/// particles have all flowed (eps_p = 0.01 > 1e-3), a displaced checkerboard at rest feels no
+/// restoring force (the spring is off), a checkerboard velocity is damped (every interior force
+/// opposes the velocity, at a rate reported against c / h), and an affine velocity field feels
+/// nothing (to 1e-10 of the damping force). With plastic_hourglass = elastic the spring restores
+/// the displacement as in the elastic range.
+TEST(TotalLagrangian, InPlasticFlowTheHourglassControlDampsAModeInsteadOfRestoringIt) {
+  constexpr double dx = 0.01, c = 300.0, h = 1.3 * dx, speed = 1.0;
+  const auto interior = [&](const Vec<2>& x) {
+    return x.minCoeff() > 3 * dx && x.maxCoeff() < 9 * dx;  // 2h from the faces
+  };
+  struct Result {
+    double restoring = 1e300, damping = 1e300, affine = 0.0, damping_scale = 0.0;
+  };
+  const auto run = [&](PlasticHourglass form) {
+    Result result;
+    FormulationSettings settings;
+    settings.viscosity.type = ArtificialViscosityType::none;
+    settings.plastic_hourglass = form;
+    for (const int kind : {0, 1, 2}) {  // displaced mode, mode velocity, affine velocity
+      auto p = testing::lattice_particles<2>(12, dx, 1.3);
+      TotalLagrangianSph<2> tl(settings);
+      tl.update_density(p, kNoPairs);
+      std::vector<Vec<2>> u(p.size());
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const long column = std::lround(p.x[i][0] / dx - 0.5);
+        u[i] = Vec<2>(column % 2 == 0 ? 1.0 : -1.0, 0.0);
+        if (kind == 0) p.x[i] += 0.01 * dx * u[i];
+        if (kind == 1) p.v[i] = speed * u[i];
+        if (kind == 2) p.v[i] = Vec<2>(300.0 * p.x[i][1], -200.0 * p.x[i][0]);
+        p.c[i] = c;
+        p.eps_p[i] = 0.01;
+      }
+      tl.update_density(p, kNoPairs);
+      tl.compute_rates(p, kNoPairs);
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!interior(p.x[i])) continue;
+        if (kind == 0)  // omega^2 h^2 / c^2 of the restoring force
+          result.restoring =
+              std::min(result.restoring,
+                       -p.a[i].dot(0.01 * dx * u[i]) / (0.01 * dx * 0.01 * dx) * h * h / (c * c));
+        if (kind == 1) {  // the damping rate over c / h
+          result.damping =
+              std::min(result.damping, -p.a[i].dot(speed * u[i]) / (speed * speed) * h / c);
+          result.damping_scale = std::max(result.damping_scale, p.a[i].norm());
+        }
+        if (kind == 2) result.affine = std::max(result.affine, p.a[i].norm());
+      }
+    }
+    return result;
+  };
+  const Result viscous = run(PlasticHourglass::viscous);
+  const Result elastic = run(PlasticHourglass::elastic);
+  std::printf(
+      "plastic flow, viscous control: restoring %.2e (c/h)^2, damping %.3f c/h, affine |a| %.2e "
+      "of the damping's; elastic control: restoring %.3f (c/h)^2\n",
+      viscous.restoring, viscous.damping, viscous.affine / viscous.damping_scale,
+      elastic.restoring);
+  EXPECT_LT(std::abs(viscous.restoring), 1e-9) << "no spring in plastic flow";
+  EXPECT_GT(viscous.damping, 0.05) << "every interior particle is damped";
+  EXPECT_LT(viscous.affine, 1e-10 * viscous.damping_scale) << "an affine flow is not resisted";
+  EXPECT_GT(elastic.restoring, 0.1) << "the elastic control keeps its spring";
 }
 
 /// No tensile instability: a 2D elastic block (steel) stretched 1 % along x, its outer three
@@ -558,6 +629,43 @@ TEST(TotalLagrangian, ReferenceUpdatesKeepTheKinematicsOfAnAffineFlowExact) {
     spinning.compute_rates(p, kNoPairs);
   }
   EXPECT_EQ(spinning.reference_updates(), 0);
+}
+
+// The Courant step (docs/solver.md "Time integration"): the reference lattice compressed by a
+// stretch lambda has the current spacing lambda dx0 along it, so its highest frequency grows by
+// 1 / lambda at the same h. The signal-speed factor must be the reference correction's
+// amplification times max(1, ||F^-1||_2 h / h0): 4 for an isochoric F = diag(4, 1/4), 2 once h
+// has shrunk by half (as a variable h does under a volumetric compression), 1 for a rigid
+// rotation or a stretch, at every particle (the surfaces' amplification included).
+TEST(TotalLagrangian, TheCourantStepFollowsTheCompressionOfTheReferenceLattice) {
+  constexpr double dx = 1.0e-3, rho0 = 7850;
+  auto p = testing::lattice_particles<2>(10, dx, 1.3, rho0);
+  const std::vector<Vec<2>> X(p.x.begin(), p.x.end());
+  const std::vector<double> h0(p.h.begin(), p.h.end());
+  FormulationSettings settings;
+  settings.viscosity.type = ArtificialViscosityType::none;
+  TotalLagrangianSph<2> tl(settings);
+  tl.update_density(p, kNoPairs);
+  tl.compute_rates(p, kNoPairs);
+  const std::vector<double> at_rest(tl.signal_speed_factors().begin(),
+                                    tl.signal_speed_factors().end());
+  ASSERT_EQ(at_rest.size(), p.size());
+  const auto expect_factor = [&](const Mat<2>& F, double h_scale, double expected) {
+    place_affinely(p, X, F, Mat<2>::Zero());
+    for (std::size_t i = 0; i < p.size(); ++i)
+      p.h[i] = h_scale * h0[i];
+    tl.update_density(p, kNoPairs);
+    tl.compute_rates(p, kNoPairs);
+    const auto factors = tl.signal_speed_factors();
+    double worst = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      worst = std::max(worst, std::abs(factors[i] / (at_rest[i] * expected) - 1.0));
+    EXPECT_LT(worst, 1e-10) << "F = " << F << ", h scaled by " << h_scale;
+  };
+  expect_factor(Eigen::DiagonalMatrix<double, 2>(4.0, 0.25), 1.0, 4.0);
+  expect_factor(Eigen::DiagonalMatrix<double, 2>(0.25, 1.0), 0.5, 2.0);
+  expect_factor(Eigen::Rotation2Dd(0.7).toRotationMatrix(), 1.0, 1.0);
+  expect_factor(Eigen::DiagonalMatrix<double, 2>(1.5, 2.0), 1.0, 1.0);
 }
 
 }  // namespace

@@ -357,6 +357,9 @@ Model<Dim> build_model(const CaseSpec& spec) {
   model.formulation_settings.hourglass_coefficient = spec.total_lagrangian.hourglass_coefficient;
   model.formulation_settings.reference_update_strain =
       spec.total_lagrangian.reference_update_strain;
+  model.formulation_settings.plastic_hourglass =
+      spec.total_lagrangian.plastic_hourglass == "viscous" ? PlasticHourglass::viscous
+                                                           : PlasticHourglass::elastic;
   model.formulation_settings.stress_point_hourglass_viscosity =
       spec.stress_point.hourglass_viscosity;
   model.formulation_settings.moving_referential_continuity =

@@ -46,8 +46,9 @@ constexpr std::string_view run_keys[] = {"dimension",
 constexpr std::string_view artificial_viscosity_keys[] = {"type", "alpha", "beta", "quadratic",
                                                           "linear"};
 constexpr std::string_view artificial_stress_keys[] = {"epsilon", "exponent"};
-constexpr std::string_view total_lagrangian_keys[] = {"hourglass_coefficient",
-                                                      "reference_update_strain"};
+constexpr std::string_view total_lagrangian_keys[] = {
+    "hourglass_coefficient", "reference_update_strain", "plastic_hourglass"};
+constexpr std::string_view plastic_hourglass_forms[] = {"viscous", "elastic"};
 constexpr std::string_view stress_point_keys[] = {"hourglass_viscosity"};
 constexpr std::string_view moving_referential_keys[] = {"continuity"};
 constexpr std::string_view body_keys[] = {"name",
@@ -287,6 +288,8 @@ TotalLagrangianSpec read_total_lagrangian(const TableReader& document, const Cas
   if (!reader) return settings;
   reader->read("hourglass_coefficient", settings.hourglass_coefficient, non_negative);
   reader->read("reference_update_strain", settings.reference_update_strain, non_negative);
+  reader->read("plastic_hourglass", settings.plastic_hourglass, plastic_hourglass_forms,
+               "hourglass control in plastic flow");
   if (settings.reference_update_strain > 0.0) {
     for (std::size_t k = 0; k < spec.materials.size(); ++k) {
       if (spec.materials[k].damage || spec.materials[k].failure || spec.materials[k].tensile_damage)

@@ -65,6 +65,8 @@ struct TotalLagrangianSpec {
   double hourglass_coefficient = FormulationSettings{}.hourglass_coefficient;
   /// |E| that takes the reference again; 0: never
   double reference_update_strain = FormulationSettings{}.reference_update_strain;
+  /// the hourglass control in plastic flow: "viscous" | "elastic" (PlasticHourglass)
+  std::string plastic_hourglass = "elastic";
 };
 
 /// [stress_point]: settings of the stress-point formulation (formulations/stress_point.hpp).

@@ -110,6 +110,15 @@ enum class ContinuityForm {
   volume_weighted
 };
 
+/// How total-lagrangian's hourglass control acts on a bond once one of its particles flows
+/// plastically (formulations/total_lagrangian.hpp, "Hourglass control in plastic flow").
+enum class PlasticHourglass {
+  /// Damp the rate of the bond's error: plastic flow is not undone.
+  viscous,
+  /// Restore the error with the elastic spring, as in the elastic range.
+  elastic
+};
+
 struct FormulationSettings {
   KernelType kernel = KernelType::cubic_spline;
   ArtificialViscosity viscosity;
@@ -127,6 +136,10 @@ struct FormulationSettings {
   /// particle's Green-Lagrange strain E = (F^T F - I) / 2 reaches this size (Frobenius norm);
   /// 0: never (formulations/total_lagrangian.hpp, "Reference updates").
   double reference_update_strain = 0.0;
+  /// total-lagrangian: the hourglass control on bonds in plastic flow. Elastic by default: with
+  /// the viscous control the expanding ring (samples/expanding-ring) breaks into 53 fragments, 35
+  /// of them debris of one or two particles, against 27 (10) with the spring.
+  PlasticHourglass plastic_hourglass = PlasticHourglass::elastic;
   /// stress-point: alpha of the zero-energy-mode viscosity (formulations/stress_point.hpp): the
   /// part of the velocity that no linear field fits over a stress particle's stencil is damped at
   /// the rate alpha c_s / h_s. 0 switches it off. Default 0.1: the 2D checkerboard's energy below

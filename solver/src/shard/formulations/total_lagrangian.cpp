@@ -24,6 +24,11 @@ constexpr double kMinDeterminant = 1e-2;
 /// particle's remaining bonds are taken as degenerate.
 constexpr double kMaxDamagedAmplification = 4.0;
 
+/// The equivalent plastic strain beyond which a particle's bonds take the viscous hourglass
+/// control ("Hourglass control in plastic flow"): Smooth Mach Dynamics' threshold (LAMMPS
+/// MACHDYN, pair smd/tlsph), about a third of copper's yield strain.
+constexpr double kPlasticHourglassStrain = 1e-3;
+
 }  // namespace
 
 template <int Dim>
@@ -66,7 +71,7 @@ void TotalLagrangianSph<Dim>::take_reference(const Particles<Dim>& p) {
   bonds_.build(X0_, reference_h_, reference_continuum_, kernel_, n);  // rows: the real ones
   compute_correction();
   F_.resize(points);
-  Fdot_.resize(n);
+  Fdot_.resize(points);
   PB_.resize(points);
   J_.resize(points);
 }
@@ -235,6 +240,7 @@ void TotalLagrangianSph<Dim>::kinematics(const Particles<Dim>& p, bool rate) {
   for (std::size_t g = 0; g < image_source_.size(); ++g) {
     const std::size_t s = image_source_[g];
     F_[n + g] = image_Q_[g] * F_[s] * image_Q_[g].transpose();
+    if (rate) Fdot_[n + g] = image_Q_[g] * Fdot_[s] * image_Q_[g].transpose();
     J_[n + g] = J_[s];
   }
 }
@@ -290,9 +296,14 @@ template <int Dim>
 void TotalLagrangianSph<Dim>::stress(Particles<Dim>& p) {
   const std::size_t n = id_.size();
   const bool vnr = viscosity_.type == ArtificialViscosityType::von_neumann_richtmyer;
+  signal_factors_.resize(n);
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::size_t i = 0; i < n; ++i) {
     const Mat<Dim> F_inv = F_[i].inverse();
+    // The reference lattice's shortest current spacing is dx0 / ||F^-1||; the Courant step
+    // takes the current h (time step, above).
+    signal_factors_[i] = amplification_[i] * std::max(1.0, gradient_amplification<Dim>(F_inv) *
+                                                               p.h[i] / reference_h_[i]);
     const Mat<Dim> L = Fdot_[i] * F_inv;
     const double div_v = L.trace();
     p.L[i] = L;
@@ -348,12 +359,22 @@ void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) const {
       }
       if (alpha > 0.0 && r > 0.0) {
         // Ganzenmueller 2015: the error of the bond against F_i X_ij and F_j X_ij, projected on
-        // the current bond direction, averaged over the two ends.
+        // the current bond direction, averaged over the two ends; in plastic flow its rate, with
+        // the impedance rho c h in place of the modulus ("Hourglass control in plastic flow").
         const Vec<Dim> X_ij = X0_[i] - X0_[j];
         const Vec<Dim> e_ij = x_ij / r;
-        const double delta_i = regular_[i] ? (F_[i] * X_ij - x_ij).dot(e_ij) : 0.0;
-        const double delta_j = regular_[j] ? (F_[j] * X_ij - x_ij).dot(e_ij) : 0.0;
-        const double M_ij = 0.5 * (M_i + p.rho[s] * p.c[s] * p.c[s]);
+        const bool flowing =
+            plastic_viscous_ && std::max(p.eps_p[i], p.eps_p[s]) > kPlasticHourglassStrain;
+        double delta_i = 0.0, delta_j = 0.0, M_ij = 0.0;
+        if (flowing) {
+          if (regular_[i]) delta_i = (Fdot_[i] * X_ij - v_ij).dot(e_ij);
+          if (regular_[j]) delta_j = (Fdot_[j] * X_ij - v_ij).dot(e_ij);
+          M_ij = 0.25 * (p.rho[i] * p.c[i] + p.rho[s] * p.c[s]) * (p.h[i] + p.h[s]);
+        } else {
+          if (regular_[i]) delta_i = (F_[i] * X_ij - x_ij).dot(e_ij);
+          if (regular_[j]) delta_j = (F_[j] * X_ij - x_ij).dot(e_ij);
+          M_ij = 0.5 * (M_i + p.rho[s] * p.c[s] * p.c[s]);
+        }
         const double magnitude = w * alpha * M_ij * V0_[i] * V0_[j] * bonds_.W0[k] /
                                  X_ij.squaredNorm() * 0.5 * (delta_i + delta_j);
         const Vec<Dim> f_ij = magnitude * e_ij;

@@ -45,6 +45,33 @@
 // c / h (measured 0.999), a stiffness the Courant step resolves (omega dt = cfl) and that leaves
 // the C1 bar front within 0.1 % (tests/solver/formulations/test_total_lagrangian, C1).
 //
+// Hourglass control in plastic flow (FormulationSettings::plastic_hourglass, case file
+// [total_lagrangian] plastic_hourglass): the spring restores the bond's error measured from the
+// reference, with the elastic modulus. In plastic flow that error is not elastic: the non-affine
+// flow within a kernel support is permanent, and the spring resists the flow itself (the Taylor
+// bar's foot, samples/taylor-bar: radius 5.12 mm against 6.15 at 0.8 mm, 5.89 against 6.81 at
+// 0.4 mm). So on a bond where either particle's equivalent plastic strain exceeds 1e-3 the
+// control can damp the rate of the error instead ("viscous"), as Ganzenmueller's Smooth
+// Mach Dynamics switches to a viscous hourglass force for plastically deforming particles (LAMMPS
+// MACHDYN, pair smd/tlsph). With the error's rate ddelta_ij^i = (Fdot_i X_ij - v_ij) . x_ij / r_ij,
+//   f_ij = alpha Z_ij V0_i V0_j W0_ij / |X_ij|^2 (ddelta_ij^i + ddelta_ij^j) / 2  x_ij / r_ij,
+//   Z_ij = (rho_i c_i + rho_j c_j) / 2  (h_i + h_j) / 2,
+// the spring's force with M delta replaced by rho c h ddelta (the two are equal for an error
+// oscillating at the hourglass frequency c / h). It vanishes for every affine velocity field, is
+// central and antisymmetric, and its work goes into the internal energy as the spring's does.
+// "elastic", the default, keeps the spring in plastic flow too: with the viscous control the
+// fragments of the expanding ring (samples/expanding-ring) shed debris of one or two particles.
+//
+// Time step: the signal-speed factor (signal_speed_factors) is max(1, ||B_i||_2) max(1,
+// ||F_i^-1||_2 h_i / h0_i). The first is the corrected gradient's stretch at free surfaces
+// (physics/gradient_amplification.hpp). The second: the reference lattice compressed by a stretch
+// lambda has the current spacing lambda dx0 along it, so its highest frequency grows as 1 /
+// lambda, while the Courant step takes the current h (h0 J^(1/Dim) with a variable h: 1 in
+// isochoric plastic flow). Without it the Taylor bar's foot, compressed axially to lambda ~ 0.2,
+// was integrated beyond its stability limit: D1 at 0.4 mm (polar fill) gained 34 % of its energy
+// with the viscous control and 39 % without any control; with it the lattice quarter model at
+// 0.4 mm loses 1.3 % (viscous) and 1.4 % (spring), at the wall only.
+//
 // State: the reference configuration (X0, V0, rho0, B, the bonds) is taken at the first call of
 // update_density() or compute_rates() and kept for the run. It follows a reorder of the particles
 // through on_reorder() (Simulation::reorder_for_locality calls it); every call checks that the
@@ -95,7 +122,8 @@ class TotalLagrangianSph final : public Formulation<Dim> {
       : kernel_(settings.kernel),
         viscosity_(settings.viscosity),
         hourglass_coefficient_(settings.hourglass_coefficient),
-        reference_update_strain_(settings.reference_update_strain) {}
+        reference_update_strain_(settings.reference_update_strain),
+        plastic_viscous_(settings.plastic_hourglass == PlasticHourglass::viscous) {}
   std::string_view name() const override { return "total-lagrangian"; }
   bool integrates_density() const override { return false; }
   /// rho_i = rho0_i / det F_i at the current positions.
@@ -103,8 +131,9 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   /// a, de, L, drho = -rho tr L (for the smoothing-length rate) and q; `pairs` is not used: the
   /// particles interact through their reference bonds only.
   void compute_rates(Particles<Dim>& particles, const PairList& pairs) override;
-  /// max(1, ||B_i||_2) (physics/gradient_amplification.hpp); empty before the first rates.
-  std::span<const double> signal_speed_factors() const override { return amplification_; }
+  /// max(1, ||B_i||_2) max(1, ||F_i^-1||_2 h_i / h0_i) (see "Time step"); empty before the
+  /// first rates.
+  std::span<const double> signal_speed_factors() const override { return signal_factors_; }
   void on_reorder(std::span<const std::size_t> new_to_old) override;
   /// Its rates read only the real particles (and its own images, above).
   int supports_read() const override { return 1; }
@@ -172,6 +201,7 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   ArtificialViscosity viscosity_;
   double hourglass_coefficient_;
   double reference_update_strain_;
+  bool plastic_viscous_ = false;  ///< PlasticHourglass::viscous
   bool reference_update_due_ = false;
   long reference_updates_ = 0;
   // Reference configuration, per particle (permuted by on_reorder). X0_, V0_, regular_ (and the
@@ -181,6 +211,7 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   std::vector<double> V0_, rho0_;
   std::vector<Mat<Dim>> B_;
   std::vector<double> amplification_;   ///< max(1, ||B_i||_2), for the time step
+  std::vector<double> signal_factors_;  ///< per rate evaluation, see "Time step"
   std::vector<unsigned char> regular_;  ///< B_i regular
   // Symmetry planes and the reference images: image g is Q_g x + t_g of real image_source_[g].
   std::vector<SymmetryPlane<Dim>> planes_;
