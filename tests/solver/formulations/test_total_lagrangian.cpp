@@ -285,6 +285,8 @@ TEST(TotalLagrangian, ReferenceFollowsAParticleReorder) {
   auto p = random_state<2>(tl, 19);
   tl.compute_rates(p, kNoPairs);
   const Particles<2> before = p;
+  const std::vector<double> factors_before(tl.signal_speed_factors().begin(),
+                                           tl.signal_speed_factors().end());
   std::vector<Vec<2>> X_before(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
     X_before[i] = tl.reference_position(i);
@@ -303,6 +305,7 @@ TEST(TotalLagrangian, ReferenceFollowsAParticleReorder) {
     EXPECT_EQ(p.L[k], before.L[old]) << k;
     EXPECT_EQ(p.rho[k], before.rho[old]) << k;
     EXPECT_EQ(tl.reference_position(k), X_before[old]) << k;
+    EXPECT_EQ(tl.signal_speed_factors()[k], factors_before[old]) << k;  // h0 moves with it
   }
 }
 

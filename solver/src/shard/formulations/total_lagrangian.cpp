@@ -100,8 +100,10 @@ void TotalLagrangianSph<Dim>::select_reference_images(const Particles<Dim>& p) {
       image_source_.push_back(source(k));
       image_Q_.push_back(real ? R : Mat<Dim>(R * image_Q_[k - n]));
       image_t_.push_back(real ? shift : Vec<Dim>(R * image_t_[k - n] + shift));
-      X0_.push_back(plane.mirror_point(X0_[k]));
-      V0_.push_back(V0_[source(k)]);
+      const Vec<Dim> image = plane.mirror_point(X0_[k]);
+      const double volume = V0_[source(k)];
+      X0_.push_back(image);
+      V0_.push_back(volume);
     }
   }
   image_x_.resize(image_source_.size());
@@ -183,8 +185,8 @@ void TotalLagrangianSph<Dim>::on_reorder(std::span<const std::size_t> new_to_old
   if (new_to_old.size() != n)
     throw std::invalid_argument("total-lagrangian: reorder of a different particle count");
   bonds_.permute(new_to_old);
-  // X0_, V0_ and regular_ keep their images' entries in place (permute_per_particle); the
-  // images' sources are renumbered.
+  // X0_, V0_, reference_h_ and regular_ keep their images' entries in place
+  // (permute_per_particle); the images' sources are renumbered.
   old_to_new_.resize(n);
   for (std::size_t k = 0; k < n; ++k)
     old_to_new_[new_to_old[k]] = k;
@@ -193,6 +195,7 @@ void TotalLagrangianSph<Dim>::on_reorder(std::span<const std::size_t> new_to_old
   permute_per_particle(X0_, permute_vectors_, new_to_old);
   permute_per_particle(V0_, permute_scalars_, new_to_old);
   permute_per_particle(rho0_, permute_scalars_, new_to_old);
+  permute_per_particle(reference_h_, permute_scalars_, new_to_old);
   permute_per_particle(B_, permute_matrices_, new_to_old);
   permute_per_particle(amplification_, permute_scalars_, new_to_old);
   permute_per_particle(regular_, permute_flags_, new_to_old);
