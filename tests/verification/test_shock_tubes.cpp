@@ -25,6 +25,15 @@ struct Expectation {
   double exact_contact = 0;
 };
 
+/// A case of Sod's tube (CASES.md B1): shock at 0.85043, contact at 0.68549 at t = 0.2.
+Expectation sod(const char* sample) {
+  return {sample, 0.85043, 0.68549};
+}
+/// A case of the presentation's tube (CASES.md B2): shock at 0.74823, contact at 0.51886.
+Expectation presentation_tube(const char* sample) {
+  return {sample, 0.74823, 0.51886};
+}
+
 /// Writes the profile beside the exact solution as CSV into $SHARD_PROFILE_DIR, when it is set
 /// (samples/shock-tube/plot_profiles.py draws the README figures from these files).
 void write_profile(const std::string& name, const ShockTubeProfile& run,
@@ -158,14 +167,14 @@ void check_convergence(const char* sample, const std::string& viscosity, double 
 }
 
 TEST(ShockTube, SodMatchesTheExactSolution) {
-  check_tube({"shock-tube/sod.toml", 0.85043, 0.68549}, "monaghan");
+  check_tube(sod("shock-tube/sod.toml"), "monaghan");
 }
 TEST(ShockTube, SodConverges) {
   check_convergence("shock-tube/sod.toml", "monaghan");
 }
 
 TEST(ShockTube, PresentationTubeMatchesTheExactSolution) {
-  check_tube({"shock-tube/mild.toml", 0.74823, 0.51886}, "monaghan");
+  check_tube(presentation_tube("shock-tube/mild.toml"), "monaghan");
 }
 TEST(ShockTube, PresentationTubeConverges) {
   check_convergence("shock-tube/mild.toml", "monaghan");
@@ -180,7 +189,7 @@ TEST(ShockTube, MonaghanGingoldTubeConverges) {
 }
 
 TEST(ShockTube, SodWithVonNeumannRichtmyerViscosity) {
-  check_tube({"shock-tube/sod.toml", 0.85043, 0.68549}, "von-neumann-richtmyer");
+  check_tube(sod("shock-tube/sod.toml"), "von-neumann-richtmyer");
 }
 
 // The moving-referential formulation (Vignjevic et al. 2009; formulations/moving_referential.hpp)
@@ -192,11 +201,11 @@ const Variant kMovingVariableH{"moving-referential", "continuity", true, 2e-3, 2
 const Variant kMovingConstantH{"moving-referential", "continuity", false, 2e-3, 2e-3};
 // The sample samples/shock-tube/mild-moving-referential.toml, and the same with a constant h.
 TEST(ShockTube, MovingReferentialPresentationTubeVariableH) {
-  check_tube({"shock-tube/mild-moving-referential.toml", 0.74823, 0.51886}, "monaghan",
+  check_tube(presentation_tube("shock-tube/mild-moving-referential.toml"), "monaghan",
              kMovingVariableH);
 }
 TEST(ShockTube, MovingReferentialPresentationTubeConstantH) {
-  check_tube({"shock-tube/mild-moving-referential.toml", 0.74823, 0.51886}, "monaghan",
+  check_tube(presentation_tube("shock-tube/mild-moving-referential.toml"), "monaghan",
              kMovingConstantH);
 }
 TEST(ShockTube, MovingReferentialPresentationTubeConverges) {
@@ -210,7 +219,7 @@ TEST(ShockTube, DISABLED_MovingReferentialPresentationTubeConvergesWithConstantH
                     kMovingConstantH);
 }
 TEST(ShockTube, StandardContinuityPresentationTubeForComparison) {
-  check_tube({"shock-tube/mild.toml", 0.74823, 0.51886}, "monaghan",
+  check_tube(presentation_tube("shock-tube/mild.toml"), "monaghan",
              {"standard", "continuity", true});
 }
 // B1 (Sod) with the presentation's mass-weighted continuity does not pass (docs/solver.md, "SPH in
@@ -223,14 +232,13 @@ TEST(ShockTube, StandardContinuityPresentationTubeForComparison) {
 // rho*R 2.02 % off at dx = 0.0025, outside the 2 %; summed density, the sample's, passes).
 
 TEST(ShockTube, DISABLED_MovingReferentialSodVariableH) {
-  check_tube({"shock-tube/sod.toml", 0.85043, 0.68549}, "monaghan", kMovingVariableH);
+  check_tube(sod("shock-tube/sod.toml"), "monaghan", kMovingVariableH);
 }
 TEST(ShockTube, DISABLED_MovingReferentialSodConstantH) {
-  check_tube({"shock-tube/sod.toml", 0.85043, 0.68549}, "monaghan", kMovingConstantH);
+  check_tube(sod("shock-tube/sod.toml"), "monaghan", kMovingConstantH);
 }
 TEST(ShockTube, DISABLED_StandardContinuitySodForComparison) {
-  check_tube({"shock-tube/sod.toml", 0.85043, 0.68549}, "monaghan",
-             {"standard", "continuity", true});
+  check_tube(sod("shock-tube/sod.toml"), "monaghan", {"standard", "continuity", true});
 }
 
 // B1 with the volume-weighted continuity (samples/shock-tube/sod-moving-referential.toml, dx =
@@ -243,8 +251,7 @@ TEST(ShockTube, DISABLED_StandardContinuitySodForComparison) {
 const Variant kMovingVolumeWeighted{"moving-referential", "continuity", true, 2e-3, 2e-3,
                                     "volume-weighted"};
 TEST(ShockTube, MovingReferentialSodWithVolumeWeightedContinuity) {
-  check_tube({"shock-tube/sod-moving-referential.toml", 0.85043, 0.68549}, "monaghan",
-             kMovingVolumeWeighted);
+  check_tube(sod("shock-tube/sod-moving-referential.toml"), "monaghan", kMovingVolumeWeighted);
 }
 TEST(ShockTube, MovingReferentialSodWithVolumeWeightedContinuityConverges) {
   check_convergence("shock-tube/sod-moving-referential.toml", "monaghan", 0.0, 1.0,

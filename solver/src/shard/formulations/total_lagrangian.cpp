@@ -63,12 +63,12 @@ void TotalLagrangianSph<Dim>::take_reference(const Particles<Dim>& p) {
   select_reference_images(p);
   const std::size_t points = X0_.size();
   reference_h_.resize(points);
-  reference_continuum_.resize(points);
+  std::vector<std::int32_t> continuum(points);
   for (std::size_t k = 0; k < points; ++k) {
     reference_h_[k] = p.h[source(k)];
-    reference_continuum_[k] = p.continuum[source(k)];
+    continuum[k] = p.continuum[source(k)];
   }
-  bonds_.build(X0_, reference_h_, reference_continuum_, kernel_, n);  // rows: the real ones
+  bonds_.build(X0_, reference_h_, continuum, kernel_, n);  // rows: the real ones
   compute_correction();
   F_.resize(points);
   Fdot_.resize(points);

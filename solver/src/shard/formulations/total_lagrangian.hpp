@@ -219,11 +219,10 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   std::vector<std::size_t> image_source_;
   std::vector<Mat<Dim>> image_Q_;
   std::vector<Vec<Dim>> image_t_;
-  std::vector<Vec<Dim>> image_x_, image_v_;        ///< their current positions and velocities
-  std::vector<double> reference_h_;                ///< h0 of the reference points, images included
-  std::vector<std::int32_t> reference_continuum_;  ///< take_reference()'s scratch for the bonds
-  std::vector<std::size_t> old_to_new_;            ///< on_reorder's scratch
-  std::vector<std::int64_t> id_;  ///< particle ids in the order of the arrays above
+  std::vector<Vec<Dim>> image_x_, image_v_;  ///< their current positions and velocities
+  std::vector<double> reference_h_;          ///< h0 of the reference points, images included
+  std::vector<std::size_t> old_to_new_;      ///< on_reorder's scratch
+  std::vector<std::int64_t> id_;             ///< particle ids in the order of the arrays above
   std::size_t uncorrected_ = 0;
   long correction_revision_ = 0;  ///< the bond weights' revision B_ was computed for
   // Per-step scratch, sized at the first call and reused.
