@@ -671,5 +671,128 @@ TEST(TotalLagrangian, TheCourantStepFollowsTheCompressionOfTheReferenceLattice) 
   expect_factor(Eigen::DiagonalMatrix<double, 2>(1.5, 2.0), 1.0, 1.0);
 }
 
+/// h^2 sum_j V0_j W(|X_ij|) / |X_ij|^2 over the bonds of an interior particle of a 2D lattice with
+/// spacings (sx, sy), summed over the lattice offsets: the hourglass control's rates in units of
+/// c / h (formulations/total_lagrangian.hpp, "Time step").
+double lattice_bond_sum(double sx, double sy, double h) {
+  const Kernel<2> kernel(KernelType::cubic_spline);
+  double sum = 0.0;
+  for (int a = -8; a <= 8; ++a)
+    for (int b = -24; b <= 24; ++b) {
+      const double r = std::hypot(a * sx, b * sy);
+      if (r > 0.0) sum += sx * sy * kernel.value(r, h) / (r * r);
+    }
+  return h * h * sum;
+}
+
+/// The hourglass control's own stability limit (formulations/total_lagrangian.hpp, "Time
+/// step"). On a lattice with h = 1.3 dx every interior particle's limit is the lattice sum's
+/// S = 1.013 in 2D: 1 / (sqrt(2) omega) = h / (sqrt(2 S) c) for the spring and 0.5 / gamma =
+/// h / (2 S c) for the damper in plastic flow, both above the Courant step at cfl 0.3, which it
+/// then leaves alone. A reference taken with its rows a quarter spacing apart (h kept: bonds much
+/// shorter than h, as after a reference update in the Taylor bar's foot) lowers it below the
+/// Courant step; integrated with leapfrog at the Courant step alone, a velocity alternating from
+/// row to row under the damper grows (the explicit damper overshoots: by 7.8e7 in kinetic energy
+/// over 10 steps), at the limit it is damped (to 0.35 %) and the energy it takes goes into heat.
+TEST(TotalLagrangian, TheHourglassControlLimitsTheTimeStepWhereReferenceBondsAreShort) {
+  constexpr double dx = 1.0e-3, rho0 = 7850, c = 5000.0, h = 1.3 * dx, cfl = 0.3;
+  // An n x n lattice with its rows `squeeze` dx apart (the same density), h = 1.3 dx, flowing
+  // plastically or not; `interior` keeps the particles with complete supports.
+  const auto make = [&](int n, double squeeze, bool flowing) {
+    auto p = testing::lattice_particles<2>(n, dx, 1.3, rho0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      p.x[i][1] *= squeeze;
+      p.m[i] *= squeeze;
+      p.c[i] = c;
+      p.eps_p[i] = flowing ? 0.01 : 0.0;
+    }
+    return p;
+  };
+  const auto interior = [&](const Vec<2>& x, int n, double squeeze) {
+    constexpr double reach = 2.0 * h;
+    return x[0] > reach && x[0] < n * dx - reach && x[1] > reach && x[1] < n * squeeze * dx - reach;
+  };
+  FormulationSettings settings;
+  settings.viscosity.type = ArtificialViscosityType::none;
+  settings.plastic_hourglass = PlasticHourglass::viscous;
+
+  const double S = lattice_bond_sum(dx, dx, h);
+  for (const bool flowing : {false, true}) {
+    auto p = make(12, 1.0, flowing);
+    TotalLagrangianSph<2> tl(settings);
+    tl.update_density(p, kNoPairs);
+    tl.compute_rates(p, kNoPairs);
+    const double expected = flowing ? h / (2.0 * S * c) : h / (std::sqrt(2.0 * S) * c);
+    double worst = 0.0, lowest = 1e300;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      lowest = std::min(lowest, tl.hourglass_time_steps()[i]);
+      if (interior(p.x[i], 12, 1.0))
+        worst = std::max(worst, std::abs(tl.hourglass_time_steps()[i] / expected - 1.0));
+    }
+    std::printf("lattice, %s: S = %.4f, hourglass limit %.4f h / c (interior), lowest %.4f h / c\n",
+                flowing ? "damper (plastic flow)" : "spring", S, expected * c / h, lowest * c / h);
+    EXPECT_LT(worst, 1e-9);
+    TimeStepVote vote{cfl * h / c, TimeStepLimit::courant, 0, 0};
+    tl.limit_time_step(p, vote);
+    EXPECT_EQ(vote.limit, TimeStepLimit::courant)
+        << "the lattice's limit is above the Courant step";
+  }
+
+  // Rows a quarter spacing apart: the reference's short bonds. The Courant step is the interior
+  // particles' (free-surface particles have a larger gradient amplification).
+  constexpr int n = 48;
+  constexpr double squeeze = 0.25, speed = 0.01;
+  struct Run {
+    double kinetic_ratio = 0.0, energy_change = 0.0, dt = 0.0;
+  };
+  const auto run = [&](bool limited) {
+    auto p = make(n, squeeze, true);
+    TotalLagrangianSph<2> tl(settings);
+    tl.update_density(p, kNoPairs);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const long row = std::lround(p.x[i][1] / (squeeze * dx) - 0.5);
+      p.v[i] = Vec<2>(0.0, row % 2 == 0 ? speed : -speed);
+    }
+    const auto energies = [&] {
+      double kinetic = 0.0, internal = 0.0;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        kinetic += 0.5 * p.m[i] * p.v[i].squaredNorm();
+        internal += p.m[i] * p.e[i];
+      }
+      return std::pair{kinetic, kinetic + internal};
+    };
+    tl.compute_rates(p, kNoPairs);
+    double factor = 1.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (interior(p.x[i], n, squeeze)) factor = std::max(factor, tl.signal_speed_factors()[i]);
+    TimeStepVote vote{cfl * h / (factor * c), TimeStepLimit::courant, 0, 0};
+    if (limited) tl.limit_time_step(p, vote);
+    EXPECT_EQ(vote.limit, limited ? TimeStepLimit::hourglass : TimeStepLimit::courant);
+    const auto [kinetic0, total0] = energies();
+    Leapfrog<2> leapfrog(false);
+    for (int step = 0; step < 10; ++step) {
+      leapfrog.kick_drift_predict(p, vote.dt);
+      tl.update_density(p, kNoPairs);
+      tl.compute_rates(p, kNoPairs);
+      std::fill(p.dh.begin(), p.dh.end(), 0.0);
+      leapfrog.kick(p, vote.dt);
+    }
+    const auto [kinetic, total] = energies();
+    return Run{kinetic / kinetic0, total / total0 - 1.0, vote.dt * c / h};
+  };
+  const Run courant = run(false), limited = run(true);
+  std::printf(
+      "rows 0.25 dx apart: S = %.3f; after 10 steps at the Courant step (%.3f h / c) the kinetic "
+      "energy is %.3g of its start, at the hourglass limit (%.3f h / c) %.3g (total energy "
+      "%+.2e)\n",
+      lattice_bond_sum(dx, squeeze * dx, h), courant.dt, courant.kinetic_ratio, limited.dt,
+      limited.kinetic_ratio, limited.energy_change);
+  EXPECT_GT(courant.kinetic_ratio, 10.0) << "the damper overshoots at the Courant step";
+  EXPECT_LT(limited.kinetic_ratio, 0.5) << "and damps the mode at its own limit";
+  // The damper's heat balances the kinetic energy it takes to leapfrog's error at gamma dt = 0.5
+  // (measured +2.9 % of the total).
+  EXPECT_LT(std::abs(limited.energy_change), 0.05) << "the kinetic energy it takes is heat";
+}
+
 }  // namespace
 }  // namespace shard

@@ -186,8 +186,9 @@ TEST_P(SymmetryPlanes, AHalfAndAQuarterFollowTheWholeBlockIn2D) {
   for (const int planes : {1, 2}) {
     const Mismatch m = compare_with_whole<2>(variant, 24, planes);
     expect_exact(m, variant.formulation + (planes == 1 ? " 2D half" : " 2D quarter"));
-    if (variant.reference_update_strain > 0.0)
+    if (variant.reference_update_strain > 0.0) {
       EXPECT_GE(m.reference_updates, 3) << "the mirrored reference must be taken again";
+    }
   }
 }
 

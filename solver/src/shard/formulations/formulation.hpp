@@ -13,6 +13,7 @@
 #include "shard/particles/particles.hpp"
 #include "shard/physics/artificial_stress.hpp"
 #include "shard/physics/artificial_viscosity.hpp"
+#include "shard/simulation/time_step_vote.hpp"
 
 namespace shard {
 
@@ -34,6 +35,10 @@ class Formulation {
   /// signal speed over c (a corrected gradient's amplification near free surfaces), as of the last
   /// compute_rates(); empty when it is 1 everywhere. The Courant step divides by it.
   virtual std::span<const double> signal_speed_factors() const { return {}; }
+  /// Lowers vote.dt (and names the limit and particle) where a term of the formulation has a
+  /// stability limit of its own that the Courant step does not cover, as of the last
+  /// compute_rates(); the Simulation calls it after vote_time_step. The default has none.
+  virtual void limit_time_step(const Particles<Dim>& /*particles*/, TimeStepVote& /*vote*/) const {}
   /// Called at the end of every rate evaluation, once all forces (contact, gravity) are in p.a:
   /// a formulation whose particles follow the motion of others (stress-point's stress particles)
   /// completes their rates from the final ones here. The default has none.

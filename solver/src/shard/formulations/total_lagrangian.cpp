@@ -323,8 +323,9 @@ void TotalLagrangianSph<Dim>::stress(Particles<Dim>& p) {
 }
 
 template <int Dim>
-void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) const {
+void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) {
   const std::size_t n = id_.size();
+  hourglass_time_step_.resize(n);
   const std::size_t* offsets = bonds_.offsets.data();
   const std::uint32_t* neighbours = bonds_.neighbours.data();
   const bool monaghan = viscosity_.type == ArtificialViscosityType::monaghan;
@@ -337,6 +338,8 @@ void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) const {
     Vec<Dim> hourglass = Vec<Dim>::Zero();  // sum_j f_ij
     double viscous_heating = 0.0;           // 1/2 sum_j m_j Pi_ij v_ij . grad W_ij
     double hourglass_work = 0.0;            // -1/2 sum_j f_ij . v_ij
+    double spring_stiffness = 0.0;          // sum_j |df_ij / d delta|, elastic bonds [N/m]
+    double damping = 0.0;                   // sum_j |df_ij / d ddelta|, flowing bonds [N s/m]
     const double M_i = p.rho[i] * p.c[i] * p.c[i];
     for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
       // Pair damage scales the bond's stress and hourglass forces and their work; a broken bond
@@ -378,9 +381,10 @@ void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) const {
           if (regular_[j]) delta_j = (F_[j] * X_ij - x_ij).dot(e_ij);
           M_ij = 0.5 * (M_i + p.rho[s] * p.c[s] * p.c[s]);
         }
-        const double magnitude = w * alpha * M_ij * V0_[i] * V0_[j] * bonds_.W0[k] /
-                                 X_ij.squaredNorm() * 0.5 * (delta_i + delta_j);
-        const Vec<Dim> f_ij = magnitude * e_ij;
+        const double coefficient =
+            w * alpha * M_ij * V0_[i] * V0_[j] * bonds_.W0[k] / X_ij.squaredNorm();
+        (flowing ? damping : spring_stiffness) += coefficient;
+        const Vec<Dim> f_ij = (coefficient * 0.5 * (delta_i + delta_j)) * e_ij;
         hourglass += f_ij;
         hourglass_work -= 0.5 * f_ij.dot(v_ij);
       }
@@ -388,6 +392,27 @@ void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) const {
     // m_i a_i = V0_i * stress + sum_j f_ij - m_i sum_j m_j Pi_ij grad W_ij.
     p.a[i] = (V0_[i] * stress + hourglass) / p.m[i] + viscous;
     p.de[i] += viscous_heating + hourglass_work / p.m[i];
+    // The control's own stability limit ("Time step"): half of leapfrog's for the spring and
+    // for the damper, each of whose rates Gershgorin's bound doubles for two bonded particles
+    // moving against each other.
+    const double omega2 = spring_stiffness / p.m[i], gamma = damping / p.m[i];
+    double dt = std::numeric_limits<double>::infinity();
+    if (omega2 > 0.0) dt = 1.0 / std::sqrt(2.0 * omega2);
+    if (gamma > 0.0) dt = std::min(dt, 0.5 / gamma);
+    hourglass_time_step_[i] = dt;
+  }
+}
+
+template <int Dim>
+void TotalLagrangianSph<Dim>::limit_time_step(const Particles<Dim>& p, TimeStepVote& vote) const {
+  const std::size_t n = std::min(p.size(), hourglass_time_step_.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (hourglass_time_step_[i] < vote.dt) {
+      vote.dt = hourglass_time_step_[i];
+      vote.limit = TimeStepLimit::hourglass;
+      vote.particle = i;
+      vote.particle_id = p.id[i];
+    }
   }
 }
 

@@ -71,6 +71,18 @@
 // was integrated beyond its stability limit: D1 at 0.4 mm (polar fill) gained 34 % of its energy
 // with the viscous control and 39 % without any control; with it the lattice quarter model at
 // 0.4 mm loses 1.3 % (viscous) and 1.4 % (spring), at the wall only.
+// The hourglass control has a stability limit of its own, which the Courant step does not see
+// (limit_time_step; the vote names it "hourglass"): on particle i its bonds are springs of
+// stiffness k_ij = alpha M_ij V0_i V0_j W0_ij / |X_ij|^2 (dampers of coefficient alpha Z_ij V0_i
+// V0_j W0_ij / |X_ij|^2 in plastic flow), so omega_i^2 = sum_j k_ij / m_i and gamma_i = sum_j
+// (the dampers') / m_i, and dt_i = min(1 / (sqrt(2) omega_i), 1 / (2 gamma_i)): half of
+// leapfrog's limits omega dt <= 2 and gamma dt <= 2 for the fastest mode, whose rates
+// Gershgorin's bound puts at twice omega_i^2 and gamma_i (bonded neighbours moving against each
+// other). On a lattice with h = 1.3 dx both rates are about c / h (h^2 sum_j V0_j W0_ij / |X_ij|^2
+// = 1.01 in 3D and 2D), a limit of 0.7 and 0.5 h / c that the Courant step at cfl 0.3 stays
+// below. It binds where reference bonds are much shorter than the spacing, as after a reference
+// update in a compressed region: the Taylor bar's foot, whose layers a stretch lambda ~ 0.2
+// brings to lambda dx, has W0 / |X|^2 about 1 / lambda^2 times the lattice's.
 //
 // State: the reference configuration (X0, V0, rho0, B, the bonds) is taken at the first call of
 // update_density() or compute_rates() and kept for the run. It follows a reorder of the particles
@@ -134,6 +146,10 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   /// max(1, ||B_i||_2) max(1, ||F_i^-1||_2 h_i / h0_i) (see "Time step"); empty before the
   /// first rates.
   std::span<const double> signal_speed_factors() const override { return signal_factors_; }
+  /// The hourglass control's own stability limit (see "Time step"), as of the last rates.
+  void limit_time_step(const Particles<Dim>& particles, TimeStepVote& vote) const override;
+  /// Its per particle [s], as of the last compute_rates(): infinite without a control.
+  std::span<const double> hourglass_time_steps() const { return hourglass_time_step_; }
   void on_reorder(std::span<const std::size_t> new_to_old) override;
   /// Its rates read only the real particles (and its own images, above).
   int supports_read() const override { return 1; }
@@ -195,7 +211,8 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   /// P_i B_i, q_i, L_i, drho_i and the stress power P_i : Fdot_i / rho0_i into de_i.
   void stress(Particles<Dim>& p);
   /// Stress, viscous and hourglass forces over the bonds, with their work.
-  void forces(Particles<Dim>& p) const;
+  /// The bounds hourglass_time_step_ with them.
+  void forces(Particles<Dim>& p);
 
   Kernel<Dim> kernel_;
   ArtificialViscosity viscosity_;
@@ -210,9 +227,10 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   std::vector<Vec<Dim>> X0_;
   std::vector<double> V0_, rho0_;
   std::vector<Mat<Dim>> B_;
-  std::vector<double> amplification_;   ///< max(1, ||B_i||_2), for the time step
-  std::vector<double> signal_factors_;  ///< per rate evaluation, see "Time step"
-  std::vector<unsigned char> regular_;  ///< B_i regular
+  std::vector<double> amplification_;        ///< max(1, ||B_i||_2), for the time step
+  std::vector<double> signal_factors_;       ///< per rate evaluation, see "Time step"
+  std::vector<double> hourglass_time_step_;  ///< [s], per rate evaluation, see "Time step"
+  std::vector<unsigned char> regular_;       ///< B_i regular
   // Symmetry planes and the reference images: image g is Q_g x + t_g of real image_source_[g].
   std::vector<SymmetryPlane<Dim>> planes_;
   std::size_t real_count_ = 0;  ///< 0: every particle of p is real

@@ -530,7 +530,8 @@ void ResultWriter<Dim>::append_diagnostics(const Diagnostics& diagnostics,
   std::memcpy(record.reason, reason.data(), std::min(reason.size(), fmt::kReasonLength - 1));
   const bool by_particle =
       vote.limit == TimeStepLimit::courant || vote.limit == TimeStepLimit::force ||
-      vote.limit == TimeStepLimit::growth || vote.limit == TimeStepLimit::contact;
+      vote.limit == TimeStepLimit::growth || vote.limit == TimeStepLimit::contact ||
+      vote.limit == TimeStepLimit::hourglass;
   record.particle_id = by_particle ? vote.particle_id : -1;
   hdf5::Handle type = fmt::time_step_limit_type();
   append_row(limits_.get(), type.get(), &record, fmt::kTimeStepLimitDataset);

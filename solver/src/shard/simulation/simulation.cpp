@@ -130,6 +130,7 @@ Simulation<Dim>::Simulation(Model<Dim> model)
   }
   evaluate_rates();
   vote_ = vote_time_step(p, model_.time_step, beta_for_signal_speed(), 0.0, signal_speed_factors());
+  formulation_->limit_time_step(p, vote_);
   if (!contact_.empty()) contact_.limit_time_step(p, model_.time_step.cfl, vote_);
 }
 
@@ -282,6 +283,7 @@ void Simulation<Dim>::step() {
 
   vote_ = vote_time_step(p, model_.time_step, beta_for_signal_speed(), vote_.dt,
                          signal_speed_factors());
+  formulation_->limit_time_step(p, vote_);
   if (!contact_.empty()) contact_.limit_time_step(p, model_.time_step.cfl, vote_);
   if (!(vote_.dt > 0.0) || !std::isfinite(vote_.dt)) {
     std::ostringstream message;

@@ -26,6 +26,8 @@ std::string_view time_step_limit_name(TimeStepLimit limit) {
       return "end-time";
     case TimeStepLimit::contact:
       return "contact";
+    case TimeStepLimit::hourglass:
+      return "hourglass";
   }
   return "?";
 }

@@ -4,28 +4,16 @@
 //   Courant:  dt_i = cfl h_i / (k_i (c_i + h_i |div v_i| (1 + 1.2 beta_av)))   signal speed incl.
 //             AV, k_i >= 1 the formulation's gradient amplification (1 for standard SPH),
 //   force:    dt_i = force_factor sqrt(h_i / |a_i|),
-// plus a cap on dt and on its growth from one step to the next, and the contact package's own
-// Courant limit (contact/body_contact.hpp). The vote names the criterion and
-// the particle that set dt, so a collapsing step can be traced.
-
-#include <cstddef>
-#include <string_view>
+// plus a cap on dt and on its growth from one step to the next, the contact package's own
+// Courant limit (contact/body_contact.hpp) and the formulation's own stability limits
+// (Formulation::limit_time_step: total-lagrangian's hourglass control). The vote
+// (time_step_vote.hpp) names the criterion and the particle that set dt.
 
 #include "shard/particles/particles.hpp"
 #include "shard/simulation/model.hpp"
+#include "shard/simulation/time_step_vote.hpp"
 
 namespace shard {
-
-enum class TimeStepLimit { courant, force, cap, growth, end_time, contact };
-
-std::string_view time_step_limit_name(TimeStepLimit limit);
-
-struct TimeStepVote {
-  double dt = 0.0;
-  TimeStepLimit limit = TimeStepLimit::courant;
-  std::size_t particle = 0;       ///< index of the limiting particle (courant, force)
-  std::int64_t particle_id = -1;  ///< its id; -1 when no particle limited dt (cap, end time)
-};
 
 /// The smallest stable dt over all particles.
 /// beta_av: quadratic viscosity coefficient (Monaghan beta or VNR Q) for the signal speed;
