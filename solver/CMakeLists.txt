@@ -43,6 +43,7 @@ add_library(shard_solver
   src/shard/simulation/diagnostics.cpp
   src/shard/simulation/simulation.cpp
   src/shard/monitoring/progress_reporter.cpp
+  src/shard/monitoring/time_step_tally.cpp
 )
 add_library(Shard::solver ALIAS shard_solver)
 target_include_directories(shard_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

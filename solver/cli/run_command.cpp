@@ -5,8 +5,10 @@
 #include <sstream>
 
 #include "shard/case/case_reader.hpp"
+#include "shard/formulations/total_lagrangian.hpp"
 #include "shard/io/result_writer.hpp"
 #include "shard/monitoring/progress_reporter.hpp"
+#include "shard/monitoring/time_step_tally.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/run.hpp"
 
@@ -50,7 +52,8 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
   ResultWriter<Dim> writer(directory, spec.output.name, spec.output.interval, spec.title, case_text,
                            options.overwrite);
   ProgressReporter<Dim> progress(err, options.quiet ? 1e30 : spec.output.progress_interval);
-  Observer<Dim>* observers[] = {&writer, &progress};
+  TimeStepTallyObserver<Dim> limits;
+  Observer<Dim>* observers[] = {&writer, &progress, &limits};
   run(simulation, std::span<Observer<Dim>* const>(observers));
 
   const Diagnostics final_state = simulation.diagnostics();
@@ -66,6 +69,10 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
   out << "  particles            " << simulation.particles().size() << " (" << Dim << "D)\n";
   out << "  steps                " << simulation.step_index() << " to t = " << simulation.time()
       << " s\n";
+  out << "  time step set by     " << limits.tally().summary() << "\n";
+  if (const auto* tl = dynamic_cast<const TotalLagrangianSph<Dim>*>(&simulation.formulation());
+      tl != nullptr && simulation.model().formulation_settings.reference_update_strain > 0.0)
+    out << "  reference updates    " << tl->reference_updates() << "\n";
   out << "  wall clock           " << format_duration(progress.elapsed_seconds()) << ", "
       << progress.particle_steps_per_second(simulation) << " particle-steps/s\n";
   out << "  energy (J)           kinetic " << final_state.kinetic_energy << ", internal "

@@ -19,6 +19,8 @@ sod="$source_dir/samples/shock-tube/sod.toml"
 "$shard" run "$sod" -o "$work/run" >"$work/run.out" 2>"$work/run.err"
 check "shard run exits 0" test $? -eq 0
 check "the summary names the result file" grep -q "result .*sod.h5" "$work/run.out"
+check "the summary says what set the time step" \
+  grep -Eq "time step set by +courant [0-9]+ \([0-9.]+ %\)" "$work/run.out"
 check "progress shows step, time, dt and particle-steps/s" \
   grep -Eq "step +[0-9]+ +t = .* dt = .*particle-steps/s" "$work/run.err"
 check "the HDF5 result and the XDMF sidecar exist" test -s "$work/run/sod.h5" -a -s "$work/run/sod.xdmf"

@@ -10,6 +10,9 @@
 namespace shard {
 
 enum class TimeStepLimit { courant, force, cap, growth, end_time, contact, hourglass };
+/// The number of TimeStepLimit values (for tallies indexed by them).
+inline constexpr std::size_t kTimeStepLimitCount = 7;
+static_assert(static_cast<std::size_t>(TimeStepLimit::hourglass) + 1 == kTimeStepLimitCount);
 
 std::string_view time_step_limit_name(TimeStepLimit limit);
 

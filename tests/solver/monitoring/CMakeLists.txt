@@ -1,0 +1,1 @@
+shard_add_test(test_time_step_tally SOURCES test_time_step_tally.cpp LABELS unit)
