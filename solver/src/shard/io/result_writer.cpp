@@ -528,10 +528,9 @@ void ResultWriter<Dim>::append_diagnostics(const Diagnostics& diagnostics,
   fmt::TimeStepLimitRecord record{};
   const std::string_view reason = time_step_limit_name(vote.limit);
   std::memcpy(record.reason, reason.data(), std::min(reason.size(), fmt::kReasonLength - 1));
+  // Every criterion but the cap and the end time is a particle's (time_step_vote.hpp).
   const bool by_particle =
-      vote.limit == TimeStepLimit::courant || vote.limit == TimeStepLimit::force ||
-      vote.limit == TimeStepLimit::growth || vote.limit == TimeStepLimit::contact ||
-      vote.limit == TimeStepLimit::hourglass;
+      vote.limit != TimeStepLimit::cap && vote.limit != TimeStepLimit::end_time;
   record.particle_id = by_particle ? vote.particle_id : -1;
   hdf5::Handle type = fmt::time_step_limit_type();
   append_row(limits_.get(), type.get(), &record, fmt::kTimeStepLimitDataset);

@@ -129,7 +129,14 @@ Simulation<Dim>::Simulation(Model<Dim> model)
       damage_.break_bonds_crossing(crack.point, crack.normal, crack.extent);
   }
   evaluate_rates();
-  vote_ = vote_time_step(p, model_.time_step, beta_for_signal_speed(), 0.0, signal_speed_factors());
+  vote_for_time_step(0.0);
+}
+
+template <int Dim>
+void Simulation<Dim>::vote_for_time_step(double previous_dt) {
+  const auto& p = model_.particles;
+  vote_ = vote_time_step(p, model_.time_step, beta_for_signal_speed(), previous_dt,
+                         signal_speed_factors());
   formulation_->limit_time_step(p, vote_);
   if (!contact_.empty()) contact_.limit_time_step(p, model_.time_step.cfl, vote_);
 }
@@ -281,10 +288,7 @@ void Simulation<Dim>::step() {
     evaluate_rates();  // same state, new order: rates are recomputed in that order
   }
 
-  vote_ = vote_time_step(p, model_.time_step, beta_for_signal_speed(), vote_.dt,
-                         signal_speed_factors());
-  formulation_->limit_time_step(p, vote_);
-  if (!contact_.empty()) contact_.limit_time_step(p, model_.time_step.cfl, vote_);
+  vote_for_time_step(vote_.dt);
   if (!(vote_.dt > 0.0) || !std::isfinite(vote_.dt)) {
     std::ostringstream message;
     message << "time step collapsed to " << vote_.dt << " s at t = " << time_ << " s (step "

@@ -81,6 +81,9 @@ class Simulation {
   /// the skin's margin.
   double image_layer() const;
   double beta_for_signal_speed() const;
+  /// vote_ from the last rates: vote_time_step, then the formulation's and the contact's own
+  /// limits.
+  void vote_for_time_step(double previous_dt);
 
   Model<Dim> model_;
   std::unique_ptr<Formulation<Dim>> formulation_;
