@@ -1,9 +1,21 @@
 # Unit tests mirror the source tree (tests/solver/<module>); verification tests run real cases.
 include(GoogleTest)
 
-# shard_add_test(NAME SOURCES... [LABELS l...]): one GoogleTest executable registered with ctest.
+# shard_add_test(name SOURCES ... [LABELS ...] [LIBRARIES ...] [SERIAL TIMEOUT seconds]): a
+# GoogleTest executable whose tests ctest discovers. Each runs on SHARD_TEST_THREADS threads, with
+# the others; SERIAL runs each alone, on every core (OpenMP's default), for the few long runs
+# whose resolution a result needs (they would hold one core for most of the suite otherwise),
+# TIMEOUT replaces `ctest --timeout`'s limit for them.
 function(shard_add_test name)
-  cmake_parse_arguments(arg "" "" "SOURCES;LABELS;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(arg "SERIAL" "TIMEOUT" "SOURCES;LABELS;LIBRARIES" ${ARGN})
+  set(threads ${SHARD_TEST_THREADS_PROPERTY})
+  if(arg_SERIAL)
+    set(threads RUN_SERIAL TRUE ENVIRONMENT_MODIFICATION "OMP_NUM_THREADS=unset:")
+  endif()
+  set(timeout)
+  if(arg_TIMEOUT)
+    set(timeout TIMEOUT ${arg_TIMEOUT})
+  endif()
   add_executable(${name} ${arg_SOURCES} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE Shard::solver Shard::preprocessor shard_test_support GTest::gtest_main
     shard_compile_options ${arg_LIBRARIES})
@@ -11,7 +23,7 @@ function(shard_add_test name)
   target_compile_definitions(${name} PRIVATE SHARD_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${name}."
     PROPERTIES LABELS "${arg_LABELS}" ENVIRONMENT "SHARD_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-      ${SHARD_TEST_THREADS_PROPERTY})
+      ${threads} ${timeout})
 endfunction()
 
 add_subdirectory(support)

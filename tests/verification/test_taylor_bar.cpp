@@ -4,79 +4,21 @@
 // 239.8 J [computed] to 1e-3 (the polar fill's volumes add up to the cylinder's), momentum
 // normal to the wall unchanged (the wall is frictionless), the bar at rest on the wall at 80 us,
 // and the final length and mushroom radius against the reference computations (21.5 mm and
-// 7.1 mm; accepted within 3 % at converged resolution). The length and radius are measured as
-// samples/taylor-bar/measure.sh does: the outermost particle centre plus half a spacing.
+// 7.1 mm; accepted within 3 % at converged resolution: test_taylor_bar_converged). The length
+// and radius are measured as samples/taylor-bar/measure.sh does (taylor_bar_run.hpp).
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
-#include "shard/case/case_reader.hpp"
-#include "shard/preprocessor/case_builder.hpp"
-#include "shard/simulation/simulation.hpp"
-#include "support/sample_path.hpp"
+#include "taylor_bar_run.hpp"
 
 namespace shard {
 namespace {
 
-struct TaylorBarResult {
-  double length = 0.0;                  ///< m
-  double radius = 0.0;                  ///< m
-  double initial_kinetic_energy = 0.0;  ///< J
-  double final_kinetic_energy = 0.0;    ///< J
-  double lateral_momentum = 0.0;        ///< |sum m v_xy| at the end, kg m/s
-  double lowest_gap = 0.0;              ///< m, the wall's smallest gap to a particle at the end
-  double lowest_initial_gap = 0.0;      ///< m, the same at the start
-  double energy_change = 0.0;           ///< (E(80 us) - E(0)) / E(0), total energy
-};
-
-/// Runs the case, with its symmetry planes unless `whole`: then without them, the whole body.
-TaylorBarResult run_taylor_bar(const std::string& case_file, const std::string& formulation,
-                               bool whole = false) {
-  CaseSpec spec = read_case_file(testing::sample_path("taylor-bar/" + case_file));
-  spec.run.formulation = formulation;
-  if (whole)
-    std::erase_if(spec.boundaries,
-                  [](const BoundarySpec& b) { return b.type == "symmetry-plane"; });
-  const double spacing = spec.bodies.at(0).spacing;
-  Simulation<3> simulation(build_model<3>(spec));
-  TaylorBarResult result;
-  result.initial_kinetic_energy = simulation.diagnostics().kinetic_energy;
-  const double initial_energy = simulation.diagnostics().total_energy();
-  const RigidPlane<3>& wall = simulation.model().boundaries.planes.at(0);
-  const auto lowest_gap = [&] {
-    double gap = 1e300;
-    for (std::size_t i = 0; i < simulation.particles().size(); ++i)
-      gap = std::min(gap, plane_gap(wall, simulation.particles(), i, simulation.time()));
-    return gap;
-  };
-  result.lowest_initial_gap = lowest_gap();
-  while (!simulation.finished())
-    simulation.step();
-  const auto& p = simulation.particles();
-  double top = 0.0, radius = 0.0;
-  Vec<3> momentum = Vec<3>::Zero();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    top = std::max(top, p.x[i][2]);
-    radius = std::max(radius, std::hypot(p.x[i][0], p.x[i][1]));
-    momentum += p.m[i] * p.v[i];
-  }
-  result.length = top + 0.5 * spacing;
-  result.radius = radius + 0.5 * spacing;
-  result.lowest_gap = lowest_gap();
-  result.energy_change =
-      (simulation.diagnostics().total_energy() - initial_energy) / initial_energy;
-  result.final_kinetic_energy = simulation.diagnostics().kinetic_energy;
-  result.lateral_momentum = std::hypot(momentum[0], momentum[1]);
-  std::printf(
-      "%s %s, spacing %.2f mm, %zu particles, %ld steps: length %.2f mm, radius %.2f mm, "
-      "kinetic energy %.2f J -> %.3f J, total energy change %.4f\n",
-      case_file.c_str(), formulation.c_str(), spacing * 1e3, p.size(), simulation.step_index(),
-      result.length * 1e3, result.radius * 1e3, result.initial_kinetic_energy,
-      result.final_kinetic_energy, result.energy_change);
-  return result;
-}
+using testing::run_taylor_bar;
+using testing::TaylorBarResult;
 
 TEST(TaylorBar, StandardSphAtCiResolution) {
   const TaylorBarResult bar = run_taylor_bar("taylor-bar-ci.toml", "standard");
@@ -85,8 +27,9 @@ TEST(TaylorBar, StandardSphAtCiResolution) {
   EXPECT_LT(bar.lateral_momentum, 1e-9) << "axisymmetric, frictionless wall";
   EXPECT_GT(bar.lowest_gap, -1e-12) << "no particle through the wall";
   // At 4 particles across the radius the length is within 3 % of 21.5 mm and the radius within
-  // 10 % of 7.1 mm (measured 21.52 mm and 6.52 mm; the note and the sample's README give the
-  // finer resolutions).
+  // 10 % of 7.1 mm (measured 21.52 mm and 6.52 mm; the sample's README gives the finer
+  // resolutions; test_taylor_bar_converged checks both within 3 % at 0.267 mm with
+  // total-Lagrangian SPH).
   EXPECT_NEAR(bar.length / 0.0215, 1.0, 0.03);
   EXPECT_NEAR(bar.radius / 0.0071, 1.0, 0.10);
 }

@@ -69,6 +69,7 @@ void TotalLagrangianSph<Dim>::take_reference(const Particles<Dim>& p) {
     continuum[k] = p.continuum[source(k)];
   }
   bonds_.build(X0_, reference_h_, continuum, kernel_, n);  // rows: the real ones
+  compute_hourglass_weights();
   compute_correction();
   F_.resize(points);
   Fdot_.resize(points);
@@ -200,6 +201,20 @@ void TotalLagrangianSph<Dim>::on_reorder(std::span<const std::size_t> new_to_old
   permute_per_particle(amplification_, permute_scalars_, new_to_old);
   permute_per_particle(regular_, permute_flags_, new_to_old);
   permute_per_particle(id_, permute_ids_, new_to_old);
+  compute_hourglass_weights();
+}
+
+template <int Dim>
+void TotalLagrangianSph<Dim>::compute_hourglass_weights() {
+  const std::size_t n = id_.size();
+  hourglass_weights_.resize(bonds_.bond_entries());
+#pragma omp parallel for schedule(dynamic, 256) if (parallel_worth_pairs(bonds_.bond_entries()))
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = bonds_.offsets[i]; k < bonds_.offsets[i + 1]; ++k) {
+      const std::size_t j = bonds_.neighbours[k];
+      hourglass_weights_[k] = V0_[i] * V0_[j] * bonds_.W0[k] / (X0_[i] - X0_[j]).squaredNorm();
+    }
+  }
 }
 
 template <int Dim>
@@ -221,18 +236,21 @@ void TotalLagrangianSph<Dim>::kinematics(const Particles<Dim>& p, bool rate) {
       J_[i] = 1.0;
       continue;
     }
-    // F_i = sum_j V0_j x_ji (x) B_i grad0 W_ij = (sum_j V0_j x_ji (x) grad0 W_ij) B_i^T.
+    // F_i = sum_j V0_j x_ji (x) B_i grad0 W_ij = (sum_j V0_j x_ji (x) grad0 W_ij) B_i^T. The
+    // outer products accumulate in place (noalias): a temporary per bond costs a store-forward
+    // stall each.
+    const Vec<Dim> x_i = p.x[i], v_i = p.v[i];
     Mat<Dim> x_dW = Mat<Dim>::Zero(), v_dW = Mat<Dim>::Zero(), v_dW_weighted = Mat<Dim>::Zero();
     for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
       const double w = bond_weight(k);
       if (w <= 0.0) continue;  // a broken bond, as in B_i
       const std::size_t j = neighbours[k];
       const Vec<Dim> V0_dW = V0_[j] * bonds_.dW0[k];
-      x_dW += (position(p, j) - p.x[i]) * V0_dW.transpose();
+      x_dW.noalias() += (position(p, j) - x_i) * V0_dW.transpose();
       if (rate) {
-        const Mat<Dim> v_term = (velocity(p, j) - p.v[i]) * V0_dW.transpose();
-        v_dW += v_term;
-        if (damaged) v_dW_weighted += w * v_term;
+        const Vec<Dim> v_ji = velocity(p, j) - v_i;
+        v_dW.noalias() += v_ji * V0_dW.transpose();
+        if (damaged) v_dW_weighted.noalias() += (w * v_ji) * V0_dW.transpose();
       }
     }
     F_[i] = x_dW * B_[i].transpose();
@@ -333,14 +351,19 @@ void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) {
   const double alpha = hourglass_coefficient_;
 #pragma omp parallel for schedule(dynamic, 256) if (parallel_worth_pairs(bonds_.bond_entries()))
   for (std::size_t i = 0; i < n; ++i) {
-    Vec<Dim> stress = Vec<Dim>::Zero();     // sum_j V0_j (P_i B_i + P_j B_j) grad0 W_ij
-    Vec<Dim> viscous = Vec<Dim>::Zero();    // -sum_j m_j Pi_ij grad W_ij
-    Vec<Dim> hourglass = Vec<Dim>::Zero();  // sum_j f_ij
-    double viscous_heating = 0.0;           // 1/2 sum_j m_j Pi_ij v_ij . grad W_ij
-    double hourglass_work = 0.0;            // -1/2 sum_j f_ij . v_ij
-    double spring_stiffness = 0.0;          // sum_j |df_ij / d delta|, elastic bonds [N/m]
-    double damping = 0.0;                   // sum_j |df_ij / d ddelta|, flowing bonds [N s/m]
-    const double M_i = p.rho[i] * p.c[i] * p.c[i];
+    // sum_j w V0_j (P_i B_i + P_j B_j) grad0 W_ij = P_i B_i stress_own + stress_neighbours
+    Vec<Dim> stress_own = Vec<Dim>::Zero();         // sum_j w V0_j grad0 W_ij
+    Vec<Dim> stress_neighbours = Vec<Dim>::Zero();  // sum_j w V0_j P_j B_j grad0 W_ij
+    Vec<Dim> viscous = Vec<Dim>::Zero();            // -sum_j m_j Pi_ij grad W_ij
+    Vec<Dim> hourglass = Vec<Dim>::Zero();          // sum_j f_ij
+    double viscous_heating = 0.0;                   // 1/2 sum_j m_j Pi_ij v_ij . grad W_ij
+    double hourglass_work = 0.0;                    // -1/2 sum_j f_ij . v_ij
+    double spring_stiffness = 0.0;                  // sum_j |df_ij / d delta|, elastic bonds [N/m]
+    double damping = 0.0;  // sum_j |df_ij / d ddelta|, flowing bonds [N s/m]
+    const Vec<Dim> x_i = p.x[i], v_i = p.v[i], X_i = X0_[i];
+    const double M_i = p.rho[i] * p.c[i] * p.c[i], Z_i = p.rho[i] * p.c[i];
+    const bool regular_i = regular_[i] != 0;
+    const bool flowing_i = plastic_viscous_ && p.eps_p[i] > kPlasticHourglassStrain;
     for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
       // Pair damage scales the bond's stress and hourglass forces and their work; a broken bond
       // no longer interacts at all.
@@ -348,47 +371,54 @@ void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) {
       if (w <= 0.0) continue;
       const std::size_t j = neighbours[k];
       const std::size_t s = source(j);  // j itself, or the real particle j is an image of
-      stress += (w * V0_[j]) * ((PB_[i] + PB_[j]) * bonds_.dW0[k]);
-      const Vec<Dim> x_ij = p.x[i] - position(p, j);
+      const Vec<Dim> wV0_dW = (w * V0_[j]) * bonds_.dW0[k];
+      stress_own += wV0_dW;
+      stress_neighbours.noalias() += PB_[j] * wV0_dW;
+      const Vec<Dim> x_ij = x_i - position(p, j);
       const double r2 = x_ij.squaredNorm();
       const double r = std::sqrt(r2);
-      const Vec<Dim> v_ij = p.v[i] - velocity(p, j);
-      if (monaghan) {
+      const double inv_r = r2 > 0.0 ? 1.0 / r : 0.0;
+      const Vec<Dim> v_ij = v_i - velocity(p, j);
+      const double v_dot_x = v_ij.dot(x_ij);
+      if (monaghan && v_dot_x < 0.0) {
         const double h_ij = 0.5 * (p.h[i] + p.h[s]);
         const double pi =
-            av.pi(v_ij.dot(x_ij), r2, h_ij, 0.5 * (p.c[i] + p.c[s]), 0.5 * (p.rho[i] + p.rho[s]));
-        if (pi != 0.0) {
-          const Vec<Dim> dW = kernel_.gradient(x_ij, r, h_ij);
-          viscous -= (p.m[s] * pi) * dW;
-          viscous_heating += 0.5 * p.m[s] * pi * v_ij.dot(dW);
-        }
+            av.pi(v_dot_x, r2, h_ij, 0.5 * (p.c[i] + p.c[s]), 0.5 * (p.rho[i] + p.rho[s]));
+        const Vec<Dim> dW = (kernel_.derivative(r, h_ij) * inv_r) * x_ij;  // grad W_ij
+        viscous -= (p.m[s] * pi) * dW;
+        viscous_heating += 0.5 * p.m[s] * pi * v_ij.dot(dW);
       }
-      if (alpha > 0.0 && r > 0.0) {
+      if (alpha > 0.0 && r2 > 0.0) {
         // Ganzenmueller 2015: the error of the bond against F_i X_ij and F_j X_ij, projected on
-        // the current bond direction, averaged over the two ends; in plastic flow its rate, with
-        // the impedance rho c h in place of the modulus ("Hourglass control in plastic flow").
-        const Vec<Dim> X_ij = X0_[i] - X0_[j];
-        const Vec<Dim> e_ij = x_ij / r;
+        // the current bond direction, summed over the two ends (x_ij . e_ij = r_ij); in plastic
+        // flow its rate, with the impedance rho c h in place of the modulus ("Hourglass control
+        // in plastic flow").
+        const Vec<Dim> X_ij = X_i - X0_[j];
+        const Vec<Dim> e_ij = inv_r * x_ij;
+        const bool regular_j = regular_[j] != 0;
+        const double ends = (regular_i ? 1.0 : 0.0) + (regular_j ? 1.0 : 0.0);
         const bool flowing =
-            plastic_viscous_ && std::max(p.eps_p[i], p.eps_p[s]) > kPlasticHourglassStrain;
-        double delta_i = 0.0, delta_j = 0.0, M_ij = 0.0;
+            flowing_i || (plastic_viscous_ && p.eps_p[s] > kPlasticHourglassStrain);
+        const std::vector<Mat<Dim>>& G = flowing ? Fdot_ : F_;  // the predictor, or its rate
+        Vec<Dim> predicted = Vec<Dim>::Zero();  // (G_i + G_j) X_ij over the regular ends
+        if (regular_i) predicted.noalias() += G[i] * X_ij;
+        if (regular_j) predicted.noalias() += G[j] * X_ij;
+        double delta_sum = 0.0, M_ij = 0.0;  // delta_ij^i + delta_ij^j and the modulus
         if (flowing) {
-          if (regular_[i]) delta_i = (Fdot_[i] * X_ij - v_ij).dot(e_ij);
-          if (regular_[j]) delta_j = (Fdot_[j] * X_ij - v_ij).dot(e_ij);
-          M_ij = 0.25 * (p.rho[i] * p.c[i] + p.rho[s] * p.c[s]) * (p.h[i] + p.h[s]);
+          delta_sum = predicted.dot(e_ij) - ends * v_ij.dot(e_ij);
+          M_ij = 0.25 * (Z_i + p.rho[s] * p.c[s]) * (p.h[i] + p.h[s]);
         } else {
-          if (regular_[i]) delta_i = (F_[i] * X_ij - x_ij).dot(e_ij);
-          if (regular_[j]) delta_j = (F_[j] * X_ij - x_ij).dot(e_ij);
+          delta_sum = predicted.dot(e_ij) - ends * r;
           M_ij = 0.5 * (M_i + p.rho[s] * p.c[s] * p.c[s]);
         }
-        const double coefficient =
-            w * alpha * M_ij * V0_[i] * V0_[j] * bonds_.W0[k] / X_ij.squaredNorm();
+        const double coefficient = w * alpha * M_ij * hourglass_weights_[k];
         (flowing ? damping : spring_stiffness) += coefficient;
-        const Vec<Dim> f_ij = (coefficient * 0.5 * (delta_i + delta_j)) * e_ij;
+        const Vec<Dim> f_ij = (coefficient * 0.5 * delta_sum) * e_ij;
         hourglass += f_ij;
         hourglass_work -= 0.5 * f_ij.dot(v_ij);
       }
     }
+    const Vec<Dim> stress = PB_[i] * stress_own + stress_neighbours;
     // m_i a_i = V0_i * stress + sum_j f_ij - m_i sum_j m_j Pi_ij grad W_ij.
     p.a[i] = (V0_[i] * stress + hourglass) / p.m[i] + viscous;
     p.de[i] += viscous_heating + hourglass_work / p.m[i];

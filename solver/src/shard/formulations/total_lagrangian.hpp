@@ -200,6 +200,8 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   /// Whether some regular particle's |E_i| reached reference_update_strain_ (after kinematics).
   bool strain_exceeds_threshold() const;
   void check_order(const Particles<Dim>& p) const;
+  /// hourglass_weights_ from the reference configuration and its bonds.
+  void compute_hourglass_weights();
   /// B_i over the intact bonds (all bonds without damage), the flags and amplifications with it.
   void compute_correction();
   /// The weight of bond entry k: 1 without damage (Formulation::set_bond_weights).
@@ -227,6 +229,8 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   std::vector<Vec<Dim>> X0_;
   std::vector<double> V0_, rho0_;
   std::vector<Mat<Dim>> B_;
+  /// V0_i V0_j W0_ij / |X_ij|^2 per bond: the hourglass control's geometric factor.
+  std::vector<double> hourglass_weights_;
   std::vector<double> amplification_;        ///< max(1, ||B_i||_2), for the time step
   std::vector<double> signal_factors_;       ///< per rate evaluation, see "Time step"
   std::vector<double> hourglass_time_step_;  ///< [s], per rate evaluation, see "Time step"
