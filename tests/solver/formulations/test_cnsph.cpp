@@ -1,14 +1,20 @@
 // Corrected normalised SPH: the patch test (CASES.md A2), pair antisymmetry (A6), conservation of
-// linear and angular momentum over a free-body run (A3) and of energy.
+// linear and angular momentum over a free-body run (A3) and of energy, no stress from a rigid
+// rotation (A4).
 
 #include "shard/formulations/cnsph.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cstdio>
+#include <numbers>
 #include <random>
 
+#include "shard/materials/elastic_strength.hpp"
 #include "shard/materials/ideal_gas.hpp"
+#include "shard/materials/linear_eos.hpp"
+#include "shard/materials/strength_update.hpp"
 #include "shard/neighbours/neighbour_search.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/lattice.hpp"
@@ -149,6 +155,71 @@ TEST(Cnsph, FreeBodyConservesLinearAndAngularMomentum) {
     expect_free_body_conservation<2>(viscosity);
   expect_free_body_conservation<3>("monaghan");
   expect_free_body_conservation<1>("monaghan");
+}
+
+/// A4: a 2D elastic steel block of 12 x 12 particles (free faces and corners) driven through one
+/// revolution of a rigid rotation, x_i(t) = R(omega t) (x0_i - c) + c, v_i = omega e_z x (x_i - c),
+/// at omega = 50 rad/s in 360 steps; its density and deviatoric stress are integrated from
+/// `formulation`'s rates (forward Euler, the Jaumann rate of materials/strength_update.hpp).
+/// Returns the largest |S| over the particles and the run, in units of rho0 c^2 = K + 4G/3,
+/// and the largest |rho / rho0 - 1| in `density_error`.
+double spurious_stress_of_a_revolution(const std::string& formulation, double& density_error) {
+  constexpr double dx = 0.01, rho0 = 7850, K = 160e9, G = 80e9, omega = 50.0;
+  constexpr int steps = 360;
+  auto p = testing::lattice_particles<2>(12, dx, 1.3, rho0);
+  Material steel;
+  steel.name = "steel";
+  steel.eos = std::make_shared<LinearEos>(LinearEosParameters{rho0, K});
+  steel.strength = std::make_shared<ElasticStrength>(ElasticParameters{G});
+  steel.reference_density = rho0;
+  const std::vector<Material> materials{steel};
+  FormulationSettings settings;
+  settings.velocity_gradient = true;
+  const auto rates = make_formulation<2>(formulation, settings);
+  const std::vector<Vec<2>> x0 = p.x;
+  const Vec<2> centre = Vec<2>::Constant(0.06);
+  const double dt = 2.0 * std::numbers::pi / omega / steps;
+  NeighbourSearch<2> search;
+  double worst_S = 0.0;
+  density_error = 0.0;
+  for (int n = 0; n <= steps; ++n) {
+    const Mat<2> R = Eigen::Rotation2Dd(omega * n * dt).toRotationMatrix();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      p.x[i] = R * (x0[i] - centre) + centre;
+      const Vec<2> r = p.x[i] - centre;
+      p.v[i] = omega * Vec<2>(-r[1], r[0]);
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      worst_S = std::max(worst_S, p.S[i].norm() / (K + 4.0 * G / 3.0));
+      density_error = std::max(density_error, std::abs(p.rho[i] / rho0 - 1.0));
+    }
+    if (n == steps) break;
+    search.rebuild(p);
+    if (!rates->integrates_density()) rates->update_density(p, search.pairs());
+    update_thermodynamic_state(materials, p);
+    rates->compute_rates(p, search.pairs());
+    set_deviatoric_stress_rate(materials, p);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      p.S[i] += dt * p.dS[i];
+      if (rates->integrates_density()) p.rho[i] += dt * p.drho[i];
+    }
+  }
+  std::printf("A4 %s: one revolution, max |S| %.2e of rho0 c^2, max |rho/rho0 - 1| %.2e\n",
+              formulation.c_str(), worst_S, density_error);
+  return worst_S;
+}
+
+/// A4 (CASES.md): no spurious stress, max |S| below 1e-6 of rho c^2 after one revolution. The
+/// corrected gradient is exact for the linear velocity field of the rotation at every particle
+/// (A2), so D = 0 and the Jaumann rate creates no stress. Conventional SPH fails the same check
+/// (its gradient misses the linear field at the free faces, where D then is not zero): the check
+/// can fail, and CNSPH's correction is what passes it.
+TEST(Cnsph, RigidRotationCreatesNoStress) {
+  double cnsph_density = 0.0, standard_density = 0.0;
+  EXPECT_LT(spurious_stress_of_a_revolution("cnsph", cnsph_density), 1e-6);
+  EXPECT_LT(cnsph_density, 1e-10);
+  EXPECT_GT(spurious_stress_of_a_revolution("standard", standard_density), 1e-3)
+      << "conventional SPH is expected to fail A4";
 }
 
 TEST(Cnsph, PairForcesAreAntisymmetricAndConserveEnergy) {
