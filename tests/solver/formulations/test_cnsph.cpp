@@ -11,12 +11,11 @@
 #include <numbers>
 #include <random>
 
-#include "shard/materials/elastic_strength.hpp"
 #include "shard/materials/ideal_gas.hpp"
-#include "shard/materials/linear_eos.hpp"
 #include "shard/materials/strength_update.hpp"
 #include "shard/neighbours/neighbour_search.hpp"
 #include "shard/simulation/simulation.hpp"
+#include "support/elastic_material.hpp"
 #include "support/lattice.hpp"
 #include "support/rate_balance.hpp"
 
@@ -167,12 +166,7 @@ double spurious_stress_of_a_revolution(const std::string& formulation, double& d
   constexpr double dx = 0.01, rho0 = 7850, K = 160e9, G = 80e9, omega = 50.0;
   constexpr int steps = 360;
   auto p = testing::lattice_particles<2>(12, dx, 1.3, rho0);
-  Material steel;
-  steel.name = "steel";
-  steel.eos = std::make_shared<LinearEos>(LinearEosParameters{rho0, K});
-  steel.strength = std::make_shared<ElasticStrength>(ElasticParameters{G});
-  steel.reference_density = rho0;
-  const std::vector<Material> materials{steel};
+  const std::vector<Material> materials{testing::elastic_material("steel", rho0, K, G)};
   FormulationSettings settings;
   settings.velocity_gradient = true;
   const auto rates = make_formulation<2>(formulation, settings);

@@ -15,11 +15,10 @@
 #include <stdexcept>
 
 #include "shard/integration/leapfrog.hpp"
-#include "shard/materials/elastic_strength.hpp"
-#include "shard/materials/linear_eos.hpp"
 #include "shard/materials/material.hpp"
 #include "shard/materials/strength_update.hpp"
 #include "shard/simulation/simulation.hpp"
+#include "support/elastic_material.hpp"
 #include "support/lattice.hpp"
 #include "support/rate_balance.hpp"
 
@@ -210,12 +209,7 @@ TEST(TotalLagrangian, StressedClusterRateBalance) {
 TEST(TotalLagrangian, RigidRotationCreatesNoStressAndNoForce) {
   constexpr double dx = 0.01, rho0 = 7850, K = 160e9, G = 80e9, omega = 50.0;
   auto p = testing::lattice_particles<2>(12, dx, 1.3, rho0);
-  Material steel;
-  steel.name = "steel";
-  steel.eos = std::make_shared<LinearEos>(LinearEosParameters{rho0, K});
-  steel.strength = std::make_shared<ElasticStrength>(ElasticParameters{G});
-  steel.reference_density = rho0;
-  const std::vector<Material> materials{steel};
+  const std::vector<Material> materials{testing::elastic_material("steel", rho0, K, G)};
   FormulationSettings settings;
   TotalLagrangianSph<2> tl(settings);
   tl.update_density(p, kNoPairs);
@@ -425,12 +419,7 @@ TEST(TotalLagrangian, UniformTensionStaysStable) {
   constexpr double dx = 1.0e-3, rho0 = 7850, K = 160e9, G = 80e9, stretch = 0.01;
   constexpr int n = 24, steps = 400;
   auto p = testing::lattice_particles<2>(n, dx, 1.3, rho0);
-  Material steel;
-  steel.name = "steel";
-  steel.eos = std::make_shared<LinearEos>(LinearEosParameters{rho0, K});
-  steel.strength = std::make_shared<ElasticStrength>(ElasticParameters{G});
-  steel.reference_density = rho0;
-  const std::vector<Material> materials{steel};
+  const std::vector<Material> materials{testing::elastic_material("steel", rho0, K, G)};
   FormulationSettings settings;
   TotalLagrangianSph<2> tl(settings);
   tl.update_density(p, kNoPairs);
@@ -514,12 +503,7 @@ TEST(TotalLagrangian, FreeSpinningBlockConservesMomentaAndEnergyAcrossReorders) 
     p.v[i] = Vec<2>(3.0 * u(random) - 40.0 * r[1], 3.0 * u(random) + 40.0 * r[0]);
     p.T[i] = 298;
   }
-  Material rubber;
-  rubber.name = "soft";
-  rubber.eos = std::make_shared<LinearEos>(LinearEosParameters{rho0, K});
-  rubber.strength = std::make_shared<ElasticStrength>(ElasticParameters{G});
-  rubber.reference_density = rho0;
-  model.materials = {rubber};
+  model.materials = {testing::elastic_material("soft", rho0, K, G)};
   model.formulation = "total-lagrangian";
   model.end_time = 1.0;
   model.max_steps = 1000;
