@@ -7,7 +7,7 @@ shard_add_test(test_stress_point_waves SOURCES test_stress_point_waves.cpp LABEL
 shard_add_test(test_plate_impact SOURCES test_plate_impact.cpp LABELS verification)
 shard_add_test(test_plate_impact_periodic SOURCES test_plate_impact_periodic.cpp LABELS verification)
 shard_add_test(test_taylor_bar SOURCES test_taylor_bar.cpp taylor_bar_run.cpp LABELS verification)
-# D1 at the resolution its 3 % needs: about 25 minutes on 2 cores, alone.
+# D1 at the resolution its 3 % needs: about 30 minutes on 2 cores, alone.
 shard_add_test(test_taylor_bar_converged SOURCES test_taylor_bar_converged.cpp taylor_bar_run.cpp
   LABELS verification SERIAL TIMEOUT 3600)
 shard_add_test(test_oscillating_plate SOURCES test_oscillating_plate.cpp LABELS verification)

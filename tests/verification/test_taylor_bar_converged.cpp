@@ -7,7 +7,7 @@
 // converges from below (6.15, 6.81 and 6.91 mm at 0.8, 0.4 and 0.267 mm: samples/taylor-bar/
 // README.md), so no coarser spacing meets 3 %. Also checked: the wall only takes energy, and not
 // much of it (its inelastic stops), the bar is at rest at 80 us and no particle is through the
-// wall. It runs alone on every core (tests/CMakeLists.txt, SERIAL): about 25 minutes on 2.
+// wall. It runs alone on every core (tests/CMakeLists.txt, SERIAL): about 30 minutes on 2.
 
 #include <gtest/gtest.h>
 
