@@ -1,5 +1,6 @@
 # Shard::solver: the physics library. Depends on Eigen, HDF5, OpenMP and toml++ only.
 add_library(shard_solver
+  src/shard/core/nearest_key.cpp
   src/shard/particles/particles.cpp
   src/shard/kernels/kernel.cpp
   src/shard/neighbours/cell_list.cpp

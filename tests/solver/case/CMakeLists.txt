@@ -5,4 +5,3 @@ shard_add_test(test_case_reader
     test_case_reader_detonations.cpp
     case_reader_test_support.hpp
   LABELS unit)
-shard_add_test(test_nearest_key SOURCES test_nearest_key.cpp LABELS unit)

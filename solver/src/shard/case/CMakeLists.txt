@@ -9,5 +9,4 @@ target_sources(shard_solver PRIVATE
   material_reader.cpp
   shape_reader.cpp
   table_reader.cpp
-  nearest_key.cpp
 )

@@ -2,7 +2,7 @@
 
 #include <charconv>
 
-#include "shard/case/nearest_key.hpp"
+#include "shard/core/nearest_key.hpp"
 
 namespace shard::case_reading {
 

@@ -13,7 +13,7 @@
 #include "shard/particles/particles.hpp"
 #include "shard/physics/artificial_stress.hpp"
 #include "shard/physics/artificial_viscosity.hpp"
-#include "shard/simulation/time_step_vote.hpp"
+#include "shard/core/time_step_vote.hpp"
 
 namespace shard {
 

@@ -3,7 +3,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "shard/case/nearest_key.hpp"
+#include "shard/core/nearest_key.hpp"
 #include "shard/materials/hydrodynamic_strength.hpp"
 
 namespace shard {

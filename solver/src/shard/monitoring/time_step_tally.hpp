@@ -9,7 +9,7 @@
 
 #include "shard/simulation/observer.hpp"
 #include "shard/simulation/simulation.hpp"
-#include "shard/simulation/time_step_vote.hpp"
+#include "shard/core/time_step_vote.hpp"
 
 namespace shard {
 

@@ -11,7 +11,7 @@
 
 #include "shard/particles/particles.hpp"
 #include "shard/simulation/model.hpp"
-#include "shard/simulation/time_step_vote.hpp"
+#include "shard/core/time_step_vote.hpp"
 
 namespace shard {
 

@@ -1,6 +1,6 @@
 // Edit distance and the nearest-key suggestion behind "did you mean ...?" in case-file messages.
 
-#include "shard/case/nearest_key.hpp"
+#include "shard/core/nearest_key.hpp"
 
 #include <gtest/gtest.h>
 

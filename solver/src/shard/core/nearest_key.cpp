@@ -1,4 +1,4 @@
-#include "shard/case/nearest_key.hpp"
+#include "shard/core/nearest_key.hpp"
 
 #include <algorithm>
 #include <vector>
