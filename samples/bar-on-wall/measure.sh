@@ -34,7 +34,7 @@ while [ "$k" -lt "$steps" ]; do
 done
 awk -F, -v s="$spacing" -v until="$touching_until" -v left="$left_by" '
   NR == 1 { for (j = 1; j <= NF; ++j) column[$j] = j; next }
-  { m = $column["m[kg]"]; mass += m; momentum += m * $column["vy[m/s]"]; ++n }
+  { m = $column["m[kg/m]"]; mass += m; momentum += m * $column["vy[m/s]"]; ++n }
   END {
     # The elementary solution: c = sqrt(E / ((1 - nu^2) rho)) for K = 160 GPa, G = 80 GPa,
     # rho = 7850 kg/m^3 (the case files), L = 0.1 m, V = 10 m/s.

@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "shard/case/case_reader.hpp"
+#include "shard/core/extent_units.hpp"
 #include "shard/formulations/total_lagrangian.hpp"
 #include "shard/io/result_writer.hpp"
 #include "shard/monitoring/progress_reporter.hpp"
@@ -75,7 +77,9 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
     out << "  reference updates    " << tl->reference_updates() << "\n";
   out << "  wall clock           " << format_duration(progress.elapsed_seconds()) << ", "
       << progress.particle_steps_per_second(simulation) << " particle-steps/s\n";
-  out << "  energy (J)           kinetic " << final_state.kinetic_energy << ", internal "
+  const std::string energy_label = "energy (" + std::string(unit_in_dimension("J", Dim)) + ")";
+  out << "  " << std::left << std::setw(21) << energy_label << std::right << "kinetic "
+      << final_state.kinetic_energy << ", internal "
       << final_state.internal_energy;
   if (final_state.potential_energy != 0.0 || initial.potential_energy != 0.0)
     out << ", potential " << final_state.potential_energy;

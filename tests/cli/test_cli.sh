@@ -40,7 +40,7 @@ check "shard info reports the energy drift" grep -q "total energy" "$work/info.o
 "$shard" export "$work/run/sod.h5" --step last --csv "$work/last.csv" >/dev/null 2>&1
 check "shard export exits 0" test $? -eq 0
 check "the CSV header starts with x, vx, m, rho, p, e" \
-  sh -c "head -1 '$work/last.csv' | grep -q '^x\[m\],vx\[m/s\],m\[kg\],rho\[kg/m^3\],p\[Pa\],e\[J/kg\]'"
+  sh -c "head -1 '$work/last.csv' | grep -q '^x\[m\],vx\[m/s\],m\[kg/m^2\],rho\[kg/m^3\],p\[Pa\],e\[J/kg\]'"
 check "the CSV has a header and one row per particle" test "$(wc -l <"$work/last.csv")" -eq 801
 "$shard" export "$work/run/sod.h5" --step 99 --csv "$work/bad.csv" >/dev/null 2>"$work/step.err"
 check "an output step out of range is refused" test $? -ne 0

@@ -109,7 +109,7 @@ check(wall.GetPointData().GetArray("deviatoric_stress [Pa]").GetNumberOfComponen
 stress = wall.GetPointData().GetArray("deviatoric_stress [Pa]")
 check(all(stress.GetComponent(i, c) == 0.0 for i in range(10) for c in (2, 5, 6, 7, 8)),
       "2D tensors are zero-padded to 3 x 3")
-mass = wall.GetPointData().GetArray("mass [kg]")
+mass = wall.GetPointData().GetArray("mass [kg/m]")  # 2D: per metre of thickness
 rho = wall.GetPointData().GetArray("density [kg/m^3]")
 radius = wall.GetPointData().GetArray("particle_radius [m]")
 check(all(close(math.pi * radius.GetValue(i) ** 2, mass.GetValue(i) / rho.GetValue(i), 1e-12)

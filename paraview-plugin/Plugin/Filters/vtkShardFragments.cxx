@@ -10,6 +10,7 @@
 
 #include "../Common/ShardVertexCells.h"
 #include "ShardArrayNames.h"
+#include "shard/core/extent_units.hpp"
 #include "vtkCellArray.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
@@ -59,55 +60,32 @@ struct FragmentSums {
   }
 };
 
-}  // namespace
-
-vtkShardFragments::vtkShardFragments() {
-  this->SetNumberOfOutputPorts(2);
-}
-
-void vtkShardFragments::PrintSelf(ostream& os, vtkIndent indent) {
-  this->Superclass::PrintSelf(os, indent);
-  os << indent << "NumberOfLargest: " << this->NumberOfLargest << "\n";
-  os << indent << "MinimumParticles: " << this->MinimumParticles << "\n";
-}
-
-int vtkShardFragments::FillInputPortInformation(int, vtkInformation* info) {
-  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
-  return 1;
-}
-
-int vtkShardFragments::FillOutputPortInformation(int port, vtkInformation* info) {
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkPolyData" : "vtkTable");
-  return 1;
-}
-
-int vtkShardFragments::RequestData(vtkInformation*, vtkInformationVector** inputs,
-                                   vtkInformationVector* outputs) {
-  using shard_paraview::find_field;
-  vtkDataObject* input = vtkDataObject::GetData(inputs[0], 0);
-  auto* particles = vtkPolyData::GetData(outputs, 0);
-  auto* table = vtkTable::GetData(outputs, 1);
-  const std::vector<vtkDataSet*> leaves = leaves_of(input);
-  if (leaves.empty()) return 1;
-
-  // Pass 1: mass, moment and momentum per fragment; every leaf needs fragment and mass.
-  std::unordered_map<std::int64_t, std::size_t> slot_of;
+/// The fragments of the input: their sums, and the model's dimension (for the units).
+struct FragmentTally {
   std::vector<FragmentSums> sums;
-  int dim = shard_paraview::dimension_of(input->GetFieldData());
+  int dim = 3;
+  /// The point array a leaf with points lacks ("fragment" or "mass"); empty when none is missing.
+  std::string missing;
+};
+
+/// Pass 1: mass, moment and momentum per fragment; pass 2: the inertia about each centroid.
+/// Stops at the first leaf with points that lacks the fragment or the mass array (`missing`).
+FragmentTally tally_fragments(const std::vector<vtkDataSet*>& leaves, vtkDataObject* input) {
+  using shard_paraview::find_field;
+  FragmentTally tally;
+  tally.dim = shard_paraview::dimension_of(input->GetFieldData());
+  std::unordered_map<std::int64_t, std::size_t> slot_of;
+  std::vector<FragmentSums>& sums = tally.sums;
   for (vtkDataSet* leaf : leaves) {
     if (leaf->GetNumberOfPoints() == 0) continue;
     vtkPointData* pd = leaf->GetPointData();
     vtkDataArray* fragment = find_field(pd, "fragment");
     vtkDataArray* mass = find_field(pd, "mass");
     if (!fragment || !mass) {
-      vtkErrorMacro(<< "the input has no " << (fragment ? "mass" : "fragment")
-                    << " point array: load a Shard result of a run with pair damage "
-                       "([materials.damage]) and keep the fields fragment and mass selected");
-      return 0;
+      tally.missing = fragment ? "mass" : "fragment";
+      return tally;
     }
-    dim = shard_paraview::dimension_of(leaf->GetFieldData());
+    tally.dim = shard_paraview::dimension_of(leaf->GetFieldData());
     vtkDataArray* velocity = find_field(pd, "velocity");
     vtkDataArray* body = find_field(pd, "body");
     for (vtkIdType i = 0; i < leaf->GetNumberOfPoints(); ++i) {
@@ -127,7 +105,6 @@ int vtkShardFragments::RequestData(vtkInformation*, vtkInformationVector** input
       }
     }
   }
-  // Pass 2: the radius of gyration about each centroid.
   for (vtkDataSet* leaf : leaves) {
     if (leaf->GetNumberOfPoints() == 0) continue;
     vtkDataArray* fragment = find_field(leaf->GetPointData(), "fragment");
@@ -143,22 +120,28 @@ int vtkShardFragments::RequestData(vtkInformation*, vtkInformationVector** input
       s.inertia += mass->GetTuple1(i) * r2;
     }
   }
+  return tally;
+}
 
-  // Rank by decreasing mass (ties: the smaller fragment index first), as the solver numbers them.
+/// The fragments of at least min_particles, by decreasing mass (ties: the smaller fragment index
+/// first), as the solver numbers them.
+std::vector<std::size_t> heaviest_first(const std::vector<FragmentSums>& sums, int min_particles) {
   std::vector<std::size_t> order;
   for (std::size_t k = 0; k < sums.size(); ++k)
-    if (sums[k].particle_count >= this->MinimumParticles) order.push_back(k);
+    if (sums[k].particle_count >= min_particles) order.push_back(k);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     if (sums[a].mass != sums[b].mass) return sums[a].mass > sums[b].mass;
     return sums[a].fragment < sums[b].fragment;
   });
-  std::unordered_map<std::int64_t, std::int64_t> rank_of;
-  for (std::size_t r = 0; r < order.size(); ++r)
-    rank_of[sums[order[r]].fragment] = static_cast<std::int64_t>(r);
+  return order;
+}
 
-  // Table.
-  const char* mass_unit = dim == 3 ? "kg" : (dim == 2 ? "kg/m" : "kg/m^2");
-  const char* energy_unit = dim == 3 ? "J" : (dim == 2 ? "J/m" : "J/m^2");
+/// Output 1: one row per fragment in `order`, with units in the column names (per metre of
+/// thickness in 2D: core/extent_units.hpp).
+void fill_fragment_table(const FragmentTally& tally, const std::vector<std::size_t>& order,
+                         vtkTable* table) {
+  const std::string mass_unit(shard::unit_in_dimension("kg", tally.dim));
+  const std::string energy_unit(shard::unit_in_dimension("J", tally.dim));
   const auto integer_column = [&](const char* name) {
     vtkNew<vtkTypeInt64Array> column;
     column->SetName(name);
@@ -190,7 +173,7 @@ int vtkShardFragments::RequestData(vtkInformation*, vtkInformationVector** input
   vtkDoubleArray* kinetic = real_column(std::string("kinetic_energy [") + energy_unit + "]");
   vtkDoubleArray* gyration = real_column("radius_of_gyration [m]");
   for (std::size_t r = 0; r < order.size(); ++r) {
-    const FragmentSums& s = sums[order[r]];
+    const FragmentSums& s = tally.sums[order[r]];
     const auto row = static_cast<vtkIdType>(r);
     rank->SetValue(row, static_cast<vtkTypeInt64>(r));
     fragment_index->SetValue(row, s.fragment);
@@ -207,10 +190,13 @@ int vtkShardFragments::RequestData(vtkInformation*, vtkInformationVector** input
     kinetic->SetValue(row, 0.5 * s.mass * v2);
     gyration->SetValue(row, std::sqrt(s.inertia / s.mass));
   }
+}
 
-  // Particles of the kept fragments, with the point arrays every leaf has.
-  const std::int64_t kept =
-      this->NumberOfLargest == 0 ? static_cast<std::int64_t>(order.size()) : this->NumberOfLargest;
+/// Output 0: the particles of the fragments ranked below `kept`, with the point arrays every leaf
+/// has and their rank as "fragment_rank [1]".
+void copy_kept_particles(const std::vector<vtkDataSet*>& leaves,
+                         const std::unordered_map<std::int64_t, std::int64_t>& rank_of,
+                         std::int64_t kept, vtkPolyData* particles) {
   vtkDataSetAttributes::FieldList fields(static_cast<int>(leaves.size()));
   bool first = true;
   for (vtkDataSet* leaf : leaves) {
@@ -232,7 +218,7 @@ int vtkShardFragments::RequestData(vtkInformation*, vtkInformationVector** input
   rank_array->SetName("fragment_rank [1]");
   for (int index = 0; index < static_cast<int>(leaves.size()); ++index) {
     vtkDataSet* leaf = leaves[static_cast<std::size_t>(index)];
-    vtkDataArray* fragment = find_field(leaf->GetPointData(), "fragment");
+    vtkDataArray* fragment = shard_paraview::find_field(leaf->GetPointData(), "fragment");
     if (!fragment) continue;
     for (vtkIdType i = 0; i < leaf->GetNumberOfPoints(); ++i) {
       const auto found = rank_of.find(static_cast<std::int64_t>(fragment->GetTuple1(i)));
@@ -244,10 +230,57 @@ int vtkShardFragments::RequestData(vtkInformation*, vtkInformationVector** input
       rank_array->InsertNextValue(found->second);
     }
   }
-  const vtkIdType n = points->GetNumberOfPoints();
   particles->SetPoints(points);
-  particles->SetVerts(shard_paraview::vertex_cells(n));
+  particles->SetVerts(shard_paraview::vertex_cells(points->GetNumberOfPoints()));
   out->AddArray(rank_array);
+}
+
+}  // namespace
+
+vtkShardFragments::vtkShardFragments() {
+  this->SetNumberOfOutputPorts(2);
+}
+
+void vtkShardFragments::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfLargest: " << this->NumberOfLargest << "\n";
+  os << indent << "MinimumParticles: " << this->MinimumParticles << "\n";
+}
+
+int vtkShardFragments::FillInputPortInformation(int, vtkInformation* info) {
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  return 1;
+}
+
+int vtkShardFragments::FillOutputPortInformation(int port, vtkInformation* info) {
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkPolyData" : "vtkTable");
+  return 1;
+}
+
+int vtkShardFragments::RequestData(vtkInformation*, vtkInformationVector** inputs,
+                                   vtkInformationVector* outputs) {
+  vtkDataObject* input = vtkDataObject::GetData(inputs[0], 0);
+  const std::vector<vtkDataSet*> leaves = leaves_of(input);
+  if (leaves.empty()) return 1;
+  const FragmentTally tally = tally_fragments(leaves, input);
+  if (!tally.missing.empty()) {
+    vtkErrorMacro(<< "the input has no " << tally.missing
+                  << " point array: load a Shard result of a run with pair damage "
+                     "([materials.damage]) and keep the fields fragment and mass selected");
+    return 0;
+  }
+  const std::vector<std::size_t> order = heaviest_first(tally.sums, this->MinimumParticles);
+  auto* table = vtkTable::GetData(outputs, 1);
+  fill_fragment_table(tally, order, table);
+  std::unordered_map<std::int64_t, std::int64_t> rank_of;
+  for (std::size_t r = 0; r < order.size(); ++r)
+    rank_of[tally.sums[order[r]].fragment] = static_cast<std::int64_t>(r);
+  const std::int64_t kept =
+      this->NumberOfLargest == 0 ? static_cast<std::int64_t>(order.size()) : this->NumberOfLargest;
+  auto* particles = vtkPolyData::GetData(outputs, 0);
+  copy_kept_particles(leaves, rank_of, kept, particles);
   particles->GetFieldData()->PassData(leaves.front()->GetFieldData());
   table->GetFieldData()->PassData(leaves.front()->GetFieldData());
   return 1;

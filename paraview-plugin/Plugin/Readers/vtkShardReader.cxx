@@ -6,6 +6,7 @@
 #include <exception>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -118,6 +119,188 @@ void add_step_information(vtkDataObject* output, int dim, double time) {
   time_array->InsertNextValue(time);
   output->GetFieldData()->AddArray(dimension);
   output->GetFieldData()->AddArray(time_array);
+}
+
+/// The datasets of one output step, each read once however many outputs use it.
+struct StepDatasets {
+  const shard::ResultFile& file;
+  std::size_t step;
+  std::map<std::string, shard::FieldData> read{};
+
+  const shard::FieldData& get(const std::string& name) {
+    auto found = read.find(name);
+    if (found == read.end()) found = read.emplace(name, file.read_field(step, name)).first;
+    return found->second;
+  }
+};
+
+/// The particles of the loaded bodies: by body, then material (the blocks), and all of them.
+struct LoadedParticles {
+  std::map<int, std::map<int, std::vector<vtkIdType>>> groups;
+  std::vector<vtkIdType> all;
+};
+
+/// The time the pipeline asks for (the first output port's that has one), else the first time.
+double requested_time(const shard::ResultFile& file, vtkInformationVector* outputs) {
+  for (int port = 0; port < kPortCount; ++port) {
+    vtkInformation* info = outputs->GetInformationObject(port);
+    if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+      return info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  return file.times().front();
+}
+
+/// The field particle_radius that the reader adds (from mass and density).
+const shard::ResultField kRadiusField{"particle_radius", "r", "m",
+                                      "radius of the sphere of the particle's volume m/rho"};
+
+/// The radius of the sphere (3D), disc (2D) or segment (1D) of each particle's volume m/rho;
+/// nullopt when the step lacks the mass or the density.
+std::optional<shard::FieldData> particle_radius(StepDatasets& datasets, int dim) {
+  if (!datasets.file.has_dataset(datasets.step, "mass") ||
+      !datasets.file.has_dataset(datasets.step, "density"))
+    return std::nullopt;
+  const shard::FieldData& mass = datasets.get("mass");
+  const shard::FieldData& density = datasets.get("density");
+  const std::size_t n = datasets.file.particle_count(datasets.step);
+  shard::FieldData radius;
+  radius.shape = {n};
+  radius.values.resize(n);
+  constexpr double pi = 3.14159265358979323846;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double volume = mass.values[i] / density.values[i];
+    radius.values[i] = dim == 3   ? std::cbrt(3.0 * volume / (4.0 * pi))
+                       : dim == 2 ? std::sqrt(volume / pi)
+                                  : 0.5 * volume;
+  }
+  return radius;
+}
+
+/// Output 1: the loaded particles as points, the broken bonds between them as line cells with
+/// their length, and the point arrays id, body, damage, fragment and particle_radius.
+void fill_broken_bonds(StepDatasets& datasets, const std::vector<vtkIdType>& loaded,
+                       const std::optional<shard::FieldData>& radius, vtkPolyData* bonds) {
+  const int dim = datasets.file.dimension();
+  vtkSmartPointer<vtkPolyData> bond_cloud = particle_cloud(datasets.get("position3"), loaded);
+  bonds->SetPoints(bond_cloud->GetPoints());
+  const shard::FieldData& id = datasets.get("id");
+  std::unordered_map<std::int64_t, vtkIdType> local_of;
+  local_of.reserve(loaded.size());
+  for (std::size_t k = 0; k < loaded.size(); ++k)
+    local_of[static_cast<std::int64_t>(id.values[static_cast<std::size_t>(loaded[k])])] =
+        static_cast<vtkIdType>(k);
+  const std::vector<std::int64_t> pairs = datasets.file.read_broken_bonds(datasets.step);
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkDoubleArray> length;
+  length->SetName("bond_length [m]");
+  for (std::size_t k = 0; k + 1 < pairs.size(); k += 2) {
+    const auto a = local_of.find(pairs[k]), c = local_of.find(pairs[k + 1]);
+    if (a == local_of.end() || c == local_of.end()) continue;
+    const vtkIdType line[2] = {a->second, c->second};
+    lines->InsertNextCell(2, line);
+    double pa[3], pc[3];
+    bonds->GetPoints()->GetPoint(a->second, pa);
+    bonds->GetPoints()->GetPoint(c->second, pc);
+    length->InsertNextValue(std::sqrt((pa[0] - pc[0]) * (pa[0] - pc[0]) +
+                                      (pa[1] - pc[1]) * (pa[1] - pc[1]) +
+                                      (pa[2] - pc[2]) * (pa[2] - pc[2])));
+  }
+  bonds->SetLines(lines);
+  bonds->GetCellData()->AddArray(length);
+  for (const shard::ResultField& field : datasets.file.fields(datasets.step))
+    if (field.name == "id" || field.name == "body" || field.name == "damage" ||
+        field.name == "fragment")
+      bonds->GetPointData()->AddArray(gather(field, datasets.get(field.name), loaded, dim));
+  if (radius) bonds->GetPointData()->AddArray(gather(kRadiusField, *radius, loaded, dim));
+}
+
+/// Output 2: the step's fragment table, one row per fragment, with a leading fragment index
+/// column; empty without one.
+void fill_fragment_table(const shard::DiagnosticsTable& table, vtkTable* fragments) {
+  if (table.columns.empty()) return;
+  vtkNew<vtkTypeInt64Array> index;
+  index->SetName("fragment [1]");
+  index->SetNumberOfValues(static_cast<vtkIdType>(table.rows));
+  for (std::size_t r = 0; r < table.rows; ++r)
+    index->SetValue(static_cast<vtkIdType>(r), static_cast<vtkTypeInt64>(r));
+  fragments->AddColumn(index);
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    const bool integral = table.columns[c] == "body" || table.columns[c] == "particle_count";
+    vtkSmartPointer<vtkDataArray> column;
+    if (integral)
+      column = vtkSmartPointer<vtkTypeInt64Array>::New();
+    else
+      column = vtkSmartPointer<vtkDoubleArray>::New();
+    column->SetName(display_name(table.columns[c], table.units[c]).c_str());
+    column->SetNumberOfTuples(static_cast<vtkIdType>(table.rows));
+    for (std::size_t r = 0; r < table.rows; ++r)
+      column->SetTuple1(static_cast<vtkIdType>(r), table.at(r, c));
+    fragments->AddColumn(column);
+  }
+}
+
+/// The particles of the bodies `bodies` enables, by body and material, and all of them in file
+/// order.
+LoadedParticles loaded_particles(StepDatasets& datasets, const std::vector<std::string>& body_names,
+                                 vtkDataArraySelection* bodies) {
+  const shard::FieldData& body = datasets.get("body");
+  const shard::FieldData& material = datasets.get("material");
+  std::vector<char> body_loaded(body_names.size(), 0);
+  for (std::size_t b = 0; b < body_names.size(); ++b)
+    body_loaded[b] = bodies->ArrayIsEnabled(body_names[b].c_str()) ? 1 : 0;
+  LoadedParticles loaded;
+  const std::size_t n = datasets.file.particle_count(datasets.step);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto b = static_cast<std::size_t>(body.values[i]);
+    if (b < body_loaded.size() && !body_loaded[b]) continue;
+    loaded.groups[static_cast<int>(b)][static_cast<int>(material.values[i])].push_back(
+        static_cast<vtkIdType>(i));
+    loaded.all.push_back(static_cast<vtkIdType>(i));
+  }
+  return loaded;
+}
+
+/// Output 0: a block per loaded body, a leaf per material in it, with the fields `selection`
+/// enables and the particle radius.
+void fill_particle_blocks(StepDatasets& datasets, const LoadedParticles& loaded,
+                          const std::optional<shard::FieldData>& radius,
+                          vtkDataArraySelection* selection,
+                          const std::vector<std::string>& body_names,
+                          const std::vector<std::string>& material_names,
+                          vtkMultiBlockDataSet* particles) {
+  const int dim = datasets.file.dimension();
+  // Every selected field, read once.
+  std::vector<std::pair<const shard::ResultField*, const shard::FieldData*>> selected;
+  const std::vector<shard::ResultField> fields = datasets.file.fields(datasets.step);
+  for (const shard::ResultField& field : fields)
+    if (field.name != "position" && selection->ArrayIsEnabled(field.name.c_str()))
+      selected.emplace_back(&field, &datasets.get(field.name));
+  const auto name_of = [](const std::vector<std::string>& names, int index, const char* kind) {
+    return index >= 0 && static_cast<std::size_t>(index) < names.size()
+               ? names[static_cast<std::size_t>(index)]
+               : std::string(kind) + " " + std::to_string(index);
+  };
+  const shard::FieldData& position3 = datasets.get("position3");
+  particles->SetNumberOfBlocks(0);
+  unsigned int block = 0;
+  for (const auto& [b, by_material] : loaded.groups) {
+    vtkNew<vtkMultiBlockDataSet> body_block;
+    unsigned int leaf = 0;
+    for (const auto& [m, indices] : by_material) {
+      vtkSmartPointer<vtkPolyData> cloud = particle_cloud(position3, indices);
+      for (const auto& [field, data] : selected)
+        cloud->GetPointData()->AddArray(gather(*field, *data, indices, dim));
+      if (radius) cloud->GetPointData()->AddArray(gather(kRadiusField, *radius, indices, dim));
+      add_step_information(cloud, dim, datasets.file.time(datasets.step));
+      body_block->SetBlock(leaf, cloud);
+      body_block->GetMetaData(leaf)->Set(vtkCompositeDataSet::NAME(),
+                                         name_of(material_names, m, "material"));
+      ++leaf;
+    }
+    particles->SetBlock(block, body_block);
+    particles->GetMetaData(block)->Set(vtkCompositeDataSet::NAME(), name_of(body_names, b, "body"));
+    ++block;
+  }
 }
 
 }  // namespace
@@ -271,160 +454,26 @@ int vtkShardReader::RequestData(vtkInformation*, vtkInformationVector**,
     vtkWarningMacro(<< this->FileName << " has no output step yet");
     return 1;
   }
-  double requested = file.times().front();
-  for (int port = 0; port < kPortCount; ++port) {
-    vtkInformation* info = outputs->GetInformationObject(port);
-    if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())) {
-      requested = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-      break;
-    }
-  }
-  const std::size_t step = step_at(file.times(), requested);
+  const std::size_t step = step_at(file.times(), requested_time(file, outputs));
   const double time = file.time(step);
   const int dim = file.dimension();
-
-  auto* particles = vtkMultiBlockDataSet::GetData(outputs, kParticlesPort);
-  auto* bonds = vtkPolyData::GetData(outputs, kBrokenBondsPort);
-  auto* fragments = vtkTable::GetData(outputs, kFragmentsPort);
   try {
-    const std::vector<shard::ResultField> fields = file.fields(step);
-    // Each dataset of the step read once, however many outputs use it.
-    std::map<std::string, shard::FieldData> datasets;
-    const auto dataset = [&](const std::string& name) -> const shard::FieldData& {
-      auto found = datasets.find(name);
-      if (found == datasets.end())
-        found = datasets.emplace(name, file.read_field(step, name)).first;
-      return found->second;
-    };
-    const shard::FieldData& position3 = dataset("position3");
-    const shard::FieldData& body = dataset("body");
-    const shard::FieldData& material = dataset("material");
-    const std::size_t n = file.particle_count(step);
+    StepDatasets datasets{file, step};
+    const LoadedParticles loaded =
+        loaded_particles(datasets, internals.body_names, this->BodySelection);
+    const std::optional<shard::FieldData> radius = particle_radius(datasets, dim);
 
-    // The particles of the loaded bodies, by body and material.
-    std::map<int, std::map<int, std::vector<vtkIdType>>> groups;
-    std::vector<vtkIdType> loaded;
-    std::vector<char> body_loaded(internals.body_names.size(), 0);
-    for (std::size_t b = 0; b < internals.body_names.size(); ++b)
-      body_loaded[b] = this->BodySelection->ArrayIsEnabled(internals.body_names[b].c_str()) ? 1 : 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto b = static_cast<std::size_t>(body.values[i]);
-      if (b < body_loaded.size() && !body_loaded[b]) continue;
-      groups[static_cast<int>(b)][static_cast<int>(material.values[i])].push_back(
-          static_cast<vtkIdType>(i));
-      loaded.push_back(static_cast<vtkIdType>(i));
-    }
-
-    // Every selected field once, and the particle radius from mass and density.
-    std::vector<std::pair<const shard::ResultField*, const shard::FieldData*>> selected;
-    for (const shard::ResultField& field : fields)
-      if (field.name != "position" && this->PointArraySelection->ArrayIsEnabled(field.name.c_str()))
-        selected.emplace_back(&field, &dataset(field.name));
-    shard::ResultField radius_field{"particle_radius", "r", "m",
-                                    "radius of the sphere of the particle's volume m/rho"};
-    shard::FieldData radius;
-    if (file.has_dataset(step, "mass") && file.has_dataset(step, "density")) {
-      const shard::FieldData& mass = dataset("mass");
-      const shard::FieldData& density = dataset("density");
-      radius.shape = {n};
-      radius.values.resize(n);
-      constexpr double pi = 3.14159265358979323846;
-      for (std::size_t i = 0; i < n; ++i) {
-        // The radius of the sphere (3D), disc (2D) or segment (1D) of the particle's volume m/rho.
-        const double volume = mass.values[i] / density.values[i];
-        radius.values[i] = dim == 3   ? std::cbrt(3.0 * volume / (4.0 * pi))
-                           : dim == 2 ? std::sqrt(volume / pi)
-                                      : 0.5 * volume;
-      }
-    }
-
-    const auto name_of = [](const std::vector<std::string>& names, int index, const char* kind) {
-      return index >= 0 && static_cast<std::size_t>(index) < names.size()
-                 ? names[static_cast<std::size_t>(index)]
-                 : std::string(kind) + " " + std::to_string(index);
-    };
-    particles->SetNumberOfBlocks(0);
-    unsigned int block = 0;
-    for (const auto& [b, by_material] : groups) {
-      vtkNew<vtkMultiBlockDataSet> body_block;
-      unsigned int leaf = 0;
-      for (const auto& [m, indices] : by_material) {
-        vtkSmartPointer<vtkPolyData> cloud = particle_cloud(position3, indices);
-        for (const auto& [field, data] : selected)
-          cloud->GetPointData()->AddArray(gather(*field, *data, indices, dim));
-        if (!radius.values.empty())
-          cloud->GetPointData()->AddArray(gather(radius_field, radius, indices, dim));
-        add_step_information(cloud, dim, time);
-        body_block->SetBlock(leaf, cloud);
-        body_block->GetMetaData(leaf)->Set(vtkCompositeDataSet::NAME(),
-                                           name_of(internals.material_names, m, "material"));
-        ++leaf;
-      }
-      particles->SetBlock(block, body_block);
-      particles->GetMetaData(block)->Set(vtkCompositeDataSet::NAME(),
-                                         name_of(internals.body_names, b, "body"));
-      ++block;
-    }
+    auto* particles = vtkMultiBlockDataSet::GetData(outputs, kParticlesPort);
+    fill_particle_blocks(datasets, loaded, radius, this->PointArraySelection, internals.body_names,
+                         internals.material_names, particles);
     add_step_information(particles, dim, time);
 
-    // Broken bonds: line cells between the loaded particles.
-    vtkSmartPointer<vtkPolyData> bond_cloud = particle_cloud(position3, loaded);
-    bonds->SetPoints(bond_cloud->GetPoints());
-    const shard::FieldData& id = dataset("id");
-    std::unordered_map<std::int64_t, vtkIdType> local_of;
-    local_of.reserve(loaded.size());
-    for (std::size_t k = 0; k < loaded.size(); ++k)
-      local_of[static_cast<std::int64_t>(id.values[static_cast<std::size_t>(loaded[k])])] =
-          static_cast<vtkIdType>(k);
-    const std::vector<std::int64_t> pairs = file.read_broken_bonds(step);
-    vtkNew<vtkCellArray> lines;
-    vtkNew<vtkDoubleArray> length;
-    length->SetName("bond_length [m]");
-    for (std::size_t k = 0; k + 1 < pairs.size(); k += 2) {
-      const auto a = local_of.find(pairs[k]), c = local_of.find(pairs[k + 1]);
-      if (a == local_of.end() || c == local_of.end()) continue;
-      const vtkIdType line[2] = {a->second, c->second};
-      lines->InsertNextCell(2, line);
-      double pa[3], pc[3];
-      bonds->GetPoints()->GetPoint(a->second, pa);
-      bonds->GetPoints()->GetPoint(c->second, pc);
-      length->InsertNextValue(std::sqrt((pa[0] - pc[0]) * (pa[0] - pc[0]) +
-                                        (pa[1] - pc[1]) * (pa[1] - pc[1]) +
-                                        (pa[2] - pc[2]) * (pa[2] - pc[2])));
-    }
-    bonds->SetLines(lines);
-    bonds->GetCellData()->AddArray(length);
-    for (const shard::ResultField& field : fields)
-      if (field.name == "id" || field.name == "body" || field.name == "damage" ||
-          field.name == "fragment")
-        bonds->GetPointData()->AddArray(gather(field, dataset(field.name), loaded, dim));
-    if (!radius.values.empty())
-      bonds->GetPointData()->AddArray(gather(radius_field, radius, loaded, dim));
+    auto* bonds = vtkPolyData::GetData(outputs, kBrokenBondsPort);
+    fill_broken_bonds(datasets, loaded.all, radius, bonds);
     add_step_information(bonds, dim, time);
 
-    // The fragment table, one row per fragment, with a leading fragment index column.
-    const shard::DiagnosticsTable table = file.read_fragments(step);
-    if (!table.columns.empty()) {
-      vtkNew<vtkTypeInt64Array> index;
-      index->SetName("fragment [1]");
-      index->SetNumberOfValues(static_cast<vtkIdType>(table.rows));
-      for (std::size_t r = 0; r < table.rows; ++r)
-        index->SetValue(static_cast<vtkIdType>(r), static_cast<vtkTypeInt64>(r));
-      fragments->AddColumn(index);
-      for (std::size_t c = 0; c < table.columns.size(); ++c) {
-        const bool integral = table.columns[c] == "body" || table.columns[c] == "particle_count";
-        vtkSmartPointer<vtkDataArray> column;
-        if (integral)
-          column = vtkSmartPointer<vtkTypeInt64Array>::New();
-        else
-          column = vtkSmartPointer<vtkDoubleArray>::New();
-        column->SetName(display_name(table.columns[c], table.units[c]).c_str());
-        column->SetNumberOfTuples(static_cast<vtkIdType>(table.rows));
-        for (std::size_t r = 0; r < table.rows; ++r)
-          column->SetTuple1(static_cast<vtkIdType>(r), table.at(r, c));
-        fragments->AddColumn(column);
-      }
-    }
+    auto* fragments = vtkTable::GetData(outputs, kFragmentsPort);
+    fill_fragment_table(file.read_fragments(step), fragments);
     add_step_information(fragments, dim, time);
   } catch (const std::exception& error) {
     vtkErrorMacro(<< "cannot read output step " << step << " of " << this->FileName << ": "

@@ -59,7 +59,7 @@ TEST(CsvExport, HeaderRowsAndValues2D) {
                                         "y[m]",
                                         "vx[m/s]",
                                         "vy[m/s]",
-                                        "m[kg]",
+                                        "m[kg/m]",  // per metre of thickness in 2D
                                         "rho[kg/m^3]",
                                         "p[Pa]",
                                         "e[J/kg]",
@@ -135,8 +135,8 @@ TEST(CsvExport, ColumnsFollowTheDimension) {
     const auto rows = read_csv(dir.path() / "one.csv");
     ASSERT_EQ(rows.size(), 4u);
     EXPECT_EQ(std::vector<std::string>(rows[0].begin(), rows[0].begin() + 3),
-              (std::vector<std::string>{"x[m]", "vx[m/s]", "m[kg]"}));
-    EXPECT_EQ(std::stod(rows[1][0]), steps[0].x[0][0]);  // step 0, not the last
+              (std::vector<std::string>{"x[m]", "vx[m/s]", "m[kg/m^2]"}));  // per m^2 in 1D
+    EXPECT_EQ(std::stod(rows[1][0]), steps[0].x[0][0]);                     // step 0, not the last
   }
   {
     ScratchDirectory dir;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "result_test_support.hpp"
+#include "shard/core/extent_units.hpp"
 #include "shard/io/result_file.hpp"
 #include "shard/io/result_writer.hpp"
 #include "shard/simulation/run.hpp"
@@ -94,7 +95,10 @@ TYPED_TEST(ResultRoundTrip, EveryFieldValueAndUnit) {
       const int fi = static_cast<int>(f);
       SCOPED_TRACE(std::string(info.name));
       EXPECT_EQ(fields[f].name, info.name);
-      EXPECT_EQ(fields[f].unit, info.unit);
+      // The declared 3D unit in the model's dimension: mass per metre of thickness in 2D.
+      EXPECT_EQ(fields[f].unit, unit_in_dimension(info.unit, Dim));
+      if (info.name == fields::mass.name)
+        EXPECT_EQ(fields[f].unit, Dim == 3 ? "kg" : (Dim == 2 ? "kg/m" : "kg/m^2"));
       EXPECT_EQ(fields[f].symbol, info.symbol);
       EXPECT_EQ(fields[f].description, info.description);
       EXPECT_EQ(fields[f].rank, info.rank);
@@ -210,6 +214,24 @@ TEST(ResultDiagnostics, RowsAppendedWithColumnsUnitsAndLimits) {
   EXPECT_EQ(table.column("potential_energy"), 10u);
   EXPECT_EQ(table.column("total_energy"), 11u);
   EXPECT_THROW(table.column("nonsense"), std::out_of_range);
+}
+
+// A 2D model is a slice of unit thickness: its masses, momenta and energies are per metre.
+TEST(ResultDiagnostics, UnitsFollowTheDimension) {
+  ScratchDirectory dir;
+  {
+    ResultWriter<2> writer(dir.path(), "slice", 1.0, "2D diagnostics", "");
+    const auto p = sample_particles<2>(5, 0.0);
+    writer.write_step(p, diagnostics_at(p, 0.0, 0), courant_vote(1));
+    writer.finish(true);
+  }
+  const DiagnosticsTable table = ResultFile(dir.path() / "slice.h5").read_diagnostics();
+  EXPECT_EQ(table.units[table.column("time")], "s");
+  EXPECT_EQ(table.units[table.column("mass")], "kg/m");
+  EXPECT_EQ(table.units[table.column("momentum_x")], "N s/m");
+  EXPECT_EQ(table.units[table.column("momentum_scale")], "N s/m");
+  EXPECT_EQ(table.units[table.column("kinetic_energy")], "J/m");
+  EXPECT_EQ(table.units[table.column("total_energy")], "J/m");
 }
 
 TEST(ResultWriterFile, RefusesToOverwriteUnlessAsked) {

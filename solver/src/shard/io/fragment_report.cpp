@@ -24,6 +24,122 @@ std::size_t resolve_step(const ResultFile& file, std::optional<long> step) {
                             std::to_string(count - 1) + ")");
   return static_cast<std::size_t>(*step);
 }
+
+/// One output step's fragment table, with what the report lists of it.
+struct FragmentListing {
+  const DiagnosticsTable& table;
+  const FragmentReportOptions& options;
+  int dim;
+  std::size_t body, count, mass, radius, centroid, velocity;  ///< the table's columns
+  std::string mass_unit;
+  double particles_total = 0.0;  ///< the mass of every particle of the step
+  std::size_t listed = 0;        ///< the fragments listed: every one, or those of the body
+  double covered = 0.0;          ///< their mass, which the mass fractions are of
+
+  FragmentListing(const DiagnosticsTable& fragments, const FragmentReportOptions& report,
+                  int dimension, double particle_mass)
+      : table(fragments),
+        options(report),
+        dim(dimension),
+        body(fragments.column("body")),
+        count(fragments.column("particle_count")),
+        mass(fragments.column("mass")),
+        radius(fragments.column("radius_of_gyration")),
+        centroid(fragments.column("centroid.x")),
+        velocity(fragments.column("velocity.x")),
+        mass_unit(fragments.units[mass]),
+        particles_total(particle_mass) {
+    covered = options.body ? 0.0 : particles_total;
+    for (std::size_t r = 0; r < table.rows; ++r)
+      if (listed_row(r)) {
+        ++listed;
+        if (options.body) covered += table.at(r, mass);
+      }
+  }
+  bool listed_row(std::size_t r) const {
+    return !options.body || table.at(r, body) == static_cast<double>(*options.body);
+  }
+};
+
+/// The count and mass of the fragments against the particles' (and the body's, when asked for).
+void print_totals(const FragmentListing& f, std::ostream& out) {
+  double fragments_total = 0.0;
+  for (std::size_t r = 0; r < f.table.rows; ++r)
+    fragments_total += f.table.at(r, f.mass);
+  out << "  " << f.table.rows << " fragments, mass " << std::setprecision(10) << fragments_total
+      << ' ' << f.mass_unit << " (the particles': " << f.particles_total << ' ' << f.mass_unit
+      << ", relative difference " << std::setprecision(3)
+      << (f.particles_total > 0 ? (fragments_total - f.particles_total) / f.particles_total : 0.0)
+      << ")\n";
+  if (f.options.body)
+    out << "  " << f.listed << " of them of body " << *f.options.body << ", mass "
+        << std::setprecision(10) << f.covered << ' ' << f.mass_unit << '\n';
+}
+
+/// The listed fragments, heaviest first, up to options.rows of them.
+void print_fragment_rows(const FragmentListing& f, std::ostream& out) {
+  const DiagnosticsTable& table = f.table;
+  const char* axes[] = {"x", "y", "z"};
+  out << "  " << std::setw(6) << "rank" << std::setw(6) << "body" << std::setw(10) << "particles"
+      << std::setw(13) << std::string("mass[").append(f.mass_unit).append("]");
+  for (int d = 0; d < f.dim; ++d)
+    out << std::setw(13) << std::string(axes[d]).append("[m]");
+  for (int d = 0; d < f.dim; ++d)
+    out << std::setw(12) << std::string("v").append(axes[d]).append("[m/s]");
+  out << std::setw(12) << "|v|[m/s]" << std::setw(13) << "radius[m]" << '\n';
+  const std::size_t shown = f.options.rows == 0 ? f.listed : std::min(f.options.rows, f.listed);
+  out << std::setprecision(5);
+  for (std::size_t r = 0, printed = 0; r < table.rows && printed < shown; ++r) {
+    if (!f.listed_row(r)) continue;
+    ++printed;
+    out << "  " << std::setw(6) << r << std::setw(6) << table.at(r, f.body) << std::setw(10)
+        << table.at(r, f.count) << std::setw(13) << table.at(r, f.mass);
+    for (int d = 0; d < f.dim; ++d)
+      out << std::setw(13) << table.at(r, f.centroid + static_cast<std::size_t>(d));
+    double speed2 = 0.0;
+    for (int d = 0; d < f.dim; ++d) {
+      const double v = table.at(r, f.velocity + static_cast<std::size_t>(d));
+      speed2 += v * v;
+      out << std::setw(12) << v;
+    }
+    out << std::setw(12) << std::sqrt(speed2) << std::setw(13) << table.at(r, f.radius) << '\n';
+  }
+  if (shown < f.listed) out << "  ... " << f.listed - shown << " lighter fragments\n";
+}
+
+/// The cumulative distribution N(>=m) at a few masses and Mott's fit to it (damage/mott_fit.hpp),
+/// over the listed fragments of at least options.min_particles particles.
+void print_distribution_and_fit(const FragmentListing& f, std::ostream& out) {
+  std::vector<double> fitted;
+  for (std::size_t r = 0; r < f.table.rows; ++r)
+    if (f.table.at(r, f.count) >= static_cast<double>(f.options.min_particles) && f.listed_row(r))
+      fitted.push_back(f.table.at(r, f.mass));
+  out << "  cumulative distribution N(>=m), fragments of at least " << f.options.min_particles
+      << " particle(s)";
+  if (f.options.body) out << " of body " << *f.options.body;
+  out << ":\n";
+  out << "  " << std::setw(13) << std::string("m[").append(f.mass_unit).append("]") << std::setw(10)
+      << "N(>=m)" << std::setw(16) << "mass fraction" << '\n';
+  double cumulative = 0.0;
+  const std::size_t n = fitted.size();
+  const std::size_t stride = std::max<std::size_t>(1, n / 10);
+  for (std::size_t k = 0; k < n; ++k) {
+    cumulative += fitted[k];
+    if (k % stride == 0 || k + 1 == n)
+      out << "  " << std::setw(13) << fitted[k] << std::setw(10) << k + 1 << std::setw(16)
+          << cumulative / f.covered << '\n';
+  }
+  const MottFit fit = fit_mott_distribution(fitted);
+  if (fit.valid) {
+    out << "  Mott fit N(>m) = N0 exp(-(2 m / m0)^(1/2)) over " << fit.fragments
+        << " fragments: m0 = " << fit.m0 << ' ' << f.mass_unit << ", N0 = " << fit.N0
+        << ", r = " << std::setprecision(4) << fit.correlation << std::setprecision(5)
+        << "; mean fragment mass " << fit.mean_mass << ' ' << f.mass_unit << '\n';
+  } else {
+    out << "  Mott fit: too few fragments (" << fit.fragments
+        << "; at least 3 of different masses)\n";
+  }
+}
 }  // namespace
 
 void print_fragment_report(const std::filesystem::path& h5, const FragmentReportOptions& options,
@@ -34,100 +150,18 @@ void print_fragment_report(const std::filesystem::path& h5, const FragmentReport
   if (table.columns.empty())
     throw std::runtime_error(h5.string() + ": output step " + std::to_string(step) +
                              " has no fragment table (the run had no material with pair damage)");
-  const int dim = file.dimension();
-  const std::size_t body = table.column("body"), count = table.column("particle_count"),
-                    mass = table.column("mass"), radius = table.column("radius_of_gyration");
-  const std::size_t centroid = table.column("centroid.x"), velocity = table.column("velocity.x");
-  const std::string mass_unit = table.units[mass];
-
   const FieldData particle_mass = file.read_field(step, "mass");
-  const double particles_total =
-      std::accumulate(particle_mass.values.begin(), particle_mass.values.end(), 0.0);
-  double fragments_total = 0.0;
-  for (std::size_t r = 0; r < table.rows; ++r)
-    fragments_total += table.at(r, mass);
+  const FragmentListing listing(
+      table, options, file.dimension(),
+      std::accumulate(particle_mass.values.begin(), particle_mass.values.end(), 0.0));
 
   const auto old_flags = out.flags();
   const auto old_precision = out.precision();
   out << "fragments of " << h5.string() << ", output step " << step
       << " (t = " << std::setprecision(6) << file.time(step) << " s)\n";
-  out << "  " << table.rows << " fragments, mass " << std::setprecision(10) << fragments_total
-      << ' ' << mass_unit << " (the particles': " << particles_total << ' ' << mass_unit
-      << ", relative difference " << std::setprecision(3)
-      << (particles_total > 0 ? (fragments_total - particles_total) / particles_total : 0.0)
-      << ")\n";
-  // The fragments the listing covers (every one, or the body's) and their mass, which the mass
-  // fractions below are of.
-  const auto listed_row = [&](std::size_t r) {
-    return !options.body || table.at(r, body) == static_cast<double>(*options.body);
-  };
-  std::size_t listed = 0;
-  double covered = options.body ? 0.0 : particles_total;
-  for (std::size_t r = 0; r < table.rows; ++r)
-    if (listed_row(r)) {
-      ++listed;
-      if (options.body) covered += table.at(r, mass);
-    }
-  if (options.body)
-    out << "  " << listed << " of them of body " << *options.body << ", mass "
-        << std::setprecision(10) << covered << ' ' << mass_unit << '\n';
-  const char* axes[] = {"x", "y", "z"};
-  out << "  " << std::setw(6) << "rank" << std::setw(6) << "body" << std::setw(10) << "particles"
-      << std::setw(13) << std::string("mass[").append(mass_unit).append("]");
-  for (int d = 0; d < dim; ++d)
-    out << std::setw(13) << std::string(axes[d]).append("[m]");
-  for (int d = 0; d < dim; ++d)
-    out << std::setw(12) << std::string("v").append(axes[d]).append("[m/s]");
-  out << std::setw(12) << "|v|[m/s]" << std::setw(13) << "radius[m]" << '\n';
-  const std::size_t shown = options.rows == 0 ? listed : std::min(options.rows, listed);
-  out << std::setprecision(5);
-  for (std::size_t r = 0, printed = 0; r < table.rows && printed < shown; ++r) {
-    if (!listed_row(r)) continue;
-    ++printed;
-    out << "  " << std::setw(6) << r << std::setw(6) << table.at(r, body) << std::setw(10)
-        << table.at(r, count) << std::setw(13) << table.at(r, mass);
-    for (int d = 0; d < dim; ++d)
-      out << std::setw(13) << table.at(r, centroid + static_cast<std::size_t>(d));
-    double speed2 = 0.0;
-    for (int d = 0; d < dim; ++d) {
-      const double v = table.at(r, velocity + static_cast<std::size_t>(d));
-      speed2 += v * v;
-      out << std::setw(12) << v;
-    }
-    out << std::setw(12) << std::sqrt(speed2) << std::setw(13) << table.at(r, radius) << '\n';
-  }
-  if (shown < listed) out << "  ... " << listed - shown << " lighter fragments\n";
-
-  // The cumulative distribution at a few masses, and the fit.
-  std::vector<double> fitted;
-  for (std::size_t r = 0; r < table.rows; ++r)
-    if (table.at(r, count) >= static_cast<double>(options.min_particles) && listed_row(r))
-      fitted.push_back(table.at(r, mass));
-  out << "  cumulative distribution N(>=m), fragments of at least " << options.min_particles
-      << " particle(s)";
-  if (options.body) out << " of body " << *options.body;
-  out << ":\n";
-  out << "  " << std::setw(13) << std::string("m[").append(mass_unit).append("]") << std::setw(10)
-      << "N(>=m)" << std::setw(16) << "mass fraction" << '\n';
-  double cumulative = 0.0;
-  const std::size_t n = fitted.size();
-  const std::size_t stride = std::max<std::size_t>(1, n / 10);
-  for (std::size_t k = 0; k < n; ++k) {
-    cumulative += fitted[k];
-    if (k % stride == 0 || k + 1 == n)
-      out << "  " << std::setw(13) << fitted[k] << std::setw(10) << k + 1 << std::setw(16)
-          << cumulative / covered << '\n';
-  }
-  const MottFit fit = fit_mott_distribution(fitted);
-  if (fit.valid) {
-    out << "  Mott fit N(>m) = N0 exp(-(2 m / m0)^(1/2)) over " << fit.fragments
-        << " fragments: m0 = " << fit.m0 << ' ' << mass_unit << ", N0 = " << fit.N0
-        << ", r = " << std::setprecision(4) << fit.correlation << std::setprecision(5)
-        << "; mean fragment mass " << fit.mean_mass << ' ' << mass_unit << '\n';
-  } else {
-    out << "  Mott fit: too few fragments (" << fit.fragments
-        << "; at least 3 of different masses)\n";
-  }
+  print_totals(listing, out);
+  print_fragment_rows(listing, out);
+  print_distribution_and_fit(listing, out);
   out.flags(old_flags);
   out.precision(old_precision);
 }

@@ -117,16 +117,24 @@ void print_result_info(const std::filesystem::path& h5, std::ostream& out_stream
     out << "  conservation, first to last diagnostics row (t = "
         << with_precision(table.at(0, table.column("time"))) << " s to "
         << with_precision(table.at(last, table.column("time"))) << " s):\n";
-    print_drift_line(out, "mass", drift.mass, drift.mass_relative,
-                     "M0 = " + with_precision(table.at(0, table.column("mass")), 4) + " kg", "kg");
-    print_drift_line(out, "total energy", drift.energy, drift.energy_relative,
-                     "max(|E0|, max kinetic) = " + with_precision(drift.energy_scale, 4) + " J",
-                     "J");
+    // The units as the file states them (per metre of thickness in 2D: core/extent_units.hpp).
+    const std::string& mass_unit = table.units[table.column("mass")];
+    const std::string& energy_unit = table.units[table.column("total_energy")];
+    const std::string& momentum_unit = table.units[table.column("momentum_scale")];
+    print_drift_line(
+        out, "mass", drift.mass, drift.mass_relative,
+        "M0 = " + with_precision(table.at(0, table.column("mass")), 4) + " " + mass_unit,
+        mass_unit);
+    print_drift_line(
+        out, "total energy", drift.energy, drift.energy_relative,
+        "max(|E0|, max kinetic) = " + with_precision(drift.energy_scale, 4) + " " + energy_unit,
+        energy_unit);
     const char* axes = "xyz";
     for (int d = 0; d < file.dimension(); ++d)
       print_drift_line(
           out, std::string("momentum ") + axes[d], drift.momentum[d], drift.momentum_relative,
-          "max sum m|v| = " + with_precision(drift.momentum_scale, 4) + " kg m/s", "kg m/s");
+          "max sum m|v| = " + with_precision(drift.momentum_scale, 4) + " " + momentum_unit,
+          momentum_unit);
     if (!table.limit_reasons.empty()) {
       out << "  last time step " << with_precision(table.at(last, table.column("dt")), 4)
           << " s, limited by " << table.limit_reasons.back();

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "shard/core/extent_units.hpp"
 #include "shard/io/result_format.hpp"
 #include "shard/io/xdmf_sidecar.hpp"
 
@@ -164,9 +165,13 @@ void write_tensor(hid_t group, const std::string& group_path, const FieldInfo& i
 
 /// Writes one field into the step group and adds its XDMF attribute (and, for the position, the
 /// geometry) to `grid`: scalars as (n), vectors and tensors as above; see docs/results.md.
+/// The declared (3D) unit is taken in the model's dimension (core/extent_units.hpp: a 2D mass is
+/// kg per metre of thickness).
 template <int Dim, class T>
-void write_field(hid_t group, const std::string& group_path, const FieldInfo& info,
+void write_field(hid_t group, const std::string& group_path, const FieldInfo& declared,
                  const std::vector<T>& array, XdmfGrid& grid) {
+  FieldInfo info = declared;
+  info.unit = unit_in_dimension(declared.unit, Dim);
   const std::string name(info.name);
   const std::string path = group_path + "/" + name;
   const std::size_t n = array.size();
@@ -212,7 +217,7 @@ void write_field(hid_t group, const std::string& group_path, const FieldInfo& in
 /// with units as in /diagnostics; vectors padded to x, y, z.
 template <int Dim>
 void write_fragments(hid_t group, const std::string& group_path, const FragmentTable<Dim>& table) {
-  const char* mass_unit = Dim == 3 ? "kg" : (Dim == 2 ? "kg/m" : "kg/m^2");
+  const std::string mass_unit(unit_in_dimension("kg", Dim));
   const std::vector<std::string> names{
       "body",       "particle_count", "mass",       "centroid.x", "centroid.y",
       "centroid.z", "velocity.x",     "velocity.y", "velocity.z", "radius_of_gyration"};
@@ -311,7 +316,7 @@ ResultWriter<Dim>::ResultWriter(std::filesystem::path directory, std::string ste
   std::vector<std::string> names, units;
   for (const auto& column : kDiagnosticsColumns) {
     names.emplace_back(column.name);
-    units.emplace_back(column.unit);
+    units.emplace_back(unit_in_dimension(column.unit, Dim));
   }
   hdf5::write_attribute(diagnostics_.get(), fmt::kColumnsAttribute, names);
   hdf5::write_attribute(diagnostics_.get(), fmt::kUnitsAttribute, units);
@@ -407,7 +412,7 @@ void ResultWriter<Dim>::append_interface_forces(const Simulation<Dim>& simulatio
     const auto add = [&](const std::string& stem) {
       for (const char* axis : {"x", "y", "z"}) {
         names.push_back(stem + "." + axis);
-        units.emplace_back(Dim == 3 ? "N" : (Dim == 2 ? "N/m" : "N/m^2"));
+        units.emplace_back(unit_in_dimension("N", Dim));
       }
     };
     for (const ContactInteraction& c : contacts)
