@@ -21,6 +21,7 @@
 
 #include "shard/case/case_reader.hpp"
 #include "shard/damage/fragments.hpp"
+#include "shard/damage/grady_kipp_model.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/sample_path.hpp"

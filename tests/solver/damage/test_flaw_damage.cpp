@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "shard/damage/flaw_damage.hpp"
+#include "shard/damage/grady_kipp_model.hpp"
 #include "shard/materials/material_library.hpp"
 #include "shard/materials/strength_update.hpp"
 

@@ -1,7 +1,6 @@
 shard_add_test(test_equations_of_state SOURCES test_equations_of_state.cpp LABELS unit)
 shard_add_test(test_strength_models SOURCES test_strength_models.cpp LABELS unit)
 shard_add_test(test_material_library SOURCES test_material_library.cpp LABELS unit)
-shard_add_test(test_material_fields SOURCES test_material_fields.cpp LABELS unit)
 shard_add_test(test_tillotson_eos SOURCES test_tillotson_eos.cpp LABELS unit)
 shard_add_test(test_jwl_eos SOURCES test_jwl_eos.cpp LABELS unit)
 shard_add_test(test_johnson_cook_failure SOURCES test_johnson_cook_failure.cpp LABELS unit)

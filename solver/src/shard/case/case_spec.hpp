@@ -10,11 +10,11 @@
 #include <utility>
 #include <vector>
 
-#include "shard/damage/grady_kipp_model.hpp"
-#include "shard/damage/pair_damage_model.hpp"
 #include "shard/formulations/formulation.hpp"
+#include "shard/materials/grady_kipp_parameters.hpp"
 #include "shard/materials/johnson_cook_failure.hpp"
 #include "shard/materials/material_library.hpp"
+#include "shard/materials/pair_damage_parameters.hpp"
 
 namespace shard {
 

@@ -38,9 +38,6 @@ constexpr std::string_view damage_keys[] = {"criterion",
                                             "weibull_modulus",
                                             "seed",
                                             "closure"};
-constexpr std::string_view crack_closures[] = {"sph", "contact"};
-constexpr std::string_view damage_criteria[] = {"stress", "strain", "tuler-butcher"};
-constexpr std::string_view damage_evolutions[] = {"instantaneous", "linear-strain", "linear-time"};
 constexpr std::string_view equations_of_state[] = {"ideal-gas",     "linear",    "polynomial",
                                                    "mie-gruneisen", "tillotson", "jwl"};
 constexpr std::string_view strength_models[] = {"hydrodynamic", "elastic", "von-mises",
@@ -153,15 +150,12 @@ void read_damage(const TableReader& reader, MaterialSpec& material) {
   if (!table) return;
   const TableReader damage(*table, reader.path_of("damage"), damage_keys, reader.file());
   PairDamageModel model;
-  std::string criterion = "stress", evolution = "instantaneous";
-  damage.read("criterion", criterion, damage_criteria, "damage criterion");
-  damage.read("evolution", evolution, damage_evolutions, "damage evolution");
-  for (const auto c : {PairDamageCriterion::stress, PairDamageCriterion::strain,
-                       PairDamageCriterion::tuler_butcher})
-    if (to_string(c) == criterion) model.criterion = c;
-  for (const auto e : {PairDamageEvolution::instantaneous, PairDamageEvolution::linear_strain,
-                       PairDamageEvolution::linear_time})
-    if (to_string(e) == evolution) model.evolution = e;
+  std::string criterion(kPairDamageCriterionNames.name(model.criterion));
+  std::string evolution(kPairDamageEvolutionNames.name(model.evolution));
+  damage.read("criterion", criterion, kPairDamageCriterionNames.names(), "damage criterion");
+  damage.read("evolution", evolution, kPairDamageEvolutionNames.names(), "damage evolution");
+  model.criterion = *kPairDamageCriterionNames.find(criterion);
+  model.evolution = *kPairDamageEvolutionNames.find(evolution);
   const bool stress = model.criterion == PairDamageCriterion::stress;
   const bool tuler_butcher = model.criterion == PairDamageCriterion::tuler_butcher;
   // Which keys the choices take: the others are refused rather than ignored.
@@ -198,9 +192,9 @@ void read_damage(const TableReader& reader, MaterialSpec& material) {
   if (model.evolution == PairDamageEvolution::linear_time)
     required("failure_time", model.failure_time, positive, "the time from the onset to D = 1 (s)");
   damage.read("weibull_modulus", model.weibull_modulus, non_negative);
-  std::string closure = "sph";
-  damage.read("closure", closure, crack_closures, "crack closure");
-  model.closure = closure == "contact" ? CrackClosure::contact : CrackClosure::sph;
+  std::string closure(kCrackClosureNames.name(model.closure));
+  damage.read("closure", closure, kCrackClosureNames.names(), "crack closure");
+  model.closure = *kCrackClosureNames.find(closure);
   long seed = 1;
   if (damage.read("seed", seed, 0)) model.seed = static_cast<std::uint64_t>(seed);
   model.validate();

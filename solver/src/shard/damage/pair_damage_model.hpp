@@ -35,64 +35,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <stdexcept>
-#include <string_view>
 
 #include "shard/core/splitmix64.hpp"
+#include "shard/materials/pair_damage_parameters.hpp"
 
 namespace shard {
-
-enum class PairDamageCriterion { stress, strain, tuler_butcher };
-/// How the particles of a separated pair (a broken bond, or a pair across a crack) meet again:
-/// through the SPH sums while the pair is in compression (sph), or only through the crack
-/// contact's penalty force (contact; contact/crack_contact.hpp).
-enum class CrackClosure { sph, contact };
-enum class PairDamageEvolution { instantaneous, linear_strain, linear_time };
-
-struct PairDamageModel {
-  PairDamageCriterion criterion = PairDamageCriterion::stress;
-  double strength = 0.0;  ///< Pa: sigma_n at the onset (stress), threshold sigma_0 (tuler-butcher)
-  double strain = 0.0;    ///< 1: stretch at the onset (strain criterion)
-  double tuler_butcher_exponent = 2.0;  ///< lambda, 1
-  double tuler_butcher_integral = 0.0;  ///< K_f, Pa^lambda s
-  PairDamageEvolution evolution = PairDamageEvolution::instantaneous;
-  double softening_strain = 0.0;  ///< 1: further stretch from the onset to D = 1 (linear-strain)
-  double failure_time = 0.0;      ///< s: time from the onset to D = 1 (linear-time)
-  double weibull_modulus = 0.0;   ///< m of the bonds' threshold scatter; 0: every bond alike
-  std::uint64_t seed = 1;         ///< of the bonds' draws
-  CrackClosure closure = CrackClosure::sph;
-
-  /// Throws std::invalid_argument naming the first parameter out of range for the chosen
-  /// criterion and evolution.
-  void validate() const {
-    auto require = [](bool ok, const char* what) {
-      if (!ok) throw std::invalid_argument(what);
-    };
-    switch (criterion) {
-      case PairDamageCriterion::stress:
-        require(strength > 0.0 && std::isfinite(strength), "damage strength must be > 0 (Pa)");
-        break;
-      case PairDamageCriterion::strain:
-        require(strain > 0.0 && std::isfinite(strain), "damage strain must be > 0");
-        break;
-      case PairDamageCriterion::tuler_butcher:
-        require(strength >= 0.0 && std::isfinite(strength), "damage strength must be >= 0 (Pa)");
-        require(tuler_butcher_exponent >= 1.0 && std::isfinite(tuler_butcher_exponent),
-                "damage tuler_butcher_exponent must be >= 1");
-        require(tuler_butcher_integral > 0.0 && std::isfinite(tuler_butcher_integral),
-                "damage tuler_butcher_integral must be > 0 (Pa^lambda s)");
-        break;
-    }
-    if (evolution == PairDamageEvolution::linear_strain)
-      require(softening_strain > 0.0 && std::isfinite(softening_strain),
-              "damage softening_strain must be > 0 with evolution = 'linear-strain'");
-    require(weibull_modulus >= 0.0 && std::isfinite(weibull_modulus),
-            "damage weibull_modulus must be >= 0 (0: no scatter)");
-    if (evolution == PairDamageEvolution::linear_time)
-      require(failure_time > 0.0 && std::isfinite(failure_time),
-              "damage failure_time must be > 0 (s) with evolution = 'linear-time'");
-  }
-};
 
 /// The state of one bond: its damage and what its laws remember.
 struct BondDamageState {
@@ -153,30 +100,6 @@ inline void advance_bond_damage(const PairDamageModel& model, BondDamageState& b
       break;
   }
   bond.damage = std::clamp(std::max(damage, bond.damage), 0.0, 1.0);
-}
-
-/// The names of the case file (docs/case-file.md), and back.
-constexpr std::string_view to_string(PairDamageCriterion c) {
-  switch (c) {
-    case PairDamageCriterion::stress:
-      return "stress";
-    case PairDamageCriterion::strain:
-      return "strain";
-    case PairDamageCriterion::tuler_butcher:
-      return "tuler-butcher";
-  }
-  return "";
-}
-constexpr std::string_view to_string(PairDamageEvolution e) {
-  switch (e) {
-    case PairDamageEvolution::instantaneous:
-      return "instantaneous";
-    case PairDamageEvolution::linear_strain:
-      return "linear-strain";
-    case PairDamageEvolution::linear_time:
-      return "linear-time";
-  }
-  return "";
 }
 
 }  // namespace shard

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "shard/damage/grady_kipp_model.hpp"
-#include "shard/damage/pair_damage_model.hpp"
 #include "shard/materials/equation_of_state.hpp"
+#include "shard/materials/grady_kipp_parameters.hpp"
 #include "shard/materials/johnson_cook_failure.hpp"
+#include "shard/materials/pair_damage_parameters.hpp"
 #include "shard/materials/plastic_heating.hpp"
 #include "shard/materials/strength_model.hpp"
 #include "shard/particles/particles.hpp"

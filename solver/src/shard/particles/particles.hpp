@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "shard/core/tensor_types.hpp"
-#include "shard/materials/burn_fields.hpp"
-#include "shard/materials/material_fields.hpp"
+#include "shard/particles/burn_fields.hpp"
 #include "shard/particles/field_info.hpp"
+#include "shard/particles/material_fields.hpp"
 
 namespace shard {
 
@@ -34,7 +34,7 @@ struct Particles {
   std::vector<Mat<Dim>> S;   ///< fields::deviatoric_stress
   std::vector<Mat<Dim>> dS;  ///< fields::deviatoric_stress_rate
   std::vector<Mat<Dim>> L;   ///< fields::velocity_gradient
-  // Material state of solids (materials/material_fields.hpp).
+  // Material state of solids (particles/material_fields.hpp).
   std::vector<double> eps_p;               ///< fields::equivalent_plastic_strain
   std::vector<double> eps_p_rate;          ///< fields::plastic_strain_rate
   std::vector<double> T;                   ///< fields::temperature
@@ -42,7 +42,7 @@ struct Particles {
   std::vector<double> D_f;                 ///< fields::failure_damage
   std::vector<double> D_t;                 ///< fields::tensile_damage
   std::vector<std::int32_t> flaws_active;  ///< fields::activated_flaws
-  // Programmed burn of explosives (materials/programmed_burn.hpp, materials/burn_fields.hpp).
+  // Programmed burn of explosives (materials/programmed_burn.hpp, particles/burn_fields.hpp).
   std::vector<double> lighting_time;        ///< fields::lighting_time
   std::vector<double> detonation_velocity;  ///< fields::detonation_velocity
   std::vector<double> burn_fraction;        ///< fields::burn_fraction

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "shard/materials/material_fields.hpp"
+#include "shard/particles/material_fields.hpp"
 
 namespace shard {
 namespace {
