@@ -6,19 +6,6 @@ add_library(shard_solver
   src/shard/neighbours/cell_list.cpp
   src/shard/neighbours/neighbour_search.cpp
   src/shard/neighbours/bond_list.cpp
-  src/shard/materials/material.cpp
-  src/shard/materials/strength_update.cpp
-  src/shard/materials/linear_eos.cpp
-  src/shard/materials/polynomial_eos.cpp
-  src/shard/materials/mie_gruneisen_eos.cpp
-  src/shard/materials/tillotson_eos.cpp
-  src/shard/materials/jwl_eos.cpp
-  src/shard/materials/johnson_cook_strength.cpp
-  src/shard/materials/steinberg_guinan_strength.cpp
-  src/shard/materials/radial_return.cpp
-  src/shard/materials/deviatoric_stress.cpp
-  src/shard/materials/material_library.cpp
-  src/shard/materials/programmed_burn.cpp
   src/shard/physics/artificial_viscosity.cpp
   src/shard/formulations/standard_sph.cpp
   src/shard/formulations/cnsph.cpp
@@ -53,5 +40,6 @@ target_link_libraries(shard_solver
   PRIVATE shard_compile_options)
 
 # Modules that keep their own source lists.
+add_subdirectory(src/shard/materials)
 add_subdirectory(src/shard/case)
 add_subdirectory(src/shard/io)

@@ -29,8 +29,8 @@ void print_list(std::ostream& out) {
   out << padded("preset", width) << "  " << padded("eos", 13) << "  " << padded("strength", 16)
       << "  " << padded("rho0 [kg/m^3]", 13) << "  description\n";
   for (const MaterialPreset& preset : material_presets()) {
-    out << padded(preset.name, width) << "  " << padded(to_string(preset.eos), 13) << "  "
-        << padded(to_string(preset.strength), 16) << "  "
+    out << padded(preset.name, width) << "  " << padded(preset.eos.model->name, 13) << "  "
+        << padded(preset.strength.model->name, 16) << "  "
         << padded(format_value(preset.density), 13) << "  " << preset.description << "\n";
   }
   out << "\n'shard materials NAME' lists a preset's parameters; a case names one with\n"
@@ -39,7 +39,8 @@ void print_list(std::ostream& out) {
 
 void print_preset(const MaterialPreset& preset, std::ostream& out) {
   out << preset.name << ": " << preset.description << "\n"
-      << "eos: " << to_string(preset.eos) << ", strength: " << to_string(preset.strength) << "\n\n";
+      << "eos: " << preset.eos.model->name << ", strength: " << preset.strength.model->name
+      << "\n\n";
   const auto names = material_parameter_names(preset);
   std::size_t width = 0;
   for (const std::string_view name : names)

@@ -44,9 +44,9 @@ TEST(CaseBuilderMaterials, APresetBecomesTheSolversMaterialAndInitialState) {
   // The override reaches the model: the yield stress at zero plastic strain, room temperature and
   // the reference rate is A (T = T_r, so no softening; rate term ln 1 = 0).
   StrengthState state;
-  state.temperature = find_material_preset("ofhc-copper").johnson_cook.room_temperature;
+  state.temperature = find_material_preset("ofhc-copper").strength.value("room_temperature");
   state.plastic_strain_rate =
-      find_material_preset("ofhc-copper").johnson_cook.reference_strain_rate;
+      find_material_preset("ofhc-copper").strength.value("reference_strain_rate");
   EXPECT_NEAR(copper.strength->yield_stress(state), 1.0e8, 1.0);
 
   const auto& p = model.particles;

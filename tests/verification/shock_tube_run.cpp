@@ -19,7 +19,7 @@ const BodySpec& body_named(const CaseSpec& spec, const std::string& name) {
 ExactRiemannSolution exact_solution_of(const CaseSpec& spec) {
   const BodySpec& left = body_named(spec, "left");
   const BodySpec& right = body_named(spec, "right");
-  const double gamma = spec.materials.front().gamma;
+  const double gamma = spec.materials.front().model.eos.value("gamma");
   const IdealGas gas({gamma});
   auto pressure = [&](const BodySpec& b) {
     return b.pressure ? *b.pressure : gas.evaluate(b.density, *b.specific_internal_energy).p;

@@ -74,8 +74,8 @@ Expected expected_for(const CaseSpec& spec) {
   const MaterialPreset& m = spec.materials.at(0).model;
   const BodySpec& bar = spec.bodies.at(0);
   Expected x;
-  x.K = m.linear.bulk_modulus;
-  x.G = m.elastic.shear_modulus;
+  x.K = m.eos.value("bulk_modulus");
+  x.G = m.strength.value("shear_modulus");
   x.rho0 = m.density;
   x.V = -bar.velocity[1];
   const double L = bar.shape.max[1] - bar.shape.min[1], W = bar.shape.max[0] - bar.shape.min[0];

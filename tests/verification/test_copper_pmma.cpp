@@ -26,7 +26,7 @@ namespace {
 
 /// p = rho0 (c0 + s u) u on a material's Us-up Hugoniot.
 double hugoniot_pressure(const MaterialPreset& m, double u) {
-  return m.density * (m.mie_gruneisen.c0 + m.mie_gruneisen.s * u) * u;
+  return m.density * (m.eos.value("c0") + m.eos.value("s") * u) * u;
 }
 
 TEST(CopperPmma, InterfacePressureMatchesImpedanceMatchingAndTheFlyerSeparates) {
@@ -41,8 +41,8 @@ TEST(CopperPmma, InterfacePressureMatchesImpedanceMatchingAndTheFlyerSeparates) 
     (hugoniot_pressure(copper, V - u) > hugoniot_pressure(pmma, u) ? lo : hi) = u;
   }
   const double u = 0.5 * (lo + hi), p = hugoniot_pressure(pmma, u);
-  const double Us_pmma = pmma.mie_gruneisen.c0 + pmma.mie_gruneisen.s * u;
-  const double Us_cu = copper.mie_gruneisen.c0 + copper.mie_gruneisen.s * (V - u);
+  const double Us_pmma = pmma.eos.value("c0") + pmma.eos.value("s") * u;
+  const double Us_cu = copper.eos.value("c0") + copper.eos.value("s") * (V - u);
 
   Simulation<1> simulation(build_model<1>(spec));
   // Measure before the release from the flyer's back (2 mm at Us_cu: 0.5 us) arrives.

@@ -90,8 +90,9 @@ DetonationProfile run_bar(double spacing, double D) {
 
 ChapmanJouguetState comp_b_cj() {
   const MaterialPreset& preset = find_material_preset("comp-b");
-  return JwlEos(JwlParameters{preset.density, preset.jwl.A, preset.jwl.B, preset.jwl.R1,
-                              preset.jwl.R2, preset.jwl.omega, preset.jwl.E0})
+  return JwlEos(JwlParameters{preset.density, preset.eos.value("A"), preset.eos.value("B"),
+                              preset.eos.value("R1"), preset.eos.value("R2"),
+                              preset.eos.value("omega"), preset.eos.value("E0")})
       .chapman_jouguet_state();
 }
 

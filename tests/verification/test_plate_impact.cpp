@@ -25,8 +25,8 @@ constexpr double dx = 2.0e-5;    // m
 
 void check_plate_impact(const std::string& formulation) {
   MaterialPreset copper = find_material_preset("ofhc-copper");
-  copper.strength = StrengthKind::hydrodynamic;
-  const double rho0 = copper.density, c0 = copper.mie_gruneisen.c0, s = copper.mie_gruneisen.s;
+  copper.strength = StrengthChoice(hydrodynamic_strength_model());
+  const double rho0 = copper.density, c0 = copper.eos.value("c0"), s = copper.eos.value("s");
 
   Model<1> model;
   const auto fill = fill_box<1>(Vec<1>(0.0), Vec<1>(length), dx);

@@ -35,9 +35,10 @@ struct TwoWaves {
 };
 
 TwoWaves exact_two_waves(const MaterialPreset& copper, double impact_speed) {
-  const double rho0 = copper.density, K = copper.linear.bulk_modulus;
-  const double G = copper.von_mises.shear_modulus, Y0 = copper.von_mises.yield_stress;
-  const double H = copper.von_mises.hardening_modulus;
+  const double rho0 = copper.density, K = copper.eos.value("bulk_modulus");
+  const double G = copper.strength.value("shear_modulus"),
+               Y0 = copper.strength.value("yield_stress");
+  const double H = copper.strength.value("hardening_modulus");
   TwoWaves w;
   const double eps_1 = Y0 / (2.0 * G), mu_1 = std::exp(eps_1) - 1.0;
   const double eta_1 = 1.0 - 1.0 / (1.0 + mu_1);

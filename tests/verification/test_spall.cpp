@@ -39,7 +39,7 @@ struct SpallResult {
 
 SpallResult run_spall(double V, const std::string& formulation) {
   MaterialPreset copper = find_material_preset("ofhc-copper");
-  copper.strength = StrengthKind::hydrodynamic;
+  copper.strength = StrengthChoice(hydrodynamic_strength_model());
   const double rho0 = copper.density;
   Model<1> model;
   const auto fill = fill_box<1>(Vec<1>(0.0), Vec<1>(3 * d), dx);
@@ -60,8 +60,8 @@ SpallResult run_spall(double V, const std::string& formulation) {
   model.materials = {material};
   model.formulation = formulation;
   model.smoothing_length.factor = formulation == "standard" ? 2.0 : 1.3;  // see test_plate_impact
-  const double u_p = 0.5 * V, Us = copper.mie_gruneisen.c0 + copper.mie_gruneisen.s * u_p;
-  model.end_time = 5.0 * d / copper.mie_gruneisen.c0;  // spall at ~3 d / c, then the scab flies
+  const double u_p = 0.5 * V, Us = copper.eos.value("c0") + copper.eos.value("s") * u_p;
+  model.end_time = 5.0 * d / copper.eos.value("c0");  // spall at ~3 d / c, then the scab flies
 
   SpallResult result{};
   result.impact_stress = rho0 * Us * u_p;
@@ -122,9 +122,8 @@ void check_spall(const std::string& formulation, double scab_tolerance) {
   EXPECT_GT(high.broken, 0u);
   EXPECT_NEAR(high.first_break, 2 * d, 2 * dx);
   // The first bonds break when the release waves meet, 3 d / c0 after impact (within 10 %).
-  EXPECT_NEAR(
-      high.first_break_time / (3 * d / find_material_preset("ofhc-copper").mie_gruneisen.c0), 1.0,
-      0.1);
+  EXPECT_NEAR(high.first_break_time / (3 * d / find_material_preset("ofhc-copper").eos.value("c0")),
+              1.0, 0.1);
   // The scab is the target's back beyond a damaged zone about a kernel support thick.
   EXPECT_NEAR(high.scab_front, 2 * d, scab_tolerance);
   EXPECT_GE(high.fragments, 2u);

@@ -77,8 +77,9 @@ TEST(CaseReaderDamage, ReadsJohnsonCookFailureWithTheStrengthsTemperatures) {
   ASSERT_TRUE(spec.materials[1].failure.has_value());
   const JohnsonCookFailureParameters& f = *spec.materials[1].failure;
   EXPECT_EQ(f.D3, -2.12);
-  EXPECT_EQ(f.melt_temperature, spec.materials[1].model.johnson_cook.melt_temperature);
-  EXPECT_EQ(f.reference_strain_rate, spec.materials[1].model.johnson_cook.reference_strain_rate);
+  EXPECT_EQ(f.melt_temperature, spec.materials[1].model.strength.value("melt_temperature"));
+  EXPECT_EQ(f.reference_strain_rate,
+            spec.materials[1].model.strength.value("reference_strain_rate"));
   expect_refused_at(with_failure("D1 = 0.05\nD2 = 3.44\nD3 = -2.12\nD4 = 0.002"),
                     "[materials.failure]", "materials[1].failure.D5", "missing");
   expect_refused_at(

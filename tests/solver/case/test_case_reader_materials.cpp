@@ -32,10 +32,10 @@ TEST(CaseReaderMaterials, TakesAPresetWithItsParameters) {
   const CaseSpec spec = read_case_string(solid_case("preset = \"ofhc-copper\"\n"), "case.toml");
   const MaterialSpec& m = spec.materials.at(0);
   EXPECT_EQ(m.preset, "ofhc-copper");
-  EXPECT_EQ(m.eos, "mie-gruneisen");
-  EXPECT_EQ(m.strength, "johnson-cook");
-  EXPECT_DOUBLE_EQ(m.model.johnson_cook.A, 90e6);  // CASES.md D2
-  EXPECT_DOUBLE_EQ(m.model.mie_gruneisen.c0, 3940.0);
+  EXPECT_EQ(m.model.eos.model->name, "mie-gruneisen");
+  EXPECT_EQ(m.model.strength.model->name, "johnson-cook");
+  EXPECT_DOUBLE_EQ(m.model.strength.value("A"), 90e6);  // CASES.md D2
+  EXPECT_DOUBLE_EQ(m.model.eos.value("c0"), 3940.0);
 }
 
 TEST(CaseReaderMaterials, OverridesParametersByDottedOrQuotedKey) {
@@ -48,9 +48,10 @@ johnson_cook.A = 1.2e8
                                          "case.toml");
   const MaterialPreset& model = spec.materials.at(0).model;
   EXPECT_DOUBLE_EQ(model.density, 8930.0);
-  EXPECT_DOUBLE_EQ(model.johnson_cook.A, 1.2e8);
-  EXPECT_DOUBLE_EQ(model.mie_gruneisen.s, 1.5);
-  EXPECT_DOUBLE_EQ(model.johnson_cook.B, 292e6) << "a parameter not overridden keeps its value";
+  EXPECT_DOUBLE_EQ(model.strength.value("A"), 1.2e8);
+  EXPECT_DOUBLE_EQ(model.eos.value("s"), 1.5);
+  EXPECT_DOUBLE_EQ(model.strength.value("B"), 292e6)
+      << "a parameter not overridden keeps its value";
 }
 
 TEST(CaseReaderMaterials, TakesAMaterialDefinedByItsModels) {
@@ -61,10 +62,10 @@ parameters = { density = 1010, linear.bulk_modulus = 7.33e8, elastic.shear_modul
                                          "case.toml");
   const MaterialSpec& m = spec.materials.at(0);
   EXPECT_TRUE(m.preset.empty());
-  EXPECT_EQ(m.model.eos, EosKind::linear);
-  EXPECT_EQ(m.model.strength, StrengthKind::elastic);
-  EXPECT_DOUBLE_EQ(m.model.linear.bulk_modulus, 7.33e8);
-  EXPECT_DOUBLE_EQ(m.model.elastic.shear_modulus, 1.61e8);
+  EXPECT_EQ(m.model.eos.model->name, "linear");
+  EXPECT_EQ(m.model.strength.model->name, "elastic");
+  EXPECT_DOUBLE_EQ(m.model.eos.value("bulk_modulus"), 7.33e8);
+  EXPECT_DOUBLE_EQ(m.model.strength.value("shear_modulus"), 1.61e8);
 }
 
 TEST(CaseReaderMaterials, TakesATillotsonMaterialDefinedByItsParameters) {
@@ -86,20 +87,19 @@ von_mises = { shear_modulus = 26.9e9, yield_stress = 0.3e9 }
 )"),
                                          "case.toml");
   const MaterialSpec& m = spec.materials.at(0);
-  EXPECT_EQ(m.eos, "tillotson");
-  EXPECT_EQ(m.model.eos, EosKind::tillotson);
-  EXPECT_EQ(m.model.strength, StrengthKind::von_mises);
+  EXPECT_EQ(m.model.eos.model->name, "tillotson");
+  EXPECT_EQ(m.model.strength.model->name, "von-mises");
   EXPECT_DOUBLE_EQ(m.model.density, 2700.0);
-  EXPECT_DOUBLE_EQ(m.model.tillotson.A, 75.2e9);
-  EXPECT_DOUBLE_EQ(m.model.tillotson.B, 65e9);
-  EXPECT_DOUBLE_EQ(m.model.tillotson.E0, 5e6);
-  EXPECT_DOUBLE_EQ(m.model.tillotson.E_iv, 3e6);
-  EXPECT_DOUBLE_EQ(m.model.tillotson.E_cv, 13.9e6);
-  EXPECT_DOUBLE_EQ(m.model.tillotson.a, 0.5);
-  EXPECT_DOUBLE_EQ(m.model.tillotson.b, 1.63);
-  EXPECT_DOUBLE_EQ(m.model.tillotson.alpha, 5.0);
-  EXPECT_DOUBLE_EQ(m.model.tillotson.beta, 5.0);
-  EXPECT_DOUBLE_EQ(m.model.von_mises.yield_stress, 0.3e9);
+  EXPECT_DOUBLE_EQ(m.model.eos.value("A"), 75.2e9);
+  EXPECT_DOUBLE_EQ(m.model.eos.value("B"), 65e9);
+  EXPECT_DOUBLE_EQ(m.model.eos.value("E0"), 5e6);
+  EXPECT_DOUBLE_EQ(m.model.eos.value("E_iv"), 3e6);
+  EXPECT_DOUBLE_EQ(m.model.eos.value("E_cv"), 13.9e6);
+  EXPECT_DOUBLE_EQ(m.model.eos.value("a"), 0.5);
+  EXPECT_DOUBLE_EQ(m.model.eos.value("b"), 1.63);
+  EXPECT_DOUBLE_EQ(m.model.eos.value("alpha"), 5.0);
+  EXPECT_DOUBLE_EQ(m.model.eos.value("beta"), 5.0);
+  EXPECT_DOUBLE_EQ(m.model.strength.value("yield_stress"), 0.3e9);
   // A body of it starts at rho0 with e = 0, at zero pressure.
   EXPECT_DOUBLE_EQ(spec.bodies.at(0).density, 2700.0);
   EXPECT_EQ(*spec.bodies.at(0).specific_internal_energy, 0.0);
@@ -130,7 +130,7 @@ tillotson.Eiv = 3e6
 TEST(CaseReaderMaterials, ABodyOfDetonationProductsStartsWithTheDetonationEnergy) {
   // JWL: e = E0 / rho0 by default (jwl_eos.hpp), here 7e9 / 1630 J/kg.
   const CaseSpec spec = read_case_string(solid_case("preset = \"tnt\"\n"), "case.toml");
-  EXPECT_EQ(spec.materials.at(0).eos, "jwl");
+  EXPECT_EQ(spec.materials.at(0).model.eos.model->name, "jwl");
   const BodySpec& body = spec.bodies.at(0);
   EXPECT_DOUBLE_EQ(body.density, 1630.0);
   ASSERT_TRUE(body.specific_internal_energy.has_value());

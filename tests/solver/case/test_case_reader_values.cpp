@@ -35,8 +35,8 @@ TEST(CaseReader, ReadsEveryValueOfTheSodExample) {
 
   ASSERT_EQ(spec.materials.size(), 1u);
   EXPECT_EQ(spec.materials[0].name, "air");
-  EXPECT_EQ(spec.materials[0].eos, "ideal-gas");
-  EXPECT_DOUBLE_EQ(spec.materials[0].gamma, 1.4);
+  EXPECT_EQ(spec.materials[0].model.eos.model->name, "ideal-gas");
+  EXPECT_DOUBLE_EQ(spec.materials[0].model.eos.value("gamma"), 1.4);
 
   ASSERT_EQ(spec.bodies.size(), 1u);
   const BodySpec& body = spec.bodies[0];
@@ -139,9 +139,9 @@ progress_interval = 10
 
   ASSERT_EQ(spec.materials.size(), 2u);
   EXPECT_EQ(spec.materials[0].name, "helium");
-  EXPECT_DOUBLE_EQ(spec.materials[0].gamma, 1.6667);
+  EXPECT_DOUBLE_EQ(spec.materials[0].model.eos.value("gamma"), 1.6667);
   EXPECT_EQ(spec.materials[1].name, "argon");
-  EXPECT_DOUBLE_EQ(spec.materials[1].gamma, 1.67);
+  EXPECT_DOUBLE_EQ(spec.materials[1].model.eos.value("gamma"), 1.67);
 
   ASSERT_EQ(spec.bodies.size(), 2u);
   const BodySpec& jet = spec.bodies[0];
@@ -199,8 +199,8 @@ TEST(CaseReader, AppliesTheDefaultsOfCaseSpec) {
   EXPECT_DOUBLE_EQ(spec.artificial_viscosity.linear, viscosity_defaults.linear);
 
   ASSERT_EQ(spec.materials.size(), 1u);
-  EXPECT_EQ(spec.materials[0].eos, "ideal-gas");
-  EXPECT_DOUBLE_EQ(spec.materials[0].gamma, 1.4);
+  EXPECT_EQ(spec.materials[0].model.eos.model->name, "ideal-gas");
+  EXPECT_DOUBLE_EQ(spec.materials[0].model.eos.value("gamma"), 1.4);
 
   ASSERT_EQ(spec.bodies.size(), 1u);
   const BodySpec& body = spec.bodies[0];

@@ -14,6 +14,7 @@
 
 #include "shard/damage/pair_damage.hpp"
 #include "shard/formulations/total_lagrangian.hpp"
+#include "shard/materials/elastic_strength.hpp"
 #include "shard/materials/material_library.hpp"
 #include "shard/neighbours/neighbour_search.hpp"
 #include "shard/simulation/simulation.hpp"
@@ -256,8 +257,8 @@ Model<2> aluminium_plate_in_halves(const PairDamageModel& law, double V) {
   model.particles = testing::lattice_particles<2>(24, 1e-3, 1.3, 2700.0);
   auto& p = model.particles;
   MaterialPreset preset = find_material_preset("al-6061-t6");
-  preset.strength = StrengthKind::elastic;
-  preset.elastic.shear_modulus = 26e9;
+  preset.strength = StrengthChoice(elastic_strength_model());
+  preset.strength.set("shear_modulus", 26e9);
   Material material = make_material(preset, "aluminium");
   material.pair_damage = law;
   model.materials = {material};

@@ -53,9 +53,9 @@ TEST(JohnsonCookFailure, DamageSumsThePlasticIncrementsAndAFailedParticleHoldsOn
   MaterialPreset steel = find_material_preset("4340-steel");
   Material material = make_material(steel, "steel");
   JohnsonCookFailureParameters f = copper_like();
-  f.reference_strain_rate = steel.johnson_cook.reference_strain_rate;
-  f.room_temperature = steel.johnson_cook.room_temperature;
-  f.melt_temperature = steel.johnson_cook.melt_temperature;
+  f.reference_strain_rate = steel.strength.value("reference_strain_rate");
+  f.room_temperature = steel.strength.value("room_temperature");
+  f.melt_temperature = steel.strength.value("melt_temperature");
   material.failure = f;
   const std::vector<Material> materials{material};
 
@@ -68,7 +68,7 @@ TEST(JohnsonCookFailure, DamageSumsThePlasticIncrementsAndAFailedParticleHoldsOn
   int steps = 0;
   for (; steps < 100000 && p.D_f[0] < 1.0; ++steps) {
     // A uniaxial-tension deviator beyond the yield surface, at a tensile pressure.
-    const double trial = 1.5 * (steel.johnson_cook.A + steel.johnson_cook.B);
+    const double trial = 1.5 * (steel.strength.value("A") + steel.strength.value("B"));
     p.S[0] = Mat<3>::Zero();
     p.S[0](0, 0) = 2.0 / 3.0 * trial;
     p.S[0](1, 1) = p.S[0](2, 2) = -1.0 / 3.0 * trial;

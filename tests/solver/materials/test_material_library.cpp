@@ -42,11 +42,11 @@ TEST(MaterialLibrary, EveryPresetIsCompleteAndSourced) {
     EXPECT_FALSE(preset.sources.eos.empty());
     EXPECT_FALSE(preset.sources.strength.empty());
     const auto eos = make_equation_of_state(preset);
-    EXPECT_EQ(eos->name(), to_string(preset.eos));
-    if (preset.eos == EosKind::jwl) {
+    EXPECT_EQ(eos->name(), preset.eos.model->name);
+    if (preset.eos.model->name == "jwl") {
       // Detonation products: at rho0 with the detonation energy the pressure of the explosion at
       // constant volume, p(rho0, E0 / rho0) > 0 (p(rho0, 0) is not 0 for JWL).
-      const auto state = eos->evaluate(preset.density, preset.jwl.E0 / preset.density);
+      const auto state = eos->evaluate(preset.density, preset.eos.value("E0") / preset.density);
       EXPECT_GT(state.p, 0.0);
       EXPECT_GT(state.c, 0.0);
     } else {
@@ -55,15 +55,14 @@ TEST(MaterialLibrary, EveryPresetIsCompleteAndSourced) {
       EXPECT_GT(state.c, 0.0);
     }
     const auto strength = make_strength_model(preset);
-    EXPECT_EQ(strength->name(), to_string(preset.strength));
+    EXPECT_EQ(strength->name(), preset.strength.model->name);
     StrengthState s;
     s.temperature = preset.initial_temperature;
     s.density = preset.density;
     EXPECT_GE(strength->shear_modulus(s), 0.0);
     EXPECT_GE(strength->yield_stress(s), 0.0);
     // Plasticity needs a specific heat for the temperature from plastic work.
-    if (preset.strength == StrengthKind::johnson_cook ||
-        preset.strength == StrengthKind::steinberg_guinan) {
+    if (preset.strength.model->temperature_dependent) {
       EXPECT_GT(preset.plastic_heating.specific_heat, 0.0);
     }
   }
@@ -72,13 +71,13 @@ TEST(MaterialLibrary, EveryPresetIsCompleteAndSourced) {
 TEST(MaterialLibrary, PresetValuesAreThoseOfTheCases) {
   // CASES.md C3: K = rho0 c0^2 = 1010 * 852^2, G = 0.22 rho0 c0^2; the linear EOS gives c = c0.
   const auto& rubber = find_material_preset("rubber");
-  EXPECT_NEAR(rubber.linear.bulk_modulus, 1010.0 * 852.0 * 852.0, 1e-3);
-  EXPECT_NEAR(rubber.elastic.shear_modulus, 0.22 * 1010.0 * 852.0 * 852.0, 1e-3);
+  EXPECT_NEAR(rubber.eos.value("bulk_modulus"), 1010.0 * 852.0 * 852.0, 1e-3);
+  EXPECT_NEAR(rubber.strength.value("shear_modulus"), 0.22 * 1010.0 * 852.0 * 852.0, 1e-3);
   EXPECT_NEAR(make_equation_of_state(rubber)->evaluate(1010.0, 0.0).c, 852.0, 1e-9);
   // CASES.md D1: E = 117 GPa, nu = 0.35: G = 117e9 / 2.7, K = 117e9 / 0.9 = 130 GPa.
   const auto& bar = find_material_preset("taylor-bar-copper");
-  EXPECT_NEAR(bar.von_mises.shear_modulus, 117e9 / 2.7, 1e-3);
-  EXPECT_NEAR(bar.linear.bulk_modulus, 130e9, 1e-3);
+  EXPECT_NEAR(bar.strength.value("shear_modulus"), 117e9 / 2.7, 1e-3);
+  EXPECT_NEAR(bar.eos.value("bulk_modulus"), 130e9, 1e-3);
   // CASES.md D2: OFHC copper, Mie-Grueneisen c = c0 at the reference state, JC A at eps_p = 0.
   const auto& cu = find_material_preset("ofhc-copper");
   EXPECT_NEAR(make_equation_of_state(cu)->evaluate(8960.0, 0.0).c, 3940.0, 1e-9);
@@ -91,8 +90,8 @@ TEST(MaterialLibrary, TillotsonAluminiumIsThatOfCaseF4) {
   // CASES.md F4: rho 2700, A 75.2 GPa, B 65 GPa, E0 5 MJ/kg, E_iv 3 MJ/kg, E_cv 13.9 MJ/kg,
   // a 0.5, b 1.63, alpha = beta = 5.
   const auto& al = find_material_preset("aluminium-tillotson");
-  EXPECT_EQ(al.eos, EosKind::tillotson);
-  EXPECT_EQ(al.strength, StrengthKind::hydrodynamic);
+  EXPECT_EQ(al.eos.model->name, "tillotson");
+  EXPECT_EQ(al.strength.model->name, "hydrodynamic");
   EXPECT_EQ(al.density, 2700.0);
   EXPECT_EQ(material_parameter(al, "tillotson.A"), 75.2e9);
   EXPECT_EQ(material_parameter(al, "tillotson.B"), 65e9);
@@ -116,7 +115,7 @@ TEST(MaterialLibrary, TillotsonAluminiumIsThatOfCaseF4) {
 TEST(MaterialLibrary, JwlPresetsAreThoseOfTheCases) {
   // CASES.md F5: Comp B, rho 1717, A 502.95 GPa, B 3.996 GPa, R1 4.062, R2 0.948, omega 0.35.
   const auto& comp_b = find_material_preset("comp-b");
-  EXPECT_EQ(comp_b.eos, EosKind::jwl);
+  EXPECT_EQ(comp_b.eos.model->name, "jwl");
   EXPECT_EQ(comp_b.density, 1717.0);
   EXPECT_EQ(material_parameter(comp_b, "jwl.A"), 502.95e9);
   EXPECT_EQ(material_parameter(comp_b, "jwl.B"), 3.996e9);
@@ -129,12 +128,12 @@ TEST(MaterialLibrary, JwlPresetsAreThoseOfTheCases) {
   // CASES.md: TNT, rho 1630, A 371.21 GPa, B 3.23 GPa, R1 4.15, R2 0.95, omega 0.30.
   const auto& tnt = find_material_preset("tnt");
   EXPECT_EQ(tnt.density, 1630.0);
-  EXPECT_EQ(tnt.jwl.A, 371.21e9);
-  EXPECT_EQ(tnt.jwl.B, 3.23e9);
-  EXPECT_EQ(tnt.jwl.R1, 4.15);
-  EXPECT_EQ(tnt.jwl.R2, 0.95);
-  EXPECT_EQ(tnt.jwl.omega, 0.30);
-  EXPECT_EQ(tnt.jwl.E0, 7.0e9);
+  EXPECT_EQ(tnt.eos.value("A"), 371.21e9);
+  EXPECT_EQ(tnt.eos.value("B"), 3.23e9);
+  EXPECT_EQ(tnt.eos.value("R1"), 4.15);
+  EXPECT_EQ(tnt.eos.value("R2"), 0.95);
+  EXPECT_EQ(tnt.eos.value("omega"), 0.30);
+  EXPECT_EQ(tnt.eos.value("E0"), 7.0e9);
   // The EOS takes rho0 from the preset's density: p at (rho0, E0 / rho0) by hand.
   const auto eos = make_equation_of_state(tnt);
   EXPECT_EQ(eos->name(), "jwl");
@@ -152,21 +151,12 @@ TEST(MaterialLibrary, OverridesTillotsonAndJwlParametersByName) {
   EXPECT_THROW(make_equation_of_state(al), std::invalid_argument);
   MaterialPreset tnt = find_material_preset("tnt");
   set_material_parameter(tnt, "jwl.omega", 0.25);
-  EXPECT_EQ(tnt.jwl.omega, 0.25);
+  EXPECT_EQ(tnt.eos.value("omega"), 0.25);
   const std::string other = error_of([&] { set_material_parameter(tnt, "tillotson.A", 1.0); });
   EXPECT_NE(other.find("does not apply"), std::string::npos) << other;
   EXPECT_NE(other.find("'jwl'"), std::string::npos) << other;
   const std::string typo = error_of([&] { set_material_parameter(tnt, "jwl.omeg", 1.0); });
   EXPECT_NE(typo.find("did you mean 'jwl.omega'?"), std::string::npos) << typo;
-}
-
-TEST(MaterialLibrary, EosKindsByName) {
-  EXPECT_EQ(eos_kind_from_name("tillotson"), EosKind::tillotson);
-  EXPECT_EQ(eos_kind_from_name("jwl"), EosKind::jwl);
-  EXPECT_EQ(eos_kind_from_name("mie-gruneisen"), EosKind::mie_gruneisen);
-  EXPECT_FALSE(eos_kind_from_name("tillotsen").has_value());
-  EXPECT_EQ(to_string(EosKind::tillotson), "tillotson");
-  EXPECT_EQ(to_string(EosKind::jwl), "jwl");
 }
 
 TEST(MaterialLibrary, UnknownNameSuggestsTheNearestAndListsAll) {
@@ -186,7 +176,7 @@ TEST(MaterialLibrary, OverridesSingleParametersByName) {
   set_material_parameter(cu, "mie_gruneisen.c0", 4000.0);
   set_material_parameter(cu, "density", 8930.0);
   EXPECT_EQ(material_parameter(cu, "johnson_cook.A"), 100e6);
-  EXPECT_EQ(cu.johnson_cook.A, 100e6);
+  EXPECT_EQ(cu.strength.value("A"), 100e6);
   StrengthState s;
   s.temperature = 298.0;
   EXPECT_NEAR(make_strength_model(cu)->yield_stress(s), 100e6, 1e-6);
@@ -195,7 +185,7 @@ TEST(MaterialLibrary, OverridesSingleParametersByName) {
   EXPECT_EQ(eos->evaluate(8930.0, 0.0).p, 0.0);
   EXPECT_NEAR(eos->evaluate(8930.0, 0.0).c, 4000.0, 1e-9);
   // The library itself is unchanged.
-  EXPECT_EQ(find_material_preset("ofhc-copper").johnson_cook.A, 90e6);
+  EXPECT_EQ(find_material_preset("ofhc-copper").strength.value("A"), 90e6);
 }
 
 TEST(MaterialLibrary, RejectsUnknownAndInapplicableParameters) {

@@ -7,7 +7,6 @@
 #include <sstream>
 #include <string>
 
-#include "shard/materials/ideal_gas.hpp"
 #include "shard/materials/material_library.hpp"
 #include "shard/preprocessor/body_overlap.hpp"
 #include "shard/preprocessor/boundary_builder.hpp"
@@ -24,12 +23,10 @@ namespace shard {
 
 namespace {
 
-/// The solver's material of a case's [[materials]] entry: an ideal gas, or the library's models.
+/// The solver's material of a case's [[materials]] entry: its models (an ideal gas's among them)
+/// and its damage.
 Material make_case_material(const MaterialSpec& m) {
-  Material material =
-      m.eos == "ideal-gas"
-          ? Material{m.name, std::make_shared<IdealGas>(IdealGasParameters{m.gamma})}
-          : make_material(m.model, m.name);
+  Material material = make_material(m.model, m.name);
   material.pair_damage = m.damage;
   material.failure = m.failure;
   material.tensile_damage = m.tensile_damage;
@@ -38,7 +35,7 @@ Material make_case_material(const MaterialSpec& m) {
 
 /// The initial temperature of a body of this material, K (that of its preset or definition).
 double initial_temperature(const MaterialSpec& m) {
-  return m.eos == "ideal-gas" ? 0.0 : m.model.initial_temperature;
+  return m.ideal_gas() ? 0.0 : m.model.initial_temperature;
 }
 
 /// Particle centres and volumes of a body's shape.

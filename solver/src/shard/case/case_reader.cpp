@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "shard/case/section_readers.hpp"
+#include "shard/materials/jwl_eos.hpp"
 
 namespace shard {
 namespace {
@@ -192,7 +193,7 @@ BodySpec read_body(const TableReader& reader, int dimension,
                    "unknown material " + in_quotes(body.material) +
                        suggestion(body.material, material_names, "the [[materials]] are"));
   }
-  const bool ideal_gas = material->eos == "ideal-gas";
+  const bool ideal_gas = material->ideal_gas();
 
   body.continuum = body.name;
   reader.read("continuum", body.continuum);
@@ -225,9 +226,9 @@ BodySpec read_body(const TableReader& reader, int dimension,
     }
     // At rest at zero pressure, except detonation products, which start with the detonation
     // energy of the unreacted explosive, e = E0 / rho0 (jwl_eos.hpp).
-    const bool products = !ideal_gas && material->model.eos == EosKind::jwl;
+    const bool products = material->model.eos.model == &jwl_eos_model();
     body.specific_internal_energy =
-        products ? material->model.jwl.E0 / material->model.density : 0.0;
+        products ? material->model.eos.value("E0") / material->model.density : 0.0;
   }
   return body;
 }

@@ -85,11 +85,9 @@ struct MovingReferentialSpec {
 /// the case by its equation of state, strength model and their parameters (docs/materials.md).
 struct MaterialSpec {
   std::string name;
-  std::string preset;                     ///< a material_presets() name; empty when defined here
-  std::string eos = "ideal-gas";          ///< "ideal-gas" or a to_string(EosKind) name
-  std::string strength = "hydrodynamic";  ///< "hydrodynamic" | "elastic" | "von-mises" | ...
-  double gamma = 1.4;                     ///< ratio of specific heats (ideal gas only)
-  /// Every other EOS: the models and their parameters, overrides applied (material_library.hpp).
+  std::string preset;  ///< a material_presets() name; empty when defined here
+  /// The models and their parameters, overrides applied (material_library.hpp): an ideal gas (its
+  /// gamma the EOS's one parameter, no strength), or another EOS with a strength model.
   MaterialPreset model;
   /// [materials.damage]: inter-particle damage of the material's bonds; absent: none.
   std::optional<PairDamageModel> damage;
@@ -98,6 +96,9 @@ struct MaterialSpec {
   /// [materials.failure] with model = "grady-kipp": flaw-based tensile damage; absent: none.
   std::optional<GradyKippParameters> tensile_damage;
   SourcePosition where;
+
+  /// An ideal gas has no reference density, no strength and no initial temperature of its own.
+  bool ideal_gas() const { return model.eos.model == &ideal_gas_model(); }
 };
 
 /// The region a body fills with particles: a primitive, a geometry file (3D, or a planar shape for

@@ -1,6 +1,7 @@
 #include <algorithm>
 
 #include "shard/case/section_readers.hpp"
+#include "shard/materials/jwl_eos.hpp"
 
 namespace shard::case_reading {
 namespace {
@@ -31,7 +32,7 @@ std::vector<DetonationSpec> read_detonations(const TableReader& document, int di
   for (const BodySpec& body : bodies)
     body_names.push_back(body.name);
   const auto explosive = [&](const BodySpec& body) {
-    return material_of(body, materials).eos == "jwl";
+    return material_of(body, materials).model.eos.model == &jwl_eos_model();
   };
 
   for (std::size_t i = 0; i < array->size(); ++i) {
@@ -51,7 +52,7 @@ std::vector<DetonationSpec> read_detonations(const TableReader& document, int di
         reader.fail_at(*named.get(k), indexed("bodies", k),
                        "body " + in_quotes(body.name) + " is of material " +
                            in_quotes(body.material) + " (eos " +
-                           in_quotes(material_of(body, materials).eos) +
+                           in_quotes(material_of(body, materials).model.eos.model->name) +
                            "): only a body of a JWL explosive (eos 'jwl') detonates");
       }
     } else {

@@ -2,7 +2,10 @@
 #include <stdexcept>
 
 #include "shard/case/section_readers.hpp"
+#include "shard/core/name_table.hpp"
+#include "shard/materials/johnson_cook_strength.hpp"
 #include "shard/materials/material_library.hpp"
+#include "shard/materials/model_registry.hpp"
 
 namespace shard::case_reading {
 namespace {
@@ -26,7 +29,12 @@ constexpr std::string_view failure_keys[] = {"model",
                                              "weibull_m",
                                              "crack_speed_factor",
                                              "seed"};
-constexpr std::string_view failure_models[] = {"johnson-cook", "grady-kipp"};
+/// The models of [materials.failure], by the names of its model key.
+enum class FailureModel { johnson_cook, grady_kipp };
+constexpr NameTable<FailureModel, 2> kFailureModelNames{{{
+    {FailureModel::johnson_cook, "johnson-cook"},
+    {FailureModel::grady_kipp, "grady-kipp"},
+}}};
 constexpr std::string_view damage_keys[] = {"criterion",
                                             "strength",
                                             "strain",
@@ -38,10 +46,6 @@ constexpr std::string_view damage_keys[] = {"criterion",
                                             "weibull_modulus",
                                             "seed",
                                             "closure"};
-constexpr std::string_view equations_of_state[] = {"ideal-gas",     "linear",    "polynomial",
-                                                   "mie-gruneisen", "tillotson", "jwl"};
-constexpr std::string_view strength_models[] = {"hydrodynamic", "elastic", "von-mises",
-                                                "johnson-cook", "steinberg-guinan"};
 
 std::vector<std::string_view> preset_names() {
   std::vector<std::string_view> names;
@@ -105,20 +109,26 @@ void read_preset_material(const TableReader& reader, MaterialSpec& material) {
                      "in parameters, or define the material without preset");
     }
   }
-  material.eos = std::string(to_string(find_material_preset(material.preset).eos));
   material.model = find_material_preset(material.preset);
   material.model.sources = {};
   read_parameters(reader, material.model);
-  material.strength = std::string(to_string(material.model.strength));
 }
 
 /// A material defined in the case: an EOS, a strength model and every parameter they need.
 void read_defined_material(const TableReader& reader, MaterialSpec& material) {
-  reader.read("eos", material.eos, equations_of_state, "equation of state");
-  reader.read("strength", material.strength, strength_models, "strength model");
-  if (material.eos == "ideal-gas") {
-    reader.read("gamma", material.gamma, above_one);
-    if (material.strength != "hydrodynamic") {
+  std::string eos(ideal_gas_model().name), strength(hydrodynamic_strength_model().name);
+  const std::vector<std::string_view> eos_names = eos_model_names();
+  const std::vector<std::string_view> strength_names = strength_model_names();
+  reader.read("eos", eos, eos_names, "equation of state");
+  reader.read("strength", strength, strength_names, "strength model");
+  material.model.name = material.name;
+  material.model.eos = EosChoice(*find_eos_model(eos));
+  material.model.strength = StrengthChoice(*find_strength_model(strength));
+  if (material.ideal_gas()) {
+    double gamma = material.model.eos.value("gamma");
+    reader.read("gamma", gamma, above_one);
+    material.model.eos.set("gamma", gamma);
+    if (material.model.strength.model != &hydrodynamic_strength_model()) {
       reader.fail_at(*reader.find("strength"), "strength",
                      "an ideal gas has no strength (strength = 'hydrodynamic')");
     }
@@ -129,16 +139,13 @@ void read_defined_material(const TableReader& reader, MaterialSpec& material) {
   }
   if (const toml::node* node = reader.find("gamma")) {
     reader.fail_at(*node, "gamma",
-                   "gamma is the ideal gas's; eos = " + in_quotes(material.eos) +
+                   "gamma is the ideal gas's; eos = " + in_quotes(eos) +
                        " takes its parameters in parameters");
   }
-  material.model.name = material.name;
-  material.model.eos = *eos_kind_from_name(material.eos);
-  material.model.strength = *strength_kind_from_name(material.strength);
   read_parameters(reader, material.model);
   const toml::table* parameters = reader.read_table("parameters");
   const std::string problem =
-      "missing the reference density rho0 (kg/m^3) of eos = " + in_quotes(material.eos);
+      "missing the reference density rho0 (kg/m^3) of eos = " + in_quotes(eos);
   if (!parameters) reader.fail_missing("parameters.density", problem);
   if (!parameters->contains("density")) reader.fail_at(*parameters, "parameters.density", problem);
 }
@@ -227,10 +234,10 @@ void read_failure(const TableReader& reader, MaterialSpec& material) {
   const toml::table* table = reader.read_table("failure");
   if (!table) return;
   const TableReader failure(*table, reader.path_of("failure"), failure_keys, reader.file());
-  std::string model = "johnson-cook";
-  failure.read("model", model, failure_models, "failure model");
-  const bool grady_kipp = model == "grady-kipp";
-  if (material.strength == "hydrodynamic")
+  std::string model(kFailureModelNames.name(FailureModel::johnson_cook));
+  failure.read("model", model, kFailureModelNames.names(), "failure model");
+  const bool grady_kipp = kFailureModelNames.find(model) == FailureModel::grady_kipp;
+  if (material.model.strength.model == &hydrodynamic_strength_model())
     failure.fail_here(grady_kipp ? "Grady-Kipp damage needs a solid with strength (E from K and G)"
                                  : "a material without strength has no plastic strain to fail by");
   for (const std::string_view key :
@@ -243,11 +250,12 @@ void read_failure(const TableReader& reader, MaterialSpec& material) {
     return;
   }
   JohnsonCookFailureParameters parameters;
-  const bool johnson_cook_strength = material.strength == "johnson-cook";
+  const StrengthChoice& strength = material.model.strength;
+  const bool johnson_cook_strength = strength.model == &johnson_cook_strength_model();
   if (johnson_cook_strength) {
-    parameters.reference_strain_rate = material.model.johnson_cook.reference_strain_rate;
-    parameters.room_temperature = material.model.johnson_cook.room_temperature;
-    parameters.melt_temperature = material.model.johnson_cook.melt_temperature;
+    parameters.reference_strain_rate = strength.value("reference_strain_rate");
+    parameters.room_temperature = strength.value("room_temperature");
+    parameters.melt_temperature = strength.value("melt_temperature");
   }
   const std::pair<std::string_view, double*> constants[] = {{"D1", &parameters.D1},
                                                             {"D2", &parameters.D2},
@@ -278,7 +286,6 @@ void read_failure(const TableReader& reader, MaterialSpec& material) {
 /// Makes the material's models once, so that an impossible parameter is refused here, located,
 /// rather than when the run starts.
 void check_models(const TableReader& reader, const MaterialSpec& material) {
-  if (material.eos == "ideal-gas") return;
   try {
     (void)make_material(material.model, material.name);
   } catch (const std::invalid_argument& error) {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "shard/materials/model_descriptor.hpp"
 #include "shard/materials/strength_model.hpp"
 
 namespace shard {
@@ -21,7 +22,8 @@ class ElasticStrength final : public StrengthModel {
     if (!(parameters_.shear_modulus > 0.0))
       throw std::invalid_argument("elastic strength: shear_modulus must be > 0");
   }
-  std::string_view name() const override { return "elastic"; }
+  /// The registry's name, elastic_strength_model().name.
+  std::string_view name() const override;
   double shear_modulus(const StrengthState&) const override { return parameters_.shear_modulus; }
   double yield_stress(const StrengthState&) const override {
     return std::numeric_limits<double>::infinity();
@@ -32,5 +34,8 @@ class ElasticStrength final : public StrengthModel {
  private:
   ElasticParameters parameters_;
 };
+
+/// The elastic model of the registry (materials/model_registry.hpp): name, parameters, factory.
+const StrengthDescriptor& elastic_strength_model();
 
 }  // namespace shard

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "shard/materials/equation_of_state.hpp"
+#include "shard/materials/model_descriptor.hpp"
 
 namespace shard {
 
@@ -18,7 +19,8 @@ class IdealGas final : public EquationOfState {
   explicit IdealGas(IdealGasParameters parameters) : gamma_(parameters.gamma) {
     if (!(gamma_ > 1.0)) throw std::invalid_argument("ideal gas: gamma must be > 1");
   }
-  std::string_view name() const override { return "ideal-gas"; }
+  /// The registry's name, ideal_gas_model().name.
+  std::string_view name() const override;
   ThermodynamicState evaluate(double rho, double e) const override {
     const double p = (gamma_ - 1.0) * rho * e;
     const double c = std::sqrt(gamma_ * std::max(p, 0.0) / rho);
@@ -32,5 +34,8 @@ class IdealGas final : public EquationOfState {
  private:
   double gamma_;
 };
+
+/// The ideal-gas model of the registry (materials/model_registry.hpp): name, parameters, factory.
+const EosDescriptor& ideal_gas_model();
 
 }  // namespace shard

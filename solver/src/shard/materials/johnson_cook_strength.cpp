@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 namespace shard {
@@ -59,6 +60,45 @@ double JohnsonCookStrength::hardening_modulus(const StrengthState& state) const 
     dY_deps = q.B;
   }
   return dY_deps * rate_factor(state.plastic_strain_rate) * thermal;
+}
+
+namespace {
+
+// The rows of johnson_cook.* in a case and a preset, in the order `shard materials` lists them.
+constexpr ParameterRow<JohnsonCookParameters> kJohnsonCookStrengthParameters[] = {
+    {"shear_modulus", "Pa", &JohnsonCookParameters::shear_modulus, kPositive,
+     "G, the shear modulus (constant)"},
+    {"A", "Pa", &JohnsonCookParameters::A, kNonNegative, "yield stress at eps_p = 0"},
+    {"B", "Pa", &JohnsonCookParameters::B, kNonNegative, "hardening coefficient"},
+    {"n", "1", &JohnsonCookParameters::n, kPositive, "hardening exponent"},
+    {"C", "1", &JohnsonCookParameters::C, kNonNegative, "strain-rate coefficient"},
+    {"m", "1", &JohnsonCookParameters::m, kPositive, "thermal-softening exponent"},
+    {"reference_strain_rate", "1/s", &JohnsonCookParameters::reference_strain_rate, kPositive,
+     "eps_dot_0, the reference plastic strain rate"},
+    {"room_temperature", "K", &JohnsonCookParameters::room_temperature, kAnyValue,
+     "T_r, below which there is no thermal softening"},
+    {"melt_temperature", "K", &JohnsonCookParameters::melt_temperature, kAnyValue,
+     "T_m, > room_temperature"},
+};
+
+}  // namespace
+
+const StrengthDescriptor& johnson_cook_strength_model() {
+  static const StrengthDescriptor model{
+      "johnson-cook",
+      "johnson_cook",
+      "Johnson & Cook 1983 (Proc. 7th Int. Symp. Ballistics)",
+      parameter_table(kJohnsonCookStrengthParameters),
+      /*temperature_dependent=*/true,
+      [](std::span<const double> values) -> std::shared_ptr<const StrengthModel> {
+        return std::make_shared<JohnsonCookStrength>(
+            parameters_from(kJohnsonCookStrengthParameters, values));
+      }};
+  return model;
+}
+
+std::string_view JohnsonCookStrength::name() const {
+  return johnson_cook_strength_model().name;
 }
 
 }  // namespace shard

@@ -14,6 +14,7 @@
 
 #include <string_view>
 
+#include "shard/materials/model_descriptor.hpp"
 #include "shard/materials/strength_model.hpp"
 
 namespace shard {
@@ -34,7 +35,8 @@ class JohnsonCookStrength final : public StrengthModel {
  public:
   /// Throws std::invalid_argument when a parameter is outside the range its comment gives.
   explicit JohnsonCookStrength(JohnsonCookParameters parameters);
-  std::string_view name() const override { return "johnson-cook"; }
+  /// The registry's name, johnson_cook_strength_model().name.
+  std::string_view name() const override;
   double shear_modulus(const StrengthState&) const override { return parameters_.shear_modulus; }
   double yield_stress(const StrengthState& state) const override;
   /// dY/d eps_p = B n eps_p^(n-1) (1 + C ln eps_dot*) (1 - T*^m); +infinity at eps_p = 0 if n < 1.
@@ -48,5 +50,9 @@ class JohnsonCookStrength final : public StrengthModel {
  private:
   JohnsonCookParameters parameters_;
 };
+
+/// The johnson-cook model of the registry (materials/model_registry.hpp): name, parameters,
+/// factory.
+const StrengthDescriptor& johnson_cook_strength_model();
 
 }  // namespace shard

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -101,6 +102,42 @@ ChapmanJouguetState JwlEos::chapman_jouguet_state() const {
   cj.pressure = hugoniot_pressure(V);
   cj.velocity = std::sqrt(D2(V));
   return cj;
+}
+
+namespace {
+
+// The rows of jwl.* in a case and a preset, in the order `shard materials` lists them.
+constexpr ParameterRow<JwlParameters> kJwlEosParameters[] = {
+    {"A", "Pa", &JwlParameters::A, kAnyValue, "coefficient of the first exponential term (finite)"},
+    {"B", "Pa", &JwlParameters::B, kAnyValue,
+     "coefficient of the second exponential term (finite)"},
+    {"R1", "1", &JwlParameters::R1, kPositive, "exponent of the first term"},
+    {"R2", "1", &JwlParameters::R2, kPositive, "exponent of the second term"},
+    {"omega", "1", &JwlParameters::omega, kPositive, "Grueneisen coefficient of the products"},
+    {"E0", "J/m^3", &JwlParameters::E0, kNonNegative, "detonation energy per unit initial volume"},
+};
+
+}  // namespace
+
+const EosDescriptor& jwl_eos_model() {
+  static const EosDescriptor model{
+      "jwl",
+      "jwl",
+      "Lee, Hornig & Kury 1968 (UCRL-50422); Dobratz & Crawford 1985 (UCRL-52997); LS-DYNA "
+      "*EOS_JWL",
+      parameter_table(kJwlEosParameters),
+      /*temperature_dependent=*/false,
+      [](std::span<const double> values,
+         double reference_density) -> std::shared_ptr<const EquationOfState> {
+        auto parameters = parameters_from(kJwlEosParameters, values);
+        parameters.reference_density = reference_density;
+        return std::make_shared<JwlEos>(parameters);
+      }};
+  return model;
+}
+
+std::string_view JwlEos::name() const {
+  return jwl_eos_model().name;
 }
 
 }  // namespace shard

@@ -33,6 +33,7 @@
 #include <string_view>
 
 #include "shard/materials/equation_of_state.hpp"
+#include "shard/materials/model_descriptor.hpp"
 
 namespace shard {
 
@@ -59,7 +60,8 @@ class JwlEos final : public EquationOfState {
  public:
   /// Throws std::invalid_argument unless rho0 > 0, R1 > 0, R2 > 0, omega > 0 and E0 >= 0.
   explicit JwlEos(JwlParameters parameters);
-  std::string_view name() const override { return "jwl"; }
+  /// The registry's name, jwl_eos_model().name.
+  std::string_view name() const override;
   ThermodynamicState evaluate(double rho, double e) const override;
   /// e = (p - p(rho, 0)) / (omega rho).
   double specific_energy_for_pressure(double rho, double p) const override;
@@ -76,5 +78,8 @@ class JwlEos final : public EquationOfState {
   double pressure_at_zero_energy(double V) const;  // the two exponential terms
   JwlParameters parameters_;
 };
+
+/// The jwl model of the registry (materials/model_registry.hpp): name, parameters, factory.
+const EosDescriptor& jwl_eos_model();
 
 }  // namespace shard

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "shard/materials/equation_of_state.hpp"
+#include "shard/materials/model_descriptor.hpp"
 
 namespace shard {
 
@@ -22,7 +23,8 @@ class LinearEos final : public EquationOfState {
  public:
   /// Throws std::invalid_argument unless rho0 > 0 and K > 0.
   explicit LinearEos(LinearEosParameters parameters);
-  std::string_view name() const override { return "linear"; }
+  /// The registry's name, linear_eos_model().name.
+  std::string_view name() const override;
   ThermodynamicState evaluate(double rho, double e) const override;
   /// p does not depend on e: returns 0 when p = K (rho / rho0 - 1) (to 1e-12 K) and throws
   /// std::invalid_argument otherwise, since no e gives another pressure.
@@ -33,5 +35,8 @@ class LinearEos final : public EquationOfState {
   LinearEosParameters parameters_;
   double c0_;
 };
+
+/// The linear model of the registry (materials/model_registry.hpp): name, parameters, factory.
+const EosDescriptor& linear_eos_model();
 
 }  // namespace shard

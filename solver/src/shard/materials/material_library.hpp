@@ -5,35 +5,20 @@
 // parameters by name ("johnson_cook.A", "mie_gruneisen.c0", "density", ...).
 
 #include <memory>
-#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "shard/materials/elastic_strength.hpp"
 #include "shard/materials/equation_of_state.hpp"
-#include "shard/materials/johnson_cook_strength.hpp"
-#include "shard/materials/jwl_eos.hpp"
-#include "shard/materials/linear_eos.hpp"
+#include "shard/materials/hydrodynamic_strength.hpp"
+#include "shard/materials/ideal_gas.hpp"
 #include "shard/materials/material.hpp"
-#include "shard/materials/mie_gruneisen_eos.hpp"
+#include "shard/materials/model_choice.hpp"
 #include "shard/materials/plastic_heating.hpp"
-#include "shard/materials/polynomial_eos.hpp"
-#include "shard/materials/steinberg_guinan_strength.hpp"
 #include "shard/materials/strength_model.hpp"
-#include "shard/materials/tillotson_eos.hpp"
-#include "shard/materials/von_mises_strength.hpp"
 
 namespace shard {
-
-enum class EosKind { linear, polynomial, mie_gruneisen, tillotson, jwl };
-enum class StrengthKind { hydrodynamic, elastic, von_mises, johnson_cook, steinberg_guinan };
-
-/// "linear", "polynomial", "mie-gruneisen", "tillotson", "jwl" (the EOS name()).
-std::string_view to_string(EosKind kind);
-/// "hydrodynamic", "elastic", "von-mises", "johnson-cook", "steinberg-guinan" (the model name()).
-std::string_view to_string(StrengthKind kind);
 
 /// Where a preset's numbers come from, one citation per group of parameters.
 struct MaterialSources {
@@ -42,24 +27,16 @@ struct MaterialSources {
   std::string strength;  ///< strength model parameters
 };
 
-/// A named material. Only the parameter struct of the chosen EOS and of the chosen strength model
-/// is meaningful; the EOS structs' reference_density is always taken from `density`.
+/// A named material: its EOS and its strength model with the values of their parameters (only
+/// theirs: model_choice.hpp); the EOS takes its reference density from `density`. A material
+/// defined in a case is one too, without a description and sources.
 struct MaterialPreset {
   std::string name;                    ///< lookup key, lower case with dashes, e.g. "ofhc-copper"
   std::string description;             ///< one line for listings
   double density = 0.0;                ///< rho0, kg/m^3
   double initial_temperature = 298.0;  ///< T0, K
-  EosKind eos = EosKind::linear;
-  LinearEosParameters linear;
-  PolynomialEosParameters polynomial;
-  MieGruneisenParameters mie_gruneisen;
-  TillotsonParameters tillotson;
-  JwlParameters jwl;
-  StrengthKind strength = StrengthKind::hydrodynamic;
-  ElasticParameters elastic;
-  VonMisesParameters von_mises;
-  JohnsonCookParameters johnson_cook;
-  SteinbergGuinanParameters steinberg_guinan;
+  EosChoice eos{ideal_gas_model()};
+  StrengthChoice strength{hydrodynamic_strength_model()};
   /// c_p and chi for the temperature from plastic work; specific_heat = 0 where a preset gives none
   /// (a material without plasticity).
   PlasticHeatingParameters plastic_heating;
@@ -73,8 +50,8 @@ std::span<const MaterialPreset> material_presets();
 /// close) and listing all of them.
 const MaterialPreset& find_material_preset(std::string_view name);
 
-/// The names of the parameters that apply to this preset (its EOS and strength model and the
-/// common ones), e.g. "density", "mie_gruneisen.c0", "johnson_cook.A".
+/// The names of the parameters that apply to this preset: the common ones, then its EOS's and its
+/// strength model's under their prefixes, e.g. "density", "mie_gruneisen.c0", "johnson_cook.A".
 std::vector<std::string_view> material_parameter_names(const MaterialPreset& preset);
 
 /// The SI unit of one parameter ("Pa", "kg/m^3", "1"); throws as set_material_parameter does.
@@ -97,12 +74,8 @@ std::shared_ptr<const StrengthModel> make_strength_model(const MaterialPreset& p
 
 /// The preset as the solver's Material called name: its EOS, its strength model (none for a
 /// hydrodynamic one), rho0 and its plastic heating. Throws std::invalid_argument for invalid
-/// parameters, including a strength model with plasticity but no specific heat (c_p <= 0).
+/// parameters, including a strength model that softens with temperature but no specific heat
+/// (c_p <= 0; StrengthDescriptor::temperature_dependent).
 Material make_material(const MaterialPreset& preset, const std::string& name);
-
-/// The EOS kind called name (as to_string(EosKind)); nullopt when unknown.
-std::optional<EosKind> eos_kind_from_name(std::string_view name);
-/// The strength kind called name (as to_string(StrengthKind)); nullopt when unknown.
-std::optional<StrengthKind> strength_kind_from_name(std::string_view name);
 
 }  // namespace shard

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -64,6 +65,39 @@ double MieGruneisenEos::hugoniot_pressure(double rho) const {
 
 double MieGruneisenEos::hugoniot_energy(double rho) const {
   return 0.5 * hugoniot_pressure(rho) * (1.0 / parameters_.reference_density - 1.0 / rho);
+}
+
+namespace {
+
+// The rows of mie_gruneisen.* in a case and a preset, in the order `shard materials` lists them.
+constexpr ParameterRow<MieGruneisenParameters> kMieGruneisenEosParameters[] = {
+    {"c0", "m/s", &MieGruneisenParameters::c0, kPositive, "bulk sound speed, intercept of Us(up)"},
+    {"s", "1", &MieGruneisenParameters::s, kNonNegative, "slope dUs/dup"},
+    {"gamma0", "1", &MieGruneisenParameters::gamma0, kNonNegative,
+     "Grueneisen coefficient at rho0"},
+};
+
+}  // namespace
+
+const EosDescriptor& mie_gruneisen_eos_model() {
+  static const EosDescriptor model{
+      "mie-gruneisen",
+      "mie_gruneisen",
+      "Steinberg 1996 (UCRL-MA-106439) with S2 = S3 = a = 0; LS-DYNA *EOS_GRUNEISEN; Meyers 1994 "
+      "ch. 4",
+      parameter_table(kMieGruneisenEosParameters),
+      /*temperature_dependent=*/false,
+      [](std::span<const double> values,
+         double reference_density) -> std::shared_ptr<const EquationOfState> {
+        auto parameters = parameters_from(kMieGruneisenEosParameters, values);
+        parameters.reference_density = reference_density;
+        return std::make_shared<MieGruneisenEos>(parameters);
+      }};
+  return model;
+}
+
+std::string_view MieGruneisenEos::name() const {
+  return mie_gruneisen_eos_model().name;
 }
 
 }  // namespace shard

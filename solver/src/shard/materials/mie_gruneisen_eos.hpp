@@ -21,6 +21,7 @@
 #include <string_view>
 
 #include "shard/materials/equation_of_state.hpp"
+#include "shard/materials/model_descriptor.hpp"
 
 namespace shard {
 
@@ -35,7 +36,8 @@ class MieGruneisenEos final : public EquationOfState {
  public:
   /// Throws std::invalid_argument unless rho0 > 0, c0 > 0, s >= 0 and Gamma0 >= 0.
   explicit MieGruneisenEos(MieGruneisenParameters parameters);
-  std::string_view name() const override { return "mie-gruneisen"; }
+  /// The registry's name, mie_gruneisen_eos_model().name.
+  std::string_view name() const override;
   ThermodynamicState evaluate(double rho, double e) const override;
   /// e = (p - p(rho, 0)) / (Gamma0 rho0); throws std::invalid_argument when Gamma0 = 0.
   double specific_energy_for_pressure(double rho, double p) const override;
@@ -50,5 +52,9 @@ class MieGruneisenEos final : public EquationOfState {
   double denominator(double mu) const;  // D = 1 - (s - 1) mu; throws at or past D = 0
   MieGruneisenParameters parameters_;
 };
+
+/// The mie-gruneisen model of the registry (materials/model_registry.hpp): name, parameters,
+/// factory.
+const EosDescriptor& mie_gruneisen_eos_model();
 
 }  // namespace shard

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -37,6 +38,43 @@ double PolynomialEos::specific_energy_for_pressure(double rho, double p) const {
     throw std::invalid_argument("polynomial EOS: p does not depend on e at density " +
                                 std::to_string(rho) + " kg/m^3 (C4 + C5 mu + C6 mu^2 = 0)");
   return (p - evaluate(rho, 0.0).p) / dp_de;
+}
+
+namespace {
+
+// The rows of polynomial.* in a case and a preset, in the order `shard materials` lists them.
+constexpr ParameterRow<PolynomialEosParameters> kPolynomialEosParameters[] = {
+    {"C0", "Pa", &PolynomialEosParameters::C0, kAnyValue, "constant term"},
+    {"C1", "Pa", &PolynomialEosParameters::C1, kAnyValue, "coefficient of mu"},
+    {"C2", "Pa", &PolynomialEosParameters::C2, kAnyValue,
+     "coefficient of mu^2 (dropped for mu < 0)"},
+    {"C3", "Pa", &PolynomialEosParameters::C3, kAnyValue, "coefficient of mu^3"},
+    {"C4", "1", &PolynomialEosParameters::C4, kAnyValue, "coefficient of rho0 e"},
+    {"C5", "1", &PolynomialEosParameters::C5, kAnyValue, "coefficient of mu rho0 e"},
+    {"C6", "1", &PolynomialEosParameters::C6, kAnyValue,
+     "coefficient of mu^2 rho0 e (dropped for mu < 0)"},
+};
+
+}  // namespace
+
+const EosDescriptor& polynomial_eos_model() {
+  static const EosDescriptor model{
+      "polynomial",
+      "polynomial",
+      "LS-DYNA *EOS_LINEAR_POLYNOMIAL (AUTODYN polynomial, single branch)",
+      parameter_table(kPolynomialEosParameters),
+      /*temperature_dependent=*/false,
+      [](std::span<const double> values,
+         double reference_density) -> std::shared_ptr<const EquationOfState> {
+        auto parameters = parameters_from(kPolynomialEosParameters, values);
+        parameters.reference_density = reference_density;
+        return std::make_shared<PolynomialEos>(parameters);
+      }};
+  return model;
+}
+
+std::string_view PolynomialEos::name() const {
+  return polynomial_eos_model().name;
 }
 
 }  // namespace shard

@@ -19,6 +19,7 @@
 #include <string_view>
 
 #include "shard/materials/equation_of_state.hpp"
+#include "shard/materials/model_descriptor.hpp"
 
 namespace shard {
 
@@ -37,7 +38,8 @@ class PolynomialEos final : public EquationOfState {
  public:
   /// Throws std::invalid_argument unless rho0 > 0.
   explicit PolynomialEos(PolynomialEosParameters parameters);
-  std::string_view name() const override { return "polynomial"; }
+  /// The registry's name, polynomial_eos_model().name.
+  std::string_view name() const override;
   ThermodynamicState evaluate(double rho, double e) const override;
   /// e = (p - p(rho, 0)) / ((C4 + C5 mu + C6 mu^2) rho0); throws std::invalid_argument where p does
   /// not depend on e at this density.
@@ -47,5 +49,8 @@ class PolynomialEos final : public EquationOfState {
  private:
   PolynomialEosParameters parameters_;
 };
+
+/// The polynomial model of the registry (materials/model_registry.hpp): name, parameters, factory.
+const EosDescriptor& polynomial_eos_model();
 
 }  // namespace shard

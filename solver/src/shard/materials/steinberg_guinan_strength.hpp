@@ -13,6 +13,7 @@
 
 #include <string_view>
 
+#include "shard/materials/model_descriptor.hpp"
 #include "shard/materials/strength_model.hpp"
 
 namespace shard {
@@ -36,7 +37,8 @@ class SteinbergGuinanStrength final : public StrengthModel {
  public:
   /// Throws std::invalid_argument when a parameter is outside the range its comment gives.
   explicit SteinbergGuinanStrength(SteinbergGuinanParameters parameters);
-  std::string_view name() const override { return "steinberg-guinan"; }
+  /// The registry's name, steinberg_guinan_strength_model().name.
+  std::string_view name() const override;
   double shear_modulus(const StrengthState& state) const override;
   double yield_stress(const StrengthState& state) const override;
   /// dY/d eps_p = Y0 n beta [1 + beta (eps_p + eps_i)]^(n-1) [bracket]; 0 where Y is at Y_max.
@@ -50,5 +52,9 @@ class SteinbergGuinanStrength final : public StrengthModel {
  private:
   SteinbergGuinanParameters parameters_;
 };
+
+/// The steinberg-guinan model of the registry (materials/model_registry.hpp): name, parameters,
+/// factory.
+const StrengthDescriptor& steinberg_guinan_strength_model();
 
 }  // namespace shard

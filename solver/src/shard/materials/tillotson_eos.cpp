@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -134,6 +135,46 @@ double TillotsonEos::specific_energy_for_pressure(double rho, double p) const {
     }
   }
   return 0.5 * (lo + hi);
+}
+
+namespace {
+
+// The rows of tillotson.* in a case and a preset, in the order `shard materials` lists them.
+constexpr ParameterRow<TillotsonParameters> kTillotsonEosParameters[] = {
+    {"A", "Pa", &TillotsonParameters::A, kPositive, "bulk modulus term"},
+    {"B", "Pa", &TillotsonParameters::B, kNonNegative, "nonlinear compression term"},
+    {"E0", "J/kg", &TillotsonParameters::E0, kPositive, "reference specific energy"},
+    {"E_iv", "J/kg", &TillotsonParameters::E_iv, kNonNegative,
+     "specific energy of incipient vaporization"},
+    {"E_cv", "J/kg", &TillotsonParameters::E_cv, kPositive,
+     "specific energy of complete vaporization, > E_iv"},
+    {"a", "1", &TillotsonParameters::a, kNonNegative, "Grueneisen-like coefficient a"},
+    {"b", "1", &TillotsonParameters::b, kNonNegative, "Grueneisen-like coefficient b"},
+    {"alpha", "1", &TillotsonParameters::alpha, kNonNegative,
+     "expansion exponent of the cold term"},
+    {"beta", "1", &TillotsonParameters::beta, kNonNegative, "expansion exponent of the A term"},
+};
+
+}  // namespace
+
+const EosDescriptor& tillotson_eos_model() {
+  static const EosDescriptor model{
+      "tillotson",
+      "tillotson",
+      "Tillotson 1962 (GA-3216); Melosh 1989, Impact Cratering, app. II",
+      parameter_table(kTillotsonEosParameters),
+      /*temperature_dependent=*/false,
+      [](std::span<const double> values,
+         double reference_density) -> std::shared_ptr<const EquationOfState> {
+        auto parameters = parameters_from(kTillotsonEosParameters, values);
+        parameters.reference_density = reference_density;
+        return std::make_shared<TillotsonEos>(parameters);
+      }};
+  return model;
+}
+
+std::string_view TillotsonEos::name() const {
+  return tillotson_eos_model().name;
 }
 
 }  // namespace shard

@@ -43,6 +43,7 @@
 #include <string_view>
 
 #include "shard/materials/equation_of_state.hpp"
+#include "shard/materials/model_descriptor.hpp"
 
 namespace shard {
 
@@ -70,7 +71,8 @@ class TillotsonEos final : public EquationOfState {
   /// Throws std::invalid_argument unless rho0 > 0, A > 0, B >= 0, E0 > 0, 0 <= E_iv < E_cv and
   /// a, b, alpha, beta >= 0.
   explicit TillotsonEos(TillotsonParameters parameters);
-  std::string_view name() const override { return "tillotson"; }
+  /// The registry's name, tillotson_eos_model().name.
+  std::string_view name() const override;
   ThermodynamicState evaluate(double rho, double e) const override;
   /// The e >= 0 with p(rho, e) = p, found by bisection on a bracket [0, e_hi] (p grows without
   /// bound in e for a > 0 or b > 0) to 1e-14 relative; throws std::invalid_argument when p < p(rho,
@@ -95,5 +97,8 @@ class TillotsonEos final : public EquationOfState {
   Derivatives state(double rho, double e) const;
   TillotsonParameters parameters_;
 };
+
+/// The tillotson model of the registry (materials/model_registry.hpp): name, parameters, factory.
+const EosDescriptor& tillotson_eos_model();
 
 }  // namespace shard

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "shard/materials/model_descriptor.hpp"
 #include "shard/materials/strength_model.hpp"
 
 namespace shard {
@@ -39,7 +40,8 @@ class VonMisesStrength final : public StrengthModel {
     if (!(parameters_.hardening_modulus >= 0.0))
       throw std::invalid_argument("von Mises strength: hardening_modulus must be >= 0");
   }
-  std::string_view name() const override { return "von-mises"; }
+  /// The registry's name, von_mises_strength_model().name.
+  std::string_view name() const override;
   double shear_modulus(const StrengthState&) const override { return parameters_.shear_modulus; }
   double yield_stress(const StrengthState& state) const override {
     return parameters_.yield_stress +
@@ -53,5 +55,8 @@ class VonMisesStrength final : public StrengthModel {
  private:
   VonMisesParameters parameters_;
 };
+
+/// The von-mises model of the registry (materials/model_registry.hpp): name, parameters, factory.
+const StrengthDescriptor& von_mises_strength_model();
 
 }  // namespace shard

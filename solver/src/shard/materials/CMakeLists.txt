@@ -1,0 +1,46 @@
+# Sources of the materials module of Shard::solver.
+target_sources(shard_solver PRIVATE
+  material.cpp
+  strength_update.cpp
+  radial_return.cpp
+  deviatoric_stress.cpp
+  model_registry.cpp
+  material_library.cpp
+  programmed_burn.cpp
+)
+
+# The material models. shard_add_material_model(FAMILY name), FAMILY EOS or STRENGTH: compiles
+# <name>.cpp, which defines the model's descriptor <name>_model() (declared in <name>.hpp,
+# model_descriptor.hpp), and lists it in the registry (model_registry.hpp) in the order of these
+# lines, the order of the reader's lists and messages.
+set(SHARD_MATERIAL_MODEL_INCLUDES "")
+set(SHARD_EOS_MODELS "")
+set(SHARD_STRENGTH_MODELS "")
+function(shard_add_material_model family name)
+  if(family STREQUAL "EOS")
+    set(list SHARD_EOS_MODELS)
+  elseif(family STREQUAL "STRENGTH")
+    set(list SHARD_STRENGTH_MODELS)
+  else()
+    message(FATAL_ERROR "shard_add_material_model: the family is EOS or STRENGTH, not '${family}'")
+  endif()
+  target_sources(shard_solver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+  set(SHARD_MATERIAL_MODEL_INCLUDES
+    "${SHARD_MATERIAL_MODEL_INCLUDES}#include \"shard/materials/${name}.hpp\"\n" PARENT_SCOPE)
+  set(${list} "${${list}}      &${name}_model(),\n" PARENT_SCOPE)
+endfunction()
+
+shard_add_material_model(EOS ideal_gas)
+shard_add_material_model(EOS linear_eos)
+shard_add_material_model(EOS polynomial_eos)
+shard_add_material_model(EOS mie_gruneisen_eos)
+shard_add_material_model(EOS tillotson_eos)
+shard_add_material_model(EOS jwl_eos)
+shard_add_material_model(STRENGTH hydrodynamic_strength)
+shard_add_material_model(STRENGTH elastic_strength)
+shard_add_material_model(STRENGTH von_mises_strength)
+shard_add_material_model(STRENGTH johnson_cook_strength)
+shard_add_material_model(STRENGTH steinberg_guinan_strength)
+
+configure_file(model_list.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/model_list.cpp @ONLY)
+target_sources(shard_solver PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/model_list.cpp)
