@@ -39,7 +39,7 @@ void BM_StandardSphRates3D(benchmark::State& state) {
   Simulation<3> simulation(gas_cube(state.range(0)));
   Particles<3> particles = simulation.particles();
   const PairList pairs = simulation.pairs();
-  auto formulation = make_formulation<3>("standard", FormulationSettings{});
+  auto formulation = make_formulation<3>(FormulationKind::standard, FormulationSettings{});
   for (auto _ : state) {
     formulation->compute_rates(particles, pairs);
     benchmark::DoNotOptimize(particles.a.data());

@@ -21,7 +21,7 @@ Model<3> steel_cube(int cells, bool hourglass) {
   constexpr double dx = 1.0e-3, rho0 = 7850.0;
   const auto fill = stagger_box<3>(Vec<3>::Zero(), Vec<3>::Constant(cells * dx), dx, 2);
   Model<3> model;
-  model.formulation = "stress-point";
+  model.formulation = FormulationKind::stress_point;
   model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
   if (!hourglass) model.formulation_settings.stress_point_hourglass_viscosity = 0.0;
   Material steel;

@@ -24,7 +24,7 @@ Model<3> copper_cube(long particles, bool plastic) {
   const auto fill = fill_box<3>(Vec<3>::Zero(), Vec<3>::Constant(n * dx), dx);
   const MaterialPreset& copper = find_material_preset("taylor-bar-copper");
   Model<3> model;
-  model.formulation = "total-lagrangian";
+  model.formulation = FormulationKind::total_lagrangian;
   model.formulation_settings.viscosity.monaghan = {0.2, 0.5};
   model.formulation_settings.plastic_hourglass = PlasticHourglass::viscous;
   Material material;

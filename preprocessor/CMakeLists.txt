@@ -49,5 +49,5 @@ add_library(shard_preprocessor
 )
 add_library(Shard::preprocessor ALIAS shard_preprocessor)
 target_include_directories(shard_preprocessor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(shard_preprocessor PUBLIC Shard::solver
+target_link_libraries(shard_preprocessor PUBLIC Shard::case Shard::solver
   PRIVATE Gmsh::Gmsh CGAL::CGAL shard_compile_options)

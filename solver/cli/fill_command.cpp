@@ -38,7 +38,7 @@ CLI::App* add_fill_command(CLI::App& app, FillOptions& options) {
 
 int fill_geometry(const FillOptions& options, std::ostream& out) {
   using Clock = std::chrono::steady_clock;
-  const FillMethod method = fill_method_from_name(options.method);
+  const FillMethod method = kFillMethodNames.parse(options.method, "fill method");
   GeometryOptions geometry_options;
   geometry_options.placement.scale = options.scale;
   geometry_options.mesh_size = options.mesh_size;

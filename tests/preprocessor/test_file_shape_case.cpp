@@ -10,6 +10,7 @@
 
 #include "geometry_test_support.hpp"
 #include "shard/case/case_reader.hpp"
+#include "shard/io/hdf5_support.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/preprocessor/geometry_error.hpp"
 #include "shard/preprocessor/particle_set_file.hpp"
@@ -41,6 +42,13 @@ std::string case_error(const std::filesystem::path& file) {
   return "";
 }
 
+std::string replace_all(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
 double total_mass(const Model<3>& model) {
   return std::accumulate(model.particles.m.begin(), model.particles.m.end(), 0.0);
 }
@@ -58,10 +66,10 @@ TEST(FileShapeCase, ReadsAndResolvesAgainstTheCaseDirectory) {
                                        0.02)));
   const CaseSpec spec = read_case_file(dir / "case.toml");
   const ShapeSpec& shape = spec.bodies.at(0).shape;
-  EXPECT_EQ(shape.type, "file");
+  EXPECT_EQ(shape.type, ShapeType::file);
   EXPECT_EQ(shape.path, dir / "geometry/box.stl");
   EXPECT_EQ(shape.scale, 0.01);
-  EXPECT_EQ(shape.fill, "hcp");
+  EXPECT_EQ(shape.fill, FillMethod::hcp);
   EXPECT_EQ(shape.translate, (std::array<double, 3>{1, 2, 3}));
   EXPECT_EQ(shape.rotate_deg, (std::array<double, 3>{0, 0, 90}));
   EXPECT_EQ(shape.mesh_size, 0.05);
@@ -117,13 +125,74 @@ TEST(FileShapeCase, ParticleSetFromShardFill) {
   test::write_text(dir / "case.toml",
                    case_text("3", body("set",
                                        "{ type = \"particles\", path = \"box.h5\", translate = "
-                                       "[10, 0, 0], rotate_deg = [0, 0, 90] }")));
+                                       "[10, 0, 0], rotate_deg = [0, 0, 90] }",
+                                       0.25)));
   const Model<3> model = build_model<3>(read_case_file(dir / "case.toml"));
   ASSERT_EQ(model.particles.size(), 64u);
   EXPECT_NEAR(total_mass(model), 2.0, 1e-12);
   // (0.125, 0.125, 0.125) turned by 90 degrees about z, then moved by 10 in x.
   EXPECT_TRUE(model.particles.x[0].isApprox(Vec<3>(9.875, 0.125, 0.125), 1e-12))
       << model.particles.x[0].transpose();
+}
+
+TEST(FileShapeCase, ParticleSetGivesItsSpacing) {
+  ScratchDirectory dir;
+  test::write_text(dir / "box.stl", test::stl_text(test::box_surface({0, 0, 0}, {1, 1, 1})));
+  const ShapeFill fill = fill_lattice(load_geometry(dir / "box.stl", {}), LatticeType::cubic, 0.25);
+  write_particle_set(dir / "box.h5", fill, {"box.stl", "lattice", 1.0, "closed surface"}, false);
+  const std::string head = case_text("3", "");
+  const std::string set_body =
+      "[[bodies]]\nname = \"set\"\nmaterial = \"gas\"\ndensity = 2.0\npressure = 1e5\nshape = "
+      "{ type = \"particles\", path = \"box.h5\" }\n";
+  // Without spacing the body takes the set's, which the contacts and walls then use.
+  test::write_text(dir / "case.toml", head + set_body);
+  const CaseSpec spec = read_case_file(dir / "case.toml");
+  EXPECT_EQ(spec.bodies.at(0).spacing, 0.25);
+  EXPECT_EQ(spec.bodies.at(0).shape.particle_set_spacing, 0.25);
+  EXPECT_EQ(build_model<3>(spec).particles.size(), 64u);
+  // The same spacing is taken; another is refused at the key.
+  test::write_text(dir / "case.toml", head + set_body + "spacing = 0.25\n");
+  EXPECT_EQ(read_case_file(dir / "case.toml").bodies.at(0).spacing, 0.25);
+  test::write_text(dir / "case.toml", head + set_body + "spacing = 0.1\n");
+  EXPECT_EQ(case_error(dir / "case.toml"),
+            (dir / "case.toml").string() +
+                ":14:11: bodies[0].spacing: the particle set 'box.h5' was filled at spacing 0.25 "
+                "m, not 0.1 (leave spacing out to take the set's)");
+  // A file that is not a particle set is refused at its path: an HDF5 file of another kind, and
+  // a file that is not HDF5 at all.
+  {
+    const hdf5::Handle file = hdf5::checked(
+        H5Fcreate((dir / "other.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+        "test");
+    hdf5::write_attribute(file.get(), "format", "shard-result");
+  }
+  test::write_text(dir / "case.toml", replace_all(head + set_body, "box.h5", "other.h5"));
+  EXPECT_EQ(case_error(dir / "case.toml"),
+            (dir / "case.toml").string() +
+                ":13:38: bodies[0].shape.path: " + (dir / "other.h5").string() +
+                ": not a Shard particle set (no format = 'shard-particle-set' attribute)");
+  test::write_text(dir / "case.toml", replace_all(head + set_body, "box.h5", "box.stl"));
+  EXPECT_NE(case_error(dir / "case.toml")
+                .find(":13:38: bodies[0].shape.path: cannot open particle set file " +
+                      (dir / "box.stl").string()),
+            std::string::npos)
+      << case_error(dir / "case.toml");
+}
+
+TEST(FileShapeCase, MeshFilledParticleSetNeedsTheCaseSpacing) {
+  ScratchDirectory dir;
+  test::write_text(dir / "box.stl", test::stl_text(test::box_surface({0, 0, 0}, {1, 1, 1})));
+  ShapeFill fill = fill_lattice(load_geometry(dir / "box.stl", {}), LatticeType::cubic, 0.25);
+  fill.spacing = 0.0;  // as a mesh fill stores it
+  write_particle_set(dir / "box.h5", fill, {"box.stl", "mesh", 1.0, "closed surface"}, false);
+  const std::string text = case_text("3", "") +
+                           "[[bodies]]\nname = \"set\"\nmaterial = \"gas\"\ndensity = 2.0\n"
+                           "pressure = 1e5\nshape = { type = \"particles\", path = \"box.h5\" }\n";
+  test::write_text(dir / "case.toml", text);
+  EXPECT_EQ(case_error(dir / "case.toml"),
+            (dir / "case.toml").string() + ":8:1: bodies[0].spacing: missing required value");
+  test::write_text(dir / "case.toml", text + "spacing = 0.3\n");
+  EXPECT_EQ(read_case_file(dir / "case.toml").bodies.at(0).spacing, 0.3);
 }
 
 TEST(FileShapeCase, PlaneStrainBodyFromA2DMesh) {

@@ -105,7 +105,7 @@ TEST(VelocityProfile, TheBuilderAddsItOnTheFreeSpanOnly) {
 
 TEST(VelocityProfile, RadialIsOutwardAtTheGivenSpeedAboutThePointOrTheAxis) {
   VelocityProfileSpec radial;
-  radial.type = "radial";
+  radial.type = VelocityProfileType::radial;
   radial.centre = {1.0, 2.0, 3.0};
   radial.amplitude = 150.0;
   Vec<2> v2(1.0, 0.0);

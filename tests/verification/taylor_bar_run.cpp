@@ -14,10 +14,10 @@ namespace shard::testing {
 TaylorBarResult run_taylor_bar(const std::string& case_file, const std::string& formulation,
                                bool whole) {
   CaseSpec spec = read_case_file(sample_path("taylor-bar/" + case_file));
-  spec.run.formulation = formulation;
+  spec.run.formulation = kFormulationNames.parse(formulation, "formulation");
   if (whole)
     std::erase_if(spec.boundaries,
-                  [](const BoundarySpec& b) { return b.type == "symmetry-plane"; });
+                  [](const BoundarySpec& b) { return b.type == BoundaryType::symmetry_plane; });
   const double spacing = spec.bodies.at(0).spacing;
   Simulation<3> simulation(build_model<3>(spec));
   TaylorBarResult result;

@@ -170,11 +170,12 @@ Impact strike(const CaseSpec& spec, const Expected& expected) {
       "heat) = %.4f (%+.2f %%)\n"
       "  energy, of KE0 = %.4g J/m: centre of mass %.4f, vibration %.4f kinetic + %.4f elastic, "
       "artificial viscosity (heat) %.4f, wall constraint %.4f\n",
-      spec.output.name.c_str(), spec.boundaries.at(0).type.c_str(), impact.spacing * 1e3,
-      impact.particles, impact.steps, impact.contact_time * 1e6, expected.contact_time * 1e6,
-      100 * (impact.contact_time / expected.contact_time - 1), impact.mean_force, expected.force,
-      100 * (impact.mean_force / expected.force - 1), impact.rebound, expected.V,
-      100 * (impact.rebound / expected.V - 1), V_less_viscosity,
+      spec.output.name.c_str(),
+      std::string(kBoundaryTypeNames.name(spec.boundaries.at(0).type)).c_str(),
+      impact.spacing * 1e3, impact.particles, impact.steps, impact.contact_time * 1e6,
+      expected.contact_time * 1e6, 100 * (impact.contact_time / expected.contact_time - 1),
+      impact.mean_force, expected.force, 100 * (impact.mean_force / expected.force - 1),
+      impact.rebound, expected.V, 100 * (impact.rebound / expected.V - 1), V_less_viscosity,
       100 * (impact.rebound / V_less_viscosity - 1), KE0, impact.centre_of_mass,
       impact.vibration_kinetic, impact.stored, impact.heat, impact.wall);
   return impact;
@@ -249,7 +250,7 @@ TEST(BarOnWall, StressPointContactTimeAndReboundOnTheSameWall) {
   on_plane.run.end_time = 1e-5;
   BoundarySpec& wall = on_plane.boundaries.at(0);
   wall = BoundarySpec{};
-  wall.type = "rigid-plane";
+  wall.type = BoundaryType::rigid_plane;
   wall.point = {0.0, 1e-6, 0.0};
   wall.normal = {0.0, 1.0, 0.0};
   CaseSpec on_surface = spec;

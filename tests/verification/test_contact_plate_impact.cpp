@@ -32,7 +32,7 @@ struct ImpactFigures {
 
 ImpactFigures run_impact(const std::string& formulation) {
   CaseSpec spec = read_case_file(testing::sample_path("plate-impact-2d/plate-impact-2d.toml"));
-  spec.run.formulation = formulation;
+  spec.run.formulation = kFormulationNames.parse(formulation, "formulation");
   Simulation<2> simulation(build_model<2>(spec));
   const double thickness = 0.02;  // m, of each block along x
 
@@ -115,9 +115,9 @@ TEST(ContactPlateImpact, MomentumNoInterpenetrationAndMirrorSymmetry) {
 /// y = 0 lies between two node layers and cuts the middle cells between their Gauss points.
 CaseSpec plate_impact_spec(const std::string& formulation) {
   CaseSpec spec = read_case_file(testing::sample_path("plate-impact-2d/plate-impact-2d.toml"));
-  spec.run.formulation = formulation;
+  spec.run.formulation = kFormulationNames.parse(formulation, "formulation");
   if (formulation == "stress-point") {
-    spec.artificial_viscosity.type = "von-neumann-richtmyer";
+    spec.artificial_viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
     for (BodySpec& body : spec.bodies) {
       body.shape.min[1] = -0.0255;
       body.shape.max[1] = 0.0255;
@@ -135,7 +135,7 @@ void expect_half_follows_whole(const std::string& formulation) {
   const CaseSpec whole_spec = plate_impact_spec(formulation);
   CaseSpec half_spec = whole_spec;
   BoundarySpec plane;
-  plane.type = "symmetry-plane";
+  plane.type = BoundaryType::symmetry_plane;
   plane.normal = {0.0, 1.0, 0.0};
   half_spec.boundaries.push_back(plane);
   Simulation<2> whole(build_model<2>(whole_spec));

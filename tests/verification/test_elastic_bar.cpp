@@ -48,7 +48,7 @@ Model<1> bar(const std::string& formulation, double eta) {
   steel.strength = std::make_shared<ElasticStrength>(ElasticParameters{G});
   steel.reference_density = rho0;
   model.materials = {steel};
-  model.formulation = formulation;
+  model.formulation = kFormulationNames.parse(formulation, "formulation");
   const double c_L = std::sqrt((K + 4.0 * G / 3.0) / rho0);
   model.end_time = 0.3 * length / c_L;  // the fronts travel 0.3 m, well short of the free ends
   return model;

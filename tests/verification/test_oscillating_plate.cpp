@@ -59,10 +59,11 @@ struct PlateRun {
 PlateRun run_plate(const std::string& formulation, double end_time, double spacing,
                    bool artificial_stress) {
   CaseSpec spec = read_case_file(sample_case());
-  spec.run.formulation = formulation;
+  spec.run.formulation = kFormulationNames.parse(formulation, "formulation");
   // Stress-point SPH takes the bulk viscosity at its stress particles (formulations/
   // stress_point.hpp), with the case's quadratic and linear coefficients.
-  if (formulation == "stress-point") spec.artificial_viscosity.type = "von-neumann-richtmyer";
+  if (formulation == "stress-point")
+    spec.artificial_viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
   spec.run.end_time = end_time;
   spec.bodies[0].spacing = spacing;
   if (artificial_stress) spec.artificial_stress = ArtificialStressSpec{};

@@ -41,7 +41,7 @@ void check_plate_impact(const std::string& formulation) {
     p.id[i] = static_cast<std::int64_t>(i);
   }
   model.materials = {make_material(copper, "copper")};
-  model.formulation = formulation;
+  model.formulation = kFormulationNames.parse(formulation, "formulation");
   // Uncorrected gradients at h = 2 dx, corrected ones at 1.3 dx: see test_elastic_bar.
   const bool uncorrected = formulation == "standard" || formulation == "moving-referential";
   model.smoothing_length.factor = uncorrected ? 2.0 : 1.3;

@@ -67,10 +67,10 @@ struct Variant {
   std::string continuity = "mass-weighted";
   /// The sample's case with this variant's formulation, density and smoothing length.
   void apply_to(CaseSpec& spec) const {
-    spec.run.formulation = formulation;
-    spec.run.density = density;
+    spec.run.formulation = kFormulationNames.parse(formulation, "formulation");
+    spec.run.density = kDensityMethodNames.parse(density, "density method");
     spec.run.variable_smoothing_length = variable_h;
-    spec.moving_referential.continuity = continuity;
+    spec.moving_referential.continuity = kContinuityFormNames.parse(continuity, "continuity form");
   }
   std::string label() const {
     return formulation + ", " + density + " density" +
@@ -82,7 +82,8 @@ struct Variant {
 void check_tube(const Expectation& expected, const std::string& viscosity,
                 const Variant& variant = {}) {
   CaseSpec spec = read_case_file(sample_path(expected.sample));
-  spec.artificial_viscosity.type = viscosity;
+  spec.artificial_viscosity.type =
+      kArtificialViscosityNames.parse(viscosity, "artificial viscosity");
   variant.apply_to(spec);
   const auto exact = exact_solution_of(spec);
   const double t = spec.run.end_time;
@@ -147,7 +148,8 @@ void check_tube(const Expectation& expected, const std::string& viscosity,
 void check_convergence(const char* sample, const std::string& viscosity, double x_min = 0.0,
                        double x_max = 1.0, const Variant& variant = {}) {
   CaseSpec spec = read_case_file(sample_path(sample));
-  spec.artificial_viscosity.type = viscosity;
+  spec.artificial_viscosity.type =
+      kArtificialViscosityNames.parse(viscosity, "artificial viscosity");
   variant.apply_to(spec);
   const auto exact = exact_solution_of(spec);
   const double spacings[] = {0.005, 0.0025, 0.00125};

@@ -58,7 +58,7 @@ SpallResult run_spall(double V, const std::string& formulation) {
   spall.strength = spall_strength;
   material.pair_damage = spall;
   model.materials = {material};
-  model.formulation = formulation;
+  model.formulation = kFormulationNames.parse(formulation, "formulation");
   model.smoothing_length.factor = formulation == "standard" ? 2.0 : 1.3;  // see test_plate_impact
   const double u_p = 0.5 * V, Us = copper.mie_gruneisen.c0 + copper.mie_gruneisen.s * u_p;
   model.end_time = 5.0 * d / copper.mie_gruneisen.c0;  // spall at ~3 d / c, then the scab flies

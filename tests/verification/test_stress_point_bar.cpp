@@ -85,7 +85,7 @@ Particles<Dim> steel_box(const std::string& formulation, const Vec<Dim>& lo, con
 template <class Velocity>
 Model<1> bar(const std::string& formulation, double length, int cells, Velocity v0) {
   Model<1> model;
-  model.formulation = formulation;
+  model.formulation = kFormulationNames.parse(formulation, "formulation");
   model.materials = {steel()};
   model.body_names = {"bar"};
   model.formulation_settings.viscosity.type = ArtificialViscosityType::none;
@@ -240,7 +240,7 @@ Mode checkerboard_mode(const std::string& formulation, double duration, int poin
   constexpr int n = 100;
   constexpr double dx = 1e-3, amplitude = 0.1;
   Model<2> model;
-  model.formulation = formulation;
+  model.formulation = kFormulationNames.parse(formulation, "formulation");
   model.materials = {steel()};
   model.body_names = {"block"};
   model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
@@ -307,7 +307,7 @@ PeriodicMode periodic_checkerboard_mode(const std::string& formulation, double d
   constexpr int n = 16;
   constexpr double dx = 1e-3, amplitude = 0.1, L = n * dx;
   Model<2> model;
-  model.formulation = formulation;
+  model.formulation = kFormulationNames.parse(formulation, "formulation");
   model.materials = {steel()};
   model.body_names = {"plate"};
   model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;

@@ -43,7 +43,7 @@ struct Wave {
 template <int Dim>
 Wave standing_wave(int cells, int component) {
   Model<Dim> model;
-  model.formulation = "stress-point";
+  model.formulation = FormulationKind::stress_point;
   Material steel;
   steel.name = "steel";
   steel.eos = std::make_shared<LinearEos>(LinearEosParameters{kRho, kK});

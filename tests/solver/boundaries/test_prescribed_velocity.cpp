@@ -28,7 +28,7 @@ Model<2> strip(const PrescribedVelocity<2>& left, const PrescribedVelocity<2>& r
   }
   model.materials = {{"gel", std::make_shared<LinearEos>(LinearEosParameters{rho0, K}),
                       std::make_shared<ElasticStrength>(ElasticParameters{G}), rho0}};
-  model.formulation = "cnsph";
+  model.formulation = FormulationKind::cnsph;
   model.boundaries.prescribed = {left, right};
   model.end_time = 0.02;
   return model;

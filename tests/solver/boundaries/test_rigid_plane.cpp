@@ -161,7 +161,7 @@ BarOnWall strike(const std::string& formulation, double alpha, double shift = 0.
   Material steel{"steel", std::make_shared<LinearEos>(LinearEosParameters{rho0, K}),
                  std::make_shared<ElasticStrength>(ElasticParameters{G}), rho0};
   model.materials = {steel};
-  model.formulation = formulation;
+  model.formulation = kFormulationNames.parse(formulation, "formulation");
   model.formulation_settings.viscosity.monaghan = {alpha, 0.0};
   RigidPlane<1> wall;  // x = 0, the bar on the +x side, touching it at half a spacing
   wall.offset = 0.5 * dx;

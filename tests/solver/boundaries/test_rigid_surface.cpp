@@ -437,7 +437,7 @@ template <int Dim>
 Model<Dim> stress_point_block(const Vec<Dim>& min, const Vec<Dim>& max, double dx,
                               const Vec<Dim>& v) {
   Model<Dim> model;
-  model.formulation = "stress-point";
+  model.formulation = FormulationKind::stress_point;
   model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
   model.particles = testing::staggered_particles<Dim>(stagger_box<Dim>(min, max, dx, 2), rho0, v);
   model.materials = {steel};

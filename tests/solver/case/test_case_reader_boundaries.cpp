@@ -23,7 +23,7 @@ TEST(CaseReaderBoundaries, TakesARigidPlaneWithFriction) {
       "case.toml");
   ASSERT_EQ(spec.boundaries.size(), 1u);
   const BoundarySpec& b = spec.boundaries[0];
-  EXPECT_EQ(b.type, "rigid-plane");
+  EXPECT_EQ(b.type, BoundaryType::rigid_plane);
   EXPECT_EQ(b.point[1], -1.0);
   EXPECT_EQ(b.normal[1], 2.0);
   EXPECT_EQ(b.velocity[1], 3.0);
@@ -113,7 +113,7 @@ TEST(CaseReaderBoundaries, TakesA2DPolylineSurface) {
                     "friction = 0.3\nbodies = [\"block\"]\n"),
       "case.toml");
   const BoundarySpec& b = spec.boundaries.at(0);
-  EXPECT_EQ(b.type, "rigid-surface");
+  EXPECT_EQ(b.type, BoundaryType::rigid_surface);
   ASSERT_EQ(b.points.size(), 3u);
   EXPECT_EQ(b.points[2], (std::array<double, 2>{10, 5.5}));
   EXPECT_TRUE(b.closed);
@@ -210,7 +210,7 @@ TEST(CaseReaderSymmetryPlanes, TakesAPointAndANormal) {
           "\n[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0.5, 0]\nnormal = [-2, 0]\n",
       "case.toml");
   const BoundarySpec& b = spec.boundaries.at(0);
-  EXPECT_EQ(b.type, "symmetry-plane");
+  EXPECT_EQ(b.type, BoundaryType::symmetry_plane);
   EXPECT_EQ(b.point[0], 0.5);
   EXPECT_EQ(b.normal[0], -2.0);
   const std::string friction = std::string(minimal_case) +
@@ -241,8 +241,8 @@ spacing = 0.1
   // total-lagrangian mirrors its own reference bonds across symmetry planes.
   const CaseSpec tl =
       read_case_string(replace(solid, "\"standard\"", "\"total-lagrangian\"") + plane, "case.toml");
-  EXPECT_EQ(tl.run.formulation, "total-lagrangian");
-  EXPECT_EQ(tl.boundaries.at(0).type, "symmetry-plane");
+  EXPECT_EQ(tl.run.formulation, FormulationKind::total_lagrangian);
+  EXPECT_EQ(tl.boundaries.at(0).type, BoundaryType::symmetry_plane);
   expect_refused_at(replace(solid, "preset = \"al-6061-t6\"",
                             "preset = \"al-6061-t6\"\n[materials.damage]\ncriterion = "
                             "\"strain\"\nstrain = 0.1\nevolution = \"instantaneous\"") +
@@ -256,7 +256,7 @@ TEST(CaseReaderPeriodicBoundaries, TakesAPointANormalAndAPeriod) {
           "\n[[boundaries]]\ntype = \"periodic\"\npoint = [0, 0]\nnormal = [0, 3]\nperiod = 2\n",
       "case.toml");
   const BoundarySpec& b = spec.boundaries.at(0);
-  EXPECT_EQ(b.type, "periodic");
+  EXPECT_EQ(b.type, BoundaryType::periodic);
   EXPECT_EQ(b.normal[1], 3.0);
   EXPECT_EQ(b.period, 2.0);
   expect_refused_at(std::string(minimal_case) +
@@ -344,7 +344,7 @@ TEST(CaseReaderBoundaries, TakesARigidSurfaceWithStressPoint) {
                        "scale = 0.001\n");
   const CaseSpec spec = read_case_string(bar, "case.toml");
   ASSERT_EQ(spec.boundaries.size(), 1u);
-  EXPECT_EQ(spec.boundaries[0].type, "rigid-surface");
+  EXPECT_EQ(spec.boundaries[0].type, BoundaryType::rigid_surface);
 }
 
 }  // namespace

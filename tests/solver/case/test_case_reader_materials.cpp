@@ -258,10 +258,10 @@ TEST(CaseReaderMaterials, TakesTotalLagrangianSettingsForThatFormulationOnly) {
   expect_refused_at(replace(tl, "= 0.2", "= -0.2"), "reference_update_strain",
                     "total_lagrangian.reference_update_strain", "must be >= 0");
   // The hourglass control in plastic flow: the elastic spring by default, or viscous.
-  EXPECT_EQ(spec.total_lagrangian.plastic_hourglass, "elastic");
+  EXPECT_EQ(spec.total_lagrangian.plastic_hourglass, PlasticHourglass::elastic);
   EXPECT_EQ(read_case_string(tl + "plastic_hourglass = \"viscous\"\n", "case.toml")
                 .total_lagrangian.plastic_hourglass,
-            "viscous");
+            PlasticHourglass::viscous);
   expect_refused_at(tl + "plastic_hourglass = \"spring\"\n", "plastic_hourglass",
                     "total_lagrangian.plastic_hourglass", "viscous");
 }

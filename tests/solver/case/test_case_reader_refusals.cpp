@@ -376,7 +376,8 @@ TEST(CaseReader, RefusesSummationDensityWithTheMovingReferentialFormulation) {
   const std::string summed = replace(moving, "kernel = \"cubic-spline\"",
                                      "kernel = \"cubic-spline\"\ndensity = \"summation\"");
   expect_refused(summed, 7, "run.density", "moving-referential formulation integrates its own");
-  EXPECT_EQ(read_case_string(moving, "moving.toml").run.formulation, "moving-referential");
+  EXPECT_EQ(read_case_string(moving, "moving.toml").run.formulation,
+            FormulationKind::moving_referential);
 }
 
 // stress-point needs a bulk viscosity (the default, Monaghan's, is refused at the formulation or at
@@ -388,7 +389,7 @@ TEST(CaseReader, RefusesWhatTheStressPointFormulationCannotTake) {
                  "von Neumann-Richtmyer bulk viscosity");
   const std::string bulk =
       replace(staggered, "type = \"monaghan\"", "type = \"von-neumann-richtmyer\"");
-  EXPECT_EQ(read_case_string(bulk, "bar.toml").run.formulation, "stress-point");
+  EXPECT_EQ(read_case_string(bulk, "bar.toml").run.formulation, FormulationKind::stress_point);
   expect_refused(replace(bulk, "kernel = \"cubic-spline\"",
                          "kernel = \"cubic-spline\"\ndensity = \"summation\""),
                  7, "run.density", "stress-point formulation integrates its own");
@@ -422,9 +423,11 @@ TEST(CaseReader, TakesStressPointSettingsForThatFormulationOnly) {
 TEST(CaseReader, TakesMovingReferentialSettingsForThatFormulationOnly) {
   const std::string moving =
       replace(sod_case, "formulation = \"standard\"", "formulation = \"moving-referential\"");
-  EXPECT_EQ(read_case_string(moving, "tube.toml").moving_referential.continuity, "mass-weighted");
+  EXPECT_EQ(read_case_string(moving, "tube.toml").moving_referential.continuity,
+            ContinuityForm::mass_weighted);
   const std::string set = moving + "\n[moving_referential]\ncontinuity = \"volume-weighted\"\n";
-  EXPECT_EQ(read_case_string(set, "tube.toml").moving_referential.continuity, "volume-weighted");
+  EXPECT_EQ(read_case_string(set, "tube.toml").moving_referential.continuity,
+            ContinuityForm::volume_weighted);
   expect_refused(replace(set, "\"volume-weighted\"", "\"volume\""), line_of(set, "continuity ="),
                  "moving_referential.continuity", "volume-weighted");
   const std::string standard =

@@ -1,10 +1,14 @@
 // The case-file reader on primitive shapes (box, plate, cylinder, sphere, disc, annulus): every
-// value read back, defaults, and each refusal located at its key (docs/case-file.md).
+// value read back, defaults, and each refusal located at its key (docs/case-file.md); and the
+// spacing of a particle set's body, which its file stores.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "case_reader_test_support.hpp"
+#include "shard/case/particle_set_header.hpp"
+#include "shard/io/hdf5_support.hpp"
 
 namespace shard {
 namespace {
@@ -36,14 +40,14 @@ TEST(CaseReaderShapes, ReadsACylinder) {
       3,
       R"({ type = "cylinder", centre = [1, 2, 3], axis = "x", radius = 0.0032, length = 0.0324, )"
       R"(inner_radius = 0.001, fill = "polar" })");
-  EXPECT_EQ(shape.type, "cylinder");
+  EXPECT_EQ(shape.type, ShapeType::cylinder);
   EXPECT_EQ(shape.centre, (std::array<double, 3>{1, 2, 3}));
   EXPECT_FALSE(shape.centre_at_base);
   EXPECT_EQ(shape.axis, (std::array<double, 3>{1, 0, 0}));
   EXPECT_EQ(shape.radius, 0.0032);
   EXPECT_EQ(shape.length, 0.0324);
   EXPECT_EQ(shape.inner_radius, 0.001);
-  EXPECT_EQ(shape.fill, "polar");
+  EXPECT_EQ(shape.fill, FillMethod::polar);
 }
 
 TEST(CaseReaderShapes, ReadsACylinderByItsBaseAlongADirection) {
@@ -56,7 +60,7 @@ TEST(CaseReaderShapes, ReadsACylinderByItsBaseAlongADirection) {
   EXPECT_NEAR(shape.axis[1], 0.6, 1e-15);
   EXPECT_NEAR(shape.axis[2], 0.8, 1e-15);
   EXPECT_EQ(shape.inner_radius, 0.0);
-  EXPECT_EQ(shape.fill, "lattice");
+  EXPECT_EQ(shape.fill, FillMethod::lattice);
   // The axis defaults to z.
   EXPECT_EQ(
       read_shape_of(3, R"({ type = "cylinder", centre = [0, 0, 0], radius = 1, length = 2 })").axis,
@@ -67,14 +71,14 @@ TEST(CaseReaderShapes, ReadsASphereADiscAndAnAnnulus) {
   const ShapeSpec sphere = read_shape_of(
       3,
       R"({ type = "sphere", centre = [0, 1, 2], radius = 0.5, inner_radius = 0.25, fill = "hcp" })");
-  EXPECT_EQ(sphere.type, "sphere");
+  EXPECT_EQ(sphere.type, ShapeType::sphere);
   EXPECT_EQ(sphere.centre, (std::array<double, 3>{0, 1, 2}));
   EXPECT_EQ(sphere.radius, 0.5);
   EXPECT_EQ(sphere.inner_radius, 0.25);
-  EXPECT_EQ(sphere.fill, "hcp");
+  EXPECT_EQ(sphere.fill, FillMethod::hcp);
 
   const ShapeSpec disc = read_shape_of(2, R"({ type = "disc", centre = [-1, 1], radius = 0.2 })");
-  EXPECT_EQ(disc.type, "disc");
+  EXPECT_EQ(disc.type, ShapeType::disc);
   EXPECT_EQ(disc.centre, (std::array<double, 3>{-1, 1, 0}));
   EXPECT_EQ(disc.radius, 0.2);
   EXPECT_EQ(disc.inner_radius, 0.0);
@@ -82,22 +86,22 @@ TEST(CaseReaderShapes, ReadsASphereADiscAndAnAnnulus) {
   const ShapeSpec annulus = read_shape_of(
       2, R"({ type = "annulus", centre = [0.05, 0], inner_radius = 0.03, outer_radius = 0.04, )"
          R"(fill = "polar" })");
-  EXPECT_EQ(annulus.type, "annulus");
+  EXPECT_EQ(annulus.type, ShapeType::annulus);
   EXPECT_EQ(annulus.centre, (std::array<double, 3>{0.05, 0, 0}));
   EXPECT_EQ(annulus.radius, 0.04);
   EXPECT_EQ(annulus.inner_radius, 0.03);
-  EXPECT_EQ(annulus.fill, "polar");
+  EXPECT_EQ(annulus.fill, FillMethod::polar);
 }
 
 TEST(CaseReaderShapes, ReadsPlatesIn3DAnd2D) {
   const ShapeSpec plate = read_shape_of(
       3, R"({ type = "plate", centre = [0, 0, -0.005], normal = "y", lengths = [0.2, 0.1], )"
          R"(thickness = 0.01, fill = "hcp" })");
-  EXPECT_EQ(plate.type, "plate");
+  EXPECT_EQ(plate.type, ShapeType::plate);
   EXPECT_EQ(plate.centre, (std::array<double, 3>{0, 0, -0.005}));
   EXPECT_EQ(plate.axis, (std::array<double, 3>{0, 1, 0}));
   EXPECT_EQ(plate.size, (std::array<double, 3>{0.2, 0.1, 0.01}));
-  EXPECT_EQ(plate.fill, "hcp");
+  EXPECT_EQ(plate.fill, FillMethod::hcp);
   EXPECT_EQ(read_shape_of(3, R"({ type = "plate", centre = [0, 0, 0], lengths = [1, 2], )"
                              R"(thickness = 0.1 })")
                 .axis,
@@ -107,12 +111,14 @@ TEST(CaseReaderShapes, ReadsPlatesIn3DAnd2D) {
   const ShapeSpec rectangle =
       read_shape_of(2, R"({ type = "plate", centre = [1, 2], size = [0.5, 0.25] })");
   EXPECT_EQ(rectangle.size, (std::array<double, 3>{0.5, 0.25, 0}));
-  EXPECT_EQ(rectangle.fill, "lattice");
+  EXPECT_EQ(rectangle.fill, FillMethod::lattice);
 }
 
 TEST(CaseReaderShapes, ReadsABoxFill) {
-  EXPECT_EQ(read_shape_of(2, R"({ min = [0, 0], max = [1, 1], fill = "hcp" })").fill, "hcp");
-  EXPECT_EQ(read_shape_of(1, R"({ min = [0], max = [1], fill = "lattice" })").fill, "lattice");
+  EXPECT_EQ(read_shape_of(2, R"({ min = [0, 0], max = [1, 1], fill = "hcp" })").fill,
+            FillMethod::hcp);
+  EXPECT_EQ(read_shape_of(1, R"({ min = [0], max = [1], fill = "lattice" })").fill,
+            FillMethod::lattice);
 }
 
 // ---- refusals -------------------------------------------------------------------------------
@@ -253,6 +259,56 @@ TEST(CaseReaderShapes, RefusesFillMethodsTheShapeDoesNotTake) {
                        "fill = 'hcp' is not for 1D type = 'box' shapes (they take 'lattice')");
   expect_shape_refused(2, R"({ type = "plate", centre = [0, 0], size = [1, 1], fill = "polar" })",
                        "fill", "is not for type = 'plate' shapes");
+}
+
+/// A file with just the header of a particle set (case/particle_set_header.hpp) filled at spacing.
+std::filesystem::path write_particle_set_header(const std::string& name, double spacing) {
+  const std::filesystem::path path = temporary_path(name);
+  const hdf5::Handle file =
+      hdf5::checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+                    "cannot create " + path.string());
+  hdf5::write_attribute(file.get(), "format", kParticleSetFormat);
+  hdf5::write_attribute(file.get(), "format_version", kParticleSetVersion);
+  hdf5::write_attribute(file.get(), "spacing", spacing);
+  return path;
+}
+
+/// A 3D case whose body is the particle set at path, with the body's keys `extra` after it.
+std::string particle_set_case(const std::filesystem::path& path, std::string_view extra) {
+  return "[run]\ndimension = 3\nend_time = 1e-3\n[[materials]]\nname = \"gas\"\n[[bodies]]\n"
+         "name = \"a\"\nmaterial = \"gas\"\nshape = { type = \"particles\", path = \"" +
+         path.string() + "\" }\ndensity = 1\npressure = 1\n" + std::string(extra);
+}
+
+TEST(CaseReaderShapes, AParticleSetGivesItsBodyTheSpacingItWasFilledAt) {
+  const auto set = write_particle_set_header("set.h5", 0.002);
+  EXPECT_EQ(read_case_string(particle_set_case(set, ""), "case.toml").bodies.at(0).spacing, 0.002);
+  EXPECT_EQ(read_case_string(particle_set_case(set, "spacing = 0.002\n"), "case.toml")
+                .bodies.at(0)
+                .spacing,
+            0.002);
+  const std::string other = particle_set_case(set, "spacing = 0.001\n");
+  expect_refused_at(other, "spacing = 0.001", "bodies[0].spacing",
+                    "set.h5' was filled at spacing 0.002 m, not 0.001 (leave "
+                    "spacing out to take the set's)");
+  // A mesh fill stores no spacing: the case gives it.
+  const auto mesh = write_particle_set_header("mesh.h5", 0.0);
+  expect_refused_at(particle_set_case(mesh, ""), "[[bodies]]", "bodies[0].spacing",
+                    "missing required value");
+  EXPECT_EQ(read_case_string(particle_set_case(mesh, "spacing = 0.003\n"), "case.toml")
+                .bodies.at(0)
+                .spacing,
+            0.003);
+}
+
+TEST(CaseReaderShapes, RefusesAParticleSetFileThatIsNone) {
+  const auto path = temporary_path("not-a-set.h5");
+  {
+    std::ofstream out(path);
+    out << "solid box\nendsolid box\n";
+  }
+  expect_refused_at(particle_set_case(path, "spacing = 0.001\n"), "shape =", "bodies[0].shape.path",
+                    "cannot open particle set file");
 }
 
 }  // namespace

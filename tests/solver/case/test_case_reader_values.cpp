@@ -17,8 +17,8 @@ TEST(CaseReader, ReadsEveryValueOfTheSodExample) {
 
   EXPECT_EQ(spec.run.dimension, 1);
   EXPECT_DOUBLE_EQ(spec.run.end_time, 0.2);
-  EXPECT_EQ(spec.run.formulation, "standard");
-  EXPECT_EQ(spec.run.kernel, "cubic-spline");
+  EXPECT_EQ(spec.run.formulation, FormulationKind::standard);
+  EXPECT_EQ(spec.run.kernel, KernelType::cubic_spline);
   EXPECT_DOUBLE_EQ(spec.run.smoothing_length_factor, 1.3);
   EXPECT_TRUE(spec.run.variable_smoothing_length);
   EXPECT_DOUBLE_EQ(spec.run.cfl, 0.3);
@@ -27,7 +27,7 @@ TEST(CaseReader, ReadsEveryValueOfTheSodExample) {
   EXPECT_EQ(spec.run.max_steps, 0);
   EXPECT_DOUBLE_EQ(spec.run.neighbour_skin, 0.1);
 
-  EXPECT_EQ(spec.artificial_viscosity.type, "monaghan");
+  EXPECT_EQ(spec.artificial_viscosity.type, ArtificialViscosityType::monaghan);
   EXPECT_DOUBLE_EQ(spec.artificial_viscosity.alpha, 1.0);
   EXPECT_DOUBLE_EQ(spec.artificial_viscosity.beta, 2.0);
   EXPECT_DOUBLE_EQ(spec.artificial_viscosity.quadratic, 2.0);
@@ -43,7 +43,7 @@ TEST(CaseReader, ReadsEveryValueOfTheSodExample) {
   EXPECT_EQ(body.name, "left");
   EXPECT_EQ(body.material, "air");
   EXPECT_EQ(body.continuum, "gas");
-  EXPECT_EQ(body.shape.type, "box");
+  EXPECT_EQ(body.shape.type, ShapeType::box);
   EXPECT_DOUBLE_EQ(body.shape.min[0], -0.5);
   EXPECT_DOUBLE_EQ(body.shape.max[0], 0.5);
   EXPECT_DOUBLE_EQ(body.shape.min[1], 0.0);
@@ -122,7 +122,7 @@ progress_interval = 10
   EXPECT_EQ(spec.title, "");
   EXPECT_EQ(spec.run.dimension, 3);
   EXPECT_DOUBLE_EQ(spec.run.end_time, 5e-5);
-  EXPECT_EQ(spec.run.kernel, "wendland-c2");
+  EXPECT_EQ(spec.run.kernel, KernelType::wendland_c2);
   EXPECT_DOUBLE_EQ(spec.run.smoothing_length_factor, 1.5);
   EXPECT_FALSE(spec.run.variable_smoothing_length);
   EXPECT_DOUBLE_EQ(spec.run.cfl, 0.5);
@@ -131,7 +131,7 @@ progress_interval = 10
   EXPECT_EQ(spec.run.max_steps, 1000);
   EXPECT_DOUBLE_EQ(spec.run.neighbour_skin, 0.25);
 
-  EXPECT_EQ(spec.artificial_viscosity.type, "von-neumann-richtmyer");
+  EXPECT_EQ(spec.artificial_viscosity.type, ArtificialViscosityType::von_neumann_richtmyer);
   EXPECT_DOUBLE_EQ(spec.artificial_viscosity.alpha, 0.5);
   EXPECT_DOUBLE_EQ(spec.artificial_viscosity.beta, 1.0);
   EXPECT_DOUBLE_EQ(spec.artificial_viscosity.quadratic, 1.5);
@@ -183,8 +183,8 @@ TEST(CaseReader, AppliesTheDefaultsOfCaseSpec) {
   EXPECT_EQ(spec.run.dimension, 2);
   EXPECT_DOUBLE_EQ(spec.run.end_time, 1e-3);
   EXPECT_EQ(spec.run.max_steps, 0);
-  EXPECT_EQ(spec.run.formulation, "standard");
-  EXPECT_EQ(spec.run.kernel, "cubic-spline");
+  EXPECT_EQ(spec.run.formulation, FormulationKind::standard);
+  EXPECT_EQ(spec.run.kernel, KernelType::cubic_spline);
   EXPECT_DOUBLE_EQ(spec.run.smoothing_length_factor, 1.3);
   EXPECT_TRUE(spec.run.variable_smoothing_length);
   EXPECT_DOUBLE_EQ(spec.run.cfl, 0.3);
@@ -192,7 +192,7 @@ TEST(CaseReader, AppliesTheDefaultsOfCaseSpec) {
   EXPECT_DOUBLE_EQ(spec.run.max_time_step, run_defaults.max_time_step);
   EXPECT_DOUBLE_EQ(spec.run.neighbour_skin, 0.1);
 
-  EXPECT_EQ(spec.artificial_viscosity.type, "monaghan");
+  EXPECT_EQ(spec.artificial_viscosity.type, ArtificialViscosityType::monaghan);
   EXPECT_DOUBLE_EQ(spec.artificial_viscosity.alpha, 1.0);
   EXPECT_DOUBLE_EQ(spec.artificial_viscosity.beta, 2.0);
   EXPECT_DOUBLE_EQ(spec.artificial_viscosity.quadratic, viscosity_defaults.quadratic);
@@ -205,7 +205,7 @@ TEST(CaseReader, AppliesTheDefaultsOfCaseSpec) {
   ASSERT_EQ(spec.bodies.size(), 1u);
   const BodySpec& body = spec.bodies[0];
   EXPECT_EQ(body.continuum, "block");  // the body's own name
-  EXPECT_EQ(body.shape.type, "box");
+  EXPECT_EQ(body.shape.type, ShapeType::box);
   EXPECT_DOUBLE_EQ(body.shape.max[1], 2.0);
   EXPECT_DOUBLE_EQ(body.shape.max[2], 0.0);
   EXPECT_DOUBLE_EQ(body.density, 3.0);  // an integer taken as a float

@@ -22,7 +22,7 @@ TEST(CaseReaderVelocityProfile, TakesACantileverModeWithEveryKey) {
       "case.toml");
   ASSERT_TRUE(spec.bodies.at(0).velocity_profile.has_value());
   const VelocityProfileSpec& p = *spec.bodies[0].velocity_profile;
-  EXPECT_EQ(p.type, "cantilever-mode");
+  EXPECT_EQ(p.type, VelocityProfileType::cantilever_mode);
   EXPECT_EQ(p.root, -0.5);
   EXPECT_EQ(p.length, 2.0);
   EXPECT_EQ(p.axis, 1);
@@ -100,7 +100,7 @@ TEST(CaseReaderVelocityProfile, TakesARadialProfileAndRefusesTheModesKeys) {
   const CaseSpec spec = read_case_string(
       with_profile("{ type = \"radial\", centre = [0.5, 1.0], amplitude = 150 }"), "case.toml");
   const VelocityProfileSpec& profile = *spec.bodies[0].velocity_profile;
-  EXPECT_EQ(profile.type, "radial");
+  EXPECT_EQ(profile.type, VelocityProfileType::radial);
   EXPECT_EQ(profile.centre, (std::array<double, 3>{0.5, 1.0, 0.0}));
   EXPECT_EQ(profile.amplitude, 150.0);
   expect_refused_at(with_profile("{ type = \"radial\", amplitude = 1 }"), "velocity_profile",

@@ -163,7 +163,7 @@ BarCollision collide_bars(double alpha, double V = 10.0, double n = 4.0,
     p.append(added);
   }
   if (stress_point) {
-    model.formulation = "stress-point";
+    model.formulation = FormulationKind::stress_point;
     model.formulation_settings.viscosity.type = ArtificialViscosityType::von_neumann_richtmyer;
   }
   model.materials = {steel()};

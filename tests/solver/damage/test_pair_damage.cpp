@@ -279,7 +279,7 @@ void check_conservation_while_bonds_break(const std::string& formulation,
   law.softening_strain = 0.004;
   law.closure = closure;
   Model<2> model = aluminium_plate_in_halves(law, 40.0);
-  model.formulation = formulation;
+  model.formulation = kFormulationNames.parse(formulation, "formulation");
   model.end_time = 4e-6;
   Simulation<2> simulation(std::move(model));
   const Diagnostics start = simulation.diagnostics();

@@ -93,7 +93,7 @@ Model<Dim> free_body(const std::string& viscosity) {
     p.e[i] = gas.specific_energy_for_pressure(p.rho[i], pressure);
   }
   model.materials = {{"air", std::make_shared<IdealGas>(IdealGasParameters{1.4})}};
-  model.formulation = "cnsph";
+  model.formulation = FormulationKind::cnsph;
   model.formulation_settings.viscosity.type = artificial_viscosity_type_from_name(viscosity);
   // The gas expands freely into vacuum; the run is the 1000 steps of CASES.md A3 at a fixed step
   // of about a quarter of the initial Courant limit (without the cap, dt grows with the
@@ -169,7 +169,8 @@ double spurious_stress_of_a_revolution(const std::string& formulation, double& d
   const std::vector<Material> materials{testing::elastic_material("steel", rho0, K, G)};
   FormulationSettings settings;
   settings.velocity_gradient = true;
-  const auto rates = make_formulation<2>(formulation, settings);
+  const auto rates =
+      make_formulation<2>(kFormulationNames.parse(formulation, "formulation"), settings);
   const std::vector<Vec<2>> x0 = p.x;
   const Vec<2> centre = Vec<2>::Constant(0.06);
   const double dt = 2.0 * std::numbers::pi / omega / steps;

@@ -504,7 +504,7 @@ TEST(TotalLagrangian, FreeSpinningBlockConservesMomentaAndEnergyAcrossReorders) 
     p.T[i] = 298;
   }
   model.materials = {testing::elastic_material("soft", rho0, K, G)};
-  model.formulation = "total-lagrangian";
+  model.formulation = FormulationKind::total_lagrangian;
   model.end_time = 1.0;
   model.max_steps = 1000;
   // A fixed step of 4e-5 s, 0.4 of the Courant step: the energy error is the leapfrog's, from

@@ -85,7 +85,7 @@ Model<2> aluminium(const Variant& variant, int cells, bool periodic) {
   if (periodic)
     for (int d = 0; d < 2; ++d)
       model.periodic_boundaries.push_back({Vec<2>::Zero(), Vec<2>::Unit(d), size});
-  model.formulation = variant.formulation;
+  model.formulation = kFormulationNames.parse(variant.formulation, "formulation");
   model.formulation_settings.density = variant.density;
   model.formulation_settings.viscosity.monaghan = {0.5, 1.0};
   // One step size for both models (the block's edges would vote otherwise), well inside the
@@ -205,7 +205,7 @@ StandingWave standing_wave(const std::string& formulation, int cells) {
   constexpr double length = 0.04, amplitude = 1.0;
   const double dx = length / cells, k = 2.0 * std::numbers::pi / length, drift = 0.5 * kWaveSpeed;
   Model<1> model;
-  model.formulation = formulation;
+  model.formulation = kFormulationNames.parse(formulation, "formulation");
   Material steel;
   steel.name = "steel";
   steel.eos = std::make_shared<LinearEos>(LinearEosParameters{kRho, kK});

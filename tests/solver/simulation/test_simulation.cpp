@@ -95,7 +95,7 @@ TEST(Simulation, ReorderingKeepsParticleIdentity) {
 
 TEST(Simulation, UnknownFormulationIsRefused) {
   auto model = blast_model(0.3, 1.0e-4);
-  model.formulation = "smooth-magic";
+  model.formulation = static_cast<FormulationKind>(99);  // no such kind
   EXPECT_THROW(Simulation<2>{std::move(model)}, std::invalid_argument);
 }
 

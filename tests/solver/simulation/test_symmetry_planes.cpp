@@ -90,7 +90,7 @@ Model<Dim> squeezed_block(const Variant& variant, int per_side, int planes) {
   }
   for (int d = 0; d < planes; ++d)
     model.symmetry_planes.push_back({Vec<Dim>::Zero(), Vec<Dim>::Unit(d)});
-  model.formulation = variant.formulation;
+  model.formulation = kFormulationNames.parse(variant.formulation, "formulation");
   model.formulation_settings.density = variant.density;
   model.formulation_settings.viscosity.type = variant.viscosity;
   model.formulation_settings.viscosity.monaghan = {0.5, 1.0};
@@ -236,7 +236,8 @@ TEST(SymmetryPlanes, AreRefusedWhereMirroredParticlesCannotServe) {
   model.periodic_boundaries.push_back(
       {Vec<2>::Constant(-kHalfWidth), Vec<2>::Unit(1), 2.0 * kHalfWidth});
   EXPECT_THROW(Simulation<2>{model}, std::invalid_argument);
-  model.formulation = "standard";  // the same periodic block is valid with image particles
+  model.formulation =
+      FormulationKind::standard;  // the same periodic block is valid with image particles
   EXPECT_NO_THROW(Simulation<2>{model});
   model = squeezed_block<2>(Variant{"standard"}, 8, 1);
   model.materials[0].pair_damage = PairDamageModel{};

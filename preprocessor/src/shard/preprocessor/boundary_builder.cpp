@@ -43,7 +43,7 @@ double wall_spacing(const BoundarySpec& boundary, const std::vector<BodySpec>& b
 /// stress-point, which sit on the body's faces as the nodes of a finite element mesh (the stress
 /// particles inside never reach the wall before them).
 double wall_offset_fraction(const CaseSpec& spec) {
-  return spec.run.formulation == "stress-point" ? 0.0 : 0.5;
+  return spec.run.formulation == FormulationKind::stress_point ? 0.0 : 0.5;
 }
 
 /// The offset of a rigid surface, as a fraction of the spacing: a plane's, except for the
@@ -52,7 +52,7 @@ double wall_offset_fraction(const CaseSpec& spec) {
 /// (rigid_surface.hpp), so a particle held on the surface would have no side; 1e-3 dx shifts the
 /// contact by that much.
 double surface_offset_fraction(const CaseSpec& spec) {
-  return spec.run.formulation == "stress-point" ? 1e-3 : wall_offset_fraction(spec);
+  return spec.run.formulation == FormulationKind::stress_point ? 1e-3 : wall_offset_fraction(spec);
 }
 
 template <int Dim>
@@ -165,52 +165,64 @@ void refuse_particles_on_surface(const BoundarySpec& boundary, std::size_t k,
   }
 }
 
+/// The particle set of a "fixed" or "prescribed-velocity" entry (the k-th of the case): its
+/// particles' constraint index is set. Throws std::invalid_argument when a particle is in an
+/// earlier set already or the region selects none.
+template <int Dim>
+void build_prescribed_velocity(const BoundarySpec& boundary, std::size_t k, Model<Dim>& model) {
+  auto& p = model.particles;
+  PrescribedVelocity<Dim> set;
+  set.name = entry_name(boundary, k);
+  if (boundary.type == BoundaryType::prescribed_velocity)
+    set.velocity = first_components<Dim>(boundary.velocity);
+  for (int d = 0; d < Dim; ++d)
+    set.prescribed[d] = boundary.components[d];
+  model.boundaries.prescribed.push_back(set);
+  const auto index = static_cast<std::int32_t>(model.boundaries.prescribed.size());
+  const int body = body_index(model.body_names, boundary.body);
+  std::size_t selected = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.body[i] != body || !in_region(boundary, p.x[i])) continue;
+    // Stress-point bodies: essential conditions act on the velocity particles only.
+    if (p.stress_point[i] != 0) continue;
+    if (p.constraint[i] != 0) {
+      throw std::invalid_argument(
+          set.name + ": particle id " + std::to_string(p.id[i]) + " is already in " +
+          model.boundaries.prescribed[static_cast<std::size_t>(p.constraint[i] - 1)].name);
+    }
+    p.constraint[i] = index;
+    ++selected;
+  }
+  if (selected == 0) {
+    const bool clipped = !model.symmetry_planes.empty();
+    throw std::invalid_argument(set.name + ": the region selects no particle of body '" +
+                                boundary.body + "'" +
+                                (clipped ? " on the modelled side of the symmetry planes" : ""));
+  }
+}
+
 }  // namespace
 
 template <int Dim>
 void build_boundaries(const CaseSpec& spec, Model<Dim>& model) {
-  auto& p = model.particles;
   for (std::size_t k = 0; k < spec.boundaries.size(); ++k) {
     const BoundarySpec& boundary = spec.boundaries[k];
-    if (boundary.type == "rigid-plane") {
-      model.boundaries.planes.push_back(make_plane<Dim>(boundary, spec, model.body_names));
-      continue;
-    }
-    if (boundary.type == "rigid-surface") {
-      model.boundaries.surfaces.push_back(make_surface<Dim>(boundary, k, spec, model.body_names));
-      refuse_particles_on_surface<Dim>(boundary, k, model.boundaries.surfaces.back(), model,
-                                       wall_spacing(boundary, spec.bodies));
-      continue;
-    }
-    // build_model: Model::symmetry_planes and Model::periodic_boundaries
-    if (boundary.type == "symmetry-plane" || boundary.type == "periodic") continue;
-    PrescribedVelocity<Dim> set;
-    set.name = entry_name(boundary, k);
-    if (boundary.type == "prescribed-velocity")
-      set.velocity = first_components<Dim>(boundary.velocity);
-    for (int d = 0; d < Dim; ++d)
-      set.prescribed[d] = boundary.components[d];
-    model.boundaries.prescribed.push_back(set);
-    const auto index = static_cast<std::int32_t>(model.boundaries.prescribed.size());
-    const int body = body_index(model.body_names, boundary.body);
-    std::size_t selected = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.body[i] != body || !in_region(boundary, p.x[i])) continue;
-      // Stress-point bodies: essential conditions act on the velocity particles only.
-      if (p.stress_point[i] != 0) continue;
-      if (p.constraint[i] != 0) {
-        throw std::invalid_argument(
-            set.name + ": particle id " + std::to_string(p.id[i]) + " is already in " +
-            model.boundaries.prescribed[static_cast<std::size_t>(p.constraint[i] - 1)].name);
-      }
-      p.constraint[i] = index;
-      ++selected;
-    }
-    if (selected == 0) {
-      const bool clipped = !model.symmetry_planes.empty();
-      throw std::invalid_argument(set.name + ": the region selects no particle of body '" +
-                                  boundary.body + "'" +
-                                  (clipped ? " on the modelled side of the symmetry planes" : ""));
+    switch (boundary.type) {
+      case BoundaryType::rigid_plane:
+        model.boundaries.planes.push_back(make_plane<Dim>(boundary, spec, model.body_names));
+        break;
+      case BoundaryType::rigid_surface:
+        model.boundaries.surfaces.push_back(make_surface<Dim>(boundary, k, spec, model.body_names));
+        refuse_particles_on_surface<Dim>(boundary, k, model.boundaries.surfaces.back(), model,
+                                         wall_spacing(boundary, spec.bodies));
+        break;
+      case BoundaryType::symmetry_plane:
+      case BoundaryType::periodic:
+        break;  // build_model: Model::symmetry_planes and Model::periodic_boundaries
+      case BoundaryType::fixed:
+      case BoundaryType::prescribed_velocity:
+        build_prescribed_velocity(boundary, k, model);
+        break;
     }
   }
 }

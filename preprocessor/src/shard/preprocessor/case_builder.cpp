@@ -60,7 +60,7 @@ BodyFill<Dim> staggered_body_fill(const BodySpec& body, std::vector<std::int32_t
   // the checkerboard of the velocity particles free (tests/verification/test_stress_point_bar).
   const int points = Dim == 1 ? 1 : 2;
   const StaggeredFill<Dim> staggered =
-      body.shape.type == "box"
+      body.shape.type == ShapeType::box
           ? stagger_box<Dim>(first_components<Dim>(body.shape.min),
                              first_components<Dim>(body.shape.max), body.spacing, points)
           : stagger_primitive_body<Dim>(body, points);
@@ -83,7 +83,7 @@ BodyFill<3> fill_file_shape(const BodySpec& body) {
   options.placement = {shape.scale, shape.rotate_deg, shape.translate};
   options.mesh_size = shape.mesh_size;
   options.spacing = body.spacing;
-  const FillMethod method = fill_method_from_name(shape.fill);
+  const FillMethod method = shape.fill;
   options.volume_mesh = method == FillMethod::mesh;
   const Geometry geometry = load_geometry(shape.path, options);
   ShapeFill fill = fill_shape(geometry, method, body.spacing);
@@ -108,7 +108,7 @@ BodyFill<2> fill_area_file_shape(const BodySpec& body) {
   options.mesh_size = shape.mesh_size;
   options.spacing = body.spacing;
   const PlanarShape planar = load_planar_shape(shape.path, options);
-  const FillMethod method = fill_method_from_name(shape.fill);
+  const FillMethod method = shape.fill;
   AreaFill fill =
       method == FillMethod::mesh
           ? fill_area_mesh(planar.mesh)
@@ -120,23 +120,27 @@ BodyFill<2> fill_area_file_shape(const BodySpec& body) {
 
 template <int Dim>
 BodyFill<Dim> fill_body(const BodySpec& body) {
-  if (is_primitive_shape(body.shape.type)) {
-    PrimitiveFill<Dim> fill = fill_primitive_body<Dim>(body);
-    return {std::move(fill.x), std::move(fill.volume)};
-  }
-  if constexpr (Dim == 2) {
-    if (body.shape.type == "file") return fill_area_file_shape(body);
-  }
-  if (body.shape.type == "file" || body.shape.type == "particles") {
-    if constexpr (Dim == 3) {
-      return body.shape.type == "file" ? fill_file_shape(body) : fill_particles_shape(body);
-    } else {
-      throw std::invalid_argument("body '" + body.name + "': shape type '" + body.shape.type +
-                                  "' fills 3D bodies only");
+  switch (body.shape.type) {
+    case ShapeType::box:
+    case ShapeType::plate:
+    case ShapeType::cylinder:
+    case ShapeType::sphere:
+    case ShapeType::disc:
+    case ShapeType::annulus: {
+      PrimitiveFill<Dim> fill = fill_primitive_body<Dim>(body);
+      return {std::move(fill.x), std::move(fill.volume)};
     }
+    case ShapeType::file:
+      if constexpr (Dim == 2) return fill_area_file_shape(body);
+      if constexpr (Dim == 3) return fill_file_shape(body);
+      break;
+    case ShapeType::particles:
+      if constexpr (Dim == 3) return fill_particles_shape(body);
+      break;
   }
-  throw std::invalid_argument("body '" + body.name + "': unknown shape type '" + body.shape.type +
-                              "'");
+  throw std::invalid_argument("body '" + body.name + "': shape type '" +
+                              std::string(kShapeTypeNames.name(body.shape.type)) +
+                              "' does not fill " + std::to_string(Dim) + "D bodies");
 }
 
 /// The case's [[detonations]], with body names turned into indices (the reader has checked them).
@@ -162,7 +166,7 @@ template <int Dim>
 std::vector<SymmetryPlane<Dim>> symmetry_planes(const CaseSpec& spec) {
   std::vector<SymmetryPlane<Dim>> planes;
   for (const BoundarySpec& boundary : spec.boundaries)
-    if (boundary.type == "symmetry-plane")
+    if (boundary.type == BoundaryType::symmetry_plane)
       planes.push_back({first_components<Dim>(boundary.point),
                         first_components<Dim>(boundary.normal).normalized()});
   return planes;
@@ -197,7 +201,7 @@ void keep_modelled_side(const BodySpec& body, const CaseSpec& spec, BodyFill<Dim
                         std::vector<std::int32_t>& stress) {
   std::vector<std::pair<SymmetryPlane<Dim>, const BoundarySpec*>> planes;
   for (const BoundarySpec& boundary : spec.boundaries)
-    if (boundary.type == "symmetry-plane")
+    if (boundary.type == BoundaryType::symmetry_plane)
       planes.push_back({{first_components<Dim>(boundary.point),
                          first_components<Dim>(boundary.normal).normalized()},
                         &boundary});
@@ -230,7 +234,7 @@ template <int Dim>
 std::vector<PeriodicBoundary<Dim>> periodic_boundaries(const CaseSpec& spec) {
   std::vector<PeriodicBoundary<Dim>> periodic;
   for (const BoundarySpec& boundary : spec.boundaries)
-    if (boundary.type == "periodic")
+    if (boundary.type == BoundaryType::periodic)
       periodic.push_back({first_components<Dim>(boundary.point),
                           first_components<Dim>(boundary.normal).normalized(), boundary.period});
   return periodic;
@@ -251,7 +255,7 @@ void fit_to_periodic_cells(const BodySpec& body, const CaseSpec& spec, BodyFill<
   const bool staggered =
       std::any_of(stress.begin(), stress.end(), [](std::int32_t s) { return s != 0; });
   for (const BoundarySpec& entry : spec.boundaries) {
-    if (entry.type != "periodic") continue;
+    if (entry.type != BoundaryType::periodic) continue;
     const PeriodicBoundary<Dim> cell{first_components<Dim>(entry.point),
                                      first_components<Dim>(entry.normal).normalized(),
                                      entry.period};
@@ -331,6 +335,134 @@ void fit_to_periodic_cells(const BodySpec& body, const CaseSpec& spec, BodyFill<
   }
 }
 
+/// The formulation's settings from [run], [artificial_viscosity], [artificial_stress] and the
+/// formulations' own tables.
+FormulationSettings formulation_settings(const CaseSpec& spec) {
+  FormulationSettings settings;
+  settings.kernel = spec.run.kernel;
+  settings.density = spec.run.density;
+  auto& av = settings.viscosity;
+  av.type = spec.artificial_viscosity.type;
+  av.monaghan = {spec.artificial_viscosity.alpha, spec.artificial_viscosity.beta};
+  av.von_neumann_richtmyer = {spec.artificial_viscosity.quadratic,
+                              spec.artificial_viscosity.linear};
+  if (spec.artificial_stress) {
+    auto& stress = settings.artificial_stress;
+    stress.enabled = true;
+    stress.epsilon = spec.artificial_stress->epsilon;
+    stress.exponent = spec.artificial_stress->exponent;
+  }
+  settings.hourglass_coefficient = spec.total_lagrangian.hourglass_coefficient;
+  settings.reference_update_strain = spec.total_lagrangian.reference_update_strain;
+  settings.plastic_hourglass = spec.total_lagrangian.plastic_hourglass;
+  settings.stress_point_hourglass_viscosity = spec.stress_point.hourglass_viscosity;
+  settings.moving_referential_continuity = spec.moving_referential.continuity;
+  return settings;
+}
+
+/// What [run] sets besides the formulation's settings: the time step, the smoothing length, the
+/// neighbour search, the end and gravity.
+template <int Dim>
+void set_run(const RunSpec& run, Model<Dim>& model) {
+  model.formulation = run.formulation;
+  model.time_step.cfl = run.cfl;
+  model.time_step.force_factor = run.force_factor;
+  model.time_step.max_time_step = run.max_time_step;
+  model.smoothing_length = {run.smoothing_length_factor, run.variable_smoothing_length};
+  model.neighbour_skin_fraction = run.neighbour_skin;
+  model.end_time = run.end_time;
+  model.max_steps = run.max_steps;
+  model.gravity = first_components<Dim>(run.gravity);
+}
+
+/// The particles of one body: its shape filled (staggered for stress-point), clipped to the
+/// symmetry planes and fitted to the periodic cells, each with the body's initial state.
+/// body_index, material and continuum are the indices the particles carry; first_id the id of the
+/// first.
+template <int Dim>
+Particles<Dim> body_particles(const BodySpec& body, const CaseSpec& spec, const Model<Dim>& model,
+                              int body_index, int material, int continuum, std::int64_t first_id) {
+  const bool staggered = spec.run.formulation == FormulationKind::stress_point;
+  // Stress-point bodies: velocity particles on the lattice nodes, stress particles in the
+  // cells (staggered_body_fill); the reader allows only primitive shapes for them.
+  std::vector<std::int32_t> stress;
+  BodyFill<Dim> fill = staggered ? staggered_body_fill<Dim>(body, stress) : fill_body<Dim>(body);
+  stress.resize(fill.x.size(), 0);
+  keep_modelled_side(body, spec, fill, stress);
+  fit_to_periodic_cells(body, spec, fill, stress);
+  const EquationOfState& eos = *model.materials[material].eos;
+  const double e = body.pressure ? eos.specific_energy_for_pressure(body.density, *body.pressure)
+                                 : body.specific_internal_energy.value_or(0.0);
+  const double temperature = initial_temperature(spec.materials[material]);
+  Particles<Dim> added;
+  added.resize(fill.x.size());
+  for (std::size_t i = 0; i < fill.x.size(); ++i) {
+    added.x[i] = fill.x[i];
+    added.v[i] = first_components<Dim>(body.velocity);
+    if (body.velocity_profile)
+      add_velocity_profile<Dim>(*body.velocity_profile, fill.x[i], added.v[i]);
+    added.m[i] = body.density * fill.volume[i];
+    added.rho[i] = body.density;
+    added.stress_point[i] = stress[i];
+    // A velocity particle carries no thermodynamic state (formulations/stress_point.hpp).
+    added.e[i] = staggered && stress[i] == 0 ? 0.0 : e;
+    added.T[i] = temperature;
+    added.body[i] = body_index;
+    added.material[i] = material;
+    added.continuum[i] = continuum;
+    added.id[i] = first_id + static_cast<std::int64_t>(i);
+  }
+  return added;
+}
+
+/// The case's materials, then its bodies' particles, in the order of the case.
+template <int Dim>
+void build_bodies(const CaseSpec& spec, Model<Dim>& model) {
+  std::map<std::string, int> material_index;
+  for (const auto& m : spec.materials) {
+    material_index[m.name] = static_cast<int>(model.materials.size());
+    model.materials.push_back(make_case_material(m));
+  }
+  std::map<std::string, int> continuum_index;
+  for (const auto& body : spec.bodies) {
+    const auto found = material_index.find(body.material);
+    if (found == material_index.end())
+      throw std::invalid_argument("body '" + body.name + "': unknown material '" + body.material +
+                                  "'");
+    const std::string continuum_name = body.continuum.empty() ? body.name : body.continuum;
+    const int continuum =
+        continuum_index.try_emplace(continuum_name, static_cast<int>(continuum_index.size()))
+            .first->second;
+    const int body_index = static_cast<int>(model.body_names.size());
+    model.body_names.push_back(body.name);
+    const auto first_id = static_cast<std::int64_t>(model.particles.size());
+    model.particles.append(
+        body_particles(body, spec, model, body_index, found->second, continuum, first_id));
+  }
+}
+
+/// Refuses bodies that overlap (body_overlap.hpp), each particle taken as a cube of its volume.
+template <int Dim>
+void check_bodies_apart(const Model<Dim>& model) {
+  const auto& p = model.particles;
+  std::vector<double> size(p.size());
+  for (std::size_t i = 0; i < size.size(); ++i)
+    size[i] = std::pow(p.m[i] / p.rho[i], 1.0 / Dim);
+  check_bodies_do_not_overlap<Dim>(p.x, size, p.body, model.body_names);
+}
+
+/// The case's [[initial_cracks]].
+template <int Dim>
+void build_initial_cracks(const CaseSpec& spec, Model<Dim>& model) {
+  for (const InitialCrackSpec& c : spec.initial_cracks) {
+    InitialCrack<Dim> crack;
+    crack.point = first_components<Dim>(c.point);
+    crack.normal = first_components<Dim>(c.normal);
+    if (c.extent) crack.extent = *c.extent;
+    model.initial_cracks.push_back(crack);
+  }
+}
+
 }  // namespace
 
 template <int Dim>
@@ -340,111 +472,18 @@ Model<Dim> build_model(const CaseSpec& spec) {
                                 std::to_string(spec.run.dimension) + "D");
   Model<Dim> model;
   model.title = spec.title;
-  model.formulation = spec.run.formulation;
-  model.formulation_settings.kernel = kernel_type_from_name(spec.run.kernel);
-  model.formulation_settings.density = density_method_from_name(spec.run.density);
-  auto& av = model.formulation_settings.viscosity;
-  av.type = artificial_viscosity_type_from_name(spec.artificial_viscosity.type);
-  av.monaghan = {spec.artificial_viscosity.alpha, spec.artificial_viscosity.beta};
-  av.von_neumann_richtmyer = {spec.artificial_viscosity.quadratic,
-                              spec.artificial_viscosity.linear};
-  if (spec.artificial_stress) {
-    auto& stress = model.formulation_settings.artificial_stress;
-    stress.enabled = true;
-    stress.epsilon = spec.artificial_stress->epsilon;
-    stress.exponent = spec.artificial_stress->exponent;
-  }
-  model.formulation_settings.hourglass_coefficient = spec.total_lagrangian.hourglass_coefficient;
-  model.formulation_settings.reference_update_strain =
-      spec.total_lagrangian.reference_update_strain;
-  model.formulation_settings.plastic_hourglass =
-      spec.total_lagrangian.plastic_hourglass == "viscous" ? PlasticHourglass::viscous
-                                                           : PlasticHourglass::elastic;
-  model.formulation_settings.stress_point_hourglass_viscosity =
-      spec.stress_point.hourglass_viscosity;
-  model.formulation_settings.moving_referential_continuity =
-      spec.moving_referential.continuity == "volume-weighted" ? ContinuityForm::volume_weighted
-                                                              : ContinuityForm::mass_weighted;
-  model.time_step.cfl = spec.run.cfl;
-  model.time_step.force_factor = spec.run.force_factor;
-  model.time_step.max_time_step = spec.run.max_time_step;
-  model.smoothing_length = {spec.run.smoothing_length_factor, spec.run.variable_smoothing_length};
-  model.neighbour_skin_fraction = spec.run.neighbour_skin;
-  model.end_time = spec.run.end_time;
-  model.max_steps = spec.run.max_steps;
-  model.gravity = first_components<Dim>(spec.run.gravity);
-
-  std::map<std::string, int> material_index;
-  for (const auto& m : spec.materials) {
-    material_index[m.name] = static_cast<int>(model.materials.size());
-    model.materials.push_back(make_case_material(m));
-  }
-  std::map<std::string, int> continuum_index;
-  const bool staggered = spec.run.formulation == "stress-point";
+  set_run(spec.run, model);
+  model.formulation_settings = formulation_settings(spec);
   model.symmetry_planes = symmetry_planes<Dim>(spec);
   model.periodic_boundaries = periodic_boundaries<Dim>(spec);
-  for (const auto& body : spec.bodies) {
-    const auto found = material_index.find(body.material);
-    if (found == material_index.end())
-      throw std::invalid_argument("body '" + body.name + "': unknown material '" + body.material +
-                                  "'");
-    const int material = found->second;
-    const double temperature = initial_temperature(spec.materials[material]);
-    const std::string continuum_name = body.continuum.empty() ? body.name : body.continuum;
-    const int continuum =
-        continuum_index.try_emplace(continuum_name, static_cast<int>(continuum_index.size()))
-            .first->second;
-    const int body_index = static_cast<int>(model.body_names.size());
-    model.body_names.push_back(body.name);
-
-    // Stress-point bodies: velocity particles on the lattice nodes, stress particles in the
-    // cells (staggered_body_fill); the reader allows only boxes for them.
-    std::vector<std::int32_t> stress;
-    BodyFill<Dim> fill = staggered ? staggered_body_fill<Dim>(body, stress) : fill_body<Dim>(body);
-    stress.resize(fill.x.size(), 0);
-    keep_modelled_side(body, spec, fill, stress);
-    fit_to_periodic_cells(body, spec, fill, stress);
-    const EquationOfState& eos = *model.materials[material].eos;
-    const double e = body.pressure ? eos.specific_energy_for_pressure(body.density, *body.pressure)
-                                   : body.specific_internal_energy.value_or(0.0);
-    Particles<Dim> added;
-    added.resize(fill.x.size());
-    const auto first_id = static_cast<std::int64_t>(model.particles.size());
-    for (std::size_t i = 0; i < fill.x.size(); ++i) {
-      added.x[i] = fill.x[i];
-      added.v[i] = first_components<Dim>(body.velocity);
-      if (body.velocity_profile)
-        add_velocity_profile<Dim>(*body.velocity_profile, fill.x[i], added.v[i]);
-      added.m[i] = body.density * fill.volume[i];
-      added.rho[i] = body.density;
-      added.stress_point[i] = stress[i];
-      // A velocity particle carries no thermodynamic state (formulations/stress_point.hpp).
-      added.e[i] = staggered && stress[i] == 0 ? 0.0 : e;
-      added.T[i] = temperature;
-      added.body[i] = body_index;
-      added.material[i] = material;
-      added.continuum[i] = continuum;
-      added.id[i] = first_id + static_cast<std::int64_t>(i);
-    }
-    model.particles.append(added);
-  }
-
-  std::vector<double> size(model.particles.size());
-  for (std::size_t i = 0; i < size.size(); ++i)
-    size[i] = std::pow(model.particles.m[i] / model.particles.rho[i], 1.0 / Dim);
-  check_bodies_do_not_overlap<Dim>(model.particles.x, size, model.particles.body, model.body_names);
+  build_bodies(spec, model);
+  check_bodies_apart(model);
   build_boundaries<Dim>(spec, model);
   build_contacts<Dim>(spec, model);
   build_detonations<Dim>(spec, model);
   model.burn.width = spec.burn.width;
   model.burn.compression = spec.burn.compression;
-  for (const InitialCrackSpec& c : spec.initial_cracks) {
-    InitialCrack<Dim> crack;
-    crack.point = first_components<Dim>(c.point);
-    crack.normal = first_components<Dim>(c.normal);
-    if (c.extent) crack.extent = *c.extent;
-    model.initial_cracks.push_back(crack);
-  }
+  build_initial_cracks(spec, model);
   return model;
 }
 

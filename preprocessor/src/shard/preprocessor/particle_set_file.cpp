@@ -66,22 +66,13 @@ void write_particle_set(const std::filesystem::path& path, const ShapeFill& fill
 }
 
 ShapeFill read_particle_set(const std::filesystem::path& path, ParticleSetInfo* info) {
+  ShapeFill fill;
+  fill.spacing = read_particle_set_header(path).spacing;
   hdf5::ErrorSilencer silence;
   const std::string where = path.string() + ": ";
   hdf5::Handle file = hdf5::checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
                                     "cannot open particle set file " + path.string());
   const hid_t root = file.get();
-  if (!hdf5::has_attribute(root, "format") ||
-      hdf5::read_string_attribute(root, "format") != kParticleSetFormat)
-    throw std::runtime_error(where + "not a Shard particle set (no format = '" +
-                             std::string(kParticleSetFormat) + "' attribute)");
-  const std::int64_t version = hdf5::read_int_attribute(root, "format_version");
-  if (version != kParticleSetVersion)
-    throw std::runtime_error(where + "particle set format version " + std::to_string(version) +
-                             " is not known (this build reads version " +
-                             std::to_string(kParticleSetVersion) + ")");
-  ShapeFill fill;
-  fill.spacing = hdf5::read_double_attribute(root, "spacing");
   fill.shape_volume = hdf5::read_double_attribute(root, "shape_volume");
   fill.raw_volume = hdf5::read_double_attribute(root, "raw_volume");
   if (info) {

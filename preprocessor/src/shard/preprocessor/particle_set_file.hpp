@@ -6,12 +6,10 @@
 #include <filesystem>
 #include <string>
 
+#include "shard/case/particle_set_header.hpp"
 #include "shard/preprocessor/shape_fill.hpp"
 
 namespace shard {
-
-inline constexpr const char* kParticleSetFormat = "shard-particle-set";
-inline constexpr std::int64_t kParticleSetVersion = 1;
 
 /// How a particle set was made, stored as attributes of the file's root group.
 struct ParticleSetInfo {
@@ -28,7 +26,8 @@ void write_particle_set(const std::filesystem::path& path, const ShapeFill& fill
                         const ParticleSetInfo& info, bool overwrite);
 
 /// Reads positions, volumes and the volume attributes back. Throws std::runtime_error when the
-/// file is not a particle set of a known version or is inconsistent.
+/// file is not a particle set of a known version (read_particle_set_header,
+/// case/particle_set_header.hpp) or is inconsistent.
 ShapeFill read_particle_set(const std::filesystem::path& path, ParticleSetInfo* info = nullptr);
 
 }  // namespace shard

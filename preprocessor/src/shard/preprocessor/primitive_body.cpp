@@ -1,6 +1,5 @@
 #include "shard/preprocessor/primitive_body.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -14,18 +13,15 @@ namespace shard {
 
 namespace {
 
-constexpr std::string_view primitive_types[] = {"box",    "plate", "cylinder",
-                                                "sphere", "disc",  "annulus"};
-
-[[noreturn]] void refuse_fill(const std::string& fill, const std::string& shape) {
-  throw std::invalid_argument("fill method '" + fill + "' does not fill a " + shape);
+[[noreturn]] void refuse_fill(FillMethod fill, const std::string& shape) {
+  throw std::invalid_argument("fill method '" + std::string(kFillMethodNames.name(fill)) +
+                              "' does not fill a " + shape);
 }
 
 /// A box: whole cells of fill_box for "lattice", the hcp lattice for "hcp" (2D and 3D).
 template <int Dim>
-PrimitiveFill<Dim> fill_box_shape(const BoxShape<Dim>& box, const std::string& fill,
-                                  double spacing) {
-  if (fill == "lattice") {
+PrimitiveFill<Dim> fill_box_shape(const BoxShape<Dim>& box, FillMethod fill, double spacing) {
+  if (fill == FillMethod::lattice) {
     const LatticeFill<Dim> cells = fill_box<Dim>(box.min, box.max, spacing);
     PrimitiveFill<Dim> result;
     result.x = cells.x;
@@ -35,21 +31,32 @@ PrimitiveFill<Dim> fill_box_shape(const BoxShape<Dim>& box, const std::string& f
     return result;
   }
   if constexpr (Dim > 1) {
-    if (fill == "hcp") return fill_primitive_lattice(box, LatticeType::hcp, spacing);
+    if (fill == FillMethod::hcp) return fill_primitive_lattice(box, LatticeType::hcp, spacing);
   }
   refuse_fill(fill, box.describe());
 }
 
 /// A round shape on the cubic or hcp lattice, or (Polar) on rings.
 template <bool Polar, class Shape>
-PrimitiveFill<Shape::dimension> fill_round_shape(const Shape& shape, const std::string& fill,
+PrimitiveFill<Shape::dimension> fill_round_shape(const Shape& shape, FillMethod fill,
                                                  double spacing) {
-  if (fill == "lattice") return fill_primitive_lattice(shape, LatticeType::cubic, spacing);
-  if (fill == "hcp") return fill_primitive_lattice(shape, LatticeType::hcp, spacing);
-  if constexpr (Polar) {
-    if (fill == "polar") return fill_polar(shape, spacing);
+  switch (fill) {
+    case FillMethod::lattice:
+      return fill_primitive_lattice(shape, LatticeType::cubic, spacing);
+    case FillMethod::hcp:
+      return fill_primitive_lattice(shape, LatticeType::hcp, spacing);
+    case FillMethod::polar:
+      if constexpr (Polar) return fill_polar(shape, spacing);
+      break;
+    case FillMethod::mesh:
+      break;
   }
   refuse_fill(fill, shape.describe());
+}
+
+[[noreturn]] void refuse_dimension(ShapeType type, int dimension) {
+  throw std::invalid_argument("shape type '" + std::string(kShapeTypeNames.name(type)) +
+                              "' does not fill " + std::to_string(dimension) + "D bodies");
 }
 
 /// Calls f with the primitive shape of `shape` (BoxShape<Dim>, DiscShape, CylinderShape or
@@ -57,34 +64,41 @@ PrimitiveFill<Shape::dimension> fill_round_shape(const Shape& shape, const std::
 /// dimension does not take.
 template <int Dim, class F>
 auto visit_shape_spec(const ShapeSpec& shape, F&& f) {
-  const std::string& type = shape.type;
-  if (type == "box")
-    return f(BoxShape<Dim>(first_components<Dim>(shape.min), first_components<Dim>(shape.max)));
   const Vec<Dim> centre = first_components<Dim>(shape.centre);
-  if constexpr (Dim == 2) {
-    if (type == "plate") {
-      const Vec<2> half = 0.5 * first_components<2>(shape.size);
-      return f(BoxShape<2>(centre - half, centre + half));
-    }
-    if (type == "disc" || type == "annulus")
-      return f(DiscShape(centre, shape.radius, shape.inner_radius));
+  switch (shape.type) {
+    case ShapeType::box:
+      return f(BoxShape<Dim>(first_components<Dim>(shape.min), first_components<Dim>(shape.max)));
+    case ShapeType::plate:
+      if constexpr (Dim == 2) {
+        const Vec<2> half = 0.5 * first_components<2>(shape.size);
+        return f(BoxShape<2>(centre - half, centre + half));
+      } else if constexpr (Dim == 3) {
+        const Vec<3> axis = first_components<3>(shape.axis);
+        int normal = 0;
+        axis.cwiseAbs().maxCoeff(&normal);
+        return f(plate_box(centre, normal, Vec<2>(shape.size[0], shape.size[1]), shape.size[2]));
+      }
+      break;
+    case ShapeType::disc:
+    case ShapeType::annulus:
+      if constexpr (Dim == 2) return f(DiscShape(centre, shape.radius, shape.inner_radius));
+      break;
+    case ShapeType::cylinder:
+      if constexpr (Dim == 3) {
+        const Vec<3> axis = first_components<3>(shape.axis);
+        const Vec<3> base =
+            shape.centre_at_base ? centre : Vec<3>(centre - 0.5 * shape.length * axis);
+        return f(CylinderShape(base, axis, shape.radius, shape.length, shape.inner_radius));
+      }
+      break;
+    case ShapeType::sphere:
+      if constexpr (Dim == 3) return f(SphereShape(centre, shape.radius, shape.inner_radius));
+      break;
+    case ShapeType::file:
+    case ShapeType::particles:
+      break;
   }
-  if constexpr (Dim == 3) {
-    const Vec<3> axis = first_components<3>(shape.axis);
-    if (type == "plate") {
-      int normal = 0;
-      axis.cwiseAbs().maxCoeff(&normal);
-      return f(plate_box(centre, normal, Vec<2>(shape.size[0], shape.size[1]), shape.size[2]));
-    }
-    if (type == "cylinder") {
-      const Vec<3> base =
-          shape.centre_at_base ? centre : Vec<3>(centre - 0.5 * shape.length * axis);
-      return f(CylinderShape(base, axis, shape.radius, shape.length, shape.inner_radius));
-    }
-    if (type == "sphere") return f(SphereShape(centre, shape.radius, shape.inner_radius));
-  }
-  throw std::invalid_argument("shape type '" + type + "' does not fill " + std::to_string(Dim) +
-                              "D bodies");
+  refuse_dimension(shape.type, Dim);
 }
 
 template <int Dim>
@@ -101,9 +115,20 @@ PrimitiveFill<Dim> fill_shape_spec(const ShapeSpec& shape, double spacing) {
 
 }  // namespace
 
-bool is_primitive_shape(std::string_view type) {
-  return std::find(std::begin(primitive_types), std::end(primitive_types), type) !=
-         std::end(primitive_types);
+bool is_primitive_shape(ShapeType type) {
+  switch (type) {
+    case ShapeType::box:
+    case ShapeType::plate:
+    case ShapeType::cylinder:
+    case ShapeType::sphere:
+    case ShapeType::disc:
+    case ShapeType::annulus:
+      return true;
+    case ShapeType::file:
+    case ShapeType::particles:
+      return false;
+  }
+  return false;
 }
 
 template <int Dim>

@@ -3,8 +3,6 @@
 // cylinder, sphere, disc, annulus; docs/case-file.md): the shape from the body's ShapeSpec, filled
 // at the body's spacing by its fill method.
 
-#include <string_view>
-
 #include "shard/case/case_spec.hpp"
 #include "shard/preprocessor/primitive_fill.hpp"
 #include "shard/preprocessor/staggered_fill.hpp"
@@ -12,7 +10,7 @@
 namespace shard {
 
 /// Whether a shape type is one of the primitives fill_primitive_body fills.
-bool is_primitive_shape(std::string_view type);
+bool is_primitive_shape(ShapeType type);
 
 /// The particles of a body with a primitive shape. "lattice" fills a box or plate with fill_box
 /// (lattice_fill.hpp: the spacing adjusted in each direction so that whole cells fill it) and the

@@ -9,24 +9,8 @@
 
 namespace shard {
 
-FillMethod fill_method_from_name(std::string_view name) {
-  if (name == "lattice") return FillMethod::lattice;
-  if (name == "hcp") return FillMethod::hcp;
-  if (name == "mesh") return FillMethod::mesh;
-  throw std::invalid_argument("unknown fill method '" + std::string(name) +
-                              "' (known: lattice, hcp, mesh)");
-}
-
-std::string to_string(FillMethod method) {
-  switch (method) {
-    case FillMethod::lattice:
-      return "lattice";
-    case FillMethod::hcp:
-      return "hcp";
-    case FillMethod::mesh:
-      return "mesh";
-  }
-  return "unknown";
+std::string_view to_string(FillMethod method) {
+  return kFillMethodNames.name(method);
 }
 
 namespace {
@@ -90,8 +74,11 @@ ShapeFill fill_shape(const Geometry& geometry, FillMethod method, double spacing
       return fill_lattice(geometry, LatticeType::hcp, spacing);
     case FillMethod::mesh:
       return fill_mesh(geometry);
+    case FillMethod::polar:
+      break;
   }
-  throw std::invalid_argument("fill_shape: unknown method");
+  throw std::invalid_argument("fill method '" + std::string(to_string(method)) +
+                              "' fills round primitive shapes only, not geometry files");
 }
 
 AreaFill fill_area_mesh(const AreaMesh& mesh) {

@@ -7,20 +7,15 @@
 #include <string_view>
 #include <vector>
 
+#include "shard/case/case_kinds.hpp"
 #include "shard/preprocessor/geometry.hpp"
 #include "shard/preprocessor/lattice_points.hpp"
 
 namespace shard {
 
-enum class FillMethod {
-  lattice,  ///< simple cubic lattice inside the surface
-  hcp,      ///< hexagonal close-packed lattice inside the surface
-  mesh,     ///< one particle per volume-mesh cell, at its centroid, with its volume
-};
-
-/// "lattice", "hcp", "mesh" (the names of the case file and of `shard fill --method`).
-FillMethod fill_method_from_name(std::string_view name);
-std::string to_string(FillMethod method);
+/// "lattice", "hcp" or "mesh" (the names of the case file and of `shard fill --method`,
+/// kFillMethodNames of case/case_kinds.hpp).
+std::string_view to_string(FillMethod method);
 
 /// A filled shape.
 struct ShapeFill {
@@ -45,7 +40,8 @@ ShapeFill fill_lattice(const Geometry& geometry, LatticeType type, double spacin
 /// Throws std::invalid_argument when the geometry has no volume mesh or a cell has no volume.
 ShapeFill fill_mesh(const Geometry& geometry);
 
-/// fill_lattice or fill_mesh by method; spacing is ignored by the mesh fill.
+/// fill_lattice or fill_mesh by method; spacing is ignored by the mesh fill. Throws
+/// std::invalid_argument for the polar fill (round primitive shapes only, polar_fill.hpp).
 ShapeFill fill_shape(const Geometry& geometry, FillMethod method, double spacing);
 
 /// The particles of a 2D mesh fill: one per cell at its centroid, with the cell's area (m^2).

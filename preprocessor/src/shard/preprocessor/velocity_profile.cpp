@@ -15,8 +15,8 @@ double cantilever_mode_shape(double xi) {
 }
 
 double velocity_profile_value(const VelocityProfileSpec& profile, double coordinate) {
-  if (profile.type != "cantilever-mode")
-    throw std::invalid_argument("unknown velocity profile type '" + profile.type + "'");
+  if (profile.type != VelocityProfileType::cantilever_mode)
+    throw std::invalid_argument("velocity_profile_value: the profile is not a cantilever mode");
   if (!(profile.length > 0.0))
     throw std::invalid_argument("velocity profile: the length must be > 0");
   const double s = coordinate - profile.root;

@@ -33,23 +33,27 @@ double velocity_profile_value(const VelocityProfileSpec& profile, double coordin
 /// direction is not one of the Dim coordinates, or they coincide.
 template <int Dim>
 void add_velocity_profile(const VelocityProfileSpec& profile, const Vec<Dim>& x, Vec<Dim>& v) {
-  if (profile.type == "radial") {
-    // e_r: from the centre (2D) or the axis through it (3D), in the plane across the axis.
-    Vec<Dim> radius = Vec<Dim>::Zero();
-    for (int d = 0; d < Dim; ++d)
-      radius[d] = x[d] - profile.centre[static_cast<std::size_t>(d)];
-    if constexpr (Dim == 3) radius[profile.axis] = 0.0;
-    const double r = radius.norm();
-    if (r > 0.0) v += (profile.amplitude / r) * radius;
-    return;
+  switch (profile.type) {
+    case VelocityProfileType::radial: {
+      // e_r: from the centre (2D) or the axis through it (3D), in the plane across the axis.
+      Vec<Dim> radius = Vec<Dim>::Zero();
+      for (int d = 0; d < Dim; ++d)
+        radius[d] = x[d] - profile.centre[static_cast<std::size_t>(d)];
+      if constexpr (Dim == 3) radius[profile.axis] = 0.0;
+      const double r = radius.norm();
+      if (r > 0.0) v += (profile.amplitude / r) * radius;
+      return;
+    }
+    case VelocityProfileType::cantilever_mode:
+      if (profile.axis < 0 || profile.axis >= Dim || profile.direction < 0 ||
+          profile.direction >= Dim || profile.axis == profile.direction)
+        throw std::invalid_argument("velocity profile: axis " + std::to_string(profile.axis) +
+                                    " and direction " + std::to_string(profile.direction) +
+                                    " must be two different coordinates of " + std::to_string(Dim) +
+                                    "D");
+      v[profile.direction] += velocity_profile_value(profile, x[profile.axis]);
+      return;
   }
-  if (profile.axis < 0 || profile.axis >= Dim || profile.direction < 0 ||
-      profile.direction >= Dim || profile.axis == profile.direction)
-    throw std::invalid_argument("velocity profile: axis " + std::to_string(profile.axis) +
-                                " and direction " + std::to_string(profile.direction) +
-                                " must be two different coordinates of " + std::to_string(Dim) +
-                                "D");
-  v[profile.direction] += velocity_profile_value(profile, x[profile.axis]);
 }
 
 }  // namespace shard

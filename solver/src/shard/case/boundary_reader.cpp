@@ -9,8 +9,6 @@ namespace {
 constexpr std::string_view boundary_keys[] = {
     "type",     "point",  "normal",   "file", "points", "closed",     "scale", "translate",
     "friction", "bodies", "velocity", "body", "region", "components", "period"};
-constexpr std::string_view boundary_types[] = {"rigid-plane",         "rigid-surface",  "fixed",
-                                               "prescribed-velocity", "symmetry-plane", "periodic"};
 // The keys each type takes besides "type".
 constexpr std::string_view rigid_plane_keys[] = {"point", "normal", "velocity", "friction",
                                                  "bodies"};
@@ -21,15 +19,28 @@ constexpr std::string_view periodic_keys[] = {"point", "normal", "period"};
 constexpr std::string_view fixed_keys[] = {"body", "region", "components"};
 constexpr std::string_view prescribed_keys[] = {"body", "region", "velocity", "components"};
 constexpr std::string_view region_keys[] = {"min", "max"};
-constexpr std::string_view axis_names[] = {"x", "y", "z"};
 
-Names keys_of(std::string_view type) {
-  if (type == "rigid-plane") return rigid_plane_keys;
-  if (type == "rigid-surface") return rigid_surface_keys;
-  if (type == "symmetry-plane") return symmetry_plane_keys;
-  if (type == "periodic") return periodic_keys;
-  if (type == "fixed") return fixed_keys;
-  return prescribed_keys;
+Names keys_of(BoundaryType type) {
+  switch (type) {
+    case BoundaryType::rigid_plane:
+      return rigid_plane_keys;
+    case BoundaryType::rigid_surface:
+      return rigid_surface_keys;
+    case BoundaryType::symmetry_plane:
+      return symmetry_plane_keys;
+    case BoundaryType::periodic:
+      return periodic_keys;
+    case BoundaryType::fixed:
+      return fixed_keys;
+    case BoundaryType::prescribed_velocity:
+      return prescribed_keys;
+  }
+  return {};
+}
+
+/// 'rigid-plane', as boundary types appear in messages.
+std::string quoted_name(BoundaryType type) {
+  return in_quotes(kBoundaryTypeNames.name(type));
 }
 
 /// A wall's translation, friction and bodies (rigid planes and surfaces).
@@ -59,14 +70,17 @@ void check_image_directions(const TableReader& reader, const std::vector<Boundar
   const auto n = unit(boundary.normal);
   for (std::size_t k = 0; k < earlier.size(); ++k) {
     const BoundarySpec& other = earlier[k];
-    const bool periodic_pair = boundary.type == "periodic" || other.type == "periodic";
-    if (!periodic_pair || (other.type != "periodic" && other.type != "symmetry-plane")) continue;
+    const bool periodic_pair =
+        boundary.type == BoundaryType::periodic || other.type == BoundaryType::periodic;
+    const bool other_images =
+        other.type == BoundaryType::periodic || other.type == BoundaryType::symmetry_plane;
+    if (!periodic_pair || !other_images) continue;
     const auto m = unit(other.normal);
     const double cosine = n[0] * m[0] + n[1] * m[1] + n[2] * m[2];
     if (std::abs(cosine) > 1e-9)
       reader.fail_at(*reader.find("normal"), "normal",
                      "must be perpendicular to the normal of boundaries[" + std::to_string(k) +
-                         "] (type = " + in_quotes(other.type) + ", line " +
+                         "] (type = " + quoted_name(other.type) + ", line " +
                          std::to_string(other.where.line) +
                          "): periodic directions are perpendicular to each other and to the "
                          "symmetry planes' normals");
@@ -177,15 +191,15 @@ void read_particle_set(const TableReader& reader, int dimension,
                    "unknown body " + in_quotes(boundary.body) +
                        suggestion(boundary.body, body_names, "the [[bodies]] are"));
   }
-  if (boundary.type == "prescribed-velocity") {
+  if (boundary.type == BoundaryType::prescribed_velocity) {
     reader.read_required("velocity", boundary.velocity, dimension);
   }
   if (reader.find("components")) {
     const auto names =
-        read_names(reader, "components", Names(axis_names).first(dimension), "component");
+        read_names(reader, "components", kAxisNames.names().first(dimension), "component");
     for (int d = 0; d < 3; ++d)
       boundary.components[d] =
-          std::find(names.begin(), names.end(), std::string(axis_names[d])) != names.end();
+          std::find(names.begin(), names.end(), kAxisNames.names()[d]) != names.end();
   }
   if (const toml::table* region = reader.read_table("region")) {
     const TableReader box(*region, reader.path_of("region"), region_keys, reader.file());
@@ -229,27 +243,35 @@ std::vector<BoundarySpec> read_boundaries(const TableReader& document, int dimen
                              document.file());
     BoundarySpec boundary;
     boundary.where = reader.position();
-    reader.read_required("type", boundary.type, boundary_types, "boundary type");
+    reader.read_required("type", boundary.type, kBoundaryTypeNames, "boundary type");
     const Names keys = keys_of(boundary.type);
     for (const std::string_view key : boundary_keys) {
       if (key == "type" || std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
       if (const toml::node* node = reader.find(key)) {
         reader.fail_at(*node, key,
-                       "not a key of type = " + in_quotes(boundary.type) + " (it takes " +
+                       "not a key of type = " + quoted_name(boundary.type) + " (it takes " +
                            list_of(keys) + ")");
       }
     }
-    if (boundary.type == "rigid-plane") {
-      read_plane(reader, dimension, body_names, boundary);
-    } else if (boundary.type == "symmetry-plane" || boundary.type == "periodic") {
-      reader.read_required("point", boundary.point, dimension);
-      read_required_direction(reader, "normal", dimension, boundary.normal);
-      if (boundary.type == "periodic") reader.read_required("period", boundary.period, positive);
-      check_image_directions(reader, boundaries, boundary);
-    } else if (boundary.type == "rigid-surface") {
-      read_surface(reader, dimension, body_names, boundary);
-    } else {
-      read_particle_set(reader, dimension, body_names, boundary);
+    switch (boundary.type) {
+      case BoundaryType::rigid_plane:
+        read_plane(reader, dimension, body_names, boundary);
+        break;
+      case BoundaryType::symmetry_plane:
+      case BoundaryType::periodic:
+        reader.read_required("point", boundary.point, dimension);
+        read_required_direction(reader, "normal", dimension, boundary.normal);
+        if (boundary.type == BoundaryType::periodic)
+          reader.read_required("period", boundary.period, positive);
+        check_image_directions(reader, boundaries, boundary);
+        break;
+      case BoundaryType::rigid_surface:
+        read_surface(reader, dimension, body_names, boundary);
+        break;
+      case BoundaryType::fixed:
+      case BoundaryType::prescribed_velocity:
+        read_particle_set(reader, dimension, body_names, boundary);
+        break;
     }
     boundaries.push_back(std::move(boundary));
   }

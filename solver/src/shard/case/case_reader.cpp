@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -48,7 +49,6 @@ constexpr std::string_view artificial_viscosity_keys[] = {"type", "alpha", "beta
 constexpr std::string_view artificial_stress_keys[] = {"epsilon", "exponent"};
 constexpr std::string_view total_lagrangian_keys[] = {
     "hourglass_coefficient", "reference_update_strain", "plastic_hourglass"};
-constexpr std::string_view plastic_hourglass_forms[] = {"viscous", "elastic"};
 constexpr std::string_view stress_point_keys[] = {"hourglass_viscosity"};
 constexpr std::string_view moving_referential_keys[] = {"continuity"};
 constexpr std::string_view body_keys[] = {"name",
@@ -62,14 +62,6 @@ constexpr std::string_view body_keys[] = {"name",
                                           "specific_internal_energy",
                                           "velocity_profile"};
 constexpr std::string_view output_keys[] = {"interval", "name", "progress_interval"};
-
-// ... and the names each choice knows (the solver's factories accept exactly these).
-constexpr std::string_view formulations[] = {"standard", "cnsph", "total-lagrangian",
-                                             "moving-referential", "stress-point"};
-constexpr std::string_view kernels[] = {"cubic-spline", "wendland-c2"};
-constexpr std::string_view density_methods[] = {"continuity", "summation"};
-constexpr std::string_view continuity_forms[] = {"mass-weighted", "volume-weighted"};
-constexpr std::string_view viscosity_types[] = {"monaghan", "von-neumann-richtmyer", "none"};
 
 RunSpec read_run(const TableReader& document) {
   const toml::table* table = document.read_table("run");
@@ -85,13 +77,14 @@ RunSpec read_run(const TableReader& document) {
   run.dimension = static_cast<int>(dimension);
   reader.read_required("end_time", run.end_time, positive);
   reader.read("max_steps", run.max_steps, 0L);
-  reader.read("formulation", run.formulation, formulations, "formulation");
-  reader.read("kernel", run.kernel, kernels, "kernel");
-  reader.read("density", run.density, density_methods, "density method");
-  if ((run.formulation == "moving-referential" || run.formulation == "stress-point") &&
-      run.density == "summation") {
+  reader.read("formulation", run.formulation, kFormulationNames, "formulation");
+  reader.read("kernel", run.kernel, kKernelNames, "kernel");
+  reader.read("density", run.density, kDensityMethodNames, "density method");
+  const bool own_continuity = run.formulation == FormulationKind::moving_referential ||
+                              run.formulation == FormulationKind::stress_point;
+  if (own_continuity && run.density == DensityMethod::summation) {
     reader.fail_at(*reader.find("density"), "density",
-                   "the " + run.formulation +
+                   "the " + std::string(kFormulationNames.name(run.formulation)) +
                        " formulation integrates its own continuity equation; summation density "
                        "does not apply to it");
   }
@@ -111,7 +104,7 @@ ArtificialViscositySpec read_artificial_viscosity(const TableReader& document) {
   if (!table) return viscosity;
   const TableReader reader(*table, "artificial_viscosity", artificial_viscosity_keys,
                            document.file());
-  reader.read("type", viscosity.type, viscosity_types, "artificial viscosity type");
+  reader.read("type", viscosity.type, kArtificialViscosityNames, "artificial viscosity type");
   reader.read("alpha", viscosity.alpha, non_negative);
   reader.read("beta", viscosity.beta, non_negative);
   reader.read("quadratic", viscosity.quadratic, non_negative);
@@ -121,8 +114,6 @@ ArtificialViscositySpec read_artificial_viscosity(const TableReader& document) {
 
 constexpr std::string_view velocity_profile_keys[] = {"type",      "root",      "length", "axis",
                                                       "direction", "amplitude", "centre"};
-constexpr std::string_view velocity_profile_types[] = {"cantilever-mode", "radial"};
-constexpr std::string_view axis_names[] = {"x", "y", "z"};
 
 /// bodies[i].velocity_profile (case_spec.hpp, VelocityProfileSpec).
 VelocityProfileSpec read_velocity_profile(const TableReader& body, int dimension) {
@@ -133,9 +124,9 @@ VelocityProfileSpec read_velocity_profile(const TableReader& body, int dimension
     reader.fail_here("a velocity profile needs a transverse direction (run.dimension = 1)");
   }
   VelocityProfileSpec profile;
-  reader.read_required("type", profile.type, velocity_profile_types, "velocity profile type");
-  const Names axes = Names(axis_names).first(dimension);
-  if (profile.type == "radial") {
+  reader.read_required("type", profile.type, kVelocityProfileTypeNames, "velocity profile type");
+  const Names axes = kAxisNames.names().first(dimension);
+  if (profile.type == VelocityProfileType::radial) {
     for (const std::string_view key : {"root", "length", "direction"})
       if (const toml::node* node = reader.find(key))
         reader.fail_at(*node, key, "not a key of type = 'radial' (centre, amplitude, axis)");
@@ -143,9 +134,9 @@ VelocityProfileSpec read_velocity_profile(const TableReader& body, int dimension
       reader.fail_missing("centre", "missing the centre of the radial profile");
     reader.read_required("amplitude", profile.amplitude);
     if (dimension == 3) {
-      std::string axis = "z";
-      reader.read("axis", axis, axes, "axis");
-      profile.axis = static_cast<int>(std::find(axes.begin(), axes.end(), axis) - axes.begin());
+      Axis axis = Axis::z;
+      reader.read("axis", axis, kAxisNames, "axis", axes);
+      profile.axis = static_cast<int>(axis);
     } else if (const toml::node* node = reader.find("axis")) {
       reader.fail_at(*node, "axis", "a 2D radial profile is about a point (centre only)");
     }
@@ -156,19 +147,40 @@ VelocityProfileSpec read_velocity_profile(const TableReader& body, int dimension
   reader.read("root", profile.root);
   reader.read_required("length", profile.length, positive);
   reader.read_required("amplitude", profile.amplitude);
-  std::string axis = "x", direction = "y";
-  reader.read("axis", axis, axes, "axis");
-  reader.read("direction", direction, axes, "direction");
+  Axis axis = Axis::x, direction = Axis::y;
+  reader.read("axis", axis, kAxisNames, "axis", axes);
+  reader.read("direction", direction, kAxisNames, "direction", axes);
   if (direction == axis) {
     const toml::node* node =
         reader.find("direction") ? reader.find("direction") : reader.find("axis");
     reader.fail_at(*node, reader.find("direction") ? "direction" : "axis",
-                   "the direction must be across the axis (both are " + in_quotes(axis) + ")");
+                   "the direction must be across the axis (both are " +
+                       in_quotes(kAxisNames.name(axis)) + ")");
   }
-  profile.axis = static_cast<int>(std::find(axes.begin(), axes.end(), axis) - axes.begin());
-  profile.direction =
-      static_cast<int>(std::find(axes.begin(), axes.end(), direction) - axes.begin());
+  profile.axis = static_cast<int>(axis);
+  profile.direction = static_cast<int>(direction);
   return profile;
+}
+
+/// The body's spacing (after its shape): required, except for a particle set that stores the one
+/// it was filled at (type = "particles", a lattice fill of `shard fill`), which the body takes; a
+/// spacing given for such a set must be that one.
+void read_spacing(const TableReader& reader, BodySpec& body) {
+  const double stored =
+      body.shape.type == ShapeType::particles ? body.shape.particle_set_spacing : 0.0;
+  if (!(stored > 0.0)) {
+    reader.read_required("spacing", body.spacing, positive);
+    return;
+  }
+  body.spacing = stored;
+  double given = stored;
+  if (!reader.read("spacing", given, positive)) return;
+  if (std::abs(given - stored) > 1e-9 * stored) {
+    reader.fail_at(*reader.find("spacing"), "spacing",
+                   "the particle set " + in_quotes(body.shape.path.filename().string()) +
+                       " was filled at spacing " + format_number(stored) + " m, not " +
+                       format_number(given) + " (leave spacing out to take the set's)");
+  }
 }
 
 BodySpec read_body(const TableReader& reader, int dimension,
@@ -201,7 +213,7 @@ BodySpec read_body(const TableReader& reader, int dimension,
   if (!shape) reader.fail_missing("shape");
   body.shape = read_shape(*shape, reader.path_of("shape"), reader.file(), dimension);
 
-  reader.read_required("spacing", body.spacing, positive);
+  read_spacing(reader, body);
   if (!reader.read("density", body.density, positive)) {
     if (ideal_gas) reader.fail_missing("density");
     body.density = material->model.density;
@@ -253,11 +265,11 @@ std::optional<ArtificialStressSpec> read_artificial_stress(const TableReader& do
   const toml::table* table = document.read_table("artificial_stress");
   if (!table) return std::nullopt;
   const TableReader reader(*table, "artificial_stress", artificial_stress_keys, document.file());
-  if (run.formulation != "standard") {
+  if (run.formulation != FormulationKind::standard) {
     reader.fail_here(
         "the artificial stress is a correction of the 'standard' formulation (run."
         "formulation = " +
-        in_quotes(run.formulation) + ")");
+        in_quotes(kFormulationNames.name(run.formulation)) + ")");
   }
   ArtificialStressSpec stress;
   reader.read("epsilon", stress.epsilon, positive);
@@ -270,25 +282,26 @@ std::optional<ArtificialStressSpec> read_artificial_stress(const TableReader& do
 std::optional<TableReader> formulation_settings_table(const TableReader& document,
                                                       const std::string& name, Names keys,
                                                       const CaseSpec& spec,
-                                                      const std::string& formulation) {
+                                                      FormulationKind formulation) {
   const toml::table* table = document.read_table(name);
   if (!table) return std::nullopt;
   std::optional<TableReader> reader(std::in_place, *table, name, keys, document.file());
   if (spec.run.formulation != formulation) {
-    reader->fail_here("settings of the '" + formulation +
-                      "' formulation (run.formulation = " + in_quotes(spec.run.formulation) + ")");
+    reader->fail_here("settings of the " + in_quotes(kFormulationNames.name(formulation)) +
+                      " formulation (run.formulation = " +
+                      in_quotes(kFormulationNames.name(spec.run.formulation)) + ")");
   }
   return reader;
 }
 
 TotalLagrangianSpec read_total_lagrangian(const TableReader& document, const CaseSpec& spec) {
   TotalLagrangianSpec settings;
-  const auto reader = formulation_settings_table(document, "total_lagrangian",
-                                                 total_lagrangian_keys, spec, "total-lagrangian");
+  const auto reader = formulation_settings_table(
+      document, "total_lagrangian", total_lagrangian_keys, spec, FormulationKind::total_lagrangian);
   if (!reader) return settings;
   reader->read("hourglass_coefficient", settings.hourglass_coefficient, non_negative);
   reader->read("reference_update_strain", settings.reference_update_strain, non_negative);
-  reader->read("plastic_hourglass", settings.plastic_hourglass, plastic_hourglass_forms,
+  reader->read("plastic_hourglass", settings.plastic_hourglass, kPlasticHourglassNames,
                "hourglass control in plastic flow");
   if (settings.reference_update_strain > 0.0) {
     for (std::size_t k = 0; k < spec.materials.size(); ++k) {
@@ -303,17 +316,19 @@ TotalLagrangianSpec read_total_lagrangian(const TableReader& document, const Cas
 
 StressPointSpec read_stress_point(const TableReader& document, const CaseSpec& spec) {
   StressPointSpec settings;
-  const auto reader =
-      formulation_settings_table(document, "stress_point", stress_point_keys, spec, "stress-point");
+  const auto reader = formulation_settings_table(document, "stress_point", stress_point_keys, spec,
+                                                 FormulationKind::stress_point);
   if (reader) reader->read("hourglass_viscosity", settings.hourglass_viscosity, non_negative);
   return settings;
 }
 
 MovingReferentialSpec read_moving_referential(const TableReader& document, const CaseSpec& spec) {
   MovingReferentialSpec settings;
-  const auto reader = formulation_settings_table(
-      document, "moving_referential", moving_referential_keys, spec, "moving-referential");
-  if (reader) reader->read("continuity", settings.continuity, continuity_forms, "continuity form");
+  const auto reader =
+      formulation_settings_table(document, "moving_referential", moving_referential_keys, spec,
+                                 FormulationKind::moving_referential);
+  if (reader)
+    reader->read("continuity", settings.continuity, kContinuityFormNames, "continuity form");
   return settings;
 }
 
@@ -323,7 +338,7 @@ MovingReferentialSpec read_moving_referential(const TableReader& document, const
 /// breaks bonds between particles of one kind. Contacts act between the velocity particles.
 void check_stress_point_case(const TableReader& document, const CaseSpec& spec) {
   const std::string why = "; the stress-point formulation ";
-  if (spec.artificial_viscosity.type == "monaghan") {
+  if (spec.artificial_viscosity.type == ArtificialViscosityType::monaghan) {
     const std::string problem =
         "Monaghan's viscosity acts between particles of one kind" + why +
         "takes the von Neumann-Richtmyer bulk viscosity at its stress particles "
@@ -338,16 +353,17 @@ void check_stress_point_case(const TableReader& document, const CaseSpec& spec) 
   }
   for (std::size_t k = 0; k < spec.bodies.size(); ++k) {
     const BodySpec& body = spec.bodies[k];
-    if (body.shape.type == "file" || body.shape.type == "particles")
+    const ShapeType type = body.shape.type;
+    if (type == ShapeType::file || type == ShapeType::particles)
       throw CaseError(body.where.file, body.where.line, body.where.column,
                       indexed("bodies", k) + ".shape",
-                      "shape type " + in_quotes(body.shape.type) + why +
+                      "shape type " + in_quotes(kShapeTypeNames.name(type)) + why +
                           "fills primitive shapes only (the lattice cells inside them, with "
                           "velocity particles on their nodes and stress particles in them)");
-    if (body.shape.type != "box" && body.shape.fill != "lattice")
+    if (type != ShapeType::box && body.shape.fill != FillMethod::lattice)
       throw CaseError(body.where.file, body.where.line, body.where.column,
                       indexed("bodies", k) + ".shape.fill",
-                      "fill " + in_quotes(body.shape.fill) + why +
+                      "fill " + in_quotes(kFillMethodNames.name(body.shape.fill)) + why +
                           "takes the cubic lattice's cells (fill = \"lattice\")");
   }
   for (std::size_t k = 0; k < spec.materials.size(); ++k) {
@@ -366,19 +382,24 @@ void check_stress_point_case(const TableReader& document, const CaseSpec& spec) 
 /// deformation gradient would take as a stretch), and bonds (pair damage, and the bonds of
 /// particle-level damage). Refused at the key that asks for them.
 void check_image_boundary_case(const TableReader& document, const CaseSpec& spec) {
-  const auto image_boundary = std::find_if(
-      spec.boundaries.begin(), spec.boundaries.end(),
-      [](const BoundarySpec& b) { return b.type == "symmetry-plane" || b.type == "periodic"; });
+  const auto of_type = [](BoundaryType type) {
+    return [type](const BoundarySpec& b) { return b.type == type; };
+  };
+  const auto periodic =
+      std::find_if(spec.boundaries.begin(), spec.boundaries.end(), of_type(BoundaryType::periodic));
+  const auto plane = std::find_if(spec.boundaries.begin(), spec.boundaries.end(),
+                                  of_type(BoundaryType::symmetry_plane));
+  // The first of them in the file.
+  const auto image_boundary = std::min(periodic, plane);
   if (image_boundary == spec.boundaries.end()) return;
   const std::string why =
       " with the " +
-      std::string(image_boundary->type == "periodic" ? "periodic boundary" : "symmetry plane") +
-      " at " + image_boundary->where.file.filename().string() + " line " +
+      std::string(image_boundary == periodic ? "periodic boundary" : "symmetry plane") + " at " +
+      image_boundary->where.file.filename().string() + " line " +
       std::to_string(image_boundary->where.line) + ": its image particles ";
-  const std::string& formulation = spec.run.formulation;
-  const auto plane = std::find_if(spec.boundaries.begin(), spec.boundaries.end(),
-                                  [](const BoundarySpec& b) { return b.type == "symmetry-plane"; });
-  if (formulation == "stress-point" && spec.run.dimension == 1 && plane != spec.boundaries.end()) {
+  const FormulationKind formulation = spec.run.formulation;
+  if (formulation == FormulationKind::stress_point && spec.run.dimension == 1 &&
+      plane != spec.boundaries.end()) {
     const TableReader run(*document.read_table("run"), "run", run_keys, document.file());
     run.fail_at(*run.find("formulation"), "formulation",
                 "\"stress-point\" in 1D with the symmetry plane at " +
@@ -387,12 +408,10 @@ void check_image_boundary_case(const TableReader& document, const CaseSpec& spec
                     ": its nodes and stress particles alternate half a spacing apart, so no plane "
                     "lies between two layers of particles; model the whole bar");
   }
-  const auto periodic = std::find_if(spec.boundaries.begin(), spec.boundaries.end(),
-                                     [](const BoundarySpec& b) { return b.type == "periodic"; });
-  if (formulation == "total-lagrangian" && periodic != spec.boundaries.end()) {
+  if (formulation == FormulationKind::total_lagrangian && periodic != spec.boundaries.end()) {
     const TableReader run(*document.read_table("run"), "run", run_keys, document.file());
     run.fail_at(*run.find("formulation"), "formulation",
-                in_quotes(formulation) + " with the periodic boundary at " +
+                in_quotes(kFormulationNames.name(formulation)) + " with the periodic boundary at " +
                     periodic->where.file.filename().string() + " line " +
                     std::to_string(periodic->where.line) +
                     ": a particle that leaves the cell comes back a period away, which its "
@@ -452,7 +471,7 @@ CaseSpec read_case_string(std::string_view toml_text,
   spec.total_lagrangian = read_total_lagrangian(reader, spec);
   spec.stress_point = read_stress_point(reader, spec);
   spec.moving_referential = read_moving_referential(reader, spec);
-  if (spec.run.formulation == "stress-point") check_stress_point_case(reader, spec);
+  if (spec.run.formulation == FormulationKind::stress_point) check_stress_point_case(reader, spec);
   check_image_boundary_case(reader, spec);
   spec.output = read_output(reader);
   return spec;

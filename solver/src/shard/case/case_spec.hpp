@@ -10,11 +10,15 @@
 #include <utility>
 #include <vector>
 
+#include "shard/case/case_kinds.hpp"
 #include "shard/damage/grady_kipp_model.hpp"
 #include "shard/damage/pair_damage_model.hpp"
 #include "shard/formulations/formulation.hpp"
+#include "shard/formulations/formulation_kind.hpp"
+#include "shard/kernels/kernel.hpp"
 #include "shard/materials/johnson_cook_failure.hpp"
 #include "shard/materials/material_library.hpp"
+#include "shard/physics/artificial_viscosity.hpp"
 
 namespace shard {
 
@@ -27,12 +31,12 @@ struct SourcePosition {
 
 /// [run]: what to solve and for how long.
 struct RunSpec {
-  int dimension = 3;                       ///< 1, 2 or 3
-  double end_time = 0.0;                   ///< s, > 0
-  long max_steps = 0;                      ///< 0: no limit
-  std::string formulation = "standard";    ///< see DESIGN.md section 2
-  std::string kernel = "cubic-spline";     ///< "cubic-spline" | "wendland-c2"
-  std::string density = "continuity";      ///< "continuity" | "summation"
+  int dimension = 3;                                        ///< 1, 2 or 3
+  double end_time = 0.0;                                    ///< s, > 0
+  long max_steps = 0;                                       ///< 0: no limit
+  FormulationKind formulation = FormulationKind::standard;  ///< see DESIGN.md section 2
+  KernelType kernel = KernelType::cubic_spline;
+  DensityMethod density = DensityMethod::continuity;
   std::array<double, 3> gravity{0, 0, 0};  ///< m/s^2, body force per unit mass
   double smoothing_length_factor = 1.3;    ///< eta: h = eta (m / rho)^(1/dim)
   bool variable_smoothing_length = true;   ///< dh/dt = -h/(dim rho) drho/dt
@@ -44,11 +48,11 @@ struct RunSpec {
 
 /// [artificial_viscosity].
 struct ArtificialViscositySpec {
-  std::string type = "monaghan";  ///< "monaghan" | "von-neumann-richtmyer" | "none"
-  double alpha = 1.0;             ///< Monaghan linear coefficient
-  double beta = 2.0;              ///< Monaghan quadratic coefficient
-  double quadratic = 2.0;         ///< von Neumann-Richtmyer Q
-  double linear = 0.2;            ///< Landshoff linear L
+  ArtificialViscosityType type = ArtificialViscosityType::monaghan;
+  double alpha = 1.0;      ///< Monaghan linear coefficient
+  double beta = 2.0;       ///< Monaghan quadratic coefficient
+  double quadratic = 2.0;  ///< von Neumann-Richtmyer Q
+  double linear = 0.2;     ///< Landshoff linear L
 };
 
 /// [artificial_stress]: Monaghan's artificial stress against the tensile instability (standard
@@ -65,8 +69,8 @@ struct TotalLagrangianSpec {
   double hourglass_coefficient = FormulationSettings{}.hourglass_coefficient;
   /// |E| that takes the reference again; 0: never
   double reference_update_strain = FormulationSettings{}.reference_update_strain;
-  /// the hourglass control in plastic flow: "viscous" | "elastic" (PlasticHourglass)
-  std::string plastic_hourglass = "elastic";
+  /// the hourglass control in plastic flow
+  PlasticHourglass plastic_hourglass = FormulationSettings{}.plastic_hourglass;
 };
 
 /// [stress_point]: settings of the stress-point formulation (formulations/stress_point.hpp).
@@ -78,7 +82,7 @@ struct StressPointSpec {
 /// [moving_referential]: settings of the moving-referential formulation
 /// (formulations/moving_referential.hpp).
 struct MovingReferentialSpec {
-  std::string continuity = "mass-weighted";  ///< or "volume-weighted" (ContinuityForm)
+  ContinuityForm continuity = FormulationSettings{}.moving_referential_continuity;
 };
 
 /// [[materials]]: a library preset with single parameters overridden, or a material defined in
@@ -103,9 +107,7 @@ struct MaterialSpec {
 /// The region a body fills with particles: a primitive, a geometry file (3D, or a planar shape for
 /// plane strain) or a particle set file written by `shard fill` (3D).
 struct ShapeSpec {
-  /// "box" (a segment in 1D, rectangle in 2D) | "plate" (2D, 3D) | "cylinder" | "sphere" (3D) |
-  /// "disc" | "annulus" (2D) | "file" | "particles"
-  std::string type = "box";
+  ShapeType type = ShapeType::box;     ///< case_kinds.hpp
   std::array<double, 3> min{0, 0, 0};  ///< m, lower corner (first dimension entries used); box
   std::array<double, 3> max{0, 0, 0};  ///< m, upper corner; box
 
@@ -113,10 +115,13 @@ struct ShapeSpec {
   // type = "particles": a particle set (path, translate, rotate_deg only; it is in metres).
   std::filesystem::path path;                 ///< as resolved against the case file's directory
   double scale = 1.0;                         ///< m per file unit (0.001 for millimetres)
-  std::string fill = "lattice";               ///< "lattice" | "hcp" | "mesh" | "polar" (round)
+  FillMethod fill = FillMethod::lattice;      ///< mesh: files only; polar: round shapes
   std::array<double, 3> translate{0, 0, 0};   ///< m
   std::array<double, 3> rotate_deg{0, 0, 0};  ///< degrees about x, then y, then z (fixed axes)
   double mesh_size = 0.0;  ///< m, largest Gmsh element for CAD and .geo; 0: the body's spacing
+  /// m, type = "particles": the spacing the set was filled at, from its file (0: a mesh fill);
+  /// the body's spacing is this one (case_reader.cpp refuses another)
+  double particle_set_spacing = 0.0;
 
   // Primitives besides the box: plate, cylinder, sphere, disc, annulus (docs/case-file.md).
   std::array<double, 3> centre{0, 0, 0};  ///< m, centre of the whole (cylinder: see below)
@@ -143,7 +148,7 @@ struct ShapeSpec {
 /// line through `centre` along `axis` (3D): an expanding ring or cylinder (the expanding-ring
 /// fragmentation tests of Grady & Benson 1983 and Mott's analysis); 0 on the centre itself.
 struct VelocityProfileSpec {
-  std::string type = "cantilever-mode";   ///< "cantilever-mode" | "radial"
+  VelocityProfileType type = VelocityProfileType::cantilever_mode;
   std::array<double, 3> centre{0, 0, 0};  ///< m (radial)
   double root = 0.0;                      ///< m, the clamped end's coordinate along axis
   double length = 0.0;                    ///< m, > 0, the free span from the root
@@ -160,7 +165,8 @@ struct BodySpec {
   std::string continuum;  ///< bodies with the same continuum interact by SPH sums;
                           ///< defaults to the body's name
   ShapeSpec shape;
-  double spacing = 0.0;  ///< m, lattice spacing, > 0 (mesh fill: the default mesh_size)
+  double spacing = 0.0;  ///< m, lattice spacing, > 0 (mesh fill: the default mesh_size); a
+                         ///< particle set's own when it stores one
   double density = 0.0;  ///< kg/m^3, > 0; defaults to the material's rho0 (except an ideal gas)
   std::array<double, 3> velocity{0, 0, 0};         ///< m/s
   std::optional<double> pressure;                  ///< Pa; sets e through the EOS
@@ -174,9 +180,7 @@ struct BodySpec {
 /// [[boundaries]]: a rigid plane or a rigid triangulated surface the bodies hit, or a set of
 /// particles whose velocity is prescribed (boundaries/*.hpp).
 struct BoundarySpec {
-  /// "rigid-plane" | "rigid-surface" | "fixed" | "prescribed-velocity" | "symmetry-plane" |
-  /// "periodic"
-  std::string type;
+  BoundaryType type = BoundaryType::rigid_plane;  ///< case_kinds.hpp
   // Planes (for "periodic": the lower face, and the direction of the period).
   std::array<double, 3> point{0, 0, 0};   ///< m, a point of the plane at t = 0
   std::array<double, 3> normal{0, 0, 0};  ///< towards the bodies (normalised by the solver)

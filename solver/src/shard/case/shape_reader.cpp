@@ -1,3 +1,6 @@
+#include <stdexcept>
+
+#include "shard/case/particle_set_header.hpp"
 #include "shard/case/section_readers.hpp"
 
 namespace shard::case_reading {
@@ -21,15 +24,12 @@ constexpr std::string_view annulus_shape_keys[] = {"centre", "inner_radius", "ou
 constexpr std::string_view plate_shape_keys[] = {"centre", "normal", "lengths", "thickness",
                                                  "fill"};
 constexpr std::string_view plate_2d_shape_keys[] = {"centre", "size", "fill"};
-constexpr std::string_view shape_types[] = {"box",  "plate",   "cylinder", "sphere",
-                                            "disc", "annulus", "file",     "particles"};
-constexpr std::string_view fill_methods[] = {"lattice", "hcp", "mesh", "polar"};
 // The fill methods each kind of shape takes.
-constexpr std::string_view file_fills[] = {"lattice", "hcp", "mesh"};
-constexpr std::string_view lattice_fills[] = {"lattice", "hcp"};
-constexpr std::string_view round_fills[] = {"lattice", "hcp", "polar"};
-constexpr std::string_view segment_fills[] = {"lattice"};
-constexpr std::string_view axis_names[] = {"x", "y", "z"};
+using Fills = std::span<const FillMethod>;
+constexpr FillMethod file_fills[] = {FillMethod::lattice, FillMethod::hcp, FillMethod::mesh};
+constexpr FillMethod lattice_fills[] = {FillMethod::lattice, FillMethod::hcp};
+constexpr FillMethod round_fills[] = {FillMethod::lattice, FillMethod::hcp, FillMethod::polar};
+constexpr FillMethod segment_fills[] = {FillMethod::lattice};
 
 /// Refuses any key that shapes of this type do not take (keys: those besides "type"); kind names
 /// them in the message ("type = 'plate' shapes", "2D type = 'plate' shapes").
@@ -45,13 +45,13 @@ void refuse_keys_of_other_types(const TableReader& reader, Names keys, std::stri
 }
 
 /// "type = 'box'", as shape types appear in messages.
-std::string type_is(std::string_view type) {
-  return "type = " + in_quotes(type);
+std::string type_is(ShapeType type) {
+  return "type = " + in_quotes(kShapeTypeNames.name(type));
 }
 
 /// Refuses a shape type in a run of a dimension it does not fill, located at its type; fills
 /// says which it does ("3D bodies only"), hint what to use instead (may be empty).
-void refuse_dimension(const TableReader& reader, std::string_view type, int dimension,
+void refuse_dimension(const TableReader& reader, ShapeType type, int dimension,
                       std::string_view fills, std::string_view hint) {
   reader.fail_at(*reader.find("type"), "type",
                  type_is(type) + " fills " + std::string(fills) +
@@ -60,22 +60,34 @@ void refuse_dimension(const TableReader& reader, std::string_view type, int dime
 }
 
 /// The fill method, one of allowed (kind names the shapes in the message).
-void read_fill(const TableReader& reader, std::string& fill, Names allowed, std::string_view kind) {
-  if (!reader.read("fill", fill, fill_methods, "fill method")) return;
+void read_fill(const TableReader& reader, FillMethod& fill, Fills allowed, std::string_view kind) {
+  if (!reader.read("fill", fill, kFillMethodNames, "fill method")) return;
   if (std::find(allowed.begin(), allowed.end(), fill) == allowed.end()) {
     reader.fail_at(*reader.find("fill"), "fill",
-                   "fill = " + in_quotes(fill) + " is not for " + std::string(kind) +
-                       " shapes (they take " + list_of(allowed) + ")");
+                   "fill = " + in_quotes(kFillMethodNames.name(fill)) + " is not for " +
+                       std::string(kind) + " shapes (they take " +
+                       list_of(allowed, kFillMethodNames) + ")");
+  }
+}
+
+/// The spacing a particle set was filled at, from its file (shape.path, read already); refused at
+/// path when the file is not a particle set this build reads.
+void read_particle_set_spacing(const TableReader& reader, ShapeSpec& shape) {
+  try {
+    shape.particle_set_spacing = read_particle_set_header(shape.path).spacing;
+  } catch (const std::runtime_error& error) {
+    reader.fail_at(*reader.find("path"), "path", error.what());
   }
 }
 
 /// A geometry file (type = "file": 3D, or a planar shape for plane strain) or a particle set file
 /// (type = "particles": 3D only).
 void read_file_shape(const TableReader& reader, int dimension, ShapeSpec& shape) {
-  const bool planar = dimension == 2 && shape.type == "file";
+  const bool file = shape.type == ShapeType::file;
+  const bool planar = dimension == 2 && file;
   if (dimension != 3 && !planar) {
     refuse_dimension(reader, shape.type, dimension,
-                     shape.type == "file" ? "2D and 3D bodies only" : "3D bodies only", "");
+                     file ? "2D and 3D bodies only" : "3D bodies only", "");
   }
   shape.path = read_existing_file(reader, "path");
   reader.read("translate", shape.translate, dimension);
@@ -85,7 +97,10 @@ void read_file_shape(const TableReader& reader, int dimension, ShapeSpec& shape)
   } else {
     reader.read("rotate_deg", shape.rotate_deg, dimension);
   }
-  if (shape.type == "particles") return;
+  if (!file) {
+    read_particle_set_spacing(reader, shape);
+    return;
+  }
   reader.read("scale", shape.scale, positive);
   read_fill(reader, shape.fill, file_fills, type_is(shape.type));
   reader.read("mesh_size", shape.mesh_size, non_negative);
@@ -105,9 +120,9 @@ void read_box_shape(const TableReader& reader, int dimension, ShapeSpec& shape) 
     }
   }
   if (dimension == 1) {
-    read_fill(reader, shape.fill, segment_fills, "1D " + type_is("box"));
+    read_fill(reader, shape.fill, segment_fills, "1D " + type_is(ShapeType::box));
   } else {
-    read_fill(reader, shape.fill, lattice_fills, type_is("box"));
+    read_fill(reader, shape.fill, lattice_fills, type_is(ShapeType::box));
   }
 }
 
@@ -119,10 +134,10 @@ std::array<double, 3> read_axis(const TableReader& reader, std::string_view key,
   const toml::node* node = reader.find(key);
   if (!node) return axis;
   if (node->is_string()) {
-    std::string name;
-    reader.read(key, name, axis_names, "axis");
+    Axis name = Axis::z;
+    reader.read(key, name, kAxisNames, "axis");
     axis = {0.0, 0.0, 0.0};
-    axis[static_cast<std::size_t>(name[0] - 'x')] = 1.0;
+    axis[static_cast<std::size_t>(name)] = 1.0;
     return axis;
   }
   if (!vectors_allowed || !node->is_array()) {
@@ -194,7 +209,7 @@ void read_cylinder_shape(const TableReader& reader, ShapeSpec& shape) {
   reader.read_required("radius", shape.radius, positive);
   reader.read_required("length", shape.length, positive);
   read_inner_radius(reader, shape.inner_radius, shape.radius, "radius", false);
-  read_fill(reader, shape.fill, round_fills, type_is("cylinder"));
+  read_fill(reader, shape.fill, round_fills, type_is(ShapeType::cylinder));
 }
 
 /// A plate: in 3D centre, normal, lengths and thickness; in 2D a rectangle by centre and size.
@@ -207,61 +222,68 @@ void read_plate_shape(const TableReader& reader, int dimension, ShapeSpec& shape
   } else {
     read_lengths(reader, "size", 2, "the sizes in x and y", shape.size);
   }
-  read_fill(reader, shape.fill, lattice_fills, type_is("plate"));
+  read_fill(reader, shape.fill, lattice_fills, type_is(ShapeType::plate));
 }
 
-/// The round shapes and plates: their dimension, their keys and their values.
-void read_primitive_shape(const TableReader& reader, int dimension, ShapeSpec& shape) {
-  const std::string& type = shape.type;
-  if (type == "plate") {
-    if (dimension == 1) {
-      refuse_dimension(reader, type, dimension, "2D and 3D bodies only", "in 1D use type = 'box'");
-    }
-    refuse_keys_of_other_types(
-        reader, dimension == 3 ? Names(plate_shape_keys) : Names(plate_2d_shape_keys),
-        (dimension == 3 ? "3D " : "2D ") + type_is(type));
-    read_plate_shape(reader, dimension, shape);
-    return;
+/// A plate: 2D or 3D, refused in 1D, with the keys of its dimension.
+void read_plate(const TableReader& reader, int dimension, ShapeSpec& shape) {
+  if (dimension == 1) {
+    refuse_dimension(reader, shape.type, dimension, "2D and 3D bodies only",
+                     "in 1D use type = 'box'");
   }
-  const bool solid = type == "cylinder" || type == "sphere";
-  if (solid && dimension != 3) {
-    const char* hint_2d =
-        type == "cylinder" ? "in 2D use type = 'disc' or 'annulus'" : "in 2D use type = 'disc'";
-    refuse_dimension(reader, type, dimension, "3D bodies only", dimension == 2 ? hint_2d : "");
+  refuse_keys_of_other_types(reader,
+                             dimension == 3 ? Names(plate_shape_keys) : Names(plate_2d_shape_keys),
+                             (dimension == 3 ? "3D " : "2D ") + type_is(shape.type));
+  read_plate_shape(reader, dimension, shape);
+}
+
+/// A sphere (3D): centre, radius, inner_radius (a shell).
+void read_sphere_shape(const TableReader& reader, int dimension, ShapeSpec& shape) {
+  refuse_keys_of_other_types(reader, sphere_shape_keys, type_is(shape.type));
+  reader.read_required("centre", shape.centre, dimension);
+  reader.read_required("radius", shape.radius, positive);
+  read_inner_radius(reader, shape.inner_radius, shape.radius, "radius", false);
+  read_fill(reader, shape.fill, lattice_fills, type_is(shape.type));
+}
+
+/// A disc (2D): centre and radius; a ring is an annulus.
+void read_disc_shape(const TableReader& reader, int dimension, ShapeSpec& shape) {
+  if (const toml::node* node = reader.find("inner_radius")) {
+    reader.fail_at(*node, "inner_radius",
+                   "not a key of " + type_is(shape.type) + " shapes (they take " +
+                       list_of(disc_shape_keys) + "); a ring is type = 'annulus'");
   }
-  if (!solid && dimension != 2) {
-    refuse_dimension(reader, type, dimension, "2D bodies only",
-                     dimension == 3 ? (type == "disc" ? "in 3D use type = 'cylinder'"
-                                                      : "in 3D use type = 'cylinder' with "
-                                                        "inner_radius (a tube)")
-                                    : "");
-  }
-  if (type == "cylinder") {
-    refuse_keys_of_other_types(reader, cylinder_shape_keys, type_is(type));
-    read_cylinder_shape(reader, shape);
-  } else if (type == "sphere") {
-    refuse_keys_of_other_types(reader, sphere_shape_keys, type_is(type));
-    reader.read_required("centre", shape.centre, dimension);
-    reader.read_required("radius", shape.radius, positive);
-    read_inner_radius(reader, shape.inner_radius, shape.radius, "radius", false);
-    read_fill(reader, shape.fill, lattice_fills, type_is(type));
-  } else if (type == "disc") {
-    if (const toml::node* node = reader.find("inner_radius")) {
-      reader.fail_at(*node, "inner_radius",
-                     "not a key of " + type_is(type) + " shapes (they take " +
-                         list_of(disc_shape_keys) + "); a ring is type = 'annulus'");
-    }
-    refuse_keys_of_other_types(reader, disc_shape_keys, type_is(type));
-    reader.read_required("centre", shape.centre, dimension);
-    reader.read_required("radius", shape.radius, positive);
-    read_fill(reader, shape.fill, round_fills, type_is(type));
-  } else {
-    refuse_keys_of_other_types(reader, annulus_shape_keys, type_is(type));
-    reader.read_required("centre", shape.centre, dimension);
-    reader.read_required("outer_radius", shape.radius, positive);
-    read_inner_radius(reader, shape.inner_radius, shape.radius, "outer_radius", true);
-    read_fill(reader, shape.fill, round_fills, type_is(type));
-  }
+  refuse_keys_of_other_types(reader, disc_shape_keys, type_is(shape.type));
+  reader.read_required("centre", shape.centre, dimension);
+  reader.read_required("radius", shape.radius, positive);
+  read_fill(reader, shape.fill, round_fills, type_is(shape.type));
+}
+
+/// An annulus (2D): centre, outer_radius and inner_radius.
+void read_annulus_shape(const TableReader& reader, int dimension, ShapeSpec& shape) {
+  refuse_keys_of_other_types(reader, annulus_shape_keys, type_is(shape.type));
+  reader.read_required("centre", shape.centre, dimension);
+  reader.read_required("outer_radius", shape.radius, positive);
+  read_inner_radius(reader, shape.inner_radius, shape.radius, "outer_radius", true);
+  read_fill(reader, shape.fill, round_fills, type_is(shape.type));
+}
+
+/// Refuses a solid of revolution (cylinder, sphere) outside 3D, with what to use instead.
+void refuse_solid_outside_3d(const TableReader& reader, int dimension, ShapeType type) {
+  if (dimension == 3) return;
+  const char* hint_2d = type == ShapeType::cylinder ? "in 2D use type = 'disc' or 'annulus'"
+                                                    : "in 2D use type = 'disc'";
+  refuse_dimension(reader, type, dimension, "3D bodies only", dimension == 2 ? hint_2d : "");
+}
+
+/// Refuses a planar round shape (disc, annulus) outside 2D, with what to use instead.
+void refuse_planar_outside_2d(const TableReader& reader, int dimension, ShapeType type) {
+  if (dimension == 2) return;
+  refuse_dimension(reader, type, dimension, "2D bodies only",
+                   dimension == 3 ? (type == ShapeType::disc ? "in 3D use type = 'cylinder'"
+                                                             : "in 3D use type = 'cylinder' with "
+                                                               "inner_radius (a tube)")
+                                  : "");
 }
 
 }  // namespace
@@ -285,17 +307,40 @@ ShapeSpec read_shape(const toml::table& table, const std::string& path,
                      const std::filesystem::path& file, int dimension) {
   const TableReader reader(table, path, shape_keys, file);
   ShapeSpec shape;
-  reader.read("type", shape.type, shape_types, "shape type");
-  if (shape.type == "file" || shape.type == "particles") {
-    refuse_keys_of_other_types(
-        reader, shape.type == "file" ? Names(file_shape_keys) : Names(particles_shape_keys),
-        type_is(shape.type));
-    read_file_shape(reader, dimension, shape);
-  } else if (shape.type == "box") {
-    refuse_keys_of_other_types(reader, box_shape_keys, type_is(shape.type));
-    read_box_shape(reader, dimension, shape);
-  } else {
-    read_primitive_shape(reader, dimension, shape);
+  reader.read("type", shape.type, kShapeTypeNames, "shape type");
+  switch (shape.type) {
+    case ShapeType::file:
+      refuse_keys_of_other_types(reader, file_shape_keys, type_is(shape.type));
+      read_file_shape(reader, dimension, shape);
+      break;
+    case ShapeType::particles:
+      refuse_keys_of_other_types(reader, particles_shape_keys, type_is(shape.type));
+      read_file_shape(reader, dimension, shape);
+      break;
+    case ShapeType::box:
+      refuse_keys_of_other_types(reader, box_shape_keys, type_is(shape.type));
+      read_box_shape(reader, dimension, shape);
+      break;
+    case ShapeType::plate:
+      read_plate(reader, dimension, shape);
+      break;
+    case ShapeType::cylinder:
+      refuse_solid_outside_3d(reader, dimension, shape.type);
+      refuse_keys_of_other_types(reader, cylinder_shape_keys, type_is(shape.type));
+      read_cylinder_shape(reader, shape);
+      break;
+    case ShapeType::sphere:
+      refuse_solid_outside_3d(reader, dimension, shape.type);
+      read_sphere_shape(reader, dimension, shape);
+      break;
+    case ShapeType::disc:
+      refuse_planar_outside_2d(reader, dimension, shape.type);
+      read_disc_shape(reader, dimension, shape);
+      break;
+    case ShapeType::annulus:
+      refuse_planar_outside_2d(reader, dimension, shape.type);
+      read_annulus_shape(reader, dimension, shape);
+      break;
   }
   return shape;
 }

@@ -20,6 +20,7 @@
 
 #include "shard/case/case_error.hpp"
 #include "shard/case/case_spec.hpp"
+#include "shard/core/name_table.hpp"
 
 namespace shard::case_reading {
 
@@ -31,6 +32,14 @@ std::string format_number(double x);
 std::string in_quotes(std::string_view name);
 /// "'a'", "'a' or 'b'", "'a', 'b' or 'c'".
 std::string list_of(Names names);
+/// The names of values in table, as list_of writes them ("'lattice' or 'hcp'").
+template <class Enum, std::size_t N>
+std::string list_of(std::span<const Enum> values, const NameTable<Enum, N>& table) {
+  std::vector<std::string_view> names;
+  for (const Enum value : values)
+    names.push_back(table.name(value));
+  return list_of(Names(names));
+}
 /// "; did you mean 'x'?" when a name is close to name, else "; known: ..." listing them all.
 std::string suggestion(std::string_view name, Names known, std::string_view list_label);
 /// What a TOML value is, for "expected X, got Y".
@@ -148,6 +157,16 @@ class TableReader {
                   suggestion(name, choices, "known"));
     }
     out = name;
+    return true;
+  }
+  /// A string that must name a value of table, and (when allowed is given) one of the names in
+  /// allowed; what names the choice for the message ("kernel"), which offers the nearest name.
+  template <class Enum, std::size_t N>
+  bool read(std::string_view key, Enum& out, const NameTable<Enum, N>& table, std::string_view what,
+            std::optional<Names> allowed = std::nullopt) const {
+    std::string name;
+    if (!read(key, name, allowed.value_or(table.names()), what)) return false;
+    out = *table.find(name);
     return true;
   }
   /// A vector of exactly dimension numbers; the unused trailing entries of out are set to 0.

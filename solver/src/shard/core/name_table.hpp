@@ -63,7 +63,10 @@ struct NameTable {
     std::string text;
     for (std::size_t k = 0; k < N; ++k) {
       if (k > 0) text += (k + 1 == N) ? " or " : ", ";
-      text += "'" + std::string(names_[k]) + "'";
+      // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "'" + string&&.
+      text += '\'';
+      text += names_[k];
+      text += '\'';
     }
     return text;
   }

@@ -8,12 +8,14 @@
 #include <string_view>
 
 #include "shard/boundaries/symmetry_plane.hpp"
+#include "shard/core/name_table.hpp"
+#include "shard/core/time_step_vote.hpp"
+#include "shard/formulations/formulation_kind.hpp"
 #include "shard/kernels/kernel.hpp"
 #include "shard/neighbours/pair_list.hpp"
 #include "shard/particles/particles.hpp"
 #include "shard/physics/artificial_stress.hpp"
 #include "shard/physics/artificial_viscosity.hpp"
-#include "shard/core/time_step_vote.hpp"
 
 namespace shard {
 
@@ -101,8 +103,10 @@ enum class DensityMethod {
   summation,   ///< rho_i = sum_j m_j W_ij, self included (gas dynamics: mass is exact)
 };
 
-/// "continuity" | "summation"; throws std::invalid_argument otherwise.
-DensityMethod density_method_from_name(std::string_view name);
+/// The case file's names of the density methods (run.density).
+inline constexpr NameTable<DensityMethod, 2> kDensityMethodNames{
+    {{{DensityMethod::continuity, "continuity"}, {DensityMethod::summation, "summation"}}}};
+static_assert(is_complete(kDensityMethodNames, 2));
 
 /// The continuity equation of `moving-referential` (formulations/moving_referential.hpp).
 enum class ContinuityForm {
@@ -115,6 +119,12 @@ enum class ContinuityForm {
   volume_weighted
 };
 
+/// The case file's names of the continuity forms ([moving_referential] continuity).
+inline constexpr NameTable<ContinuityForm, 2> kContinuityFormNames{
+    {{{ContinuityForm::mass_weighted, "mass-weighted"},
+      {ContinuityForm::volume_weighted, "volume-weighted"}}}};
+static_assert(is_complete(kContinuityFormNames, 2));
+
 /// How total-lagrangian's hourglass control acts on a bond once one of its particles flows
 /// plastically (formulations/total_lagrangian.hpp, "Hourglass control in plastic flow").
 enum class PlasticHourglass {
@@ -123,6 +133,12 @@ enum class PlasticHourglass {
   /// Restore the error with the elastic spring, as in the elastic range.
   elastic
 };
+
+/// The case file's names of the plastic hourglass controls ([total_lagrangian]
+/// plastic_hourglass).
+inline constexpr NameTable<PlasticHourglass, 2> kPlasticHourglassNames{
+    {{{PlasticHourglass::viscous, "viscous"}, {PlasticHourglass::elastic, "elastic"}}}};
+static_assert(is_complete(kPlasticHourglassNames, 2));
 
 struct FormulationSettings {
   KernelType kernel = KernelType::cubic_spline;
@@ -158,11 +174,9 @@ struct FormulationSettings {
   ContinuityForm moving_referential_continuity = ContinuityForm::mass_weighted;
 };
 
-/// The formulation named `name` ("standard", "cnsph", "total-lagrangian",
-/// "moving-referential"); throws
-/// std::invalid_argument for an unknown name.
+/// The formulation of kind `kind` (formulation_kind.hpp) with these settings.
 template <int Dim>
-std::unique_ptr<Formulation<Dim>> make_formulation(std::string_view name,
+std::unique_ptr<Formulation<Dim>> make_formulation(FormulationKind kind,
                                                    const FormulationSettings& settings);
 
 }  // namespace shard

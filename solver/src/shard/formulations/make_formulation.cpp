@@ -10,31 +10,30 @@
 
 namespace shard {
 
-DensityMethod density_method_from_name(std::string_view name) {
-  if (name == "continuity") return DensityMethod::continuity;
-  if (name == "summation") return DensityMethod::summation;
-  throw std::invalid_argument("unknown density method '" + std::string(name) +
-                              "' (known: continuity, summation)");
-}
-
 template <int Dim>
-std::unique_ptr<Formulation<Dim>> make_formulation(std::string_view name,
+std::unique_ptr<Formulation<Dim>> make_formulation(FormulationKind kind,
                                                    const FormulationSettings& settings) {
-  if (name == "standard") return std::make_unique<StandardSph<Dim>>(settings);
-  if (name == "cnsph") return std::make_unique<Cnsph<Dim>>(settings);
-  if (name == "total-lagrangian") return std::make_unique<TotalLagrangianSph<Dim>>(settings);
-  if (name == "moving-referential") return std::make_unique<MovingReferentialSph<Dim>>(settings);
-  if (name == "stress-point") return std::make_unique<StressPointSph<Dim>>(settings);
-  throw std::invalid_argument(
-      "unknown formulation '" + std::string(name) +
-      "' (known: standard, cnsph, total-lagrangian, moving-referential, stress-point)");
+  switch (kind) {
+    case FormulationKind::standard:
+      return std::make_unique<StandardSph<Dim>>(settings);
+    case FormulationKind::cnsph:
+      return std::make_unique<Cnsph<Dim>>(settings);
+    case FormulationKind::total_lagrangian:
+      return std::make_unique<TotalLagrangianSph<Dim>>(settings);
+    case FormulationKind::moving_referential:
+      return std::make_unique<MovingReferentialSph<Dim>>(settings);
+    case FormulationKind::stress_point:
+      return std::make_unique<StressPointSph<Dim>>(settings);
+  }
+  throw std::invalid_argument("make_formulation: not a FormulationKind (" +
+                              std::to_string(static_cast<int>(kind)) + ")");
 }
 
-template std::unique_ptr<Formulation<1>> make_formulation(std::string_view,
+template std::unique_ptr<Formulation<1>> make_formulation(FormulationKind,
                                                           const FormulationSettings&);
-template std::unique_ptr<Formulation<2>> make_formulation(std::string_view,
+template std::unique_ptr<Formulation<2>> make_formulation(FormulationKind,
                                                           const FormulationSettings&);
-template std::unique_ptr<Formulation<3>> make_formulation(std::string_view,
+template std::unique_ptr<Formulation<3>> make_formulation(FormulationKind,
                                                           const FormulationSettings&);
 
 }  // namespace shard

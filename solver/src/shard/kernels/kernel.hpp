@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "shard/core/name_table.hpp"
 #include "shard/core/tensor_types.hpp"
 #include "shard/kernels/cubic_spline.hpp"
 #include "shard/kernels/wendland_c2.hpp"
@@ -14,7 +15,13 @@ namespace shard {
 
 enum class KernelType { cubic_spline, wendland_c2 };
 
-/// Parses "cubic-spline" or "wendland-c2"; throws std::invalid_argument otherwise.
+/// The case file's names of the kernels (run.kernel).
+inline constexpr NameTable<KernelType, 2> kKernelNames{
+    {{{KernelType::cubic_spline, "cubic-spline"}, {KernelType::wendland_c2, "wendland-c2"}}}};
+static_assert(is_complete(kKernelNames, 2));
+
+/// The kernel named name (kKernelNames); throws std::invalid_argument, with the nearest name,
+/// otherwise.
 KernelType kernel_type_from_name(std::string_view name);
 std::string_view kernel_name(KernelType type);
 

@@ -21,7 +21,8 @@ template <int Dim>
 void ProgressReporter<Dim>::on_start(const Simulation<Dim>& simulation) {
   start_ = last_line_ = Clock::now();
   out_ << "shard: " << simulation.particles().size() << " particles, " << Dim << "D, formulation "
-       << simulation.model().formulation << ", end time " << simulation.model().end_time << " s\n";
+       << kFormulationNames.name(simulation.model().formulation) << ", end time "
+       << simulation.model().end_time << " s\n";
   out_.flush();
 }
 

@@ -11,6 +11,7 @@
 #include "shard/boundaries/symmetry_plane.hpp"
 #include "shard/contact/contact_definition.hpp"
 #include "shard/formulations/formulation.hpp"
+#include "shard/formulations/formulation_kind.hpp"
 #include "shard/materials/material.hpp"
 #include "shard/materials/programmed_burn.hpp"
 #include "shard/particles/particles.hpp"
@@ -65,7 +66,7 @@ struct Model {
   BurnSettings burn;  ///< burn width and compression burn
   /// m/s^2, a uniform body force per unit mass on every particle.
   Vec<Dim> gravity = Vec<Dim>::Zero();
-  std::string formulation = "standard";
+  FormulationKind formulation = FormulationKind::standard;
   FormulationSettings formulation_settings;
   TimeStepSettings time_step;
   SmoothingLengthSettings smoothing_length;

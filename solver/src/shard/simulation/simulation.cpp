@@ -54,7 +54,7 @@ void check_image_boundaries(const Model<Dim>& model, bool has_bonds) {
       "symmetry planes and periodic boundaries (image particles) do not work with ";
   // total-lagrangian mirrors its own reference bonds across symmetry planes; a periodic wrap
   // would move a particle by a period, which its deformation gradient would take as a stretch.
-  if (model.formulation == "total-lagrangian" && !model.periodic_boundaries.empty())
+  if (model.formulation == FormulationKind::total_lagrangian && !model.periodic_boundaries.empty())
     throw std::invalid_argument(
         "periodic boundaries do not work with the total-lagrangian formulation yet: use "
         "standard, cnsph, moving-referential or stress-point (symmetry planes do work with it)");
