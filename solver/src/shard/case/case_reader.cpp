@@ -15,7 +15,8 @@ namespace {
 
 using namespace case_reading;
 
-// The keys of each table (equal to the CaseSpec field names, see case_spec.hpp) ...
+// The keys of each table (equal to the CaseSpec field names, see case_spec.hpp); the names each
+// choice takes are its enum's NameTable (case_kinds.hpp and the solver's kKernelNames, ...).
 constexpr std::string_view top_level_keys[] = {"title",
                                                "run",
                                                "artificial_viscosity",
