@@ -10,23 +10,27 @@ target_sources(shard_solver PRIVATE
 )
 
 # The material models. shard_add_material_model(FAMILY name), FAMILY EOS or STRENGTH: compiles
-# <name>.cpp, which defines the model's descriptor <name>_model() (declared in <name>.hpp,
-# model_descriptor.hpp), and lists it in the registry (model_registry.hpp) in the order of these
-# lines, the order of the reader's lists and messages.
-set(SHARD_MATERIAL_MODEL_INCLUDES "")
+# <name>.cpp, which defines the model's descriptor `const EosDescriptor& <name>_model()` or
+# `const StrengthDescriptor& <name>_model()` (model_descriptor.hpp), and lists it in the registry
+# (model_registry.hpp) in the order of these lines, the order of the reader's lists and messages.
+# The generated list declares the function itself: a model that no other code uses by its class
+# needs no header.
+set(SHARD_MATERIAL_MODEL_DECLARATIONS "")
 set(SHARD_EOS_MODELS "")
 set(SHARD_STRENGTH_MODELS "")
 function(shard_add_material_model family name)
   if(family STREQUAL "EOS")
     set(list SHARD_EOS_MODELS)
+    set(descriptor EosDescriptor)
   elseif(family STREQUAL "STRENGTH")
     set(list SHARD_STRENGTH_MODELS)
+    set(descriptor StrengthDescriptor)
   else()
     message(FATAL_ERROR "shard_add_material_model: the family is EOS or STRENGTH, not '${family}'")
   endif()
   target_sources(shard_solver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
-  set(SHARD_MATERIAL_MODEL_INCLUDES
-    "${SHARD_MATERIAL_MODEL_INCLUDES}#include \"shard/materials/${name}.hpp\"\n" PARENT_SCOPE)
+  set(SHARD_MATERIAL_MODEL_DECLARATIONS
+    "${SHARD_MATERIAL_MODEL_DECLARATIONS}const ${descriptor}& ${name}_model();\n" PARENT_SCOPE)
   set(${list} "${${list}}      &${name}_model(),\n" PARENT_SCOPE)
 endfunction()
 

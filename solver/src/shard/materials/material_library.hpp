@@ -35,8 +35,8 @@ struct MaterialPreset {
   std::string description;             ///< one line for listings
   double density = 0.0;                ///< rho0, kg/m^3
   double initial_temperature = 298.0;  ///< T0, K
-  EosChoice eos{ideal_gas_model()};
-  StrengthChoice strength{hydrodynamic_strength_model()};
+  EosChoice eos{ideal_gas_model()};    ///< an ideal gas until one is set
+  StrengthChoice strength{hydrodynamic_strength_model()};  ///< none until one is set
   /// c_p and chi for the temperature from plastic work; specific_heat = 0 where a preset gives none
   /// (a material without plasticity).
   PlasticHeatingParameters plastic_heating;

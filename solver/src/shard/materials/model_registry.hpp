@@ -1,9 +1,10 @@
 #pragma once
 // The registry of material models: every equation of state and strength model the solver knows,
-// each described by its own file (model_descriptor.hpp) and listed by one line
-// shard_add_material_model(EOS|STRENGTH name) in materials/CMakeLists.txt, which generates the
-// lists below in the order of those lines (the order of the reader's lists and messages). The case
-// reader, the material library, `shard materials`, the docs' tests and the GUI's forms read it.
+// each described by its own source (model_descriptor.hpp: name.cpp defines name_model()) and
+// listed by one line shard_add_material_model(EOS|STRENGTH name) in materials/CMakeLists.txt,
+// which generates the lists below in the order of those lines (the order of the reader's lists and
+// messages). The case reader, the material library, `shard materials`, the docs' tests and the
+// GUI's forms read it.
 //
 //   for (const StrengthDescriptor* model : strength_models())
 //     for (const ModelParameter& p : model->parameters)
