@@ -16,6 +16,7 @@
 
 #include "gas_lattice.hpp"
 #include "shard/case/case_reader.hpp"
+#include "shard/contact/body_contact.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/simulation.hpp"
 
@@ -66,7 +67,9 @@ void BM_ImpactStep3D(benchmark::State& state) {
     simulation.step();
   state.counters["contact pairs"] = static_cast<double>(simulation.contact_pairs().pair_entries());
   state.counters["contact force"] =
-      simulation.contact().empty() ? 0.0 : -simulation.contact().interaction_forces()[0][0];
+      simulation.package<BodyContact<3>>().empty()
+          ? 0.0
+          : -simulation.package<BodyContact<3>>().interaction_forces()[0][0];
   report_throughput(state, simulation.particles().size(), simulation.pairs(), "particle-steps/s");
 }
 BENCHMARK(BM_ImpactStep3D)
@@ -86,7 +89,7 @@ void BM_ContactForces3D(benchmark::State& state) {
   for (int k = 0; k < 170; ++k)
     simulation.step();
   Particles<3> particles = simulation.particles();
-  BodyContact<3> contact = simulation.contact();
+  BodyContact<3> contact = simulation.package<BodyContact<3>>();
   const PairList pairs = simulation.contact_pairs();
   for (auto _ : state) {
     contact.add_rates(particles, pairs, simulation.last_vote().dt);

@@ -42,6 +42,7 @@ add_library(shard_solver
   src/shard/contact/crack_contact.cpp
   src/shard/simulation/time_step.cpp
   src/shard/simulation/diagnostics.cpp
+  src/shard/simulation/physics_packages.cpp
   src/shard/simulation/simulation.cpp
   src/shard/monitoring/progress_reporter.cpp
   src/shard/monitoring/time_step_tally.cpp

@@ -2,10 +2,11 @@
 
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "shard/case/case_reader.hpp"
-#include "shard/formulations/total_lagrangian.hpp"
+#include "shard/contact/body_contact.hpp"
 #include "shard/io/result_writer.hpp"
 #include "shard/monitoring/progress_reporter.hpp"
 #include "shard/monitoring/time_step_tally.hpp"
@@ -37,7 +38,8 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
   const Diagnostics initial = simulation.diagnostics();
   // What each contact resolved to (the rule's stiffness is not in the case), before the run.
   const auto& bodies = simulation.model().body_names;
-  for (const ContactInteraction& c : simulation.contact().interactions()) {
+  for (const ContactInteraction& c :
+       simulation.template package<BodyContact<Dim>>().interactions()) {
     err << "shard: contact " << bodies[c.body_a] << " / " << bodies[c.body_b]
         << ": stiffness K = " << c.potential.stiffness << " Pa"
         << (c.stiffness_from_rule ? " (rule: rho c^2 / (n (n - 1) lambda))" : "")
@@ -70,9 +72,9 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
   out << "  steps                " << simulation.step_index() << " to t = " << simulation.time()
       << " s\n";
   out << "  time step set by     " << limits.tally().summary() << "\n";
-  if (const auto* tl = dynamic_cast<const TotalLagrangianSph<Dim>*>(&simulation.formulation());
-      tl != nullptr && simulation.model().formulation_settings.reference_update_strain > 0.0)
-    out << "  reference updates    " << tl->reference_updates() << "\n";
+  for (const RunCounter& counter : simulation.counters())
+    out << "  " << std::left << std::setw(21) << counter.label << std::right << counter.value
+        << "\n";
   out << "  wall clock           " << format_duration(progress.elapsed_seconds()) << ", "
       << progress.particle_steps_per_second(simulation) << " particle-steps/s\n";
   out << "  energy (J)           kinetic " << final_state.kinetic_energy << ", internal "

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "shard/case/case_reader.hpp"
+#include "shard/damage/pair_damage.hpp"
 #include "shard/materials/material_library.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/simulation.hpp"
@@ -158,8 +159,8 @@ extent = 0.004
   EXPECT_EQ(model.initial_cracks[0].extent, 0.004);
   Simulation<2> simulation(model);
   const auto& p = simulation.particles();
-  const auto& bonds = simulation.damage().bonds();
-  const auto D = simulation.damage().bond_damage();
+  const auto& bonds = simulation.package<PairDamage<2>>().bonds();
+  const auto D = simulation.package<PairDamage<2>>().bond_damage();
   std::size_t broken = 0;
   for (std::size_t i = 0; i < bonds.particle_count(); ++i)
     for (std::size_t k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k) {
@@ -172,7 +173,7 @@ extent = 0.004
       broken += across ? 1 : 0;
     }
   EXPECT_GT(broken, 0u);
-  EXPECT_EQ(2 * simulation.damage().broken_bond_count(), broken);
+  EXPECT_EQ(2 * simulation.package<PairDamage<2>>().broken_bond_count(), broken);
 }
 
 }  // namespace

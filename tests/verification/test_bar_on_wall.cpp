@@ -236,7 +236,7 @@ TEST(BarOnWall, StressPointContactTimeAndReboundOnTheSameWall) {
   expect_physical(impact, expected);
   // Measured: contact time +1.6 %, rebound -4.2 % (-3.1 % less the viscosity's 2.4 % of KE0),
   // mean wall force +0.05 %, the wall 0.5 % of KE0. The stress particles take their velocity
-  // from the nodes the wall holds (Formulation::follow_velocities); when they integrated the
+  // from the nodes the wall holds (VelocityFollowers::follow_velocities); when they integrated the
   // nodes' accelerations instead, the lowest ones ran down onto the wall (+2.1 %, -4.2 %, -0.5 %,
   // held there by the wall).
   EXPECT_NEAR(impact.contact_time / expected.contact_time, 1.0, 0.05);

@@ -21,6 +21,7 @@
 
 #include "shard/case/case_reader.hpp"
 #include "shard/damage/fragments.hpp"
+#include "shard/damage/pair_damage.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/sample_path.hpp"
@@ -122,7 +123,7 @@ SpallRun run_spall(std::optional<double> flyer_speed, std::optional<double> spac
   run.scab_velocity = scab / scab_count;
   run.front_velocity = front / front_count;
   // The fragments, through the bonds the damage package keeps for Grady-Kipp damage.
-  const PairDamage<3>& damage = simulation.damage();
+  const PairDamage<3>& damage = simulation.package<PairDamage<3>>();
   const FragmentTable<3> table =
       find_fragments(p, damage.bonds(), damage.bond_damage(), Kernel<3>::support());
   double fragment_mass = 0.0, total_mass = 0.0;

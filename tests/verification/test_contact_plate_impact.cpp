@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "shard/case/case_reader.hpp"
+#include "shard/contact/body_contact.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/sample_path.hpp"
@@ -76,7 +77,7 @@ ImpactFigures run_impact(const std::string& formulation) {
     for (std::size_t i = 0; i < p.size(); ++i)
       for (const std::uint32_t j : contacts.of(i))
         figures.closest = std::min(figures.closest, (p.x[i] - p.x[j]).norm());
-    for (const double pressure : simulation.contact().particle_pressures())
+    for (const double pressure : simulation.package<BodyContact<2>>().particle_pressures())
       figures.peak_contact_pressure = std::max(figures.peak_contact_pressure, pressure);
   }
   const Diagnostics end = simulation.diagnostics();
@@ -163,9 +164,10 @@ void expect_half_follows_whole(const std::string& formulation) {
       worst_x = std::max(worst_x, (p.x[i] - w.x[j]).norm() / 1e-3);
       worst_v = std::max(worst_v, (p.v[i] - w.v[j]).norm() / 200.0);
     }
-    const double e_whole = whole.contact().energy();
+    const double e_whole = whole.package<BodyContact<2>>().energy();
     peak_contact_energy = std::max(peak_contact_energy, e_whole);
-    worst_energy = std::max(worst_energy, std::abs(2.0 * half.contact().energy() - e_whole));
+    worst_energy =
+        std::max(worst_energy, std::abs(2.0 * half.package<BodyContact<2>>().energy() - e_whole));
   }
   worst_energy /= peak_contact_energy;
   std::printf(

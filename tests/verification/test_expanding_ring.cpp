@@ -16,6 +16,7 @@
 #include "shard/case/case_reader.hpp"
 #include "shard/damage/fragments.hpp"
 #include "shard/damage/mott_fit.hpp"
+#include "shard/damage/pair_damage.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/sample_path.hpp"
@@ -37,8 +38,9 @@ void check_ring(double spacing_factor) {
       smallest_dt = std::min(smallest_dt, simulation.last_vote().dt);
   }
   const auto& p = simulation.particles();
-  const FragmentTable<2> table = find_fragments(
-      p, simulation.damage().bonds(), simulation.damage().bond_damage(), Kernel<2>::support());
+  const FragmentTable<2> table =
+      find_fragments(p, simulation.package<PairDamage<2>>().bonds(),
+                     simulation.package<PairDamage<2>>().bond_damage(), Kernel<2>::support());
   double mass = 0.0;
   std::vector<double> masses;
   for (const Fragment<2>& f : table.fragments) {

@@ -15,6 +15,7 @@
 #include "shard/case/case_reader.hpp"
 #include "shard/damage/fragments.hpp"
 #include "shard/damage/mott_fit.hpp"
+#include "shard/damage/pair_damage.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/sample_path.hpp"
@@ -41,8 +42,9 @@ void check_cylinder(double spacing_factor) {
     if (simulation.last_vote().limit != TimeStepLimit::end_time)
       smallest_dt = std::min(smallest_dt, simulation.last_vote().dt);
   }
-  const FragmentTable<2> table = find_fragments(
-      p, simulation.damage().bonds(), simulation.damage().bond_damage(), Kernel<2>::support());
+  const FragmentTable<2> table =
+      find_fragments(p, simulation.package<PairDamage<2>>().bonds(),
+                     simulation.package<PairDamage<2>>().bond_damage(), Kernel<2>::support());
   double mass = 0.0, momentum = 0.0, heavy_mass = 0.0;
   std::vector<double> masses;
   for (const Fragment<2>& f : table.fragments) {

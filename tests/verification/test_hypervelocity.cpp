@@ -45,6 +45,7 @@
 
 #include "shard/case/case_reader.hpp"
 #include "shard/damage/fragments.hpp"
+#include "shard/damage/pair_damage.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/sample_path.hpp"
@@ -118,8 +119,9 @@ CloudSample measure(const Simulation<3>& simulation, const ImpactGeometry& g, do
     if (!all_finite(array)) ++s.non_finite_fields;
   });
 
-  const FragmentTable<3> table = find_fragments(
-      p, simulation.damage().bonds(), simulation.damage().bond_damage(), Kernel<3>::support());
+  const FragmentTable<3> table =
+      find_fragments(p, simulation.package<PairDamage<3>>().bonds(),
+                     simulation.package<PairDamage<3>>().bond_damage(), Kernel<3>::support());
   s.fragments = table.fragments.size();
   std::int32_t plate_fragment = -1;
   for (std::size_t f = 0; f < table.fragments.size() && plate_fragment < 0; ++f)
@@ -208,7 +210,7 @@ ImpactRun run_impact(const std::string& case_file) {
   run.geometry = impact_geometry(spec);
   const ImpactGeometry& g = run.geometry;
   Simulation<3> simulation(build_model<3>(spec));
-  if (!simulation.damage().active())
+  if (!simulation.package<PairDamage<3>>().active())
     throw std::invalid_argument(case_file + ": the measurement needs pair damage (fragments)");
   const Particles<3>& p = simulation.particles();
   run.particles = p.size();

@@ -16,6 +16,7 @@
 #include <cstdio>
 
 #include "shard/damage/fragments.hpp"
+#include "shard/damage/pair_damage.hpp"
 #include "shard/materials/material_library.hpp"
 #include "shard/preprocessor/lattice_fill.hpp"
 #include "shard/simulation/simulation.hpp"
@@ -71,7 +72,7 @@ SpallResult run_spall(double V, const std::string& formulation) {
     X0[static_cast<std::size_t>(simulation.particles().id[i])] = simulation.particles().x[i][0];
   while (!simulation.finished()) {
     simulation.step();
-    const auto& damage = simulation.damage();
+    const auto& damage = simulation.package<PairDamage<1>>();
     if (result.broken == 0 && damage.broken_bond_count() > 0) {
       const auto& q = simulation.particles();
       const auto D = damage.bond_damage();
@@ -89,8 +90,9 @@ SpallResult run_spall(double V, const std::string& formulation) {
     result.broken = damage.broken_bond_count();
   }
   const auto& q = simulation.particles();
-  const auto table = find_fragments(q, simulation.damage().bonds(),
-                                    simulation.damage().bond_damage(), Kernel<1>::support());
+  const auto table =
+      find_fragments(q, simulation.package<PairDamage<1>>().bonds(),
+                     simulation.package<PairDamage<1>>().bond_damage(), Kernel<1>::support());
   result.fragments = table.fragments.size();
   // The scab: the fragment of the particle that started at the target's back face.
   std::size_t back = 0;

@@ -239,7 +239,7 @@ TEST(RigidSurface, RefusesAParticleThatLiesOnIt) {
 }
 
 // A stress particle (stress-point) moves with its velocity particles
-// (Formulation::follow_velocities): the surface leaves it alone and gives it no impulse.
+// (VelocityFollowers::follow_velocities): the surface leaves it alone and gives it no impulse.
 TEST(RigidSurface, LeavesAStressParticleToItsVelocityParticles) {
   RigidSurface<2> wall({{-1, 0}, {1, 0}}, {{0, 1}}, 0.2);
   wall.offset = 0.05;
@@ -459,8 +459,8 @@ TEST(RigidSurface, TwoTrianglesGiveTheRigidPlanesStressPointBarRunToRoundOff) {
   const auto run = expect_same_run<3>(setup, square, dx, V);
   // The lowest stress particles, at their cells' Gauss points 0.211 dx above the lowest nodes,
   // stay there (the bar is compressed by V / c_L = 0.2 %): they move with the nodes the wall holds
-  // (Formulation::follow_velocities). When they integrated the nodes' accelerations they reached
-  // the wall in 3 us (measured: 0.001 dx).
+  // (VelocityFollowers::follow_velocities). When they integrated the nodes' accelerations they
+  // reached the wall in 3 us (measured: 0.001 dx).
   EXPECT_GT(run.lowest_stress_particle, 0.2 * dx);
 }
 

@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "shard/contact/body_contact.hpp"
 #include "shard/materials/elastic_strength.hpp"
 #include "shard/materials/linear_eos.hpp"
 #include "shard/preprocessor/lattice_fill.hpp"
@@ -67,7 +68,8 @@ TEST(BodyContact, TwoParticlesBounceBackWithTheirKineticEnergy) {
     const auto& p = simulation.particles();
     closest = std::min(closest, (p.x[0] - p.x[1]).norm());
     const Diagnostics d = simulation.diagnostics();
-    largest_contact_energy = std::max(largest_contact_energy, simulation.contact().energy());
+    largest_contact_energy =
+        std::max(largest_contact_energy, simulation.package<BodyContact<2>>().energy());
     largest_energy_error =
         std::max(largest_energy_error,
                  std::abs(d.total_energy() - start.total_energy()) / start.kinetic_energy);
@@ -183,7 +185,8 @@ BarCollision collide_bars(double alpha, double V = 10.0, double n = 4.0,
   std::vector<std::pair<double, double>> history;
   while (!simulation.finished()) {
     simulation.step();
-    const double force = -simulation.contact().interaction_forces()[0][0];  // on the left bar
+    const double force =
+        -simulation.package<BodyContact<1>>().interaction_forces()[0][0];  // on the left bar
     if (force > 0.5 * rho0 * c_L * V) {
       if (first < 0.0) first = simulation.time();
       last = simulation.time();

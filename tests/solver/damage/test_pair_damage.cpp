@@ -286,7 +286,7 @@ void check_conservation_while_bonds_break(const std::string& formulation,
   double partial = 0.0;
   while (!simulation.finished()) {
     simulation.step();
-    const auto D = simulation.damage().bond_damage();
+    const auto D = simulation.package<PairDamage<2>>().bond_damage();
     partial = std::max<double>(
         partial, static_cast<double>(std::count_if(D.begin(), D.end(),
                                                    [](double d) { return d > 0.0 && d < 1.0; })));
@@ -299,9 +299,9 @@ void check_conservation_while_bonds_break(const std::string& formulation,
   std::printf(
       "%s: %zu bonds broken, up to %.0f partly damaged entries, energy error %.2e, "
       "momentum error %.2e\n",
-      formulation.c_str(), simulation.damage().broken_bond_count(), partial, energy_error,
-      momentum_error);
-  EXPECT_GT(simulation.damage().broken_bond_count(), 10u) << formulation;
+      formulation.c_str(), simulation.package<PairDamage<2>>().broken_bond_count(), partial,
+      energy_error, momentum_error);
+  EXPECT_GT(simulation.package<PairDamage<2>>().broken_bond_count(), 10u) << formulation;
   EXPECT_GT(partial, 0.0) << formulation;
   EXPECT_LT(momentum_error, 1e-12) << formulation;
   EXPECT_LT(energy_error, 5e-3) << formulation;

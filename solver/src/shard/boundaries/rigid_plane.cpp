@@ -37,7 +37,8 @@ Vec<Dim> constrain_against(const RigidPlane<Dim>& plane, const Particles<Dim>& p
                                                     plane.offset, plane.friction};
   return kinematic_constraint::sum_over_particles<Dim>(p.size(), [&](std::size_t i) -> Vec<Dim> {
     // A stress particle (stress-point) carries no momentum of its own: it moves with the
-    // velocity particles the plane holds (Formulation::follow_velocities), so it is left alone.
+    // velocity particles the plane holds (VelocityFollowers::follow_velocities), so it is left
+    // alone.
     if (!plane.acts_on(p.body[i]) || p.stress_point[i] != 0) return Vec<Dim>::Zero();
     return kinematic_constraint::constrain_particle<Dim>(local, p.x[i], p.m[i], p.h[i], v[i], rule);
   });

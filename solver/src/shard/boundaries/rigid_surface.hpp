@@ -22,7 +22,7 @@
 // it. If one gets there all the same, it takes the facet's own normal (closest_point.hpp
 // facet_normal). A stress particle (stress-point) is left alone: it carries no momentum of
 // its own and moves with the velocity particles the surface holds
-// (Formulation::follow_velocities).
+// (VelocityFollowers::follow_velocities).
 //
 // Concave edges and corners (the inside of a die): a drift held off the nearest facet can end
 // closer than s to another facet k; it is then also held off the local plane at k's point nearest

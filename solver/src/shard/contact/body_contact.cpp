@@ -1,6 +1,7 @@
 #include "shard/contact/body_contact.hpp"
 
 #include <omp.h>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -9,21 +10,23 @@
 namespace shard {
 
 template <int Dim>
-BodyContact<Dim>::BodyContact(std::vector<ContactInteraction> interactions, std::size_t body_count,
-                              KernelType kernel)
+BodyContact<Dim>::BodyContact(std::vector<ContactInteraction> interactions,
+                              std::vector<std::string> body_names, KernelType kernel)
     : interactions_(std::move(interactions)),
-      interaction_of_(body_count * body_count, -1),
-      body_count_(body_count),
+      interaction_of_(body_names.size() * body_names.size(), -1),
+      body_names_(std::move(body_names)),
+      body_count_(body_names_.size()),
       kernel_(kernel),
       interaction_forces_(interactions_.size(), Vec<Dim>::Zero()) {
   for (std::size_t k = 0; k < interactions_.size(); ++k) {
     const auto a = static_cast<std::size_t>(interactions_[k].body_a);
     const auto b = static_cast<std::size_t>(interactions_[k].body_b);
-    if (a >= body_count || b >= body_count)
+    if (a >= body_count_ || b >= body_count_)
       throw std::invalid_argument("BodyContact: a body index is out of range");
-    if (interaction_of_[a * body_count + b] >= 0)
+    if (interaction_of_[a * body_count_ + b] >= 0)
       throw std::invalid_argument("BodyContact: a body pair is listed twice");
-    interaction_of_[a * body_count + b] = interaction_of_[b * body_count + a] = static_cast<int>(k);
+    interaction_of_[a * body_count_ + b] = interaction_of_[b * body_count_ + a] =
+        static_cast<int>(k);
   }
 }
 
@@ -35,6 +38,30 @@ std::vector<double> BodyContact<Dim>::reach_table() const {
     if (k >= 0) reach[cell] = Kernel<Dim>::support() * interactions_[k].smoothing_length;
   }
   return reach;
+}
+
+template <int Dim>
+void BodyContact<Dim>::configure(NeighbourSearch<Dim>& search) const {
+  search.set_contact_reach(reach_table(), static_cast<int>(body_count_));
+}
+
+template <int Dim>
+double BodyContact<Dim>::reach() const {
+  const std::vector<double> reach = reach_table();
+  return reach.empty() ? 0.0 : *std::max_element(reach.begin(), reach.end());
+}
+
+template <int Dim>
+void BodyContact<Dim>::write_outputs(PackageOutputs<Dim>& out) const {
+  out.field(fields::contact_force, particle_force_);
+  out.field(fields::contact_pressure, particle_pressure_);
+  out.field(fields::contact_energy, particle_energy_);
+  for (std::size_t k = 0; k < interactions_.size(); ++k) {
+    const ContactInteraction& c = interactions_[k];
+    out.interface_force("contact(" + body_names_[static_cast<std::size_t>(c.body_a)] + "," +
+                            body_names_[static_cast<std::size_t>(c.body_b)] + ")",
+                        interaction_forces_[k]);
+  }
 }
 
 template <int Dim>

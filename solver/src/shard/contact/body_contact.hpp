@@ -11,14 +11,17 @@
 
 #include <cstddef>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "shard/contact/contact_interaction.hpp"
+#include "shard/core/time_step_vote.hpp"
 #include "shard/kernels/kernel.hpp"
 #include "shard/neighbours/pair_list.hpp"
 #include "shard/particles/field_info.hpp"
 #include "shard/particles/particles.hpp"
-#include "shard/simulation/time_step.hpp"
+#include "shard/physics/physics_package.hpp"
 
 namespace shard {
 
@@ -38,16 +41,24 @@ inline constexpr FieldInfo contact_energy{"contact_energy", "E_c", "J",
 }  // namespace fields
 
 template <int Dim>
-class BodyContact {
+class BodyContact final : public PhysicsPackage<Dim> {
  public:
   BodyContact() = default;
-  BodyContact(std::vector<ContactInteraction> interactions, std::size_t body_count,
+  /// body_names: indexed by Particles::body (the interactions' body_a, body_b), for the names of
+  /// the interface forces.
+  BodyContact(std::vector<ContactInteraction> interactions, std::vector<std::string> body_names,
               KernelType kernel);
+
+  std::string_view name() const override { return "contact"; }
 
   bool empty() const { return interactions_.empty(); }
   const std::vector<ContactInteraction>& interactions() const { return interactions_; }
   /// For NeighbourSearch::set_contact_reach: kappa h_c for the body pairs in contact, 0 elsewhere.
   std::vector<double> reach_table() const;
+  /// Lists the contact pairs of the body pairs in contact (reach_table()).
+  void configure(NeighbourSearch<Dim>& search) const override;
+  /// The largest kappa h_c, m (0 without interactions).
+  double reach() const override;
 
   /// Adds the contact and friction forces of the pairs to p.a and the friction heat to p.de;
   /// dt (s) is the step the friction's stick cap uses (0: no cap). Sets the outputs below.
@@ -57,35 +68,35 @@ class BodyContact {
   /// with an image partner counts its share, as in the whole problem).
   void add_rates(Particles<Dim>& p, const PairList& contact_pairs, double dt,
                  std::size_t rated = static_cast<std::size_t>(-1));
+  /// The same over the inputs' contact pairs, step and rated particles.
+  void add_rates(Particles<Dim>& p, const RateInputs& inputs) override {
+    add_rates(p, inputs.contact_pairs, inputs.dt, inputs.rated);
+  }
 
   /// The contact's Courant limit: over the particles that carried a contact force at the last
   /// add_rates, dt_i = cfl h_c / sqrt(M_c / rho_i), M_c the interaction's modulus (the stiffness
   /// K n (n - 1) lambda at r = dp). Lowers vote.dt to it where smaller, naming the particle and
   /// TimeStepLimit::contact. With the stiffness rule M_c is the softer body's rho c^2, so the
   /// Courant step already covers it; a stiffer K given in the case is caught here.
-  void limit_time_step(const Particles<Dim>& p, double cfl, TimeStepVote& vote) const;
+  void limit_time_step(const Particles<Dim>& p, double cfl, TimeStepVote& vote) const override;
 
   /// Sum over the contact pairs of E_ij (J), as of the last add_rates.
   double energy() const { return energy_; }
+  double potential_energy() const override { return energy_; }
   /// Per interaction, the force (N) body_b exerts on body_a, as of the last add_rates.
   std::span<const Vec<Dim>> interaction_forces() const { return interaction_forces_; }
 
-  /// Per particle, as of the last add_rates (empty before): fields::contact_force, ...
-  std::span<const Vec<Dim>> particle_forces() const { return particle_force_; }
+  /// Per particle, as of the last add_rates (empty before): fields::contact_pressure.
   std::span<const double> particle_pressures() const { return particle_pressure_; }
-  std::span<const double> particle_energies() const { return particle_energy_; }
 
-  /// Calls f(info, array) for each per-particle output field.
-  template <class F>
-  void for_each_field(F&& f) const {
-    f(fields::contact_force, particle_force_);
-    f(fields::contact_pressure, particle_pressure_);
-    f(fields::contact_energy, particle_energy_);
-  }
+  /// fields::contact_force, contact_pressure and contact_energy, then the force between each
+  /// body pair as the interface "contact(A,B)" (A and B the bodies' names).
+  void write_outputs(PackageOutputs<Dim>& out) const override;
 
  private:
   std::vector<ContactInteraction> interactions_;
   std::vector<int> interaction_of_;  ///< body_count^2: index into interactions_, -1 for none
+  std::vector<std::string> body_names_;
   std::size_t body_count_ = 0;
   Kernel<Dim> kernel_;
   std::vector<Vec<Dim>> particle_force_;

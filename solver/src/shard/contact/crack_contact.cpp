@@ -16,7 +16,30 @@ constexpr double kExponent = 4.0;  // n, the body contact's default
 template <int Dim>
 CrackContact<Dim>::CrackContact(const std::vector<Material>& materials, const Particles<Dim>& p,
                                 KernelType kernel)
-    : closure_of_(materials.size(), -1), kernel_(kernel) {
+    : kernel_(kernel) {
+  resolve(materials, p);
+}
+
+template <int Dim>
+CrackContact<Dim>::CrackContact(std::vector<Material> materials, KernelType kernel,
+                                const PairDamage<Dim>& damage)
+    : materials_(std::move(materials)), damage_(&damage), kernel_(kernel) {}
+
+template <int Dim>
+void CrackContact<Dim>::start(const Particles<Dim>& p) {
+  resolve(materials_, p);
+  materials_.clear();
+}
+
+template <int Dim>
+void CrackContact<Dim>::add_rates(Particles<Dim>& p, const RateInputs& /*inputs*/) {
+  if (active()) add_rates(p, damage_->separated_pairs());
+}
+
+template <int Dim>
+void CrackContact<Dim>::resolve(const std::vector<Material>& materials, const Particles<Dim>& p) {
+  closure_of_.assign(materials.size(), -1);
+  potentials_.clear();
   const auto means =
       particle_group_means(p, std::span<const std::int32_t>(p.material), materials.size());
   for (std::size_t k = 0; k < materials.size(); ++k) {

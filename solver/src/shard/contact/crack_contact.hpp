@@ -20,21 +20,28 @@
 // longitudinal speed of a solid), all at t = 0, and n = 4. No friction.
 
 #include <cstddef>
+#include <string_view>
 #include <vector>
 
 #include "shard/contact/contact_potential.hpp"
+#include "shard/damage/pair_damage.hpp"
 #include "shard/kernels/kernel.hpp"
 #include "shard/materials/material.hpp"
 #include "shard/neighbours/pair_list.hpp"
 #include "shard/particles/particles.hpp"
+#include "shard/physics/physics_package.hpp"
 
 namespace shard {
 
 template <int Dim>
-class CrackContact {
+class CrackContact final : public PhysicsPackage<Dim> {
  public:
   /// No material closes cracks by contact.
   CrackContact() = default;
+
+  /// The package of a Simulation: closes the cracks of `damage` (its separated_pairs()); the
+  /// potentials are resolved at start(), from the particles as the first rates see them.
+  CrackContact(std::vector<Material> materials, KernelType kernel, const PairDamage<Dim>& damage);
 
   /// Resolves the potential of every material whose pair damage has closure = contact from its
   /// particles now (p, c, h set). Throws std::invalid_argument naming the material when its
@@ -42,14 +49,20 @@ class CrackContact {
   CrackContact(const std::vector<Material>& materials, const Particles<Dim>& particles,
                KernelType kernel);
 
+  std::string_view name() const override { return "crack-contact"; }
   bool active() const { return !potentials_.empty(); }
+  /// Resolves the potentials as the constructor from materials and particles does.
+  void start(const Particles<Dim>& particles) override;
 
   /// Adds the forces of the separated pairs (both entries of each, as PairDamage lists them) to
   /// p.a and sets energy().
   void add_rates(Particles<Dim>& particles, const PairList& separated_pairs);
+  /// The same over the separated pairs of the package's pair damage.
+  void add_rates(Particles<Dim>& particles, const RateInputs& inputs) override;
 
   /// Sum over the pairs of E_ij (J; J/m in 2D), as of the last add_rates.
   double energy() const { return energy_; }
+  double potential_energy() const override { return energy_; }
 
   /// h_c of material k's crack contact, m (0 where it has none).
   double smoothing_length(std::size_t material) const;
@@ -59,7 +72,11 @@ class CrackContact {
     ContactPotential potential;
     double smoothing_length = 0.0;  ///< h_c, m
   };
-  std::vector<int> closure_of_;  ///< per material: index into potentials_, -1 for none
+  void resolve(const std::vector<Material>& materials, const Particles<Dim>& particles);
+
+  std::vector<Material> materials_;          ///< until start()
+  const PairDamage<Dim>* damage_ = nullptr;  ///< whose separated pairs the package closes
+  std::vector<int> closure_of_;              ///< per material: index into potentials_, -1 for none
   std::vector<Closure> potentials_;
   Kernel<Dim> kernel_;
   double energy_ = 0.0;

@@ -42,7 +42,7 @@ double largest_principal_stress(const Mat<Dim>& S, double p) {
 template <int Dim>
 FlawDamage<Dim>::FlawDamage(const std::vector<Material>& materials, const Particles<Dim>& p,
                             double support_radius)
-    : support_radius_(support_radius) {
+    : materials_(materials), support_radius_(support_radius) {
   const std::size_t n = p.size();
   row_.assign(n, -1);
   // The brittle particles of each (material, body), in the order of their ids.
@@ -98,6 +98,11 @@ FlawDamage<Dim>::FlawDamage(const std::vector<Material>& materials, const Partic
     thresholds_.insert(thresholds_.end(), flaws_of[i].begin(), flaws_of[i].end());
     offsets_.push_back(thresholds_.size());
   }
+}
+
+template <int Dim>
+void FlawDamage<Dim>::end_step(Particles<Dim>& p, double /*t*/, double dt) {
+  advance(materials_, p, dt);
 }
 
 template <int Dim>

@@ -6,16 +6,18 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "shard/materials/material.hpp"
 #include "shard/particles/field_info.hpp"
 #include "shard/particles/particles.hpp"
+#include "shard/physics/physics_package.hpp"
 
 namespace shard {
 
 template <int Dim>
-class FlawDamage {
+class FlawDamage final : public PhysicsPackage<Dim> {
  public:
   /// No material has Grady-Kipp damage: the package does nothing.
   FlawDamage() = default;
@@ -29,6 +31,7 @@ class FlawDamage {
   FlawDamage(const std::vector<Material>& materials, const Particles<Dim>& particles,
              double support_radius);
 
+  std::string_view name() const override { return "flaw-damage"; }
   bool active() const { return active_; }
 
   /// After a step of length dt, from the stress at its end: activates the flaws the local strain
@@ -36,15 +39,18 @@ class FlawDamage {
   /// (1 - D_new) / (1 - D_old); a particle that reaches D = 1 keeps no shear and no tension. In
   /// parallel, without allocating.
   void advance(const std::vector<Material>& materials, Particles<Dim>& particles, double dt) const;
+  /// advance() with the materials the flaws were seeded for.
+  void end_step(Particles<Dim>& particles, double t, double dt) override;
 
   /// The activation thresholds of particle i's flaws, ascending (empty: not brittle).
   std::span<const double> thresholds(std::size_t i) const;
 
   /// Follows a reorder of the particles: new particle k is old particle new_to_old[k].
-  void on_reorder(std::span<const std::size_t> new_to_old);
+  void on_reorder(std::span<const std::size_t> new_to_old) override;
 
  private:
   bool active_ = false;
+  std::vector<Material> materials_;  ///< those of the constructor (end_step)
   double support_radius_ = 2.0;
   std::vector<std::size_t> offsets_;  ///< CSR rows of thresholds_, one per brittle particle
   std::vector<double> thresholds_;

@@ -45,6 +45,39 @@ PairDamage<Dim>::PairDamage(std::vector<std::optional<PairDamageModel>> models, 
 }
 
 template <int Dim>
+PairDamage<Dim>::PairDamage(std::vector<std::optional<PairDamageModel>> models, bool keep_bonds,
+                            KernelType kernel, std::vector<InitialCrack<Dim>> initial_cracks)
+    : PairDamage(std::move(models), keep_bonds) {
+  if (!initial_cracks.empty() && !breaks_bonds_)
+    throw std::invalid_argument("initial cracks need a material with pair damage");
+  kernel_ = kernel;
+  initial_cracks_ = std::move(initial_cracks);
+}
+
+template <int Dim>
+void PairDamage<Dim>::start(const Particles<Dim>& p) {
+  // The bonds of the configuration total-lagrangian takes as its reference (the same state).
+  initialise(p, Kernel<Dim>(kernel_));
+  for (const InitialCrack<Dim>& crack : initial_cracks_)
+    break_bonds_crossing(crack.point, crack.normal, crack.extent);
+}
+
+template <int Dim>
+const PairList& PairDamage<Dim>::interaction_pairs(const PairList& search_pairs,
+                                                   const Particles<Dim>& p, PairWeights& weights) {
+  const PairList& pairs = interaction_pairs(search_pairs, p);
+  weights = {pair_weights_, bond_weights_, revision_};
+  return pairs;
+}
+
+template <int Dim>
+void PairDamage<Dim>::write_outputs(PackageOutputs<Dim>& out) const {
+  out.field(fields::damage, damage_);
+  out.field(fields::broken_bond_count, broken_count_);
+  out.bonds(bonds_, bond_damage());
+}
+
+template <int Dim>
 const PairDamageModel* PairDamage<Dim>::model_of(std::int32_t material_i,
                                                  std::int32_t material_j) const {
   const auto a = static_cast<std::size_t>(material_i), b = static_cast<std::size_t>(material_j);

@@ -27,14 +27,17 @@
 #include <limits>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
+#include "shard/damage/initial_crack.hpp"
 #include "shard/damage/pair_damage_model.hpp"
 #include "shard/kernels/kernel.hpp"
 #include "shard/neighbours/bond_list.hpp"
 #include "shard/neighbours/pair_list.hpp"
 #include "shard/particles/field_info.hpp"
 #include "shard/particles/particles.hpp"
+#include "shard/physics/physics_package.hpp"
 
 namespace shard {
 
@@ -49,7 +52,7 @@ inline constexpr FieldInfo broken_bond_count{
 }  // namespace fields
 
 template <int Dim>
-class PairDamage {
+class PairDamage final : public PhysicsPackage<Dim> {
  public:
   PairDamage() = default;
   /// models[k]: the pair-damage model of material k, or none. With keep_bonds the package is
@@ -57,20 +60,29 @@ class PairDamage {
   /// the fragments of particle-level damage (Johnson-Cook fracture, Grady-Kipp) are found. Throws
   /// std::invalid_argument for a model that fails PairDamageModel::validate().
   explicit PairDamage(std::vector<std::optional<PairDamageModel>> models, bool keep_bonds = false);
+  /// The package of a Simulation: as above, and start() builds the bonds with `kernel` and cuts
+  /// `initial_cracks` into them. Throws std::invalid_argument for initial cracks when no
+  /// material has a model.
+  PairDamage(std::vector<std::optional<PairDamageModel>> models, bool keep_bonds, KernelType kernel,
+             std::vector<InitialCrack<Dim>> initial_cracks);
+
+  std::string_view name() const override { return "pair-damage"; }
 
   /// Whether any material has a model or the bonds are kept (otherwise the package does nothing).
   bool active() const { return active_; }
   /// Whether any material has a model, so that bonds can break.
   bool breaks_bonds() const { return breaks_bonds_; }
-  bool initialised() const { return bonds_.particle_count() > 0 || particle_count_ > 0; }
 
   /// Builds the bonds from the current positions and smoothing lengths (those total-lagrangian
   /// takes as its reference, so that its bond list is the same), all intact.
   void initialise(const Particles<Dim>& p, const Kernel<Dim>& kernel);
+  /// initialise() with the package's kernel, then the initial cracks (break_bonds_crossing).
+  void start(const Particles<Dim>& p) override;
 
   /// Advances the damage of every breakable bond over the step of dt that ended at time t, from
   /// the stress (S, p) and positions at its end; updates the per-particle fields.
   void advance(const Particles<Dim>& p, double t, double dt);
+  void end_step(Particles<Dim>& p, double t, double dt) override { advance(p, t, dt); }
 
   /// Breaks, at once, every breakable bond whose initial positions lie on the two sides of the
   /// plane through `point` with normal `normal` and that crosses it within `extent` of `point`
@@ -84,6 +96,9 @@ class PairDamage {
   /// the particles' stress decides whether a separated pair is in compression. Allocation-free
   /// once the buffers have grown to the list's size.
   const PairList& interaction_pairs(const PairList& search_pairs, const Particles<Dim>& p);
+  /// The same, with pair_weights(), bond_weights() and weights_revision() in `weights`.
+  const PairList& interaction_pairs(const PairList& search_pairs, const Particles<Dim>& p,
+                                    PairWeights& weights) override;
   /// The separated pairs of search_pairs whose model closes cracks by contact, as of the last
   /// interaction_pairs (both entries of each pair; empty rows for the others).
   const PairList& separated_pairs() const { return separated_; }
@@ -101,20 +116,19 @@ class PairDamage {
   std::size_t broken_bond_count() const { return broken_bonds_total_ / 2; }
 
   /// Follows a reorder of the particles (new particle k is old particle new_to_old[k]).
-  void on_reorder(std::span<const std::size_t> new_to_old);
+  void on_reorder(std::span<const std::size_t> new_to_old) override;
 
-  /// Calls f(info, array) for each per-particle output field.
-  template <class F>
-  void for_each_field(F&& f) const {
-    f(fields::damage, damage_);
-    f(fields::broken_bond_count, broken_count_);
-  }
+  /// fields::damage and broken_bond_count, then the bonds with their damage (the fragments and
+  /// broken bonds of the result file).
+  void write_outputs(PackageOutputs<Dim>& out) const override;
 
  private:
   const PairDamageModel* model_of(std::int32_t material_i, std::int32_t material_j) const;
   void refresh_particle_fields();
 
   std::vector<std::optional<PairDamageModel>> models_;
+  KernelType kernel_ = KernelType::cubic_spline;   ///< of start()
+  std::vector<InitialCrack<Dim>> initial_cracks_;  ///< cut at start()
   bool active_ = false;
   bool breaks_bonds_ = false;
   std::size_t particle_count_ = 0;

@@ -1,19 +1,22 @@
 #pragma once
 // A formulation: the discrete conservation equations, as an ordered list of pair terms behind one
-// interface, selected by name in the case (DESIGN.md section 2).
+// interface, selected by name in the case (DESIGN.md section 2). What only some formulations
+// do is a capability of its own that they also implement, which the Simulation asks for once:
+// velocity_followers.hpp (stress-point) and reference_images.hpp (total-lagrangian).
 
 #include <cstddef>
 #include <memory>
 #include <span>
 #include <string_view>
+#include <vector>
 
-#include "shard/boundaries/symmetry_plane.hpp"
+#include "shard/core/run_counter.hpp"
+#include "shard/core/time_step_vote.hpp"
 #include "shard/kernels/kernel.hpp"
 #include "shard/neighbours/pair_list.hpp"
 #include "shard/particles/particles.hpp"
 #include "shard/physics/artificial_stress.hpp"
 #include "shard/physics/artificial_viscosity.hpp"
-#include "shard/core/time_step_vote.hpp"
 
 namespace shard {
 
@@ -39,39 +42,19 @@ class Formulation {
   /// stability limit of its own that the Courant step does not cover, as of the last
   /// compute_rates(); the Simulation calls it after vote_time_step. The default has none.
   virtual void limit_time_step(const Particles<Dim>& /*particles*/, TimeStepVote& /*vote*/) const {}
-  /// Called at the end of every rate evaluation, once all forces (contact, gravity) are in p.a:
-  /// a formulation whose particles follow the motion of others (stress-point's stress particles)
-  /// completes their rates from the final ones here. The default has none.
-  virtual void complete_rates(Particles<Dim>& /*particles*/) {}
-  /// Called whenever kinematic constraints (walls, prescribed velocities) have changed the
-  /// velocities v (the half-step ones before the drift, the final ones at the step's end): a
-  /// formulation whose particles move with others (stress-point's stress particles, v_s = sum_I
-  /// psi_sI v_I) sets their entries of v from the others' constrained ones, with the stencils of
-  /// the last compute_rates(). A constraint changes a velocity without a force, so the followers'
-  /// accelerations (complete_rates) do not see it. v has an entry for every particle of that
-  /// evaluation, images included. The default has no followers.
-  virtual void follow_velocities(std::span<Vec<Dim>> /*v*/) const {}
-  /// Whether some particles move with others (complete_rates and follow_velocities do work): the
-  /// simulation then gives the image particles their sources' accelerations and velocities first.
-  virtual bool has_followers() const { return false; }
   /// How many kernel supports deep a particle's rates read: 1 when they read only the
   /// neighbours' state, 2 when they also read what each neighbour summed over its own neighbours
   /// (summation density, corrected gradients). Symmetry planes mirror that deep
   /// (boundaries/image_particles.hpp); test_symmetry_planes fails with 1 for those that say 2.
   virtual int supports_read() const { return 2; }
-  /// Called once by the Simulation before the first rate evaluation when the model has symmetry
-  /// planes: the first `real_count` particles are the real ones, and the image particles that
-  /// the Simulation appends after them (boundaries/image_particles.hpp) are mirrored across
-  /// `planes`. A formulation whose particles interact over bonds of their own (total-lagrangian)
-  /// mirrors its reference configuration and bonds across the planes itself and reads only the
-  /// real particles; the default reads the appended images like any neighbour, and ignores this.
-  virtual void set_symmetry_planes(std::span<const SymmetryPlane<Dim>> /*planes*/,
-                                   std::size_t /*real_count*/) {}
   /// Called by whoever reorders the particles (Simulation::reorder_for_locality), right after
   /// Particles::permute(new_to_old): new particle k is old particle new_to_old[k]. Formulations
   /// that keep per-particle state of their own (the reference configuration and bonds of
   /// total-lagrangian) permute it here; the default keeps nothing.
   virtual void on_reorder(std::span<const std::size_t> /*new_to_old*/) {}
+  /// The counts the formulation keeps over a run that the run's summary reports (none by
+  /// default).
+  virtual std::vector<RunCounter> counters() const { return {}; }
 
   /// Pair damage (damage/pair_damage.hpp): the weight 1 - D_ij of each entry of the pair list the
   /// next update_density() and compute_rates() take, by which they scale the pair's stress force

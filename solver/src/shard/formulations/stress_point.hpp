@@ -64,11 +64,12 @@
 #include <vector>
 
 #include "shard/formulations/formulation.hpp"
+#include "shard/formulations/velocity_followers.hpp"
 
 namespace shard {
 
 template <int Dim>
-class StressPointSph final : public Formulation<Dim> {
+class StressPointSph final : public Formulation<Dim>, public VelocityFollowers<Dim> {
  public:
   /// Throws std::invalid_argument for Monaghan viscosity (see above) and a negative
   /// zero-energy-mode viscosity.
@@ -86,7 +87,6 @@ class StressPointSph final : public Formulation<Dim> {
   /// node's acceleration instead would run on into the wall (measured: the lowest stress particles
   /// of a bar pressed on a wall reached it, 0.21 dx below their cell's Gauss point, in 3 us).
   void follow_velocities(std::span<Vec<Dim>> v) const override;
-  bool has_followers() const override { return true; }
 
  private:
   /// The entries (velocity particle, psi, B) of every stress particle, and L_s and its rates.

@@ -41,8 +41,14 @@ void TotalLagrangianSph<Dim>::ensure_reference(const Particles<Dim>& p) {
 }
 
 template <int Dim>
-void TotalLagrangianSph<Dim>::set_symmetry_planes(std::span<const SymmetryPlane<Dim>> planes,
-                                                  std::size_t real_count) {
+void TotalLagrangianSph<Dim>::set_image_boundaries(std::span<const SymmetryPlane<Dim>> planes,
+                                                   bool periodic, std::size_t real_count) {
+  // A periodic wrap would move a particle by a period, which its deformation gradient would
+  // take as a stretch.
+  if (periodic)
+    throw std::invalid_argument(
+        "periodic boundaries do not work with the total-lagrangian formulation yet: use "
+        "standard, cnsph, moving-referential or stress-point (symmetry planes do work with it)");
   if (has_reference())
     throw std::logic_error("total-lagrangian: symmetry planes after the reference was taken");
   planes_.assign(planes.begin(), planes.end());
@@ -177,6 +183,12 @@ void TotalLagrangianSph<Dim>::check_order(const Particles<Dim>& p) const {
     throw std::logic_error(
         "total-lagrangian: the particles are not those (or not in the order) of the reference "
         "configuration; call on_reorder() after Particles::permute()");
+}
+
+template <int Dim>
+std::vector<RunCounter> TotalLagrangianSph<Dim>::counters() const {
+  if (!(reference_update_strain_ > 0.0)) return {};
+  return {{"reference updates", reference_updates_}};
 }
 
 template <int Dim>

@@ -99,19 +99,20 @@
 // deviator, integrated with the Jaumann rate of L, and rho is continuous (F restarts at I with
 // J = 1), so no stress or density jumps; the hourglass errors restart at zero. A rigid motion
 // never triggers an update (E = 0). Not with damage, whose bonds are the reference bonds.
-// Symmetry planes (set_symmetry_planes): the bonds are the reference configuration's, so the
-// Simulation's image particles, picked again at every rebuild of the pair list, cannot serve.
-// The formulation mirrors its reference configuration itself when it takes it: every reference
-// point within kappa h_max of a plane (the real particles, then the images of the earlier
-// planes, so that two perpendicular planes also give the corner's) gets an image X_g = Q_g X_s +
-// t_g of its real source s, Q_g the product of the planes' reflections R = I - 2 n n^T. Only the
-// real particles have bond rows; an image is a neighbour, whose state is its source's mirrored:
+// Symmetry planes (set_image_boundaries, reference_images.hpp): the bonds are the reference
+// configuration's, so the Simulation's image particles, picked again at every rebuild of the pair
+// list, cannot serve. The formulation mirrors its reference configuration itself when it takes it:
+// every reference point within kappa h_max of a plane (the real particles, then the images of the
+// earlier planes, so that two perpendicular planes also give the corner's) gets an image X_g = Q_g
+// X_s + t_g of its real source s, Q_g the product of the planes' reflections R = I - 2 n n^T. Only
+// the real particles have bond rows; an image is a neighbour, whose state is its source's mirrored:
 // x_g = Q_g x_s + t_g, v_g = Q_g v_s, F_g = Q_g F_s Q_g^T and P_g B_g = Q_g P_s B_s Q_g^T (the
 // mirrored neighbourhood gives B_g = Q_g B_s Q_g^T), rho, c, h and m those of s. So every sum of a
 // real particle is that of the whole symmetric body, and the half conserves energy as the whole
 // does (tests/solver/simulation/test_symmetry_planes). Reference updates mirror the new
 // reference. Not with periodic boundaries (their wrap moves a particle by a period, which F
-// would take as a deformation) or damage (Simulation refuses both).
+// would take as a deformation: set_image_boundaries refuses them) or damage (the Simulation
+// refuses bonds with image boundaries).
 // Where a particle's reference correction is singular (fewer than Dim + 1 bonds spanning space:
 // an isolated particle or a line) its F is set to I and Fdot to 0 and its own stress takes no part
 // in the momentum sums, which keeps the balances exact; uncorrected_count() reports them.
@@ -123,12 +124,13 @@
 #include <vector>
 
 #include "shard/formulations/formulation.hpp"
+#include "shard/formulations/reference_images.hpp"
 #include "shard/neighbours/bond_list.hpp"
 
 namespace shard {
 
 template <int Dim>
-class TotalLagrangianSph final : public Formulation<Dim> {
+class TotalLagrangianSph final : public Formulation<Dim>, public ReferenceImages<Dim> {
  public:
   explicit TotalLagrangianSph(const FormulationSettings& settings)
       : kernel_(settings.kernel),
@@ -154,12 +156,10 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   /// Its rates read only the real particles (and its own images, above).
   int supports_read() const override { return 1; }
   /// Mirrors the reference configuration across `planes` (see "Symmetry planes"); the first
-  /// real_count particles of every call are the real ones. Throws std::logic_error once the
-  /// reference is taken.
-  void set_symmetry_planes(std::span<const SymmetryPlane<Dim>> planes,
-                           std::size_t real_count) override;
-  /// Reference images across the symmetry planes (see above).
-  std::size_t image_count() const { return image_source_.size(); }
+  /// real_count particles of every call are the real ones. Throws std::invalid_argument for
+  /// periodic boundaries (see there) and std::logic_error once the reference is taken.
+  void set_image_boundaries(std::span<const SymmetryPlane<Dim>> planes, bool periodic,
+                            std::size_t real_count) override;
 
   bool has_reference() const { return !X0_.empty(); }
   const BondList<Dim>& bonds() const { return bonds_; }
@@ -171,6 +171,8 @@ class TotalLagrangianSph final : public Formulation<Dim> {
   std::size_t uncorrected_count() const { return uncorrected_; }
   /// How many times the reference configuration was taken again (see "Reference updates").
   long reference_updates() const { return reference_updates_; }
+  /// "reference updates", when the reference is taken again at large strain.
+  std::vector<RunCounter> counters() const override;
 
  private:
   void ensure_reference(const Particles<Dim>& p);

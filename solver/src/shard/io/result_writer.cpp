@@ -1,7 +1,5 @@
 #include "shard/io/result_writer.hpp"
 
-#include "shard/damage/fragments.hpp"
-
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -12,6 +10,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "shard/damage/fragments.hpp"
 #include "shard/io/result_format.hpp"
 #include "shard/io/xdmf_sidecar.hpp"
 
@@ -264,6 +263,67 @@ void write_broken_bonds(hid_t group, const std::string& group_path, const Partic
       "ids (field 'id') of the two particles of each broken bond (" + group_path + ")");
 }
 
+/// What the packages hand over at an output step, written into the step's group: their fields
+/// (of the particle count only: none before the first rates) and, for their bonds, the field
+/// `fragment`, the fragments table and the broken bonds.
+template <int Dim>
+class StepGroupOutputs final : public PackageOutputs<Dim> {
+ public:
+  StepGroupOutputs(hid_t group, const std::string& group_path, const Particles<Dim>& particles,
+                   XdmfGrid& grid, std::vector<std::string>& names)
+      : group_(group), path_(group_path), particles_(particles), grid_(grid), names_(names) {}
+
+  void field(const FieldInfo& info, const std::vector<double>& values) override {
+    put(info, values);
+  }
+  void field(const FieldInfo& info, const std::vector<std::int32_t>& values) override {
+    put(info, values);
+  }
+  void field(const FieldInfo& info, const std::vector<Vec<Dim>>& values) override {
+    put(info, values);
+  }
+  void bonds(const BondList<Dim>& bonds, std::span<const double> bond_damage) override {
+    if (bonds.particle_count() != particles_.size()) return;
+    const FragmentTable<Dim> table =
+        find_fragments(particles_, bonds, bond_damage, Kernel<Dim>::support());
+    put(fields::fragment, table.fragment_of);
+    write_fragments(group_, path_, table);
+    write_broken_bonds(group_, path_, particles_, bonds, bond_damage);
+  }
+  void interface_force(const std::string& /*name*/, const Vec<Dim>& /*force*/) override {}
+
+ private:
+  template <class T>
+  void put(const FieldInfo& info, const std::vector<T>& values) {
+    if (values.size() != particles_.size()) return;
+    write_field<Dim>(group_, path_, info, values, grid_);
+    names_.emplace_back(info.name);
+  }
+
+  hid_t group_;
+  const std::string& path_;
+  const Particles<Dim>& particles_;
+  XdmfGrid& grid_;
+  std::vector<std::string>& names_;
+};
+
+/// The packages' interface forces at an output step, in their order: names and forces.
+template <int Dim>
+class InterfaceForceOutputs final : public PackageOutputs<Dim> {
+ public:
+  void field(const FieldInfo&, const std::vector<double>&) override {}
+  void field(const FieldInfo&, const std::vector<std::int32_t>&) override {}
+  void field(const FieldInfo&, const std::vector<Vec<Dim>>&) override {}
+  void bonds(const BondList<Dim>&, std::span<const double>) override {}
+  void interface_force(const std::string& name, const Vec<Dim>& force) override {
+    names.push_back(name);
+    forces.push_back(force);
+  }
+
+  std::vector<std::string> names;
+  std::vector<Vec<Dim>> forces;
+};
+
 }  // namespace
 
 template <int Dim>
@@ -386,32 +446,34 @@ void ResultWriter<Dim>::on_finish(const Simulation<Dim>& simulation, bool comple
 template <int Dim>
 void ResultWriter<Dim>::write_output(const Simulation<Dim>& simulation) {
   write_step(simulation.particles(), simulation.diagnostics(), simulation.last_vote(),
-             &simulation.contact(), &simulation.damage());
+             simulation.packages());
   append_interface_forces(simulation);
 }
 
 template <int Dim>
 void ResultWriter<Dim>::append_interface_forces(const Simulation<Dim>& simulation) {
-  const auto contacts = simulation.contact().interactions();
-  const auto contact_forces = simulation.contact().interaction_forces();
+  InterfaceForceOutputs<Dim> packages;
+  for (const auto& package : simulation.packages())
+    package->write_outputs(packages);
   const auto plane_forces = simulation.plane_forces();
   const auto surface_forces = simulation.surface_forces();
-  const std::size_t interfaces = contacts.size() + plane_forces.size() + surface_forces.size();
+  const std::size_t interfaces =
+      packages.forces.size() + plane_forces.size() + surface_forces.size();
   if (interfaces == 0) return;
   hdf5::ErrorSilencer silence;
   if (!interface_forces_.valid()) {
-    // Columns: x, y, z of the force on each contact's first body from its second, then of each
-    // rigid plane's and each rigid surface's force on the bodies (docs/results.md).
+    // Columns: x, y, z of the force on each contact's first body from its second (the packages'
+    // interfaces), then of each rigid plane's and each rigid surface's force on the bodies
+    // (docs/results.md).
     std::vector<std::string> names, units;
-    const auto& bodies = simulation.model().body_names;
     const auto add = [&](const std::string& stem) {
       for (const char* axis : {"x", "y", "z"}) {
         names.push_back(stem + "." + axis);
         units.emplace_back(Dim == 3 ? "N" : (Dim == 2 ? "N/m" : "N/m^2"));
       }
     };
-    for (const ContactInteraction& c : contacts)
-      add("contact(" + bodies[c.body_a] + "," + bodies[c.body_b] + ")");
+    for (const std::string& name : packages.names)
+      add(name);
     for (std::size_t k = 0; k < plane_forces.size(); ++k)
       add("plane(" + std::to_string(k) + ")");
     for (std::size_t k = 0; k < surface_forces.size(); ++k)
@@ -432,7 +494,7 @@ void ResultWriter<Dim>::append_interface_forces(const Simulation<Dim>& simulatio
       force_row_[column + d] = force[d];
     column += 3;
   };
-  for (const Vec<Dim>& force : contact_forces)
+  for (const Vec<Dim>& force : packages.forces)
     put(force);
   for (const Vec<Dim>& force : plane_forces)
     put(force);
@@ -445,8 +507,8 @@ void ResultWriter<Dim>::append_interface_forces(const Simulation<Dim>& simulatio
 
 template <int Dim>
 void ResultWriter<Dim>::write_step(const Particles<Dim>& particles, const Diagnostics& diagnostics,
-                                   const TimeStepVote& vote, const BodyContact<Dim>* contact,
-                                   const PairDamage<Dim>* damage) {
+                                   const TimeStepVote& vote,
+                                   std::span<const std::unique_ptr<PhysicsPackage<Dim>>> packages) {
   if (!file_.valid())
     throw std::logic_error("result writer: " + h5_path_.string() + " is already finished");
   hdf5::ErrorSilencer silence;
@@ -469,25 +531,9 @@ void ResultWriter<Dim>::write_step(const Particles<Dim>& particles, const Diagno
     write_field<Dim>(group.get(), group_path, info, array, grid);
     names.emplace_back(info.name);
   });
-  if (contact && !contact->empty()) {
-    contact->for_each_field([&](const FieldInfo& info, const auto& array) {
-      if (array.size() != n) return;  // no rates evaluated yet
-      write_field<Dim>(group.get(), group_path, info, array, grid);
-      names.emplace_back(info.name);
-    });
-  }
-  if (damage && damage->active() && damage->bonds().particle_count() == n) {
-    damage->for_each_field([&](const FieldInfo& info, const auto& array) {
-      write_field<Dim>(group.get(), group_path, info, array, grid);
-      names.emplace_back(info.name);
-    });
-    const FragmentTable<Dim> table =
-        find_fragments(particles, damage->bonds(), damage->bond_damage(), Kernel<Dim>::support());
-    write_field<Dim>(group.get(), group_path, fields::fragment, table.fragment_of, grid);
-    names.emplace_back(fields::fragment.name);
-    write_fragments(group.get(), group_path, table);
-    write_broken_bonds(group.get(), group_path, particles, damage->bonds(), damage->bond_damage());
-  }
+  StepGroupOutputs<Dim> outputs(group.get(), group_path, particles, grid, names);
+  for (const auto& package : packages)
+    package->write_outputs(outputs);
   hdf5::write_attribute(group.get(), fmt::kFieldsAttribute, names);
 
   // Connectivity 0..n-1 for the Polyvertex topology: shared while n stays what it was first.

@@ -1,18 +1,19 @@
 #pragma once
 // The result writer: one HDF5 file STEM.h5 per run, a group per output step with every particle
-// field (names and units from the field declarations, the contact package's included), the
+// field (names and units from the field declarations, the physics packages' included), the
 // diagnostics table, the forces on the interfaces (contacts, rigid planes), the fragments and
-// broken bonds of runs with pair damage, and the XDMF sidecar STEM.xdmf for stock ParaView. Layout:
-// docs/results.md.
+// broken bonds of runs with bonds, and the XDMF sidecar STEM.xdmf for stock ParaView. What a
+// package writes it hands over itself (PhysicsPackage::write_outputs). Layout: docs/results.md.
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
-#include "shard/contact/body_contact.hpp"
-#include "shard/damage/pair_damage.hpp"
 #include "shard/io/hdf5_support.hpp"
+#include "shard/physics/physics_package.hpp"
 #include "shard/simulation/model.hpp"
 #include "shard/simulation/observer.hpp"
 
@@ -39,14 +40,13 @@ class ResultWriter final : public Observer<Dim> {
   void on_finish(const Simulation<Dim>& simulation, bool completed) override;
 
   /// Writes one output step from a state, without a Simulation (tests, converters): the step's
-  /// time and solver step number come from `diagnostics`, the limit from `vote`; the contact
-  /// package's fields too when `contact` has interactions.
-  /// With an active `damage` also its fields, the fragments (damage/fragments.hpp: the field
-  /// `fragment` and the step's `fragments` table) and the step's `broken_bonds` (particle id
-  /// pairs).
+  /// time and solver step number come from `diagnostics`, the limit from `vote`; then the
+  /// packages' fields, in their order, and for the bonds a package hands over the fragments
+  /// (damage/fragments.hpp: the field `fragment` and the step's `fragments` table) and the
+  /// step's `broken_bonds` (particle id pairs).
   void write_step(const Particles<Dim>& particles, const Diagnostics& diagnostics,
-                  const TimeStepVote& vote, const BodyContact<Dim>* contact = nullptr,
-                  const PairDamage<Dim>* damage = nullptr);
+                  const TimeStepVote& vote,
+                  std::span<const std::unique_ptr<PhysicsPackage<Dim>>> packages = {});
   /// Records the model's body and material names (root attributes body_names and
   /// material_names, indexed by the fields body and material), once; on_start calls it.
   void write_names(const Model<Dim>& model);

@@ -53,11 +53,13 @@
 
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "shard/core/tensor_types.hpp"
 #include "shard/materials/material.hpp"
 #include "shard/particles/particles.hpp"
+#include "shard/physics/physics_package.hpp"
 
 namespace shard {
 
@@ -101,7 +103,7 @@ inline double compression_burn(double V, double V_cj) {
 /// The programmed burn of a simulation: lights the explosives once, then updates the burn
 /// fraction before each evaluation of the EOS.
 template <int Dim>
-class ProgrammedBurn {
+class ProgrammedBurn final : public PhysicsPackage<Dim> {
  public:
   /// Nothing burns.
   ProgrammedBurn() = default;
@@ -120,6 +122,12 @@ class ProgrammedBurn {
   /// F_i = max(F_i, F1_i at t, F2_i) for every lit particle (D_i > 0), in parallel and without
   /// allocating; the others are left alone.
   void update(Particles<Dim>& particles, double t) const;
+  /// update() at the step's new time, before the EOS.
+  void set_time(Particles<Dim>& particles, double t) override { update(particles, t); }
+
+  std::string_view name() const override { return "programmed-burn"; }
+  /// Whether a detonation lights some particle (otherwise update() does nothing).
+  bool active() const { return any_lit_; }
 
   const BurnSettings& settings() const { return settings_; }
 

@@ -6,25 +6,45 @@
 
 namespace shard {
 
+TimeStepTally::TimeStepTally() {
+  for (const TimeStepLimit limit : kTimeStepLimits)
+    entries_.push_back({limit, 0});
+}
+
+void TimeStepTally::count(TimeStepLimit limit) {
+  for (Entry& entry : entries_)
+    if (entry.limit == limit) {
+      ++entry.steps;
+      return;
+    }
+  entries_.push_back({limit, 1});
+}
+
+long TimeStepTally::steps(TimeStepLimit limit) const {
+  for (const Entry& entry : entries_)
+    if (entry.limit == limit) return entry.steps;
+  return 0;
+}
+
 long TimeStepTally::total() const {
-  return std::accumulate(steps_.begin(), steps_.end(), 0L);
+  return std::accumulate(entries_.begin(), entries_.end(), 0L,
+                         [](long sum, const Entry& entry) { return sum + entry.steps; });
 }
 
 std::string TimeStepTally::summary() const {
   const long all = total();
   if (all == 0) return "none";
-  std::array<std::size_t, kTimeStepLimitCount> order{};
-  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::vector<Entry> order = entries_;
   std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return steps_[a] > steps_[b]; });
+                   [](const Entry& a, const Entry& b) { return a.steps > b.steps; });
   std::string line;
-  for (const std::size_t k : order) {
-    if (steps_[k] == 0) continue;
+  for (const Entry& entry : order) {
+    if (entry.steps == 0) continue;
     char share[64];
-    std::snprintf(share, sizeof share, "%ld (%.3g %%)", steps_[k],
-                  100.0 * static_cast<double>(steps_[k]) / static_cast<double>(all));
+    std::snprintf(share, sizeof share, "%ld (%.3g %%)", entry.steps,
+                  100.0 * static_cast<double>(entry.steps) / static_cast<double>(all));
     if (!line.empty()) line += ", ";
-    line += std::string(time_step_limit_name(static_cast<TimeStepLimit>(k))) + " " + share;
+    line += std::string(entry.limit.name()) + " " + share;
   }
   return line;
 }

@@ -1,31 +1,36 @@
 #pragma once
 // What set the time step over a run: how many steps each criterion of the vote
-// (simulation/time_step_vote.hpp) limited, for the run's summary. A run that takes many more
+// (core/time_step_vote.hpp) limited, for the run's summary. A run that takes many more
 // steps than the Courant estimate then names the limit responsible (the hourglass control of
 // total-Lagrangian SPH, contact, the growth cap).
 
-#include <array>
 #include <string>
+#include <vector>
 
+#include "shard/core/time_step_vote.hpp"
 #include "shard/simulation/observer.hpp"
 #include "shard/simulation/simulation.hpp"
-#include "shard/core/time_step_vote.hpp"
 
 namespace shard {
 
 /// Counts of the limits, and their summary line.
 class TimeStepTally {
  public:
-  void count(TimeStepLimit limit) { ++steps_[static_cast<std::size_t>(limit)]; }
-  long steps(TimeStepLimit limit) const { return steps_[static_cast<std::size_t>(limit)]; }
+  TimeStepTally();
+  void count(TimeStepLimit limit);
+  long steps(TimeStepLimit limit) const;
   long total() const;
   /// "courant 881 (88.1 %), hourglass 119 (11.9 %)": each criterion that set a step, with its
-  /// steps and their share, the most first (ties in the order of TimeStepLimit); "none" before
-  /// the first step.
+  /// steps and their share, the most first (ties in the order of kTimeStepLimits, then of the
+  /// first step each other limit set); "none" before the first step.
   std::string summary() const;
 
  private:
-  std::array<long, kTimeStepLimitCount> steps_{};
+  struct Entry {
+    TimeStepLimit limit;
+    long steps = 0;
+  };
+  std::vector<Entry> entries_;  ///< kTimeStepLimits, then the other limits met
 };
 
 /// The tally as an observer of a run: one count per step, of the vote that set it.

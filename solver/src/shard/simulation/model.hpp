@@ -10,6 +10,7 @@
 #include "shard/boundaries/periodic_boundary.hpp"
 #include "shard/boundaries/symmetry_plane.hpp"
 #include "shard/contact/contact_definition.hpp"
+#include "shard/damage/initial_crack.hpp"
 #include "shard/formulations/formulation.hpp"
 #include "shard/materials/material.hpp"
 #include "shard/materials/programmed_burn.hpp"
@@ -27,17 +28,6 @@ struct TimeStepSettings {
 struct SmoothingLengthSettings {
   double factor = 1.3;   ///< eta in h = eta (m / rho)^(1/Dim)
   bool variable = true;  ///< evolve h with dh/dt = -h / (Dim rho) drho/dt
-};
-
-/// A crack at the start (damage/pair_damage.hpp, break_bonds_crossing): the bonds whose initial
-/// positions lie on the two sides of the plane through `point` with normal `normal`, crossing it
-/// within `extent` of `point` (infinite: the whole plane, a pre-cut body; finite: a crack of
-/// that half-length in 2D, a penny crack of that radius in 3D).
-template <int Dim>
-struct InitialCrack {
-  Vec<Dim> point = Vec<Dim>::Zero();                        ///< m
-  Vec<Dim> normal = Vec<Dim>::Zero();                       ///< any length > 0
-  double extent = std::numeric_limits<double>::infinity();  ///< m
 };
 
 template <int Dim>

@@ -7,7 +7,9 @@
 #include <stdexcept>
 
 #include "shard/core/parallel.hpp"
+#include "shard/formulations/reference_images.hpp"
 #include "shard/materials/strength_update.hpp"
+#include "shard/simulation/physics_packages.hpp"
 #include "shard/simulation/smoothing_length.hpp"
 
 namespace shard {
@@ -27,47 +29,21 @@ Model<Dim> with_derived_formulation_settings(Model<Dim> model) {
   return model;
 }
 
-/// Whether a material has particle-level damage (Johnson-Cook fracture or Grady-Kipp): its
-/// fragments are found through the bonds, which the pair-damage package then keeps.
-bool has_particle_damage(const std::vector<Material>& materials) {
-  return std::any_of(materials.begin(), materials.end(), [](const Material& m) {
-    return m.failure.has_value() || m.tensile_damage.has_value();
-  });
-}
-
-/// Whether a material's pair damage closes its cracks by contact (contact/crack_contact.hpp).
-bool closes_cracks_by_contact(const std::vector<Material>& materials) {
-  return std::any_of(materials.begin(), materials.end(), [](const Material& m) {
-    return m.pair_damage && m.pair_damage->closure == CrackClosure::contact;
-  });
-}
-
 /// Throws std::invalid_argument when the model has symmetry planes or periodic boundaries and a
-/// part that image particles cannot serve: total-lagrangian with periodic boundaries (it mirrors
-/// its reference configuration across symmetry planes itself), and bonds (pair damage, and the
-/// bonds that particle-level damage keeps for its fragments), which would join real particles to
-/// images.
+/// part that image particles cannot serve: a formulation with a reference of its own that
+/// refuses them (reference_images.hpp: total-lagrangian with periodic boundaries; with symmetry
+/// planes it mirrors its reference itself), and bonds (pair damage, and the bonds that
+/// particle-level damage keeps for its fragments), which would join real particles to images.
 template <int Dim>
-void check_image_boundaries(const Model<Dim>& model, bool has_bonds) {
+void check_image_boundaries(const Model<Dim>& model, Formulation<Dim>& formulation) {
   if (model.symmetry_planes.empty() && model.periodic_boundaries.empty()) return;
-  const std::string why =
-      "symmetry planes and periodic boundaries (image particles) do not work with ";
-  // total-lagrangian mirrors its own reference bonds across symmetry planes; a periodic wrap
-  // would move a particle by a period, which its deformation gradient would take as a stretch.
-  if (model.formulation == "total-lagrangian" && !model.periodic_boundaries.empty())
+  if (auto* reference = dynamic_cast<ReferenceImages<Dim>*>(&formulation))
+    reference->set_image_boundaries(model.symmetry_planes, !model.periodic_boundaries.empty(),
+                                    model.particles.size());
+  if (keeps_bonds(model.materials))
     throw std::invalid_argument(
-        "periodic boundaries do not work with the total-lagrangian formulation yet: use "
-        "standard, cnsph, moving-referential or stress-point (symmetry planes do work with it)");
-  if (has_bonds)
-    throw std::invalid_argument(why + "damage yet (its bonds would join image particles)");
-}
-
-std::vector<std::optional<PairDamageModel>> pair_damage_models(
-    const std::vector<Material>& materials) {
-  std::vector<std::optional<PairDamageModel>> models;
-  for (const Material& material : materials)
-    models.push_back(material.pair_damage);
-  return models;
+        "symmetry planes and periodic boundaries (image particles) do not work with damage yet "
+        "(its bonds would join image particles)");
 }
 }  // namespace
 
@@ -75,17 +51,15 @@ template <int Dim>
 Simulation<Dim>::Simulation(Model<Dim> model)
     : model_(with_derived_formulation_settings(std::move(model))),
       formulation_(make_formulation<Dim>(model_.formulation, model_.formulation_settings)),
+      followers_(dynamic_cast<VelocityFollowers<Dim>*>(formulation_.get())),
       neighbours_(NeighbourSearchSettings{Kernel<Dim>::support(), model_.neighbour_skin_fraction}),
-      damage_(pair_damage_models(model_.materials), has_particle_damage(model_.materials)),
       integrator_(formulation_->integrates_density()),
       plane_forces_(model_.boundaries.planes.size(), Vec<Dim>::Zero()),
       surface_forces_(model_.boundaries.surfaces.size(), Vec<Dim>::Zero()) {
   auto& p = model_.particles;
   model_.boundaries.validate();
-  check_image_boundaries(model_, damage_.active());
+  check_image_boundaries(model_, *formulation_);
   images_ = ImageParticles<Dim>(model_.symmetry_planes, model_.periodic_boundaries, p.size());
-  if (!model_.symmetry_planes.empty())
-    formulation_->set_symmetry_planes(model_.symmetry_planes, p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     const int set = p.constraint[i];
     if (set < 0 || set > static_cast<int>(model_.boundaries.prescribed.size()))
@@ -99,35 +73,15 @@ Simulation<Dim>::Simulation(Model<Dim> model)
     p.h[i] = smoothing_length_from_volume<Dim>(model_.smoothing_length.factor, p.m[i], p.rho[i]);
   for (std::size_t k = 0; k < model_.boundaries.surfaces.size(); ++k)
     check_no_particle_on_surface<Dim>(model_.boundaries.surfaces[k], k, p, time_);
-  // Programmed burn: lighting times from the initial positions, F at t = 0 before any EOS call.
-  burn_ = ProgrammedBurn<Dim>(model_.detonations, model_.materials, p, model_.burn);
-  burn_.update(p, time_);
-  flaws_ = FlawDamage<Dim>(model_.materials, p, Kernel<Dim>::support());
-  const bool closes_by_contact = closes_cracks_by_contact(model_.materials);
-  // The default contact stiffnesses come from rho c^2 at t = 0: the EOS goes first.
-  if (!model_.contacts.empty() || closes_by_contact)
-    update_thermodynamic_state(model_.materials, p);
-  if (!model_.contacts.empty()) {
-    const KernelType kernel = model_.formulation_settings.kernel;
-    contact_ = BodyContact<Dim>(
-        resolve_contacts(model_.contacts, p, model_.body_names, Kernel<Dim>(kernel)),
-        model_.body_names.size(), kernel);
-    const std::vector<double> reach = contact_.reach_table();
-    contact_reach_ = *std::max_element(reach.begin(), reach.end());
-    neighbours_.set_contact_reach(reach, static_cast<int>(model_.body_names.size()));
+  packages_ = make_physics_packages(model_);
+  for (const auto& package : packages_) {
+    package->configure(neighbours_);
+    package_reach_ = std::max(package_reach_, package->reach());
   }
   refresh_neighbours(true);
   reorder_for_locality();
-  if (closes_by_contact)
-    crack_contact_ = CrackContact<Dim>(model_.materials, p, model_.formulation_settings.kernel);
-  if (!model_.initial_cracks.empty() && !damage_.breaks_bonds())
-    throw std::invalid_argument("initial cracks need a material with pair damage");
-  if (damage_.active()) {
-    // The bonds of the configuration total-lagrangian takes as its reference (the same state).
-    damage_.initialise(p, Kernel<Dim>(model_.formulation_settings.kernel));
-    for (const InitialCrack<Dim>& crack : model_.initial_cracks)
-      damage_.break_bonds_crossing(crack.point, crack.normal, crack.extent);
-  }
+  for (const auto& package : packages_)
+    package->start(p);
   evaluate_rates();
   vote_for_time_step(0.0);
 }
@@ -138,7 +92,8 @@ void Simulation<Dim>::vote_for_time_step(double previous_dt) {
   vote_ = vote_time_step(p, model_.time_step, beta_for_signal_speed(), previous_dt,
                          signal_speed_factors());
   formulation_->limit_time_step(p, vote_);
-  if (!contact_.empty()) contact_.limit_time_step(p, model_.time_step.cfl, vote_);
+  for (const auto& package : packages_)
+    package->limit_time_step(p, model_.time_step.cfl, vote_);
 }
 
 template <int Dim>
@@ -156,31 +111,33 @@ void Simulation<Dim>::evaluate_rates() {
 template <int Dim>
 void Simulation<Dim>::evaluate_rates_with_images() {
   auto& p = model_.particles;
+  // Broken bonds and the pairs across cracks leave the list; damaged bonds are weighted.
   const PairList* pairs = &neighbours_.pairs();
-  if (damage_.active()) {
-    // Broken bonds and the pairs across cracks leave the list; damaged bonds are weighted.
-    pairs = &damage_.interaction_pairs(*pairs, p);
-    formulation_->set_pair_weights(damage_.pair_weights());
-    formulation_->set_bond_weights(damage_.bond_weights(), damage_.weights_revision());
-  }
+  PairWeights weights;
+  for (const auto& package : packages_)
+    pairs = &package->interaction_pairs(*pairs, p, weights);
+  formulation_->set_pair_weights(weights.pairs);
+  formulation_->set_bond_weights(weights.bonds, weights.revision);
   formulation_->update_density(p, *pairs);
   update_thermodynamic_state(model_.materials, p);
   formulation_->compute_rates(p, *pairs);
-  if (!contact_.empty())
-    contact_.add_rates(p, neighbours_.contact_pairs(), vote_.dt,
-                       images_.active() ? images_.real_count() : p.size());
-  if (crack_contact_.active()) crack_contact_.add_rates(p, damage_.separated_pairs());
+  const RateInputs inputs{neighbours_.contact_pairs(), vote_.dt,
+                          images_.active() ? images_.real_count() : p.size()};
+  for (const auto& package : packages_)
+    package->add_rates(p, inputs);
   if (model_.gravity != Vec<Dim>::Zero()) {
     const Vec<Dim> g = model_.gravity;
 #pragma omp parallel for schedule(static) if (parallel_worth(p.size()))
     for (std::size_t i = 0; i < p.size(); ++i)
       p.a[i] += g;
   }
-  // The contact forces went to the real particles only: the images take their sources' complete
-  // accelerations before the formulation completes its rates from them (stress-point: a stress
-  // particle beside a symmetry plane interpolates mirrored velocity particles).
-  if (images_.active() && formulation_->has_followers()) images_.refresh_vectors(p.a);
-  formulation_->complete_rates(p);
+  if (followers_) {
+    // The contact forces went to the real particles only: the images take their sources'
+    // complete accelerations before the formulation completes its rates from them (stress-point:
+    // a stress particle beside a symmetry plane interpolates mirrored velocity particles).
+    if (images_.active()) images_.refresh_vectors(p.a);
+    followers_->complete_rates(p);
+  }
   set_smoothing_length_rate(p, model_.smoothing_length.variable);
   set_deviatoric_stress_rate(model_.materials, p);
   if (images_.active()) images_.remove(p);  // the rates of the real particles are complete
@@ -188,9 +145,9 @@ void Simulation<Dim>::evaluate_rates_with_images() {
 
 template <int Dim>
 void Simulation<Dim>::follow_velocities(std::span<Vec<Dim>> v) {
-  if (!formulation_->has_followers()) return;
+  if (!followers_) return;
   if (!images_.active()) {
-    formulation_->follow_velocities(v);
+    followers_->follow_velocities(v);
     return;
   }
   // The stencils reach image particles, which the last evaluation removed: their velocities are
@@ -198,7 +155,7 @@ void Simulation<Dim>::follow_velocities(std::span<Vec<Dim>> v) {
   follow_buffer_.resize(images_.real_count() + images_.ghost_count());
   std::copy(v.begin(), v.end(), follow_buffer_.begin());
   images_.refresh_vectors(follow_buffer_);
-  formulation_->follow_velocities(follow_buffer_);
+  followers_->follow_velocities(follow_buffer_);
   std::copy_n(follow_buffer_.begin(), v.size(), v.begin());
 }
 
@@ -244,8 +201,9 @@ double Simulation<Dim>::image_layer() const {
   // next rebuild.
   const double kappa = Kernel<Dim>::support();
   const double supports = formulation_->supports_read();
-  // A contact's reach (fixed at the start) may exceed the kernel's where h has shrunk.
-  const double reach = std::max(kappa * h_max, contact_reach_);
+  // A package's reach (a contact's, fixed at the start) may exceed the kernel's where h has
+  // shrunk.
+  const double reach = std::max(kappa * h_max, package_reach_);
   return supports * reach + (1.0 + supports) * model_.neighbour_skin_fraction * kappa * h_max;
 }
 
@@ -274,8 +232,8 @@ void Simulation<Dim>::reorder_for_locality() {
     if (i < p.size()) order.push_back(i);  // the real particles, in the cells' order
   p.permute(order);
   formulation_->on_reorder(order);  // formulations with per-particle state of their own follow
-  damage_.on_reorder(order);
-  flaws_.on_reorder(order);
+  for (const auto& package : packages_)
+    package->on_reorder(order);
   refresh_neighbours(true);
   rebuilds_at_last_reorder_ = neighbours_.rebuild_count();
 }
@@ -287,15 +245,8 @@ void Simulation<Dim>::step() {
     reorder_for_locality();
     evaluate_rates();  // same state, new order: rates are recomputed in that order
   }
-
   vote_for_time_step(vote_.dt);
-  if (!(vote_.dt > 0.0) || !std::isfinite(vote_.dt)) {
-    std::ostringstream message;
-    message << "time step collapsed to " << vote_.dt << " s at t = " << time_ << " s (step "
-            << step_ << "), limited by " << time_step_limit_name(vote_.limit) << " at particle id "
-            << vote_.particle_id;
-    throw std::runtime_error(message.str());
-  }
+  check_time_step();
   if (time_ + vote_.dt > model_.end_time) {
     vote_.dt = model_.end_time - time_;
     vote_.limit = TimeStepLimit::end_time;
@@ -303,33 +254,65 @@ void Simulation<Dim>::step() {
   }
   const double dt = vote_.dt;
 
-  const auto& boundaries = model_.boundaries;
   integrator_.half_kick(p, dt);
-  if (!boundaries.empty()) {
-    boundaries.constrain_drift(p, integrator_.v_half(), time_, dt, plane_forces_, surface_forces_);
-    follow_velocities(integrator_.v_half());
-  }
+  constrain_drift(dt);
   integrator_.drift_predict(p, dt);
-  if (!boundaries.empty()) boundaries.constrain_velocity(p, time_ + dt, {}, {});
-  return_to_yield_surface(model_.materials, p, dt, false);
-  burn_.update(p, time_ + dt);  // the burn fraction at the new time, before the EOS
-  refresh_neighbours(false);
+  predict_state(dt);
   evaluate_rates();
   integrator_.kick(p, dt);
-  if (!boundaries.empty()) {
-    boundaries.constrain_velocity(p, time_ + dt, plane_forces_, surface_forces_);
-    for (auto* forces : {&plane_forces_, &surface_forces_})
-      for (Vec<Dim>& force : *forces)
-        force /= dt;  // the step's impulses, as forces
-    follow_velocities(p.v);
-  }
-  return_to_yield_surface(model_.materials, p, dt, true);
-  update_thermodynamic_state(model_.materials, p);
-  if (damage_.active()) damage_.advance(p, time_ + dt, dt);  // from the stress at the step's end
-  flaws_.advance(model_.materials, p, dt);
+  constrain_velocities(dt);
+  end_step(dt);
 
   time_ += dt;
   ++step_;
+}
+
+template <int Dim>
+void Simulation<Dim>::check_time_step() const {
+  if (vote_.dt > 0.0 && std::isfinite(vote_.dt)) return;
+  std::ostringstream message;
+  message << "time step collapsed to " << vote_.dt << " s at t = " << time_ << " s (step " << step_
+          << "), limited by " << vote_.limit.name() << " at particle id " << vote_.particle_id;
+  throw std::runtime_error(message.str());
+}
+
+template <int Dim>
+void Simulation<Dim>::constrain_drift(double dt) {
+  const auto& boundaries = model_.boundaries;
+  if (boundaries.empty()) return;
+  boundaries.constrain_drift(model_.particles, integrator_.v_half(), time_, dt, plane_forces_,
+                             surface_forces_);
+  follow_velocities(integrator_.v_half());
+}
+
+template <int Dim>
+void Simulation<Dim>::predict_state(double dt) {
+  auto& p = model_.particles;
+  if (!model_.boundaries.empty()) model_.boundaries.constrain_velocity(p, time_ + dt, {}, {});
+  return_to_yield_surface(model_.materials, p, dt, false);
+  for (const auto& package : packages_)
+    package->set_time(p, time_ + dt);  // the burn fraction at the new time, before the EOS
+  refresh_neighbours(false);
+}
+
+template <int Dim>
+void Simulation<Dim>::constrain_velocities(double dt) {
+  if (model_.boundaries.empty()) return;
+  model_.boundaries.constrain_velocity(model_.particles, time_ + dt, plane_forces_,
+                                       surface_forces_);
+  for (auto* forces : {&plane_forces_, &surface_forces_})
+    for (Vec<Dim>& force : *forces)
+      force /= dt;  // the step's impulses, as forces
+  follow_velocities(model_.particles.v);
+}
+
+template <int Dim>
+void Simulation<Dim>::end_step(double dt) {
+  auto& p = model_.particles;
+  return_to_yield_surface(model_.materials, p, dt, true);
+  update_thermodynamic_state(model_.materials, p);
+  for (const auto& package : packages_)
+    package->end_step(p, time_ + dt, dt);  // damage from the stress at the step's end
 }
 
 template <int Dim>
@@ -341,11 +324,23 @@ bool Simulation<Dim>::finished() const {
 template <int Dim>
 Diagnostics Simulation<Dim>::diagnostics() const {
   Diagnostics d = measure_diagnostics(model_.particles, model_.gravity);
-  d.potential_energy += contact_.energy() + crack_contact_.energy();
+  double stored = 0.0;  // contact and crack-contact energies
+  for (const auto& package : packages_)
+    stored += package->potential_energy();
+  d.potential_energy += stored;
   d.time = time_;
   d.dt = step_ > 0 ? vote_.dt : 0.0;
   d.step = step_;
   return d;
+}
+
+template <int Dim>
+std::vector<RunCounter> Simulation<Dim>::counters() const {
+  std::vector<RunCounter> counters = formulation_->counters();
+  for (const auto& package : packages_)
+    for (const RunCounter& counter : package->counters())
+      counters.push_back(counter);
+  return counters;
 }
 
 template class Simulation<1>;

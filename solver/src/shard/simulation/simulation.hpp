@@ -6,13 +6,11 @@
 #include <vector>
 
 #include "shard/boundaries/image_particles.hpp"
-#include "shard/contact/body_contact.hpp"
-#include "shard/contact/crack_contact.hpp"
-#include "shard/damage/flaw_damage.hpp"
-#include "shard/damage/pair_damage.hpp"
 #include "shard/formulations/formulation.hpp"
+#include "shard/formulations/velocity_followers.hpp"
 #include "shard/integration/leapfrog.hpp"
 #include "shard/neighbours/neighbour_search.hpp"
+#include "shard/physics/physics_package.hpp"
 #include "shard/simulation/diagnostics.hpp"
 #include "shard/simulation/model.hpp"
 #include "shard/simulation/time_step.hpp"
@@ -26,7 +24,8 @@ class Simulation {
   /// and the first rates. Throws std::invalid_argument for an unknown formulation.
   explicit Simulation(Model<Dim> model);
 
-  /// One step: time-step vote, kick-drift, neighbours, material state, rates, kick.
+  /// One step: time-step vote, kick-drift, neighbours, material state, rates (formulation and
+  /// packages), kick, end-of-step updates of the material and the packages.
   void step();
   bool finished() const;
 
@@ -38,18 +37,23 @@ class Simulation {
   const PairList& pairs() const { return neighbours_.pairs(); }
   /// Pairs of particles of bodies in contact (empty without contacts).
   const PairList& contact_pairs() const { return neighbours_.contact_pairs(); }
-  /// The contact package: its interactions (with the stiffness each resolved to), the force
-  /// between each body pair, the contact energy and per-particle fields as of the last rates.
-  const BodyContact<Dim>& contact() const { return contact_; }
-  /// The pair-damage package: bonds, their damage and the per-particle damage fields (inactive
-  /// when no material has pair damage).
-  const PairDamage<Dim>& damage() const { return damage_; }
-  /// The Grady-Kipp flaws of the brittle particles (inactive when no material has tensile damage).
-  const FlawDamage<Dim>& flaws() const { return flaws_; }
+  /// The physics packages of the model (simulation/physics_packages.hpp), in stage order.
+  std::span<const std::unique_ptr<PhysicsPackage<Dim>>> packages() const { return packages_; }
+  /// The package of type P (contact/body_contact.hpp, damage/pair_damage.hpp, ...), or an empty
+  /// one (which does nothing) when the model has none: its state as of the last rates or step.
+  template <class P>
+  const P& package() const {
+    for (const auto& package : packages_)
+      if (const auto* found = dynamic_cast<const P*>(package.get())) return *found;
+    static const P none{};
+    return none;
+  }
   /// The image particles of the symmetry planes and periodic boundaries (inactive without them).
   const ImageParticles<Dim>& images() const { return images_; }
   /// The formulation the model names (its own state: total-lagrangian's reference updates).
   const Formulation<Dim>& formulation() const { return *formulation_; }
+  /// The counts the formulation and the packages kept over the run, for its summary.
+  std::vector<RunCounter> counters() const;
   double time() const { return time_; }
   long step_index() const { return step_; }
   /// The vote that set the last step (or, before the first step, the next one).
@@ -72,7 +76,19 @@ class Simulation {
   /// symmetry planes or periodic boundaries, first appends the image particles, picked again
   /// at each rebuild (when the real particles are also wrapped into the periodic cell).
   void refresh_neighbours(bool rebuild);
-  /// Formulation::follow_velocities on v (the real particles' velocities, after the kinematic
+  /// The particle state at the step's new time, after the drift: returned to the yield surface
+  /// and the packages' state of the time (burn), then the pair list.
+  void predict_state(double dt);
+  /// The kinematic constraints on the half-step velocities before the drift.
+  void constrain_drift(double dt);
+  /// The kinematic constraints on the final velocities and the interface forces of the step.
+  void constrain_velocities(double dt);
+  /// The state at the step's end: the return to the yield surface, the EOS and the packages'
+  /// end-of-step updates (damage from the stress at the step's end).
+  void end_step(double dt);
+  /// Throws std::runtime_error when the vote gave no usable step.
+  void check_time_step() const;
+  /// VelocityFollowers::follow_velocities on v (the real particles' velocities, after the kinematic
   /// constraints), with the image particles' entries from their sources.
   void follow_velocities(std::span<Vec<Dim>> v);
   /// The formulation's signal-speed factors of the real particles (time_step.hpp).
@@ -81,20 +97,17 @@ class Simulation {
   /// the skin's margin.
   double image_layer() const;
   double beta_for_signal_speed() const;
-  /// vote_ from the last rates: vote_time_step, then the formulation's and the contact's own
+  /// vote_ from the last rates: vote_time_step, then the formulation's and the packages' own
   /// limits.
   void vote_for_time_step(double previous_dt);
 
   Model<Dim> model_;
   std::unique_ptr<Formulation<Dim>> formulation_;
+  VelocityFollowers<Dim>* followers_ = nullptr;  // the formulation's, if it has followers
   NeighbourSearch<Dim> neighbours_;
-  BodyContact<Dim> contact_;
-  PairDamage<Dim> damage_;
-  FlawDamage<Dim> flaws_;
-  ImageParticles<Dim> images_;       // symmetry planes and periodic boundaries
-  double contact_reach_ = 0.0;       // m, the largest contact reach (0 without contacts)
-  CrackContact<Dim> crack_contact_;  // closure = contact of the pair damage
-  ProgrammedBurn<Dim> burn_;         // materials/programmed_burn.hpp
+  std::vector<std::unique_ptr<PhysicsPackage<Dim>>> packages_;  // in stage order
+  ImageParticles<Dim> images_;  // symmetry planes and periodic boundaries
+  double package_reach_ = 0.0;  // m, the largest reach of a package (the contacts')
   Leapfrog<Dim> integrator_;
   TimeStepVote vote_;
   double time_ = 0.0;

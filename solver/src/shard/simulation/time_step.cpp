@@ -12,26 +12,6 @@
 
 namespace shard {
 
-std::string_view time_step_limit_name(TimeStepLimit limit) {
-  switch (limit) {
-    case TimeStepLimit::courant:
-      return "courant";
-    case TimeStepLimit::force:
-      return "force";
-    case TimeStepLimit::cap:
-      return "cap";
-    case TimeStepLimit::growth:
-      return "growth";
-    case TimeStepLimit::end_time:
-      return "end-time";
-    case TimeStepLimit::contact:
-      return "contact";
-    case TimeStepLimit::hourglass:
-      return "hourglass";
-  }
-  return "?";
-}
-
 template <int Dim>
 TimeStepVote vote_time_step(const Particles<Dim>& p, const TimeStepSettings& settings,
                             double beta_av, double previous_dt,
