@@ -30,5 +30,19 @@ TEST(TimeStepTally, TiesKeepTheOrderOfTheCriteria) {
   EXPECT_EQ(tally.summary(), "courant 1 (33.3 %), force 1 (33.3 %), contact 1 (33.3 %)");
 }
 
+TEST(TimeStepTally, APackagesOwnLimitCountsUnderItsName) {
+  // TimeStepLimit is open: a package votes with a name of its own, which the tally counts after
+  // the vote's own criteria in ties.
+  const TimeStepLimit element_size{"element-size"};
+  TimeStepTally tally;
+  tally.count(element_size);
+  tally.count(element_size);
+  tally.count(TimeStepLimit::growth);
+  tally.count(TimeStepLimit::growth);
+  EXPECT_EQ(tally.steps(element_size), 2);
+  EXPECT_EQ(tally.steps(TimeStepLimit{"element-size"}), 2);
+  EXPECT_EQ(tally.summary(), "growth 2 (50 %), element-size 2 (50 %)");
+}
+
 }  // namespace
 }  // namespace shard

@@ -42,9 +42,18 @@ void StressPointSph<Dim>::compute_rates(Particles<Dim>& p, const PairList& pairs
 
 template <int Dim>
 void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairList& pairs) {
-  using Moment = Eigen::Matrix<double, Dim + 1, Dim + 1>;
-  using Row = Eigen::Matrix<double, Dim + 1, 1>;
-  using Fit = Eigen::Matrix<double, Dim + 1, Dim>;
+  size_stencils(p, pairs);
+  const std::size_t ns = stress_particles_.size();
+#pragma omp parallel for schedule(static) if (parallel_worth(ns))
+  for (std::size_t k = 0; k < ns; ++k) {
+    const StencilMoments moments = gather_stencil(p, pairs, k);
+    set_stress_particle_rates(p, k, complete_stencil(p, k, moments));
+    stencil_forces(p, k);
+  }
+}
+
+template <int Dim>
+void StressPointSph<Dim>::size_stencils(const Particles<Dim>& p, const PairList& pairs) {
   const std::size_t ns = stress_particles_.size();
   offsets_.assign(ns + 1, 0);
   for (std::size_t k = 0; k < ns; ++k) {
@@ -56,103 +65,123 @@ void StressPointSph<Dim>::stress_particle_rates(Particles<Dim>& p, const PairLis
   entry_particle_.resize(offsets_[ns]);
   entry_psi_.resize(offsets_[ns]);
   entry_B_.resize(offsets_[ns]);
-  const bool hourglass = hourglass_viscosity_ > 0.0;
   entry_force_.resize(offsets_[ns]);
   entry_stiffness_.resize(offsets_[ns]);
   sigma_.resize(ns);
-  const bool vnr = viscosity_.type == ArtificialViscosityType::von_neumann_richtmyer;
+}
 
-#pragma omp parallel for schedule(static) if (parallel_worth(ns))
-  for (std::size_t k = 0; k < ns; ++k) {
-    const std::size_t s = stress_particles_[k];
-    // Moments of the neighbourhood: M (reproducing kernel) and A (gradient correction).
-    Moment M = Moment::Zero();
-    Mat<Dim> A = Mat<Dim>::Zero();
-    Fit moments_of_v = Fit::Zero();  // sum_I V_I W_sI p_I v_I^T
-    std::size_t e = offsets_[k];
-    for (const std::uint32_t j : pairs.of(s)) {
-      if (p.stress_point[j] != 0) continue;
-      const Vec<Dim> x_js = p.x[j] - p.x[s];
-      const double r = x_js.norm(), h = 0.5 * (p.h[s] + p.h[j]);
-      const double V = p.m[j] / p.rho[j];
-      const double W = kernel_.value(r, h);
-      const Vec<Dim> dW = kernel_.gradient(Vec<Dim>(-x_js), r, h);  // grad_s W(x_s - x_j)
-      Row basis;  // (1, x_js / h_s): dimensionless, so that M's conditioning means something
-      basis[0] = 1.0;
-      basis.template tail<Dim>() = x_js / p.h[s];
-      M += (V * W) * basis * basis.transpose();
-      if (hourglass) moments_of_v += (V * W) * basis * p.v[j].transpose();
-      A += V * x_js * dW.transpose();
-      entry_particle_[e] = j;
-      entry_psi_[e] = V * W;  // completed below
-      entry_B_[e] = V * dW;   // V_I grad W, corrected below
-      ++e;
-    }
-    // psi_sI = V_I W_sI (c_0 + c . x_Is) with M (c_0, c) = e_1; Shepard where M is singular.
-    // The rank is checked as well as rcond: the estimate of a singular M's rcond can be large
-    // (a surface stress particle with three velocity neighbours on one line), and solve() then
-    // returns c = 0, psi = 0: the particle stops, and sum_I B_sI = g is not zero (momentum).
-    Row coefficients = Row::Zero();
-    const Eigen::FullPivLU<Moment> lu(M);
-    const bool full_rank = M(0, 0) > 0.0 && lu.rank() == Dim + 1 && lu.rcond() > 1e-8;
-    if (full_rank)
-      coefficients = lu.solve(Row::Unit(0));
-    else if (M(0, 0) > 0.0)
-      coefficients[0] = 1.0 / M(0, 0);
-    // The zero-energy-mode viscosity (header): the weighted least-squares linear fit of the
-    // stencil's velocities, v_I ~ fit^T (1, x_Is / h_s), whose misfit it damps.
-    const Fit fit = hourglass && full_rank ? Fit(lu.solve(moments_of_v)) : Fit::Zero();
-    // rate alpha c_s / h_s, per unit of the normalised weights w_I / sum_J w_J
-    const double rate = hourglass && full_rank && p.h[s] > 0.0
-                            ? hourglass_viscosity_ * p.c[s] / (p.h[s] * M(0, 0))
-                            : 0.0;
-    double heating = 0.0;  // J/(kg s): de_s/dt of the zero-energy-mode viscosity
-    // G = A^-T grad W where A is well conditioned, the plain gradient where not.
-    const double det = A.determinant();
-    const bool corrected = std::isfinite(det) && std::abs(det) > 1e-6;
-    const Mat<Dim> A_inverse_transpose =
-        corrected ? Mat<Dim>(A.inverse().transpose()) : Mat<Dim>::Identity();
-    Vec<Dim> g = Vec<Dim>::Zero();
-    for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q) {
-      Row basis;
-      basis[0] = 1.0;
-      basis.template tail<Dim>() = (p.x[entry_particle_[q]] - p.x[s]) / p.h[s];
-      entry_force_[q] = Vec<Dim>::Zero();
-      if (hourglass) {
-        const Vec<Dim> misfit = p.v[entry_particle_[q]] - fit.transpose() * basis;
-        entry_force_[q] = -(p.m[s] * rate * entry_psi_[q]) * misfit;
-        heating += rate * entry_psi_[q] * misfit.squaredNorm();
-      }
-      entry_psi_[q] *= coefficients.dot(basis);
-      entry_B_[q] = A_inverse_transpose * entry_B_[q];  // V_I G_sI
-      g += entry_B_[q];
-    }
-    Mat<Dim> L = Mat<Dim>::Zero();
-    for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q) {
-      entry_B_[q] -= entry_psi_[q] * g;
-      L += p.v[entry_particle_[q]] * entry_B_[q].transpose();
-    }
-    const double div_v = L.trace();
-    p.L[s] = L;
-    p.drho[s] = -p.rho[s] * div_v;
-    p.q[s] = vnr ? viscosity_.von_neumann_richtmyer.q(p.rho[s], p.h[s], p.c[s], div_v) : 0.0;
-    sigma_[k] = p.S[s] - (p.p[s] + p.q[s]) * Mat<Dim>::Identity();
-    p.de[s] = sigma_[k].cwiseProduct(L).sum() / p.rho[s] + heating;
-    // What each velocity particle of the stencil gets, here in parallel: the force -V_s sigma_s
-    // B_sI (plus the viscosity's) and its share of the Gershgorin bound of the stiffness K_IJ =
-    // sum_s V_s rho_s c_s^2 B_sI . B_sJ, V_s rho_s c_s^2 abs(B_sI) sum_J abs(B_sJ);
-    // velocity_particle_rates only adds them up.
-    const double V_s = p.m[s] / p.rho[s];
-    double B_sum = 0.0;
-    for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q) {
-      entry_force_[q] -= V_s * (sigma_[k] * entry_B_[q]);
-      entry_stiffness_[q] = entry_B_[q].norm();
-      B_sum += entry_stiffness_[q];
-    }
-    const double modulus = V_s * p.rho[s] * p.c[s] * p.c[s] * B_sum;
-    for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q)
-      entry_stiffness_[q] *= modulus;
+template <int Dim>
+typename StressPointSph<Dim>::StencilMoments StressPointSph<Dim>::gather_stencil(
+    const Particles<Dim>& p, const PairList& pairs, std::size_t k) {
+  const bool hourglass = hourglass_viscosity_ > 0.0;
+  const std::size_t s = stress_particles_[k];
+  // Moments of the neighbourhood: M (reproducing kernel) and A (gradient correction).
+  StencilMoments moments{Moment::Zero(), Mat<Dim>::Zero(), Fit::Zero()};
+  std::size_t e = offsets_[k];
+  for (const std::uint32_t j : pairs.of(s)) {
+    if (p.stress_point[j] != 0) continue;
+    const Vec<Dim> x_js = p.x[j] - p.x[s];
+    const double r = x_js.norm(), h = 0.5 * (p.h[s] + p.h[j]);
+    const double V = p.m[j] / p.rho[j];
+    const double W = kernel_.value(r, h);
+    const Vec<Dim> dW = kernel_.gradient(Vec<Dim>(-x_js), r, h);  // grad_s W(x_s - x_j)
+    Row basis;  // (1, x_js / h_s): dimensionless, so that M's conditioning means something
+    basis[0] = 1.0;
+    basis.template tail<Dim>() = x_js / p.h[s];
+    moments.M += (V * W) * basis * basis.transpose();
+    if (hourglass) moments.moments_of_v += (V * W) * basis * p.v[j].transpose();
+    moments.A += V * x_js * dW.transpose();
+    entry_particle_[e] = j;
+    entry_psi_[e] = V * W;  // completed below
+    entry_B_[e] = V * dW;   // V_I grad W, corrected below
+    ++e;
   }
+  return moments;
+}
+
+template <int Dim>
+typename StressPointSph<Dim>::StencilRates StressPointSph<Dim>::complete_stencil(
+    const Particles<Dim>& p, std::size_t k, const StencilMoments& moments) {
+  const bool hourglass = hourglass_viscosity_ > 0.0;
+  const std::size_t s = stress_particles_[k];
+  const Moment& M = moments.M;
+  // psi_sI = V_I W_sI (c_0 + c . x_Is) with M (c_0, c) = e_1; Shepard where M is singular.
+  // The rank is checked as well as rcond: the estimate of a singular M's rcond can be large
+  // (a surface stress particle with three velocity neighbours on one line), and solve() then
+  // returns c = 0, psi = 0: the particle stops, and sum_I B_sI = g is not zero (momentum).
+  Row coefficients = Row::Zero();
+  const Eigen::FullPivLU<Moment> lu(M);
+  const bool full_rank = M(0, 0) > 0.0 && lu.rank() == Dim + 1 && lu.rcond() > 1e-8;
+  if (full_rank)
+    coefficients = lu.solve(Row::Unit(0));
+  else if (M(0, 0) > 0.0)
+    coefficients[0] = 1.0 / M(0, 0);
+  // The zero-energy-mode viscosity (header): the weighted least-squares linear fit of the
+  // stencil's velocities, v_I ~ fit^T (1, x_Is / h_s), whose misfit it damps.
+  const Fit fit = hourglass && full_rank ? Fit(lu.solve(moments.moments_of_v)) : Fit::Zero();
+  // rate alpha c_s / h_s, per unit of the normalised weights w_I / sum_J w_J
+  const double rate = hourglass && full_rank && p.h[s] > 0.0
+                          ? hourglass_viscosity_ * p.c[s] / (p.h[s] * M(0, 0))
+                          : 0.0;
+  double heating = 0.0;  // J/(kg s): de_s/dt of the zero-energy-mode viscosity
+  // G = A^-T grad W where A is well conditioned, the plain gradient where not.
+  const double det = moments.A.determinant();
+  const bool corrected = std::isfinite(det) && std::abs(det) > 1e-6;
+  const Mat<Dim> A_inverse_transpose =
+      corrected ? Mat<Dim>(moments.A.inverse().transpose()) : Mat<Dim>::Identity();
+  Vec<Dim> g = Vec<Dim>::Zero();
+  for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q) {
+    Row basis;
+    basis[0] = 1.0;
+    basis.template tail<Dim>() = (p.x[entry_particle_[q]] - p.x[s]) / p.h[s];
+    entry_force_[q] = Vec<Dim>::Zero();
+    if (hourglass) {
+      const Vec<Dim> misfit = p.v[entry_particle_[q]] - fit.transpose() * basis;
+      entry_force_[q] = -(p.m[s] * rate * entry_psi_[q]) * misfit;
+      heating += rate * entry_psi_[q] * misfit.squaredNorm();
+    }
+    entry_psi_[q] *= coefficients.dot(basis);
+    entry_B_[q] = A_inverse_transpose * entry_B_[q];  // V_I G_sI
+    g += entry_B_[q];
+  }
+  Mat<Dim> L = Mat<Dim>::Zero();
+  for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q) {
+    entry_B_[q] -= entry_psi_[q] * g;
+    L += p.v[entry_particle_[q]] * entry_B_[q].transpose();
+  }
+  return {L, heating};
+}
+
+template <int Dim>
+void StressPointSph<Dim>::set_stress_particle_rates(Particles<Dim>& p, std::size_t k,
+                                                    const StencilRates& rates) {
+  const bool vnr = viscosity_.type == ArtificialViscosityType::von_neumann_richtmyer;
+  const std::size_t s = stress_particles_[k];
+  const double div_v = rates.L.trace();
+  p.L[s] = rates.L;
+  p.drho[s] = -p.rho[s] * div_v;
+  p.q[s] = vnr ? viscosity_.von_neumann_richtmyer.q(p.rho[s], p.h[s], p.c[s], div_v) : 0.0;
+  sigma_[k] = p.S[s] - (p.p[s] + p.q[s]) * Mat<Dim>::Identity();
+  p.de[s] = sigma_[k].cwiseProduct(rates.L).sum() / p.rho[s] + rates.heating;
+}
+
+template <int Dim>
+void StressPointSph<Dim>::stencil_forces(const Particles<Dim>& p, std::size_t k) {
+  // What each velocity particle of the stencil gets, here in parallel: the force -V_s sigma_s
+  // B_sI (plus the viscosity's) and its share of the Gershgorin bound of the stiffness K_IJ =
+  // sum_s V_s rho_s c_s^2 B_sI . B_sJ, V_s rho_s c_s^2 abs(B_sI) sum_J abs(B_sJ);
+  // velocity_particle_rates only adds them up.
+  const std::size_t s = stress_particles_[k];
+  const double V_s = p.m[s] / p.rho[s];
+  double B_sum = 0.0;
+  for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q) {
+    entry_force_[q] -= V_s * (sigma_[k] * entry_B_[q]);
+    entry_stiffness_[q] = entry_B_[q].norm();
+    B_sum += entry_stiffness_[q];
+  }
+  const double modulus = V_s * p.rho[s] * p.c[s] * p.c[s] * B_sum;
+  for (std::size_t q = offsets_[k]; q < offsets_[k + 1]; ++q)
+    entry_stiffness_[q] *= modulus;
 }
 
 template <int Dim>

@@ -89,8 +89,38 @@ class StressPointSph final : public Formulation<Dim>, public VelocityFollowers<D
   void follow_velocities(std::span<Vec<Dim>> v) const override;
 
  private:
+  using Moment = Eigen::Matrix<double, Dim + 1, Dim + 1>;
+  using Row = Eigen::Matrix<double, Dim + 1, 1>;
+  using Fit = Eigen::Matrix<double, Dim + 1, Dim>;
+  /// The moments of a stress particle's stencil.
+  struct StencilMoments {
+    Moment M;          ///< sum_I V_I W_sI p_I p_I^T, p_I = (1, x_Is / h_s): reproducing kernel
+    Mat<Dim> A;        ///< sum_I V_I x_Is grad W^T: gradient correction
+    Fit moments_of_v;  ///< sum_I V_I W_sI p_I v_I^T (zero-energy-mode viscosity)
+  };
+  /// L_s and the zero-energy-mode viscosity's heating of a stress particle.
+  struct StencilRates {
+    Mat<Dim> L;
+    double heating;  ///< J/(kg s)
+  };
+
   /// The entries (velocity particle, psi, B) of every stress particle, and L_s and its rates.
   void stress_particle_rates(Particles<Dim>& p, const PairList& pairs);
+  /// offsets_ from the velocity particles among each stress particle's neighbours, and the
+  /// entries' arrays sized to them.
+  void size_stencils(const Particles<Dim>& p, const PairList& pairs);
+  /// The entries of stress particle k (velocity particle, V_I W_sI, V_I grad W_sI) and the
+  /// moments of its stencil.
+  StencilMoments gather_stencil(const Particles<Dim>& p, const PairList& pairs, std::size_t k);
+  /// psi_sI and B_sI of stress particle k's entries from the moments (the viscosity's forces
+  /// first), and L_s from them.
+  StencilRates complete_stencil(const Particles<Dim>& p, std::size_t k,
+                                const StencilMoments& moments);
+  /// drho, q, sigma_s and de of stress particle k from its L and the viscosity's heating.
+  void set_stress_particle_rates(Particles<Dim>& p, std::size_t k, const StencilRates& rates);
+  /// The force on each velocity particle of stress particle k's stencil and k's share of its
+  /// stiffness.
+  void stencil_forces(const Particles<Dim>& p, std::size_t k);
   /// m_I dv_I/dt = -sum_s V_s sigma_s B_sI, then the stress particles' interpolated v and a.
   void velocity_particle_rates(Particles<Dim>& p);
   /// a_s = sum_I psi_sI a_I over the free velocity particles of each stress particle's stencil.

@@ -3,6 +3,7 @@
 #include "shard/core/parallel.hpp"
 #include "shard/core/permutation.hpp"
 #include "shard/physics/gradient_amplification.hpp"
+#include "shard/physics/total_lagrangian_terms.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -354,6 +355,7 @@ void TotalLagrangianSph<Dim>::stress(Particles<Dim>& p) {
 
 template <int Dim>
 void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) {
+  namespace tl = total_lagrangian;
   const std::size_t n = id_.size();
   hourglass_time_step_.resize(n);
   const std::size_t* offsets = bonds_.offsets.data();
@@ -383,7 +385,7 @@ void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) {
       if (w <= 0.0) continue;
       const std::size_t j = neighbours[k];
       const std::size_t s = source(j);  // j itself, or the real particle j is an image of
-      const Vec<Dim> wV0_dW = (w * V0_[j]) * bonds_.dW0[k];
+      const Vec<Dim> wV0_dW = tl::stress_term(w, V0_[j], bonds_.dW0[k]);
       stress_own += wV0_dW;
       stress_neighbours.noalias() += PB_[j] * wV0_dW;
       const Vec<Dim> x_ij = x_i - position(p, j);
@@ -397,8 +399,9 @@ void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) {
         const double pi =
             av.pi(v_dot_x, r2, h_ij, 0.5 * (p.c[i] + p.c[s]), 0.5 * (p.rho[i] + p.rho[s]));
         const Vec<Dim> dW = (kernel_.derivative(r, h_ij) * inv_r) * x_ij;  // grad W_ij
-        viscous -= (p.m[s] * pi) * dW;
-        viscous_heating += 0.5 * p.m[s] * pi * v_ij.dot(dW);
+        const tl::ViscousTerm<Dim> term = tl::viscous_term(p.m[s], pi, v_ij, dW);
+        viscous -= term.force;
+        viscous_heating += term.heating;
       }
       if (alpha > 0.0 && r2 > 0.0) {
         // Ganzenmueller 2015: the error of the bond against F_i X_ij and F_j X_ij, projected on
@@ -415,17 +418,15 @@ void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) {
         Vec<Dim> predicted = Vec<Dim>::Zero();  // (G_i + G_j) X_ij over the regular ends
         if (regular_i) predicted.noalias() += G[i] * X_ij;
         if (regular_j) predicted.noalias() += G[j] * X_ij;
-        double delta_sum = 0.0, M_ij = 0.0;  // delta_ij^i + delta_ij^j and the modulus
-        if (flowing) {
-          delta_sum = predicted.dot(e_ij) - ends * v_ij.dot(e_ij);
-          M_ij = 0.25 * (Z_i + p.rho[s] * p.c[s]) * (p.h[i] + p.h[s]);
-        } else {
-          delta_sum = predicted.dot(e_ij) - ends * r;
-          M_ij = 0.5 * (M_i + p.rho[s] * p.c[s] * p.c[s]);
-        }
+        // delta_ij^i + delta_ij^j and the modulus
+        const double delta_sum =
+            tl::hourglass_error(predicted, e_ij, ends, flowing ? v_ij.dot(e_ij) : r);
+        const double M_ij =
+            flowing ? tl::hourglass_damper_modulus(Z_i, p.rho[s] * p.c[s], p.h[i], p.h[s])
+                    : tl::hourglass_spring_modulus(M_i, p.rho[s] * p.c[s] * p.c[s]);
         const double coefficient = w * alpha * M_ij * hourglass_weights_[k];
         (flowing ? damping : spring_stiffness) += coefficient;
-        const Vec<Dim> f_ij = (coefficient * 0.5 * delta_sum) * e_ij;
+        const Vec<Dim> f_ij = tl::hourglass_force(coefficient, delta_sum, e_ij);
         hourglass += f_ij;
         hourglass_work -= 0.5 * f_ij.dot(v_ij);
       }
@@ -434,14 +435,7 @@ void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) {
     // m_i a_i = V0_i * stress + sum_j f_ij - m_i sum_j m_j Pi_ij grad W_ij.
     p.a[i] = (V0_[i] * stress + hourglass) / p.m[i] + viscous;
     p.de[i] += viscous_heating + hourglass_work / p.m[i];
-    // The control's own stability limit ("Time step"): half of leapfrog's for the spring and
-    // for the damper, each of whose rates Gershgorin's bound doubles for two bonded particles
-    // moving against each other.
-    const double omega2 = spring_stiffness / p.m[i], gamma = damping / p.m[i];
-    double dt = std::numeric_limits<double>::infinity();
-    if (omega2 > 0.0) dt = 1.0 / std::sqrt(2.0 * omega2);
-    if (gamma > 0.0) dt = std::min(dt, 0.5 / gamma);
-    hourglass_time_step_[i] = dt;
+    hourglass_time_step_[i] = tl::hourglass_time_step(spring_stiffness, damping, p.m[i]);
   }
 }
 
