@@ -12,7 +12,6 @@
 #include <cstddef>
 #include <span>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "shard/contact/contact_interaction.hpp"
@@ -49,7 +48,6 @@ class BodyContact final : public PhysicsPackage<Dim> {
   BodyContact(std::vector<ContactInteraction> interactions, std::vector<std::string> body_names,
               KernelType kernel);
 
-  std::string_view name() const override { return "contact"; }
 
   bool empty() const { return interactions_.empty(); }
   const std::vector<ContactInteraction>& interactions() const { return interactions_; }

@@ -20,7 +20,6 @@
 // longitudinal speed of a solid), all at t = 0, and n = 4. No friction.
 
 #include <cstddef>
-#include <string_view>
 #include <vector>
 
 #include "shard/contact/contact_potential.hpp"
@@ -49,7 +48,6 @@ class CrackContact final : public PhysicsPackage<Dim> {
   CrackContact(const std::vector<Material>& materials, const Particles<Dim>& particles,
                KernelType kernel);
 
-  std::string_view name() const override { return "crack-contact"; }
   bool active() const { return !potentials_.empty(); }
   /// Resolves the potentials as the constructor from materials and particles does.
   void start(const Particles<Dim>& particles) override;

@@ -6,7 +6,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
-#include <string_view>
 #include <vector>
 
 #include "shard/materials/material.hpp"
@@ -31,7 +30,6 @@ class FlawDamage final : public PhysicsPackage<Dim> {
   FlawDamage(const std::vector<Material>& materials, const Particles<Dim>& particles,
              double support_radius);
 
-  std::string_view name() const override { return "flaw-damage"; }
   bool active() const { return active_; }
 
   /// After a step of length dt, from the stress at its end: activates the flaws the local strain

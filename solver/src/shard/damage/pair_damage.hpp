@@ -27,7 +27,6 @@
 #include <limits>
 #include <optional>
 #include <span>
-#include <string_view>
 #include <vector>
 
 #include "shard/damage/initial_crack.hpp"
@@ -66,7 +65,6 @@ class PairDamage final : public PhysicsPackage<Dim> {
   PairDamage(std::vector<std::optional<PairDamageModel>> models, bool keep_bonds, KernelType kernel,
              std::vector<InitialCrack<Dim>> initial_cracks);
 
-  std::string_view name() const override { return "pair-damage"; }
 
   /// Whether any material has a model or the bonds are kept (otherwise the package does nothing).
   bool active() const { return active_; }

@@ -53,7 +53,6 @@
 
 #include <optional>
 #include <span>
-#include <string_view>
 #include <vector>
 
 #include "shard/core/tensor_types.hpp"
@@ -125,7 +124,6 @@ class ProgrammedBurn final : public PhysicsPackage<Dim> {
   /// update() at the step's new time, before the EOS.
   void set_time(Particles<Dim>& particles, double t) override { update(particles, t); }
 
-  std::string_view name() const override { return "programmed-burn"; }
   /// Whether a detonation lights some particle (otherwise update() does nothing).
   bool active() const { return any_lit_; }
 

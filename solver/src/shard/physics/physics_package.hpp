@@ -25,7 +25,6 @@
 #include <cstdint>
 #include <span>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "shard/core/run_counter.hpp"
@@ -80,7 +79,6 @@ template <int Dim>
 class PhysicsPackage {
  public:
   virtual ~PhysicsPackage() = default;
-  virtual std::string_view name() const = 0;
 
   /// Sets what the neighbour search must list for the package (contact pairs and their reach)
   /// before its first rebuild.
