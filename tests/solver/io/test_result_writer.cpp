@@ -97,8 +97,9 @@ TYPED_TEST(ResultRoundTrip, EveryFieldValueAndUnit) {
       EXPECT_EQ(fields[f].name, info.name);
       // The declared 3D unit in the model's dimension: mass per metre of thickness in 2D.
       EXPECT_EQ(fields[f].unit, unit_in_dimension(info.unit, Dim));
-      if (info.name == fields::mass.name)
+      if (info.name == fields::mass.name) {
         EXPECT_EQ(fields[f].unit, Dim == 3 ? "kg" : (Dim == 2 ? "kg/m" : "kg/m^2"));
+      }
       EXPECT_EQ(fields[f].symbol, info.symbol);
       EXPECT_EQ(fields[f].description, info.description);
       EXPECT_EQ(fields[f].rank, info.rank);
