@@ -80,8 +80,7 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
       << progress.particle_steps_per_second(simulation) << " particle-steps/s\n";
   const std::string energy_label = "energy (" + std::string(unit_in_dimension("J", Dim)) + ")";
   out << "  " << std::left << std::setw(21) << energy_label << std::right << "kinetic "
-      << final_state.kinetic_energy << ", internal "
-      << final_state.internal_energy;
+      << final_state.kinetic_energy << ", internal " << final_state.internal_energy;
   if (final_state.potential_energy != 0.0 || initial.potential_energy != 0.0)
     out << ", potential " << final_state.potential_energy;
   out << ", total " << final_state.total_energy() << "\n";

@@ -48,7 +48,6 @@ class BodyContact final : public PhysicsPackage<Dim> {
   BodyContact(std::vector<ContactInteraction> interactions, std::vector<std::string> body_names,
               KernelType kernel);
 
-
   bool empty() const { return interactions_.empty(); }
   const std::vector<ContactInteraction>& interactions() const { return interactions_; }
   /// For NeighbourSearch::set_contact_reach: kappa h_c for the body pairs in contact, 0 elsewhere.

@@ -65,7 +65,6 @@ class PairDamage final : public PhysicsPackage<Dim> {
   PairDamage(std::vector<std::optional<PairDamageModel>> models, bool keep_bonds, KernelType kernel,
              std::vector<InitialCrack<Dim>> initial_cracks);
 
-
   /// Whether any material has a model or the bonds are kept (otherwise the package does nothing).
   bool active() const { return active_; }
   /// Whether any material has a model, so that bonds can break.

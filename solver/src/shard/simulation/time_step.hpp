@@ -9,9 +9,9 @@
 // (Formulation::limit_time_step: total-lagrangian's hourglass control). The vote
 // (time_step_vote.hpp) names the criterion and the particle that set dt.
 
+#include "shard/core/time_step_vote.hpp"
 #include "shard/particles/particles.hpp"
 #include "shard/simulation/model.hpp"
-#include "shard/core/time_step_vote.hpp"
 
 namespace shard {
 
