@@ -34,7 +34,7 @@ struct RunSpec {
   int dimension = 3;                                        ///< 1, 2 or 3
   double end_time = 0.0;                                    ///< s, > 0
   long max_steps = 0;                                       ///< 0: no limit
-  FormulationKind formulation = FormulationKind::standard;  ///< see DESIGN.md section 2
+  FormulationKind formulation = FormulationKind::standard;  ///< docs/solver.md, a section each
   KernelType kernel = KernelType::cubic_spline;
   DensityMethod density = DensityMethod::continuity;
   std::array<double, 3> gravity{0, 0, 0};  ///< m/s^2, body force per unit mass

@@ -1,6 +1,6 @@
 #pragma once
 // A formulation: the discrete conservation equations, as an ordered list of pair terms behind one
-// interface, selected by name in the case (DESIGN.md section 2). What only some formulations
+// interface, selected by name in the case (docs/architecture.md). What only some formulations
 // do is a capability of its own that they also implement, which the Simulation asks for once:
 // velocity_followers.hpp (stress-point) and reference_images.hpp (total-lagrangian).
 

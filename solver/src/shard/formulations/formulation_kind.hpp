@@ -1,5 +1,5 @@
 #pragma once
-// Which formulation a model runs (DESIGN.md section 2), and the one spelling of each: the case
+// Which formulation a model runs (docs/solver.md), and the one spelling of each: the case
 // file's run.formulation, make_formulation (formulations/formulation.hpp), messages and the docs.
 
 #include "shard/core/name_table.hpp"

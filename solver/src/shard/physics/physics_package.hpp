@@ -1,7 +1,7 @@
 #pragma once
 // A physics package: a part of the model with state of its own (contact, crack contact, pair
 // damage, flaw damage, programmed burn; the FE part later) that takes part in the step through
-// one lifecycle (DESIGN.md section 2, "Physics packages and the step"). The Simulation keeps its
+// one lifecycle (docs/architecture.md, "Adding a physics package"). The Simulation keeps its
 // packages in a list, in the order their stages run (simulation/physics_packages.hpp), and calls
 // each stage on every package in that order:
 //
