@@ -1,7 +1,8 @@
 // docs/materials.md against the registry and the library: each preset's table lists its
 // parameters in the order, with the values (%.6g, as `shard materials` prints them) and the units
 // of material_library.hpp, and the models' parameter tables name registered parameters with their
-// units. A preset or a model changed without its table fails here.
+// units, every registered parameter once. A preset or a model changed without its table fails
+// here.
 
 #include <gtest/gtest.h>
 
@@ -110,6 +111,7 @@ TEST(MaterialsDoc, ModelParameterTablesNameRegisteredParameters) {
     add(*model);
   bool in_table = false;
   int rows = 0;
+  std::map<std::string, int> documented;
   for (const std::string& line : doc_lines()) {
     if (line.starts_with("| parameter | unit | meaning |")) {
       in_table = true;
@@ -117,6 +119,7 @@ TEST(MaterialsDoc, ModelParameterTablesNameRegisteredParameters) {
       const auto row = cells(line);
       for (const std::string& name : quoted(row.at(0))) {
         ++rows;
+        ++documented[name];
         const auto unit = units.find(name);
         ASSERT_NE(unit, units.end()) << name << " is not a registered parameter";
         EXPECT_EQ(row.at(1), unit->second) << name;
@@ -126,6 +129,9 @@ TEST(MaterialsDoc, ModelParameterTablesNameRegisteredParameters) {
     }
   }
   EXPECT_GT(rows, 0) << "no model parameter table found";
+  // Every registered parameter has its row, once: a model added without its docs fails here.
+  for (const auto& [name, unit] : units)
+    EXPECT_EQ(documented[name], 1) << name << " is not in one model parameter table";
 }
 
 }  // namespace
