@@ -7,9 +7,11 @@ shard_add_test(test_stress_point_waves SOURCES test_stress_point_waves.cpp LABEL
 shard_add_test(test_plate_impact SOURCES test_plate_impact.cpp LABELS verification)
 shard_add_test(test_plate_impact_periodic SOURCES test_plate_impact_periodic.cpp LABELS verification)
 shard_add_test(test_taylor_bar SOURCES test_taylor_bar.cpp taylor_bar_run.cpp LABELS verification)
-# D1 at the resolution its 3 % needs: about 30 minutes on 2 cores, alone.
+# D1 at the resolution its 3 % needs: about 25 minutes on 2 cores, alone. Labelled `converged`
+# (one label: gtest_discover_tests passes a list of them on as property names): the test command
+# leaves it out, so the suite stays within 25 minutes; `scripts/bootstrap converged` runs it.
 shard_add_test(test_taylor_bar_converged SOURCES test_taylor_bar_converged.cpp taylor_bar_run.cpp
-  LABELS verification SERIAL TIMEOUT 3600)
+  LABELS converged SERIAL TIMEOUT 3600)
 shard_add_test(test_oscillating_plate SOURCES test_oscillating_plate.cpp LABELS verification)
 shard_add_test(test_rubber_rings SOURCES test_rubber_rings.cpp LABELS verification)
 shard_add_test(test_contact_plate_impact SOURCES test_contact_plate_impact.cpp LABELS verification)
