@@ -20,6 +20,7 @@ add_library(shard_solver
   src/shard/boundaries/rigid_surface.cpp
   src/shard/boundaries/prescribed_velocity.cpp
   src/shard/boundaries/boundary_conditions.cpp
+  src/shard/boundaries/boundary_images.cpp
   src/shard/boundaries/image_particles.cpp
   src/shard/contact/contact_interaction.cpp
   src/shard/contact/body_contact.cpp

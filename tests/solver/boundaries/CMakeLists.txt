@@ -3,4 +3,5 @@ shard_add_test(test_prescribed_velocity SOURCES test_prescribed_velocity.cpp LAB
 shard_add_test(test_closest_point SOURCES test_closest_point.cpp LABELS unit)
 shard_add_test(test_facet_grid SOURCES test_facet_grid.cpp LABELS unit)
 shard_add_test(test_rigid_surface SOURCES test_rigid_surface.cpp LABELS unit)
+shard_add_test(test_boundary_images SOURCES test_boundary_images.cpp LABELS unit)
 shard_add_test(test_image_particles SOURCES test_image_particles.cpp LABELS unit)

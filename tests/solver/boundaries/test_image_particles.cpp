@@ -68,16 +68,20 @@ TEST(ImageParticles, MirrorsTheLayerOfEachPlaneAndTheCorner) {
   int corners = 0;
   for (std::size_t g = 0; g < mirrors.ghost_count(); ++g) {
     const std::size_t k = n + g;
-    std::size_t real = mirrors.source(g);
-    const bool corner = real >= n;
-    if (corner) {
-      real = mirrors.source(real - n);
-      ++corners;
-      EXPECT_EQ(mirrors.transform(g), 1);
-    }
+    const std::size_t real = mirrors.source(g);
     ASSERT_LT(real, n);
-    Vec<2> flip(mirrors.transform(g) == 0 ? -1.0 : 1.0, mirrors.transform(g) == 1 ? -1.0 : 1.0);
-    if (corner) flip = Vec<2>(-1.0, -1.0);
+    // The map's Q: diag(-1, 1), diag(1, -1), or both reflections at the corner.
+    const Vec<2> flip = mirrors.map(g).Q.diagonal();
+    ASSERT_EQ(mirrors.map(g).Q, Mat<2>(flip.asDiagonal()));
+    ASSERT_EQ(mirrors.map(g).t, Vec<2>::Zero());
+    const bool corner = flip == Vec<2>(-1.0, -1.0);
+    if (corner) {
+      ++corners;
+      EXPECT_GE(g, 40u) << "a corner image comes after the images of both planes";
+    } else {
+      EXPECT_EQ(flip[0] * flip[1], -1.0);
+      EXPECT_EQ(flip[0] == -1.0, g < 20u) << "the first plane's images come first";
+    }
     EXPECT_EQ(p.x[k], p.x[real].cwiseProduct(flip));
     EXPECT_EQ(p.v[k], p.v[real].cwiseProduct(flip));
     // Diagonal components are kept; the shear changes sign once per reflection.
@@ -196,7 +200,7 @@ TEST(ImageParticles, RefreshVectorsCarriesAFieldOverLikeTheVelocity) {
     p.a[n + g] = Vec<2>::Constant(-99.0);  // what a formulation left there
   images.refresh_vectors(p.a);
   for (std::size_t g = 0; g < images.ghost_count(); ++g)
-    EXPECT_EQ(p.a[n + g], p.v[n + g]) << "image " << g << ", transform " << images.transform(g);
+    EXPECT_EQ(p.a[n + g], p.v[n + g]) << "image " << g << ", of " << images.source(g);
 }
 
 TEST(PeriodicBoundary, WrapsByWholePeriods) {
@@ -223,10 +227,11 @@ TEST(ImageParticles, TranslatesTheLayerOfEachFaceAndTheCorners) {
   ASSERT_EQ(images.ghost_count(), 40u + 40u + 16u);
   for (std::size_t g = 0; g < images.ghost_count(); ++g) {
     const std::size_t k = n + g;
-    std::size_t real = images.source(g);
-    while (real >= n)
-      real = images.source(real - n);
+    const std::size_t real = images.source(g);
+    ASSERT_LT(real, n);
+    EXPECT_EQ(images.map(g).Q, Mat<2>::Identity());
     const Vec<2> shift = p.x[k] - p.x[real];
+    EXPECT_NEAR((shift - images.map(g).t).norm(), 0.0, 1e-14);
     // A whole number of periods in each direction, at least one.
     EXPECT_NEAR(shift[0], std::round(shift[0]), 1e-14);
     EXPECT_NEAR(shift[1], std::round(shift[1]), 1e-14);

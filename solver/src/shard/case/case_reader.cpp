@@ -10,6 +10,7 @@
 
 #include "shard/case/section_readers.hpp"
 #include "shard/materials/jwl_eos.hpp"
+#include "shard/simulation/image_boundary_limits.hpp"
 
 namespace shard {
 namespace {
@@ -378,58 +379,45 @@ void check_stress_point_case(const TableReader& document, const CaseSpec& spec) 
   }
 }
 
-/// What symmetry planes and periodic boundaries (boundaries/image_particles.hpp) cannot serve
-/// yet: total-lagrangian with a periodic boundary (it mirrors its reference bonds across
-/// symmetry planes itself, but a periodic wrap would move a particle by a period, which its
-/// deformation gradient would take as a stretch), and bonds (pair damage, and the bonds of
-/// particle-level damage). Refused at the key that asks for them.
+/// What symmetry planes and periodic boundaries cannot serve yet (simulation/
+/// image_boundary_limits.hpp, the same limits as the Simulation's), refused at the key that asks
+/// for it: the run's formulation, or the first material with damage.
 void check_image_boundary_case(const TableReader& document, const CaseSpec& spec) {
-  const auto of_type = [](BoundaryType type) {
-    return [type](const BoundarySpec& b) { return b.type == type; };
+  const auto first_of = [&](BoundaryType type) {
+    return std::find_if(spec.boundaries.begin(), spec.boundaries.end(),
+                        [type](const BoundarySpec& b) { return b.type == type; });
   };
-  const auto periodic =
-      std::find_if(spec.boundaries.begin(), spec.boundaries.end(), of_type(BoundaryType::periodic));
-  const auto plane = std::find_if(spec.boundaries.begin(), spec.boundaries.end(),
-                                  of_type(BoundaryType::symmetry_plane));
-  // The first of them in the file.
-  const auto image_boundary = std::min(periodic, plane);
-  if (image_boundary == spec.boundaries.end()) return;
-  const std::string why =
-      " with the " +
-      std::string(image_boundary == periodic ? "periodic boundary" : "symmetry plane") + " at " +
-      image_boundary->where.file.filename().string() + " line " +
-      std::to_string(image_boundary->where.line) + ": its image particles ";
+  const auto periodic = first_of(BoundaryType::periodic);
+  const auto plane = first_of(BoundaryType::symmetry_plane);
+  const auto end = spec.boundaries.end();
+  const auto damaged =
+      std::find_if(spec.materials.begin(), spec.materials.end(), [](const MaterialSpec& material) {
+        return material.damage || material.failure || material.tensile_damage;
+      });
   const FormulationKind formulation = spec.run.formulation;
-  if (formulation == FormulationKind::stress_point && spec.run.dimension == 1 &&
-      plane != spec.boundaries.end()) {
+  const std::optional<ImageBoundaryLimit> limit =
+      image_boundary_limit(formulation, spec.run.dimension, plane != end, periodic != end,
+                           damaged != spec.materials.end());
+  if (!limit) return;
+  const auto cited = limit->cause == ImageBoundaryCause::periodic ? periodic
+                     : limit->cause == ImageBoundaryCause::symmetry_plane
+                         ? plane
+                         : std::min(periodic, plane);
+  const std::string with = " with the " +
+                           std::string(cited == periodic ? "periodic boundary" : "symmetry plane") +
+                           " at " + cited->where.file.filename().string() + " line " +
+                           std::to_string(cited->where.line) + ": ";
+  if (limit->conflict == ImageBoundaryConflict::formulation) {
     const TableReader run(*document.read_table("run"), "run", run_keys, document.file());
     run.fail_at(*run.find("formulation"), "formulation",
-                "\"stress-point\" in 1D with the symmetry plane at " +
-                    plane->where.file.filename().string() + " line " +
-                    std::to_string(plane->where.line) +
-                    ": its nodes and stress particles alternate half a spacing apart, so no plane "
-                    "lies between two layers of particles; model the whole bar");
+                in_quotes(kFormulationNames.name(formulation)) +
+                    (spec.run.dimension == 1 ? " in 1D" : "") + with + limit->reason);
   }
-  if (formulation == FormulationKind::total_lagrangian && periodic != spec.boundaries.end()) {
-    const TableReader run(*document.read_table("run"), "run", run_keys, document.file());
-    run.fail_at(*run.find("formulation"), "formulation",
-                in_quotes(kFormulationNames.name(formulation)) + " with the periodic boundary at " +
-                    periodic->where.file.filename().string() + " line " +
-                    std::to_string(periodic->where.line) +
-                    ": a particle that leaves the cell comes back a period away, which its "
-                    "deformation gradient would take as a stretch; not supported yet (symmetry "
-                    "planes are); use \"standard\", \"cnsph\", \"moving-referential\" or "
-                    "\"stress-point\"");
-  }
-  for (std::size_t k = 0; k < spec.materials.size(); ++k) {
-    const MaterialSpec& material = spec.materials[k];
-    if (material.damage || material.failure || material.tensile_damage)
-      throw CaseError(material.where.file, material.where.line, material.where.column,
-                      indexed("materials", k) + (material.damage ? ".damage" : ".failure"),
-                      "damage" + why +
-                          "would be joined to the real ones by bonds; not supported "
-                          "yet");
-  }
+  const MaterialSpec& material = *damaged;
+  throw CaseError(material.where.file, material.where.line, material.where.column,
+                  indexed("materials", static_cast<std::size_t>(damaged - spec.materials.begin())) +
+                      (material.damage ? ".damage" : ".failure"),
+                  "damage" + with + limit->reason);
 }
 
 OutputSpec read_output(const TableReader& document) {

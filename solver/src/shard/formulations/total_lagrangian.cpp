@@ -43,17 +43,11 @@ void TotalLagrangianSph<Dim>::ensure_reference(const Particles<Dim>& p) {
 
 template <int Dim>
 void TotalLagrangianSph<Dim>::set_image_boundaries(std::span<const SymmetryPlane<Dim>> planes,
-                                                   bool periodic, std::size_t real_count) {
-  // A periodic wrap would move a particle by a period, which its deformation gradient would
-  // take as a stretch.
-  if (periodic)
-    throw std::invalid_argument(
-        "periodic boundaries do not work with the total-lagrangian formulation yet: use "
-        "standard, cnsph, moving-referential or stress-point (symmetry planes do work with it)");
+                                                   std::size_t real_count) {
   if (has_reference())
     throw std::logic_error("total-lagrangian: symmetry planes after the reference was taken");
-  planes_.assign(planes.begin(), planes.end());
-  real_count_ = planes_.empty() ? 0 : real_count;
+  image_boundaries_ = BoundaryImages<Dim>({planes.begin(), planes.end()}, {});
+  real_count_ = planes.empty() ? 0 : real_count;
 }
 
 template <int Dim>
@@ -86,45 +80,31 @@ void TotalLagrangianSph<Dim>::take_reference(const Particles<Dim>& p) {
 
 template <int Dim>
 void TotalLagrangianSph<Dim>::select_reference_images(const Particles<Dim>& p) {
-  image_source_.clear();
-  image_Q_.clear();
-  image_t_.clear();
-  if (planes_.empty()) return;
+  images_.clear();
+  if (!image_boundaries_.active()) return;
   const std::size_t n = X0_.size();
   double h_max = 0.0;
   for (std::size_t i = 0; i < n; ++i)
     h_max = std::max(h_max, p.h[i]);
   // A bond reaches kappa h0_ij <= kappa h_max: the points farther from a plane have no bond
   // with their image.
-  const double layer = Kernel<Dim>::support() * h_max;
-  for (const SymmetryPlane<Dim>& plane : planes_) {
-    // The mirror point of Q x + t is R (Q x + t) + 2 (x0 . n) n.
-    const Mat<Dim> R = plane.reflection();
-    const Vec<Dim> shift = 2.0 * plane.point.dot(plane.normal) * plane.normal;
-    const std::size_t count = X0_.size();  // the real points and the earlier planes' images
-    for (std::size_t k = 0; k < count; ++k) {
-      if (plane.distance(X0_[k]) >= layer) continue;
-      const bool real = k < n;
-      image_source_.push_back(source(k));
-      image_Q_.push_back(real ? R : Mat<Dim>(R * image_Q_[k - n]));
-      image_t_.push_back(real ? shift : Vec<Dim>(R * image_t_[k - n] + shift));
-      const Vec<Dim> image = plane.mirror_point(X0_[k]);
-      const double volume = V0_[source(k)];
-      X0_.push_back(image);
-      V0_.push_back(volume);
-    }
+  image_boundaries_.select(X0_, Kernel<Dim>::support() * h_max, images_);
+  for (std::size_t g = 0; g < images_.size(); ++g) {
+    X0_.push_back(images_.position[g]);
+    V0_.push_back(V0_[images_.source[g]]);
   }
-  image_x_.resize(image_source_.size());
-  image_v_.resize(image_source_.size());
+  image_x_.resize(images_.size());
+  image_v_.resize(images_.size());
 }
 
 template <int Dim>
 void TotalLagrangianSph<Dim>::refresh_images(const Particles<Dim>& p, bool rate) {
-  const std::size_t images = image_source_.size();
+  const std::size_t images = images_.size();
   for (std::size_t g = 0; g < images; ++g) {
-    const std::size_t s = image_source_[g];
-    image_x_[g] = image_Q_[g] * p.x[s] + image_t_[g];
-    if (rate) image_v_[g] = image_Q_[g] * p.v[s];
+    const std::size_t s = images_.source[g];
+    const ImageMap<Dim>& map = images_.map_of(g);
+    image_x_[g] = map.point(p.x[s]);
+    if (rate) image_v_[g] = map.vector(p.v[s]);
   }
 }
 
@@ -170,8 +150,8 @@ void TotalLagrangianSph<Dim>::compute_correction() {
   uncorrected_ = 0;
   for (std::size_t i = 0; i < n; ++i)
     uncorrected_ += regular_[i] ? 0 : 1;
-  for (std::size_t g = 0; g < image_source_.size(); ++g)
-    regular_[n + g] = regular_[image_source_[g]];
+  for (std::size_t g = 0; g < images_.size(); ++g)
+    regular_[n + g] = regular_[images_.source[g]];
 }
 
 template <int Dim>
@@ -204,8 +184,8 @@ void TotalLagrangianSph<Dim>::on_reorder(std::span<const std::size_t> new_to_old
   old_to_new_.resize(n);
   for (std::size_t k = 0; k < n; ++k)
     old_to_new_[new_to_old[k]] = k;
-  for (std::size_t& s : image_source_)
-    s = old_to_new_[s];
+  for (std::uint32_t& s : images_.source)
+    s = static_cast<std::uint32_t>(old_to_new_[s]);
   permute_per_particle(X0_, permute_vectors_, new_to_old);
   permute_per_particle(V0_, permute_scalars_, new_to_old);
   permute_per_particle(rho0_, permute_scalars_, new_to_old);
@@ -271,10 +251,11 @@ void TotalLagrangianSph<Dim>::kinematics(const Particles<Dim>& p, bool rate) {
     if (rate) Fdot_[i] = v_dW * B_[i].transpose();
     if (rate && damaged) Fdot_work_[i] = v_dW_weighted * B_[i].transpose();
   }
-  for (std::size_t g = 0; g < image_source_.size(); ++g) {
-    const std::size_t s = image_source_[g];
-    F_[n + g] = image_Q_[g] * F_[s] * image_Q_[g].transpose();
-    if (rate) Fdot_[n + g] = image_Q_[g] * Fdot_[s] * image_Q_[g].transpose();
+  for (std::size_t g = 0; g < images_.size(); ++g) {
+    const std::size_t s = images_.source[g];
+    const ImageMap<Dim>& map = images_.map_of(g);
+    F_[n + g] = map.tensor(F_[s]);
+    if (rate) Fdot_[n + g] = map.tensor(Fdot_[s]);
     J_[n + g] = J_[s];
   }
 }
@@ -349,8 +330,8 @@ void TotalLagrangianSph<Dim>::stress(Particles<Dim>& p) {
     const Mat<Dim>& Fdot_work = this->bond_weights_.empty() ? Fdot_[i] : Fdot_work_[i];
     p.de[i] = P.cwiseProduct(Fdot_work).sum() / rho0_[i];
   }
-  for (std::size_t g = 0; g < image_source_.size(); ++g)
-    PB_[n + g] = image_Q_[g] * PB_[image_source_[g]] * image_Q_[g].transpose();
+  for (std::size_t g = 0; g < images_.size(); ++g)
+    PB_[n + g] = images_.map_of(g).tensor(PB_[images_.source[g]]);
 }
 
 template <int Dim>

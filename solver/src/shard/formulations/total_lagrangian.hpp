@@ -101,18 +101,19 @@
 // never triggers an update (E = 0). Not with damage, whose bonds are the reference bonds.
 // Symmetry planes (set_image_boundaries, reference_images.hpp): the bonds are the reference
 // configuration's, so the Simulation's image particles, picked again at every rebuild of the pair
-// list, cannot serve. The formulation mirrors its reference configuration itself when it takes it:
-// every reference point within kappa h_max of a plane (the real particles, then the images of the
-// earlier planes, so that two perpendicular planes also give the corner's) gets an image X_g = Q_g
-// X_s + t_g of its real source s, Q_g the product of the planes' reflections R = I - 2 n n^T. Only
-// the real particles have bond rows; an image is a neighbour, whose state is its source's mirrored:
-// x_g = Q_g x_s + t_g, v_g = Q_g v_s, F_g = Q_g F_s Q_g^T and P_g B_g = Q_g P_s B_s Q_g^T (the
-// mirrored neighbourhood gives B_g = Q_g B_s Q_g^T), rho, c, h and m those of s. So every sum of a
-// real particle is that of the whole symmetric body, and the half conserves energy as the whole
-// does (tests/solver/simulation/test_symmetry_planes). Reference updates mirror the new
-// reference. Not with periodic boundaries (their wrap moves a particle by a period, which F
-// would take as a deformation: set_image_boundaries refuses them) or damage (the Simulation
-// refuses bonds with image boundaries).
+// list, cannot serve. The formulation takes the images of its reference configuration itself when
+// it takes it, with the solver's one image mechanism (boundaries/boundary_images.hpp): every
+// reference point within kappa h_max of a plane (the real particles, then the images of the
+// earlier planes, so that two perpendicular planes also give the corner's) gets an image X_g =
+// Q_g X_s + t_g of its real source s, Q_g the product of the planes' reflections R = I - 2 n n^T.
+// Only the real particles have bond rows; an image is a neighbour, whose state is its source's
+// mirrored: x_g = Q_g x_s + t_g, v_g = Q_g v_s, F_g = Q_g F_s Q_g^T and P_g B_g = Q_g P_s B_s
+// Q_g^T (the mirrored neighbourhood gives B_g = Q_g B_s Q_g^T), rho, c, h and m those of s. So
+// every sum of a real particle is that of the whole symmetric body, and the half conserves energy
+// as the whole does (tests/solver/simulation/test_symmetry_planes). Reference updates mirror the
+// new reference. Not with periodic boundaries (their wrap moves a particle by a period, which F
+// would take as a deformation: simulation/image_boundary_limits.hpp refuses them) or damage (the
+// same refuses bonds with image boundaries).
 // Where a particle's reference correction is singular (fewer than Dim + 1 bonds spanning space:
 // an isolated particle or a line) its F is set to I and Fdot to 0 and its own stress takes no part
 // in the momentum sums, which keeps the balances exact; uncorrected_count() reports them.
@@ -123,6 +124,7 @@
 #include <span>
 #include <vector>
 
+#include "shard/boundaries/boundary_images.hpp"
 #include "shard/formulations/formulation.hpp"
 #include "shard/formulations/reference_images.hpp"
 #include "shard/neighbours/bond_list.hpp"
@@ -156,9 +158,9 @@ class TotalLagrangianSph final : public Formulation<Dim>, public ReferenceImages
   /// Its rates read only the real particles (and its own images, above).
   int supports_read() const override { return 1; }
   /// Mirrors the reference configuration across `planes` (see "Symmetry planes"); the first
-  /// real_count particles of every call are the real ones. Throws std::invalid_argument for
-  /// periodic boundaries (see there) and std::logic_error once the reference is taken.
-  void set_image_boundaries(std::span<const SymmetryPlane<Dim>> planes, bool periodic,
+  /// real_count particles of every call are the real ones. Throws std::logic_error once the
+  /// reference is taken.
+  void set_image_boundaries(std::span<const SymmetryPlane<Dim>> planes,
                             std::size_t real_count) override;
 
   bool has_reference() const { return !X0_.empty(); }
@@ -189,7 +191,7 @@ class TotalLagrangianSph final : public Formulation<Dim>, public ReferenceImages
   /// The real particle whose state bond neighbour j (a real particle or an image) has.
   std::size_t source(std::size_t j) const {
     const std::size_t n = id_.size();
-    return j < n ? j : image_source_[j - n];
+    return j < n ? j : images_.source[j - n];
   }
   const Vec<Dim>& position(const Particles<Dim>& p, std::size_t j) const {
     const std::size_t n = id_.size();
@@ -237,12 +239,10 @@ class TotalLagrangianSph final : public Formulation<Dim>, public ReferenceImages
   std::vector<double> signal_factors_;       ///< per rate evaluation, see "Time step"
   std::vector<double> hourglass_time_step_;  ///< [s], per rate evaluation, see "Time step"
   std::vector<unsigned char> regular_;       ///< B_i regular
-  // Symmetry planes and the reference images: image g is Q_g x + t_g of real image_source_[g].
-  std::vector<SymmetryPlane<Dim>> planes_;
+  // Symmetry planes and the reference images (reference point n + g is image g of images_).
+  BoundaryImages<Dim> image_boundaries_;
   std::size_t real_count_ = 0;  ///< 0: every particle of p is real
-  std::vector<std::size_t> image_source_;
-  std::vector<Mat<Dim>> image_Q_;
-  std::vector<Vec<Dim>> image_t_;
+  ImageSet<Dim> images_;
   std::vector<Vec<Dim>> image_x_, image_v_;  ///< their current positions and velocities
   std::vector<double> reference_h_;          ///< h0 of the reference points, images included
   std::vector<std::size_t> old_to_new_;      ///< on_reorder's scratch

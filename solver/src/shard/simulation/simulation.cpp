@@ -9,6 +9,7 @@
 #include "shard/core/parallel.hpp"
 #include "shard/formulations/reference_images.hpp"
 #include "shard/materials/strength_update.hpp"
+#include "shard/simulation/image_boundary_limits.hpp"
 #include "shard/simulation/physics_packages.hpp"
 #include "shard/simulation/smoothing_length.hpp"
 
@@ -30,20 +31,26 @@ Model<Dim> with_derived_formulation_settings(Model<Dim> model) {
 }
 
 /// Throws std::invalid_argument when the model has symmetry planes or periodic boundaries and a
-/// part that image particles cannot serve: a formulation with a reference of its own that
-/// refuses them (reference_images.hpp: total-lagrangian with periodic boundaries; with symmetry
-/// planes it mirrors its reference itself), and bonds (pair damage, and the bonds that
-/// particle-level damage keeps for its fragments), which would join real particles to images.
+/// part that their image particles cannot serve (image_boundary_limits.hpp); hands the symmetry
+/// planes to a formulation that takes the images of its own reference (reference_images.hpp).
 template <int Dim>
 void check_image_boundaries(const Model<Dim>& model, Formulation<Dim>& formulation) {
-  if (model.symmetry_planes.empty() && model.periodic_boundaries.empty()) return;
+  const bool planes = !model.symmetry_planes.empty(), periodic = !model.periodic_boundaries.empty();
+  if (const auto limit = image_boundary_limit(model.formulation, Dim, planes, periodic,
+                                              keeps_bonds(model.materials))) {
+    const std::string boundaries = limit->cause == ImageBoundaryCause::periodic
+                                       ? "periodic boundaries"
+                                   : limit->cause == ImageBoundaryCause::symmetry_plane
+                                       ? "symmetry planes"
+                                       : "symmetry planes and periodic boundaries";
+    const std::string part = limit->conflict == ImageBoundaryConflict::formulation
+                                 ? std::string(kFormulationNames.name(model.formulation))
+                                 : std::string("damage");
+    throw std::invalid_argument(part + " with " + boundaries + ": " + limit->reason);
+  }
+  if (!planes) return;
   if (auto* reference = dynamic_cast<ReferenceImages<Dim>*>(&formulation))
-    reference->set_image_boundaries(model.symmetry_planes, !model.periodic_boundaries.empty(),
-                                    model.particles.size());
-  if (keeps_bonds(model.materials))
-    throw std::invalid_argument(
-        "symmetry planes and periodic boundaries (image particles) do not work with damage yet "
-        "(its bonds would join image particles)");
+    reference->set_image_boundaries(model.symmetry_planes, model.particles.size());
 }
 }  // namespace
 
