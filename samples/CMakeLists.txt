@@ -117,6 +117,10 @@ set_tests_properties(sample_bar_on_wall_summary PROPERTIES FIXTURES_REQUIRED bar
   LABELS "sample" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "rebound velocity +[0-9.]+ m/s.*contact ended +between [0-9.]+ and [0-9.]+ us")
 
+# Hertz impact: an elastic sphere on concentric shells dropped on a rigid wall (about 30 s);
+# tests/verification/test_hertz_impact checks its contact time and peak force against Hertz.
+shard_add_sample_test(hertz_sphere hertz-sphere/hertz-sphere.toml)
+
 # Spall 1D (CASES.md F1): the sample through the command line, then `shard fragments` on its result.
 # tests/verification/test_spall checks the spall plane and the strength threshold.
 shard_add_sample_test(spall_1d spall-1d/spall-1d.toml)

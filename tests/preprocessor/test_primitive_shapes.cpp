@@ -7,8 +7,10 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <tuple>
@@ -319,6 +321,97 @@ TEST(PolarFill, SymmetricAboutTheCentre) {
   EXPECT_LT((centroid(fill_polar(annulus, 0.001).x) - annulus.centre).norm(), 1e-12 * 0.04);
   const DiscShape disc(Vec<2>(-3, 2), 1.0);
   EXPECT_LT((centroid(fill_polar(disc, 0.03).x) - disc.centre).norm(), 1e-12);
+}
+
+/// The distance from each particle to its nearest neighbour, in spacings (brute force).
+std::vector<double> nearest_neighbour_distances(const std::vector<Vec<3>>& x, double spacing) {
+  std::vector<double> nearest(x.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = i + 1; j < x.size(); ++j) {
+      const double d = (x[i] - x[j]).norm() / spacing;
+      nearest[i] = std::min(nearest[i], d);
+      nearest[j] = std::min(nearest[j], d);
+    }
+  std::sort(nearest.begin(), nearest.end());
+  return nearest;
+}
+
+TEST(PolarFill, SphereIsShellsWhoseParticlesAreASpacingApart) {
+  const SphereShape ball(Vec<3>(0.1, -0.2, 0.3), 1.0);
+  const double spacing = 0.1;
+  const PrimitiveFill<3> fill = fill_polar(ball, spacing);
+  // The centre: one particle per octant of the ball of radius dr, at its centroid.
+  int central = 0;
+  for (const Vec<3>& x : fill.x)
+    if ((x - ball.centre).norm() < spacing) {
+      ++central;
+      EXPECT_NEAR(((x - ball.centre).cwiseAbs() - Vec<3>::Constant(0.375 * spacing)).norm(), 0.0,
+                  1e-12);
+    }
+  EXPECT_EQ(central, 8);
+  // None within a quarter spacing of a coordinate plane through the centre (case_builder's rule
+  // for symmetry planes).
+  double closest = 1.0;
+  for (const Vec<3>& x : fill.x)
+    closest = std::min(closest, (x - ball.centre).cwiseAbs().minCoeff());
+  EXPECT_GT(closest, 0.3 * spacing);
+  // About 4/3 pi (R / s)^3 = 4189 particles; 4176 measured.
+  EXPECT_NEAR(static_cast<double>(fill.x.size()), 4.0 / 3.0 * pi * 1000.0, 0.01 * 4189.0);
+  EXPECT_NEAR(compensated_sum(fill.volume), ball.volume(), 1e-12 * ball.volume());
+  // The outer shell half a shell spacing in from the surface, everywhere; 10 shells in all.
+  double outermost = 0.0;
+  std::map<long, int> shells;
+  for (const Vec<3>& x : fill.x) {
+    const double r = (x - ball.centre).norm();
+    outermost = std::max(outermost, r);
+    if (r > spacing) ++shells[std::lround((r / spacing - 0.5) * 1e6)];
+  }
+  EXPECT_NEAR(outermost, 1.0 - 0.5 * spacing, 1e-12);
+  EXPECT_EQ(shells.size(), 9u) << "the shells about the central ball of 8";
+  for (const auto& [shell, count] : shells)
+    EXPECT_EQ(shell % 1000000, 0) << "every particle on a shell r_k = (k + 1/2) dr";
+  // Neighbours about a spacing apart: 95 % within 7 % (0.940 to 1.06 measured), none nearer
+  // than 0.678 s (measured).
+  const std::vector<double> nearest = nearest_neighbour_distances(fill.x, spacing);
+  EXPECT_GE(nearest.front(), 0.65);
+  EXPECT_GE(nearest[nearest.size() / 20], 0.93);
+  EXPECT_LE(nearest[nearest.size() * 19 / 20], 1.06);
+  EXPECT_LE(nearest.back(), 1.07);
+  // A particle's volume is its band's share: 0.52 to 1.38 s^3 (0.52: an octant of the centre).
+  for (const double v : fill.volume) {
+    EXPECT_GT(v, 0.5 * spacing * spacing * spacing);
+    EXPECT_LT(v, 1.4 * spacing * spacing * spacing);
+  }
+}
+
+TEST(PolarFill, SphereIsMirrorSymmetricAboutTheCoordinatePlanesWithNoParticleOnThem) {
+  const SphereShape shell(Vec<3>(0.5, 0.25, -1.0), 0.01, 0.004);
+  const double spacing = 0.0007;
+  const PrimitiveFill<3> fill = fill_polar(shell, spacing);
+  EXPECT_NEAR(compensated_sum(fill.volume), shell.volume(), 1e-12 * shell.volume());
+  // The particles by their offset from the centre (to 1e-6 of the spacing), with their volumes.
+  std::map<std::tuple<long, long, long>, double> offsets;
+  const auto key = [&](const Vec<3>& d) {
+    return std::tuple{std::lround(d[0] / spacing * 1e6), std::lround(d[1] / spacing * 1e6),
+                      std::lround(d[2] / spacing * 1e6)};
+  };
+  for (std::size_t i = 0; i < fill.x.size(); ++i) {
+    const Vec<3> d = fill.x[i] - shell.centre;
+    EXPECT_GT(d.cwiseAbs().minCoeff(), 0.25 * spacing) << "a particle next to a coordinate plane";
+    const double r = d.norm();
+    EXPECT_GT(r, shell.inner_radius);
+    EXPECT_LT(r, shell.radius);
+    offsets[key(d)] = fill.volume[i];
+  }
+  ASSERT_EQ(offsets.size(), fill.x.size()) << "no two particles at one place";
+  for (const auto& [offset, volume] : offsets)
+    for (const auto& flip : {Vec<3>(-1, 1, 1), Vec<3>(1, -1, 1), Vec<3>(1, 1, -1)}) {
+      const Vec<3> d(std::get<0>(offset) * spacing * 1e-6, std::get<1>(offset) * spacing * 1e-6,
+                     std::get<2>(offset) * spacing * 1e-6);
+      const auto mirror = offsets.find(key(d.cwiseProduct(flip)));
+      ASSERT_NE(mirror, offsets.end()) << "the mirror image of " << d.transpose();
+      EXPECT_NEAR(mirror->second, volume, 1e-12 * volume);
+    }
 }
 
 TEST(PolarFill, RefusesASpacingThatDoesNotResolveTheShape) {

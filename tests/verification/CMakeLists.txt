@@ -17,6 +17,7 @@ shard_add_test(test_rubber_rings SOURCES test_rubber_rings.cpp LABELS verificati
 shard_add_test(test_contact_plate_impact SOURCES test_contact_plate_impact.cpp LABELS verification)
 shard_add_test(test_sliding_friction SOURCES test_sliding_friction.cpp LABELS verification)
 shard_add_test(test_bar_on_wall SOURCES test_bar_on_wall.cpp LABELS verification)
+shard_add_test(test_hertz_impact SOURCES test_hertz_impact.cpp LABELS verification)
 shard_add_test(test_spall SOURCES test_spall.cpp LABELS verification)
 shard_add_test(test_expanding_ring SOURCES test_expanding_ring.cpp LABELS verification)
 shard_add_test(test_copper_pmma SOURCES test_copper_pmma.cpp LABELS verification)

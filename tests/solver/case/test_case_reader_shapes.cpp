@@ -245,10 +245,10 @@ TEST(CaseReaderShapes, RefusesBothCentres) {
 }
 
 TEST(CaseReaderShapes, RefusesFillMethodsTheShapeDoesNotTake) {
-  expect_shape_refused(3, R"({ type = "sphere", centre = [0, 0, 0], radius = 1, fill = "polar" })",
+  expect_shape_refused(3, R"({ type = "sphere", centre = [0, 0, 0], radius = 1, fill = "mesh" })",
                        "fill",
-                       "fill = 'polar' is not for type = 'sphere' shapes (they take 'lattice' or "
-                       "'hcp')");
+                       "fill = 'mesh' is not for type = 'sphere' shapes (they take 'lattice', "
+                       "'hcp' or 'polar')");
   expect_shape_refused(2, R"({ type = "disc", centre = [0, 0], radius = 1, fill = "mesh" })",
                        "fill",
                        "fill = 'mesh' is not for type = 'disc' shapes (they take 'lattice', "

@@ -128,4 +128,65 @@ PrimitiveFill<3> fill_polar(const CylinderShape& cylinder, double spacing) {
   return fill;
 }
 
+namespace {
+
+/// The even count >= 2 closest to x.
+long nearest_even(double x) {
+  return std::max(2L, 2 * std::lround(0.5 * x));
+}
+
+/// The multiple of 4 (at least 4) closest to x.
+long nearest_multiple_of_four(double x) {
+  return std::max(4L, 4 * std::lround(0.25 * x));
+}
+
+}  // namespace
+
+PrimitiveFill<3> fill_polar(const SphereShape& sphere, double spacing) {
+  if (!(spacing > 0.0)) throw std::invalid_argument(sphere.describe() + ": spacing must be > 0");
+  refuse_too_many(sphere.describe(), sphere.volume() / (spacing * spacing * spacing), spacing);
+  const double inner = sphere.inner_radius, outer = sphere.radius;
+  const long shells = std::max(1L, std::lround((outer - inner) / spacing));
+  const double dr = (outer - inner) / static_cast<double>(shells);
+  PrimitiveFill<3> fill;
+  std::vector<double> shares;
+  long k = 0;
+  if (inner == 0.0) {
+    // The ball of radius dr at the centre: one particle at the centroid of each octant, 3/8 dr
+    // from the three planes (a shell at dr/2 would put its particles a quarter spacing from them).
+    const double c = 0.375 * dr, share = pi * dr * dr * dr / 6.0;
+    for (const double sx : {-1.0, 1.0})
+      for (const double sy : {-1.0, 1.0})
+        for (const double sz : {-1.0, 1.0}) {
+          fill.x.push_back(sphere.centre + c * Vec<3>(sx, sy, sz));
+          shares.push_back(share);
+        }
+    k = 1;
+  }
+  for (; k < shells; ++k) {
+    const double r = inner + (static_cast<double>(k) + 0.5) * dr;
+    const double r_in = inner + static_cast<double>(k) * dr, r_out = r_in + dr;
+    const double shell_cubes = (r_out * r_out * r_out - r_in * r_in * r_in) / 3.0;
+    const long bands = nearest_even(pi * r / spacing);
+    const double dtheta = pi / static_cast<double>(bands);
+    for (long j = 0; j < bands; ++j) {
+      const double theta = (static_cast<double>(j) + 0.5) * dtheta;
+      const long count = nearest_multiple_of_four(2.0 * pi * r * std::sin(theta) / spacing);
+      const double band = 2.0 * pi * shell_cubes *
+                          (std::cos(theta - 0.5 * dtheta) - std::cos(theta + 0.5 * dtheta));
+      const double share = band / static_cast<double>(count);
+      const double z = r * std::cos(theta), ring = r * std::sin(theta);
+      for (long i = 0; i < count; ++i) {
+        const double phi = (static_cast<double>(i) + 0.5) * 2.0 * pi / static_cast<double>(count);
+        fill.x.push_back(sphere.centre + Vec<3>(ring * std::cos(phi), ring * std::sin(phi), z));
+        shares.push_back(share);
+      }
+    }
+  }
+  fill.shape_volume = sphere.volume();
+  fill.raw_volume = static_cast<double>(fill.x.size()) * spacing * spacing * spacing;
+  settle_volumes(fill, std::move(shares), sphere.describe(), spacing);
+  return fill;
+}
+
 }  // namespace shard

@@ -1,7 +1,9 @@
 #pragma once
 // The polar fill of round shapes: particles on concentric rings (and, in a cylinder, in layers
-// along its axis), so that the curved free surfaces are smooth circles rather than the staircase a
-// lattice cut by a circle leaves. Colliding rubber rings and Taylor bars need that surface.
+// along its axis; in a sphere, on concentric shells), so that the curved free surfaces are smooth
+// circles and spheres rather than the staircase a lattice cut by them leaves. Colliding rubber
+// rings, Taylor bars and spheres in contact (Hertz) need that surface: a lattice sphere has a flat
+// bottom layer about sqrt(R s) wide, and strikes a wall as a flat punch.
 
 #include <vector>
 
@@ -35,5 +37,20 @@ PrimitiveFill<2> fill_polar(const DiscShape& disc, double spacing);
 /// / s)) layers at (j + 1/2) length / n_z along the axis from the base. Volumes are the ring shares
 /// times the layer thickness, adding up to the exact volume. Throws as the disc's fill does.
 PrimitiveFill<3> fill_polar(const CylinderShape& cylinder, double spacing);
+
+/// A ball or spherical shell on concentric shells: n = max(1, round((outer - inner) / s)) shells
+/// at r_k = inner + (k + 1/2) dr, dr = (outer - inner) / n, so the outer surface is half a shell
+/// in from the sphere's. Each shell is cut into an even number n_k >= 2 of bands of equal polar
+/// angle dtheta = pi / n_k about the z axis, the even count closest to pi r_k / s; band j has a
+/// ring of particles at theta_j = (j + 1/2) dtheta, as many as the multiple of 4 (at least 4)
+/// closest to 2 pi r_k sin(theta_j) / s, at the azimuths (i + 1/2) 2 pi / m. So the fill is
+/// mirror-symmetric about the three coordinate planes through the centre and has no particle on
+/// them: a symmetry plane through the centre of a sphere lies between particles, as a quarter or
+/// an eighth model needs. A ball's first shell, the ball of radius dr, is its 8 octants instead,
+/// each particle at its octant's centroid, 3/8 dr from the three planes. A particle stands for its
+/// share of the band, (2 pi / 3) (r_o^3 - r_i^3) (cos(theta_j - dtheta/2) - cos(theta_j +
+/// dtheta/2)) / m, and these shares add up to the exact volume (scaled to it for the round-off).
+/// Throws as the disc's fill does.
+PrimitiveFill<3> fill_polar(const SphereShape& sphere, double spacing);
 
 }  // namespace shard

@@ -36,8 +36,8 @@ PrimitiveFill<Dim> fill_box_shape(const BoxShape<Dim>& box, FillMethod fill, dou
   refuse_fill(fill, box.describe());
 }
 
-/// A round shape on the cubic or hcp lattice, or (Polar) on rings.
-template <bool Polar, class Shape>
+/// A round shape on the cubic or hcp lattice, or on rings (and shells).
+template <class Shape>
 PrimitiveFill<Shape::dimension> fill_round_shape(const Shape& shape, FillMethod fill,
                                                  double spacing) {
   switch (fill) {
@@ -46,8 +46,7 @@ PrimitiveFill<Shape::dimension> fill_round_shape(const Shape& shape, FillMethod 
     case FillMethod::hcp:
       return fill_primitive_lattice(shape, LatticeType::hcp, spacing);
     case FillMethod::polar:
-      if constexpr (Polar) return fill_polar(shape, spacing);
-      break;
+      return fill_polar(shape, spacing);
     case FillMethod::mesh:
       break;
   }
@@ -108,7 +107,7 @@ PrimitiveFill<Dim> fill_shape_spec(const ShapeSpec& shape, double spacing) {
     if constexpr (std::is_same_v<Shape, BoxShape<Dim>>) {
       return fill_box_shape(primitive, shape.fill, spacing);
     } else {
-      return fill_round_shape<!std::is_same_v<Shape, SphereShape>>(primitive, shape.fill, spacing);
+      return fill_round_shape(primitive, shape.fill, spacing);
     }
   });
 }

@@ -243,7 +243,7 @@ void read_sphere_shape(const TableReader& reader, int dimension, ShapeSpec& shap
   reader.read_required("centre", shape.centre, dimension);
   reader.read_required("radius", shape.radius, positive);
   read_inner_radius(reader, shape.inner_radius, shape.radius, "radius", false);
-  read_fill(reader, shape.fill, lattice_fills, type_is(shape.type));
+  read_fill(reader, shape.fill, round_fills, type_is(shape.type));
 }
 
 /// A disc (2D): centre and radius; a ring is an annulus.

@@ -1,0 +1,160 @@
+// An elastic sphere dropped on a rigid frictionless wall, against Hertz's theory of elastic
+// impact, run from the sample's case (samples/hertz-sphere): a quarter of the sphere on symmetry
+// planes through its centre, filled on concentric shells (fill = "polar").
+//
+// Hertz (Johnson, Contact Mechanics, 1985, section 11.4, eqs. 11.23-11.24): a sphere of mass m and
+// radius R, with E* = E / (1 - nu^2) against a rigid flat, striking it at V, approaches it by at
+// most
+//   delta* = (15 m V^2 / (16 E* R^1/2))^(2/5),
+// presses on it with the force F = 4/3 E* R^1/2 delta^3/2 (at most at delta*), with the contact
+// radius a = sqrt(R delta), and stays in contact for
+//   t_c = 2 (delta* / V) int_0^1 (1 - x^5/2)^(-1/2) dx = 2.9433 delta* / V
+// (the integral is (2/5) B(2/5, 1/2) = 1.47164). The theory is quasi-static (V much below the wave
+// speeds, t_c much longer than the sphere's wave transit time) and small-strain (a << R). The
+// sample: V / c_p = 0.004, t_c = 12 R / c_p, a / R = 0.155.
+//
+// Accepted (issue 29): the contact time within 10 % and the peak force within 15 % when the
+// contact spans at least three spacings (a >= 3 s; the sample has a = 3.1 s). Measured: see the
+// printed lines and the comments below; half and a quarter of the shells, and a lattice, are run
+// too.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include "shard/case/case_reader.hpp"
+#include "shard/preprocessor/case_builder.hpp"
+#include "shard/simulation/simulation.hpp"
+#include "support/sample_path.hpp"
+
+namespace shard {
+namespace {
+
+/// Hertz's figures for the case's sphere and material.
+struct Hertz {
+  double approach = 0.0;      ///< m, delta*
+  double contact_time = 0.0;  ///< s
+  double peak_force = 0.0;    ///< N, on the whole sphere
+  double contact_radius = 0.0;
+  double V = 0.0;  ///< m/s
+};
+
+Hertz hertz_for(const CaseSpec& spec) {
+  const MaterialPreset& material = spec.materials.at(0).model;
+  const BodySpec& sphere = spec.bodies.at(0);
+  const double K = material.eos.value("bulk_modulus");
+  const double G = material.strength.value("shear_modulus");
+  const double E = 9.0 * K * G / (3.0 * K + G), nu = (3.0 * K - 2.0 * G) / (2.0 * (3.0 * K + G));
+  const double E_star = E / (1.0 - nu * nu);
+  const double R = sphere.shape.radius;
+  const double m = material.density * 4.0 / 3.0 * std::numbers::pi * R * R * R;
+  Hertz h;
+  h.V = -sphere.velocity[2];
+  h.approach = std::pow(15.0 * m * h.V * h.V / (16.0 * E_star * std::sqrt(R)), 0.4);
+  h.contact_time = 2.9432751843 * h.approach / h.V;
+  h.peak_force = 4.0 / 3.0 * E_star * std::sqrt(R) * std::pow(h.approach, 1.5);
+  h.contact_radius = std::sqrt(R * h.approach);
+  return h;
+}
+
+struct Impact {
+  std::size_t particles = 0;
+  long steps = 0;
+  double contact_time = 0.0;  ///< s, while the wall force is not zero
+  double peak_force = 0.0;    ///< N, on the whole sphere
+  double rebound = 0.0;       ///< m/s, the centre of mass's velocity at the end, upwards
+};
+
+Impact drop(const CaseSpec& spec, const Hertz& hertz) {
+  Simulation<3> simulation(build_model<3>(spec));
+  // Each symmetry plane halves the model: the wall force on the whole sphere is 2^planes times it.
+  const double whole =
+      std::pow(2.0, static_cast<double>(simulation.model().symmetry_planes.size()));
+  const auto& p = simulation.particles();
+  double mass = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    mass += p.m[i];
+  double first = -1.0, last = -1.0;
+  Impact impact;
+  while (!simulation.finished()) {
+    simulation.step();
+    const double F = whole * simulation.plane_forces()[0][2];
+    if (F != 0.0) {
+      if (first < 0.0) first = simulation.time() - simulation.last_vote().dt;
+      last = simulation.time();
+    }
+    impact.peak_force = std::max(impact.peak_force, F);
+  }
+  double momentum = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    momentum += p.m[i] * p.v[i][2];
+  impact.particles = p.size();
+  impact.steps = simulation.step_index();
+  impact.contact_time = last - first;
+  impact.rebound = momentum / mass;
+  const BodySpec& body = spec.bodies.at(0);
+  std::printf(
+      "Hertz impact, %s fill, spacing %.3g mm (contact radius %.2f spacings): %zu particles, %ld "
+      "steps\n"
+      "  contact time %.4f ms, Hertz %.4f ms (%+.1f %%)\n"
+      "  peak force %.4f N, Hertz %.4f N (%+.1f %%)\n"
+      "  rebound %.4f m/s of %.4g (%+.1f %%)\n",
+      std::string(kFillMethodNames.name(body.shape.fill)).c_str(), body.spacing * 1e3,
+      hertz.contact_radius / body.spacing, impact.particles, impact.steps,
+      impact.contact_time * 1e3, hertz.contact_time * 1e3,
+      100 * (impact.contact_time / hertz.contact_time - 1), impact.peak_force, hertz.peak_force,
+      100 * (impact.peak_force / hertz.peak_force - 1), impact.rebound, hertz.V,
+      100 * (impact.rebound / hertz.V - 1));
+  return impact;
+}
+
+CaseSpec sample() {
+  return read_case_file(testing::sample_path("hertz-sphere/hertz-sphere.toml"));
+}
+
+TEST(HertzImpact, ShellsMeetHertzWhereALatticeStrikesAsAFlatPunch) {
+  const CaseSpec spec = sample();
+  const Hertz hertz = hertz_for(spec);
+  ASSERT_GE(hertz.contact_radius, 3.0 * spec.bodies.at(0).spacing) << "the accepted regime";
+  // Measured: contact time -0.7 %, peak force +2.0 %, rebound -1.3 % (8350 particles, 1329 steps).
+  const Impact shells = drop(spec, hertz);
+  EXPECT_NEAR(shells.contact_time / hertz.contact_time, 1.0, 0.10);
+  EXPECT_NEAR(shells.peak_force / hertz.peak_force, 1.0, 0.15);
+  // An elastic sphere leaves the wall at nearly its speed: the weak viscosity and the wall's
+  // inelastic stops of the particles that reach it take a little.
+  EXPECT_GT(shells.rebound, 0.8 * hertz.V);
+  EXPECT_LE(shells.rebound, 1.0 * hertz.V);
+
+  // The same ball on the cubic lattice: its flat bottom layer strikes as a flat punch, a shorter
+  // and harder contact. Measured: -32.9 % and +27.9 %.
+  CaseSpec lattice = spec;
+  lattice.bodies.at(0).shape.fill = FillMethod::lattice;
+  const Impact punch = drop(lattice, hertz);
+  EXPECT_LT(punch.contact_time, shells.contact_time);
+  EXPECT_GT(punch.peak_force, shells.peak_force);
+}
+
+// Fewer shells: the contact spans 1.55 spacings at 1 mm (10 shells), 0.78 at 2 mm (5 shells).
+TEST(HertzImpact, FewerShells) {
+  const CaseSpec fine = sample();
+  const Hertz hertz = hertz_for(fine);
+  CaseSpec coarse = fine;
+  coarse.bodies.at(0).spacing *= 2.0;
+  // Measured: contact time -0.7 %, peak force +2.3 %: still within the acceptance.
+  const Impact ten = drop(coarse, hertz);
+  EXPECT_NEAR(ten.contact_time / hertz.contact_time, 1.0, 0.10);
+  EXPECT_NEAR(ten.peak_force / hertz.peak_force, 1.0, 0.15);
+  // Five shells, 126 particles in the quarter: measured -8.8 % and -9.3 %, the contact shorter and
+  // softer, as the outer shell's rings are 2 mm apart.
+  coarse.bodies.at(0).spacing *= 2.0;
+  const Impact five = drop(coarse, hertz);
+  EXPECT_NEAR(five.contact_time / hertz.contact_time, 1.0, 0.15);
+  EXPECT_NEAR(five.peak_force / hertz.peak_force, 1.0, 0.15);
+}
+
+}  // namespace
+}  // namespace shard
