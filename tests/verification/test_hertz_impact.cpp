@@ -24,9 +24,13 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "shard/case/case_reader.hpp"
+#include "shard/contact/body_contact.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/sample_path.hpp"
@@ -154,6 +158,85 @@ TEST(HertzImpact, FewerShells) {
   const Impact five = drop(coarse, hertz);
   EXPECT_NEAR(five.contact_time / hertz.contact_time, 1.0, 0.15);
   EXPECT_NEAR(five.peak_force / hertz.peak_force, 1.0, 0.15);
+}
+
+// Two equal spheres meeting at +-V through the penalty contact (contact/body_contact.hpp): by
+// symmetry each is pressed as on a rigid frictionless wall (for two equal spheres 1/R_eff = 2/R,
+// m_eff = m/2, E*_pair = E*/2 at the approach speed 2V: the same t_c and F), so Hertz's figures
+// are the wall's. The contact's potential acts at a distance (its kernel reaches 2 h_c), so the
+// contact time is taken where the force is above 1 % of its peak.
+struct SpherePair {
+  double contact_time = 0.0;  ///< s, while the force is above 1 % of its peak
+  double peak_force = 0.0;    ///< N, on the whole spheres
+};
+
+/// The sample's sphere and its mirror image below the plane z = 0, meeting at +-V through the
+/// contact, at `spacing_factor` times the sample's spacing and (when given) the contact stiffness.
+SpherePair meet(double spacing_factor, std::optional<double> stiffness) {
+  CaseSpec spec = sample();
+  const Hertz hertz = hertz_for(spec);
+  spec.bodies.at(0).spacing *= spacing_factor;
+  BodySpec lower = spec.bodies.at(0);
+  lower.name = lower.continuum = "lower";  // a continuum of its own: it meets the other by contact
+  lower.shape.centre[2] = -spec.bodies.at(0).shape.centre[2];
+  lower.velocity[2] = -spec.bodies.at(0).velocity[2];
+  spec.bodies.push_back(lower);
+  std::erase_if(spec.boundaries,
+                [](const BoundarySpec& b) { return b.type == BoundaryType::rigid_plane; });
+  ContactSpec contact;
+  contact.pairs = {{spec.bodies.at(0).name, lower.name}};
+  contact.stiffness = stiffness;
+  spec.contacts = {contact};
+
+  Simulation<3> simulation(build_model<3>(spec));
+  const double whole =
+      std::pow(2.0, static_cast<double>(simulation.model().symmetry_planes.size()));
+  std::vector<std::pair<double, double>> history;  // (t, |F| between the spheres)
+  SpherePair pair;
+  while (!simulation.finished()) {
+    simulation.step();
+    const double F = whole * simulation.package<BodyContact<3>>().interaction_forces()[0][2];
+    history.emplace_back(simulation.time(), std::abs(F));
+    pair.peak_force = std::max(pair.peak_force, std::abs(F));
+  }
+  double first = -1.0, last = -1.0;
+  for (const auto& [t, F] : history)
+    if (F > 0.01 * pair.peak_force) {
+      if (first < 0.0) first = t;
+      last = t;
+    }
+  pair.contact_time = last - first;
+  std::printf(
+      "Hertz impact, two equal spheres through the contact, spacing %.3g mm, stiffness %s: %zu "
+      "particles, %ld steps\n"
+      "  contact time (force above 1 %% of its peak) %.4f ms, Hertz %.4f ms (%+.1f %%)\n"
+      "  peak force %.4f N, Hertz %.4f N (%+.1f %%)\n",
+      spec.bodies.at(0).spacing * 1e3,
+      stiffness ? (std::to_string(*stiffness) + " Pa").c_str() : "the rule's",
+      simulation.particles().size(), simulation.step_index(), pair.contact_time * 1e3,
+      hertz.contact_time * 1e3, 100 * (pair.contact_time / hertz.contact_time - 1), pair.peak_force,
+      hertz.peak_force, 100 * (pair.peak_force / hertz.peak_force - 1));
+  return pair;
+}
+
+// The penalty contact adds a compliance of its own: its potential acts over the kernel of h_c
+// about each particle (contact/contact_potential.hpp), a layer about a spacing thick at the
+// softer body's stiffness rho c^2, which lengthens the contact and lowers the peak force by a part
+// that falls with the spacing. Measured: contact time +27.2 % and peak force -19.2 % at 10
+// shells (1 mm), +17.7 % and -9.2 % at 20 shells (0.5 mm, 16 700 particles): converging, but at
+// 20 shells the contact time is outside Hertz's 10 %. A contact ten times stiffer than the rule
+// (1.35e8 Pa) at 1 mm struck with a force spike 29 times Hertz's (the penalty potential's
+// steepness), so the rule's stiffness is kept.
+TEST(HertzImpact, TwoEqualSpheresThroughTheContactConvergeToHertz) {
+  const Hertz hertz = hertz_for(sample());
+  const SpherePair ten = meet(2.0, std::nullopt);
+  const SpherePair twenty = meet(1.0, std::nullopt);
+  EXPECT_LT(std::abs(twenty.contact_time / hertz.contact_time - 1.0),
+            std::abs(ten.contact_time / hertz.contact_time - 1.0));
+  EXPECT_LT(std::abs(twenty.peak_force / hertz.peak_force - 1.0),
+            std::abs(ten.peak_force / hertz.peak_force - 1.0));
+  EXPECT_NEAR(twenty.contact_time / hertz.contact_time, 1.0, 0.25);
+  EXPECT_NEAR(twenty.peak_force / hertz.peak_force, 1.0, 0.15);
 }
 
 }  // namespace
