@@ -1,5 +1,6 @@
 #include "shard/materials/material_library.hpp"
 
+#include <algorithm>
 #include <optional>
 #include <stdexcept>
 #include <type_traits>
@@ -535,6 +536,25 @@ std::shared_ptr<const StrengthModel> make_strength_model(const MaterialPreset& p
   return preset.strength.make();
 }
 
+bool has_strength(const MaterialPreset& preset) {
+  return preset.strength.model != &hydrodynamic_strength_model();
+}
+
+template <class Descriptor>
+ModelChoice<Descriptor> fracture_choice_for(const MaterialPreset& preset, const Descriptor& model) {
+  ModelChoice<Descriptor> choice(model);
+  const std::vector<std::string_view> names = material_parameter_names(preset);
+  for (std::size_t k = 0; k < model.parameters.size(); ++k) {
+    const std::string_view from = model.parameters[k].default_from;
+    if (!from.empty() && std::find(names.begin(), names.end(), from) != names.end())
+      choice.values[k] = material_parameter(preset, from);
+  }
+  return choice;
+}
+
+template FailureChoice fracture_choice_for(const MaterialPreset&, const FailureDescriptor&);
+template DamageChoice fracture_choice_for(const MaterialPreset&, const DamageDescriptor&);
+
 Material make_material(const MaterialPreset& preset, const std::string& name) {
   Material material;
   material.name = name;
@@ -555,6 +575,15 @@ Material make_material(const MaterialPreset& preset, const std::string& name) {
     throw std::invalid_argument("material '" + name + "': taylor_quinney must be in [0, 1]");
   if (material.strength && preset.plastic_heating.specific_heat > 0.0)
     material.heating = preset.plastic_heating;
+  const auto set_fracture_model = [&](const auto& choice) {
+    if (!choice) return;
+    if (!material.strength && !choice->model->needs_strength.empty())
+      throw std::invalid_argument("material '" + name +
+                                  "': " + std::string(choice->model->needs_strength));
+    choice->make(material);
+  };
+  set_fracture_model(preset.failure);
+  set_fracture_model(preset.damage);
   return material;
 }
 

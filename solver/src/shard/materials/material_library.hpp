@@ -5,6 +5,7 @@
 // parameters by name ("johnson_cook.A", "mie_gruneisen.c0", "density", ...).
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -27,9 +28,10 @@ struct MaterialSources {
   std::string strength;  ///< strength model parameters
 };
 
-/// A named material: its EOS and its strength model with the values of their parameters (only
-/// theirs: model_choice.hpp); the EOS takes its reference density from `density`. A material
-/// defined in a case is one too, without a description and sources.
+/// A named material: its EOS, its strength model and, where it has them, its failure and damage
+/// models, each with the values of its own parameters only (model_choice.hpp); the EOS takes its
+/// reference density from `density`. A material defined in a case is one too, without a
+/// description and sources.
 struct MaterialPreset {
   std::string name;                    ///< lookup key, lower case with dashes, e.g. "ofhc-copper"
   std::string description;             ///< one line for listings
@@ -40,6 +42,11 @@ struct MaterialPreset {
   /// c_p and chi for the temperature from plastic work; specific_heat = 0 where a preset gives none
   /// (a material without plasticity).
   PlasticHeatingParameters plastic_heating;
+  /// Its failure model ([materials.failure]: Johnson-Cook fracture, Grady-Kipp damage); none: its
+  /// particles never fail. No preset has one yet: a case gives it.
+  std::optional<FailureChoice> failure;
+  /// Its damage model ([materials.damage]: pair damage); none: its bonds never break.
+  std::optional<DamageChoice> damage;
   MaterialSources sources;
 };
 
@@ -72,10 +79,21 @@ std::shared_ptr<const EquationOfState> make_equation_of_state(const MaterialPres
 /// The preset's strength model. Throws std::invalid_argument for invalid parameters.
 std::shared_ptr<const StrengthModel> make_strength_model(const MaterialPreset& preset);
 
+/// Whether the preset's strength model gives it strength (a solid), as a failure model may need
+/// (FractureModelDescriptor::needs_strength): every strength model but the hydrodynamic one.
+bool has_strength(const MaterialPreset& preset);
+
+/// The failure or damage model with its defaults for the preset: a parameter with a default_from
+/// (Johnson-Cook failure's reference strain rate and temperatures) takes the preset's value of
+/// that parameter where the preset has it, the row's default otherwise.
+template <class Descriptor>
+ModelChoice<Descriptor> fracture_choice_for(const MaterialPreset& preset, const Descriptor& model);
+
 /// The preset as the solver's Material called name: its EOS, its strength model (none for a
-/// hydrodynamic one), rho0 and its plastic heating. Throws std::invalid_argument for invalid
-/// parameters, including a strength model that softens with temperature but no specific heat
-/// (c_p <= 0; StrengthDescriptor::temperature_dependent).
+/// hydrodynamic one), rho0, its plastic heating, and its failure and damage models. Throws
+/// std::invalid_argument for invalid parameters, including a strength model that softens with
+/// temperature but no specific heat (c_p <= 0; StrengthDescriptor::temperature_dependent) and a
+/// failure model that needs strength on a material without it.
 Material make_material(const MaterialPreset& preset, const std::string& name);
 
 }  // namespace shard

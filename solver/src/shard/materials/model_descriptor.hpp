@@ -4,7 +4,8 @@
 // allowed interval, meaning), its source and its factory. Each model's own file defines its
 // descriptor (johnson_cook_strength.cpp: johnson_cook_strength_model()); the registry lists them
 // (materials/model_registry.hpp, one shard_add_material_model line each in
-// materials/CMakeLists.txt).
+// materials/CMakeLists.txt). The failure and damage models, whose parameters include integers and
+// choices, are described by fracture_model_descriptor.hpp with the same ModelParameter rows.
 //
 //   // johnson_cook_strength.cpp
 //   constexpr ParameterRow<JohnsonCookParameters> kParameters[] = {
@@ -18,6 +19,8 @@
 //     return model;
 //   }
 
+#include <charconv>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <memory>
@@ -47,19 +50,65 @@ struct ParameterBounds {
   }
 };
 
+/// The bounds as messages, `shard materials` and the docs write them: "> 0", ">= 1", "in (0, 1]";
+/// "any" when there are none.
+inline std::string describe(const ParameterBounds& bounds) {
+  const auto number = [](double x) {
+    char text[32];
+    const auto end = std::to_chars(text, text + sizeof text, x).ptr;
+    return std::string(text, end);
+  };
+  const bool lower = std::isfinite(bounds.lower), upper = std::isfinite(bounds.upper);
+  if (lower && upper)
+    return std::string("in ") + (bounds.lower_open ? "(" : "[") + number(bounds.lower) + ", " +
+           number(bounds.upper) + (bounds.upper_open ? ")" : "]");
+  if (lower) return (bounds.lower_open ? "> " : ">= ") + number(bounds.lower);
+  if (upper) return (bounds.upper_open ? "< " : "<= ") + number(bounds.upper);
+  return "any";
+}
+
 inline constexpr ParameterBounds kAnyValue{};
 inline constexpr ParameterBounds kPositive{0.0, std::numeric_limits<double>::infinity(), true};
 inline constexpr ParameterBounds kNonNegative{0.0, std::numeric_limits<double>::infinity()};
 
+/// The default of a parameter that a case must give (NaN lies outside every bound: required()).
+inline constexpr double kNoDefault = std::numeric_limits<double>::quiet_NaN();
+
+/// What a parameter's value is: a real number (every EOS and strength parameter), an integer (a
+/// seed: never a real, so 2.5 is refused rather than rounded), or one of a list of names (pair
+/// damage's criterion).
+enum class ParameterKind { real, integer, choice };
+
+/// "Only when <key> = <value>": the parameter applies while the model's choice parameter key has
+/// the name value (pair damage's failure_time only with evolution = "linear-time"); an empty key:
+/// always.
+struct ParameterCondition {
+  std::string_view key;
+  std::string_view value;
+
+  constexpr bool always() const { return key.empty(); }
+};
+
 /// One parameter of a model.
 struct ModelParameter {
   std::string_view key;   ///< under the model's prefix: "A" is "johnson_cook.A" in a case
-  std::string_view unit;  ///< SI: "Pa", "1", "J/(kg K)"
-  double default_value;   ///< the value a material defined in a case starts from
+  std::string_view unit;  ///< SI: "Pa", "1", "J/(kg K)"; "-" for a choice (a name)
+  /// The value a material defined in a case starts from; an integer's as a double (exact for the
+  /// small defaults), a choice's the index of its default name in choices.
+  double default_value;
   ParameterBounds bounds;
   std::string_view doc;  ///< one line: what it is, and any constraint with another parameter
+  ParameterKind kind = ParameterKind::real;
+  /// A choice's names, in the order lists and docs show them (a NameTable's: core/name_table.hpp).
+  std::span<const std::string_view> choices = {};
+  ParameterCondition only_when = {};
+  /// The material parameter ("johnson_cook.melt_temperature") whose value is the default where
+  /// the material has it (Johnson-Cook failure takes its temperatures from a Johnson-Cook
+  /// strength); empty: none.
+  std::string_view default_from = {};
 
-  /// A default outside the bounds (a shear modulus of 0) means that a case must give the value.
+  /// A default outside the bounds (a shear modulus of 0, kNoDefault) means that a case must give
+  /// the value (unless default_from supplies it).
   constexpr bool required() const { return !bounds.contains(default_value); }
 };
 
@@ -97,6 +146,8 @@ P parameters_from(const ParameterRow<P> (&rows)[N], std::span<const double> valu
 /// Context is what the factory takes besides the parameters (an EOS: the reference density).
 template <class Model, class... Context>
 struct ModelDescriptor {
+  /// A parameter's value (every EOS and strength parameter is a real number).
+  using Value = double;
   using Factory = std::shared_ptr<const Model> (*)(std::span<const double> values,
                                                    Context... context);
 
