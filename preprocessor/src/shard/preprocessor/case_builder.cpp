@@ -23,14 +23,10 @@ namespace shard {
 
 namespace {
 
-/// The solver's material of a case's [[materials]] entry: its models (an ideal gas's among them)
-/// and its damage.
+/// The solver's material of a case's [[materials]] entry: its models (an ideal gas's among them),
+/// its failure and its damage (make_material sets them all).
 Material make_case_material(const MaterialSpec& m) {
-  Material material = make_material(m.model, m.name);
-  material.pair_damage = m.damage;
-  material.failure = m.failure;
-  material.tensile_damage = m.tensile_damage;
-  return material;
+  return make_material(m.model, m.name);
 }
 
 /// The initial temperature of a body of this material, K (that of its preset or definition).

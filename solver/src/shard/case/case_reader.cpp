@@ -308,7 +308,7 @@ TotalLagrangianSpec read_total_lagrangian(const TableReader& document, const Cas
                "hourglass control in plastic flow");
   if (settings.reference_update_strain > 0.0) {
     for (std::size_t k = 0; k < spec.materials.size(); ++k) {
-      if (spec.materials[k].damage || spec.materials[k].failure || spec.materials[k].tensile_damage)
+      if (spec.materials[k].damaged())
         reader->fail_at(*reader->find("reference_update_strain"), "reference_update_strain",
                         "reference updates rebuild the bonds, which damage keeps (materials[" +
                             std::to_string(k) + "] has damage); not supported yet");
@@ -371,7 +371,7 @@ void check_stress_point_case(const TableReader& document, const CaseSpec& spec) 
   }
   for (std::size_t k = 0; k < spec.materials.size(); ++k) {
     const MaterialSpec& material = spec.materials[k];
-    if (material.damage)
+    if (material.model.damage)
       throw CaseError(material.where.file, material.where.line, material.where.column,
                       indexed("materials", k) + ".damage",
                       "pair damage breaks bonds between particles of one kind" + why +
@@ -391,9 +391,8 @@ void check_image_boundary_case(const TableReader& document, const CaseSpec& spec
   const auto plane = first_of(BoundaryType::symmetry_plane);
   const auto end = spec.boundaries.end();
   const auto damaged =
-      std::find_if(spec.materials.begin(), spec.materials.end(), [](const MaterialSpec& material) {
-        return material.damage || material.failure || material.tensile_damage;
-      });
+      std::find_if(spec.materials.begin(), spec.materials.end(),
+                   [](const MaterialSpec& material) { return material.damaged(); });
   const FormulationKind formulation = spec.run.formulation;
   const std::optional<ImageBoundaryLimit> limit =
       image_boundary_limit(formulation, spec.run.dimension, plane != end, periodic != end,
@@ -416,7 +415,7 @@ void check_image_boundary_case(const TableReader& document, const CaseSpec& spec
   const MaterialSpec& material = *damaged;
   throw CaseError(material.where.file, material.where.line, material.where.column,
                   indexed("materials", static_cast<std::size_t>(damaged - spec.materials.begin())) +
-                      (material.damage ? ".damage" : ".failure"),
+                      (material.model.damage ? ".damage" : ".failure"),
                   "damage" + with + limit->reason);
 }
 

@@ -14,10 +14,7 @@
 #include "shard/formulations/formulation.hpp"
 #include "shard/formulations/formulation_kind.hpp"
 #include "shard/kernels/kernel.hpp"
-#include "shard/materials/grady_kipp_parameters.hpp"
-#include "shard/materials/johnson_cook_failure.hpp"
 #include "shard/materials/material_library.hpp"
-#include "shard/materials/pair_damage_parameters.hpp"
 #include "shard/physics/artificial_viscosity.hpp"
 
 namespace shard {
@@ -86,20 +83,20 @@ struct MovingReferentialSpec {
 };
 
 /// [[materials]]: a library preset with single parameters overridden, or a material defined in
-/// the case by its equation of state, strength model and their parameters (docs/materials.md).
+/// the case by its equation of state, strength model and their parameters (docs/materials.md),
+/// with its failure and damage models.
 struct MaterialSpec {
   std::string name;
   std::string preset;  ///< a material_presets() name; empty when defined here
   /// The models and their parameters, overrides applied (material_library.hpp): an ideal gas (its
-  /// gamma the EOS's one parameter, no strength), or another EOS with a strength model.
+  /// gamma the EOS's one parameter, no strength), or another EOS with a strength model; and
+  /// model.failure ([materials.failure]: Johnson-Cook fracture or Grady-Kipp damage of the
+  /// particles) and model.damage ([materials.damage]: pair damage of the bonds), absent: none.
   MaterialPreset model;
-  /// [materials.damage]: inter-particle damage of the material's bonds; absent: none.
-  std::optional<PairDamageModel> damage;
-  /// [materials.failure]: Johnson-Cook fracture of the material's particles; absent: none.
-  std::optional<JohnsonCookFailureParameters> failure;
-  /// [materials.failure] with model = "grady-kipp": flaw-based tensile damage; absent: none.
-  std::optional<GradyKippParameters> tensile_damage;
   SourcePosition where;
+
+  /// Whether the material has a failure or a damage model (particles or bonds that fail).
+  bool damaged() const { return model.failure.has_value() || model.damage.has_value(); }
 
   /// An ideal gas has no reference density, no strength and no initial temperature of its own.
   bool ideal_gas() const { return model.eos.model == &ideal_gas_model(); }

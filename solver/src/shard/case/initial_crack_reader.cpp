@@ -14,8 +14,9 @@ std::vector<InitialCrackSpec> read_initial_cracks(const TableReader& document, i
   std::vector<InitialCrackSpec> cracks;
   const toml::array* array = document.read_array_of_tables("initial_cracks");
   if (!array) return cracks;
-  const bool damageable = std::any_of(materials.begin(), materials.end(),
-                                      [](const MaterialSpec& m) { return m.damage.has_value(); });
+  const bool damageable =
+      std::any_of(materials.begin(), materials.end(),
+                  [](const MaterialSpec& m) { return m.model.damage.has_value(); });
   for (std::size_t i = 0; i < array->size(); ++i) {
     const TableReader reader(*array->get(i)->as_table(), indexed("initial_cracks", i),
                              initial_crack_keys, document.file());

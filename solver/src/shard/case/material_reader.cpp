@@ -1,10 +1,17 @@
+#include <algorithm>
+#include <cstdint>
+#include <optional>
 #include <span>
 #include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
 
 #include "shard/case/section_readers.hpp"
-#include "shard/core/name_table.hpp"
-#include "shard/materials/johnson_cook_strength.hpp"
+#include "shard/materials/fracture_model_descriptor.hpp"
+#include "shard/materials/material.hpp"
 #include "shard/materials/material_library.hpp"
+#include "shard/materials/model_choice.hpp"
 #include "shard/materials/model_registry.hpp"
 
 namespace shard::case_reading {
@@ -12,40 +19,6 @@ namespace {
 
 constexpr std::string_view material_keys[] = {"name",  "preset",     "eos",    "strength",
                                               "gamma", "parameters", "damage", "failure"};
-constexpr std::string_view johnson_cook_failure_keys[] = {
-    "D1", "D2", "D3", "D4", "D5", "reference_strain_rate", "room_temperature", "melt_temperature"};
-constexpr std::string_view grady_kipp_keys[] = {"weibull_k", "weibull_m", "crack_speed_factor",
-                                                "seed"};
-constexpr std::string_view failure_keys[] = {"model",
-                                             "D1",
-                                             "D2",
-                                             "D3",
-                                             "D4",
-                                             "D5",
-                                             "reference_strain_rate",
-                                             "room_temperature",
-                                             "melt_temperature",
-                                             "weibull_k",
-                                             "weibull_m",
-                                             "crack_speed_factor",
-                                             "seed"};
-/// The models of [materials.failure], by the names of its model key.
-enum class FailureModel { johnson_cook, grady_kipp };
-constexpr NameTable<FailureModel, 2> kFailureModelNames{{{
-    {FailureModel::johnson_cook, "johnson-cook"},
-    {FailureModel::grady_kipp, "grady-kipp"},
-}}};
-constexpr std::string_view damage_keys[] = {"criterion",
-                                            "strength",
-                                            "strain",
-                                            "tuler_butcher_exponent",
-                                            "tuler_butcher_integral",
-                                            "evolution",
-                                            "softening_strain",
-                                            "failure_time",
-                                            "weibull_modulus",
-                                            "seed",
-                                            "closure"};
 
 std::vector<std::string_view> preset_names() {
   std::vector<std::string_view> names;
@@ -150,137 +123,149 @@ void read_defined_material(const TableReader& reader, MaterialSpec& material) {
   if (!parameters->contains("density")) reader.fail_at(*parameters, "parameters.density", problem);
 }
 
-/// [materials.damage]: the pair-damage model (damage/pair_damage_model.hpp). Each key belongs to a
-/// criterion or evolution; one given for another is refused, and so is a missing one.
-void read_damage(const TableReader& reader, MaterialSpec& material) {
-  const toml::table* table = reader.read_table("damage");
-  if (!table) return;
-  const TableReader damage(*table, reader.path_of("damage"), damage_keys, reader.file());
-  PairDamageModel model;
-  std::string criterion(kPairDamageCriterionNames.name(model.criterion));
-  std::string evolution(kPairDamageEvolutionNames.name(model.evolution));
-  damage.read("criterion", criterion, kPairDamageCriterionNames.names(), "damage criterion");
-  damage.read("evolution", evolution, kPairDamageEvolutionNames.names(), "damage evolution");
-  model.criterion = *kPairDamageCriterionNames.find(criterion);
-  model.evolution = *kPairDamageEvolutionNames.find(evolution);
-  const bool stress = model.criterion == PairDamageCriterion::stress;
-  const bool tuler_butcher = model.criterion == PairDamageCriterion::tuler_butcher;
-  // Which keys the choices take: the others are refused rather than ignored.
-  const std::pair<std::string_view, bool> takes[] = {
-      {"strength", stress || tuler_butcher},
-      {"strain", model.criterion == PairDamageCriterion::strain},
-      {"tuler_butcher_exponent", tuler_butcher},
-      {"tuler_butcher_integral", tuler_butcher},
-      {"softening_strain", model.evolution == PairDamageEvolution::linear_strain},
-      {"failure_time", model.evolution == PairDamageEvolution::linear_time}};
-  for (const auto& [key, taken] : takes) {
-    const toml::node* node = damage.find(key);
-    if (node && !taken)
-      damage.fail_at(*node, key,
-                     "not a parameter of criterion = " + in_quotes(criterion) +
-                         " with evolution = " + in_quotes(evolution));
-  }
-  const auto required = [&](std::string_view key, double& out, Allowed allowed,
-                            std::string_view what) {
-    if (!damage.read(key, out, allowed)) damage.fail_missing(key, "missing " + std::string(what));
-  };
-  if (stress) required("strength", model.strength, positive, "the pair's tensile strength (Pa)");
-  if (model.criterion == PairDamageCriterion::strain)
-    required("strain", model.strain, positive, "the pair stretch at which bonds fail (1)");
-  if (tuler_butcher) {
-    required("strength", model.strength, non_negative, "the threshold stress sigma_0 (Pa)");
-    damage.read("tuler_butcher_exponent", model.tuler_butcher_exponent, Allowed{1.0, false});
-    required("tuler_butcher_integral", model.tuler_butcher_integral, positive,
-             "the critical integral K_f (Pa^lambda s)");
-  }
-  if (model.evolution == PairDamageEvolution::linear_strain)
-    required("softening_strain", model.softening_strain, positive,
-             "the further stretch from the onset to D = 1");
-  if (model.evolution == PairDamageEvolution::linear_time)
-    required("failure_time", model.failure_time, positive, "the time from the onset to D = 1 (s)");
-  damage.read("weibull_modulus", model.weibull_modulus, non_negative);
-  std::string closure(kCrackClosureNames.name(model.closure));
-  damage.read("closure", closure, kCrackClosureNames.names(), "crack closure");
-  model.closure = *kCrackClosureNames.find(closure);
-  long seed = 1;
-  if (damage.read("seed", seed, 0)) model.seed = static_cast<std::uint64_t>(seed);
-  model.validate();
-  material.damage = model;
+/// The interval of a parameter as the reader checks and describes it.
+Allowed allowed_of(const ParameterBounds& bounds) {
+  return {bounds.lower, bounds.lower_open, bounds.upper, bounds.upper_open};
 }
 
-/// model = "grady-kipp": flaw-based tensile damage (damage/grady_kipp_model.hpp). weibull_k and
-/// weibull_m are required.
-void read_grady_kipp(const TableReader& failure, MaterialSpec& material) {
-  GradyKippParameters parameters;
-  if (!failure.read("weibull_k", parameters.weibull_k, positive))
-    failure.fail_missing("weibull_k", "missing k of the Weibull flaws n = k eps^m (1/m^3)");
-  if (!failure.read("weibull_m", parameters.weibull_m, positive))
-    failure.fail_missing("weibull_m", "missing m of the Weibull flaws n = k eps^m");
-  failure.read("crack_speed_factor", parameters.crack_speed_factor, positive);
-  long seed = 1;
-  if (failure.read("seed", seed, 0)) parameters.seed = static_cast<std::uint64_t>(seed);
-  try {
-    parameters.validate();
-  } catch (const std::invalid_argument& error) {
-    failure.fail_here(error.what());
+/// "criterion = 'stress' with evolution = 'instantaneous'": the model (where the table names it
+/// by model_key) and the choices that say which of its keys apply.
+std::string choices_text(const FractureModelDescriptor& model,
+                         std::span<const ParameterValue> values, std::string_view model_key) {
+  std::vector<std::string> parts;
+  if (!model_key.empty()) parts.push_back(std::string(model_key) + " = " + in_quotes(model.name));
+  for (const std::string_view key : model.condition_keys()) {
+    parts.push_back(std::string(key) + " = " +
+                    in_quotes(std::get<std::string_view>(values[*model.find(key)])));
   }
-  material.tensile_damage = parameters;
+  std::string text;
+  for (const std::string& part : parts)
+    text += (text.empty() ? "" : " with ") + part;
+  return text;
 }
 
-/// [materials.failure]: Johnson-Cook fracture (johnson_cook_failure.hpp) or Grady-Kipp damage.
-/// For Johnson-Cook D1..D5 are required; the reference strain rate and the temperatures default to
-/// those of a Johnson-Cook strength. A key of the other model is refused.
-void read_failure(const TableReader& reader, MaterialSpec& material) {
-  const toml::table* table = reader.read_table("failure");
-  if (!table) return;
-  const TableReader failure(*table, reader.path_of("failure"), failure_keys, reader.file());
-  std::string model(kFailureModelNames.name(FailureModel::johnson_cook));
-  failure.read("model", model, kFailureModelNames.names(), "failure model");
-  const bool grady_kipp = kFailureModelNames.find(model) == FailureModel::grady_kipp;
-  if (material.model.strength.model == &hydrodynamic_strength_model())
-    failure.fail_here(grady_kipp ? "Grady-Kipp damage needs a solid with strength (E from K and G)"
-                                 : "a material without strength has no plastic strain to fail by");
-  for (const std::string_view key :
-       grady_kipp ? std::span<const std::string_view>(johnson_cook_failure_keys)
-                  : std::span<const std::string_view>(grady_kipp_keys))
-    if (const toml::node* node = failure.find(key))
-      failure.fail_at(*node, key, "not a parameter of model = " + in_quotes(model));
-  if (grady_kipp) {
-    read_grady_kipp(failure, material);
-    return;
+/// "criterion = 'stress' or criterion = 'tuler-butcher'": when the rows of key apply.
+std::string conditions_of(const FractureModelDescriptor& model, std::string_view key) {
+  std::string text;
+  for (const ModelParameter& row : model.parameters) {
+    if (row.key != key || row.only_when.always()) continue;
+    text += (text.empty() ? "" : " or ") + std::string(row.only_when.key) + " = " +
+            in_quotes(row.only_when.value);
   }
-  JohnsonCookFailureParameters parameters;
-  const StrengthChoice& strength = material.model.strength;
-  const bool johnson_cook_strength = strength.model == &johnson_cook_strength_model();
-  if (johnson_cook_strength) {
-    parameters.reference_strain_rate = strength.value("reference_strain_rate");
-    parameters.room_temperature = strength.value("room_temperature");
-    parameters.melt_temperature = strength.value("melt_temperature");
+  return text;
+}
+
+/// The value of row at node: an integer for an integer (a seed of 2.5 is refused, not rounded), a
+/// finite number otherwise, in the row's bounds.
+ParameterValue read_value(const TableReader& reader, const toml::node& node,
+                          const ModelParameter& row) {
+  const Allowed allowed = allowed_of(row.bounds);
+  if (row.kind == ParameterKind::integer) {
+    const auto* integer = node.as_integer();
+    if (!integer) reader.fail_at(node, row.key, "expected an integer, got " + type_name(node));
+    const std::int64_t value = integer->get();
+    if (!allowed.contains(static_cast<double>(value))) {
+      reader.fail_at(node, row.key,
+                     "must be " + allowed.describe() + " (got " + std::to_string(value) + ")");
+    }
+    return value;
   }
-  const std::pair<std::string_view, double*> constants[] = {{"D1", &parameters.D1},
-                                                            {"D2", &parameters.D2},
-                                                            {"D3", &parameters.D3},
-                                                            {"D4", &parameters.D4},
-                                                            {"D5", &parameters.D5}};
-  for (const auto& [key, value] : constants)
-    if (!failure.read(key, *value))
-      failure.fail_missing(key, "missing the Johnson-Cook fracture constant " + std::string(key));
-  const std::string from_strength = " (the strength's when it is Johnson-Cook)";
-  if (!failure.read("reference_strain_rate", parameters.reference_strain_rate, positive) &&
-      !johnson_cook_strength)
-    failure.fail_missing("reference_strain_rate", "missing eps_dot_0 (1/s)" + from_strength);
-  if (!failure.read("room_temperature", parameters.room_temperature, positive) &&
-      !johnson_cook_strength)
-    failure.fail_missing("room_temperature", "missing T_r (K)" + from_strength);
-  if (!failure.read("melt_temperature", parameters.melt_temperature, positive) &&
-      !johnson_cook_strength)
-    failure.fail_missing("melt_temperature", "missing T_m (K)" + from_strength);
+  return reader.number(node, row.key, allowed);
+}
+
+/// Whether the value a row starts from (its default, or the material's parameter its default_from
+/// names) is one a model may take, so that a case need not give it.
+bool has_valid_default(const ModelParameter& row, const ParameterValue& value) {
+  if (const auto* real = std::get_if<double>(&value)) return row.bounds.contains(*real);
+  if (const auto* integer = std::get_if<std::int64_t>(&value))
+    return row.bounds.contains(static_cast<double>(*integer));
+  return true;
+}
+
+/// The table table_key of a material ([materials.failure], [materials.damage]): a model of the
+/// registry's family `models`, named by model_key (empty: the family has one model), with its
+/// parameters, read through its descriptor (materials/fracture_model_descriptor.hpp). A key no
+/// model of the family has is refused with the nearest one; a key of another model, or of another
+/// choice of this one (pair damage's strain with criterion = "stress"), is refused at the key; a
+/// missing value without a default, a value outside its bounds or of another kind are refused;
+/// values the model refuses together are refused at the table. nullopt when there is no table.
+template <class Descriptor>
+std::optional<ModelChoice<Descriptor>> read_fracture_model(
+    const TableReader& reader, std::string_view table_key, std::string_view model_key,
+    std::span<const Descriptor* const> models, const MaterialPreset& material) {
+  const toml::table* table = reader.read_table(table_key);
+  if (!table) return std::nullopt;
+  std::vector<std::string_view> known;
+  if (!model_key.empty()) known.push_back(model_key);
+  for (const Descriptor* model : models) {
+    for (const std::string_view key : model->keys())
+      if (std::find(known.begin(), known.end(), key) == known.end()) known.push_back(key);
+  }
+  const TableReader fracture(*table, reader.path_of(table_key), known, reader.file());
+  if (model_key.empty() && models.size() != 1) {
+    throw std::logic_error("[materials." + std::string(table_key) +
+                           "] has several models and no key to choose one");
+  }
+  const Descriptor* model = models.front();
+  if (!model_key.empty()) {
+    std::vector<std::string_view> names;
+    for (const Descriptor* candidate : models)
+      names.push_back(candidate->name);
+    std::string name(model->name);
+    fracture.read(model_key, name, names, std::string(table_key) + " model");
+    model = *std::find_if(models.begin(), models.end(),
+                          [&](const Descriptor* candidate) { return candidate->name == name; });
+  }
+  if (!has_strength(material) && !model->needs_strength.empty())
+    fracture.fail_here(std::string(model->needs_strength));
+  ModelChoice<Descriptor> choice = fracture_choice_for(material, *model);
+  const std::vector<ModelParameter>& rows = model->parameters;
+  // The choices first: they say which of the other keys apply.
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (rows[k].kind != ParameterKind::choice || !model->applies(k, choice.values)) continue;
+    std::string name(std::get<std::string_view>(choice.values[k]));
+    if (fracture.read(rows[k].key, name, rows[k].choices,
+                      std::string(table_key) + " " + std::string(rows[k].key)))
+      choice.values[k] = model->stored(k, std::string_view(name));
+  }
+  for (const std::string_view key : known) {
+    const toml::node* node = fracture.find(key);
+    if (!node || key == model_key || model->find(key, choice.values)) continue;
+    std::string problem = "not a parameter of " + choices_text(*model, choice.values, model_key);
+    if (model->find(key)) {
+      problem += " (only with " + conditions_of(*model, key) + ")";
+    } else {
+      std::vector<std::string_view> owners;
+      for (const Descriptor* other : models)
+        if (other->find(key)) owners.push_back(other->name);
+      problem += " (a parameter of " + list_of(owners) + ")";
+    }
+    fracture.fail_at(*node, key, problem);
+  }
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const ModelParameter& row = rows[k];
+    if (row.kind == ParameterKind::choice || !model->applies(k, choice.values)) continue;
+    if (const toml::node* node = fracture.find(row.key)) {
+      choice.values[k] = read_value(fracture, *node, row);
+    } else if (!has_valid_default(row, choice.values[k])) {
+      std::string problem = "missing " + std::string(row.doc) + " (" + std::string(row.unit) + ")";
+      if (!row.only_when.always()) problem += ", required with " + conditions_of(*model, row.key);
+      if (!row.default_from.empty()) {
+        problem += "; its default is the material's " + std::string(row.default_from) +
+                   ", which this material does not have";
+      }
+      fracture.fail_missing(row.key, problem);
+    }
+  }
+  // What the model refuses of its values together (a melt temperature below the room
+  // temperature), at the table.
   try {
-    parameters.validate();
+    Material probe;
+    choice.make(probe);
   } catch (const std::invalid_argument& error) {
-    failure.fail_here(error.what());
+    fracture.fail_here(error.what());
   }
-  material.failure = parameters;
+  return choice;
 }
 
 /// Makes the material's models once, so that an impossible parameter is refused here, located,
@@ -317,8 +302,11 @@ std::vector<MaterialSpec> read_materials(const TableReader& document) {
       read_defined_material(reader, material);
     }
     check_models(reader, material);
-    read_damage(reader, material);
-    read_failure(reader, material);
+    if (auto damage = read_fracture_model(reader, "damage", "", damage_models(), material.model))
+      material.model.damage = std::move(*damage);
+    if (auto failure =
+            read_fracture_model(reader, "failure", "model", failure_models(), material.model))
+      material.model.failure = std::move(*failure);
     materials.push_back(std::move(material));
   }
   return materials;
