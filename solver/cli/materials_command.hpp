@@ -1,7 +1,9 @@
 #pragma once
 // `shard materials [NAME]`: lists the material library's presets (name, EOS, strength model,
-// density, description) or, given a name, every parameter of that preset with its value, SI unit
-// and the sources of its numbers, in the form a case's [materials.parameters] table overrides.
+// density, description) and the failure and damage models a case gives in [materials.failure] and
+// [materials.damage] (each parameter with its default, SI unit, allowed values and the choice it
+// applies with), or, given a name, every parameter of that preset with its value, SI unit and the
+// sources of its numbers, in the form a case's [materials.parameters] table overrides.
 
 #include <optional>
 #include <ostream>

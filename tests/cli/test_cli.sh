@@ -61,6 +61,15 @@ check "shard materials lists the Tillotson and JWL presets" \
   grep -Eq "^aluminium-tillotson +tillotson +hydrodynamic +2700" "$work/materials.out"
 check "shard materials lists TNT with the JWL EOS" \
   grep -Eq "^tnt +jwl +hydrodynamic +1630" "$work/materials.out"
+check "shard materials lists the failure models' parameters with units" \
+  grep -Eq "^    weibull_k += required +\[1/m\^3\] +> 0$" "$work/materials.out"
+check "shard materials lists the reference strain rate Johnson-Cook failure takes from the strength" \
+  grep -Eq "^    reference_strain_rate += johnson_cook.reference_strain_rate +\[1/s\] +> 0 +required without it$" \
+  "$work/materials.out"
+check "shard materials lists pair damage's keys with the choice they apply with" \
+  grep -Eq "^    failure_time += required +\[s\] +> 0 +with evolution = linear-time$" "$work/materials.out"
+check "shard materials lists a seed as an integer" \
+  grep -Eq "^    seed += 1 +\[1\] +integer >= 0$" "$work/materials.out"
 "$shard" materials tnt >"$work/tnt.out" 2>&1
 check "shard materials NAME gives the JWL detonation energy per unit volume" \
   grep -Eq "jwl.E0 += 7e\+09 +\[J/m\^3\]" "$work/tnt.out"

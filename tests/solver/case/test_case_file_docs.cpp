@@ -1,6 +1,7 @@
 // docs/case-file.md lists, in the row of each key that names a kind, the names the case reader
 // takes for it: each enum's name table (core/name_table.hpp) is the one spelling, and this test
-// keeps the docs' tables to it.
+// keeps the docs' tables to it; the failure and damage tables have a row for each key of the
+// registry's models.
 
 #include <gtest/gtest.h>
 
@@ -11,11 +12,13 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "shard/case/case_kinds.hpp"
 #include "shard/formulations/formulation.hpp"
 #include "shard/formulations/formulation_kind.hpp"
 #include "shard/kernels/kernel.hpp"
+#include "shard/materials/model_registry.hpp"
 #include "shard/physics/artificial_viscosity.hpp"
 
 namespace shard {
@@ -83,6 +86,31 @@ TEST(CaseFileDocs, EachKeyRowListsTheNamesOfItsTable) {
   expect_row_lists(docs, "### `velocity_profile`", "axis", kAxisNames.names());
   expect_row_lists(docs, "## `[[boundaries]]`", "type", kBoundaryTypeNames.names());
   expect_row_lists(docs, "## `[[boundaries]]`", "components", kAxisNames.names());
+  // The failure and damage tables: the models' names and the names of their choices, from the
+  // registry (materials/model_registry.hpp).
+  const std::vector<std::string_view> failure_names = failure_model_names();
+  expect_row_lists(docs, "### `failure`", "model", failure_names);
+  for (const DamageDescriptor* model : damage_models()) {
+    for (const ModelParameter& parameter : model->parameters)
+      if (parameter.kind == ParameterKind::choice)
+        expect_row_lists(docs, "### `damage`", parameter.key, parameter.choices);
+  }
+}
+
+TEST(CaseFileDocs, TheFailureAndDamageTablesHaveARowPerKey) {
+  const std::string docs = read_docs();
+  const std::string failure = section(docs, "### `failure`");
+  for (const FailureDescriptor* model : failure_models()) {
+    for (const std::string_view key : model->keys()) {
+      // D1 ... D5 share a row.
+      const std::string_view first = key.size() == 2 && key[0] == 'D' ? "D1` ... `D5" : key;
+      EXPECT_FALSE(row(failure, first).empty()) << model->name << ": no row for `" << key << "`";
+    }
+  }
+  const std::string damage = section(docs, "### `damage`");
+  for (const DamageDescriptor* model : damage_models())
+    for (const std::string_view key : model->keys())
+      EXPECT_FALSE(row(damage, key).empty()) << model->name << ": no row for `" << key << "`";
 }
 
 TEST(CaseFileDocs, TheShapeTableHasARowPerShapeType) {

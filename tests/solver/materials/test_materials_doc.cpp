@@ -1,8 +1,8 @@
 // docs/materials.md against the registry and the library: each preset's table lists its
 // parameters in the order, with the values (%.6g, as `shard materials` prints them) and the units
-// of material_library.hpp, and the models' parameter tables name registered parameters with their
-// units, every registered parameter once. A preset or a model changed without its table fails
-// here.
+// of material_library.hpp, and the models' parameter tables (EOS, strength, failure and damage)
+// name registered parameters with their units, every registered parameter once. A preset or a model
+// changed without its table fails here.
 
 #include <gtest/gtest.h>
 
@@ -108,6 +108,10 @@ TEST(MaterialsDoc, ModelParameterTablesNameRegisteredParameters) {
   for (const EosDescriptor* model : eos_models())
     add(*model);
   for (const StrengthDescriptor* model : strength_models())
+    add(*model);
+  for (const FailureDescriptor* model : failure_models())
+    add(*model);
+  for (const DamageDescriptor* model : damage_models())
     add(*model);
   bool in_table = false;
   int rows = 0;
