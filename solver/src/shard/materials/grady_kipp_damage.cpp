@@ -11,10 +11,9 @@
 namespace shard {
 namespace {
 
+// k is per unit of the model's measure: per m^3 in 3D, per m^2 of the section in 2D, per m in 1D.
 constexpr ModelParameter kGradyKippParameters[] = {
-    {"weibull_k", "1/m^3", kNoDefault, kPositive,
-     "k of the Weibull flaws n = k eps^m, per unit of the model's measure (m^3 in 3D, m^2 in 2D, "
-     "m in 1D)"},
+    {"weibull_k", "1/m^3", kNoDefault, kPositive, "k of the Weibull flaws n = k eps^m"},
     {"weibull_m", "1", kNoDefault, kPositive, "m of the Weibull flaws n = k eps^m"},
     {"crack_speed_factor", "1", GradyKippParameters{}.crack_speed_factor,
      ParameterBounds{0.0, 1.0, true, false},
