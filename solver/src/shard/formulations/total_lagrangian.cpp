@@ -344,21 +344,19 @@ void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) {
   const bool monaghan = viscosity_.type == ArtificialViscosityType::monaghan;
   const MonaghanViscosity& av = viscosity_.monaghan;
   const double alpha = hourglass_coefficient_;
+  // Whether particle s has flowed plastically, so that its bonds take the viscous hourglass
+  // control ("Hourglass control in plastic flow").
+  const auto flows = [&](std::size_t s) {
+    return plastic_viscous_ && p.eps_p[s] > kPlasticHourglassStrain;
+  };
 #pragma omp parallel for schedule(dynamic, 256) if (parallel_worth_pairs(bonds_.bond_entries()))
   for (std::size_t i = 0; i < n; ++i) {
-    // sum_j w V0_j (P_i B_i + P_j B_j) grad0 W_ij = P_i B_i stress_own + stress_neighbours
-    Vec<Dim> stress_own = Vec<Dim>::Zero();         // sum_j w V0_j grad0 W_ij
-    Vec<Dim> stress_neighbours = Vec<Dim>::Zero();  // sum_j w V0_j P_j B_j grad0 W_ij
-    Vec<Dim> viscous = Vec<Dim>::Zero();            // -sum_j m_j Pi_ij grad W_ij
-    Vec<Dim> hourglass = Vec<Dim>::Zero();          // sum_j f_ij
-    double viscous_heating = 0.0;                   // 1/2 sum_j m_j Pi_ij v_ij . grad W_ij
-    double hourglass_work = 0.0;                    // -1/2 sum_j f_ij . v_ij
-    double spring_stiffness = 0.0;                  // sum_j |df_ij / d delta|, elastic bonds [N/m]
-    double damping = 0.0;  // sum_j |df_ij / d ddelta|, flowing bonds [N s/m]
+    tl::BondSums<Dim> sum;
     const Vec<Dim> x_i = p.x[i], v_i = p.v[i], X_i = X0_[i];
-    const double M_i = p.rho[i] * p.c[i] * p.c[i], Z_i = p.rho[i] * p.c[i];
+    const double M_i = tl::longitudinal_modulus(p.rho[i], p.c[i]);
+    const double Z_i = tl::impedance(p.rho[i], p.c[i]);
     const bool regular_i = regular_[i] != 0;
-    const bool flowing_i = plastic_viscous_ && p.eps_p[i] > kPlasticHourglassStrain;
+    const bool flowing_i = flows(i);
     for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
       // Pair damage scales the bond's stress and hourglass forces and their work; a broken bond
       // no longer interacts at all.
@@ -366,57 +364,29 @@ void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) {
       if (w <= 0.0) continue;
       const std::size_t j = neighbours[k];
       const std::size_t s = source(j);  // j itself, or the real particle j is an image of
-      const Vec<Dim> wV0_dW = tl::stress_term(w, V0_[j], bonds_.dW0[k]);
-      stress_own += wV0_dW;
-      stress_neighbours.noalias() += PB_[j] * wV0_dW;
-      const Vec<Dim> x_ij = x_i - position(p, j);
-      const double r2 = x_ij.squaredNorm();
-      const double r = std::sqrt(r2);
-      const double inv_r = r2 > 0.0 ? 1.0 / r : 0.0;
-      const Vec<Dim> v_ij = v_i - velocity(p, j);
-      const double v_dot_x = v_ij.dot(x_ij);
-      if (monaghan && v_dot_x < 0.0) {
-        const double h_ij = 0.5 * (p.h[i] + p.h[s]);
-        const double pi =
-            av.pi(v_dot_x, r2, h_ij, 0.5 * (p.c[i] + p.c[s]), 0.5 * (p.rho[i] + p.rho[s]));
-        const Vec<Dim> dW = (kernel_.derivative(r, h_ij) * inv_r) * x_ij;  // grad W_ij
-        const tl::ViscousTerm<Dim> term = tl::viscous_term(p.m[s], pi, v_ij, dW);
-        viscous -= term.force;
-        viscous_heating += term.heating;
-      }
-      if (alpha > 0.0 && r2 > 0.0) {
-        // Ganzenmueller 2015: the error of the bond against F_i X_ij and F_j X_ij, projected on
-        // the current bond direction, summed over the two ends (x_ij . e_ij = r_ij); in plastic
-        // flow its rate, with the impedance rho c h in place of the modulus ("Hourglass control
-        // in plastic flow").
-        const Vec<Dim> X_ij = X_i - X0_[j];
-        const Vec<Dim> e_ij = inv_r * x_ij;
-        const bool regular_j = regular_[j] != 0;
-        const double ends = (regular_i ? 1.0 : 0.0) + (regular_j ? 1.0 : 0.0);
-        const bool flowing =
-            flowing_i || (plastic_viscous_ && p.eps_p[s] > kPlasticHourglassStrain);
-        const std::vector<Mat<Dim>>& G = flowing ? Fdot_ : F_;  // the predictor, or its rate
-        Vec<Dim> predicted = Vec<Dim>::Zero();  // (G_i + G_j) X_ij over the regular ends
-        if (regular_i) predicted.noalias() += G[i] * X_ij;
-        if (regular_j) predicted.noalias() += G[j] * X_ij;
-        // delta_ij^i + delta_ij^j and the modulus
-        const double delta_sum =
-            tl::hourglass_error(predicted, e_ij, ends, flowing ? v_ij.dot(e_ij) : r);
-        const double M_ij =
-            flowing ? tl::hourglass_damper_modulus(Z_i, p.rho[s] * p.c[s], p.h[i], p.h[s])
-                    : tl::hourglass_spring_modulus(M_i, p.rho[s] * p.c[s] * p.c[s]);
-        const double coefficient = w * alpha * M_ij * hourglass_weights_[k];
-        (flowing ? damping : spring_stiffness) += coefficient;
-        const Vec<Dim> f_ij = tl::hourglass_force(coefficient, delta_sum, e_ij);
-        hourglass += f_ij;
-        hourglass_work -= 0.5 * f_ij.dot(v_ij);
+      sum.add_stress(tl::stress_term(w, V0_[j], bonds_.dW0[k]), PB_[j]);
+      const tl::CurrentBond<Dim> bond =
+          tl::current_bond<Dim>(x_i - position(p, j), v_i - velocity(p, j));
+      if (monaghan && bond.v_dot_x < 0.0)
+        sum.add_viscous(tl::monaghan_viscous_term(av, kernel_, bond, p, i, s));
+      if (alpha > 0.0 && bond.r2 > 0.0) {
+        // The spring, or the damper where either end flows.
+        const tl::HourglassBond<Dim> hg = tl::hourglass_bond(
+            bond, X_i, X0_[j], regular_i, regular_[j] != 0, w, alpha, hourglass_weights_[k]);
+        const bool flowing = flowing_i || flows(s);
+        const tl::HourglassTerm<Dim> term =
+            flowing ? tl::hourglass_damper_term(hg, Fdot_[i], Fdot_[j], Z_i,
+                                                tl::impedance(p.rho[s], p.c[s]), p.h[i], p.h[s])
+                    : tl::hourglass_spring_term(hg, F_[i], F_[j], M_i,
+                                                tl::longitudinal_modulus(p.rho[s], p.c[s]));
+        sum.add_hourglass(term, bond.v_ij, flowing);
       }
     }
-    const Vec<Dim> stress = PB_[i] * stress_own + stress_neighbours;
-    // m_i a_i = V0_i * stress + sum_j f_ij - m_i sum_j m_j Pi_ij grad W_ij.
-    p.a[i] = (V0_[i] * stress + hourglass) / p.m[i] + viscous;
-    p.de[i] += viscous_heating + hourglass_work / p.m[i];
-    hourglass_time_step_[i] = tl::hourglass_time_step(spring_stiffness, damping, p.m[i]);
+    // m_i a_i = V0_i sum_j w V0_j (P_i B_i + P_j B_j) grad0 W_ij + sum_j f_ij
+    //           - m_i sum_j m_j Pi_ij grad W_ij.
+    p.a[i] = sum.acceleration(PB_[i], V0_[i], p.m[i]);
+    p.de[i] += sum.energy_rate(p.m[i]);
+    hourglass_time_step_[i] = sum.time_step(p.m[i]);
   }
 }
 

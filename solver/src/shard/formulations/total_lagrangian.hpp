@@ -216,8 +216,8 @@ class TotalLagrangianSph final : public Formulation<Dim>, public ReferenceImages
   void kinematics(const Particles<Dim>& p, bool rate);
   /// P_i B_i, q_i, L_i, drho_i and the stress power P_i : Fdot_i / rho0_i into de_i.
   void stress(Particles<Dim>& p);
-  /// Stress, viscous and hourglass forces over the bonds, with their work.
-  /// The bounds hourglass_time_step_ with them.
+  /// Stress, viscous and hourglass forces over the bonds, with their work: the sum of the bond
+  /// terms of physics/total_lagrangian_terms.hpp. The bounds hourglass_time_step_ with them.
   void forces(Particles<Dim>& p);
 
   Kernel<Dim> kernel_;
