@@ -11,7 +11,8 @@ function(shard_add_result_reader source_dir)
   add_library(shard_result_reader STATIC
     ${source_dir}/shard/io/hdf5_support.cpp
     ${source_dir}/shard/io/result_format.cpp
-    ${source_dir}/shard/io/result_file.cpp)
+    ${source_dir}/shard/io/result_file.cpp
+    ${source_dir}/shard/io/result_checks.cpp)
   add_library(Shard::result_reader ALIAS shard_result_reader)
   # Position independent: it is linked into the plugin's shared library.
   set_target_properties(shard_result_reader PROPERTIES POSITION_INDEPENDENT_CODE ON)

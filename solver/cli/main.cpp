@@ -10,9 +10,38 @@
 #include "shard/case/case_error.hpp"
 #include "shard/io/csv_export.hpp"
 #include "shard/io/fragment_report.hpp"
+#include "shard/io/hdf5_support.hpp"
 #include "shard/io/result_summary.hpp"
+#include "shard_version.hpp"
 
 namespace {
+/// The command line as typed, each argument single-quoted where a shell would need it, for the
+/// result's provenance (docs/results.md, "Provenance").
+std::string command_line(int argc, char** argv) {
+  std::string line;
+  for (int k = 0; k < argc; ++k) {
+    const std::string argument = argv[k];
+    if (k > 0) line += ' ';
+    const bool plain = !argument.empty() && argument.find_first_not_of(
+                                                "abcdefghijklmnopqrstuvwxyz"
+                                                "ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
+                                                "_-+=./,:@%") == std::string::npos;
+    if (plain) {
+      line += argument;
+      continue;
+    }
+    line += '\'';
+    for (char ch : argument) {
+      if (ch == '\'')
+        line += "'\\''";
+      else
+        line += ch;
+    }
+    line += '\'';
+  }
+  return line;
+}
+
 /// --step N|last of `command`: false (with the message on stderr) for anything else.
 bool parse_step(const char* command, const std::string& text, std::optional<long>& step) {
   if (text == "last") return true;
@@ -29,8 +58,11 @@ bool parse_step(const char* command, const std::string& text, std::optional<long
 }  // namespace
 
 int main(int argc, char** argv) {
+  shard::hdf5::turn_off_error_printing();
   CLI::App app{"Shard: smoothed particle hydrodynamics for solids under impact"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("shard ") + shard::cli::kShardVersion +
+                                        " (commit " + shard::cli::kShardCommit + ")");
 
   shard::cli::RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "Run a case file (TOML) and write its result");
@@ -39,12 +71,17 @@ int main(int argc, char** argv) {
                       "run directory (default: runs/<case name>)");
   run_cmd->add_flag("--overwrite", run.overwrite, "replace an existing result in the directory");
   run_cmd->add_flag("-q,--quiet", run.quiet, "no progress lines");
+  run.command_line = command_line(argc, argv);
 
   std::filesystem::path info_file;
-  auto* info_cmd = app.add_subcommand("info", "Describe a result file");
+  bool info_case = false, info_quick = false;
+  auto* info_cmd = app.add_subcommand("info", "Describe a result file and check every dataset");
   info_cmd->add_option("result", info_file, "result file (.h5)")
       ->required()
       ->check(CLI::ExistingFile);
+  info_cmd->add_flag("--case", info_case, "print the case file the run started from, and only it");
+  info_cmd->add_flag("--quick", info_quick,
+                     "skip reading every dataset (metadata and diagnostics only)");
 
   std::filesystem::path export_file, csv_file;
   std::string export_step = "last";
@@ -91,7 +128,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*info_cmd) {
-      shard::print_result_info(info_file, std::cout);
+      if (info_case)
+        shard::print_case_text(info_file, std::cout);
+      else
+        shard::print_result_info(info_file, std::cout, /*verify=*/!info_quick);
       return 0;
     }
     if (*fragments_cmd) {

@@ -1,5 +1,7 @@
 #include "run_command.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -13,6 +15,7 @@
 #include "shard/monitoring/time_step_tally.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/run.hpp"
+#include "shard_version.hpp"
 
 namespace shard::cli {
 
@@ -54,6 +57,8 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
 
   ResultWriter<Dim> writer(directory, spec.output.name, spec.output.interval, spec.title, case_text,
                            options.overwrite);
+  writer.write_provenance(
+      {kShardVersion, kShardCommit, options.command_line, omp_get_max_threads()});
   ProgressReporter<Dim> progress(err, options.quiet ? 1e30 : spec.output.progress_interval);
   TimeStepTallyObserver<Dim> limits;
   Observer<Dim>* observers[] = {&writer, &progress, &limits};

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <ostream>
+#include <string>
 
 namespace shard::cli {
 
@@ -12,6 +13,7 @@ struct RunOptions {
   std::filesystem::path output_directory;  ///< empty: runs/<case stem> under the current directory
   bool overwrite = false;                  ///< replace an existing result of the same name
   bool quiet = false;                      ///< no progress lines
+  std::string command_line;  ///< the command as typed, recorded in the result (provenance)
 };
 
 /// Runs the case; returns the process exit code (0 success). Throws CaseError on bad input.

@@ -3,4 +3,13 @@ add_test(NAME cli_end_to_end
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:shard> ${PROJECT_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(cli_end_to_end PROPERTIES LABELS "cli" TIMEOUT 300)
+
+# Damaged results (tests/solver/io/result_corruption.hpp makes the faults) and the provenance of
+# a result, through the command line.
+add_executable(corrupt_result corrupt_result.cpp)
+target_link_libraries(corrupt_result PRIVATE shard_result_corruption shard_compile_options)
+add_test(NAME cli_result_integrity
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_result_integrity.sh $<TARGET_FILE:shard>
+    $<TARGET_FILE:corrupt_result> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/integrity)
+set_tests_properties(cli_result_integrity PROPERTIES LABELS "cli" TIMEOUT 300)
 shard_limit_test_threads()

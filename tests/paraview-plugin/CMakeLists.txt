@@ -23,6 +23,14 @@ add_test(NAME plugin_render
 set_tests_properties(plugin_reader plugin_render PROPERTIES
   LABELS "plugin" TIMEOUT 300 FIXTURES_REQUIRED exploding_cylinder_result)
 
+# Damaged results (tests/cli/corrupt_result): the reader reports each through vtkErrorMacro,
+# naming the dataset, and pvpython survives.
+add_test(NAME plugin_damaged_file
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_damaged_file.sh ${SHARD_PVPYTHON}
+    $<TARGET_FILE:ShardPlugin> $<TARGET_FILE:shard> $<TARGET_FILE:corrupt_result>
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/damaged)
+set_tests_properties(plugin_damaged_file PROPERTIES LABELS "plugin" TIMEOUT 300)
+
 # The plugin builds on its own too (paraview-plugin/CMakeLists.txt as the top level).
 add_test(NAME plugin_standalone_build
   COMMAND sh -c "rm -rf standalone && \

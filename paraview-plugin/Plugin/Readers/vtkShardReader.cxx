@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -329,13 +330,9 @@ void vtkShardReader::PrintSelf(ostream& os, vtkIndent indent) {
 }
 
 int vtkShardReader::CanReadFile(const char* name) {
-  if (!name) return 0;
-  try {
-    shard::ResultFile file(name);
-    return 1;
-  } catch (const std::exception&) {
-    return 0;
-  }
+  // A result file is claimed by its root attribute alone, however damaged the rest: opening it
+  // then reports what is wrong (RequestInformation) instead of ParaView finding no reader.
+  return name && shard::ResultFile::is_result_file(name) ? 1 : 0;
 }
 
 int vtkShardReader::GetNumberOfPointArrays() {
@@ -391,8 +388,14 @@ bool vtkShardReader::OpenFile() {
   internals.file.reset();
   try {
     internals.file = std::make_unique<shard::ResultFile>(this->FileName);
+  } catch (const shard::ResultFileError& error) {
+    vtkErrorMacro(<< error.what());  // "FILE: DATASET: what is wrong"
+    return false;
   } catch (const std::exception& error) {
     vtkErrorMacro(<< "cannot read " << this->FileName << ": " << error.what());
+    return false;
+  } catch (...) {
+    vtkErrorMacro(<< "cannot read " << this->FileName << ": unknown error");
     return false;
   }
   internals.opened = this->FileName;
@@ -408,18 +411,32 @@ bool vtkShardReader::OpenFile() {
       for (const shard::ResultField& field : file.fields(step))
         if (field.name != "position" && !this->PointArraySelection->ArrayExists(field.name.c_str()))
           this->PointArraySelection->AddArray(field.name.c_str());
-    // Bodies: by name, or "body K" in a file written without names.
+    // Bodies: by name, or "body K" in a file written without names, for K from 0 to the
+    // largest index of the first step (the reader has checked that the indices are integers
+    // >= 0; a body index is at most the particle count in a file without names).
     if (internals.body_names.empty()) {
       const shard::FieldData body = file.read_field(0, "body");
       const double last =
           body.values.empty() ? -1.0 : *std::max_element(body.values.begin(), body.values.end());
+      if (last >= static_cast<double>(std::max<std::size_t>(file.particle_count(0), 1)))
+        throw std::runtime_error("/steps/000000/body: body index " + std::to_string(last) +
+                                 " in a file of " + std::to_string(file.particle_count(0)) +
+                                 " particles that names no bodies");
       for (int b = 0; b <= static_cast<int>(last); ++b)
         internals.body_names.push_back("body " + std::to_string(b));
     }
     for (const std::string& name : internals.body_names)
       this->BodySelection->AddArray(name.c_str());
+  } catch (const shard::ResultFileError& error) {
+    vtkErrorMacro(<< error.what());
+    internals.file.reset();
+    return false;
   } catch (const std::exception& error) {
     vtkErrorMacro(<< "cannot read " << this->FileName << ": " << error.what());
+    internals.file.reset();
+    return false;
+  } catch (...) {
+    vtkErrorMacro(<< "cannot read " << this->FileName << ": unknown error");
     internals.file.reset();
     return false;
   }
@@ -475,9 +492,18 @@ int vtkShardReader::RequestData(vtkInformation*, vtkInformationVector**,
     auto* fragments = vtkTable::GetData(outputs, kFragmentsPort);
     fill_fragment_table(file.read_fragments(step), fragments);
     add_step_information(fragments, dim, time);
+  } catch (const shard::ResultFileError& error) {
+    // The reader (shard::ResultFile) checks every dataset it reads against the format: a
+    // damaged file ends here with the file and the dataset named, never in a crash of ParaView.
+    vtkErrorMacro(<< error.what());
+    return 0;
   } catch (const std::exception& error) {
     vtkErrorMacro(<< "cannot read output step " << step << " of " << this->FileName << ": "
                   << error.what());
+    return 0;
+  } catch (...) {
+    vtkErrorMacro(<< "cannot read output step " << step << " of " << this->FileName
+                  << ": unknown error");
     return 0;
   }
   for (int port = 0; port < kPortCount; ++port)

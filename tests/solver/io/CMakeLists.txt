@@ -18,3 +18,15 @@ add_test(NAME result_io_xdmf_in_paraview
     ${xdmf_samples}/sample1d.xdmf ${xdmf_samples}/sample2d.xdmf ${xdmf_samples}/sample3d.xdmf)
 set_tests_properties(result_io_xdmf_in_paraview PROPERTIES
   FIXTURES_REQUIRED result_xdmf_samples SKIP_RETURN_CODE 77 LABELS paraview TIMEOUT 120)
+
+# Damage done to result files on purpose (result_corruption.hpp), for the readers' checks here
+# and in tests/cli.
+add_library(shard_result_corruption STATIC result_corruption.cpp)
+target_link_libraries(shard_result_corruption PUBLIC Shard::result_reader PRIVATE shard_compile_options)
+target_include_directories(shard_result_corruption PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The readers' checks on a real result damaged in one way per test.
+shard_add_test(test_result_checks
+  SOURCES test_result_checks.cpp
+  LABELS unit
+  LIBRARIES shard_result_corruption)

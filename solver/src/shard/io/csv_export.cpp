@@ -72,6 +72,9 @@ void export_csv(const std::filesystem::path& h5, std::optional<long> step,
     throw std::runtime_error("CSV file " + csv.string() +
                              " exists; refusing to overwrite it (ask for overwrite to replace it)");
 
+  // Every dataset of the step is read and checked first, so that a damaged step is refused as a
+  // whole (ResultFileError naming the dataset) rather than exported in part.
+  file.verify(k);
   const std::size_t n = file.particle_count(k);
   const int dim = file.dimension();
   const std::vector<ResultField> fields = file.fields(k);

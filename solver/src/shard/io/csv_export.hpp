@@ -12,8 +12,9 @@ namespace shard {
 /// material,id,..." (units in brackets, none for dimensionless columns; coordinates and
 /// velocity components as the dimension has them), then the further scalar fields under their
 /// field names. Values in the shortest form that reads back exactly.
-/// Throws std::out_of_range (with the valid range) for a step that is not in the file, and
-/// std::runtime_error naming the path if `csv` exists and `overwrite` is false.
+/// Throws std::out_of_range (with the valid range) for a step that is not in the file,
+/// ResultFileError naming the dataset when a dataset of the step is damaged (ResultFile::verify),
+/// and std::runtime_error naming the path if `csv` exists and `overwrite` is false.
 void export_csv(const std::filesystem::path& h5, std::optional<long> step,
                 const std::filesystem::path& csv, bool overwrite = false);
 

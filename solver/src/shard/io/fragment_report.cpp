@@ -146,6 +146,9 @@ void print_fragment_report(const std::filesystem::path& h5, const FragmentReport
                            std::ostream& out) {
   const ResultFile file(h5);
   const std::size_t step = resolve_step(file, options.step);
+  // The whole step is checked first (ResultFile::verify): its fragment table, the particles'
+  // masses and fragment indices, and every other dataset of the step.
+  file.verify(step);
   const DiagnosticsTable table = file.read_fragments(step);
   if (table.columns.empty())
     throw std::runtime_error(h5.string() + ": output step " + std::to_string(step) +

@@ -18,7 +18,8 @@ struct FragmentReportOptions {
 };
 
 /// Prints the report. Throws std::out_of_range (with the valid range) for a step the file lacks,
-/// and std::runtime_error when the step has no fragment table (a run without pair damage).
+/// ResultFileError naming the dataset when a dataset of the step is damaged, and
+/// std::runtime_error when the step has no fragment table (a run without pair damage).
 void print_fragment_report(const std::filesystem::path& h5, const FragmentReportOptions& options,
                            std::ostream& out);
 

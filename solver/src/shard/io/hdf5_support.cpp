@@ -1,5 +1,7 @@
 #include "shard/io/hdf5_support.hpp"
 
+#include <algorithm>
+#include <array>
 #include <stdexcept>
 
 namespace shard::hdf5 {
@@ -26,6 +28,28 @@ Handle variable_string_type() {
   check(H5Tset_size(type.get(), H5T_VARIABLE), "HDF5: cannot make a variable-length string");
   check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "HDF5: cannot set UTF-8");
   return type;
+}
+
+/// A fixed-length, NUL-padded UTF-8 string type of `size` bytes (at least 1: HDF5 has no empty
+/// fixed-length string).
+Handle fixed_string_type(std::size_t size) {
+  Handle type = checked(H5Tcopy(H5T_C_S1), H5Tclose, "HDF5: cannot copy the string type");
+  check(H5Tset_size(type.get(), std::max<std::size_t>(size, 1)),
+        "HDF5: cannot size a fixed-length string");
+  check(H5Tset_strpad(type.get(), H5T_STR_NULLPAD), "HDF5: cannot pad a string");
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "HDF5: cannot set UTF-8");
+  return type;
+}
+
+/// The values laid out for a fixed-length string type as long as the longest one.
+std::vector<char> fixed_string_buffer(std::span<const std::string> values, std::size_t& size) {
+  size = 1;
+  for (const auto& v : values)
+    size = std::max(size, v.size());
+  std::vector<char> buffer(size * values.size(), '\0');
+  for (std::size_t k = 0; k < values.size(); ++k)
+    std::copy(values[k].begin(), values[k].end(), buffer.begin() + k * size);
+  return buffer;
 }
 
 void delete_attribute_if_present(hid_t object, const std::string& name) {
@@ -60,8 +84,13 @@ std::vector<std::string> read_strings(hid_t file_type, hid_t space, Read read,
   values.reserve(static_cast<std::size_t>(count));
   const htri_t variable = H5Tis_variable_str(file_type);
   if (variable < 0) fail("HDF5: cannot inspect the string type of " + what);
+  // The memory type takes the stored character set: HDF5 converts no string between ASCII and
+  // UTF-8.
+  const H5T_cset_t cset = H5Tget_cset(file_type);
+  if (cset < 0) fail("HDF5: cannot inspect the character set of " + what);
   if (variable > 0) {
     Handle memory_type = variable_string_type();
+    check(H5Tset_cset(memory_type.get(), cset), "HDF5: cannot set a character set");
     std::vector<char*> pointers(static_cast<std::size_t>(count), nullptr);
     if (count > 0) {
       check(read(memory_type.get(), pointers.data()), "HDF5: cannot read " + what);
@@ -74,6 +103,7 @@ std::vector<std::string> read_strings(hid_t file_type, hid_t space, Read read,
     Handle memory_type = checked(H5Tcopy(H5T_C_S1), H5Tclose, "HDF5: cannot copy a string type");
     check(H5Tset_size(memory_type.get(), size), "HDF5: cannot size a string type");
     check(H5Tset_strpad(memory_type.get(), H5T_STR_NULLPAD), "HDF5: cannot pad a string type");
+    check(H5Tset_cset(memory_type.get(), cset), "HDF5: cannot set a character set");
     std::vector<char> buffer(size * static_cast<std::size_t>(count));
     if (count > 0) check(read(memory_type.get(), buffer.data()), "HDF5: cannot read " + what);
     for (hssize_t k = 0; k < count; ++k) {
@@ -145,6 +175,10 @@ ErrorSilencer::~ErrorSilencer() {
   H5Eset_auto2(H5E_DEFAULT, function_, data_);
 }
 
+void turn_off_error_printing() {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
+
 void fail(const std::string& what) {
   ErrorReport report;
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect_error, &report);
@@ -183,12 +217,39 @@ bool link_exists(hid_t location, const std::string& name) {
   return exists > 0;
 }
 
+std::vector<hsize_t> chunk_shape(std::span<const hsize_t> dims, std::size_t value_bytes) {
+  std::vector<hsize_t> chunk(dims.begin(), dims.end());
+  if (chunk.empty()) return chunk;
+  std::size_t row_bytes = std::max<std::size_t>(value_bytes, 1);
+  for (std::size_t d = 1; d < chunk.size(); ++d)
+    row_bytes *= static_cast<std::size_t>(std::max<hsize_t>(chunk[d], 1));
+  const hsize_t rows = std::max<hsize_t>(1, kChunkBytes / row_bytes);
+  chunk[0] = std::clamp<hsize_t>(rows, 1, std::max<hsize_t>(dims[0], 1));
+  return chunk;
+}
+
+Handle dataset_creation(std::span<const hsize_t> dims, hid_t file_type, Checksum checksum) {
+  Handle properties =
+      checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "HDF5: cannot create dataset properties");
+  hsize_t count = 1;
+  for (hsize_t d : dims)
+    count *= d;
+  // An empty or scalar dataset has no chunks (and no values to check).
+  if (checksum == Checksum::none || count == 0 || dims.empty()) return properties;
+  const std::vector<hsize_t> chunk = chunk_shape(dims, H5Tget_size(file_type));
+  check(H5Pset_chunk(properties.get(), static_cast<int>(chunk.size()), chunk.data()),
+        "HDF5: cannot set the chunks of a dataset");
+  check(H5Pset_fletcher32(properties.get()), "HDF5: cannot set the Fletcher32 checksum");
+  return properties;
+}
+
 Handle write_dataset(hid_t location, const std::string& name, hid_t memory_type, hid_t file_type,
-                     std::span<const hsize_t> dims, const void* data) {
+                     std::span<const hsize_t> dims, const void* data, Checksum checksum) {
   Handle space = checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
                          H5Sclose, "HDF5: cannot create the dataspace of " + name);
+  Handle properties = dataset_creation(dims, file_type, checksum);
   Handle dataset = checked(H5Dcreate2(location, name.c_str(), file_type, space.get(), H5P_DEFAULT,
-                                      H5P_DEFAULT, H5P_DEFAULT),
+                                      properties.get(), H5P_DEFAULT),
                            H5Dclose, "HDF5: cannot create dataset " + name);
   hsize_t count = 1;
   for (hsize_t d : dims)
@@ -217,13 +278,40 @@ std::vector<std::int64_t> read_int64s(hid_t dataset) {
 }
 
 bool is_integer_dataset(hid_t dataset) {
-  Handle type = checked(H5Dget_type(dataset), H5Tclose, "HDF5: cannot get a dataset's type");
-  return H5Tget_class(type.get()) == H5T_INTEGER;
+  return type_class(dataset) == H5T_INTEGER;
 }
 
-void write_attribute(hid_t object, const std::string& name, std::string_view value) {
-  Handle type = variable_string_type();
+H5T_class_t type_class(hid_t dataset) {
+  Handle type = checked(H5Dget_type(dataset), H5Tclose, "HDF5: cannot get a dataset's type");
+  return H5Tget_class(type.get());
+}
+
+bool has_fletcher32(hid_t dataset) {
+  Handle properties = checked(H5Dget_create_plist(dataset), H5Pclose,
+                              "HDF5: cannot get a dataset's creation properties");
+  const int filters = H5Pget_nfilters(properties.get());
+  if (filters < 0) fail("HDF5: cannot count a dataset's filters");
+  for (int k = 0; k < filters; ++k) {
+    unsigned flags = 0, config = 0;
+    std::size_t values = 0;
+    if (H5Pget_filter2(properties.get(), static_cast<unsigned>(k), &flags, &values, nullptr, 0,
+                       nullptr, &config) == H5Z_FILTER_FLETCHER32)
+      return true;
+  }
+  return false;
+}
+
+void write_attribute(hid_t object, const std::string& name, std::string_view value,
+                     StringStorage storage) {
   const std::string text(value);
+  if (storage == StringStorage::fixed) {
+    std::size_t size = 0;
+    const std::vector<char> buffer = fixed_string_buffer(std::span(&text, 1), size);
+    Handle type = fixed_string_type(size);
+    write_scalar_attribute(object, name, type.get(), type.get(), buffer.data());
+    return;
+  }
+  Handle type = variable_string_type();
   const char* pointer = text.c_str();
   write_scalar_attribute(object, name, type.get(), type.get(), &pointer);
 }
@@ -236,12 +324,25 @@ void write_attribute(hid_t object, const std::string& name, std::int64_t value) 
   write_scalar_attribute(object, name, H5T_NATIVE_INT64, H5T_STD_I64LE, &value);
 }
 
-void write_attribute(hid_t object, const std::string& name, std::span<const std::string> values) {
+void write_attribute(hid_t object, const std::string& name, std::span<const std::string> values,
+                     StringStorage storage) {
   delete_attribute_if_present(object, name);
-  Handle type = variable_string_type();
   const hsize_t count = values.size();
   Handle space =
       checked(H5Screate_simple(1, &count, nullptr), H5Sclose, "HDF5: cannot create a dataspace");
+  if (storage == StringStorage::fixed) {
+    std::size_t size = 0;
+    const std::vector<char> buffer = fixed_string_buffer(values, size);
+    Handle type = fixed_string_type(size);
+    Handle attribute =
+        checked(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                H5Aclose, "HDF5: cannot create attribute " + name);
+    if (count > 0)
+      check(H5Awrite(attribute.get(), type.get(), buffer.data()),
+            "HDF5: cannot write attribute " + name);
+    return;
+  }
+  Handle type = variable_string_type();
   Handle attribute =
       checked(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
               H5Aclose, "HDF5: cannot create attribute " + name);
@@ -285,15 +386,12 @@ std::vector<std::string> read_strings_attribute(hid_t object, const std::string&
 }
 
 void write_string_dataset(hid_t location, const std::string& name, std::string_view value) {
-  Handle type = variable_string_type();
-  Handle space = checked(H5Screate(H5S_SCALAR), H5Sclose, "HDF5: cannot create a dataspace");
-  Handle dataset = checked(H5Dcreate2(location, name.c_str(), type.get(), space.get(), H5P_DEFAULT,
-                                      H5P_DEFAULT, H5P_DEFAULT),
-                           H5Dclose, "HDF5: cannot create dataset " + name);
   const std::string text(value);
-  const char* pointer = text.c_str();
-  check(H5Dwrite(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &pointer),
-        "HDF5: cannot write dataset " + name);
+  std::size_t size = 0;
+  const std::vector<char> buffer = fixed_string_buffer(std::span(&text, 1), size);
+  Handle type = fixed_string_type(size);
+  const std::array<hsize_t, 1> dims{1};
+  write_dataset(location, name, type.get(), type.get(), dims, buffer.data(), Checksum::fletcher32);
 }
 
 std::string read_string_dataset(hid_t location, const std::string& name) {

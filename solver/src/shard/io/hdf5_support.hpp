@@ -1,10 +1,12 @@
 #pragma once
 // A thin checked layer over the HDF5 C API for the result writer and reader: owning identifiers,
-// calls that throw std::runtime_error (with HDF5's own reason) instead of returning -1, and the
-// string and number attributes the result format uses (docs/results.md).
+// calls that throw std::runtime_error (with HDF5's own reason) instead of returning -1, the
+// string and number attributes the result format uses, and the checksummed storage of its
+// datasets (docs/results.md, "Integrity").
 
 #include <hdf5.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -51,6 +53,12 @@ class ErrorSilencer {
   void* data_ = nullptr;
 };
 
+/// Turns HDF5's automatic error printing off for the rest of the process (the command line does
+/// it first thing): every error reaches the user through an exception instead. It also keeps
+/// HDF5 1.10 from printing "infinite loop closing library" at exit after a failed metadata
+/// checksum, when it still holds part of the damaged file internally.
+void turn_off_error_printing();
+
 /// Throws std::runtime_error("what: <HDF5's reason>") and clears the HDF5 error stack.
 [[noreturn]] void fail(const std::string& what);
 /// Throws through fail() when status < 0.
@@ -62,10 +70,34 @@ Handle open_group(hid_t location, const std::string& name);
 Handle open_dataset(hid_t location, const std::string& name);
 bool link_exists(hid_t location, const std::string& name);
 
+/// How a dataset's values are stored. `none`: contiguous, as written. `fletcher32`: in chunks of
+/// about kChunkBytes, each with HDF5's Fletcher32 checksum filter, so that a reader is told when
+/// the stored bytes changed (H5Dread fails with "data error detected by Fletcher32 checksum").
+enum class Checksum { none, fletcher32 };
+
+/// The target size of a checksummed dataset's chunks: whole rows of the first dimension, at
+/// least one row, so a field of up to about 128k particles (scalars) is a single chunk.
+inline constexpr std::size_t kChunkBytes = std::size_t{1} << 20;
+
+/// The chunk shape for a dataset of shape `dims` whose values take `value_bytes` bytes: the
+/// trailing dimensions whole and about kChunkBytes / (bytes of one row) rows, at least one.
+std::vector<hsize_t> chunk_shape(std::span<const hsize_t> dims, std::size_t value_bytes);
+
+/// Dataset creation properties for `checksum`: the default (contiguous) for none or an empty
+/// dataset, else chunks of chunk_shape() with the Fletcher32 filter.
+Handle dataset_creation(std::span<const hsize_t> dims, hid_t file_type, Checksum checksum);
+
 /// A dataset of shape `dims` written in one go from `data` (memory type `memory_type`, stored as
-/// `file_type`). Contiguous, because result steps are written once and read whole.
+/// `file_type`), contiguous or checksummed in chunks (Checksum). Result steps are written once
+/// and read whole.
 Handle write_dataset(hid_t location, const std::string& name, hid_t memory_type, hid_t file_type,
-                     std::span<const hsize_t> dims, const void* data);
+                     std::span<const hsize_t> dims, const void* data,
+                     Checksum checksum = Checksum::none);
+
+/// Whether a dataset is stored with the Fletcher32 checksum filter.
+bool has_fletcher32(hid_t dataset);
+/// The class of a dataset's type (H5T_FLOAT, H5T_INTEGER, H5T_STRING, ...).
+H5T_class_t type_class(hid_t dataset);
 
 /// The shape of a dataset.
 std::vector<hsize_t> dataset_shape(hid_t dataset);
@@ -76,11 +108,20 @@ std::vector<std::int64_t> read_int64s(hid_t dataset);
 /// Whether a dataset stores integers (its type class is H5T_INTEGER).
 bool is_integer_dataset(hid_t dataset);
 
+/// How a string attribute stores its text. `variable`: variable-length strings, whose bytes live
+/// in the file's global heap (not checksummed: HDF5 trusts the stored lengths and addresses).
+/// `fixed`: fixed-length, NUL-padded strings as long as the longest value, stored in the
+/// attribute itself and so covered by the object header's checksum in the 1.8 file format.
+/// Readers read both (read_string_attribute, read_strings_attribute).
+enum class StringStorage { variable, fixed };
+
 // Attributes. Writers replace an existing attribute of the same name.
-void write_attribute(hid_t object, const std::string& name, std::string_view value);
+void write_attribute(hid_t object, const std::string& name, std::string_view value,
+                     StringStorage storage = StringStorage::variable);
 void write_attribute(hid_t object, const std::string& name, double value);
 void write_attribute(hid_t object, const std::string& name, std::int64_t value);
-void write_attribute(hid_t object, const std::string& name, std::span<const std::string> values);
+void write_attribute(hid_t object, const std::string& name, std::span<const std::string> values,
+                     StringStorage storage = StringStorage::variable);
 
 bool has_attribute(hid_t object, const std::string& name);
 std::string read_string_attribute(hid_t object, const std::string& name);
@@ -88,8 +129,10 @@ double read_double_attribute(hid_t object, const std::string& name);
 std::int64_t read_int_attribute(hid_t object, const std::string& name);
 std::vector<std::string> read_strings_attribute(hid_t object, const std::string& name);
 
-/// A scalar variable-length UTF-8 string dataset (for texts too long for an attribute).
+/// A text too long for an attribute, as a one-element dataset of one fixed-length UTF-8 string,
+/// checksummed (Checksum::fletcher32).
 void write_string_dataset(hid_t location, const std::string& name, std::string_view value);
+/// The text of a dataset holding one string: fixed or variable length, of shape () or (1).
 std::string read_string_dataset(hid_t location, const std::string& name);
 
 }  // namespace shard::hdf5

@@ -1,5 +1,9 @@
 #include "shard/io/result_file.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
 #include <stdexcept>
 
 #include "shard/io/result_format.hpp"
@@ -7,6 +11,120 @@
 namespace shard {
 
 namespace fmt = result_format;
+using result_checks::Where;
+
+namespace {
+
+/// Runs `read` and turns a failure of the HDF5 layer (std::runtime_error with HDF5's reason)
+/// into a ResultFileError at `where`; refusals that are already ResultFileErrors pass through.
+template <class Read>
+auto guarded(const Where& where, Read&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const ResultFileError&) {
+    throw;
+  } catch (const std::out_of_range&) {
+    throw;
+  } catch (const std::exception& error) {
+    const std::string reason = error.what();
+    if (reason.find("metadata checksum") != std::string::npos)
+      where.refuse("the metadata checksum does not match: the file's structure is damaged here (" +
+                   reason + ")");
+    where.refuse(reason);
+  }
+}
+
+std::string class_name(H5T_class_t type_class) {
+  switch (type_class) {
+    case H5T_INTEGER:
+      return "integers";
+    case H5T_FLOAT:
+      return "floating point";
+    case H5T_STRING:
+      return "strings";
+    case H5T_COMPOUND:
+      return "a compound type";
+    default:
+      return "a non-numeric type";
+  }
+}
+
+/// Refuses a dataset whose shape, at `value_bytes` a value, needs more bytes than the file has
+/// (a damaged shape, caught before anything is allocated for it).
+void check_fits(const Where& where, const std::vector<hsize_t>& shape, std::size_t value_bytes,
+                std::uintmax_t file_size) {
+  long double bytes = static_cast<long double>(std::max<std::size_t>(value_bytes, 1));
+  for (hsize_t d : shape)
+    bytes *= static_cast<long double>(d);
+  if (bytes <= static_cast<long double>(file_size)) return;
+  const std::vector<std::size_t> dims(shape.begin(), shape.end());
+  where.refuse("shape " + result_checks::shape_text(dims) + " needs " +
+               std::to_string(static_cast<unsigned long long>(bytes)) +
+               " bytes, more than the file's " + std::to_string(file_size));
+}
+
+/// Reads a whole dataset with `read`, reporting a Fletcher32 mismatch as damage and any other
+/// failure with HDF5's reason.
+template <class Read>
+auto read_checksummed(const Where& where, hid_t dataset, Read&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const std::runtime_error& error) {
+    const std::string reason = error.what();
+    const bool checksum = reason.find("Fletcher32") != std::string::npos ||
+                          reason.find("checksum") != std::string::npos;
+    bool filtered = false;
+    try {
+      filtered = hdf5::has_fletcher32(dataset);
+    } catch (const std::exception&) {
+    }
+    if (checksum && filtered)
+      where.refuse("the Fletcher32 checksum does not match: the stored values are damaged");
+    where.refuse("cannot be read: " + reason);
+  }
+}
+
+/// The shape of a dataset as std::size_t.
+std::vector<std::size_t> shape_of(const Where& where, hid_t dataset) {
+  const auto dims = guarded(where, [&] { return hdf5::dataset_shape(dataset); });
+  return std::vector<std::size_t>(dims.begin(), dims.end());
+}
+
+std::size_t type_size(const Where& where, hid_t dataset) {
+  hdf5::Handle type =
+      guarded(where, [&] { return hdf5::checked(H5Dget_type(dataset), H5Tclose, "HDF5: type"); });
+  return H5Tget_size(type.get());
+}
+
+/// The names of the links of a group, in name order.
+std::vector<std::string> link_names(hid_t group) {
+  std::vector<std::string> names;
+  const auto collect = [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
+    static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+    return 0;
+  };
+  hdf5::check(H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names),
+              "HDF5: cannot list the group");
+  return names;
+}
+
+/// Counts a dataset that verify() has read, when it holds values (an empty one has nothing to
+/// check, and HDF5 stores it without chunks or checksum).
+void note(VerifyReport& report, const Where& where, hid_t dataset) {
+  std::size_t values = 1;
+  for (hsize_t d : guarded(where, [&] { return hdf5::dataset_shape(dataset); }))
+    values *= static_cast<std::size_t>(d);
+  if (values == 0) return;
+  ++report.datasets;
+  if (guarded(where, [&] { return hdf5::has_fletcher32(dataset); })) ++report.checksummed;
+}
+
+bool printable(std::string_view text) {
+  return std::all_of(text.begin(), text.end(),
+                     [](char ch) { return static_cast<unsigned char>(ch) >= 0x20 && ch != 0x7f; });
+}
+
+}  // namespace
 
 std::size_t DiagnosticsTable::column(std::string_view name) const {
   for (std::size_t k = 0; k < columns.size(); ++k)
@@ -14,59 +132,151 @@ std::size_t DiagnosticsTable::column(std::string_view name) const {
   throw std::out_of_range("diagnostics table has no column " + std::string(name));
 }
 
+bool ResultFile::is_result_file(const std::filesystem::path& path) noexcept {
+  try {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error)) return false;
+    hdf5::ErrorSilencer silence;
+    if (H5Fis_hdf5(path.c_str()) <= 0) {
+      H5Eclear2(H5E_DEFAULT);
+      return false;
+    }
+    const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (id < 0) {
+      H5Eclear2(H5E_DEFAULT);
+      return false;
+    }
+    hdf5::Handle file(id, H5Fclose);
+    return hdf5::has_attribute(id, fmt::kFormatAttribute) &&
+           hdf5::read_string_attribute(id, fmt::kFormatAttribute) == fmt::kFormatName;
+  } catch (...) {
+    return false;
+  }
+}
+
 ResultFile::ResultFile(const std::filesystem::path& path) : path_(path) {
-  const std::string where = path.string();
+  const std::string where_text = path.string();
   if (!std::filesystem::exists(path))
-    throw std::runtime_error("result file " + where + " not found");
+    throw std::runtime_error("result file " + where_text + " not found");
+  std::error_code size_error;
+  file_size_ = std::filesystem::file_size(path, size_error);
+  if (size_error)
+    throw std::runtime_error("cannot read the size of " + where_text + ": " + size_error.message());
   hdf5::ErrorSilencer silence;
   if (H5Fis_hdf5(path.c_str()) <= 0) {
     H5Eclear2(H5E_DEFAULT);
-    throw std::runtime_error(where + " is not an HDF5 file");
+    throw std::runtime_error(where_text + " is not an HDF5 file");
   }
-  file_ = hdf5::checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
-                        "cannot open result file " + where);
+  const Where root_where = where("/");
+  file_ = guarded(root_where, [&] {
+    // Closing the file closes whatever HDF5 still holds open in it: after a failed metadata
+    // checksum HDF5 1.10 can keep an object of the file open internally.
+    hdf5::Handle access = hdf5::checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose,
+                                        "HDF5: cannot create file access properties");
+    hdf5::check(H5Pset_fclose_degree(access.get(), H5F_CLOSE_STRONG),
+                "HDF5: cannot set the close degree");
+    return hdf5::checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, access.get()), H5Fclose,
+                         "cannot open the file (damaged or truncated)");
+  });
   const hid_t root = file_.get();
-  if (!hdf5::has_attribute(root, fmt::kFormatAttribute) ||
-      hdf5::read_string_attribute(root, fmt::kFormatAttribute) != fmt::kFormatName)
-    throw std::runtime_error(where + " is not a " + std::string(fmt::kFormatName) +
+  const auto attribute = [&](auto read, const char* name) {
+    return guarded(Where{where_text, std::string("attribute ") + name},
+                   [&] { return read(root, name); });
+  };
+  const auto read_int = [](hid_t o, const char* n) { return hdf5::read_int_attribute(o, n); };
+  const auto read_double = [](hid_t o, const char* n) { return hdf5::read_double_attribute(o, n); };
+  const auto read_string = [](hid_t o, const char* n) { return hdf5::read_string_attribute(o, n); };
+  const auto read_strings = [](hid_t o, const char* n) {
+    return hdf5::read_strings_attribute(o, n);
+  };
+  const auto has = [&](const char* name) {
+    return guarded(root_where, [&] { return hdf5::has_attribute(root, name); });
+  };
+
+  if (!has(fmt::kFormatAttribute) ||
+      attribute(read_string, fmt::kFormatAttribute) != fmt::kFormatName)
+    throw std::runtime_error(where_text + " is not a " + std::string(fmt::kFormatName) +
                              " file (root attribute format)");
-  format_version_ = static_cast<int>(hdf5::read_int_attribute(root, fmt::kVersionAttribute));
+  format_version_ = static_cast<int>(attribute(read_int, fmt::kVersionAttribute));
   if (format_version_ < 1 || format_version_ > fmt::kFormatVersion)
-    throw std::runtime_error(where + " has format version " + std::to_string(format_version_) +
+    throw std::runtime_error(where_text + " has format version " + std::to_string(format_version_) +
                              "; this build reads versions 1 to " +
                              std::to_string(fmt::kFormatVersion));
-  dimension_ = static_cast<int>(hdf5::read_int_attribute(root, fmt::kDimensionAttribute));
+  dimension_ = static_cast<int>(attribute(read_int, fmt::kDimensionAttribute));
   if (dimension_ < 1 || dimension_ > 3)
-    throw std::runtime_error(where + " has dimension " + std::to_string(dimension_));
-  title_ = hdf5::read_string_attribute(root, fmt::kTitleAttribute);
-  created_ = hdf5::read_string_attribute(root, fmt::kCreatedAttribute);
-  completed_ = hdf5::read_int_attribute(root, fmt::kCompletedAttribute) != 0;
-  if (hdf5::has_attribute(root, fmt::kIntervalAttribute))
-    output_interval_ = hdf5::read_double_attribute(root, fmt::kIntervalAttribute);
-  if (hdf5::has_attribute(root, fmt::kBodyNamesAttribute))
-    body_names_ = hdf5::read_strings_attribute(root, fmt::kBodyNamesAttribute);
-  if (hdf5::has_attribute(root, fmt::kMaterialNamesAttribute))
-    material_names_ = hdf5::read_strings_attribute(root, fmt::kMaterialNamesAttribute);
+    throw ResultFileError(where_text, "attribute dimension",
+                          std::to_string(dimension_) + ", not 1, 2 or 3");
+  title_ = attribute(read_string, fmt::kTitleAttribute);
+  created_ = attribute(read_string, fmt::kCreatedAttribute);
+  completed_ = attribute(read_int, fmt::kCompletedAttribute) != 0;
+  if (has(fmt::kIntervalAttribute)) {
+    output_interval_ = attribute(read_double, fmt::kIntervalAttribute);
+    if (!(std::isfinite(output_interval_) && output_interval_ >= 0.0))
+      throw ResultFileError(
+          where_text, "attribute output_interval",
+          "value " + result_checks::number_text(output_interval_) + ", not finite and >= 0");
+  }
+  if (has(fmt::kBodyNamesAttribute))
+    body_names_ = attribute(read_strings, fmt::kBodyNamesAttribute);
+  if (has(fmt::kMaterialNamesAttribute))
+    material_names_ = attribute(read_strings, fmt::kMaterialNamesAttribute);
+  if (has(fmt::kShardVersionAttribute))
+    provenance_.version = attribute(read_string, fmt::kShardVersionAttribute);
+  if (has(fmt::kShardCommitAttribute))
+    provenance_.commit = attribute(read_string, fmt::kShardCommitAttribute);
+  if (has(fmt::kCommandLineAttribute))
+    provenance_.command_line = attribute(read_string, fmt::kCommandLineAttribute);
+  if (has(fmt::kThreadsAttribute))
+    provenance_.threads = static_cast<int>(attribute(read_int, fmt::kThreadsAttribute));
+  if (has(fmt::kFinishedAttribute)) finished_ = attribute(read_string, fmt::kFinishedAttribute);
 
   // Output steps are /steps/000000, 000001, ...; a step counts once its field list is written
   // (the writer sets it last), so a step cut short by a crash is left out.
-  for (std::size_t k = 0;; ++k) {
+  const bool has_steps =
+      guarded(root_where, [&] { return hdf5::link_exists(root, fmt::kStepsGroup); });
+  for (std::size_t k = 0; has_steps; ++k) {
     const std::string group_path = fmt::step_group_path(k);
-    if (!hdf5::link_exists(root, fmt::kStepsGroup) || !hdf5::link_exists(root, group_path)) break;
-    hdf5::Handle group = hdf5::open_group(root, group_path);
-    if (!hdf5::has_attribute(group.get(), fmt::kFieldsAttribute)) break;
-    times_.push_back(hdf5::read_double_attribute(group.get(), fmt::kTimeAttribute));
-    solver_steps_.push_back(
-        static_cast<long>(hdf5::read_int_attribute(group.get(), fmt::kStepAttribute)));
-    particle_counts_.push_back(static_cast<std::size_t>(
-        hdf5::read_int_attribute(group.get(), fmt::kParticleCountAttribute)));
+    const Where step_where = where(group_path);
+    if (!hdf5::link_exists(root, group_path)) break;
+    hdf5::Handle group = guarded(step_where, [&] { return hdf5::open_group(root, group_path); });
+    const hid_t g = group.get();
+    if (!guarded(step_where, [&] { return hdf5::has_attribute(g, fmt::kFieldsAttribute); })) break;
+    const auto step_attribute = [&](auto read, const char* name) {
+      return guarded(Where{where_text, group_path + ": attribute " + name},
+                     [&] { return read(g, name); });
+    };
+    const double time = step_attribute(read_double, fmt::kTimeAttribute);
+    const std::int64_t solver_step = step_attribute(read_int, fmt::kStepAttribute);
+    const std::int64_t n = step_attribute(read_int, fmt::kParticleCountAttribute);
+    using result_checks::number_text;
+    if (!std::isfinite(time))
+      step_where.refuse("attribute time is " + number_text(time) + ": times must be finite");
+    if (!times_.empty() && time < times_.back())
+      step_where.refuse("time " + number_text(time) + " s is before the previous step's " +
+                        number_text(times_.back()) + " s");
+    if (solver_step < 0 || (!solver_steps_.empty() && solver_step < solver_steps_.back()))
+      step_where.refuse("attribute step is " + std::to_string(solver_step) +
+                        ": solver steps are >= 0 and never decrease");
+    // Every particle stores at least its 8-byte mass: a larger count is damage.
+    if (n < 0 || static_cast<std::uintmax_t>(n) > file_size_ / 8)
+      step_where.refuse("attribute particle_count is " + std::to_string(n) +
+                        ", impossible in a file of " + std::to_string(file_size_) + " bytes");
+    times_.push_back(time);
+    solver_steps_.push_back(static_cast<long>(solver_step));
+    particle_counts_.push_back(static_cast<std::size_t>(n));
   }
 }
 
 std::string ResultFile::case_text() const {
   hdf5::ErrorSilencer silence;
   if (!hdf5::link_exists(file_.get(), fmt::kCaseDataset)) return {};
-  return hdf5::read_string_dataset(file_.get(), fmt::kCaseDataset);
+  const Where w = where(fmt::kCaseDataset);
+  hdf5::Handle dataset =
+      guarded(w, [&] { return hdf5::open_dataset(file_.get(), fmt::kCaseDataset); });
+  check_fits(w, guarded(w, [&] { return hdf5::dataset_shape(dataset.get()); }),
+             type_size(w, dataset.get()), file_size_);
+  return read_checksummed(
+      w, dataset.get(), [&] { return hdf5::read_string_dataset(file_.get(), fmt::kCaseDataset); });
 }
 
 void ResultFile::check_step(std::size_t step) const {
@@ -95,21 +305,48 @@ std::size_t ResultFile::particle_count(std::size_t step) const {
 std::vector<ResultField> ResultFile::fields(std::size_t step) const {
   check_step(step);
   hdf5::ErrorSilencer silence;
-  hdf5::Handle group = hdf5::open_group(file_.get(), fmt::step_group_path(step));
+  const std::string group_path = fmt::step_group_path(step);
+  const Where group_where = where(group_path);
+  hdf5::Handle group =
+      guarded(group_where, [&] { return hdf5::open_group(file_.get(), group_path); });
+  const std::vector<std::string> names = guarded(group_where, [&] {
+    return hdf5::read_strings_attribute(group.get(), fmt::kFieldsAttribute);
+  });
+  const std::size_t n = particle_counts_[step];
+  std::set<std::string> seen;
   std::vector<ResultField> out;
-  for (const auto& name : hdf5::read_strings_attribute(group.get(), fmt::kFieldsAttribute)) {
-    hdf5::Handle dataset = hdf5::open_dataset(group.get(), name);
+  for (const auto& name : names) {
+    if (name.empty() || !printable(name) || name.find('/') != std::string::npos)
+      group_where.refuse("attribute fields lists a name that is not a dataset name");
+    if (!seen.insert(name).second) group_where.refuse("attribute fields lists " + name + " twice");
+    const Where w = where(group_path + "/" + name);
+    if (!hdf5::link_exists(group.get(), name))
+      w.refuse("listed in the step's fields, but the step has no such dataset");
+    hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(group.get(), name); });
+    const hid_t d = dataset.get();
     ResultField field;
     field.name = name;
-    field.unit = hdf5::read_string_attribute(dataset.get(), fmt::kUnitAttribute);
-    field.symbol = hdf5::read_string_attribute(dataset.get(), fmt::kSymbolAttribute);
-    field.description = hdf5::read_string_attribute(dataset.get(), fmt::kDescriptionAttribute);
-    const auto rank =
-        fmt::rank_from_name(hdf5::read_string_attribute(dataset.get(), fmt::kRankAttribute));
-    if (!rank)
-      throw std::runtime_error(path_.string() + ": field " + name + " has an unknown rank");
+    guarded(w, [&] {
+      field.unit = hdf5::read_string_attribute(d, fmt::kUnitAttribute);
+      field.symbol = hdf5::read_string_attribute(d, fmt::kSymbolAttribute);
+      field.description = hdf5::read_string_attribute(d, fmt::kDescriptionAttribute);
+      return 0;
+    });
+    const std::string rank_text =
+        guarded(w, [&] { return hdf5::read_string_attribute(d, fmt::kRankAttribute); });
+    const auto rank = fmt::rank_from_name(rank_text);
+    if (!rank) w.refuse("attribute rank is '" + rank_text + "', not scalar, vector or tensor");
     field.rank = *rank;
-    field.integer = hdf5::is_integer_dataset(dataset.get());
+    const H5T_class_t type_class = guarded(w, [&] { return hdf5::type_class(d); });
+    if (type_class != H5T_FLOAT && type_class != H5T_INTEGER)
+      w.refuse("stored as " + class_name(type_class) + ", a field is stored as numbers");
+    field.integer = type_class == H5T_INTEGER;
+    if (result_checks::integer_field(name) && !field.integer)
+      w.refuse("stored as " + class_name(type_class) + "; " + name + " is an integer field");
+    const auto expected = result_checks::field_shape(field.rank, dimension_, n);
+    result_checks::check_shape(
+        w, shape_of(w, d), expected,
+        "a " + rank_text + " field of a " + std::to_string(dimension_) + "D result");
     out.push_back(std::move(field));
   }
   return out;
@@ -121,37 +358,130 @@ bool ResultFile::has_dataset(std::size_t step, std::string_view name) const {
   return hdf5::link_exists(file_.get(), fmt::step_group_path(step) + "/" + std::string(name));
 }
 
+std::size_t ResultFile::fragment_rows(std::size_t step) const {
+  const std::string name = fmt::step_group_path(step) + "/" + fmt::kFragmentsName;
+  if (!hdf5::link_exists(file_.get(), name)) return 0;
+  const Where w = where(name);
+  hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(file_.get(), name); });
+  const auto shape = shape_of(w, dataset.get());
+  return shape.empty() ? 0 : shape[0];
+}
+
 FieldData ResultFile::read_field(std::size_t step, std::string_view name) const {
   if (!has_dataset(step, name))
     throw std::out_of_range(path_.string() + ": output step " + std::to_string(step) +
                             " has no dataset " + std::string(name));
   hdf5::ErrorSilencer silence;
-  hdf5::Handle dataset =
-      hdf5::open_dataset(file_.get(), fmt::step_group_path(step) + "/" + std::string(name));
+  const std::string object = fmt::step_group_path(step) + "/" + std::string(name);
+  const Where w = where(object);
+  hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(file_.get(), object); });
+  const hid_t d = dataset.get();
+  const std::size_t n = particle_counts_[step];
+  const H5T_class_t type_class = guarded(w, [&] { return hdf5::type_class(d); });
+  if (type_class != H5T_FLOAT && type_class != H5T_INTEGER)
+    w.refuse("stored as " + class_name(type_class) + ", not as numbers");
+  if (result_checks::integer_field(name) && type_class != H5T_INTEGER)
+    w.refuse("stored as " + class_name(type_class) + "; " + std::string(name) +
+             " is an integer field");
+
+  // The shape: a field's from its rank; a padded copy NAME3 (n, 3); the connectivity (n); the
+  // step's tables (fragments, broken bonds) two-dimensional.
+  const std::vector<std::size_t> shape = shape_of(w, d);
+  const bool table = name == fmt::kFragmentsName || name == fmt::kBrokenBondsName;
+  if (table) {
+    if (shape.size() != 2) w.refuse("shape " + result_checks::shape_text(shape) + ", not a table");
+  } else if (guarded(w, [&] { return hdf5::has_attribute(d, fmt::kRankAttribute); })) {
+    const std::string rank_text =
+        guarded(w, [&] { return hdf5::read_string_attribute(d, fmt::kRankAttribute); });
+    const auto rank = fmt::rank_from_name(rank_text);
+    if (!rank) w.refuse("attribute rank is '" + rank_text + "', not scalar, vector or tensor");
+    // A 3D padded copy is a hard link to the field itself: (n, 3) either way.
+    result_checks::check_shape(
+        w, shape, result_checks::field_shape(*rank, dimension_, n),
+        "a " + rank_text + " field of a " + std::to_string(dimension_) + "D result");
+  } else if (name == fmt::kConnectivityName) {
+    result_checks::check_shape(w, shape, std::vector<std::size_t>{n}, "the connectivity");
+  } else if (name.size() > 1 && name.back() == '3') {
+    result_checks::check_shape(w, shape, std::vector<std::size_t>{n, 3},
+                               "a vector padded to three components");
+  } else if (shape.empty() || shape[0] != n) {
+    w.refuse("shape " + result_checks::shape_text(shape) + ", the step has " + std::to_string(n) +
+             " particles");
+  }
+
   FieldData data;
-  for (hsize_t d : hdf5::dataset_shape(dataset.get()))
-    data.shape.push_back(static_cast<std::size_t>(d));
-  data.values = hdf5::read_doubles(dataset.get());
+  data.shape = shape;
+  check_fits(w, guarded(w, [&] { return hdf5::dataset_shape(d); }), type_size(w, d), file_size_);
+  data.values = read_checksummed(w, d, [&] { return hdf5::read_doubles(d); });
+
+  using result_checks::ValueRule;
+  const ValueRule rule = result_checks::value_rule(name);
+  if (rule == ValueRule::finite_positive) {
+    result_checks::check_values(w, data.values, rule, 0, "masses");
+  } else if (rule == ValueRule::particle_id) {
+    result_checks::check_values(w, data.values, rule, 0, "an id");
+  } else if (rule == ValueRule::index) {
+    std::size_t count = 0;
+    std::string what;
+    if (name == "body") {
+      count = body_names_.size();
+      what = count > 0 ? "a body index (the file names " + std::to_string(count) + " bodies)"
+                       : "a body index";
+    } else if (name == "material") {
+      count = material_names_.size();
+      what = count > 0 ? "a material index (the file names " + std::to_string(count) + " materials)"
+                       : "a material index";
+    } else {
+      count = fragment_rows(step);
+      what = "a fragment index (the step's fragment table has " + std::to_string(count) + " rows)";
+    }
+    result_checks::check_values(w, data.values, rule, count, what);
+  }
+  // A padded copy (1D, 2D: its own dataset without a rank) holds zeros past the dimension.
+  if (!table && shape.size() == 2 && shape[1] == 3 && name.size() > 1 && name.back() == '3' &&
+      dimension_ < 3)
+    result_checks::check_unused_components(w, data.values, 3, 0, 1, dimension_);
+  if (name == fmt::kConnectivityName)
+    for (std::size_t i = 0; i < data.values.size(); ++i)
+      if (data.values[i] != static_cast<double>(i))
+        w.refuse("value " + result_checks::number_text(data.values[i]) + " at index " +
+                 std::to_string(i) + ": the connectivity is 0, 1, ..., n - 1");
   return data;
 }
 
 DiagnosticsTable ResultFile::read_table(const std::string& name) const {
+  const Where w = where(name);
   DiagnosticsTable table;
-  hdf5::Handle dataset = hdf5::open_dataset(file_.get(), name);
-  table.columns = hdf5::read_strings_attribute(dataset.get(), fmt::kColumnsAttribute);
-  table.units = hdf5::read_strings_attribute(dataset.get(), fmt::kUnitsAttribute);
-  const auto shape = hdf5::dataset_shape(dataset.get());
+  hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(file_.get(), name); });
+  const hid_t d = dataset.get();
+  guarded(w, [&] {
+    table.columns = hdf5::read_strings_attribute(d, fmt::kColumnsAttribute);
+    table.units = hdf5::read_strings_attribute(d, fmt::kUnitsAttribute);
+    return 0;
+  });
+  const H5T_class_t type_class = guarded(w, [&] { return hdf5::type_class(d); });
+  if (type_class != H5T_FLOAT) w.refuse("stored as " + class_name(type_class) + ", not as floats");
+  const auto shape = shape_of(w, d);
   if (shape.size() != 2 || shape[1] != table.columns.size())
-    throw std::runtime_error(path_.string() + ": " + name + " does not match its columns");
-  table.rows = static_cast<std::size_t>(shape[0]);
-  table.values = hdf5::read_doubles(dataset.get());
+    w.refuse("shape " + result_checks::shape_text(shape) + ", but the attribute columns names " +
+             std::to_string(table.columns.size()) + " columns");
+  table.rows = shape[0];
+  check_fits(w, guarded(w, [&] { return hdf5::dataset_shape(d); }), type_size(w, d), file_size_);
+  table.values = read_checksummed(w, d, [&] { return hdf5::read_doubles(d); });
+  result_checks::check_table_columns(w, table, {});
   return table;
 }
 
 DiagnosticsTable ResultFile::read_interface_forces() const {
   hdf5::ErrorSilencer silence;
   if (!hdf5::link_exists(file_.get(), fmt::kInterfaceForcesDataset)) return {};
-  return read_table(fmt::kInterfaceForcesDataset);
+  DiagnosticsTable table = read_table(fmt::kInterfaceForcesDataset);
+  const Where w = where(fmt::kInterfaceForcesDataset);
+  if (table.columns.size() % 3 != 0)
+    w.refuse(std::to_string(table.columns.size()) + " columns, not three (x, y, z) per interface");
+  result_checks::check_unused_components(w, table.values, table.columns.size(), 0,
+                                         table.columns.size() / 3, dimension_, table.columns);
+  return table;
 }
 
 DiagnosticsTable ResultFile::read_fragments(std::size_t step) const {
@@ -159,7 +489,10 @@ DiagnosticsTable ResultFile::read_fragments(std::size_t step) const {
   hdf5::ErrorSilencer silence;
   const std::string name = fmt::step_group_path(step) + "/" + fmt::kFragmentsName;
   if (!hdf5::link_exists(file_.get(), name)) return {};
-  return read_table(name);
+  DiagnosticsTable table = read_table(name);
+  result_checks::check_fragment_table(where(name), table, particle_counts_[step],
+                                      body_names_.size(), dimension_);
+  return table;
 }
 
 std::vector<std::int64_t> ResultFile::read_broken_bonds(std::size_t step) const {
@@ -167,35 +500,153 @@ std::vector<std::int64_t> ResultFile::read_broken_bonds(std::size_t step) const 
   hdf5::ErrorSilencer silence;
   const std::string name = fmt::step_group_path(step) + "/" + fmt::kBrokenBondsName;
   if (!hdf5::link_exists(file_.get(), name)) return {};
-  hdf5::Handle dataset = hdf5::open_dataset(file_.get(), name);
-  const auto shape = hdf5::dataset_shape(dataset.get());
+  const Where w = where(name);
+  hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(file_.get(), name); });
+  const hid_t d = dataset.get();
+  const auto shape = shape_of(w, d);
   if (shape.size() != 2 || shape[1] != 2)
-    throw std::runtime_error(path_.string() + ": " + name + " is not a (bonds, 2) table");
-  return hdf5::read_int64s(dataset.get());
+    w.refuse("shape " + result_checks::shape_text(shape) + ", not a (bonds, 2) table");
+  const H5T_class_t type_class = guarded(w, [&] { return hdf5::type_class(d); });
+  if (type_class != H5T_INTEGER) w.refuse("stored as " + class_name(type_class) + ", not as ids");
+  check_fits(w, guarded(w, [&] { return hdf5::dataset_shape(d); }), type_size(w, d), file_size_);
+  std::vector<std::int64_t> pairs = read_checksummed(w, d, [&] { return hdf5::read_int64s(d); });
+  if (!pairs.empty()) {
+    if (!has_dataset(step, "id"))
+      w.refuse("the step has broken bonds but no field id to resolve them");
+    result_checks::check_broken_bonds(w, pairs, read_field(step, "id").values);
+  }
+  return pairs;
 }
 
 DiagnosticsTable ResultFile::read_diagnostics() const {
   hdf5::ErrorSilencer silence;
+  const Where w = where(fmt::kDiagnosticsDataset);
+  if (!hdf5::link_exists(file_.get(), fmt::kDiagnosticsDataset))
+    w.refuse("missing: every result has a diagnostics table");
   DiagnosticsTable table = read_table(fmt::kDiagnosticsDataset);
+  result_checks::check_diagnostics(w, table, dimension_);
 
   if (hdf5::link_exists(file_.get(), fmt::kTimeStepLimitDataset)) {
-    hdf5::Handle limits = hdf5::open_dataset(file_.get(), fmt::kTimeStepLimitDataset);
-    const auto limit_shape = hdf5::dataset_shape(limits.get());
-    const std::size_t count = limit_shape.empty() ? 0 : static_cast<std::size_t>(limit_shape[0]);
+    const Where lw = where(fmt::kTimeStepLimitDataset);
+    hdf5::Handle limits =
+        guarded(lw, [&] { return hdf5::open_dataset(file_.get(), fmt::kTimeStepLimitDataset); });
+    const hid_t l = limits.get();
+    const H5T_class_t type_class = guarded(lw, [&] { return hdf5::type_class(l); });
+    if (type_class != H5T_COMPOUND)
+      lw.refuse("stored as " + class_name(type_class) + ", not as (reason, particle_id) records");
+    const auto limit_shape = shape_of(lw, l);
+    if (limit_shape.size() != 1)
+      lw.refuse("shape " + result_checks::shape_text(limit_shape) + ", not one record per row");
+    const std::size_t count = limit_shape[0];
+    if (count > table.rows)
+      lw.refuse(std::to_string(count) + " records, more than the " + std::to_string(table.rows) +
+                " rows of " + fmt::kDiagnosticsDataset);
+    check_fits(lw, guarded(lw, [&] { return hdf5::dataset_shape(l); }), type_size(lw, l),
+               file_size_);
     hdf5::Handle type = fmt::time_step_limit_type();
     std::vector<fmt::TimeStepLimitRecord> records(count);
     if (count > 0)
-      hdf5::check(H5Dread(limits.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, records.data()),
-                  "HDF5: cannot read " + std::string(fmt::kTimeStepLimitDataset));
-    for (const auto& record : records) {
+      read_checksummed(lw, l, [&] {
+        hdf5::check(H5Dread(l, type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, records.data()),
+                    "HDF5: cannot read the records");
+        return 0;
+      });
+    for (std::size_t r = 0; r < records.size(); ++r) {
+      const auto& record = records[r];
       std::size_t length = 0;
       while (length < fmt::kReasonLength && record.reason[length] != '\0')
         ++length;
-      table.limit_reasons.emplace_back(record.reason, length);
+      const std::string_view reason(record.reason, length);
+      if (length == fmt::kReasonLength || !printable(reason))
+        lw.refuse("record " + std::to_string(r) + ": the reason is not a terminated text");
+      if (record.particle_id < -1)
+        lw.refuse("record " + std::to_string(r) + ": particle id " +
+                  std::to_string(record.particle_id) + " (ids are >= 0, -1 for none)");
+      table.limit_reasons.emplace_back(reason);
       table.limit_particle_ids.push_back(record.particle_id);
     }
   }
   return table;
+}
+
+VerifyReport ResultFile::verify(std::size_t step) const {
+  check_step(step);
+  VerifyReport report;
+  const std::string group_path = fmt::step_group_path(step);
+  const auto count = [&](std::string_view name) {
+    hdf5::ErrorSilencer silence;
+    const std::string object = group_path + "/" + std::string(name);
+    hdf5::Handle dataset =
+        guarded(where(object), [&] { return hdf5::open_dataset(file_.get(), object); });
+    note(report, where(object), dataset.get());
+  };
+  std::set<std::string> done;
+  for (const ResultField& field : fields(step)) {
+    read_field(step, field.name);
+    count(field.name);
+    done.insert(field.name);
+  }
+  std::vector<std::string> links;
+  {
+    hdf5::ErrorSilencer silence;
+    hdf5::Handle group =
+        guarded(where(group_path), [&] { return hdf5::open_group(file_.get(), group_path); });
+    links = guarded(where(group_path), [&] { return link_names(group.get()); });
+  }
+  for (const std::string& name : links) {
+    if (done.count(name) > 0) continue;
+    if (name == fmt::kFragmentsName)
+      read_fragments(step);
+    else if (name == fmt::kBrokenBondsName)
+      read_broken_bonds(step);
+    else
+      read_field(step, name);
+    count(name);
+  }
+  return report;
+}
+
+VerifyReport ResultFile::verify() const {
+  VerifyReport report;
+  const auto count = [&](const char* object) {
+    hdf5::ErrorSilencer silence;
+    if (!hdf5::link_exists(file_.get(), object)) return;
+    hdf5::Handle dataset =
+        guarded(where(object), [&] { return hdf5::open_dataset(file_.get(), object); });
+    note(report, where(object), dataset.get());
+  };
+  case_text();
+  count(fmt::kCaseDataset);
+  {
+    hdf5::ErrorSilencer silence;
+    if (hdf5::link_exists(file_.get(), fmt::kConnectivityDataset)) {
+      const Where w = where(fmt::kConnectivityDataset);
+      hdf5::Handle dataset =
+          guarded(w, [&] { return hdf5::open_dataset(file_.get(), fmt::kConnectivityDataset); });
+      const auto shape = shape_of(w, dataset.get());
+      if (shape.size() != 1) w.refuse("shape " + result_checks::shape_text(shape) + ", not (n,)");
+      check_fits(w, guarded(w, [&] { return hdf5::dataset_shape(dataset.get()); }),
+                 type_size(w, dataset.get()), file_size_);
+      const auto values =
+          read_checksummed(w, dataset.get(), [&] { return hdf5::read_int64s(dataset.get()); });
+      for (std::size_t i = 0; i < values.size(); ++i)
+        if (values[i] != static_cast<std::int64_t>(i))
+          w.refuse("value " + std::to_string(values[i]) + " at index " + std::to_string(i) +
+                   ": the connectivity is 0, 1, ..., n - 1");
+      count(fmt::kConnectivityDataset);
+    }
+  }
+  read_diagnostics();
+  count(fmt::kDiagnosticsDataset);
+  count(fmt::kTimeStepLimitDataset);
+  read_interface_forces();
+  count(fmt::kInterfaceForcesDataset);
+  for (std::size_t k = 0; k < step_count(); ++k) {
+    const VerifyReport step = verify(k);
+    report.datasets += step.datasets;
+    report.checksummed += step.checksummed;
+  }
+  return report;
 }
 
 }  // namespace shard

@@ -1,6 +1,8 @@
 #pragma once
 // Reading a shard-result file (docs/results.md) through the file format alone, as the ParaView
-// plugin, `shard info` and `shard export` do: no solver types beyond FieldRank.
+// plugin, `shard info` and `shard export` do: no solver types beyond FieldRank. Every read is
+// checked against the format (result_checks.hpp): a damaged or inconsistent file is refused
+// with a ResultFileError that names the file, the dataset and what is wrong.
 
 #include <cstddef>
 #include <cstdint>
@@ -10,6 +12,8 @@
 #include <vector>
 
 #include "shard/io/hdf5_support.hpp"
+#include "shard/io/result_checks.hpp"
+#include "shard/io/run_provenance.hpp"
 #include "shard/particles/field_info.hpp"
 
 namespace shard {
@@ -46,13 +50,25 @@ struct DiagnosticsTable {
   std::size_t column(std::string_view name) const;
 };
 
+/// What ResultFile::verify read.
+struct VerifyReport {
+  std::size_t datasets = 0;     ///< datasets read and checked that hold values (empty ones too
+                                ///< are read, but have nothing to check)
+  std::size_t checksummed = 0;  ///< of them, those with a Fletcher32 checksum (files written
+                                ///< before checksums have none)
+};
+
 /// An open result file (read only). "Output step" k is the group /steps/k, k = 0..step_count()-1;
 /// solver_step(k) is the simulation's step number at that output.
 class ResultFile {
  public:
   /// Opens `path`; throws std::runtime_error naming the path if it is missing, not HDF5, not a
-  /// shard-result file, or of a newer format version.
+  /// shard-result file, or of a newer format version, and ResultFileError if its root or step
+  /// attributes break the format (docs/results.md, "What the readers check").
   explicit ResultFile(const std::filesystem::path& path);
+  /// Whether `path` is an HDF5 file whose root attribute format says shard-result (however
+  /// damaged the rest): the ParaView plugin claims such files and reports what is wrong.
+  static bool is_result_file(const std::filesystem::path& path) noexcept;
   ResultFile(ResultFile&&) noexcept = default;
   ResultFile& operator=(ResultFile&&) noexcept = default;
 
@@ -71,6 +87,11 @@ class ResultFile {
   const std::vector<std::string>& material_names() const { return material_names_; }
   /// The case file text embedded at the start of the run.
   std::string case_text() const;
+  /// Version, commit, command line and threads of the run that wrote the file (empty and 0 in
+  /// files written before provenance was recorded, or by a writer that was given none).
+  const RunProvenance& provenance() const { return provenance_; }
+  /// When the run ended (UTC, ISO 8601), or empty while it runs or when it was killed.
+  const std::string& finished() const { return finished_; }
 
   std::size_t step_count() const { return times_.size(); }
   const std::vector<double>& times() const { return times_; }
@@ -78,11 +99,15 @@ class ResultFile {
   long solver_step(std::size_t step) const;
   std::size_t particle_count(std::size_t step) const;
 
-  /// The fields of an output step, in the solver's declaration order.
+  /// The fields of an output step, in the solver's declaration order. Checked: every listed
+  /// dataset exists with its attributes, holds numbers (integers for body, material, fragment and
+  /// id) and has the shape of its rank for the step's particle count and the dimension.
   std::vector<ResultField> fields(std::size_t step) const;
   /// Whether the step has a dataset of that name (fields and helper datasets like position3).
   bool has_dataset(std::size_t step, std::string_view name) const;
   /// One dataset of an output step; throws std::out_of_range for an unknown step or name.
+  /// Checked: the shape (as fields()), the checksum, and the values the format constrains
+  /// (masses finite and positive; body, material and fragment indices in range; ids >= 0).
   FieldData read_field(std::size_t step, std::string_view name) const;
 
   DiagnosticsTable read_diagnostics() const;
@@ -97,10 +122,21 @@ class ResultFile {
   /// empty when the run had no pair damage.
   std::vector<std::int64_t> read_broken_bonds(std::size_t step) const;
 
+  /// Reads and checks every dataset of output step `step` (its fields, the padded copies, its
+  /// connectivity, fragment table and broken bonds), so that a damaged byte anywhere in the
+  /// step is reported; throws ResultFileError naming the first damaged dataset.
+  VerifyReport verify(std::size_t step) const;
+  /// Reads and checks every dataset of the file: /case, /connectivity, the diagnostics and
+  /// interface-force tables, and every output step.
+  VerifyReport verify() const;
+
  private:
   void check_step(std::size_t step) const;
+  result_checks::Where where(std::string object) const { return {path_.string(), object}; }
   /// A float64 (rows, columns) table with `columns` and `units` attributes.
   DiagnosticsTable read_table(const std::string& name) const;
+  /// The number of rows of the step's fragment table (0 without one), from its shape alone.
+  std::size_t fragment_rows(std::size_t step) const;
 
   std::filesystem::path path_;
   hdf5::Handle file_;
@@ -112,6 +148,9 @@ class ResultFile {
   double output_interval_ = 0.0;
   std::vector<std::string> body_names_;
   std::vector<std::string> material_names_;
+  RunProvenance provenance_;
+  std::string finished_;
+  std::uintmax_t file_size_ = 0;  ///< bytes: no dataset can need more
   std::vector<double> times_;
   std::vector<long> solver_steps_;
   std::vector<std::size_t> particle_counts_;

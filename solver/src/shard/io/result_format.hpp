@@ -21,11 +21,17 @@ inline constexpr char kFormatAttribute[] = "format";
 inline constexpr char kVersionAttribute[] = "format_version";
 inline constexpr char kDimensionAttribute[] = "dimension";
 inline constexpr char kTitleAttribute[] = "title";
-inline constexpr char kCreatedAttribute[] = "created";
+inline constexpr char kCreatedAttribute[] = "created";    ///< UTC, ISO 8601: the run's start
+inline constexpr char kFinishedAttribute[] = "finished";  ///< UTC, ISO 8601: the run's end
 inline constexpr char kCompletedAttribute[] = "completed";
 inline constexpr char kIntervalAttribute[] = "output_interval";
 inline constexpr char kBodyNamesAttribute[] = "body_names";  ///< string array, index = field body
 inline constexpr char kMaterialNamesAttribute[] = "material_names";  ///< index = field material
+// Provenance (run_provenance.hpp).
+inline constexpr char kShardVersionAttribute[] = "shard_version";
+inline constexpr char kShardCommitAttribute[] = "shard_commit";
+inline constexpr char kCommandLineAttribute[] = "command_line";
+inline constexpr char kThreadsAttribute[] = "threads";
 
 // Root datasets and groups.
 inline constexpr char kCaseDataset[] = "/case";
@@ -65,6 +71,11 @@ struct TimeStepLimitRecord {
 };
 /// The HDF5 compound type of TimeStepLimitRecord (members "reason" and "particle_id").
 hdf5::Handle time_step_limit_type();
+
+/// The names of the fragment table's columns, in order (damage/fragments.hpp).
+inline constexpr std::string_view kFragmentColumns[] = {
+    "body",       "particle_count", "mass",       "centroid.x", "centroid.y",
+    "centroid.z", "velocity.x",     "velocity.y", "velocity.z", "radius_of_gyration"};
 
 /// "/steps/000042": the group of output step k (six digits, more when k > 999999).
 std::string step_group_path(std::size_t k);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iomanip>
 #include <locale>
+#include <optional>
 #include <sstream>
 
 #include "shard/io/result_format.hpp"
@@ -65,10 +66,43 @@ std::string with_precision(double value, int digits = 6) {
   return text.str();
 }
 
+std::size_t line_count(const std::string& text) {
+  if (text.empty()) return 0;
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) +
+         (text.back() == '\n' ? 0 : 1);
+}
+
+/// Version, commit, command line, threads, start and end of the run, and the embedded case.
+void print_provenance(const ResultFile& file, std::ostream& out) {
+  const RunProvenance& run = file.provenance();
+  const std::string not_recorded = "(not recorded)";
+  out << "  shard         "
+      << (run.version.empty() ? not_recorded
+                              : run.version + ", commit " +
+                                    (run.commit.empty() ? std::string("unknown") : run.commit))
+      << "\n";
+  out << "  command line  " << (run.command_line.empty() ? not_recorded : run.command_line) << "\n";
+  out << "  threads       " << (run.threads > 0 ? std::to_string(run.threads) : not_recorded)
+      << "\n";
+  out << "  started       " << file.created() << "\n";
+  out << "  finished      "
+      << (file.finished().empty() ? std::string("(not recorded: the run did not finish)")
+                                  : file.finished())
+      << "\n";
+  const std::size_t lines = line_count(file.case_text());
+  out << "  case file     ";
+  if (lines == 0)
+    out << "(not recorded)\n";
+  else
+    out << lines << " lines, embedded (shard info --case prints it)\n";
+}
+
 }  // namespace
 
-void print_result_info(const std::filesystem::path& h5, std::ostream& out_stream) {
+void print_result_info(const std::filesystem::path& h5, std::ostream& out_stream, bool verify) {
   const ResultFile file(h5);
+  std::optional<VerifyReport> verified;
+  if (verify) verified = file.verify();
   std::ostringstream out;
   out.imbue(std::locale::classic());
   const std::size_t steps = file.step_count();
@@ -80,6 +114,17 @@ void print_result_info(const std::filesystem::path& h5, std::ostream& out_stream
   out << "  dimension     " << file.dimension() << "D\n";
   out << "  completed     "
       << (file.completed() ? "yes" : "no (the run stopped early or is still running)") << "\n";
+  print_provenance(file, out);
+  if (verified) {
+    out << "  integrity     " << verified->datasets << " datasets read and checked, ";
+    if (verified->checksummed == verified->datasets)
+      out << "all with Fletcher32 checksums\n";
+    else if (verified->checksummed == 0)
+      out << "none with checksums (a file from before checksums: damaged values are found only "
+             "where they break the format)\n";
+    else
+      out << verified->checksummed << " with Fletcher32 checksums\n";
+  }
   if (steps == 0) {
     out << "  output steps  0\n";
     out_stream << out.str();
@@ -135,7 +180,8 @@ void print_result_info(const std::filesystem::path& h5, std::ostream& out_stream
           out, std::string("momentum ") + axes[d], drift.momentum[d], drift.momentum_relative,
           "max sum m|v| = " + with_precision(drift.momentum_scale, 4) + " " + momentum_unit,
           momentum_unit);
-    if (!table.limit_reasons.empty()) {
+    // The limit of the last row (a killed run can leave one row without its limit record).
+    if (!table.limit_reasons.empty() && table.limit_reasons.size() == table.rows) {
       out << "  last time step " << with_precision(table.at(last, table.column("dt")), 4)
           << " s, limited by " << table.limit_reasons.back();
       if (table.limit_particle_ids.back() >= 0)
@@ -164,6 +210,11 @@ void print_result_info(const std::filesystem::path& h5, std::ostream& out_stream
     }
   }
   out_stream << out.str();
+}
+
+void print_case_text(const std::filesystem::path& h5, std::ostream& out) {
+  const ResultFile file(h5);
+  out << file.case_text();
 }
 
 }  // namespace shard

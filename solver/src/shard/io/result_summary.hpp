@@ -32,9 +32,16 @@ struct ConservationDrift {
 /// The drift over a diagnostics table (columns named as kDiagnosticsColumns).
 ConservationDrift conservation_drift(const DiagnosticsTable& table);
 
-/// Prints title, dimension, completion, particle count, output steps and times, the fields
-/// with their units, the conservation drift and the last time-step limit. Throws
-/// std::runtime_error if the file cannot be read as a result.
-void print_result_info(const std::filesystem::path& h5, std::ostream& out);
+/// Prints title, dimension, completion, where the result came from (version, commit, command
+/// line, threads, start and end), particle count, output steps and times, the fields with their
+/// units, the conservation drift and the last time-step limit. With `verify` (the default) it
+/// first reads and checks every dataset of the file (ResultFile::verify) and says how many carry
+/// a checksum. Throws std::runtime_error (ResultFileError naming the dataset for a damaged file)
+/// if the file cannot be read as a result; nothing is printed then.
+void print_result_info(const std::filesystem::path& h5, std::ostream& out, bool verify = true);
+
+/// Prints the case file text the run started from (`shard info --case`), as it was: it can be
+/// saved and run again.
+void print_case_text(const std::filesystem::path& h5, std::ostream& out);
 
 }  // namespace shard

@@ -21,6 +21,20 @@ namespace fmt = result_format;
 
 namespace {
 
+/// Every dataset of a result carries HDF5's Fletcher32 checksum (docs/results.md, "Integrity").
+constexpr hdf5::Checksum kChecksum = hdf5::Checksum::fletcher32;
+/// Half the entries of a chunk index node (H5Pset_istore_k).
+constexpr unsigned kChunkIndexK = 4;
+
+/// String attributes of a result: fixed-length, so their bytes are inside the object header
+/// and covered by its checksum (variable-length strings live in the unchecked global heap).
+void write_text(hid_t object, const std::string& name, std::string_view value) {
+  hdf5::write_attribute(object, name, value, hdf5::StringStorage::fixed);
+}
+void write_text(hid_t object, const std::string& name, std::span<const std::string> values) {
+  hdf5::write_attribute(object, name, values, hdf5::StringStorage::fixed);
+}
+
 /// An empty extendible dataset of shape (0, columns...) with unlimited rows, chunked by rows.
 hdf5::Handle create_table(hid_t file, const char* name, hid_t type,
                           std::span<const hsize_t> row_shape) {
@@ -36,6 +50,7 @@ hdf5::Handle create_table(hid_t file, const char* name, hid_t type,
   hdf5::Handle properties = hdf5::checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose,
                                           "HDF5: cannot create dataset properties");
   hdf5::check(H5Pset_chunk(properties.get(), rank, chunk.data()), "HDF5: cannot set chunks");
+  hdf5::check(H5Pset_fletcher32(properties.get()), "HDF5: cannot set the Fletcher32 checksum");
   return hdf5::checked(
       H5Dcreate2(file, name, type, space.get(), H5P_DEFAULT, properties.get(), H5P_DEFAULT),
       H5Dclose, std::string("HDF5: cannot create dataset ") + name);
@@ -73,10 +88,10 @@ std::string utc_now() {
 }
 
 void write_field_attributes(hid_t dataset, const FieldInfo& info) {
-  hdf5::write_attribute(dataset, fmt::kUnitAttribute, info.unit);
-  hdf5::write_attribute(dataset, fmt::kSymbolAttribute, info.symbol);
-  hdf5::write_attribute(dataset, fmt::kDescriptionAttribute, info.description);
-  hdf5::write_attribute(dataset, fmt::kRankAttribute, fmt::rank_name(info.rank));
+  write_text(dataset, fmt::kUnitAttribute, info.unit);
+  write_text(dataset, fmt::kSymbolAttribute, info.symbol);
+  write_text(dataset, fmt::kDescriptionAttribute, info.description);
+  write_text(dataset, fmt::kRankAttribute, fmt::rank_name(info.rank));
 }
 
 std::string display_name(const FieldInfo& info) {
@@ -111,8 +126,8 @@ void write_vector(hid_t group, const std::string& group_path, const FieldInfo& i
     for (int d = 0; d < Dim; ++d)
       values[i * Dim + d] = array[i](d);
   const std::array<hsize_t, 2> dims{rows, static_cast<hsize_t>(Dim)};
-  hdf5::Handle dataset =
-      hdf5::write_dataset(group, name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, dims, values.data());
+  hdf5::Handle dataset = hdf5::write_dataset(group, name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, dims,
+                                             values.data(), kChecksum);
   write_field_attributes(dataset.get(), info);
 
   const std::string padded = fmt::padded_vector_name(info.name);
@@ -127,10 +142,10 @@ void write_vector(hid_t group, const std::string& group_path, const FieldInfo& i
         values3[i * 3 + d] = array[i](d);
     const std::array<hsize_t, 2> dims3{rows, 3};
     hdf5::Handle copy = hdf5::write_dataset(group, padded, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, dims3,
-                                            values3.data());
-    hdf5::write_attribute(copy.get(), fmt::kUnitAttribute, info.unit);
-    hdf5::write_attribute(copy.get(), fmt::kDescriptionAttribute,
-                          name + " padded to three components with zeros (for XDMF)");
+                                            values3.data(), kChecksum);
+    write_text(copy.get(), fmt::kUnitAttribute, info.unit);
+    write_text(copy.get(), fmt::kDescriptionAttribute,
+               name + " padded to three components with zeros (for XDMF)");
   }
   const XdmfDataItem item{group_path + "/" + padded, {n, 3}, false, 8};
   if (info.name == fields::position.name) grid.geometry = item;
@@ -153,8 +168,8 @@ void write_tensor(hid_t group, const std::string& group_path, const FieldInfo& i
       for (int c = 0; c < Dim; ++c)
         values[(i * Dim + r) * Dim + c] = array[i](r, c);
   const std::array<hsize_t, 3> dims{n, static_cast<hsize_t>(Dim), static_cast<hsize_t>(Dim)};
-  hdf5::Handle dataset =
-      hdf5::write_dataset(group, name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, dims, values.data());
+  hdf5::Handle dataset = hdf5::write_dataset(group, name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, dims,
+                                             values.data(), kChecksum);
   write_field_attributes(dataset.get(), info);
   const std::string_view type = Dim == 3 ? "Tensor" : (Dim == 2 ? "Matrix" : "Scalar");
   std::vector<std::size_t> view{n};
@@ -184,7 +199,7 @@ void write_field(hid_t group, const std::string& group_path, const FieldInfo& de
         is_double ? H5T_NATIVE_DOUBLE : (is_int32 ? H5T_NATIVE_INT32 : H5T_NATIVE_INT64);
     const hid_t file_type = is_double ? H5T_IEEE_F64LE : (is_int32 ? H5T_STD_I32LE : H5T_STD_I64LE);
     hdf5::Handle dataset =
-        hdf5::write_dataset(group, name, memory_type, file_type, dims, array.data());
+        hdf5::write_dataset(group, name, memory_type, file_type, dims, array.data(), kChecksum);
     write_field_attributes(dataset.get(), info);
     grid.attributes.push_back(
         {display_name(info), "Scalar", {path, {n}, !is_double, static_cast<int>(sizeof(T))}});
@@ -217,9 +232,8 @@ void write_field(hid_t group, const std::string& group_path, const FieldInfo& de
 template <int Dim>
 void write_fragments(hid_t group, const std::string& group_path, const FragmentTable<Dim>& table) {
   const std::string mass_unit(unit_in_dimension("kg", Dim));
-  const std::vector<std::string> names{
-      "body",       "particle_count", "mass",       "centroid.x", "centroid.y",
-      "centroid.z", "velocity.x",     "velocity.y", "velocity.z", "radius_of_gyration"};
+  const std::vector<std::string> names(std::begin(fmt::kFragmentColumns),
+                                       std::end(fmt::kFragmentColumns));
   const std::vector<std::string> units{"1", "1",   mass_unit, "m",   "m",
                                        "m", "m/s", "m/s",     "m/s", "m"};
   const std::size_t columns = names.size(), rows = table.fragments.size();
@@ -238,13 +252,13 @@ void write_fragments(hid_t group, const std::string& group_path, const FragmentT
   }
   const std::array<hsize_t, 2> dims{rows, columns};
   hdf5::Handle dataset = hdf5::write_dataset(group, fmt::kFragmentsName, H5T_NATIVE_DOUBLE,
-                                             H5T_IEEE_F64LE, dims, values.data());
-  hdf5::write_attribute(dataset.get(), fmt::kColumnsAttribute, names);
-  hdf5::write_attribute(dataset.get(), fmt::kUnitsAttribute, units);
-  hdf5::write_attribute(dataset.get(), fmt::kDescriptionAttribute,
-                        "connected components through intact bonds, by decreasing mass; row r is "
-                        "fragment r of the field 'fragment' (" +
-                            group_path + ")");
+                                             H5T_IEEE_F64LE, dims, values.data(), kChecksum);
+  write_text(dataset.get(), fmt::kColumnsAttribute, names);
+  write_text(dataset.get(), fmt::kUnitsAttribute, units);
+  write_text(dataset.get(), fmt::kDescriptionAttribute,
+             "connected components through intact bonds, by decreasing mass; row r is "
+             "fragment r of the field 'fragment' (" +
+                 group_path + ")");
 }
 
 /// The step's broken bonds as pairs of particle ids (id_i < id_j), for drawing cracks.
@@ -261,11 +275,10 @@ void write_broken_bonds(hid_t group, const std::string& group_path, const Partic
     }
   const std::array<hsize_t, 2> dims{ids.size() / 2, 2};
   hdf5::Handle dataset = hdf5::write_dataset(group, fmt::kBrokenBondsName, H5T_NATIVE_INT64,
-                                             H5T_STD_I64LE, dims, ids.data());
-  hdf5::write_attribute(dataset.get(), fmt::kUnitAttribute, "1");
-  hdf5::write_attribute(
-      dataset.get(), fmt::kDescriptionAttribute,
-      "ids (field 'id') of the two particles of each broken bond (" + group_path + ")");
+                                             H5T_STD_I64LE, dims, ids.data(), kChecksum);
+  write_text(dataset.get(), fmt::kUnitAttribute, "1");
+  write_text(dataset.get(), fmt::kDescriptionAttribute,
+             "ids (field 'id') of the two particles of each broken bond (" + group_path + ")");
 }
 
 /// What the packages hand over at an output step, written into the step's group: their fields
@@ -356,15 +369,28 @@ ResultWriter<Dim>::ResultWriter(std::filesystem::path directory, std::string ste
 
   hdf5::ErrorSilencer silence;
   const std::string where = " in " + h5_path_.string();
+  // The HDF5 1.8 file format (readable by HDF5 1.8 and later): its superblock, object headers
+  // (with their attributes and links) and heaps carry checksums, so a damaged header is reported
+  // instead of being trusted; the datasets carry their own (kChecksum).
+  hdf5::Handle access = hdf5::checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose,
+                                      "HDF5: cannot create file access properties");
+  hdf5::check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18),
+              "HDF5: cannot select the 1.8 file format");
+  // Each checksummed dataset has a chunk index (a version 1 B-tree) whose nodes HDF5 sizes for
+  // 2 K entries: with the default K = 32 they take about 2 KiB a dataset, a third of a small
+  // result, for datasets of one or a few chunks. K = 4 keeps them small.
+  hdf5::Handle creation = hdf5::checked(H5Pcreate(H5P_FILE_CREATE), H5Pclose,
+                                        "HDF5: cannot create file creation properties");
+  hdf5::check(H5Pset_istore_k(creation.get(), kChunkIndexK), "HDF5: cannot size chunk indexes");
   file_ = hdf5::checked(H5Fcreate(h5_path_.c_str(), overwrite ? H5F_ACC_TRUNC : H5F_ACC_EXCL,
-                                  H5P_DEFAULT, H5P_DEFAULT),
+                                  creation.get(), access.get()),
                         H5Fclose, "cannot create result file " + h5_path_.string());
   const hid_t root = file_.get();
-  hdf5::write_attribute(root, fmt::kFormatAttribute, fmt::kFormatName);
+  write_text(root, fmt::kFormatAttribute, fmt::kFormatName);
   hdf5::write_attribute(root, fmt::kVersionAttribute, std::int64_t{fmt::kFormatVersion});
   hdf5::write_attribute(root, fmt::kDimensionAttribute, std::int64_t{Dim});
-  hdf5::write_attribute(root, fmt::kTitleAttribute, title_);
-  hdf5::write_attribute(root, fmt::kCreatedAttribute, utc_now());
+  write_text(root, fmt::kTitleAttribute, title_);
+  write_text(root, fmt::kCreatedAttribute, utc_now());
   hdf5::write_attribute(root, fmt::kIntervalAttribute, interval_);
   hdf5::write_attribute(root, fmt::kCompletedAttribute, std::int64_t{0});
   hdf5::write_string_dataset(root, fmt::kCaseDataset, case_text);
@@ -378,13 +404,13 @@ ResultWriter<Dim>::ResultWriter(std::filesystem::path directory, std::string ste
     names.emplace_back(column.name);
     units.emplace_back(unit_in_dimension(column.unit, Dim));
   }
-  hdf5::write_attribute(diagnostics_.get(), fmt::kColumnsAttribute, names);
-  hdf5::write_attribute(diagnostics_.get(), fmt::kUnitsAttribute, units);
+  write_text(diagnostics_.get(), fmt::kColumnsAttribute, names);
+  write_text(diagnostics_.get(), fmt::kUnitsAttribute, units);
   hdf5::Handle record = fmt::time_step_limit_type();
   limits_ = create_table(root, fmt::kTimeStepLimitDataset, record.get(), {});
-  hdf5::write_attribute(limits_.get(), fmt::kDescriptionAttribute,
-                        "per /diagnostics row: the criterion that set the time step and the id of "
-                        "the limiting particle (-1 when no particle sets it)");
+  write_text(limits_.get(), fmt::kDescriptionAttribute,
+             "per /diagnostics row: the criterion that set the time step and the id of "
+             "the limiting particle (-1 when no particle sets it)");
   hdf5::check(H5Fflush(root, H5F_SCOPE_GLOBAL), "HDF5: cannot flush " + h5_path_.string());
 }
 
@@ -397,9 +423,20 @@ void ResultWriter<Dim>::write_names(const Model<Dim>& model) {
   std::vector<std::string> materials;
   for (const Material& material : model.materials)
     materials.push_back(material.name);
-  if (!model.body_names.empty())
-    hdf5::write_attribute(root, fmt::kBodyNamesAttribute, model.body_names);
-  if (!materials.empty()) hdf5::write_attribute(root, fmt::kMaterialNamesAttribute, materials);
+  if (!model.body_names.empty()) write_text(root, fmt::kBodyNamesAttribute, model.body_names);
+  if (!materials.empty()) write_text(root, fmt::kMaterialNamesAttribute, materials);
+}
+
+template <int Dim>
+void ResultWriter<Dim>::write_provenance(const RunProvenance& provenance) {
+  if (!file_.valid()) throw std::logic_error("result writer: the file is closed");
+  hdf5::ErrorSilencer silence;
+  const hid_t root = file_.get();
+  write_text(root, fmt::kShardVersionAttribute, provenance.version);
+  write_text(root, fmt::kShardCommitAttribute, provenance.commit);
+  write_text(root, fmt::kCommandLineAttribute, provenance.command_line);
+  hdf5::write_attribute(root, fmt::kThreadsAttribute, std::int64_t{provenance.threads});
+  hdf5::check(H5Fflush(root, H5F_SCOPE_GLOBAL), "HDF5: cannot flush " + h5_path_.string());
 }
 
 template <int Dim>
@@ -486,11 +523,11 @@ void ResultWriter<Dim>::append_interface_forces(const Simulation<Dim>& simulatio
     const std::array<hsize_t, 1> columns{names.size()};
     interface_forces_ =
         create_table(file_.get(), fmt::kInterfaceForcesDataset, H5T_IEEE_F64LE, columns);
-    hdf5::write_attribute(interface_forces_.get(), fmt::kColumnsAttribute, names);
-    hdf5::write_attribute(interface_forces_.get(), fmt::kUnitsAttribute, units);
-    hdf5::write_attribute(interface_forces_.get(), fmt::kDescriptionAttribute,
-                          "per /diagnostics row: the force on each contact's first body from its "
-                          "second, and each rigid plane's and rigid surface's force on the bodies");
+    write_text(interface_forces_.get(), fmt::kColumnsAttribute, names);
+    write_text(interface_forces_.get(), fmt::kUnitsAttribute, units);
+    write_text(interface_forces_.get(), fmt::kDescriptionAttribute,
+               "per /diagnostics row: the force on each contact's first body from its "
+               "second, and each rigid plane's and rigid surface's force on the bodies");
   }
   force_row_.assign(3 * interfaces, 0.0);
   std::size_t column = 0;
@@ -539,7 +576,7 @@ void ResultWriter<Dim>::write_step(const Particles<Dim>& particles, const Diagno
   StepGroupOutputs<Dim> outputs(group.get(), group_path, particles, grid, names);
   for (const auto& package : packages)
     package->write_outputs(outputs);
-  hdf5::write_attribute(group.get(), fmt::kFieldsAttribute, names);
+  write_text(group.get(), fmt::kFieldsAttribute, names);
 
   // Connectivity 0..n-1 for the Polyvertex topology: shared while n stays what it was first.
   std::vector<std::int64_t> connectivity;
@@ -548,7 +585,8 @@ void ResultWriter<Dim>::write_step(const Particles<Dim>& particles, const Diagno
     for (std::size_t i = 0; i < n; ++i)
       connectivity[i] = static_cast<std::int64_t>(i);
     const std::array<hsize_t, 1> dims{n};
-    hdf5::write_dataset(location, name, H5T_NATIVE_INT64, H5T_STD_I64LE, dims, connectivity.data());
+    hdf5::write_dataset(location, name, H5T_NATIVE_INT64, H5T_STD_I64LE, dims, connectivity.data(),
+                        kChecksum);
   };
   if (k == 0) {
     write_connectivity(file_.get(), fmt::kConnectivityDataset);
@@ -597,6 +635,7 @@ void ResultWriter<Dim>::finish(bool completed) {
   if (!file_.valid()) return;
   hdf5::ErrorSilencer silence;
   hdf5::write_attribute(file_.get(), fmt::kCompletedAttribute, std::int64_t{completed ? 1 : 0});
+  write_text(file_.get(), fmt::kFinishedAttribute, utc_now());
   hdf5::check(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "HDF5: cannot flush " + h5_path_.string());
   limits_.close();
   diagnostics_.close();

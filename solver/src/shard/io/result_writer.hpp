@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "shard/io/hdf5_support.hpp"
+#include "shard/io/run_provenance.hpp"
 #include "shard/physics/physics_package.hpp"
 #include "shard/simulation/model.hpp"
 #include "shard/simulation/observer.hpp"
@@ -22,7 +23,9 @@ namespace shard {
 /// Writes a run's results as it goes. Output at t = 0 (on_start), at the first step at or past
 /// each multiple of the output interval (interval 0: first and last only), and at the end. Every
 /// output step is flushed to disk and the sidecar rewritten atomically, so a crash loses at most
-/// one interval and never corrupts what was written. Not copyable (it owns the open file).
+/// one interval and never corrupts what was written. Every dataset carries a Fletcher32 checksum
+/// and the file's metadata the 1.8 format's checksums, so that readers detect damaged bytes
+/// (docs/results.md, "Integrity"). Not copyable (it owns the open file).
 template <int Dim>
 class ResultWriter final : public Observer<Dim> {
  public:
@@ -50,7 +53,11 @@ class ResultWriter final : public Observer<Dim> {
   /// Records the model's body and material names (root attributes body_names and
   /// material_names, indexed by the fields body and material), once; on_start calls it.
   void write_names(const Model<Dim>& model);
-  /// Marks the file completed (1) or not (0) and closes it; later writes throw std::logic_error.
+  /// Records where the run came from (root attributes shard_version, shard_commit,
+  /// command_line, threads); `shard run` calls it before the run starts.
+  void write_provenance(const RunProvenance& provenance);
+  /// Marks the file completed (1) or not (0), records the end time (root attribute finished)
+  /// and closes it; later writes throw std::logic_error.
   void finish(bool completed);
 
   const std::filesystem::path& h5_path() const { return h5_path_; }
