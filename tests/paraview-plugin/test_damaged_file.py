@@ -43,7 +43,11 @@ intact_count = particle_count(servermanager.Fetch(reader))
 check(intact_count > 0, "the intact result loads (%d particles)" % intact_count)
 simple.Delete(reader)
 
+factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
 for path in damaged:
+    claimed = factory.CanReadFile(path, servermanager.ActiveConnection.Session)
+    check(claimed and factory.GetReaderName() == "ShardReader",
+          "%s is offered to the Shard reader (%s)" % (path, factory.GetReaderName()))
     print("loading %s (the reader reports the damage below)" % path, flush=True)
     damaged_reader = simple.ShardResultReader(FileName=path)
     damaged_reader.UpdatePipeline()
