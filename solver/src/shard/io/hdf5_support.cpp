@@ -223,8 +223,12 @@ std::vector<hsize_t> chunk_shape(std::span<const hsize_t> dims, std::size_t valu
   std::size_t row_bytes = std::max<std::size_t>(value_bytes, 1);
   for (std::size_t d = 1; d < chunk.size(); ++d)
     row_bytes *= static_cast<std::size_t>(std::max<hsize_t>(chunk[d], 1));
-  const hsize_t rows = std::max<hsize_t>(1, kChunkBytes / row_bytes);
-  chunk[0] = std::clamp<hsize_t>(rows, 1, std::max<hsize_t>(dims[0], 1));
+  // As many chunks as kChunkBytes needs, of equal rows: HDF5 stores the last chunk whole, so
+  // chunks of kChunkBytes would pad it with up to a chunk of nothing.
+  const hsize_t n = std::max<hsize_t>(dims[0], 1);
+  const hsize_t most_rows = std::max<hsize_t>(1, kChunkBytes / row_bytes);
+  const hsize_t chunks = (n + most_rows - 1) / most_rows;
+  chunk[0] = (n + chunks - 1) / chunks;
   return chunk;
 }
 

@@ -80,7 +80,8 @@ enum class Checksum { none, fletcher32 };
 inline constexpr std::size_t kChunkBytes = std::size_t{1} << 20;
 
 /// The chunk shape for a dataset of shape `dims` whose values take `value_bytes` bytes: the
-/// trailing dimensions whole and about kChunkBytes / (bytes of one row) rows, at least one.
+/// trailing dimensions whole, and the rows split into as few chunks of equal rows as keep each
+/// within kChunkBytes (at least one row a chunk).
 std::vector<hsize_t> chunk_shape(std::span<const hsize_t> dims, std::size_t value_bytes);
 
 /// Dataset creation properties for `checksum`: the default (contiguous) for none or an empty

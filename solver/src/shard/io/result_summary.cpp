@@ -85,10 +85,13 @@ void print_provenance(const ResultFile& file, std::ostream& out) {
   out << "  threads       " << (run.threads > 0 ? std::to_string(run.threads) : not_recorded)
       << "\n";
   out << "  started       " << file.created() << "\n";
-  out << "  finished      "
-      << (file.finished().empty() ? std::string("(not recorded: the run did not finish)")
-                                  : file.finished())
-      << "\n";
+  out << "  finished      ";
+  if (!file.finished().empty())
+    out << file.finished() << "\n";
+  else if (file.completed())
+    out << not_recorded << "\n";  // a file from before the end time was recorded
+  else
+    out << "(not recorded: the run did not finish)\n";
   const std::size_t lines = line_count(file.case_text());
   out << "  case file     ";
   if (lines == 0)
