@@ -6,6 +6,7 @@
 //   corrupt_result IN OUT shorten OBJECT K   OBJECT rewritten with K rows fewer
 //   corrupt_result IN OUT set OBJECT I VALUE element I of OBJECT set to VALUE (nan, inf too)
 //   corrupt_result IN OUT remove OBJECT      the link OBJECT removed
+//   corrupt_result IN OUT unwritten OBJECT   OBJECT recreated with its chunks never written
 //   corrupt_result IN OUT legacy             a copy without checksums (the older layout)
 
 #include <cstdlib>
@@ -47,6 +48,8 @@ int main(int argc, char** argv) {
                    std::strtod(argument(3).c_str(), nullptr));
     else if (fault == "remove")
       t::remove_link(out, argument(1));
+    else if (fault == "unwritten")
+      t::drop_chunks(out, argument(1));
     else
       throw std::runtime_error("unknown fault " + fault);
   } catch (const std::exception& error) {

@@ -84,6 +84,11 @@ refused flipped-fragments /steps/000003/fragments "the Fletcher32 checksum does 
   flip /steps/000003/fragments
 refused damaged-header /steps/000003/density "incorrect metadata checksum" \
   header /steps/000003/density
+refused damaged-steps-group /steps/000000 "the metadata checksum does not match" \
+  header /steps
+refused unwritten-chunk /steps/000003/specific_internal_energy_rate \
+  "the chunk at (0) is missing from the dataset's chunk index" \
+  unwritten /steps/000003/specific_internal_energy_rate
 refused truncated / "truncated file" truncate 0.6
 refused short-density /steps/000003/density "448 values, the step has 452 particles" \
   shorten /steps/000003/density 4

@@ -88,7 +88,7 @@ void copy_attributes(hid_t from, hid_t to, bool variable_strings) {
 /// A copy of dataset `source` as `name` in `location`: same type, shape and values, storage as
 /// `properties` says.
 hdf5::Handle copy_dataset(hid_t source, hid_t location, const std::string& name, hid_t properties,
-                          hsize_t rows_removed = 0) {
+                          hsize_t rows_removed = 0, bool write_values = true) {
   hdf5::Handle type = hdf5::checked(H5Dget_type(source), H5Tclose, "HDF5: type");
   hdf5::Handle space = hdf5::checked(H5Dget_space(source), H5Sclose, "HDF5: space");
   const int rank = H5Sget_simple_extent_ndims(space.get());
@@ -116,7 +116,7 @@ hdf5::Handle copy_dataset(hid_t source, hid_t location, const std::string& name,
   std::size_t kept = 1;
   for (hsize_t d : dims)
     kept *= static_cast<std::size_t>(d);
-  if (kept > 0)
+  if (kept > 0 && write_values)
     hdf5::check(H5Dwrite(copy.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()),
                 "HDF5: cannot write " + name);
   return copy;
@@ -199,6 +199,26 @@ void shorten_dataset(const std::filesystem::path& file, const std::string& objec
     }
     hdf5::Handle copy =
         copy_dataset(dataset.get(), h5.get(), temporary, copy_properties.get(), rows_removed);
+    copy_attributes(dataset.get(), copy.get(), false);
+  }
+  hdf5::check(H5Ldelete(h5.get(), object.c_str(), H5P_DEFAULT), "HDF5: cannot unlink " + object);
+  hdf5::check(
+      H5Lmove(h5.get(), temporary.c_str(), h5.get(), object.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+      "HDF5: cannot rename to " + object);
+}
+
+void drop_chunks(const std::filesystem::path& file, const std::string& object) {
+  hdf5::ErrorSilencer silence;
+  hdf5::Handle h5 = open_file(file, H5F_ACC_RDWR);
+  const std::string temporary = object + "_unwritten";
+  {
+    hdf5::Handle dataset = hdf5::open_dataset(h5.get(), object);
+    hdf5::Handle properties =
+        hdf5::checked(H5Dget_create_plist(dataset.get()), H5Pclose, "HDF5: properties");
+    if (H5Pget_layout(properties.get()) != H5D_CHUNKED)
+      throw std::runtime_error(object + " is not chunked");
+    hdf5::Handle copy = copy_dataset(dataset.get(), h5.get(), temporary, properties.get(), 0,
+                                     /*write_values=*/false);
     copy_attributes(dataset.get(), copy.get(), false);
   }
   hdf5::check(H5Ldelete(h5.get(), object.c_str(), H5P_DEFAULT), "HDF5: cannot unlink " + object);

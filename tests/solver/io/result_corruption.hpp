@@ -31,6 +31,11 @@ void truncate_file(const std::filesystem::path& file, double fraction);
 void shorten_dataset(const std::filesystem::path& file, const std::string& object,
                      std::size_t rows_removed);
 
+/// Replaces the chunked dataset `object` by one of the same shape, storage and attributes whose
+/// chunks were never written, as a damaged chunk index leaves it: HDF5 reads its values as
+/// zeros without an error.
+void drop_chunks(const std::filesystem::path& file, const std::string& object);
+
 /// Writes `value` at element `index` (C order) of dataset `object`, converted to its type.
 void set_value(const std::filesystem::path& file, const std::string& object, std::size_t index,
                double value);

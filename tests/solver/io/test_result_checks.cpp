@@ -158,6 +158,19 @@ TEST_F(DamagedResult, AnInvertedZeroWordEscapesTheChecksumButNotTheChecks) {
                     "row 1, column body: value 3.23786e-319 is not a body index"));
 }
 
+// HDF5 reads a chunk its index does not hold as zeros, without an error: the reader asks the
+// index for every chunk first.
+TEST_F(DamagedResult, AChunkMissingFromItsIndexIsRefused) {
+  const auto file = copy();
+  testing::drop_chunks(file, "/steps/000003/specific_internal_energy_rate");
+  const ResultFile result(file);
+  EXPECT_TRUE(names(refusal([&] { result.read_field(kLast, "specific_internal_energy_rate"); }),
+                    file, "/steps/000003/specific_internal_energy_rate",
+                    "the chunk at (0) is missing from the dataset's chunk index"));
+  expect_commands_refuse(file, "/steps/000003/specific_internal_energy_rate",
+                         "is missing from the dataset's chunk index");
+}
+
 TEST_F(DamagedResult, FlippedBytesInTheDiagnosticsAreAChecksumMismatch) {
   const auto file = copy();
   testing::flip_dataset_bytes(file, "/diagnostics", 4);
@@ -176,6 +189,14 @@ TEST_F(DamagedResult, AFlippedHeaderByteIsAMetadataChecksumMismatch) {
   EXPECT_TRUE(
       names(refusal([&] { result.fields(kLast); }), file, "/steps/000003/density", "checksum"));
   expect_commands_refuse(file, "/steps/000003/density", "checksum");
+}
+
+// A damaged group is refused, never read as absent (here: as a result without output steps).
+TEST_F(DamagedResult, ADamagedStepsGroupIsNotReadAsNoSteps) {
+  const auto file = copy();
+  testing::flip_header_byte(file, "/steps");
+  EXPECT_TRUE(names(refusal([&] { ResultFile{file}; }), file, "/steps/000000",
+                    "the metadata checksum does not match"));
 }
 
 TEST_F(DamagedResult, ATruncatedFileIsRefusedWhenOpened) {

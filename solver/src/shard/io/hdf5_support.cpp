@@ -210,10 +210,7 @@ Handle open_dataset(hid_t location, const std::string& name) {
 
 bool link_exists(hid_t location, const std::string& name) {
   const htri_t exists = H5Lexists(location, name.c_str(), H5P_DEFAULT);
-  if (exists < 0) {
-    H5Eclear2(H5E_DEFAULT);
-    return false;
-  }
+  if (exists < 0) fail("HDF5: cannot look up " + name);
   return exists > 0;
 }
 
@@ -288,6 +285,54 @@ bool is_integer_dataset(hid_t dataset) {
 H5T_class_t type_class(hid_t dataset) {
   Handle type = checked(H5Dget_type(dataset), H5Tclose, "HDF5: cannot get a dataset's type");
   return H5Tget_class(type.get());
+}
+
+std::string chunk_index_problem(hid_t dataset) {
+#if H5_VERSION_GE(1, 10, 5)
+  Handle properties = checked(H5Dget_create_plist(dataset), H5Pclose,
+                              "HDF5: cannot get a dataset's creation properties");
+  if (H5Pget_layout(properties.get()) != H5D_CHUNKED) return {};
+  const std::vector<hsize_t> dims = dataset_shape(dataset);
+  std::vector<hsize_t> chunk(dims.size());
+  if (H5Pget_chunk(properties.get(), static_cast<int>(chunk.size()), chunk.data()) < 0)
+    fail("HDF5: cannot get a dataset's chunks");
+  for (std::size_t d = 0; d < dims.size(); ++d)
+    if (dims[d] == 0)
+      return {};
+    else if (chunk[d] == 0)
+      return "the dataset's chunks have a zero dimension";
+  // Every chunk of the grid, in C order: offsets k * chunk[d] below dims[d].
+  std::vector<hsize_t> offset(dims.size(), 0);
+  while (true) {
+    unsigned filter_mask = 0;
+    haddr_t address = HADDR_UNDEF;
+    hsize_t size = 0;
+    check(H5Dget_chunk_info_by_coord(dataset, offset.data(), &filter_mask, &address, &size),
+          "HDF5: cannot look up a chunk");
+    const auto at = [&] {
+      std::string text = "(";
+      for (std::size_t d = 0; d < offset.size(); ++d)
+        text += (d > 0 ? ", " : "") + std::to_string(offset[d]);
+      return text + ")";
+    };
+    if (address == HADDR_UNDEF || size == 0)
+      return "the chunk at " + at() + " is missing from the dataset's chunk index (damaged)";
+    if (filter_mask != 0)
+      return "the chunk at " + at() + " is marked as stored without its filters (damaged index)";
+    std::size_t d = dims.size();
+    while (d > 0) {
+      --d;
+      offset[d] += chunk[d];
+      if (offset[d] < dims[d]) break;
+      offset[d] = 0;
+      if (d == 0) return {};
+    }
+    if (dims.empty()) return {};
+  }
+#else
+  (void)dataset;
+  return {};
+#endif
 }
 
 bool has_fletcher32(hid_t dataset) {

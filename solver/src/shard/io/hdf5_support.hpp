@@ -68,6 +68,8 @@ Handle checked(hid_t id, Handle::Closer close, const std::string& what);
 
 Handle open_group(hid_t location, const std::string& name);
 Handle open_dataset(hid_t location, const std::string& name);
+/// Whether `name` (a path whose groups exist) is a link; throws through fail() when HDF5 cannot
+/// tell (a damaged group header or link index), so that damage never reads as absence.
 bool link_exists(hid_t location, const std::string& name);
 
 /// How a dataset's values are stored. `none`: contiguous, as written. `fletcher32`: in chunks of
@@ -97,6 +99,12 @@ Handle write_dataset(hid_t location, const std::string& name, hid_t memory_type,
 
 /// Whether a dataset is stored with the Fletcher32 checksum filter.
 bool has_fletcher32(hid_t dataset);
+/// For a chunked dataset, the first chunk of its shape that its chunk index (a version 1 B-tree,
+/// which has no checksum) does not hold, or holds marked as unfiltered, described as "the chunk
+/// at (0, 0) is missing from the dataset's chunk index"; empty when every chunk is there, for a
+/// contiguous dataset, and with HDF5 before 1.10.5 (no H5Dget_chunk_info_by_coord). HDF5 reads
+/// a chunk it cannot find as zeros without an error, so a reader asks first.
+std::string chunk_index_problem(hid_t dataset);
 /// The class of a dataset's type (H5T_FLOAT, H5T_INTEGER, H5T_STRING, ...).
 H5T_class_t type_class(hid_t dataset);
 

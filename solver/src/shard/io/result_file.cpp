@@ -49,18 +49,25 @@ std::string class_name(H5T_class_t type_class) {
   }
 }
 
-/// Refuses a dataset whose shape, at `value_bytes` a value, needs more bytes than the file has
-/// (a damaged shape, caught before anything is allocated for it).
-void check_fits(const Where& where, const std::vector<hsize_t>& shape, std::size_t value_bytes,
-                std::uintmax_t file_size) {
-  long double bytes = static_cast<long double>(std::max<std::size_t>(value_bytes, 1));
+/// Checks a dataset's storage before it is read: its shape must not need more bytes than the
+/// file has (a damaged shape, caught before anything is allocated for it), and each of its chunks
+/// must be in the chunk index (a damaged index makes HDF5 return zeros for a chunk it cannot
+/// find: hdf5::chunk_index_problem).
+void check_storage(const Where& where, hid_t dataset, std::uintmax_t file_size) {
+  const std::vector<hsize_t> shape = guarded(where, [&] { return hdf5::dataset_shape(dataset); });
+  hdf5::Handle type =
+      guarded(where, [&] { return hdf5::checked(H5Dget_type(dataset), H5Tclose, "HDF5: type"); });
+  long double bytes = static_cast<long double>(std::max<std::size_t>(H5Tget_size(type.get()), 1));
   for (hsize_t d : shape)
     bytes *= static_cast<long double>(d);
-  if (bytes <= static_cast<long double>(file_size)) return;
-  const std::vector<std::size_t> dims(shape.begin(), shape.end());
-  where.refuse("shape " + result_checks::shape_text(dims) + " needs " +
-               std::to_string(static_cast<unsigned long long>(bytes)) +
-               " bytes, more than the file's " + std::to_string(file_size));
+  if (bytes > static_cast<long double>(file_size)) {
+    const std::vector<std::size_t> dims(shape.begin(), shape.end());
+    where.refuse("shape " + result_checks::shape_text(dims) + " needs " +
+                 std::to_string(static_cast<unsigned long long>(bytes)) +
+                 " bytes, more than the file's " + std::to_string(file_size));
+  }
+  const std::string problem = guarded(where, [&] { return hdf5::chunk_index_problem(dataset); });
+  if (!problem.empty()) where.refuse(problem);
 }
 
 /// Reads a whole dataset with `read`, reporting a Fletcher32 mismatch as damage and any other
@@ -88,12 +95,6 @@ auto read_checksummed(const Where& where, hid_t dataset, Read&& read) -> decltyp
 std::vector<std::size_t> shape_of(const Where& where, hid_t dataset) {
   const auto dims = guarded(where, [&] { return hdf5::dataset_shape(dataset); });
   return std::vector<std::size_t>(dims.begin(), dims.end());
-}
-
-std::size_t type_size(const Where& where, hid_t dataset) {
-  hdf5::Handle type =
-      guarded(where, [&] { return hdf5::checked(H5Dget_type(dataset), H5Tclose, "HDF5: type"); });
-  return H5Tget_size(type.get());
 }
 
 /// The names of the links of a group, in name order.
@@ -237,7 +238,7 @@ ResultFile::ResultFile(const std::filesystem::path& path) : path_(path) {
   for (std::size_t k = 0; has_steps; ++k) {
     const std::string group_path = fmt::step_group_path(k);
     const Where step_where = where(group_path);
-    if (!hdf5::link_exists(root, group_path)) break;
+    if (!guarded(step_where, [&] { return hdf5::link_exists(root, group_path); })) break;
     hdf5::Handle group = guarded(step_where, [&] { return hdf5::open_group(root, group_path); });
     const hid_t g = group.get();
     if (!guarded(step_where, [&] { return hdf5::has_attribute(g, fmt::kFieldsAttribute); })) break;
@@ -269,14 +270,18 @@ ResultFile::ResultFile(const std::filesystem::path& path) : path_(path) {
 
 std::string ResultFile::case_text() const {
   hdf5::ErrorSilencer silence;
-  if (!hdf5::link_exists(file_.get(), fmt::kCaseDataset)) return {};
+  if (!exists(fmt::kCaseDataset)) return {};
   const Where w = where(fmt::kCaseDataset);
   hdf5::Handle dataset =
       guarded(w, [&] { return hdf5::open_dataset(file_.get(), fmt::kCaseDataset); });
-  check_fits(w, guarded(w, [&] { return hdf5::dataset_shape(dataset.get()); }),
-             type_size(w, dataset.get()), file_size_);
+  check_storage(w, dataset.get(), file_size_);
   return read_checksummed(
       w, dataset.get(), [&] { return hdf5::read_string_dataset(file_.get(), fmt::kCaseDataset); });
+}
+
+bool ResultFile::exists(const std::string& object) const {
+  hdf5::ErrorSilencer silence;
+  return guarded(where(object), [&] { return hdf5::link_exists(file_.get(), object); });
 }
 
 void ResultFile::check_step(std::size_t step) const {
@@ -320,7 +325,7 @@ std::vector<ResultField> ResultFile::fields(std::size_t step) const {
       group_where.refuse("attribute fields lists a name that is not a dataset name");
     if (!seen.insert(name).second) group_where.refuse("attribute fields lists " + name + " twice");
     const Where w = where(group_path + "/" + name);
-    if (!hdf5::link_exists(group.get(), name))
+    if (!guarded(w, [&] { return hdf5::link_exists(group.get(), name); }))
       w.refuse("listed in the step's fields, but the step has no such dataset");
     hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(group.get(), name); });
     const hid_t d = dataset.get();
@@ -355,12 +360,12 @@ std::vector<ResultField> ResultFile::fields(std::size_t step) const {
 bool ResultFile::has_dataset(std::size_t step, std::string_view name) const {
   check_step(step);
   hdf5::ErrorSilencer silence;
-  return hdf5::link_exists(file_.get(), fmt::step_group_path(step) + "/" + std::string(name));
+  return exists(fmt::step_group_path(step) + "/" + std::string(name));
 }
 
 std::size_t ResultFile::fragment_rows(std::size_t step) const {
   const std::string name = fmt::step_group_path(step) + "/" + fmt::kFragmentsName;
-  if (!hdf5::link_exists(file_.get(), name)) return 0;
+  if (!exists(name)) return 0;
   const Where w = where(name);
   hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(file_.get(), name); });
   const auto shape = shape_of(w, dataset.get());
@@ -411,7 +416,7 @@ FieldData ResultFile::read_field(std::size_t step, std::string_view name) const 
 
   FieldData data;
   data.shape = shape;
-  check_fits(w, guarded(w, [&] { return hdf5::dataset_shape(d); }), type_size(w, d), file_size_);
+  check_storage(w, d, file_size_);
   data.values = read_checksummed(w, d, [&] { return hdf5::read_doubles(d); });
 
   using result_checks::ValueRule;
@@ -466,7 +471,7 @@ DiagnosticsTable ResultFile::read_table(const std::string& name) const {
     w.refuse("shape " + result_checks::shape_text(shape) + ", but the attribute columns names " +
              std::to_string(table.columns.size()) + " columns");
   table.rows = shape[0];
-  check_fits(w, guarded(w, [&] { return hdf5::dataset_shape(d); }), type_size(w, d), file_size_);
+  check_storage(w, d, file_size_);
   table.values = read_checksummed(w, d, [&] { return hdf5::read_doubles(d); });
   result_checks::check_table_columns(w, table, {});
   return table;
@@ -474,7 +479,7 @@ DiagnosticsTable ResultFile::read_table(const std::string& name) const {
 
 DiagnosticsTable ResultFile::read_interface_forces() const {
   hdf5::ErrorSilencer silence;
-  if (!hdf5::link_exists(file_.get(), fmt::kInterfaceForcesDataset)) return {};
+  if (!exists(fmt::kInterfaceForcesDataset)) return {};
   DiagnosticsTable table = read_table(fmt::kInterfaceForcesDataset);
   const Where w = where(fmt::kInterfaceForcesDataset);
   if (table.columns.size() % 3 != 0)
@@ -488,7 +493,7 @@ DiagnosticsTable ResultFile::read_fragments(std::size_t step) const {
   check_step(step);
   hdf5::ErrorSilencer silence;
   const std::string name = fmt::step_group_path(step) + "/" + fmt::kFragmentsName;
-  if (!hdf5::link_exists(file_.get(), name)) return {};
+  if (!exists(name)) return {};
   DiagnosticsTable table = read_table(name);
   result_checks::check_fragment_table(where(name), table, particle_counts_[step],
                                       body_names_.size(), dimension_);
@@ -499,7 +504,7 @@ std::vector<std::int64_t> ResultFile::read_broken_bonds(std::size_t step) const 
   check_step(step);
   hdf5::ErrorSilencer silence;
   const std::string name = fmt::step_group_path(step) + "/" + fmt::kBrokenBondsName;
-  if (!hdf5::link_exists(file_.get(), name)) return {};
+  if (!exists(name)) return {};
   const Where w = where(name);
   hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(file_.get(), name); });
   const hid_t d = dataset.get();
@@ -508,7 +513,7 @@ std::vector<std::int64_t> ResultFile::read_broken_bonds(std::size_t step) const 
     w.refuse("shape " + result_checks::shape_text(shape) + ", not a (bonds, 2) table");
   const H5T_class_t type_class = guarded(w, [&] { return hdf5::type_class(d); });
   if (type_class != H5T_INTEGER) w.refuse("stored as " + class_name(type_class) + ", not as ids");
-  check_fits(w, guarded(w, [&] { return hdf5::dataset_shape(d); }), type_size(w, d), file_size_);
+  check_storage(w, d, file_size_);
   std::vector<std::int64_t> pairs = read_checksummed(w, d, [&] { return hdf5::read_int64s(d); });
   if (!pairs.empty()) {
     if (!has_dataset(step, "id"))
@@ -521,12 +526,11 @@ std::vector<std::int64_t> ResultFile::read_broken_bonds(std::size_t step) const 
 DiagnosticsTable ResultFile::read_diagnostics() const {
   hdf5::ErrorSilencer silence;
   const Where w = where(fmt::kDiagnosticsDataset);
-  if (!hdf5::link_exists(file_.get(), fmt::kDiagnosticsDataset))
-    w.refuse("missing: every result has a diagnostics table");
+  if (!exists(fmt::kDiagnosticsDataset)) w.refuse("missing: every result has a diagnostics table");
   DiagnosticsTable table = read_table(fmt::kDiagnosticsDataset);
   result_checks::check_diagnostics(w, table, dimension_);
 
-  if (hdf5::link_exists(file_.get(), fmt::kTimeStepLimitDataset)) {
+  if (exists(fmt::kTimeStepLimitDataset)) {
     const Where lw = where(fmt::kTimeStepLimitDataset);
     hdf5::Handle limits =
         guarded(lw, [&] { return hdf5::open_dataset(file_.get(), fmt::kTimeStepLimitDataset); });
@@ -541,8 +545,7 @@ DiagnosticsTable ResultFile::read_diagnostics() const {
     if (count > table.rows)
       lw.refuse(std::to_string(count) + " records, more than the " + std::to_string(table.rows) +
                 " rows of " + fmt::kDiagnosticsDataset);
-    check_fits(lw, guarded(lw, [&] { return hdf5::dataset_shape(l); }), type_size(lw, l),
-               file_size_);
+    check_storage(lw, l, file_size_);
     hdf5::Handle type = fmt::time_step_limit_type();
     std::vector<fmt::TimeStepLimitRecord> records(count);
     if (count > 0)
@@ -610,7 +613,7 @@ VerifyReport ResultFile::verify() const {
   VerifyReport report;
   const auto count = [&](const char* object) {
     hdf5::ErrorSilencer silence;
-    if (!hdf5::link_exists(file_.get(), object)) return;
+    if (!exists(object)) return;
     hdf5::Handle dataset =
         guarded(where(object), [&] { return hdf5::open_dataset(file_.get(), object); });
     note(report, where(object), dataset.get());
@@ -619,14 +622,13 @@ VerifyReport ResultFile::verify() const {
   count(fmt::kCaseDataset);
   {
     hdf5::ErrorSilencer silence;
-    if (hdf5::link_exists(file_.get(), fmt::kConnectivityDataset)) {
+    if (exists(fmt::kConnectivityDataset)) {
       const Where w = where(fmt::kConnectivityDataset);
       hdf5::Handle dataset =
           guarded(w, [&] { return hdf5::open_dataset(file_.get(), fmt::kConnectivityDataset); });
       const auto shape = shape_of(w, dataset.get());
       if (shape.size() != 1) w.refuse("shape " + result_checks::shape_text(shape) + ", not (n,)");
-      check_fits(w, guarded(w, [&] { return hdf5::dataset_shape(dataset.get()); }),
-                 type_size(w, dataset.get()), file_size_);
+      check_storage(w, dataset.get(), file_size_);
       const auto values =
           read_checksummed(w, dataset.get(), [&] { return hdf5::read_int64s(dataset.get()); });
       for (std::size_t i = 0; i < values.size(); ++i)

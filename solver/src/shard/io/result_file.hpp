@@ -133,6 +133,9 @@ class ResultFile {
  private:
   void check_step(std::size_t step) const;
   result_checks::Where where(std::string object) const { return {path_.string(), object}; }
+  /// Whether the link `object` exists; refuses (ResultFileError) when HDF5 cannot tell, as in a
+  /// group whose header or link index is damaged, so that a damaged group never reads as absent.
+  bool exists(const std::string& object) const;
   /// A float64 (rows, columns) table with `columns` and `units` attributes.
   DiagnosticsTable read_table(const std::string& name) const;
   /// The number of rows of the step's fragment table (0 without one), from its shape alone.
