@@ -127,6 +127,32 @@ TEST_F(DamagedResult, IntactFileVerifiesWithEveryDatasetChecksummed) {
   EXPECT_NE(fragments.str().find("2 fragments"), std::string::npos) << fragments.str();
 }
 
+// The storage that makes damage visible: a checksum on every dataset, fixed-length strings (in
+// the checksummed object headers, not the unchecked global heap) under HDF5's default ASCII tag,
+// which readers asking for plain C strings (this project's before checksums) can read.
+TEST_F(DamagedResult, DatasetsAreChecksummedAndStringsFixedLength) {
+  hdf5::ErrorSilencer silence;
+  hdf5::Handle h5 =
+      hdf5::checked(H5Fopen(intact().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open");
+  for (const char* name : {"/case", "/diagnostics", "/time_step_limit", "/connectivity",
+                           "/steps/000003/mass", "/steps/000003/fragments"}) {
+    hdf5::Handle dataset = hdf5::open_dataset(h5.get(), name);
+    EXPECT_TRUE(hdf5::has_fletcher32(dataset.get())) << name;
+  }
+  hdf5::Handle group = hdf5::open_group(h5.get(), "/steps/000003");
+  for (const auto& [object, attribute] :
+       std::vector<std::pair<hid_t, const char*>>{{h5.get(), "title"},
+                                                  {h5.get(), "body_names"},
+                                                  {h5.get(), "command_line"},
+                                                  {group.get(), "fields"}}) {
+    hdf5::Handle handle =
+        hdf5::checked(H5Aopen(object, attribute, H5P_DEFAULT), H5Aclose, attribute);
+    hdf5::Handle type = hdf5::checked(H5Aget_type(handle.get()), H5Tclose, attribute);
+    EXPECT_EQ(H5Tis_variable_str(type.get()), 0) << attribute;
+    EXPECT_EQ(H5Tget_cset(type.get()), H5T_CSET_ASCII) << attribute;
+  }
+}
+
 TEST_F(DamagedResult, FlippedBytesInAFieldAreAChecksumMismatch) {
   const auto file = copy();
   testing::flip_dataset_bytes(file, "/steps/000003/mass");

@@ -30,14 +30,16 @@ Handle variable_string_type() {
   return type;
 }
 
-/// A fixed-length, NUL-padded UTF-8 string type of `size` bytes (at least 1: HDF5 has no empty
-/// fixed-length string).
+/// A fixed-length, NUL-padded string type of `size` bytes (at least 1: HDF5 has no empty
+/// fixed-length string). The bytes are UTF-8, but the type keeps HDF5's default character set
+/// tag (ASCII): HDF5 converts no fixed-length string between ASCII and UTF-8, and readers that
+/// read strings as H5T_C_S1, this project's before checksums among them, would refuse a UTF-8
+/// tag.
 Handle fixed_string_type(std::size_t size) {
   Handle type = checked(H5Tcopy(H5T_C_S1), H5Tclose, "HDF5: cannot copy the string type");
   check(H5Tset_size(type.get(), std::max<std::size_t>(size, 1)),
         "HDF5: cannot size a fixed-length string");
   check(H5Tset_strpad(type.get(), H5T_STR_NULLPAD), "HDF5: cannot pad a string");
-  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "HDF5: cannot set UTF-8");
   return type;
 }
 

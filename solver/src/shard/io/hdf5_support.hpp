@@ -119,8 +119,9 @@ bool is_integer_dataset(hid_t dataset);
 
 /// How a string attribute stores its text. `variable`: variable-length strings, whose bytes live
 /// in the file's global heap (not checksummed: HDF5 trusts the stored lengths and addresses).
-/// `fixed`: fixed-length, NUL-padded strings as long as the longest value, stored in the
-/// attribute itself and so covered by the object header's checksum in the 1.8 file format.
+/// `fixed`: fixed-length, NUL-padded strings as long as the longest value (UTF-8 bytes under
+/// HDF5's default ASCII tag, which every string reader converts), stored in the attribute itself
+/// and so covered by the object header's checksum in the 1.8 file format.
 /// Readers read both (read_string_attribute, read_strings_attribute).
 enum class StringStorage { variable, fixed };
 
