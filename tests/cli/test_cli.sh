@@ -5,14 +5,7 @@ set -u
 shard=$1
 source_dir=$2
 work=$3
-failures=0
-checks=0
-check() {  # check DESCRIPTION COMMAND...: the command must succeed
-  description=$1
-  shift
-  checks=$((checks + 1))
-  if "$@"; then echo "ok: $description"; else echo "FAILED: $description"; failures=$((failures + 1)); fi
-}
+. "$(dirname "$0")/checks.sh"
 rm -rf "$work" && mkdir -p "$work"
 sod="$source_dir/samples/shock-tube/sod.toml"
 
@@ -90,5 +83,4 @@ check "shard info lists the contact fields" grep -Eq "contact_pressure +scalar +
 check "shard info reports the force between the bodies" \
   grep -Eq "contact\(left,right\) +\(.*\), largest \|F\| [0-9.]+e\+08" "$work/plate-info.out"
 
-echo "$((checks - failures)) passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish_checks

@@ -10,14 +10,7 @@ shard=$1
 corrupt=$2
 source_dir=$3
 work=$4
-failures=0
-checks=0
-check() {  # check DESCRIPTION COMMAND...: the command must succeed
-  description=$1
-  shift
-  checks=$((checks + 1))
-  if "$@"; then echo "ok: $description"; else echo "FAILED: $description"; failures=$((failures + 1)); fi
-}
+. "$(dirname "$0")/checks.sh"
 rm -rf "$work" && mkdir -p "$work"
 case_file="$work/tiny.toml"
 sed -e 's/^spacing = 2.5e-4$/spacing = 1.0e-3/' -e 's/^end_time = 1.2e-5$/end_time = 3.0e-6/' \
@@ -123,5 +116,4 @@ check "shard fragments reads the file without checksums, as the checksummed one"
 check "a NaN mass in a file without checksums is refused" test $? -eq 1
 check "... naming the dataset" grep -Fq "/steps/000003/mass: value nan at particle index 5" "$work/legacy-nan.err"
 
-echo "$((checks - failures)) of $checks checks passed"
-test "$failures" -eq 0
+finish_checks
