@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
   fragments_cmd->add_option("--min-particles", fragments.min_particles,
                             "leave fragments of fewer particles out of the Mott fit (default 1)");
   fragments_cmd->add_option("--body", fragments.body,
-                            "only the fragments of this body (its index, the field 'body')");
+                            "only the fragments of this body: its name, or its index (the field 'body')");
   fragments_cmd->add_option("--rows", fragments.rows,
                             "fragment rows to print, heaviest first (default 20; 0: all)");
 

@@ -44,6 +44,17 @@ check "shard info --case prints the case file as it was run" cmp -s "$work/case.
 check "shard export on the intact result exits 0" test $? -eq 0
 "$shard" fragments "$intact" >"$work/fragments.out" 2>&1
 check "shard fragments on the intact result exits 0" test $? -eq 0
+"$shard" fragments "$intact" --body wall >"$work/fragments-wall.out" 2>&1
+check "shard fragments --body takes a body's name" \
+  grep -Eq "^  [0-9]+ of them of body 1 'wall', mass " "$work/fragments-wall.out"
+"$shard" fragments "$intact" --body 1 >"$work/fragments-1.out" 2>&1
+check "shard fragments --body takes the same body's index" \
+  cmp -s "$work/fragments-wall.out" "$work/fragments-1.out"
+"$shard" fragments "$intact" --body lid >/dev/null 2>"$work/fragments-lid.err"
+check "shard fragments --body refuses an unknown body with exit code 1" test $? -eq 1
+check "shard fragments --body lists the file's bodies when it refuses one" \
+  grep -Fq "shard: error: --body lid: $intact has no such body (its bodies: 0 'charge', 1 'wall')" \
+  "$work/fragments-lid.err"
 
 # refused NAME DATASET TEXT FAULT...: a copy damaged by FAULT is refused by each command with
 # exit code 1 and a message "shard: error: FILE: DATASET: ...TEXT...".

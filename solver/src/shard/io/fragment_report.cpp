@@ -6,6 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "shard/damage/mott_fit.hpp"
@@ -25,10 +26,38 @@ std::size_t resolve_step(const ResultFile& file, std::optional<long> step) {
   return static_cast<std::size_t>(*step);
 }
 
+/// The index of the body `body` names: a name among the file's body names, or an index below the
+/// body count (any index for a file without names). Throws std::invalid_argument listing the
+/// bodies otherwise.
+long resolve_body(const ResultFile& file, const std::string& body) {
+  const std::vector<std::string>& names = file.body_names();
+  for (std::size_t b = 0; b < names.size(); ++b)
+    if (names[b] == body) return static_cast<long>(b);
+  std::size_t parsed = 0;
+  long index = -1;
+  try {
+    index = std::stol(body, &parsed);
+  } catch (const std::exception&) {
+    parsed = 0;
+  }
+  // A file written before the names were recorded takes any index.
+  if (parsed == body.size() && index >= 0 &&
+      (names.empty() || static_cast<std::size_t>(index) < names.size()))
+    return index;
+  std::string known;
+  for (std::size_t b = 0; b < names.size(); ++b)
+    known += (b ? ", " : "") + std::to_string(b) + " '" + names[b] + "'";
+  throw std::invalid_argument("--body " + body + ": " + file.path().string() +
+                              (names.empty() ? " names no bodies: give the body's index"
+                                             : " has no such body (its bodies: " + known + ")"));
+}
+
 /// One output step's fragment table, with what the report lists of it.
 struct FragmentListing {
   const DiagnosticsTable& table;
   const FragmentReportOptions& options;
+  std::optional<long> body_index;  ///< the body whose fragments are listed; none: all
+  std::string body_label;          ///< "body 1 'target'"
   int dim;
   std::size_t body, count, mass, radius, centroid, velocity;  ///< the table's columns
   std::string mass_unit;
@@ -37,9 +66,12 @@ struct FragmentListing {
   double covered = 0.0;          ///< their mass, which the mass fractions are of
 
   FragmentListing(const DiagnosticsTable& fragments, const FragmentReportOptions& report,
-                  int dimension, double particle_mass)
+                  std::optional<long> body_of_listing, std::string label, int dimension,
+                  double particle_mass)
       : table(fragments),
         options(report),
+        body_index(body_of_listing),
+        body_label(std::move(label)),
         dim(dimension),
         body(fragments.column("body")),
         count(fragments.column("particle_count")),
@@ -49,15 +81,15 @@ struct FragmentListing {
         velocity(fragments.column("velocity.x")),
         mass_unit(fragments.units[mass]),
         particles_total(particle_mass) {
-    covered = options.body ? 0.0 : particles_total;
+    covered = body_index ? 0.0 : particles_total;
     for (std::size_t r = 0; r < table.rows; ++r)
       if (listed_row(r)) {
         ++listed;
-        if (options.body) covered += table.at(r, mass);
+        if (body_index) covered += table.at(r, mass);
       }
   }
   bool listed_row(std::size_t r) const {
-    return !options.body || table.at(r, body) == static_cast<double>(*options.body);
+    return !body_index || table.at(r, body) == static_cast<double>(*body_index);
   }
 };
 
@@ -71,8 +103,8 @@ void print_totals(const FragmentListing& f, std::ostream& out) {
       << ", relative difference " << std::setprecision(3)
       << (f.particles_total > 0 ? (fragments_total - f.particles_total) / f.particles_total : 0.0)
       << ")\n";
-  if (f.options.body)
-    out << "  " << f.listed << " of them of body " << *f.options.body << ", mass "
+  if (f.body_index)
+    out << "  " << f.listed << " of them of " << f.body_label << ", mass "
         << std::setprecision(10) << f.covered << ' ' << f.mass_unit << '\n';
 }
 
@@ -116,7 +148,7 @@ void print_distribution_and_fit(const FragmentListing& f, std::ostream& out) {
       fitted.push_back(f.table.at(r, f.mass));
   out << "  cumulative distribution N(>=m), fragments of at least " << f.options.min_particles
       << " particle(s)";
-  if (f.options.body) out << " of body " << *f.options.body;
+  if (f.body_index) out << " of " << f.body_label;
   out << ":\n";
   out << "  " << std::setw(13) << std::string("m[").append(f.mass_unit).append("]") << std::setw(10)
       << "N(>=m)" << std::setw(16) << "mass fraction" << '\n';
@@ -154,8 +186,15 @@ void print_fragment_report(const std::filesystem::path& h5, const FragmentReport
     throw std::runtime_error(h5.string() + ": output step " + std::to_string(step) +
                              " has no fragment table (the run had no material with pair damage)");
   const FieldData particle_mass = file.read_field(step, "mass");
+  std::optional<long> body;
+  std::string body_label;
+  if (options.body) {
+    body = resolve_body(file, *options.body);
+    body_label = "body " + std::to_string(*body);
+    if (!file.body_names().empty()) body_label += " '" + file.body_names()[*body] + "'";
+  }
   const FragmentListing listing(
-      table, options, file.dimension(),
+      table, options, body, body_label, file.dimension(),
       std::accumulate(particle_mass.values.begin(), particle_mass.values.end(), 0.0));
 
   const auto old_flags = out.flags();

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <ostream>
+#include <string>
 
 namespace shard {
 
@@ -14,10 +15,13 @@ struct FragmentReportOptions {
   std::optional<long> step;       ///< output step; none: the last
   std::size_t min_particles = 1;  ///< fragments of fewer particles are left out of the fit
   std::size_t rows = 20;          ///< fragment rows printed (the heaviest); 0: all
-  std::optional<long> body;       ///< only the fragments of this body index; none: all
+  /// Only the fragments of this body: its name (the case's `[[bodies]] name`, root attribute
+  /// body_names) or its index (the field `body`); none: all.
+  std::optional<std::string> body;
 };
 
-/// Prints the report. Throws std::out_of_range (with the valid range) for a step the file lacks,
+/// Prints the report. Throws std::out_of_range (with the valid range) for a step the file lacks
+/// and std::invalid_argument (with the file's bodies) for a body it does not have,
 /// ResultFileError naming the dataset when a dataset of the step is damaged, and
 /// std::runtime_error when the step has no fragment table (a run without pair damage).
 void print_fragment_report(const std::filesystem::path& h5, const FragmentReportOptions& options,
