@@ -145,11 +145,11 @@ shard_add_sample_fragments_test(expanding_ring expanding_ring expanding-ring.h5
 shard_add_sample_test(copper_pmma copper-pmma/copper-pmma.toml)
 
 # Exploding cylinder (CASES.md F5): the sample (7238 particles, about 8 s on one thread), then
-# `shard fragments --body 1` on the wall; test_gurney_cylinder and test_exploding_cylinder check it.
+# `shard fragments --body wall` on the wall; test_gurney_cylinder and test_exploding_cylinder check it.
 shard_add_sample_test(exploding_cylinder exploding-cylinder/exploding-cylinder.toml)
 shard_add_sample_fragments_test(exploding_cylinder exploding_cylinder exploding-cylinder.h5
-  "[1-9][0-9] of them of body 1, mass .*of body 1:.*Mott fit N.*over [1-9][0-9]* fragments"
-  --body 1 --min-particles 3)
+  "[1-9][0-9] of them of body 1 'wall', mass .*of body 1 'wall':.*Mott fit N.*over [1-9][0-9]* fragments"
+  --body wall --min-particles 3)
 
 # Hypervelocity impact (CASES.md F4): the CI case (7824 particles, about 10 s on one thread), then
 # `shard fragments` on its result (the sphere breaks into hundreds of fragments); tests/verification/
