@@ -164,9 +164,21 @@ void print_distribution_and_fit(const FragmentListing& f, std::ostream& out) {
   const MottFit fit = fit_mott_distribution(fitted);
   if (fit.valid) {
     out << "  Mott fit N(>m) = N0 exp(-(2 m / m0)^(1/2)) over " << fit.fragments
-        << " fragments: m0 = " << fit.m0 << ' ' << f.mass_unit << ", N0 = " << fit.N0
-        << ", r = " << std::setprecision(4) << fit.correlation << std::setprecision(5)
+        << " fragments: m0 = " << fit.m0 << ' ' << f.mass_unit << " +- " << fit.m0_error << ' '
+        << f.mass_unit << " (jackknife standard error), N0 = " << fit.N0 << ", r = "
+        << std::setprecision(4) << fit.correlation << std::setprecision(5)
         << "; mean fragment mass " << fit.mean_mass << ' ' << f.mass_unit << '\n';
+    if (!fit.well_determined) {
+      out << "  caution: the fit is under-determined: ";
+      if (fit.fragments < kMottFitMinFragments)
+        out << "only " << fit.fragments << " fragments (at least " << kMottFitMinFragments
+            << " are needed for a two-parameter fit)";
+      else
+        out << "one fragment left out moves m0 by " << std::setprecision(3)
+            << 100.0 * fit.m0_error / fit.m0 << " % (standard error; at most "
+            << 100.0 * kMottFitMaxRelativeError << " % is accepted)";
+      out << "; read m0 and N0 as indications only, and pool runs of several flaw seeds\n";
+    }
   } else {
     out << "  Mott fit: too few fragments (" << fit.fragments
         << "; at least 3 of different masses)\n";
