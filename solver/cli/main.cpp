@@ -1,9 +1,12 @@
-// The `shard` command line: run a case, describe a result, export a step as CSV, report the
-// fragments of a step, fill a geometry file with particles, list the material library.
+// The `shard` command line: run a case (or an ensemble of flaw draws), describe a result, export a
+// step as CSV, report the fragments of a step (of one run or an ensemble), fill a geometry file
+// with particles, list the material library.
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <vector>
 
+#include "ensemble_command.hpp"
 #include "fill_command.hpp"
 #include "materials_command.hpp"
 #include "run_command.hpp"
@@ -71,6 +74,14 @@ int main(int argc, char** argv) {
                       "run directory (default: runs/<case name>)");
   run_cmd->add_flag("--overwrite", run.overwrite, "replace an existing result in the directory");
   run_cmd->add_flag("-q,--quiet", run.quiet, "no progress lines");
+  shard::cli::EnsembleOptions ensemble;
+  run_cmd->add_option("--seeds", ensemble.seeds,
+                      "run an ensemble of N draws of the case's random flaws, each its own result "
+                      "in DIR/draw-K/");
+  run_cmd->add_option("--jobs", ensemble.jobs,
+                      "with --seeds: draws run at once (default: as many as the cores)");
+  run_cmd->add_option("--seed-offset", run.seed_offset,
+                      "add K to every flaw seed of the case (draw K of an ensemble)");
   run.command_line = command_line(argc, argv);
 
   std::filesystem::path info_file;
@@ -94,19 +105,23 @@ int main(int argc, char** argv) {
   export_cmd->add_option("--csv", csv_file, "CSV file to write")->required();
   export_cmd->add_flag("--overwrite", export_overwrite, "replace an existing CSV file");
 
-  std::filesystem::path fragments_file;
+  std::vector<std::filesystem::path> fragments_files;
   std::string fragments_step = "last";
   shard::FragmentReportOptions fragments;
   auto* fragments_cmd = app.add_subcommand(
-      "fragments", "Print the fragments of one output step of a run with damage");
-  fragments_cmd->add_option("result", fragments_file, "result file (.h5)")
+      "fragments",
+      "Print the fragments of one output step of a run with damage, or of an ensemble of runs");
+  fragments_cmd
+      ->add_option("results", fragments_files,
+                   "result file (.h5); several: the runs of an ensemble (shard run --seeds)")
       ->required()
       ->check(CLI::ExistingFile);
   fragments_cmd->add_option("--step", fragments_step, "output step index, or 'last'");
   fragments_cmd->add_option("--min-particles", fragments.min_particles,
                             "leave fragments of fewer particles out of the Mott fit (default 1)");
-  fragments_cmd->add_option("--body", fragments.body,
-                            "only the fragments of this body: its name, or its index (the field 'body')");
+  fragments_cmd->add_option(
+      "--body", fragments.body,
+      "only the fragments of this body: its name, or its index (the field 'body')");
   fragments_cmd->add_option("--rows", fragments.rows,
                             "fragment rows to print, heaviest first (default 20; 0: all)");
 
@@ -121,7 +136,15 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    if (*run_cmd) return shard::cli::run_case(run, std::cout, std::cerr);
+    if (*run_cmd) {
+      if (run_cmd->count("--seeds") > 0)
+        return shard::cli::run_ensemble(run, ensemble, std::cout, std::cerr);
+      if (run_cmd->count("--jobs") > 0) {
+        std::cerr << "shard run: --jobs goes with --seeds\n";
+        return 2;
+      }
+      return shard::cli::run_case(run, std::cout, std::cerr);
+    }
     if (*fill_cmd) return shard::cli::fill_geometry(fill, std::cout);
     if (*materials_cmd) {
       shard::cli::print_materials(material_name, std::cout);
@@ -136,7 +159,10 @@ int main(int argc, char** argv) {
     }
     if (*fragments_cmd) {
       if (!parse_step("fragments", fragments_step, fragments.step)) return 2;
-      shard::print_fragment_report(fragments_file, fragments, std::cout);
+      if (fragments_files.size() == 1)
+        shard::print_fragment_report(fragments_files.front(), fragments, std::cout);
+      else
+        shard::print_ensemble_fragment_report(fragments_files, fragments, std::cout);
       return 0;
     }
     if (*export_cmd) {

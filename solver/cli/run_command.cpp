@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "shard/case/case_reader.hpp"
+#include "shard/case/flaw_seeds.hpp"
 #include "shard/contact/body_contact.hpp"
 #include "shard/core/extent_units.hpp"
 #include "shard/io/result_writer.hpp"
@@ -103,7 +104,10 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
 }  // namespace
 
 int run_case(const RunOptions& options, std::ostream& out, std::ostream& err) {
-  const CaseSpec spec = read_case_file(options.case_file);
+  CaseSpec spec = read_case_file(options.case_file);
+  if (options.seed_offset != 0 && offset_flaw_seeds(spec, options.seed_offset) == 0)
+    throw std::invalid_argument("--seed-offset: " + options.case_file.string() +
+                                " has no random draw (no failure or damage model with a seed)");
   const std::string case_text = read_text(options.case_file);
   const std::filesystem::path directory =
       options.output_directory.empty()

@@ -2,6 +2,7 @@
 // `shard run CASE [-o DIR]`: read and validate the case, build the model, run it with progress on
 // stderr, write the result (HDF5 + XDMF) and print a summary.
 
+#include <cstdint>
 #include <filesystem>
 #include <ostream>
 #include <string>
@@ -13,6 +14,8 @@ struct RunOptions {
   std::filesystem::path output_directory;  ///< empty: runs/<case stem> under the current directory
   bool overwrite = false;                  ///< replace an existing result of the same name
   bool quiet = false;                      ///< no progress lines
+  /// Added to every flaw seed of the case (case/flaw_seeds.hpp): draw k of an ensemble.
+  std::int64_t seed_offset = 0;
   std::string command_line;  ///< the command as typed, recorded in the result (provenance)
 };
 

@@ -5,3 +5,5 @@ shard_add_test(test_case_reader
     test_case_reader_detonations.cpp test_case_file_docs.cpp
     case_reader_test_support.hpp
   LABELS unit)
+shard_add_test(test_flaw_seeds SOURCES test_flaw_seeds.cpp case_reader_test_support.hpp
+  LABELS unit)

@@ -7,6 +7,7 @@ add_library(shard_case
   case_reader.cpp
   contact_reader.cpp
   detonation_reader.cpp
+  flaw_seeds.cpp
   initial_crack_reader.cpp
   material_reader.cpp
   particle_set_header.cpp

@@ -104,8 +104,8 @@ void print_totals(const FragmentListing& f, std::ostream& out) {
       << (f.particles_total > 0 ? (fragments_total - f.particles_total) / f.particles_total : 0.0)
       << ")\n";
   if (f.body_index)
-    out << "  " << f.listed << " of them of " << f.body_label << ", mass "
-        << std::setprecision(10) << f.covered << ' ' << f.mass_unit << '\n';
+    out << "  " << f.listed << " of them of " << f.body_label << ", mass " << std::setprecision(10)
+        << f.covered << ' ' << f.mass_unit << '\n';
 }
 
 /// The listed fragments, heaviest first, up to options.rows of them.
@@ -165,8 +165,8 @@ void print_distribution_and_fit(const FragmentListing& f, std::ostream& out) {
   if (fit.valid) {
     out << "  Mott fit N(>m) = N0 exp(-(2 m / m0)^(1/2)) over " << fit.fragments
         << " fragments: m0 = " << fit.m0 << ' ' << f.mass_unit << " +- " << fit.m0_error << ' '
-        << f.mass_unit << " (jackknife standard error), N0 = " << fit.N0 << ", r = "
-        << std::setprecision(4) << fit.correlation << std::setprecision(5)
+        << f.mass_unit << " (jackknife standard error), N0 = " << fit.N0
+        << ", r = " << std::setprecision(4) << fit.correlation << std::setprecision(5)
         << "; mean fragment mass " << fit.mean_mass << ' ' << f.mass_unit << '\n';
     if (!fit.well_determined) {
       out << "  caution: the fit is under-determined: ";
@@ -216,6 +216,145 @@ void print_fragment_report(const std::filesystem::path& h5, const FragmentReport
   print_totals(listing, out);
   print_fragment_rows(listing, out);
   print_distribution_and_fit(listing, out);
+  out.flags(old_flags);
+  out.precision(old_precision);
+}
+
+namespace {
+/// The fragments of one run of an ensemble: the masses that count (min_particles, body).
+struct RunFragments {
+  std::filesystem::path path;
+  double time = 0.0;
+  int dimension = 0;
+  std::string mass_unit;
+  std::vector<double> masses;  ///< of the counted fragments, heaviest first
+};
+
+RunFragments read_run_fragments(const std::filesystem::path& h5,
+                                const FragmentReportOptions& options) {
+  const ResultFile file(h5);
+  const std::size_t step = resolve_step(file, options.step);
+  file.verify(step);
+  const DiagnosticsTable table = file.read_fragments(step);
+  if (table.columns.empty())
+    throw std::runtime_error(h5.string() + ": output step " + std::to_string(step) +
+                             " has no fragment table (the run had no material with pair damage)");
+  const std::optional<long> body =
+      options.body ? std::optional<long>(resolve_body(file, *options.body)) : std::nullopt;
+  const std::size_t body_column = table.column("body"), count = table.column("particle_count"),
+                    mass = table.column("mass");
+  RunFragments run{h5, file.time(step), file.dimension(), table.units[mass], {}};
+  for (std::size_t r = 0; r < table.rows; ++r)
+    if (table.at(r, count) >= static_cast<double>(options.min_particles) &&
+        (!body || table.at(r, body_column) == static_cast<double>(*body)))
+      run.masses.push_back(table.at(r, mass));
+  std::sort(run.masses.begin(), run.masses.end(), std::greater<>());
+  return run;
+}
+
+/// Mean, standard deviation (n - 1), min and max of the values.
+struct Spread {
+  double mean = 0.0, deviation = 0.0, min = 0.0, max = 0.0;
+};
+Spread spread_of(const std::vector<double>& values) {
+  Spread s{0.0, 0.0, *std::min_element(values.begin(), values.end()),
+           *std::max_element(values.begin(), values.end())};
+  const double n = static_cast<double>(values.size());
+  for (const double v : values)
+    s.mean += v / n;
+  double squares = 0.0;
+  for (const double v : values)
+    squares += (v - s.mean) * (v - s.mean);
+  s.deviation = values.size() > 1 ? std::sqrt(squares / (n - 1.0)) : 0.0;
+  return s;
+}
+}  // namespace
+
+void print_ensemble_fragment_report(std::span<const std::filesystem::path> results,
+                                    const FragmentReportOptions& options, std::ostream& out) {
+  std::vector<RunFragments> runs;
+  for (const auto& h5 : results) {
+    runs.push_back(read_run_fragments(h5, options));
+    if (runs.back().dimension != runs.front().dimension)
+      throw std::invalid_argument(h5.string() + " is a " + std::to_string(runs.back().dimension) +
+                                  "D run and " + runs.front().path.string() + " a " +
+                                  std::to_string(runs.front().dimension) +
+                                  "D one: an ensemble is of one case");
+  }
+  const std::string& unit = runs.front().mass_unit;
+  const auto old_flags = out.flags();
+  const auto old_precision = out.precision();
+  out << "fragments of an ensemble of " << runs.size() << " runs (output step "
+      << (options.step ? std::to_string(*options.step) : std::string("last"))
+      << " of each), fragments of at least " << options.min_particles << " particle(s)";
+  if (options.body) out << " of body " << *options.body;
+  out << ":\n";
+  out << "  " << std::setw(5) << "run" << std::setw(13) << "t[s]" << std::setw(11) << "fragments"
+      << std::setw(16) << std::string("heaviest[").append(unit).append("]") << "  result\n";
+  std::vector<double> counts;
+  std::vector<std::vector<double>> masses;
+  out << std::setprecision(5);
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    counts.push_back(static_cast<double>(runs[r].masses.size()));
+    masses.push_back(runs[r].masses);
+    out << "  " << std::setw(5) << r << std::setw(13) << runs[r].time << std::setw(11)
+        << runs[r].masses.size() << std::setw(16)
+        << (runs[r].masses.empty() ? 0.0 : runs[r].masses.front()) << "  " << runs[r].path.string()
+        << '\n';
+  }
+  const Spread count = spread_of(counts);
+  out << "  fragment count: mean " << count.mean << ", standard deviation " << count.deviation
+      << " (standard error of the mean " << count.deviation / std::sqrt(counts.size()) << "), min "
+      << count.min << ", max " << count.max << '\n';
+
+  // N(>=m) per run at ten masses spaced evenly in log m over the pooled fragments.
+  std::vector<double> pooled;
+  for (const auto& m : masses)
+    pooled.insert(pooled.end(), m.begin(), m.end());
+  if (!pooled.empty()) {
+    const double lightest = *std::min_element(pooled.begin(), pooled.end());
+    const double heaviest = *std::max_element(pooled.begin(), pooled.end());
+    const int points = lightest < heaviest ? 10 : 1;
+    out << "  cumulative distribution N(>=m) per run over the " << runs.size()
+        << " runs (mean, standard deviation, min, max):\n";
+    out << "  " << std::setw(13) << std::string("m[").append(unit).append("]") << std::setw(10)
+        << "mean" << std::setw(10) << "std dev" << std::setw(7) << "min" << std::setw(7) << "max"
+        << '\n';
+    for (int k = 0; k < points; ++k) {
+      const double m = points == 1 ? heaviest
+                                   : lightest * std::pow(heaviest / lightest,
+                                                         static_cast<double>(k) / (points - 1));
+      std::vector<double> at_m;
+      for (const auto& run : masses)
+        at_m.push_back(static_cast<double>(
+            std::count_if(run.begin(), run.end(), [&](double x) { return x >= m * (1 - 1e-12); })));
+      const Spread n = spread_of(at_m);
+      out << "  " << std::setw(13) << m << std::setw(10) << n.mean << std::setw(10) << n.deviation
+          << std::setw(7) << n.min << std::setw(7) << n.max << '\n';
+    }
+  }
+  const MottFit fit = fit_mott_ensemble(masses);
+  if (fit.valid) {
+    out << "  Mott fit N(>m) = N0 exp(-(2 m / m0)^(1/2)) over the " << fit.fragments
+        << " fragments of " << runs.size() << " runs: m0 = " << fit.m0 << ' ' << unit << " +- "
+        << fit.m0_error << ' ' << unit << " (jackknife over the runs), N0 = " << fit.N0
+        << " per run, r = " << std::setprecision(4) << fit.correlation << std::setprecision(5)
+        << "; mean fragment mass " << fit.mean_mass << ' ' << unit << '\n';
+    if (!fit.well_determined) {
+      out << "  caution: the fit is under-determined: ";
+      if (fit.fragments < kMottFitMinFragments)
+        out << "only " << fit.fragments << " fragments in all (at least " << kMottFitMinFragments
+            << " are needed for a two-parameter fit)";
+      else
+        out << "m0 varies by " << std::setprecision(3) << 100.0 * fit.m0_error / fit.m0
+            << " % between draws (standard error; at most " << 100.0 * kMottFitMaxRelativeError
+            << " % is accepted)";
+      out << "; add draws before reading m0 and N0\n";
+    }
+  } else {
+    out << "  Mott fit: too few fragments (" << fit.fragments
+        << " in all; at least 3 of different masses)\n";
+  }
   out.flags(old_flags);
   out.precision(old_precision);
 }

@@ -1,12 +1,14 @@
 #pragma once
-// `shard fragments RESULT [--step N|last] [--min-particles K] [--body B]`: the fragment table of
+// `shard fragments RESULT... [--step N|last] [--min-particles K] [--body B]`: the fragment table of
 // one output step of a run with pair damage (damage/fragments.hpp), its cumulative mass
-// distribution and a Mott fit (damage/mott_fit.hpp) (docs/results.md, "Fragments").
+// distribution and a Mott fit (damage/mott_fit.hpp), or the statistics of an ensemble of runs
+// (docs/results.md, "Fragments").
 
 #include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <ostream>
+#include <span>
 #include <string>
 
 namespace shard {
@@ -26,5 +28,15 @@ struct FragmentReportOptions {
 /// std::runtime_error when the step has no fragment table (a run without pair damage).
 void print_fragment_report(const std::filesystem::path& h5, const FragmentReportOptions& options,
                            std::ostream& out);
+
+/// The report of an ensemble: the runs of one case with different flaw draws (`shard run
+/// --seeds`). Per run its fragment count (fragments of at least options.min_particles particles,
+/// of options.body if given); the count's mean, standard deviation and range; the mean cumulative
+/// distribution N(>=m) per run at ten masses with its spread; and the ensemble's Mott fit
+/// (damage/mott_fit.hpp, fit_mott_ensemble) with the jackknife error over the runs. Every run is
+/// checked as print_fragment_report checks it; runs of different dimensions are refused
+/// (std::invalid_argument).
+void print_ensemble_fragment_report(std::span<const std::filesystem::path> results,
+                                    const FragmentReportOptions& options, std::ostream& out);
 
 }  // namespace shard
