@@ -15,8 +15,8 @@ if(Gmsh_FOUND AND NOT TARGET Gmsh::Gmsh)
     INTERFACE_INCLUDE_DIRECTORIES "${GMSH_INCLUDE_DIR}")
 endif()
 
-# CGAL 5.5 is header-only and heavy to compile: it is used in exactly two translation units,
-# triangle_mesh_reader.cpp and surface_inside_test.cpp.
+# CGAL 5.5 is header-only and heavy to compile: it is used in exactly three translation units,
+# triangle_mesh_reader.cpp, mesh_self_intersections.cpp and surface_inside_test.cpp.
 find_package(CGAL REQUIRED)
 set_package_properties(CGAL PROPERTIES TYPE REQUIRED URL "https://www.cgal.org"
   PURPOSE "STL, OBJ, OFF and PLY import and inside tests (preprocessor)")
@@ -35,7 +35,9 @@ add_library(shard_preprocessor
   src/shard/preprocessor/planar_inside_test.cpp
   src/shard/preprocessor/placement.cpp
   src/shard/preprocessor/gmsh_import.cpp
+  src/shard/preprocessor/triangle_mesh_check.cpp
   src/shard/preprocessor/triangle_mesh_reader.cpp
+  src/shard/preprocessor/mesh_self_intersections.cpp
   src/shard/preprocessor/surface_inside_test.cpp
   src/shard/preprocessor/geometry.cpp
   src/shard/preprocessor/shape_fill.cpp

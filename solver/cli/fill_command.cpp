@@ -33,6 +33,9 @@ CLI::App* add_fill_command(CLI::App& app, FillOptions& options) {
   command->add_option("-o,--output", options.output, "particle set file to write (.h5)")
       ->required();
   command->add_flag("--overwrite", options.overwrite, "replace an existing output file");
+  command->add_flag("--repair", options.repair,
+                    "STL/OBJ/OFF/PLY: reorient faces, separate non-manifold sheets, remove "
+                    "faces of no area and autorefine self-intersections, and say what changed");
   return command;
 }
 
@@ -44,6 +47,7 @@ int fill_geometry(const FillOptions& options, std::ostream& out) {
   geometry_options.mesh_size = options.mesh_size;
   geometry_options.spacing = options.spacing;
   geometry_options.volume_mesh = method == FillMethod::mesh;
+  geometry_options.repair = options.repair;
 
   const auto start = Clock::now();
   const Geometry geometry = load_geometry(options.geometry, geometry_options);
@@ -62,6 +66,11 @@ int fill_geometry(const FillOptions& options, std::ostream& out) {
   const auto relative = [&](double v) { return (v - fill.shape_volume) / fill.shape_volume; };
   out << "Filled " << options.geometry.string() << " (" << to_string(method) << ")\n";
   out << std::setprecision(6);
+  if (options.repair && geometry.repair.faces_after == 0)
+    out << "  repaired            nothing (--repair is for STL, OBJ, OFF and PLY files)\n";
+  else if (options.repair)
+    out << "  repaired            " << geometry.repair.summary() << " ("
+        << geometry.repair.faces_after << " triangles)\n";
   out << "  particles           " << fill.x.size() << "\n";
   out << "  shape volume        " << fill.shape_volume << " m^3 ("
       << to_string(geometry.volume_source) << ")\n";

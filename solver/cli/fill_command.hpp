@@ -1,8 +1,8 @@
 #pragma once
-// `shard fill GEOMETRY --spacing S [--method lattice|hcp|mesh] [--scale F] -o particles.h5`:
-// fills a geometry file with particles (docs/preprocessor.md), writes them as a particle set and
-// prints the particle count, the filled volume, its error against the shape's volume and the
-// time the fill took.
+// `shard fill GEOMETRY --spacing S [--method lattice|hcp|mesh] [--scale F] [--repair] -o
+// particles.h5`: fills a geometry file with particles (docs/preprocessor.md), writes them as a
+// particle set and prints the particle count, the filled volume, its error against the shape's
+// volume and the time the fill took.
 
 #include <filesystem>
 #include <ostream>
@@ -22,6 +22,7 @@ struct FillOptions {
   double scale = 1.0;              ///< m per file unit
   double mesh_size = 0.0;          ///< m; 0: from the spacing (gmsh_import.hpp)
   bool overwrite = false;
+  bool repair = false;  ///< repair an STL/OBJ/OFF/PLY mesh that fails a check, saying what changed
 };
 
 /// Adds the `fill` subcommand to app, reading its arguments into options.

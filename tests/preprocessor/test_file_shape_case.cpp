@@ -354,7 +354,7 @@ TEST(FileShapeCase, LocatedErrors) {
   EXPECT_EQ(refused("3", "{ type = \"file\", path = \"box.stl\", min = [0, 0, 0] }"),
             file +
                 ":14:50: bodies[0].shape.min: not a key of type = 'file' shapes (they take 'path', "
-                "'scale', 'fill', 'translate', 'rotate_deg' or 'mesh_size')");
+                "'scale', 'fill', 'translate', 'rotate_deg', 'mesh_size' or 'repair')");
   EXPECT_EQ(refused("3", "{ min = [0, 0, 0], max = [1, 1, 1], path = \"box.stl\" }"),
             file +
                 ":14:52: bodies[0].shape.path: not a key of type = 'box' shapes (they take 'min', "

@@ -171,7 +171,10 @@ TEST(GeometryImport, RefusesAnOpenStlNamingItsBoundaryEdges) {
   TriangleSurface box = test::box_surface({0, 0, 0}, {1, 1, 1});
   box.triangles.resize(10);  // one face (two triangles) missing: a hole with 4 boundary edges
   test::write_text(dir / "open.stl", test::stl_text(box));
-  EXPECT_EQ(refusal(dir / "open.stl"), "STL has 4 boundary edges: not a closed surface");
+  EXPECT_EQ(refusal(dir / "open.stl"),
+            "STL has 4 boundary edges: not a closed surface (faces 1 at (0.666667, 0.333333, "
+            "0), 2 at (0.666667, 0.333333, 1), 4 at (0.666667, 0, 0.333333), 7 at (0.666667, 1, "
+            "0.333333))");
 }
 
 TEST(GeometryImport, RefusesATruncatedStl) {
@@ -275,7 +278,10 @@ TEST(GeometryImport, ReadsAnOpenStlThatTheClosedReaderRefuses) {
   TriangleSurface box = test::box_surface({0, 0, 0}, {1, 1, 1});
   box.triangles.resize(10);  // a box without its lid: a die
   test::write_text(dir / "die.stl", test::stl_text(box));
-  EXPECT_EQ(refusal(dir / "die.stl"), "STL has 4 boundary edges: not a closed surface");
+  EXPECT_EQ(refusal(dir / "die.stl"),
+            "STL has 4 boundary edges: not a closed surface (faces 1 at (0.666667, 0.333333, "
+            "0), 2 at (0.666667, 0.333333, 1), 4 at (0.666667, 0, 0.333333), 7 at (0.666667, 1, "
+            "0.333333))");
   const TriangleSurface die = read_open_triangle_mesh_file(dir / "die.stl");
   EXPECT_EQ(die.triangles.size(), 10u);
   EXPECT_EQ(die.vertices.size(), 8u) << "the STL's repeated corners merged";

@@ -78,6 +78,7 @@ BodyFill<3> fill_file_shape(const BodySpec& body) {
   options.spacing = body.spacing;
   const FillMethod method = shape.fill;
   options.volume_mesh = method == FillMethod::mesh;
+  options.repair = shape.repair;
   const Geometry geometry = load_geometry(shape.path, options);
   ShapeFill fill = fill_shape(geometry, method, body.spacing);
   return {std::move(fill.x), std::move(fill.volume)};

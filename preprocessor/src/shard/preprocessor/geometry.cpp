@@ -45,7 +45,7 @@ Geometry load_geometry(const std::filesystem::path& file, const GeometryOptions&
       geometry.volume_source = VolumeSource::volume_mesh;
     }
   } else if (is_triangle_mesh_file(file)) {
-    geometry.surface = read_triangle_mesh_file(file);
+    geometry.surface = read_triangle_mesh_file(file, options.repair, &geometry.repair);
     geometry.volume = enclosed_volume(geometry.surface) * volume_scale;
     geometry.volume_source = VolumeSource::surface;
   } else {

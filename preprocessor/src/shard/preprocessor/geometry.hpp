@@ -10,6 +10,7 @@
 
 #include "shard/preprocessor/area_mesh.hpp"
 #include "shard/preprocessor/placement.hpp"
+#include "shard/preprocessor/triangle_mesh_check.hpp"
 #include "shard/preprocessor/triangle_surface.hpp"
 #include "shard/preprocessor/volume_mesh.hpp"
 
@@ -20,6 +21,7 @@ struct GeometryOptions {
   double mesh_size = 0.0;  ///< m, largest element Gmsh makes for CAD and scripts; 0: from spacing
   double spacing = 0.0;    ///< m, the particle spacing that sizes Gmsh's elements (gmsh_import.hpp)
   bool volume_mesh = false;  ///< tetrahedralise CAD and scripts (needed for a mesh fill)
+  bool repair = false;       ///< repair an STL/OBJ/OFF/PLY mesh that fails a check (if it can)
 };
 
 /// Where Geometry::volume comes from, best first.
@@ -37,6 +39,7 @@ struct Geometry {
   std::optional<VolumeMesh> mesh;  ///< m, when the file is a volume mesh or one was made
   double volume = 0.0;             ///< m^3, the shape's volume (see volume_source)
   VolumeSource volume_source = VolumeSource::surface;
+  MeshRepairReport repair;  ///< what GeometryOptions::repair changed (triangle mesh files only)
 };
 
 /// Reads, meshes if need be, checks and places a geometry file. Throws GeometryError naming the

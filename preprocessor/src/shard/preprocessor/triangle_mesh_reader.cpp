@@ -1,28 +1,29 @@
 #include "shard/preprocessor/triangle_mesh_reader.hpp"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
 #include <cctype>
+#include <numeric>
 #include <string>
 #include <vector>
 
+#include "shard/preprocessor/cgal_surface_mesh.hpp"
 #include "shard/preprocessor/geometry_error.hpp"
+#include "shard/preprocessor/mesh_self_intersections.hpp"
+#include "shard/preprocessor/triangle_mesh_check.hpp"
 
 namespace shard {
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = Kernel::Point_3;
-using Mesh = CGAL::Surface_mesh<Point>;
+using cgal::Mesh;
+using cgal::Point;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 std::string lower_extension(const std::filesystem::path& file) {
@@ -95,32 +96,157 @@ PolygonSoup read_polygon_soup(const std::filesystem::path& file) {
 
 }  // namespace
 
-TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file) {
+namespace {
+
+/// Throws the faults of a check as one GeometryError, each described ("STL has 4 boundary edges:
+/// ..."), joined by "; ", with `tail` appended.
+[[noreturn]] void refuse(const std::filesystem::path& file, const std::string& format,
+                         const std::vector<MeshFault>& faults, const std::string& tail) {
+  std::string problem;
+  for (const MeshFault& fault : faults)
+    problem += (problem.empty() ? "" : "; ") + describe(fault, format);
+  throw GeometryError(file, problem + tail);
+}
+
+/// Whether the faults are all of a kind the repair mends (orientation, non-manifold sheets).
+bool repairable(const TopologyCheck& check) {
+  if (!check.orientable) return false;
+  for (const MeshFault& fault : check.faults)
+    if (fault.check == "boundary edges") return false;
+  return true;
+}
+
+/// Face f's corners, for messages.
+Vec<3> face_centroid(const Mesh& mesh, Mesh::Face_index f) {
+  Vec<3> sum = Vec<3>::Zero();
+  int corners = 0;
+  for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+    const Point& p = mesh.point(v);
+    sum += Vec<3>(p.x(), p.y(), p.z());
+    ++corners;
+  }
+  return sum / corners;
+}
+
+/// Keeps, through triangulation, the file face id of each triangle cut from a polygon.
+struct SourceFaceVisitor {
+  Mesh::Property_map<Mesh::Face_index, std::size_t> source;
+  std::size_t current = 0;
+  void before_subface_creations(Mesh::Face_index f) { current = source[f]; }
+  void after_subface_created(Mesh::Face_index f) { source[f] = current; }
+  void after_subface_creations() {}
+};
+
+/// The self-intersection fault of the mesh (count 0 when it has none), naming file face ids.
+MeshFault self_intersection_fault(const Mesh& mesh,
+                                  const Mesh::Property_map<Mesh::Face_index, std::size_t>& source) {
+  MeshFault fault{
+      "self-intersections", "pairs of faces cross, so the overlap would be left hollow", 0, {}, {}};
+  const auto pairs = cgal::self_intersecting_faces(mesh);
+  fault.count = pairs.size();
+  for (const auto& [f, g] : pairs) {
+    for (const std::size_t k : {f, g}) {
+      const Mesh::Face_index face(static_cast<Mesh::size_type>(k));
+      if (fault.faces.size() >= kMeshFaultFaces) break;
+      if (std::find(fault.faces.begin(), fault.faces.end(), source[face]) != fault.faces.end())
+        continue;
+      fault.faces.push_back(source[face]);
+      fault.positions.push_back(face_centroid(mesh, face));
+    }
+    if (fault.faces.size() >= kMeshFaultFaces) break;
+  }
+  return fault;
+}
+
+/// The source id of a face that autorefinement made (no face of the file).
+constexpr std::size_t kNewFace = kMeshFaultNewFace;
+
+const char* const kRepairHint = "; shard fill --repair (case file: repair = true) repairs it";
+
+}  // namespace
+
+TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file, bool repair,
+                                        MeshRepairReport* report) {
   PolygonSoup soup = read_polygon_soup(file);
   const std::string& format = soup.format;
-  auto& points = soup.points;
-  auto& faces = soup.faces;
+  MeshRepairReport changes;
 
-  // Merge duplicate points (STL stores each triangle's corners separately), drop degenerate faces,
-  // and orient the faces consistently; a soup that then is not a manifold surface is refused.
-  PMP::repair_polygon_soup(points, faces);
-  if (faces.empty()) throw GeometryError(file, format + " holds only degenerate faces (no area)");
-  PMP::orient_polygon_soup(points, faces);
-  if (!PMP::is_polygon_soup_a_polygon_mesh(faces))
-    throw GeometryError(file, format +
-                                  " is not a manifold surface (edges shared by more than two faces "
-                                  "or faces that cannot be oriented consistently)");
+  // STL stores each triangle's corners separately: merge them, then drop the faces that have no
+  // three distinct corners and faces repeated; each face keeps its file id for messages.
+  changes.merged_points = PMP::merge_duplicate_points_in_polygon_soup(soup.points, soup.faces);
+  IndexedPolygons polygons;
+  polygons.points.reserve(soup.points.size());
+  for (const Point& p : soup.points)
+    polygons.points.emplace_back(p.x(), p.y(), p.z());
+  polygons.faces = std::move(soup.faces);
+  polygons.face_ids.resize(polygons.faces.size());
+  std::iota(polygons.face_ids.begin(), polygons.face_ids.end(), std::size_t{0});
+  const PolygonCleaning cleaning = clean_polygons(polygons);
+  changes.degenerate_faces = cleaning.degenerate_faces;
+  changes.duplicate_faces = cleaning.duplicate_faces;
+  if (polygons.faces.empty())
+    throw GeometryError(file, format + " holds only degenerate faces (no area)");
+
+  // Topology: closed, manifold, consistently oriented. The repair separates sheets that meet at
+  // an edge or a point (CGAL's orient_polygon_soup duplicates their points) and turns the faces
+  // against their neighbours; a hole or a non-orientable surface cannot be repaired.
+  TopologyCheck topology = check_topology(polygons);
+  if (!topology.faults.empty() && !repair)
+    refuse(file, format, topology.faults, repairable(topology) ? kRepairHint : "");
+  if (!topology.faults.empty()) {
+    if (!repairable(topology))
+      refuse(file, format, topology.faults, " (cannot be repaired: holes are not filled)");
+    std::vector<Point> points;
+    points.reserve(polygons.points.size());
+    for (const Vec<3>& x : polygons.points)
+      points.emplace_back(x[0], x[1], x[2]);
+    if (!topology.faces_to_flip.empty()) {
+      for (const std::size_t k : topology.faces_to_flip)
+        std::reverse(polygons.faces[k].begin(), polygons.faces[k].end());
+      changes.reoriented_faces = topology.faces_to_flip.size();
+    }
+    const std::size_t before = points.size();
+    PMP::orient_polygon_soup(points, polygons.faces);
+    changes.split_vertices = points.size() - before;
+    polygons.points.clear();
+    for (const Point& p : points)
+      polygons.points.emplace_back(p.x(), p.y(), p.z());
+    topology = check_topology(polygons);
+    if (!topology.faults.empty())
+      refuse(file, format, topology.faults, " (left after the repair: cannot be repaired)");
+  }
+
   Mesh mesh;
-  PMP::polygon_soup_to_polygon_mesh(points, faces, mesh);
-  if (!CGAL::is_triangle_mesh(mesh)) PMP::triangulate_faces(mesh);
+  {
+    std::vector<Point> points;
+    points.reserve(polygons.points.size());
+    for (const Vec<3>& x : polygons.points)
+      points.emplace_back(x[0], x[1], x[2]);
+    PMP::polygon_soup_to_polygon_mesh(points, polygons.faces, mesh);
+  }
+  auto source = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:source", kNewFace).first;
+  for (const auto f : mesh.faces())
+    source[f] = polygons.face_ids[f.idx()];
+  if (!CGAL::is_triangle_mesh(mesh))
+    PMP::triangulate_faces(mesh, CGAL::parameters::visitor(SourceFaceVisitor{source, 0}));
+  if (repair) changes.flat_faces = cgal::remove_flat_faces(mesh);
 
-  std::size_t boundary_edges = 0;
-  for (const auto h : mesh.halfedges())
-    if (mesh.is_border(h)) ++boundary_edges;
-  if (boundary_edges > 0)
-    throw GeometryError(file, format + " has " + std::to_string(boundary_edges) +
-                                  (boundary_edges == 1 ? " boundary edge" : " boundary edges") +
-                                  ": not a closed surface");
+  // Crossing faces: a ray-parity inside test leaves their overlap hollow, and the divergence
+  // theorem counts it twice.
+  const MeshFault crossing = self_intersection_fault(mesh, source);
+  if (crossing.count > 0) {
+    if (!repair) refuse(file, format, {crossing}, kRepairHint);
+    changes.self_intersections = crossing.count;
+    if (!cgal::autorefine_self_intersections(mesh))
+      refuse(file, format, {crossing},
+             " (cannot be repaired: autorefinement could not remove every intersection)");
+    mesh.collect_garbage();
+    const MeshFault left = self_intersection_fault(mesh, source);
+    if (left.count > 0)
+      refuse(file, format, {left}, " (left after autorefinement: cannot be repaired)");
+  }
+  changes.faces_after = mesh.number_of_faces();
+  if (report) *report = changes;
   // Each connected component outward, or inward when it bounds a cavity of another.
   PMP::orient_to_bound_a_volume(mesh);
 

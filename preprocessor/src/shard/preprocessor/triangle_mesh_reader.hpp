@@ -7,6 +7,7 @@
 
 #include <filesystem>
 
+#include "shard/preprocessor/triangle_mesh_check.hpp"
 #include "shard/preprocessor/triangle_surface.hpp"
 
 namespace shard {
@@ -15,10 +16,16 @@ namespace shard {
 bool is_triangle_mesh_file(const std::filesystem::path& file);
 
 /// Reads the file in its own units, triangulating polygonal faces and orienting the triangles
-/// outwards. Throws GeometryError when the file is missing, unreadable (truncated, not of its
-/// format), empty, not a manifold surface, not closed ("STL has 12 boundary edges: not a closed
-/// surface") or encloses no volume.
-TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file);
+/// outwards, after the mesh checks (triangle_mesh_check.hpp, mesh_self_intersections.hpp). Throws
+/// GeometryError when the file is missing, unreadable (truncated, not of its format), empty, or
+/// fails a check: boundary edges ("STL has 4 boundary edges: not a closed surface (faces 10 at
+/// (0.33, 0.67, 1), ...)"), non-manifold edges or vertices, faces turned against their
+/// neighbours, a non-orientable component, self-intersections, or no volume enclosed. With repair,
+/// faces are reoriented, non-manifold sheets separated, faces of no area removed and
+/// self-intersections autorefined; what was changed goes to *report (when given), and what cannot
+/// be repaired (holes, a non-orientable surface, intersections autorefinement leaves) is refused.
+TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file, bool repair = false,
+                                        MeshRepairReport* report = nullptr);
 
 /// Reads the file in its own units as an open surface (a rigid wall, rigid_surface.hpp): its
 /// triangles as they are, not required to be closed, manifold or consistently oriented; duplicate

@@ -117,6 +117,7 @@ struct ShapeSpec {
   std::array<double, 3> translate{0, 0, 0};   ///< m
   std::array<double, 3> rotate_deg{0, 0, 0};  ///< degrees about x, then y, then z (fixed axes)
   double mesh_size = 0.0;  ///< m, largest Gmsh element for CAD and .geo; 0: the body's spacing
+  bool repair = false;     ///< type = "file", STL/OBJ/OFF/PLY: repair what fails the mesh checks
   /// m, type = "particles": the spacing the set was filled at, from its file (0: a mesh fill);
   /// the body's spacing is this one (case_reader.cpp refuses another)
   double particle_set_spacing = 0.0;

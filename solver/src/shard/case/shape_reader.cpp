@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cctype>
 #include <stdexcept>
 
 #include "shard/case/particle_set_header.hpp"
@@ -9,11 +11,11 @@ namespace {
 constexpr std::string_view shape_keys[] = {
     "type",         "min",          "max",    "path",        "scale",     "fill",   "translate",
     "rotate_deg",   "mesh_size",    "centre", "base_centre", "axis",      "normal", "radius",
-    "inner_radius", "outer_radius", "length", "lengths",     "thickness", "size"};
+    "inner_radius", "outer_radius", "length", "lengths",     "thickness", "size",   "repair"};
 // The keys each shape type takes besides "type".
 constexpr std::string_view box_shape_keys[] = {"min", "max", "fill"};
-constexpr std::string_view file_shape_keys[] = {"path",      "scale",      "fill",
-                                                "translate", "rotate_deg", "mesh_size"};
+constexpr std::string_view file_shape_keys[] = {"path",       "scale",     "fill",  "translate",
+                                                "rotate_deg", "mesh_size", "repair"};
 constexpr std::string_view particles_shape_keys[] = {"path", "translate", "rotate_deg"};
 constexpr std::string_view cylinder_shape_keys[] = {"centre", "base_centre",  "axis", "radius",
                                                     "length", "inner_radius", "fill"};
@@ -80,6 +82,21 @@ void read_particle_set_spacing(const TableReader& reader, ShapeSpec& shape) {
   }
 }
 
+/// repair = true: the mesh checks' repair (docs/preprocessor.md, "Mesh checks"), for the STL,
+/// OBJ, OFF and PLY files of 3D bodies only (the files CGAL reads); refused at the key elsewhere.
+void read_repair(const TableReader& reader, bool planar, ShapeSpec& shape) {
+  if (!reader.read("repair", shape.repair) || !shape.repair) return;
+  std::string extension = shape.path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const bool mesh =
+      extension == ".stl" || extension == ".obj" || extension == ".off" || extension == ".ply";
+  if (planar || !mesh)
+    reader.fail_at(*reader.find("repair"), "repair",
+                   "repairs the STL, OBJ, OFF and PLY files of 3D bodies only, not '" +
+                       shape.path.filename().string() + "'" + (planar ? " of a 2D body" : ""));
+}
+
 /// A geometry file (type = "file": 3D, or a planar shape for plane strain) or a particle set file
 /// (type = "particles": 3D only).
 void read_file_shape(const TableReader& reader, int dimension, ShapeSpec& shape) {
@@ -104,6 +121,7 @@ void read_file_shape(const TableReader& reader, int dimension, ShapeSpec& shape)
   reader.read("scale", shape.scale, positive);
   read_fill(reader, shape.fill, file_fills, type_is(shape.type));
   reader.read("mesh_size", shape.mesh_size, non_negative);
+  read_repair(reader, planar, shape);
 }
 
 /// An axis-aligned box from min to max.
