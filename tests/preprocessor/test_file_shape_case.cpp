@@ -336,6 +336,32 @@ TEST(FileShapeCase, A2DMeshForA3DBodyIsRefusedWhenBuilding) {
   }
 }
 
+TEST(FileShapeCase, RepairKeyMendsAFlippedFaceAndIsForTriangleMeshesOnly) {
+  ScratchDirectory dir;
+  TriangleSurface box = test::box_surface({0, 0, 0}, {1, 1, 1});
+  std::swap(box.triangles[3][1], box.triangles[3][2]);  // one face turned inwards
+  test::write_text(dir / "flipped.stl", test::stl_text(box));
+  test::write_text(dir / "part.step", "not read: the key is refused first\n");
+  const auto case_with = [&](const std::string& shape) {
+    test::write_text(dir / "case.toml", case_text("3", body("a", shape)));
+    return dir / "case.toml";
+  };
+  // Without the key the mesh check refuses the file; with it the body has the box's mass.
+  const CaseSpec plain = read_case_file(case_with("{ type = \"file\", path = \"flipped.stl\" }"));
+  EXPECT_FALSE(plain.bodies.at(0).shape.repair);
+  EXPECT_THROW(build_model<3>(plain), GeometryError);
+  const CaseSpec spec =
+      read_case_file(case_with("{ type = \"file\", path = \"flipped.stl\", repair = true }"));
+  EXPECT_TRUE(spec.bodies.at(0).shape.repair);
+  EXPECT_NEAR(total_mass(build_model<3>(spec)), 2.0 * 1.0, 1e-12) << "density x the box's volume";
+  const std::string error =
+      case_error(case_with("{ type = \"file\", path = \"part.step\", repair = true }"));
+  EXPECT_NE(error.find("bodies[0].shape.repair: repairs the STL, OBJ, OFF and PLY files of 3D "
+                       "bodies only, not 'part.step'"),
+            std::string::npos)
+      << error;
+}
+
 TEST(FileShapeCase, LocatedErrors) {
   ScratchDirectory dir;
   test::write_text(dir / "box.stl", test::stl_text(test::box_surface({0, 0, 0}, {1, 1, 1})));
