@@ -117,7 +117,8 @@ int run_ensemble(const RunOptions& run, const EnsembleOptions& ensemble, std::os
       throw std::invalid_argument(results.back().string() +
                                   " exists: give --overwrite to replace the ensemble's results");
   }
-  const int cores = std::max(1, omp_get_num_procs());
+  // The threads this process may use (OMP_NUM_THREADS, default the cores), shared among the draws.
+  const int cores = std::max(1, omp_get_max_threads());
   const int jobs = std::min(ensemble.seeds, ensemble.jobs > 0 ? ensemble.jobs : cores);
   const int threads = std::max(1, cores / jobs);
   err << "shard: ensemble of " << ensemble.seeds << " draws of " << run.case_file.string() << " ("

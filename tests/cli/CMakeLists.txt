@@ -12,4 +12,10 @@ add_test(NAME cli_result_integrity
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_result_integrity.sh $<TARGET_FILE:shard>
     $<TARGET_FILE:corrupt_result> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/integrity)
 set_tests_properties(cli_result_integrity PROPERTIES LABELS "cli" TIMEOUT 300)
+
+# Ensembles of flaw draws (shard run --seeds, shard fragments over several results).
+add_test(NAME cli_ensemble
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_ensemble.sh $<TARGET_FILE:shard> ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/ensemble)
+set_tests_properties(cli_ensemble PROPERTIES LABELS "cli" TIMEOUT 300)
 shard_limit_test_threads()
