@@ -9,6 +9,7 @@
 
 #include "shard/case/case_reader.hpp"
 #include "shard/case/flaw_seeds.hpp"
+#include "shard/case/smoothing_length_choice.hpp"
 #include "shard/contact/body_contact.hpp"
 #include "shard/core/extent_units.hpp"
 #include "shard/io/result_writer.hpp"
@@ -109,6 +110,8 @@ int run_case(const RunOptions& options, std::ostream& out, std::ostream& err) {
     throw std::invalid_argument("--seed-offset: " + options.case_file.string() +
                                 " has no random draw (no failure or damage model with a seed)");
   const std::string case_text = read_text(options.case_file);
+  if (const auto warning = smoothing_length_warning(spec.run))
+    err << "shard: warning: " << options.case_file.string() << ": " << *warning << "\n";
   const std::filesystem::path directory =
       options.output_directory.empty()
           ? std::filesystem::current_path() / "runs" / options.case_file.stem()

@@ -1,13 +1,9 @@
 // The sample samples/plate-impact-periodic: a copper flyer strikes a copper target at V = 200
 // m/s in 3D, in a slab whose lateral faces are periodic (boundaries/periodic_boundary.hpp), so the
 // plates are infinite and the strain uniaxial. Copper with bilinear plasticity and a linear EOS
-// ("taylor-bar-copper"). The exact solution is a two-wave structure in each plate [computed]:
-//   - the elastic precursor to the Hugoniot elastic limit: uniaxial strain eps = ln(rho/rho0)
-//     (the integral of D) reaches yield at eps_1 = Y0 / (2 G); sigma_1 = K (e^eps_1 - 1) + 2/3 Y0,
-//     u_1 from the Rankine-Hugoniot jump sigma_1 eta_1 = rho0 u_1^2 (eta = 1 - rho0 / rho);
-//   - the plastic shock to u_2 = V / 2 (identical plates, by symmetry): sigma(eta) =
-//     K (rho/rho0 - 1) + 2/3 Y(eps_p), eps_p = 2/3 (eps - eps_1) in uniaxial strain, and the jump
-//     (sigma_2 - sigma_1)(eta_2 - eta_1) = rho0 (u_2 - u_1)^2, solved for eta_2 by bisection.
+// ("taylor-bar-copper"). The exact solution is a two-wave structure in each plate [computed]
+// (tests/support/two_wave_solution.hpp): the elastic precursor to the Hugoniot elastic limit, then
+// the plastic shock to the symmetric state u_2 = V / 2.
 // Acceptance: the target's shocked plateau sigma_x and u within 1 % of sigma_2 and u_2; the
 // plastic front (half height) within 3 spacings of its Lagrangian position 6 mm + U_L t; no
 // lateral motion (|v_y|, |v_z| below 1e-9 V); momentum to round-off. Without the periodic faces
@@ -24,42 +20,13 @@
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/sample_path.hpp"
+#include "support/two_wave_solution.hpp"
 
 namespace shard {
 namespace {
 
-struct TwoWaves {
-  double sigma_1 = 0.0, u_1 = 0.0;  ///< Pa, m/s: the Hugoniot elastic limit
-  double sigma_2 = 0.0, u_2 = 0.0;  ///< Pa, m/s: the plastic state
-  double plastic_speed = 0.0;       ///< m/s, U_L, relative to the material ahead (Lagrangian)
-};
-
-TwoWaves exact_two_waves(const MaterialPreset& copper, double impact_speed) {
-  const double rho0 = copper.density, K = copper.eos.value("bulk_modulus");
-  const double G = copper.strength.value("shear_modulus"),
-               Y0 = copper.strength.value("yield_stress");
-  const double H = copper.strength.value("hardening_modulus");
-  TwoWaves w;
-  const double eps_1 = Y0 / (2.0 * G), mu_1 = std::exp(eps_1) - 1.0;
-  const double eta_1 = 1.0 - 1.0 / (1.0 + mu_1);
-  w.sigma_1 = K * mu_1 + 2.0 / 3.0 * Y0;
-  w.u_1 = std::sqrt(w.sigma_1 * eta_1 / rho0);
-  w.u_2 = 0.5 * impact_speed;
-  const auto sigma = [&](double eta) {
-    const double ratio = 1.0 / (1.0 - eta);
-    const double eps_p = 2.0 / 3.0 * (std::log(ratio) - eps_1);
-    return K * (ratio - 1.0) + 2.0 / 3.0 * (Y0 + H * eps_p);
-  };
-  double lo = eta_1, hi = 0.5;
-  for (int k = 0; k < 200; ++k) {
-    const double eta = 0.5 * (lo + hi);
-    const double f = (sigma(eta) - w.sigma_1) * (eta - eta_1) - rho0 * std::pow(w.u_2 - w.u_1, 2);
-    (f > 0.0 ? hi : lo) = eta;
-  }
-  w.sigma_2 = sigma(lo);
-  w.plastic_speed = (w.sigma_2 - w.sigma_1) / (rho0 * (w.u_2 - w.u_1));
-  return w;
-}
+using testing::exact_two_waves;
+using testing::TwoWaves;
 
 struct Plateau {
   double sigma = 0.0, u = 0.0;  ///< means over the target's particles with 7 mm < x0 < 10 mm

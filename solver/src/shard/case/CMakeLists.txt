@@ -12,6 +12,7 @@ add_library(shard_case
   material_reader.cpp
   particle_set_header.cpp
   shape_reader.cpp
+  smoothing_length_choice.cpp
   table_reader.cpp
 )
 add_library(Shard::case ALIAS shard_case)

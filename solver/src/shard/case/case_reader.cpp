@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "shard/case/section_readers.hpp"
+#include "shard/case/smoothing_length_choice.hpp"
 #include "shard/materials/jwl_eos.hpp"
 #include "shard/simulation/image_boundary_limits.hpp"
 
@@ -92,7 +93,8 @@ RunSpec read_run(const TableReader& document) {
                        "does not apply to it");
   }
   reader.read("gravity", run.gravity, run.dimension);
-  reader.read("smoothing_length_factor", run.smoothing_length_factor, positive);
+  if (!reader.read("smoothing_length_factor", run.smoothing_length_factor, positive))
+    run.smoothing_length_factor = default_smoothing_length_factor(run.dimension);
   reader.read("variable_smoothing_length", run.variable_smoothing_length);
   reader.read("cfl", run.cfl, courant_number);
   reader.read("force_factor", run.force_factor, positive);

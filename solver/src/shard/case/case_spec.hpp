@@ -35,7 +35,8 @@ struct RunSpec {
   KernelType kernel = KernelType::cubic_spline;
   DensityMethod density = DensityMethod::continuity;
   std::array<double, 3> gravity{0, 0, 0};  ///< m/s^2, body force per unit mass
-  double smoothing_length_factor = 1.3;    ///< eta: h = eta (m / rho)^(1/dim)
+  double smoothing_length_factor = 1.3;    ///< eta: h = eta (m / rho)^(1/dim); default by
+                                           ///< dimension (smoothing_length_choice.hpp)
   bool variable_smoothing_length = true;   ///< dh/dt = -h/(dim rho) drho/dt
   double cfl = 0.3;                        ///< Courant number for dt = cfl h / c
   double force_factor = 0.25;              ///< dt <= force_factor sqrt(h / |a|)
