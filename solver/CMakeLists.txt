@@ -1,6 +1,7 @@
 # Shard::solver: the physics library. Depends on Eigen, HDF5, OpenMP and toml++ only.
 add_library(shard_solver
   src/shard/core/nearest_key.cpp
+  src/shard/core/state_archive.cpp
   src/shard/particles/particles.cpp
   src/shard/kernels/kernel.cpp
   src/shard/neighbours/cell_list.cpp
@@ -32,6 +33,7 @@ add_library(shard_solver
   src/shard/simulation/diagnostics.cpp
   src/shard/simulation/physics_packages.cpp
   src/shard/simulation/simulation.cpp
+  src/shard/simulation/simulation_state.cpp
   src/shard/monitoring/progress_reporter.cpp
   src/shard/monitoring/time_step_tally.cpp
 )

@@ -162,6 +162,39 @@ void BoundaryImages<Dim>::select(std::span<const Vec<Dim>> points, double layer,
   }
 }
 
+template <int Dim>
+void ImageSet<Dim>::save_state(StateArchive& archive, const std::string& prefix) const {
+  archive.put(prefix + "source", source);
+  archive.put(prefix + "map", map);
+  archive.put(prefix + "position", position);
+  std::vector<Mat<Dim>> Q(maps.size());
+  std::vector<Vec<Dim>> t(maps.size());
+  for (std::size_t k = 0; k < maps.size(); ++k) {
+    Q[k] = maps[k].Q;
+    t[k] = maps[k].t;
+  }
+  archive.put(prefix + "map_Q", Q);
+  archive.put(prefix + "map_t", t);
+}
+
+template <int Dim>
+void ImageSet<Dim>::restore_state(const StateArchive& archive, const std::string& prefix) {
+  archive.get(prefix + "source", source);
+  archive.get(prefix + "map", map);
+  archive.get(prefix + "position", position);
+  std::vector<Mat<Dim>> Q;
+  std::vector<Vec<Dim>> t;
+  archive.get(prefix + "map_Q", Q);
+  archive.get(prefix + "map_t", t);
+  if (Q.size() != t.size())
+    throw StateArchiveError("state entry " + prefix + "map_t: not one per map");
+  maps.resize(Q.size());
+  for (std::size_t k = 0; k < maps.size(); ++k) {
+    maps[k].Q = Q[k];
+    maps[k].t = t[k];
+  }
+}
+
 template struct ImageSet<1>;
 template struct ImageSet<2>;
 template struct ImageSet<3>;

@@ -21,10 +21,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "shard/boundaries/periodic_boundary.hpp"
 #include "shard/boundaries/symmetry_plane.hpp"
+#include "shard/core/state_archive.hpp"
 #include "shard/core/tensor_types.hpp"
 
 namespace shard {
@@ -54,6 +56,9 @@ struct ImageSet {
   std::size_t size() const { return source.size(); }
   const ImageMap<Dim>& map_of(std::size_t g) const { return maps[map[g]]; }
   void clear();
+  /// Puts the images (the selection of the last rebuild) under `prefix`, and takes them back.
+  void save_state(StateArchive& archive, const std::string& prefix) const;
+  void restore_state(const StateArchive& archive, const std::string& prefix);
 };
 
 /// Symmetry planes and periodic boundaries, checked to close: what picks the images.

@@ -19,6 +19,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "shard/boundaries/boundary_images.hpp"
@@ -64,6 +65,15 @@ class ImageParticles {
   std::size_t source(std::size_t g) const { return images_.source[g]; }
   /// The map that makes image g from its source.
   const ImageMap<Dim>& map(std::size_t g) const { return images_.map_of(g); }
+  /// Puts the image selection of the last rebuild under `prefix`, and takes it back.
+  void save_state(StateArchive& archive, const std::string& prefix) const {
+    archive.put_value(prefix + "real_count", real_count_);
+    images_.save_state(archive, prefix);
+  }
+  void restore_state(const StateArchive& archive, const std::string& prefix) {
+    real_count_ = archive.get_value<std::size_t>(prefix + "real_count");
+    images_.restore_state(archive, prefix);
+  }
 
  private:
   BoundaryImages<Dim> boundaries_;

@@ -160,6 +160,26 @@ void BodyContact<Dim>::limit_time_step(const Particles<Dim>& p, double cfl,
   }
 }
 
+template <int Dim>
+void BodyContact<Dim>::save_state(StateArchive& archive) const {
+  archive.put("particle_force", particle_force_);
+  archive.put("particle_pressure", particle_pressure_);
+  archive.put("particle_energy", particle_energy_);
+  archive.put("interaction_forces", interaction_forces_);
+  archive.put("particle_interaction", particle_interaction_);
+  archive.put_value("energy", energy_);
+}
+
+template <int Dim>
+void BodyContact<Dim>::restore_state(const StateArchive& archive) {
+  archive.get("particle_force", particle_force_);
+  archive.get("particle_pressure", particle_pressure_);
+  archive.get("particle_energy", particle_energy_);
+  archive.get("interaction_forces", interaction_forces_);
+  archive.get("particle_interaction", particle_interaction_);
+  energy_ = archive.get_value<double>("energy");
+}
+
 template class BodyContact<1>;
 template class BodyContact<2>;
 template class BodyContact<3>;

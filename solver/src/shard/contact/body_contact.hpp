@@ -89,6 +89,11 @@ class BodyContact final : public PhysicsPackage<Dim> {
   /// fields::contact_force, contact_pressure and contact_energy, then the force between each
   /// body pair as the interface "contact(A,B)" (A and B the bodies' names).
   void write_outputs(PackageOutputs<Dim>& out) const override;
+  /// The forces, pressures, energies and interactions of the last rates (the next vote reads
+  /// the interactions; the result writer the rest). Coulomb friction is velocity-level
+  /// (coulomb_friction.hpp): it keeps no history.
+  void save_state(StateArchive& archive) const override;
+  void restore_state(const StateArchive& archive) override;
 
  private:
   std::vector<ContactInteraction> interactions_;

@@ -104,6 +104,16 @@ void CrackContact<Dim>::add_rates(Particles<Dim>& p, const PairList& separated) 
   energy_ = energy;
 }
 
+template <int Dim>
+void CrackContact<Dim>::save_state(StateArchive& archive) const {
+  archive.put_value("energy", energy_);
+}
+
+template <int Dim>
+void CrackContact<Dim>::restore_state(const StateArchive& archive) {
+  energy_ = archive.get_value<double>("energy");
+}
+
 template class CrackContact<1>;
 template class CrackContact<2>;
 template class CrackContact<3>;

@@ -61,6 +61,9 @@ class CrackContact final : public PhysicsPackage<Dim> {
   /// Sum over the pairs of E_ij (J; J/m in 2D), as of the last add_rates.
   double energy() const { return energy_; }
   double potential_energy() const override { return energy_; }
+  /// The energy of the last rates; the closures are resolved at start() from the model.
+  void save_state(StateArchive& archive) const override;
+  void restore_state(const StateArchive& archive) override;
 
   /// h_c of material k's crack contact, m (0 where it has none).
   double smoothing_length(std::size_t material) const;

@@ -165,6 +165,22 @@ void FlawDamage<Dim>::on_reorder(std::span<const std::size_t> new_to_old) {
   permute_per_particle(row_, row_scratch_, new_to_old);
 }
 
+template <int Dim>
+void FlawDamage<Dim>::save_state(StateArchive& archive) const {
+  archive.put_value("active", active_);
+  archive.put("offsets", offsets_);
+  archive.put("thresholds", thresholds_);
+  archive.put("row", row_);
+}
+
+template <int Dim>
+void FlawDamage<Dim>::restore_state(const StateArchive& archive) {
+  active_ = archive.get_value<bool>("active");
+  archive.get("offsets", offsets_);
+  archive.get("thresholds", thresholds_);
+  archive.get("row", row_);
+}
+
 template class FlawDamage<1>;
 template class FlawDamage<2>;
 template class FlawDamage<3>;

@@ -45,6 +45,10 @@ class FlawDamage final : public PhysicsPackage<Dim> {
 
   /// Follows a reorder of the particles: new particle k is old particle new_to_old[k].
   void on_reorder(std::span<const std::size_t> new_to_old) override;
+  /// The flaws' thresholds and their rows, in the particles' order (the activated count is a
+  /// particle field). The flaws are drawn once, from seeds and ids: no generator state is left.
+  void save_state(StateArchive& archive) const override;
+  void restore_state(const StateArchive& archive) override;
 
  private:
   bool active_ = false;

@@ -295,6 +295,48 @@ void PairDamage<Dim>::on_reorder(std::span<const std::size_t> new_to_old) {
   permute_per_particle(broken_count_, int_scratch_, new_to_old);
 }
 
+template <int Dim>
+void PairDamage<Dim>::save_state(StateArchive& archive) const {
+  archive.put_value("active", active_);
+  archive.put_value("breaks_bonds", breaks_bonds_);
+  archive.put_value("particle_count", particle_count_);
+  bonds_.save_state(archive, "bonds/");
+  archive.put("X0", X0_);
+  archive.put("material", material_);
+  archive.put("state", state_);
+  archive.put("bond_weights", bond_weights_);
+  archive.put("breakable", breakable_);
+  archive.put("threshold", threshold_);
+  archive.put("damage", damage_);
+  archive.put("broken_count", broken_count_);
+  archive.put_value("revision", revision_);
+  archive.put_value("broken_bonds_total", broken_bonds_total_);
+  pairs_.save_state(archive, "pairs/");
+  separated_.save_state(archive, "separated/");
+  archive.put("pair_weights", pair_weights_);
+}
+
+template <int Dim>
+void PairDamage<Dim>::restore_state(const StateArchive& archive) {
+  active_ = archive.get_value<bool>("active");
+  breaks_bonds_ = archive.get_value<bool>("breaks_bonds");
+  particle_count_ = archive.get_value<std::size_t>("particle_count");
+  bonds_.restore_state(archive, "bonds/");
+  archive.get("X0", X0_);
+  archive.get("material", material_);
+  archive.get("state", state_);
+  archive.get("bond_weights", bond_weights_);
+  archive.get("breakable", breakable_);
+  archive.get("threshold", threshold_);
+  archive.get("damage", damage_);
+  archive.get("broken_count", broken_count_);
+  revision_ = archive.get_value<long>("revision");
+  broken_bonds_total_ = archive.get_value<std::size_t>("broken_bonds_total");
+  pairs_.restore_state(archive, "pairs/");
+  separated_.restore_state(archive, "separated/");
+  archive.get("pair_weights", pair_weights_);
+}
+
 template class PairDamage<1>;
 template class PairDamage<2>;
 template class PairDamage<3>;

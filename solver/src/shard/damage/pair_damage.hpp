@@ -118,6 +118,11 @@ class PairDamage final : public PhysicsPackage<Dim> {
   /// fields::damage and broken_bond_count, then the bonds with their damage (the fragments and
   /// broken bonds of the result file).
   void write_outputs(PackageOutputs<Dim>& out) const override;
+  /// The bonds (in their order), each bond's damage state, weight, breakability and threshold,
+  /// the particles' damage and broken-bond counts, the weights' revision, and the pair lists of
+  /// the last rates (the crack contact reads the separated pairs).
+  void save_state(StateArchive& archive) const override;
+  void restore_state(const StateArchive& archive) override;
 
  private:
   const PairDamageModel* model_of(std::int32_t material_i, std::int32_t material_j) const;

@@ -38,6 +38,13 @@ class Cnsph final : public Formulation<Dim> {
     return correction_.amplification();
   }
   const KernelCorrection<Dim>& correction() const { return correction_; }
+  /// The kernel correction of the last rates: the next time-step vote reads its amplification.
+  void save_state(StateArchive& archive) const override {
+    correction_.save_state(archive, "correction/");
+  }
+  void restore_state(const StateArchive& archive) override {
+    correction_.restore_state(archive, "correction/");
+  }
 
  private:
   void continuity_and_bulk_viscosity(Particles<Dim>& p, const PairList& pairs) const;

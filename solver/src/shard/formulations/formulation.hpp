@@ -7,11 +7,13 @@
 #include <cstddef>
 #include <memory>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include "shard/core/name_table.hpp"
 #include "shard/core/run_counter.hpp"
+#include "shard/core/state_archive.hpp"
 #include "shard/core/time_step_vote.hpp"
 #include "shard/formulations/formulation_kind.hpp"
 #include "shard/kernels/kernel.hpp"
@@ -57,6 +59,20 @@ class Formulation {
   /// The counts the formulation keeps over a run that the run's summary reports (none by
   /// default).
   virtual std::vector<RunCounter> counters() const { return {}; }
+  /// Puts the formulation's own state that decides later results (what persists from one step
+  /// to the next, and what the next time-step vote reads of the last rates) into `archive`, for
+  /// a checkpoint (simulation/simulation_state.cpp). There is no default: a formulation that
+  /// does not say what its state is makes a checkpoint fail, never a restart restore half of it.
+  virtual void save_state(StateArchive& /*archive*/) const {
+    throw StateArchiveError("formulation " + std::string(name()) +
+                            " cannot save its state: no checkpoint or restart with it");
+  }
+  /// Takes back what save_state put, into a formulation made from the same model; throws
+  /// StateArchiveError when the archive lacks it.
+  virtual void restore_state(const StateArchive& /*archive*/) {
+    throw StateArchiveError("formulation " + std::string(name()) +
+                            " cannot restore its state: no restart with it");
+  }
 
   /// Pair damage (damage/pair_damage.hpp): the weight 1 - D_ij of each entry of the pair list the
   /// next update_density() and compute_rates() take, by which they scale the pair's stress force

@@ -56,6 +56,10 @@ class MovingReferentialSph final : public Formulation<Dim> {
     return viscosity_.type == ArtificialViscosityType::von_neumann_richtmyer ? 2 : 1;
   }
   void compute_rates(Particles<Dim>& particles, const PairList& pairs) override;
+  /// No state of its own: the stresses and dilations are set again by every compute_rates
+  /// before they are read; the control volume's state is the particles' h.
+  void save_state(StateArchive& /*archive*/) const override {}
+  void restore_state(const StateArchive& /*archive*/) override {}
 
  private:
   /// drho/dt, then q (von Neumann-Richtmyer) and the control-volume dilation rate dh/dt / h.

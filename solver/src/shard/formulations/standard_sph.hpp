@@ -35,6 +35,10 @@ class StandardSph final : public Formulation<Dim> {
   }
   void update_density(Particles<Dim>& particles, const PairList& pairs) override;
   void compute_rates(Particles<Dim>& particles, const PairList& pairs) override;
+  /// No state of its own: R_i, sigma_i / rho_i^2 and (p_i + q_i) / rho_i^2 are set again by
+  /// every compute_rates before they are read.
+  void save_state(StateArchive& /*archive*/) const override {}
+  void restore_state(const StateArchive& /*archive*/) override {}
 
  private:
   void continuity(Particles<Dim>& p, const PairList& pairs) const;

@@ -255,6 +255,32 @@ void StressPointSph<Dim>::interpolate_stress_particle_accelerations(Particles<Di
   }
 }
 
+template <int Dim>
+void StressPointSph<Dim>::save_state(StateArchive& archive) const {
+  archive.put("stress_particles", stress_particles_);
+  archive.put("offsets", offsets_);
+  archive.put("entry_particle", entry_particle_);
+  archive.put("entry_psi", entry_psi_);
+  archive.put("entry_B", entry_B_);
+  archive.put("entry_force", entry_force_);
+  archive.put("entry_stiffness", entry_stiffness_);
+  archive.put("sigma", sigma_);
+  archive.put("factors", factors_);
+}
+
+template <int Dim>
+void StressPointSph<Dim>::restore_state(const StateArchive& archive) {
+  archive.get("stress_particles", stress_particles_);
+  archive.get("offsets", offsets_);
+  archive.get("entry_particle", entry_particle_);
+  archive.get("entry_psi", entry_psi_);
+  archive.get("entry_B", entry_B_);
+  archive.get("entry_force", entry_force_);
+  archive.get("entry_stiffness", entry_stiffness_);
+  archive.get("sigma", sigma_);
+  archive.get("factors", factors_);
+}
+
 template class StressPointSph<1>;
 template class StressPointSph<2>;
 template class StressPointSph<3>;

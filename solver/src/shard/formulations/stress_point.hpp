@@ -78,6 +78,10 @@ class StressPointSph final : public Formulation<Dim>, public VelocityFollowers<D
   bool integrates_density() const override { return true; }
   void compute_rates(Particles<Dim>& particles, const PairList& pairs) override;
   std::span<const double> signal_speed_factors() const override { return factors_; }
+  /// The second set's stencils and forces of the last rates (follow_velocities of the next step
+  /// reads them before its rates) and the signal-speed factors (the next vote reads them).
+  void save_state(StateArchive& archive) const override;
+  void restore_state(const StateArchive& archive) override;
   /// a_s = sum_I psi_sI a_I again, from the velocity particles' final accelerations: the contact
   /// forces act on the velocity particles after compute_rates, and a stress particle that missed
   /// them would run on through the surface its velocity particles were stopped at.

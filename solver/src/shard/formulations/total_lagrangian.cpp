@@ -412,6 +412,62 @@ void TotalLagrangianSph<Dim>::compute_rates(Particles<Dim>& p, const PairList& /
   if (reference_update_strain_ > 0.0 && strain_exceeds_threshold()) reference_update_due_ = true;
 }
 
+template <int Dim>
+void TotalLagrangianSph<Dim>::save_state(StateArchive& archive) const {
+  bonds_.save_state(archive, "bonds/");
+  images_.save_state(archive, "images/");
+  archive.put_value("reference_update_due", reference_update_due_);
+  archive.put_value("reference_updates", reference_updates_);
+  archive.put("X0", X0_);
+  archive.put("V0", V0_);
+  archive.put("rho0", rho0_);
+  archive.put("B", B_);
+  archive.put("hourglass_weights", hourglass_weights_);
+  archive.put("amplification", amplification_);
+  archive.put("signal_factors", signal_factors_);
+  archive.put("hourglass_time_step", hourglass_time_step_);
+  archive.put("regular", regular_);
+  archive.put_value("real_count", real_count_);
+  archive.put("image_x", image_x_);
+  archive.put("image_v", image_v_);
+  archive.put("reference_h", reference_h_);
+  archive.put("id", id_);
+  archive.put_value("uncorrected", uncorrected_);
+  archive.put_value("correction_revision", correction_revision_);
+  archive.put("F", F_);
+  archive.put("Fdot", Fdot_);
+  archive.put("PB", PB_);
+  archive.put("J", J_);
+}
+
+template <int Dim>
+void TotalLagrangianSph<Dim>::restore_state(const StateArchive& archive) {
+  bonds_.restore_state(archive, "bonds/");
+  images_.restore_state(archive, "images/");
+  reference_update_due_ = archive.get_value<bool>("reference_update_due");
+  reference_updates_ = archive.get_value<long>("reference_updates");
+  archive.get("X0", X0_);
+  archive.get("V0", V0_);
+  archive.get("rho0", rho0_);
+  archive.get("B", B_);
+  archive.get("hourglass_weights", hourglass_weights_);
+  archive.get("amplification", amplification_);
+  archive.get("signal_factors", signal_factors_);
+  archive.get("hourglass_time_step", hourglass_time_step_);
+  archive.get("regular", regular_);
+  real_count_ = archive.get_value<std::size_t>("real_count");
+  archive.get("image_x", image_x_);
+  archive.get("image_v", image_v_);
+  archive.get("reference_h", reference_h_);
+  archive.get("id", id_);
+  uncorrected_ = archive.get_value<std::size_t>("uncorrected");
+  correction_revision_ = archive.get_value<long>("correction_revision");
+  archive.get("F", F_);
+  archive.get("Fdot", Fdot_);
+  archive.get("PB", PB_);
+  archive.get("J", J_);
+}
+
 template class TotalLagrangianSph<1>;
 template class TotalLagrangianSph<2>;
 template class TotalLagrangianSph<3>;

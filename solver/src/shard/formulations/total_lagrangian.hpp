@@ -150,6 +150,11 @@ class TotalLagrangianSph final : public Formulation<Dim>, public ReferenceImages
   /// max(1, ||B_i||_2) max(1, ||F_i^-1||_2 h_i / h0_i) (see "Time step"); empty before the
   /// first rates.
   std::span<const double> signal_speed_factors() const override { return signal_factors_; }
+  /// The reference configuration (positions, volumes, densities, h0, ids, bonds, B_i, the
+  /// hourglass weights), its reference images, the reference-update state and the kinematics
+  /// and time-step data of the last rates.
+  void save_state(StateArchive& archive) const override;
+  void restore_state(const StateArchive& archive) override;
   /// The hourglass control's own stability limit (see "Time step"), as of the last rates.
   void limit_time_step(const Particles<Dim>& particles, TimeStepVote& vote) const override;
   /// Its per particle [s], as of the last compute_rates(): infinite without a control.

@@ -52,6 +52,24 @@ void Leapfrog<Dim>::kick(Particles<Dim>& p, double dt) const {
   }
 }
 
+template <int Dim>
+void Leapfrog<Dim>::save_state(StateArchive& archive, const std::string& prefix) const {
+  archive.put(prefix + "v_half", v_half_);
+  archive.put(prefix + "rho_half", rho_half_);
+  archive.put(prefix + "e_half", e_half_);
+  archive.put(prefix + "h_half", h_half_);
+  archive.put(prefix + "S_half", S_half_);
+}
+
+template <int Dim>
+void Leapfrog<Dim>::restore_state(const StateArchive& archive, const std::string& prefix) {
+  archive.get(prefix + "v_half", v_half_);
+  archive.get(prefix + "rho_half", rho_half_);
+  archive.get(prefix + "e_half", e_half_);
+  archive.get(prefix + "h_half", h_half_);
+  archive.get(prefix + "S_half", S_half_);
+}
+
 template class Leapfrog<1>;
 template class Leapfrog<2>;
 template class Leapfrog<3>;

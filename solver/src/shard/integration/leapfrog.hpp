@@ -10,7 +10,10 @@
 // momentum is conserved to round-off.
 
 #include <span>
+#include <string>
 #include <vector>
+
+#include "shard/core/state_archive.hpp"
 
 #include "shard/particles/particles.hpp"
 
@@ -36,6 +39,10 @@ class Leapfrog {
   void drift_predict(Particles<Dim>& p, double dt) const;
   /// Final half kick from the half-step values with the new rates.
   void kick(Particles<Dim>& p, double dt) const;
+  /// Puts the half-step values under `prefix` (the constraints of the next step read them
+  /// before its half kick sets them), and takes them back.
+  void save_state(StateArchive& archive, const std::string& prefix) const;
+  void restore_state(const StateArchive& archive, const std::string& prefix);
 
  private:
   std::vector<Vec<Dim>> v_half_;

@@ -10,4 +10,5 @@ target_sources(shard_solver PRIVATE
   result_summary.cpp
   csv_export.cpp
   fragment_report.cpp
+  checkpoint_file.cpp
 )

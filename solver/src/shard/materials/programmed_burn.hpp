@@ -123,6 +123,10 @@ class ProgrammedBurn final : public PhysicsPackage<Dim> {
   void update(Particles<Dim>& particles, double t) const;
   /// update() at the step's new time, before the EOS.
   void set_time(Particles<Dim>& particles, double t) override { update(particles, t); }
+  /// No state of its own: the lighting times, detonation velocities and burn fractions are
+  /// particle fields, the rest follows from the model.
+  void save_state(StateArchive& /*archive*/) const override {}
+  void restore_state(const StateArchive& /*archive*/) override {}
 
   /// Whether a detonation lights some particle (otherwise update() does nothing).
   bool active() const { return any_lit_; }

@@ -95,6 +95,22 @@ void BondList<Dim>::permute(std::span<const std::size_t> new_to_old) {
   W0.swap(W0_scratch_);
 }
 
+template <int Dim>
+void BondList<Dim>::save_state(StateArchive& archive, const std::string& prefix) const {
+  archive.put(prefix + "offsets", offsets);
+  archive.put(prefix + "neighbours", neighbours);
+  archive.put(prefix + "dW0", dW0);
+  archive.put(prefix + "W0", W0);
+}
+
+template <int Dim>
+void BondList<Dim>::restore_state(const StateArchive& archive, const std::string& prefix) {
+  archive.get(prefix + "offsets", offsets);
+  archive.get(prefix + "neighbours", neighbours);
+  archive.get(prefix + "dW0", dW0);
+  archive.get(prefix + "W0", W0);
+}
+
 template struct BondList<1>;
 template struct BondList<2>;
 template struct BondList<3>;

@@ -10,8 +10,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
+#include "shard/core/state_archive.hpp"
 #include "shard/core/tensor_types.hpp"
 #include "shard/kernels/kernel.hpp"
 
@@ -43,6 +45,10 @@ struct BondList {
   /// indices of neighbours without a row (>= particle_count()) stay as they are. Reuses the
   /// scratch buffers of earlier calls.
   void permute(std::span<const std::size_t> new_to_old);
+
+  /// Puts the arrays that decide later results under `prefix` (a checkpoint), and takes them back.
+  void save_state(StateArchive& archive, const std::string& prefix) const;
+  void restore_state(const StateArchive& archive, const std::string& prefix);
 
  private:
   std::vector<std::size_t> old_to_new_, offsets_scratch_;

@@ -75,6 +75,28 @@ std::size_t CellList<Dim>::linear(const std::array<std::int64_t, Dim>& c) const 
   return index;
 }
 
+template <int Dim>
+void CellList<Dim>::save_state(StateArchive& archive, const std::string& prefix) const {
+  archive.put_value(prefix + "origin", origin_);
+  archive.put_value(prefix + "cell_size", cell_size_);
+  archive.put_value(prefix + "reach_cells", reach_cells_);
+  archive.put_value(prefix + "grid", grid_);
+  archive.put(prefix + "cell_start", cell_start_);
+  archive.put(prefix + "sorted", sorted_);
+  archive.put(prefix + "cell_of_particle", cell_of_particle_);
+}
+
+template <int Dim>
+void CellList<Dim>::restore_state(const StateArchive& archive, const std::string& prefix) {
+  origin_ = archive.get_value<Vec<Dim>>(prefix + "origin");
+  cell_size_ = archive.get_value<double>(prefix + "cell_size");
+  reach_cells_ = archive.get_value<int>(prefix + "reach_cells");
+  grid_ = archive.get_value<std::array<std::int64_t, Dim>>(prefix + "grid");
+  archive.get(prefix + "cell_start", cell_start_);
+  archive.get(prefix + "sorted", sorted_);
+  archive.get(prefix + "cell_of_particle", cell_of_particle_);
+}
+
 template class CellList<1>;
 template class CellList<2>;
 template class CellList<3>;

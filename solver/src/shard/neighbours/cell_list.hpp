@@ -8,8 +8,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
+#include "shard/core/state_archive.hpp"
 #include "shard/core/tensor_types.hpp"
 
 namespace shard {
@@ -41,6 +43,11 @@ class CellList {
   /// k = cells_per_reach.
   template <class F>
   void for_each_nearby(const std::array<std::int64_t, Dim>& c, F&& f) const;
+
+  /// Puts the cells of the last build under `prefix` (the next reorder takes its order from
+  /// them), and takes them back.
+  void save_state(StateArchive& archive, const std::string& prefix) const;
+  void restore_state(const StateArchive& archive, const std::string& prefix);
 
  private:
   Vec<Dim> origin_ = Vec<Dim>::Zero();

@@ -178,6 +178,30 @@ PairList brute_force_contact_pairs(const Particles<Dim>& p, std::span<const doub
   return pairs;
 }
 
+template <int Dim>
+void NeighbourSearch<Dim>::save_state(StateArchive& archive, const std::string& prefix) const {
+  cells_.save_state(archive, prefix + "cells/");
+  pairs_.save_state(archive, prefix + "pairs/");
+  contact_pairs_.save_state(archive, prefix + "contact_pairs/");
+  archive.put(prefix + "x_at_build", x_at_build_);
+  archive.put(prefix + "h_at_build", h_at_build_);
+  archive.put_value(prefix + "skin", skin_);
+  archive.put_value(prefix + "rebuilds", rebuilds_);
+  archive.put_value(prefix + "row_limit", row_limit_);
+}
+
+template <int Dim>
+void NeighbourSearch<Dim>::restore_state(const StateArchive& archive, const std::string& prefix) {
+  cells_.restore_state(archive, prefix + "cells/");
+  pairs_.restore_state(archive, prefix + "pairs/");
+  contact_pairs_.restore_state(archive, prefix + "contact_pairs/");
+  archive.get(prefix + "x_at_build", x_at_build_);
+  archive.get(prefix + "h_at_build", h_at_build_);
+  skin_ = archive.get_value<double>(prefix + "skin");
+  rebuilds_ = archive.get_value<long>(prefix + "rebuilds");
+  row_limit_ = archive.get_value<std::size_t>(prefix + "row_limit");
+}
+
 template class NeighbourSearch<1>;
 template class NeighbourSearch<2>;
 template class NeighbourSearch<3>;

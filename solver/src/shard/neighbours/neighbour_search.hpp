@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "shard/neighbours/cell_list.hpp"
@@ -53,6 +54,11 @@ class NeighbourSearch {
   const CellList<Dim>& cells() const { return cells_; }
   double skin() const { return skin_; }
   long rebuild_count() const { return rebuilds_; }
+  /// Puts what decides later results under `prefix`: the pair and contact lists in their order,
+  /// the cells, the positions and h at the last build (the skin test), the skin, the rebuild
+  /// count (which triggers re-sorting) and the row limit; and takes them back.
+  void save_state(StateArchive& archive, const std::string& prefix) const;
+  void restore_state(const StateArchive& archive, const std::string& prefix);
 
  private:
   bool skin_exceeded(const Particles<Dim>& particles) const;

@@ -6,10 +6,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <type_traits>
 #include <vector>
 
 #include "shard/core/parallel.hpp"
+#include "shard/core/state_archive.hpp"
 
 namespace shard {
 
@@ -21,6 +23,16 @@ struct PairList {
   std::size_t pair_entries() const { return neighbours.size(); }
   std::span<const std::uint32_t> of(std::size_t i) const {
     return {neighbours.data() + offsets[i], offsets[i + 1] - offsets[i]};
+  }
+  /// Puts the list (in its order, which decides the sums' rounding) under `prefix`, and takes it
+  /// back.
+  void save_state(StateArchive& archive, const std::string& prefix) const {
+    archive.put(prefix + "offsets", offsets);
+    archive.put(prefix + "neighbours", neighbours);
+  }
+  void restore_state(const StateArchive& archive, const std::string& prefix) {
+    archive.get(prefix + "offsets", offsets);
+    archive.get(prefix + "neighbours", neighbours);
   }
 };
 

@@ -60,6 +60,24 @@ void KernelCorrection<Dim>::update(const Particles<Dim>& p, const PairList& pair
     uncorrected_ += flag;
 }
 
+template <int Dim>
+void KernelCorrection<Dim>::save_state(StateArchive& archive, const std::string& prefix) const {
+  archive.put(prefix + "inverse", inverse_);
+  archive.put(prefix + "shepard", shepard_);
+  archive.put(prefix + "amplification", amplification_);
+  archive.put(prefix + "singular", singular_);
+  archive.put_value(prefix + "uncorrected", uncorrected_);
+}
+
+template <int Dim>
+void KernelCorrection<Dim>::restore_state(const StateArchive& archive, const std::string& prefix) {
+  archive.get(prefix + "inverse", inverse_);
+  archive.get(prefix + "shepard", shepard_);
+  archive.get(prefix + "amplification", amplification_);
+  archive.get(prefix + "singular", singular_);
+  uncorrected_ = archive.get_value<std::size_t>(prefix + "uncorrected");
+}
+
 template class KernelCorrection<1>;
 template class KernelCorrection<2>;
 template class KernelCorrection<3>;

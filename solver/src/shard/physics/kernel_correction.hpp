@@ -13,7 +13,10 @@
 
 #include <cstddef>
 #include <span>
+#include <string>
 #include <vector>
+
+#include "shard/core/state_archive.hpp"
 
 #include "shard/kernels/kernel.hpp"
 #include "shard/neighbours/pair_list.hpp"
@@ -43,6 +46,9 @@ class KernelCorrection {
   /// Particles whose A_i was singular at the last update (uncorrected there).
   std::size_t uncorrected_count() const { return uncorrected_; }
   const Kernel<Dim>& kernel() const { return kernel_; }
+  /// The last update's arrays under `prefix` (the time-step vote reads the amplification).
+  void save_state(StateArchive& archive, const std::string& prefix) const;
+  void restore_state(const StateArchive& archive, const std::string& prefix);
 
  private:
   Kernel<Dim> kernel_;

@@ -25,9 +25,11 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <typeinfo>
 #include <vector>
 
 #include "shard/core/run_counter.hpp"
+#include "shard/core/state_archive.hpp"
 #include "shard/core/time_step_vote.hpp"
 #include "shard/neighbours/bond_list.hpp"
 #include "shard/neighbours/neighbour_search.hpp"
@@ -117,6 +119,21 @@ class PhysicsPackage {
   virtual void write_outputs(PackageOutputs<Dim>& /*out*/) const {}
   /// The counts the package keeps over a run that the run's summary reports.
   virtual std::vector<RunCounter> counters() const { return {}; }
+
+  /// Puts the package's state that decides later results (bonds and their damage, flaws, the
+  /// forces and energies of its last rates) into `archive`, for a checkpoint
+  /// (simulation/simulation_state.cpp). There is no default: a package that does not say what
+  /// its state is makes a checkpoint fail, rather than a restart restore half of it.
+  virtual void save_state(StateArchive& /*archive*/) const {
+    throw StateArchiveError(std::string("physics package ") + typeid(*this).name() +
+                            " cannot save its state: no checkpoint or restart with it");
+  }
+  /// Takes back what save_state put, into a package made from the same model (whose start()
+  /// has run); throws StateArchiveError when the archive lacks it.
+  virtual void restore_state(const StateArchive& /*archive*/) {
+    throw StateArchiveError(std::string("physics package ") + typeid(*this).name() +
+                            " cannot restore its state: no restart with it");
+  }
 };
 
 }  // namespace shard

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "shard/boundaries/image_particles.hpp"
+#include "shard/core/state_archive.hpp"
 #include "shard/formulations/formulation.hpp"
 #include "shard/formulations/velocity_followers.hpp"
 #include "shard/integration/leapfrog.hpp"
@@ -66,6 +67,16 @@ class Simulation {
   /// Mass, momentum and energies now (contact and gravitational potential included), with time,
   /// dt and step filled in.
   Diagnostics diagnostics() const;
+
+  /// The complete state between two steps, as named arrays (simulation/simulation_state.cpp):
+  /// every particle field, the formulation's and each package's own state, the integrator's
+  /// half-step values, the time, step and last vote, the neighbour search's lists and the image
+  /// selection. Throws StateArchiveError when a part cannot save its state.
+  void save_state(StateArchive& archive) const;
+  /// Continues from a state that save_state gave, in a Simulation made from the same model: the
+  /// steps that follow are bit for bit those that followed the save (with the same thread
+  /// count). Throws StateArchiveError when the archive does not fit this simulation.
+  void restore_state(const StateArchive& archive);
 
  private:
   /// The rates at the current state; the image particles are removed even if it throws.
