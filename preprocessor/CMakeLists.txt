@@ -48,6 +48,10 @@ add_library(shard_preprocessor
   src/shard/preprocessor/boundary_builder.cpp
   src/shard/preprocessor/case_builder.cpp
   src/shard/preprocessor/velocity_profile.cpp
+  src/shard/preprocessor/run_estimate.cpp
+  src/shard/preprocessor/fill_estimate.cpp
+  src/shard/preprocessor/available_memory.cpp
+  src/shard/preprocessor/memory_check.cpp
 )
 add_library(Shard::preprocessor ALIAS shard_preprocessor)
 target_include_directories(shard_preprocessor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

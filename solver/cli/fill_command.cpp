@@ -4,6 +4,8 @@
 #include <chrono>
 #include <iomanip>
 
+#include "shard/preprocessor/available_memory.hpp"
+#include "shard/preprocessor/fill_estimate.hpp"
 #include "shard/preprocessor/geometry.hpp"
 #include "shard/preprocessor/particle_set_file.hpp"
 #include "shard/preprocessor/shape_fill.hpp"
@@ -36,6 +38,8 @@ CLI::App* add_fill_command(CLI::App& app, FillOptions& options) {
   command->add_flag("--repair", options.repair,
                     "STL/OBJ/OFF/PLY: reorient faces, separate non-manifold sheets, remove "
                     "faces of no area and autorefine self-intersections, and say what changed");
+  command->add_flag("--no-memory-check", options.no_memory_check,
+                    "fill even when the estimated memory exceeds the available memory");
   return command;
 }
 
@@ -52,6 +56,12 @@ int fill_geometry(const FillOptions& options, std::ostream& out) {
   const auto start = Clock::now();
   const Geometry geometry = load_geometry(options.geometry, geometry_options);
   const auto loaded = Clock::now();
+  if (!options.no_memory_check) {  // before the lattice is laid (fill_estimate.hpp)
+    const FillEstimate estimate = estimate_fill(geometry, method, options.spacing);
+    check_memory({"the fill of " + options.geometry.filename().string(), estimate.particles,
+                  estimate.bytes, estimate.bytes / std::max(estimate.particles, 1.0)},
+                 available_memory_bytes());
+  }
   const ShapeFill fill = fill_shape(geometry, method, options.spacing);
   const auto filled = Clock::now();
   write_particle_set(

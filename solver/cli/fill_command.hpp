@@ -22,6 +22,7 @@ struct FillOptions {
   double scale = 1.0;              ///< m per file unit
   double mesh_size = 0.0;          ///< m; 0: from the spacing (gmsh_import.hpp)
   bool overwrite = false;
+  bool no_memory_check = false;  ///< fill even when the estimate exceeds the available memory
   bool repair = false;  ///< repair an STL/OBJ/OFF/PLY mesh that fails a check, saying what changed
 };
 

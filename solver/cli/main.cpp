@@ -82,6 +82,11 @@ int main(int argc, char** argv) {
                       "with --seeds: draws run at once (default: as many as the cores)");
   run_cmd->add_option("--seed-offset", run.seed_offset,
                       "add K to every flaw seed of the case (draw K of an ensemble)");
+  run_cmd->add_flag("--dry-run", run.dry_run,
+                    "print the estimate (particles, neighbours, memory, steps, output size, rough "
+                    "wall time) and write nothing");
+  run_cmd->add_flag("--no-memory-check", run.no_memory_check,
+                    "run even when the estimated memory exceeds the available memory");
   run.command_line = command_line(argc, argv);
 
   std::filesystem::path info_file;
@@ -137,7 +142,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*run_cmd) {
-      if (run_cmd->count("--seeds") > 0)
+      if (run_cmd->count("--seeds") > 0 && !run.dry_run)
         return shard::cli::run_ensemble(run, ensemble, std::cout, std::cerr);
       if (run_cmd->count("--jobs") > 0) {
         std::cerr << "shard run: --jobs goes with --seeds\n";

@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "dry_run.hpp"
 #include "shard/case/case_reader.hpp"
 #include "shard/case/flaw_seeds.hpp"
 #include "shard/contact/body_contact.hpp"
@@ -108,6 +109,9 @@ int run_case(const RunOptions& options, std::ostream& out, std::ostream& err) {
   if (options.seed_offset != 0 && offset_flaw_seeds(spec, options.seed_offset) == 0)
     throw std::invalid_argument("--seed-offset: " + options.case_file.string() +
                                 " has no random draw (no failure or damage model with a seed)");
+  // The estimate before anything large is allocated (dry_run.hpp).
+  if (options.dry_run) return dry_run(spec, out);
+  if (!options.no_memory_check) check_case_memory(spec);
   const std::string case_text = read_text(options.case_file);
   const std::filesystem::path directory =
       options.output_directory.empty()

@@ -16,7 +16,9 @@ struct RunOptions {
   bool quiet = false;                      ///< no progress lines
   /// Added to every flaw seed of the case (case/flaw_seeds.hpp): draw k of an ensemble.
   std::int64_t seed_offset = 0;
-  std::string command_line;  ///< the command as typed, recorded in the result (provenance)
+  std::string command_line;      ///< the command as typed, recorded in the result (provenance)
+  bool dry_run = false;          ///< print the estimate (dry_run.hpp) and write nothing
+  bool no_memory_check = false;  ///< run even when the estimate exceeds the available memory
 };
 
 /// Runs the case; returns the process exit code (0 success). Throws CaseError on bad input.

@@ -140,6 +140,22 @@ PrimitiveFill<Dim> fill_primitive_body(const BodySpec& body) {
 }
 
 template <int Dim>
+PrimitiveExtent<Dim> primitive_body_extent(const BodySpec& body) {
+  try {
+    return visit_shape_spec<Dim>(body.shape, [](const auto& primitive) {
+      const auto bounds = primitive.bounds();
+      return PrimitiveExtent<Dim>{primitive.volume(), bounds.min, bounds.max};
+    });
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument("body '" + body.name + "': " + error.what());
+  }
+}
+
+template PrimitiveExtent<1> primitive_body_extent(const BodySpec&);
+template PrimitiveExtent<2> primitive_body_extent(const BodySpec&);
+template PrimitiveExtent<3> primitive_body_extent(const BodySpec&);
+
+template <int Dim>
 StaggeredFill<Dim> stagger_primitive_body(const BodySpec& body, int points_per_direction) {
   try {
     return visit_shape_spec<Dim>(body.shape, [&](const auto& primitive) {

@@ -22,6 +22,20 @@ bool is_primitive_shape(ShapeType type);
 template <int Dim>
 PrimitiveFill<Dim> fill_primitive_body(const BodySpec& body);
 
+/// A primitive shape's exact volume (m^Dim) and the box that bounds it, without filling it: what
+/// the run estimate (run_estimate.hpp) counts particles from.
+template <int Dim>
+struct PrimitiveExtent {
+  double volume = 0.0;
+  Vec<Dim> min;
+  Vec<Dim> max;
+};
+
+/// The extent of a body with a primitive shape. Throws std::invalid_argument, naming the body, as
+/// fill_primitive_body does for a shape this dimension does not take or one without volume.
+template <int Dim>
+PrimitiveExtent<Dim> primitive_body_extent(const BodySpec& body);
+
 /// The staggered sets of the stress-point formulation for a body with a primitive shape: the
 /// cubic lattice's cells inside the shape (stagger_cells, staggered_fill.hpp), laid over the
 /// shape's bounds at the body's spacing. Throws std::invalid_argument naming the body as

@@ -1,0 +1,239 @@
+// The run estimate (preprocessor/run_estimate.hpp) against the model the case builder makes: the
+// particle count of each body, and the memory a built and stepped Simulation holds (the growth
+// of the resident set), for boxes and round shapes in 1D, 2D and 3D and every formulation.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "shard/case/case_reader.hpp"
+#include "shard/preprocessor/available_memory.hpp"
+#include "shard/preprocessor/case_builder.hpp"
+#include "shard/preprocessor/memory_check.hpp"
+#include "shard/preprocessor/run_estimate.hpp"
+#include "shard/simulation/simulation.hpp"
+
+namespace shard {
+namespace {
+
+/// The resident set of this process, bytes (/proc/self/statm, second field, in pages).
+double resident_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  double size = 0.0, resident = 0.0;
+  statm >> size >> resident;
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
+std::string case_text(int dimension, const std::string& formulation, double eta,
+                      const std::string& material, const std::string& shape, double spacing,
+                      const std::string& extra = "") {
+  return "[run]\ndimension = " + std::to_string(dimension) + "\nend_time = 1e-5\nformulation = \"" +
+         formulation + "\"\nsmoothing_length_factor = " + std::to_string(eta) + "\n" + extra +
+         "\n[[materials]]\nname = \"solid\"\n" + material + "\n[[bodies]]\nname = \"b\"\n" +
+         "material = \"solid\"\nspacing = " + std::to_string(spacing) + "\nshape = " + shape +
+         "\n\n[output]\ninterval = 1e-6\n";
+}
+
+const std::string kSteel =
+    "eos = \"linear\"\nstrength = \"elastic\"\nparameters = { density = 7850, "
+    "linear.bulk_modulus = 160e9, elastic.shear_modulus = 80e9 }\n";
+
+struct Measured {
+  double particles = 0.0;
+  double bytes = 0.0;  ///< resident growth
+};
+
+template <int Dim>
+Measured measure(const CaseSpec& spec) {
+  const double before = resident_bytes();
+  Simulation<Dim> simulation(build_model<Dim>(spec));
+  simulation.step();
+  simulation.step();
+  return {static_cast<double>(simulation.particles().size()), resident_bytes() - before};
+}
+
+Measured measure(const CaseSpec& spec) {
+  switch (spec.run.dimension) {
+    case 1:
+      return measure<1>(spec);
+    case 2:
+      return measure<2>(spec);
+    default:
+      return measure<3>(spec);
+  }
+}
+
+/// The estimated particles of the case's one body against the model the case builder makes.
+template <int Dim>
+void expect_count(const std::string& text, double tolerance) {
+  const CaseSpec spec = read_case_string(text, "case.toml");
+  const RunEstimate estimate = estimate_run(spec);
+  const double built = static_cast<double>(build_model<Dim>(spec).particles.size());
+  std::cout << "estimated " << estimate.particles << " particles, built " << built << "\n";
+  EXPECT_NEAR(estimate.particles / built, 1.0, tolerance) << text;
+}
+
+TEST(RunEstimate, ParticlesOfBoxesAreExact) {
+  expect_count<3>(case_text(3, "standard", 1.3, kSteel,
+                            "{ type = \"box\", min = [0, 0, 0], max = [0.1, 0.05, 0.02] }", 0.003),
+                  0.0);
+  expect_count<2>(case_text(2, "standard", 1.3, kSteel,
+                            "{ type = \"plate\", centre = [0, 0], size = [0.3, 0.1] }", 0.004),
+                  0.0);
+  expect_count<1>(
+      case_text(1, "standard", 1.3, kSteel, "{ type = \"box\", min = [0], max = [0.1] }", 0.0007),
+      0.0);
+  // Stress-point: the nodes of the cells and 2^Dim stress points in each.
+  expect_count<2>(case_text(2, "stress-point", 1.3, kSteel,
+                            "{ type = \"box\", min = [0, 0], max = [0.1, 0.05] }", 0.002,
+                            "[artificial_viscosity]\ntype = \"von-neumann-richtmyer\"\n"),
+                  0.0);
+}
+
+TEST(RunEstimate, ParticlesOfRoundShapesWithinTwoPercent) {
+  // Volume over the volume of a lattice point: the boundary layer the lattice cannot resolve is
+  // the error (docs/preprocessor.md, "Primitive shapes": 0.1 % to 1 % at these resolutions).
+  expect_count<3>(case_text(3, "standard", 1.3, kSteel,
+                            "{ type = \"sphere\", centre = [0, 0, 0], radius = 0.01, fill = "
+                            "\"hcp\" }",
+                            0.0005),
+                  0.02);
+  expect_count<3>(case_text(3, "standard", 1.3, kSteel,
+                            "{ type = \"cylinder\", centre = [0, 0, 0], axis = \"z\", radius = "
+                            "0.01, length = 0.02, fill = \"polar\" }",
+                            0.0005),
+                  0.02);
+  expect_count<2>(case_text(2, "standard", 1.3, kSteel,
+                            "{ type = \"annulus\", centre = [0, 0], outer_radius = 0.04, "
+                            "inner_radius = 0.03 }",
+                            0.0005),
+                  0.02);
+}
+
+TEST(RunEstimate, SymmetryPlanesKeepTheModelledSide) {
+  // An eighth of a ball centred on three symmetry planes.
+  std::string planes;
+  for (const char* normal : {"[1, 0, 0]", "[0, 1, 0]", "[0, 0, 1]"})
+    planes += std::string("\n[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, 0, 0]\n") +
+              "normal = " + normal + "\n";
+  expect_count<3>(case_text(3, "standard", 1.3, kSteel,
+                            "{ type = \"sphere\", centre = [0, 0, 0], radius = 0.01 }", 0.0005) +
+                      planes,
+                  0.03);
+}
+
+TEST(RunEstimate, FirstTimeStepIsTheCourantLimitAtRest) {
+  const CaseSpec spec = read_case_string(
+      case_text(3, "standard", 1.3, kSteel,
+                "{ type = \"box\", min = [0, 0, 0], max = [0.01, 0.01, 0.01] }", 0.001),
+      "case.toml");
+  const RunEstimate estimate = estimate_run(spec);
+  const Simulation<3> simulation(build_model<3>(spec));
+  // c0 = sqrt((K + 4 G / 3) / rho), the longitudinal speed of the elastic solid; h = 1.3 x 1 mm.
+  EXPECT_NEAR(estimate.bodies[0].sound_speed / std::sqrt((160e9 + 4.0 / 3.0 * 80e9) / 7850), 1.0,
+              1e-12);
+  EXPECT_NEAR(estimate.first_time_step / simulation.last_vote().dt, 1.0, 1e-12);
+  EXPECT_EQ(estimate.steps, std::ceil(1e-5 / estimate.first_time_step));
+  EXPECT_EQ(estimate.output_steps, 11);  // every 1e-6 s to 1e-5 s
+}
+
+/// The memory of a built and stepped Simulation (the growth of the resident set) against the
+/// estimate, within `tolerance` (measured: 0.2 % to 2.5 %).
+void expect_memory(const std::string& text, double tolerance) {
+  const CaseSpec spec = read_case_string(text, "case.toml");
+  const RunEstimate estimate = estimate_run(spec);
+  const Measured measured = measure(spec);
+  std::cout << spec.run.dimension << "D " << kFormulationNames.name(spec.run.formulation) << ": "
+            << measured.particles << " particles (estimate " << estimate.particles << "), "
+            << measured.bytes / measured.particles << " bytes a particle (estimate "
+            << estimate.bytes_per_particle() << ")\n";
+  EXPECT_NEAR(estimate.particles / measured.particles, 1.0, 0.02);
+  EXPECT_NEAR(estimate.memory_bytes / measured.bytes, 1.0, tolerance);
+}
+
+// Samples apart from the calibration's (boxes at eta 1.2 and 1.5): other shapes and sizes at the
+// default eta 1.3. Each test is a process of its own (gtest_discover_tests), so the resident
+// growth is this model's.
+TEST(RunEstimate, MemoryOf3dStandardSphere) {
+  expect_memory(
+      case_text(3, "standard", 1.3, kSteel,
+                "{ type = \"sphere\", centre = [0, 0, 0], radius = 0.01, fill = \"hcp\" }", 0.0004),
+      0.1);
+}
+
+TEST(RunEstimate, MemoryOf3dTotalLagrangianCylinder) {
+  expect_memory(case_text(3, "total-lagrangian", 1.3, kSteel,
+                          "{ type = \"cylinder\", centre = [0, 0, 0], axis = \"z\", radius = 0.01, "
+                          "length = 0.03, fill = \"polar\" }",
+                          0.0006),
+                0.1);
+}
+
+TEST(RunEstimate, MemoryOf2dCnsphDisc) {
+  expect_memory(case_text(2, "cnsph", 1.3, kSteel,
+                          "{ type = \"disc\", centre = [0, 0], radius = 0.1 }", 0.0007),
+                0.1);
+}
+
+TEST(RunEstimate, MemoryOf1dMovingReferentialBar) {
+  expect_memory(case_text(1, "moving-referential", 1.3, kSteel,
+                          "{ type = \"box\", min = [0], max = [1] }", 1.5e-5),
+                0.1);
+}
+
+TEST(RunEstimate, ImpossibleBoxIsRefusedFromItsEstimateAlone) {
+  // 1e12 particles: a cubic metre at 0.1 mm. Had anything been allocated for them the test would
+  // fail with std::bad_alloc or be killed; the estimate takes microseconds.
+  const auto start = std::chrono::steady_clock::now();
+  const CaseSpec spec =
+      read_case_string(case_text(3, "standard", 1.3, kSteel,
+                                 "{ type = \"box\", min = [0, 0, 0], max = [1, 1, 1] }", 1e-4),
+                       "huge.toml");
+  const RunEstimate estimate = estimate_run(spec);
+  EXPECT_EQ(estimate.particles, 1e12);
+  const MemoryNeed need{"the case huge.toml", estimate.particles, estimate.memory_bytes,
+                        estimate.bytes_per_particle()};
+  try {
+    check_memory(need, 16e9);
+    FAIL() << "not refused";
+  } catch (const MemoryRefusal& refusal) {
+    const std::string message = refusal.what();
+    EXPECT_NE(message.find("the case huge.toml needs about 1.48e+03 TB of memory for 1e+12 "
+                           "particles (1478 bytes a particle), more than the 16 GB available"),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("--no-memory-check"), std::string::npos) << message;
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  // What fits, and a machine without the figure, are not refused.
+  EXPECT_NO_THROW(check_memory(need, 2e15));
+  EXPECT_NO_THROW(check_memory(need, std::nullopt));
+}
+
+TEST(RunEstimate, MemAvailableFromMeminfo) {
+  EXPECT_EQ(parse_mem_available("MemTotal:       32594512 kB\nMemFree:         1554224 kB\n"
+                                "MemAvailable:   22761516 kB\nBuffers:          512 kB\n"),
+            22761516.0 * 1024.0);
+  EXPECT_EQ(parse_mem_available("MemTotal:       32594512 kB\nMemFree:         1554224 kB\n"),
+            std::nullopt);
+  EXPECT_EQ(parse_mem_available("MemAvailable:   lots\n"), std::nullopt);
+  EXPECT_EQ(parse_mem_available(""), std::nullopt);
+  // This machine's (Linux) has it, and it is positive.
+  const std::optional<double> here = available_memory_bytes();
+  ASSERT_TRUE(here.has_value());
+  EXPECT_GT(*here, 0.0);
+}
+
+TEST(RunEstimate, FormatBytes) {
+  EXPECT_EQ(format_bytes(512), "512 B");
+  EXPECT_EQ(format_bytes(3200), "3.2 kB");
+  EXPECT_EQ(format_bytes(7.45e9), "7.45 GB");
+}
+
+}  // namespace
+}  // namespace shard
