@@ -18,4 +18,10 @@ add_test(NAME cli_ensemble
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_ensemble.sh $<TARGET_FILE:shard> ${PROJECT_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/ensemble)
 set_tests_properties(cli_ensemble PROPERTIES LABELS "cli" TIMEOUT 300)
+
+# `shard run --dry-run` and the memory check of `shard run` and `shard fill`.
+add_test(NAME cli_dry_run
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_dry_run.sh $<TARGET_FILE:shard> ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/dry-run)
+set_tests_properties(cli_dry_run PROPERTIES LABELS "cli" TIMEOUT 120)
 shard_limit_test_threads()
