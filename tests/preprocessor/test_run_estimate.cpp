@@ -11,9 +11,12 @@
 #include <iostream>
 #include <string>
 
+#include "geometry_test_support.hpp"
 #include "shard/case/case_reader.hpp"
 #include "shard/preprocessor/available_memory.hpp"
 #include "shard/preprocessor/case_builder.hpp"
+#include "shard/preprocessor/fill_estimate.hpp"
+#include "shard/preprocessor/geometry.hpp"
 #include "shard/preprocessor/memory_check.hpp"
 #include "shard/preprocessor/run_estimate.hpp"
 #include "shard/simulation/simulation.hpp"
@@ -125,6 +128,31 @@ TEST(RunEstimate, SymmetryPlanesKeepTheModelledSide) {
                             "{ type = \"sphere\", centre = [0, 0, 0], radius = 0.01 }", 0.0005) +
                       planes,
                   0.03);
+}
+
+TEST(RunEstimate, ParticlesOfGeometryFilesFromTheirVolume) {
+  // A closed STL (a box turned about z, so that its lattice is not aligned with it), filled by
+  // shard fill's path (estimate_fill, then fill_shape) and as a case's file shape.
+  test::ScratchDirectory dir;
+  test::write_text(dir / "box.stl", test::stl_text(test::box_surface({0, 0, 0}, {1, 2, 3})));
+  GeometryOptions options;
+  options.placement.rotate_deg = {0.0, 0.0, 30.0};
+  const Geometry geometry = load_geometry(dir / "box.stl", options);
+  for (const FillMethod method : {FillMethod::lattice, FillMethod::hcp}) {
+    const FillEstimate estimate = estimate_fill(geometry, method, 0.05);
+    const double filled = static_cast<double>(fill_shape(geometry, method, 0.05).x.size());
+    std::cout << "fill: estimated " << estimate.particles << " particles, filled " << filled
+              << "\n";
+    EXPECT_NEAR(estimate.particles / filled, 1.0, 0.02);
+    // The bounding box's lattice points (the turned box's box is 1.73 times its volume) and
+    // 80 bytes a particle.
+    EXPECT_GT(estimate.bytes, 80.0 * estimate.particles);
+  }
+  expect_count<3>(case_text(3, "standard", 1.3, kSteel,
+                            "{ type = \"file\", path = \"" + (dir / "box.stl").string() +
+                                "\", rotate_deg = [0, 0, 30], fill = \"hcp\" }",
+                            0.05),
+                  0.02);
 }
 
 TEST(RunEstimate, FirstTimeStepIsTheCourantLimitAtRest) {
