@@ -18,6 +18,7 @@
 #include "shard/preprocessor/fill_estimate.hpp"
 #include "shard/preprocessor/geometry.hpp"
 #include "shard/preprocessor/memory_check.hpp"
+#include "shard/preprocessor/particle_set_file.hpp"
 #include "shard/preprocessor/run_estimate.hpp"
 #include "shard/simulation/simulation.hpp"
 
@@ -153,6 +154,15 @@ TEST(RunEstimate, ParticlesOfGeometryFilesFromTheirVolume) {
                                 "\", rotate_deg = [0, 0, 30], fill = \"hcp\" }",
                             0.05),
                   0.02);
+  // A particle set gives its own count.
+  write_particle_set(dir / "box.h5", fill_shape(geometry, FillMethod::lattice, 0.05),
+                     {"box.stl", "lattice", 1.0, to_string(geometry.volume_source)}, false);
+  const std::string set_case =
+      "[run]\ndimension = 3\nend_time = 1e-5\n\n[[materials]]\nname = \"solid\"\n" + kSteel +
+      "\n[[bodies]]\nname = \"b\"\nmaterial = \"solid\"\nshape = { type = \"particles\", path = "
+      "\"" +
+      (dir / "box.h5").string() + "\" }\n";
+  expect_count<3>(set_case, 0.0);
 }
 
 TEST(RunEstimate, FirstTimeStepIsTheCourantLimitAtRest) {
