@@ -118,7 +118,7 @@ int dry_run(const CaseSpec& spec, std::ostream& out) {
                     << e.dimension << " - 1)\n";
   row("memory") << format_bytes(e.memory_bytes) << " (" << e.bytes_per_particle()
                 << " bytes a particle: fields " << e.field_bytes << ", pairs and arrays "
-                << e.other_bytes << "), "
+                << e.other_bytes << (e.bonds ? " with the bonds of damage" : "") << "), "
                 << (available ? format_bytes(*available) + " available"
                               : std::string("available memory unknown (no MemAvailable)"))
                 << (fits ? "" : ": shard run would refuse it") << "\n";

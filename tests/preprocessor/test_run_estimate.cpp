@@ -224,6 +224,21 @@ TEST(RunEstimate, MemoryOf1dMovingReferentialBar) {
                 0.1);
 }
 
+TEST(RunEstimate, MemoryOf2dStandardPlateWithPairDamage) {
+  // The bonds of damage: 96 bytes a neighbour more than the plate without damage.
+  const std::string damage =
+      "preset = \"al-6061-t6\"\n\n[materials.damage]\ncriterion = \"strain\"\nstrain = 0.1\n"
+      "weibull_modulus = 8.0\nseed = 1\n";
+  const CaseSpec spec =
+      read_case_string(case_text(2, "standard", 1.3, damage,
+                                 "{ type = \"box\", min = [0, 0], max = [1, 0.5] }", 0.004),
+                       "case.toml");
+  EXPECT_TRUE(estimate_run(spec).bonds);
+  expect_memory(case_text(2, "standard", 1.3, damage,
+                          "{ type = \"box\", min = [0, 0], max = [1, 0.5] }", 0.004),
+                0.1);
+}
+
 TEST(RunEstimate, ImpossibleBoxIsRefusedFromItsEstimateAlone) {
   // 1e12 particles: a cubic metre at 0.1 mm. Had anything been allocated for them the test would
   // fail with std::bad_alloc or be killed; the estimate takes microseconds.

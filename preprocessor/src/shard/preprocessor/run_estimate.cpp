@@ -16,6 +16,7 @@
 #include "shard/preprocessor/case_vector.hpp"
 #include "shard/preprocessor/geometry.hpp"
 #include "shard/preprocessor/primitive_body.hpp"
+#include "shard/simulation/physics_packages.hpp"
 
 namespace shard {
 
@@ -46,6 +47,14 @@ constexpr OtherBytes kOtherBytes[3][5] = {
     {{149, 9.5}, {181, 9.8}, {754, 23.4}, {146, 9.6}, {68, 44.2}},   // 2D
     {{376, 6.5}, {462, 6.4}, {759, 36.0}, {382, 6.4}, {347, 33.9}},  // 3D
 };
+
+/// The bytes a neighbour adds when the materials keep bonds (keeps_bonds, physics_packages.hpp:
+/// pair damage, Johnson-Cook fracture or Grady-Kipp damage): the bond list with its reference
+/// kernel values and gradients, the damage state of each bond and their scratch. Measured with
+/// the peak resident set of `shard run` on boxes of al-6061-t6 with strain pair damage (2D 110 889
+/// particles, 3D 125 000 and 1D 100 000: 96, 96 and 93 bytes a neighbour) and of basalt with
+/// Grady-Kipp damage (3D 125 000: 97), against the same boxes without damage.
+constexpr double kBondBytesPerNeighbour = 96;
 
 /// The number of particles in a particle set file: the length of its /volume dataset.
 double particle_set_count(const std::filesystem::path& path) {
@@ -270,6 +279,11 @@ RunEstimate estimate_dimension(const CaseSpec& spec) {
   estimate.neighbours = neighbours;
   estimate.field_bytes = field_bytes<Dim>();
   estimate.other_bytes = other_bytes_per_particle(Dim, spec.run.formulation, neighbours);
+  std::vector<Material> materials;
+  for (const MaterialSpec& m : spec.materials)
+    materials.push_back(make_material(m.model, m.name));
+  estimate.bonds = keeps_bonds(materials);
+  if (estimate.bonds) estimate.other_bytes += kBondBytesPerNeighbour * neighbours;
   estimate.memory_bytes = estimate.particles * estimate.bytes_per_particle();
   if (spec.run.max_time_step > 0.0) smallest_dt = std::min(smallest_dt, spec.run.max_time_step);
   estimate.first_time_step = smallest_dt;

@@ -22,10 +22,13 @@
 // have fewer: the figure is an upper bound.
 //
 // Memory per particle: the fields of Particles<Dim> (counted from the struct), and for the rest
-// (integrator, neighbour search, pair list, the formulation's and the packages' arrays) a + b n_nb
+// (integrator, neighbour search, pair list, the formulation's arrays) a + b n_nb
 // bytes, a and b per formulation and dimension measured once on boxes with the Simulation built and
 // stepped (tests/preprocessor/test_run_estimate.cpp, which checks the estimate against the resident
-// memory); the measured figures are kept in run_estimate.cpp with the formula.
+// memory); the measured figures are kept in run_estimate.cpp with the formula. Materials that
+// keep bonds (pair damage, Johnson-Cook fracture, Grady-Kipp damage: physics_packages.hpp) add
+// 96 bytes a neighbour (measured likewise). Other packages' arrays (contact pairs, the burn) are
+// not counted.
 //
 // Steps: end_time / dt_0 with dt_0 = cfl h / c_0 (time_step.hpp: the Courant limit at rest), c_0
 // the sound speed of the material at the body's density and initial energy as the solver sets it
@@ -56,7 +59,8 @@ struct RunEstimate {
   double particles = 0.0;        ///< in all
   double neighbours = 0.0;       ///< per particle, the particle-weighted mean over the bodies
   double field_bytes = 0.0;      ///< per particle, the fields of Particles<Dim>
-  double other_bytes = 0.0;      ///< per particle: pairs, integrator, formulation, packages
+  double other_bytes = 0.0;      ///< per particle: pairs, integrator, formulation, bonds
+  bool bonds = false;            ///< the materials keep bonds (damage): 96 bytes a neighbour more
   double memory_bytes = 0.0;     ///< particles x (field_bytes + other_bytes)
   double first_time_step = 0.0;  ///< s, the smallest over the bodies
   double steps = 0.0;            ///< to the end time (or run.max_steps)
