@@ -41,6 +41,13 @@ template <int Dim>
 int run_dimension(const CaseSpec& spec, const std::string& case_text,
                   const std::filesystem::path& directory, const RunOptions& options,
                   std::ostream& out, std::ostream& err) {
+  // What each material's elastic_constants resolved to, converted once (case/material_reader).
+  for (const MaterialSpec& material : spec.materials)
+    if (material.elastic)
+      err << "shard: material " << material.name << ": E = " << material.elastic->youngs_modulus()
+          << " Pa, nu = " << material.elastic->poisson_ratio()
+          << ", K = " << material.elastic->bulk_modulus
+          << " Pa, G = " << material.elastic->shear_modulus << " Pa (elastic_constants)\n";
   Simulation<Dim> simulation(build_model<Dim>(spec));
   const Diagnostics initial = simulation.diagnostics();
   // What each contact resolved to (the rule's stiffness is not in the case), before the run.

@@ -3,6 +3,8 @@
 // located refusals of each (docs/case-file.md, "[[materials]]").
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "case_reader_test_support.hpp"
 
 namespace shard {
@@ -66,6 +68,62 @@ parameters = { density = 1010, linear.bulk_modulus = 7.33e8, elastic.shear_modul
   EXPECT_EQ(m.model.strength.model->name, "elastic");
   EXPECT_DOUBLE_EQ(m.model.eos.value("bulk_modulus"), 7.33e8);
   EXPECT_DOUBLE_EQ(m.model.strength.value("shear_modulus"), 1.61e8);
+}
+
+TEST(CaseReaderMaterials, TakesElasticConstantsInAnyPair) {
+  // E and nu on the linear-EOS preset: K = E / (3 (1 - 2 nu)), G = E / (2 (1 + nu)).
+  const CaseSpec linear = read_case_string(
+      solid_case("preset = \"taylor-bar-copper\"\nelastic_constants = { youngs_modulus = 2.0e11, "
+                 "poisson_ratio = 0.3 }\n"),
+      "case.toml");
+  const MaterialSpec& steel = linear.materials.at(0);
+  EXPECT_NEAR(steel.model.eos.value("bulk_modulus"), 2.0e11 / 1.2, 1.0);
+  EXPECT_NEAR(steel.model.strength.value("shear_modulus"), 2.0e11 / 2.6, 1.0);
+  ASSERT_TRUE(steel.elastic.has_value());
+  EXPECT_NEAR(steel.elastic->youngs_modulus(), 2.0e11, 1.0);
+  // K and G on a Mie-Grueneisen preset: c0 = sqrt(K / rho0) with the preset's rho0.
+  const CaseSpec mie = read_case_string(
+      solid_case("preset = \"ofhc-copper\"\nelastic_constants = { bulk_modulus = 1.4e11, "
+                 "shear_modulus = 4.5e10 }\n"),
+      "case.toml");
+  const MaterialSpec& copper = mie.materials.at(0);
+  EXPECT_NEAR(copper.model.eos.value("c0"), std::sqrt(1.4e11 / copper.model.density), 1e-9);
+  EXPECT_DOUBLE_EQ(copper.model.strength.value("shear_modulus"), 4.5e10);
+  // A material defined in the case takes them in place of its parameters.
+  const CaseSpec defined = read_case_string(solid_case(R"(eos = "linear"
+strength = "elastic"
+parameters = { density = 1010 }
+elastic_constants = { bulk_sound_speed = 852.0, shear_modulus = 1.61e8 }
+)"),
+                                            "case.toml");
+  EXPECT_NEAR(defined.materials.at(0).model.eos.value("bulk_modulus"), 1010.0 * 852.0 * 852.0,
+              1e-3);
+}
+
+TEST(CaseReaderMaterials, RefusesElasticConstantsThatCannotApply) {
+  expect_refused_at(
+      solid_case("preset = \"taylor-bar-copper\"\nelastic_constants = { youngs_modulus = 2e11 }\n"),
+      "elastic_constants", "materials[0].elastic_constants", "exactly two elastic constants");
+  expect_refused_at(solid_case("preset = \"taylor-bar-copper\"\nelastic_constants = { "
+                               "youngs_modulus = 2e11, poisson_ratio = 0.5 }\n"),
+                    "elastic_constants", "materials[0].elastic_constants",
+                    "not those of a stable isotropic solid");
+  expect_refused_at(solid_case("preset = \"taylor-bar-copper\"\nelastic_constants = { "
+                               "youngs_modulus = 2e11, poison_ratio = 0.3 }\n"),
+                    "elastic_constants", "materials[0].elastic_constants.poison_ratio",
+                    "poisson_ratio");
+  expect_refused_at(solid_case(R"(preset = "taylor-bar-copper"
+elastic_constants = { youngs_modulus = 2e11, poisson_ratio = 0.3 }
+parameters = { linear.bulk_modulus = 1.5e11 }
+)"),
+                    "elastic_constants", "materials[0].elastic_constants",
+                    "parameters.linear.bulk_modulus and elastic_constants both set it");
+  expect_refused_at(solid_case(R"(eos = "linear"
+parameters = { density = 1000, linear.bulk_modulus = 2e9 }
+elastic_constants = { bulk_modulus = 2e9, shear_modulus = 1e9 }
+)"),
+                    "elastic_constants", "materials[0].elastic_constants",
+                    "has no shear modulus");
 }
 
 TEST(CaseReaderMaterials, TakesATillotsonMaterialDefinedByItsParameters) {

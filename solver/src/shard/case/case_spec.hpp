@@ -14,6 +14,7 @@
 #include "shard/formulations/formulation.hpp"
 #include "shard/formulations/formulation_kind.hpp"
 #include "shard/kernels/kernel.hpp"
+#include "shard/materials/elastic_constants.hpp"
 #include "shard/materials/material_library.hpp"
 #include "shard/physics/artificial_viscosity.hpp"
 
@@ -95,6 +96,9 @@ struct MaterialSpec {
   /// particles) and model.damage ([materials.damage]: pair damage of the bonds), absent: none.
   MaterialPreset model;
   SourcePosition where;
+  /// K and G from the material's `elastic_constants`, as set on its EOS and strength model (the run
+  /// prints them); none when the case gave none.
+  std::optional<ElasticConstants> elastic;
 
   /// Whether the material has a failure or a damage model (particles or bonds that fail).
   bool damaged() const { return model.failure.has_value() || model.damage.has_value(); }

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "shard/case/section_readers.hpp"
+#include "shard/materials/elastic_constants.hpp"
 #include "shard/materials/fracture_model_descriptor.hpp"
 #include "shard/materials/material.hpp"
 #include "shard/materials/material_library.hpp"
@@ -17,8 +19,11 @@
 namespace shard::case_reading {
 namespace {
 
-constexpr std::string_view material_keys[] = {"name",  "preset",     "eos",    "strength",
-                                              "gamma", "parameters", "damage", "failure"};
+constexpr std::string_view material_keys[] = {
+    "name", "preset", "eos", "strength", "gamma", "parameters", "elastic_constants", "damage",
+    "failure"};
+constexpr std::string_view elastic_keys[] = {"youngs_modulus", "poisson_ratio", "bulk_modulus",
+                                             "shear_modulus", "bulk_sound_speed"};
 
 std::vector<std::string_view> preset_names() {
   std::vector<std::string_view> names;
@@ -121,6 +126,70 @@ void read_defined_material(const TableReader& reader, MaterialSpec& material) {
       "missing the reference density rho0 (kg/m^3) of eos = " + in_quotes(eos);
   if (!parameters) reader.fail_missing("parameters.density", problem);
   if (!parameters->contains("density")) reader.fail_at(*parameters, "parameters.density", problem);
+}
+
+/// Whether the material's parameters table gives `name` ("linear.bulk_modulus"), dotted or quoted.
+bool parameters_give(const TableReader& reader, std::string_view name) {
+  const toml::table* parameters = reader.read_table("parameters");
+  if (!parameters) return false;
+  if (parameters->contains(name)) return true;
+  const auto dot = name.find('.');
+  const toml::node* group = parameters->get(name.substr(0, dot));
+  return group && group->is_table() && group->as_table()->contains(name.substr(dot + 1));
+}
+
+/// [materials.elastic_constants]: two of E, nu, K, G, c0 (materials/elastic_constants.hpp), set
+/// once on the EOS's bulk stiffness (linear.bulk_modulus, polynomial.C1, tillotson.A = K;
+/// mie_gruneisen.c0 = sqrt(K / rho0)) and the strength model's shear modulus. Refused for an EOS or
+/// a strength model without such a parameter, and where parameters gives the same one.
+void read_elastic_constants(const TableReader& reader, MaterialSpec& material) {
+  const toml::table* table = reader.read_table("elastic_constants");
+  if (!table) return;
+  const TableReader elastic(*table, reader.path_of("elastic_constants"), elastic_keys,
+                            reader.file());
+  if (material.ideal_gas())
+    reader.fail_at(*table, "elastic_constants", "an ideal gas has no elastic constants");
+  ElasticInput input;
+  elastic.read("youngs_modulus", input.youngs_modulus, positive);
+  elastic.read("poisson_ratio", input.poisson_ratio);
+  elastic.read("bulk_modulus", input.bulk_modulus, positive);
+  elastic.read("shear_modulus", input.shear_modulus, positive);
+  elastic.read("bulk_sound_speed", input.bulk_sound_speed, positive);
+  ElasticConstants constants;
+  try {
+    constants = elastic_constants_from(input, material.model.density);
+  } catch (const std::invalid_argument& error) {
+    elastic.fail_here(error.what());
+  }
+  const std::string_view eos = material.model.eos.model->prefix;
+  std::string bulk;
+  double bulk_value = constants.bulk_modulus;
+  if (eos == "linear") {
+    bulk = "linear.bulk_modulus";
+  } else if (eos == "polynomial") {
+    bulk = "polynomial.C1";
+  } else if (eos == "tillotson") {
+    bulk = "tillotson.A";
+  } else if (eos == "mie_gruneisen") {
+    bulk = "mie_gruneisen.c0";
+    bulk_value = std::sqrt(constants.bulk_modulus / material.model.density);
+  } else {
+    elastic.fail_here("eos = " + in_quotes(material.model.eos.model->name) +
+                      " has no bulk stiffness that elastic constants could set");
+  }
+  std::string shear;
+  for (const std::string_view name : material_parameter_names(material.model))
+    if (name.ends_with(".shear_modulus") || name.ends_with(".G0")) shear = name;
+  if (shear.empty())
+    elastic.fail_here("strength = " + in_quotes(material.model.strength.model->name) +
+                      " has no shear modulus (a material without strength): give its bulk "
+                      "stiffness in parameters");
+  for (const std::string& name : {bulk, shear})
+    if (parameters_give(reader, name))
+      elastic.fail_here("parameters." + name + " and elastic_constants both set it: give one");
+  set_material_parameter(material.model, bulk, bulk_value);
+  set_material_parameter(material.model, shear, constants.shear_modulus);
+  material.elastic = constants;
 }
 
 /// The interval of a parameter as the reader checks and describes it.
@@ -301,6 +370,7 @@ std::vector<MaterialSpec> read_materials(const TableReader& document) {
     } else {
       read_defined_material(reader, material);
     }
+    read_elastic_constants(reader, material);
     check_models(reader, material);
     if (auto damage = read_fracture_model(reader, "damage", "", damage_models(), material.model))
       material.model.damage = std::move(*damage);

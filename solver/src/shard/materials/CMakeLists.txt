@@ -4,6 +4,7 @@ target_sources(shard_solver PRIVATE
   strength_update.cpp
   radial_return.cpp
   deviatoric_stress.cpp
+  elastic_constants.cpp
   model_registry.cpp
   fracture_model_descriptor.cpp
   material_library.cpp
