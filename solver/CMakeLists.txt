@@ -29,6 +29,7 @@ add_library(shard_solver
   src/shard/damage/flaw_damage.cpp
   src/shard/contact/crack_contact.cpp
   src/shard/simulation/time_step.cpp
+  src/shard/simulation/guard_diagnosis.cpp
   src/shard/simulation/diagnostics.cpp
   src/shard/simulation/physics_packages.cpp
   src/shard/simulation/simulation.cpp

@@ -1,5 +1,7 @@
 #include "run_command.hpp"
 
+#include "interrupt_signals.hpp"
+
 #include <omp.h>
 
 #include <cmath>
@@ -20,6 +22,10 @@
 namespace shard::cli {
 
 namespace {
+
+/// The head of each RunStatus's text in the result (run_outcome.hpp), for the closing line.
+constexpr const char* kRunStatusWords[] = {"running", "completed", "stopped by a guard",
+                                           "interrupted", "failed"};
 
 std::string read_text(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -62,7 +68,24 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
   ProgressReporter<Dim> progress(err, options.quiet ? 1e30 : spec.output.progress_interval);
   TimeStepTallyObserver<Dim> limits;
   Observer<Dim>* observers[] = {&writer, &progress, &limits};
-  run(simulation, std::span<Observer<Dim>* const>(observers));
+  RunOutcome outcome;
+  {
+    const InterruptSignals interrupts;
+    outcome = run(simulation, std::span<Observer<Dim>* const>(observers), interrupts.flag());
+  }
+  int exit_code = 0;
+  if (outcome.status == RunStatus::stopped_by_guard) {
+    err << "shard: stopped by a guard: " << outcome.reason << "\n";
+    exit_code = 3;
+  } else if (outcome.status == RunStatus::interrupted) {
+    err << "shard: interrupted by " << outcome.reason << " after step " << simulation.step_index()
+        << " at t = " << simulation.time() << " s\n";
+    exit_code = exit_code_for_signal(outcome.signal);
+  }
+  if (!outcome.completed())
+    err << "shard: the last state is output step " << writer.steps_written() - 1 << " of "
+        << writer.h5_path().string() << ", marked '"
+        << kRunStatusWords[static_cast<int>(outcome.status)] << "'\n";
 
   const Diagnostics final_state = simulation.diagnostics();
   const double energy_scale = initial.kinetic_energy + std::abs(initial.internal_energy) +
@@ -97,7 +120,7 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
       << " (relative)\n";
   out << "  result               " << writer.h5_path().string() << "\n";
   out << "  ParaView             " << writer.xdmf_path().string() << "\n";
-  return 0;
+  return exit_code;
 }
 
 }  // namespace

@@ -16,7 +16,8 @@ struct RunOptions {
   std::string command_line;  ///< the command as typed, recorded in the result (provenance)
 };
 
-/// Runs the case; returns the process exit code (0 success). Throws CaseError on bad input.
+/// Runs the case; returns the process exit code (docs/cli.md, "Exit codes"): 0 completed, 3
+/// stopped by a guard, 130 / 143 interrupted by SIGINT / SIGTERM. Throws CaseError on bad input.
 int run_case(const RunOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace shard::cli

@@ -12,4 +12,11 @@ add_test(NAME cli_result_integrity
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_result_integrity.sh $<TARGET_FILE:shard>
     $<TARGET_FILE:corrupt_result> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/integrity)
 set_tests_properties(cli_result_integrity PROPERTIES LABELS "cli" TIMEOUT 300)
+
+# How a run ends (guards, interrupts) and its status in the result, through the command line.
+add_test(NAME cli_run_status
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_run_status.sh $<TARGET_FILE:shard>
+    ${CMAKE_CURRENT_BINARY_DIR}/run_status)
+set_tests_properties(cli_run_status PROPERTIES LABELS "cli" TIMEOUT 300)
+
 shard_limit_test_threads()

@@ -30,6 +30,7 @@ title = "block sliding under gravity"
 dimension = 2
 end_time = 2.2e-3
 gravity = [0.0, -5.0e3]
+max_energy_error = 0  # the friction takes the kinetic energy without heating, by design
 [artificial_viscosity]
 type = "monaghan"
 alpha = 1.0

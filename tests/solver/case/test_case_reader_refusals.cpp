@@ -357,6 +357,26 @@ TEST(CaseReader, RefusesACflOutsideZeroToOne) {
                    1.0);
 }
 
+// The guards' keys (docs/case-file.md): a fraction in [0, 1), an error >= 0.
+TEST(CaseReader, RefusesGuardThresholdsOutOfRange) {
+  const auto with = [](const std::string& line) {
+    return replace(sod_case, "cfl = 0.3", "cfl = 0.3\n" + line);
+  };
+  expect_refused(with("min_time_step_fraction = 1.0"), 10, "run.min_time_step_fraction",
+                 "must be in [0, 1) (got 1)");
+  expect_refused(with("min_time_step_fraction = -1e-3"), 10, "run.min_time_step_fraction",
+                 "must be in [0, 1)");
+  expect_refused(with("max_energy_error = -0.1"), 10, "run.max_energy_error",
+                 "must be >= 0 (got -0.1)");
+  const CaseSpec off =
+      read_case_string(with("min_time_step_fraction = 0\nmax_energy_error = 0"), "case.toml");
+  EXPECT_DOUBLE_EQ(off.run.min_time_step_fraction, 0.0);
+  EXPECT_DOUBLE_EQ(off.run.max_energy_error, 0.0);
+  const CaseSpec defaults = read_case_string(sod_case, "case.toml");
+  EXPECT_DOUBLE_EQ(defaults.run.min_time_step_fraction, 1e-3);
+  EXPECT_DOUBLE_EQ(defaults.run.max_energy_error, 0.05);
+}
+
 TEST(CaseReader, RefusesANegativePressure) {
   expect_refused(replace(sod_case, "pressure = 1.0", "pressure = -1e5"), 32, "bodies[0].pressure",
                  "must be >= 0 (got -1e+05)");

@@ -388,7 +388,7 @@ TEST(ResultWriterRun, FailedRunKeepsLastStateAndIsMarkedIncomplete) {
     simulation.step();
     writer.on_step(simulation);
   }
-  writer.on_finish(simulation, false);
+  writer.on_finish(simulation, RunOutcome{RunStatus::failed, "a test failure", 0});
   const ResultFile file(writer.h5_path());
   EXPECT_FALSE(file.completed());
   ASSERT_EQ(file.step_count(), 2u);
@@ -406,8 +406,40 @@ TEST(ResultWriterRun, UnfinishedFileIsReadable) {
   }
   const ResultFile file(dir.path() / "run.h5");
   EXPECT_FALSE(file.completed());
+  EXPECT_EQ(file.status(), "running");  // a killed run's file
   EXPECT_EQ(file.step_count(), 1u);
   EXPECT_TRUE(file.body_names().empty());  // write_step alone records no names
+}
+
+// The root attribute status records how the run ended: completed, or stopped by a guard with its
+// diagnosis and the faulty state as the last output step.
+TEST(ResultWriterRun, TheStatusRecordsHowTheRunEnded) {
+  ScratchDirectory dir;
+  {
+    Simulation<2> simulation(testing::tiny_gas_model<2>(4, 0.05));
+    ResultWriter<2> writer(dir.path(), "done", 0.0, "", "");
+    std::vector<Observer<2>*> observers{&writer};
+    EXPECT_TRUE(run(simulation, std::span<Observer<2>* const>(observers)).completed());
+    const ResultFile file(writer.h5_path());
+    EXPECT_EQ(file.status(), "completed");
+    EXPECT_TRUE(file.completed());
+  }
+  auto model = testing::tiny_gas_model<2>(4, 0.05);
+  model.particles.e[3] = -1.0;  // outside the ideal gas's domain (e >= 0)
+  Simulation<2> simulation(std::move(model));
+  ResultWriter<2> writer(dir.path(), "stopped", 0.0, "", "");
+  std::vector<Observer<2>*> observers{&writer};
+  const RunOutcome outcome = run(simulation, std::span<Observer<2>* const>(observers));
+  EXPECT_EQ(outcome.status, RunStatus::stopped_by_guard);
+  const ResultFile file(writer.h5_path());
+  EXPECT_FALSE(file.completed());
+  EXPECT_EQ(file.status(), outcome.status_text());
+  EXPECT_EQ(file.status().rfind("stopped by a guard: internal energy outside the equation of "
+                                "state's domain: at step 0, t = 0 s; particle id ",
+                                0),
+            0u)
+      << file.status();
+  EXPECT_EQ(file.step_count(), 1u);  // the state at t = 0 is the faulty one
 }
 
 }  // namespace

@@ -7,7 +7,9 @@
 
 #include <random>
 
+#include "shard/case/case_reader.hpp"
 #include "shard/materials/ideal_gas.hpp"
+#include "shard/preprocessor/case_builder.hpp"
 #include "support/lattice.hpp"
 
 namespace shard {
@@ -73,13 +75,65 @@ TEST(Simulation, TimeStepIsTheCourantLimitOfTheSlowestParticle) {
   const auto& p = simulation.particles();
   double expected = 1e300;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double signal = p.c[i] + p.h[i] * std::abs(p.drho[i] / p.rho[i]) * (1.0 + 1.2 * 2.0);
+    // The signal speed with the particle's own motion (time_step.hpp).
+    const double signal =
+        p.c[i] + p.h[i] * std::abs(p.drho[i] / p.rho[i]) * (1.0 + 1.2 * 2.0) + p.v[i].norm();
     expected = std::min(expected, 0.25 * p.h[i] / signal);
   }
   const auto& vote = simulation.last_vote();
   EXPECT_EQ(vote.limit, TimeStepLimit::courant);
   EXPECT_DOUBLE_EQ(vote.dt, expected);
   EXPECT_EQ(p.id[vote.particle], vote.particle_id);
+}
+
+// A rubber block (the rubber preset: c0 = 852 m/s) thrown at 1e7 m/s onto its mirror image (a
+// symmetry plane: two blocks colliding head on at 2e7 m/s). With the Courant step of c alone,
+// dt = 0.3 h / c made it move 4.6 m (3500 h) in its first step, through the plane; with the
+// particle's speed in the signal speed, no particle moves more than cfl h a step, and the
+// collision turns the kinetic energy into internal energy with the total conserved. Measured:
+// energy error 1.8e-3 of the initial total at 4e-10 s (43 steps; 43 % of the kinetic energy
+// turned into heat) and at 9.1e-10 s (93 % turned; there the linear EOS's unbounded compression
+// collapses the step and the guard stops the run); 1 % accepted.
+TEST(Simulation, ARubberBlockAt1e7MetresPerSecondConservesEnergy) {
+  const CaseSpec spec = read_case_string(R"(
+[run]
+dimension = 2
+end_time = 4e-10
+
+[[materials]]
+name = "rubber"
+preset = "rubber"
+
+[[bodies]]
+name = "block"
+material = "rubber"
+shape = { type = "box", min = [-0.005, 0.0005], max = [0.005, 0.0105] }
+spacing = 0.001
+velocity = [0.0, -1e7]
+
+[[boundaries]]
+type = "symmetry-plane"
+point = [0.0, 0.0]
+normal = [0.0, 1.0]
+)",
+                                         "rubber-block.toml");
+  Simulation<2> simulation(build_model<2>(spec));
+  const Diagnostics start = simulation.diagnostics();
+  const double cfl = simulation.model().time_step.cfl;
+  double largest_move = 0.0;  // the largest |v| dt / h of a step, over the run
+  while (!simulation.finished()) {
+    const auto& p = simulation.particles();
+    double fastest = 0.0;  // 1/s, the largest |v| / h at the step's start
+    for (std::size_t i = 0; i < p.size(); ++i)
+      fastest = std::max(fastest, p.v[i].norm() / p.h[i]);
+    simulation.step();
+    largest_move = std::max(largest_move, fastest * simulation.last_vote().dt);
+  }
+  const Diagnostics end = simulation.diagnostics();
+  EXPECT_LE(largest_move, cfl * (1.0 + 1e-12));
+  EXPECT_LT(end.kinetic_energy, 0.8 * start.kinetic_energy);  // the collision has begun
+  EXPECT_LT(std::abs(end.total_energy() - start.total_energy()), 1e-2 * start.total_energy())
+      << "energy error " << (end.total_energy() - start.total_energy()) / start.total_energy();
 }
 
 TEST(Simulation, ReorderingKeepsParticleIdentity) {

@@ -365,6 +365,7 @@ void set_run(const RunSpec& run, Model<Dim>& model) {
   model.neighbour_skin_fraction = run.neighbour_skin;
   model.end_time = run.end_time;
   model.max_steps = run.max_steps;
+  model.guards = {run.min_time_step_fraction, run.max_energy_error};
   model.gravity = first_components<Dim>(run.gravity);
 }
 

@@ -17,6 +17,9 @@ namespace {
 
 using namespace case_reading;
 
+/// [0, 1): the guards' smallest step as a fraction of the first.
+constexpr Allowed fraction_below_one{0.0, false, 1.0, true};
+
 // The keys of each table (equal to the CaseSpec field names, see case_spec.hpp); the names each
 // choice takes are its enum's NameTable (case_kinds.hpp and the solver's kKernelNames, ...).
 constexpr std::string_view top_level_keys[] = {"title",
@@ -46,7 +49,9 @@ constexpr std::string_view run_keys[] = {"dimension",
                                          "cfl",
                                          "force_factor",
                                          "max_time_step",
-                                         "neighbour_skin"};
+                                         "neighbour_skin",
+                                         "min_time_step_fraction",
+                                         "max_energy_error"};
 constexpr std::string_view artificial_viscosity_keys[] = {"type", "alpha", "beta", "quadratic",
                                                           "linear"};
 constexpr std::string_view artificial_stress_keys[] = {"epsilon", "exponent"};
@@ -98,6 +103,8 @@ RunSpec read_run(const TableReader& document) {
   reader.read("force_factor", run.force_factor, positive);
   reader.read("max_time_step", run.max_time_step, non_negative);
   reader.read("neighbour_skin", run.neighbour_skin, non_negative);
+  reader.read("min_time_step_fraction", run.min_time_step_fraction, fraction_below_one);
+  reader.read("max_energy_error", run.max_energy_error, non_negative);
   return run;
 }
 

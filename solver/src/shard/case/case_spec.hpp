@@ -41,6 +41,12 @@ struct RunSpec {
   double force_factor = 0.25;              ///< dt <= force_factor sqrt(h / |a|)
   double max_time_step = 0.0;              ///< s; 0: no cap
   double neighbour_skin = 0.1;             ///< Verlet skin as a fraction of kappa h_min
+  /// The guards (simulation/run_guards.hpp): a step below this fraction of the first stops the
+  /// run; 0: only a zero or non-finite one.
+  double min_time_step_fraction = 1e-3;
+  /// The guards: a total energy error above this (relative to K0 + |U0| + |P0|) stops the run;
+  /// 0: not checked.
+  double max_energy_error = 0.05;
 };
 
 /// [artificial_viscosity].

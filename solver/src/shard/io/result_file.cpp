@@ -230,6 +230,7 @@ ResultFile::ResultFile(const std::filesystem::path& path) : path_(path) {
   if (has(fmt::kThreadsAttribute))
     provenance_.threads = static_cast<int>(attribute(read_int, fmt::kThreadsAttribute));
   if (has(fmt::kFinishedAttribute)) finished_ = attribute(read_string, fmt::kFinishedAttribute);
+  if (has(fmt::kStatusAttribute)) status_ = attribute(read_string, fmt::kStatusAttribute);
 
   // Output steps are /steps/000000, 000001, ...; a step counts once its field list is written
   // (the writer sets it last), so a step cut short by a crash is left out.

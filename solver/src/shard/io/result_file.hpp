@@ -79,6 +79,10 @@ class ResultFile {
   const std::string& created() const { return created_; }
   /// False when the run stopped on an error or is still running (root attribute completed = 0).
   bool completed() const { return completed_; }
+  /// How the run ended (root attribute status, simulation/run_outcome.hpp: "running",
+  /// "completed", "stopped by a guard: ...", "interrupted: ...", "failed: ..."); empty in a file
+  /// from before it was recorded.
+  const std::string& status() const { return status_; }
   /// The output interval the run asked for, in s (0: first and last only).
   double output_interval() const { return output_interval_; }
   /// The name of each body (index = field body) and material (index = field material), or empty
@@ -148,6 +152,7 @@ class ResultFile {
   std::string title_;
   std::string created_;
   bool completed_ = false;
+  std::string status_;
   double output_interval_ = 0.0;
   std::vector<std::string> body_names_;
   std::vector<std::string> material_names_;

@@ -24,6 +24,9 @@ inline constexpr char kTitleAttribute[] = "title";
 inline constexpr char kCreatedAttribute[] = "created";    ///< UTC, ISO 8601: the run's start
 inline constexpr char kFinishedAttribute[] = "finished";  ///< UTC, ISO 8601: the run's end
 inline constexpr char kCompletedAttribute[] = "completed";
+/// "running", "completed", "stopped by a guard: ...", "interrupted: ...", "failed: ..."
+/// (simulation/run_outcome.hpp); absent in files from before it was recorded.
+inline constexpr char kStatusAttribute[] = "status";
 inline constexpr char kIntervalAttribute[] = "output_interval";
 inline constexpr char kBodyNamesAttribute[] = "body_names";  ///< string array, index = field body
 inline constexpr char kMaterialNamesAttribute[] = "material_names";  ///< index = field material

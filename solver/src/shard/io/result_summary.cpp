@@ -111,6 +111,11 @@ void print_result_info(const std::filesystem::path& h5, std::ostream& out_stream
   const std::size_t steps = file.step_count();
 
   out << "Shard result " << h5.string() << "\n";
+  out << "  status        ";
+  if (!file.status().empty())
+    out << file.status() << "\n";
+  else
+    out << (file.completed() ? "completed" : "not completed") << " (no status recorded)\n";
   out << "  title         " << (file.title().empty() ? "(none)" : file.title()) << "\n";
   out << "  format        " << result_format::kFormatName << " version " << file.format_version()
       << ", created " << file.created() << "\n";

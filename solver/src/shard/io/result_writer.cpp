@@ -393,6 +393,7 @@ ResultWriter<Dim>::ResultWriter(std::filesystem::path directory, std::string ste
   write_text(root, fmt::kCreatedAttribute, utc_now());
   hdf5::write_attribute(root, fmt::kIntervalAttribute, interval_);
   hdf5::write_attribute(root, fmt::kCompletedAttribute, std::int64_t{0});
+  write_text(root, fmt::kStatusAttribute, RunOutcome{}.status_text());
   hdf5::write_string_dataset(root, fmt::kCaseDataset, case_text);
   hdf5::checked(H5Gcreate2(root, fmt::kStepsGroup, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
                 std::string("HDF5: cannot create ") + fmt::kStepsGroup + where);
@@ -466,11 +467,13 @@ void ResultWriter<Dim>::on_step(const Simulation<Dim>& simulation) {
 }
 
 template <int Dim>
-void ResultWriter<Dim>::on_finish(const Simulation<Dim>& simulation, bool completed) {
+void ResultWriter<Dim>::on_finish(const Simulation<Dim>& simulation, const RunOutcome& outcome) {
   if (!file_.valid()) return;
-  if (completed) {
+  if (outcome.status != RunStatus::failed) {
+    // Completed, stopped by a guard or interrupted: the last state is an output step (a guard's
+    // is the faulty state, to be looked at in ParaView).
     if (simulation.step_index() != last_written_step_) write_output(simulation);
-    finish(true);
+    finish(outcome);
     return;
   }
   // The run failed and its own error is on its way up: keep what we can (the last state, the
@@ -480,7 +483,7 @@ void ResultWriter<Dim>::on_finish(const Simulation<Dim>& simulation, bool comple
   } catch (...) {
   }
   try {
-    finish(false);
+    finish(outcome);
   } catch (...) {
   }
 }
@@ -632,9 +635,16 @@ void ResultWriter<Dim>::write_sidecar() const {
 
 template <int Dim>
 void ResultWriter<Dim>::finish(bool completed) {
+  finish(RunOutcome{completed ? RunStatus::completed : RunStatus::failed, {}, 0});
+}
+
+template <int Dim>
+void ResultWriter<Dim>::finish(const RunOutcome& outcome) {
   if (!file_.valid()) return;
   hdf5::ErrorSilencer silence;
-  hdf5::write_attribute(file_.get(), fmt::kCompletedAttribute, std::int64_t{completed ? 1 : 0});
+  hdf5::write_attribute(file_.get(), fmt::kCompletedAttribute,
+                        std::int64_t{outcome.completed() ? 1 : 0});
+  write_text(file_.get(), fmt::kStatusAttribute, outcome.status_text());
   write_text(file_.get(), fmt::kFinishedAttribute, utc_now());
   hdf5::check(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "HDF5: cannot flush " + h5_path_.string());
   limits_.close();

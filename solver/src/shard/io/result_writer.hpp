@@ -40,7 +40,9 @@ class ResultWriter final : public Observer<Dim> {
 
   void on_start(const Simulation<Dim>& simulation) override;
   void on_step(const Simulation<Dim>& simulation) override;
-  void on_finish(const Simulation<Dim>& simulation, bool completed) override;
+  /// Writes the last state as an output step (unless it is the last one written), whatever the
+  /// outcome, then finish(outcome).
+  void on_finish(const Simulation<Dim>& simulation, const RunOutcome& outcome) override;
 
   /// Writes one output step from a state, without a Simulation (tests, converters): the step's
   /// time and solver step number come from `diagnostics`, the limit from `vote`; then the
@@ -56,8 +58,11 @@ class ResultWriter final : public Observer<Dim> {
   /// Records where the run came from (root attributes shard_version, shard_commit,
   /// command_line, threads); `shard run` calls it before the run starts.
   void write_provenance(const RunProvenance& provenance);
-  /// Marks the file completed (1) or not (0), records the end time (root attribute finished)
-  /// and closes it; later writes throw std::logic_error.
+  /// Records how the run ended (root attributes status, the outcome's text, and completed, 1 or
+  /// 0) and when (finished), and closes the file; later writes throw std::logic_error. The file
+  /// reads status "running" until then.
+  void finish(const RunOutcome& outcome);
+  /// finish() with RunStatus::completed or, for false, RunStatus::failed (writers without a run).
   void finish(bool completed);
 
   const std::filesystem::path& h5_path() const { return h5_path_; }

@@ -3,6 +3,7 @@
 // Numerical Methods for Fluid Dynamics, 3rd ed., eqs. 1.22 and 3.6).
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "shard/materials/equation_of_state.hpp"
@@ -29,6 +30,8 @@ class IdealGas final : public EquationOfState {
   double specific_energy_for_pressure(double rho, double p) const override {
     return p / ((gamma_ - 1.0) * rho);
   }
+  /// e >= 0: p = (gamma - 1) rho e is a pressure, and c real, only there.
+  EosDomain domain() const override { return {0.0, std::numeric_limits<double>::infinity(), 0.0}; }
   double gamma() const { return gamma_; }
 
  private:

@@ -67,10 +67,12 @@ void ProgressReporter<Dim>::on_step(const Simulation<Dim>& simulation) {
 }
 
 template <int Dim>
-void ProgressReporter<Dim>::on_finish(const Simulation<Dim>& simulation, bool completed) {
+void ProgressReporter<Dim>::on_finish(const Simulation<Dim>& simulation,
+                                      const RunOutcome& outcome) {
   print_line(simulation);
-  out_ << (completed ? "shard: finished" : "shard: stopped") << " after " << simulation.step_index()
-       << " steps in " << format_duration(elapsed_seconds()) << " (wall clock)\n";
+  out_ << (outcome.completed() ? "shard: finished" : "shard: stopped") << " after "
+       << simulation.step_index() << " steps in " << format_duration(elapsed_seconds())
+       << " (wall clock)\n";
   out_.flush();
 }
 

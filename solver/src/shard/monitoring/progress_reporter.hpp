@@ -17,7 +17,7 @@ class ProgressReporter final : public Observer<Dim> {
       : out_(out), interval_(interval_seconds) {}
   void on_start(const Simulation<Dim>& simulation) override;
   void on_step(const Simulation<Dim>& simulation) override;
-  void on_finish(const Simulation<Dim>& simulation, bool completed) override;
+  void on_finish(const Simulation<Dim>& simulation, const RunOutcome& outcome) override;
 
   /// Wall-clock seconds since on_start.
   double elapsed_seconds() const;

@@ -16,6 +16,7 @@
 #include "shard/materials/material.hpp"
 #include "shard/materials/programmed_burn.hpp"
 #include "shard/particles/particles.hpp"
+#include "shard/simulation/run_guards.hpp"
 
 namespace shard {
 
@@ -63,6 +64,8 @@ struct Model {
   double neighbour_skin_fraction = 0.1;
   double end_time = 0.0;  ///< s
   long max_steps = 0;     ///< 0: no limit
+  /// The thresholds of the run's guards (run_guards.hpp).
+  RunGuardSettings guards;
 };
 
 }  // namespace shard

@@ -9,6 +9,7 @@
 #include "shard/core/parallel.hpp"
 #include "shard/formulations/reference_images.hpp"
 #include "shard/materials/strength_update.hpp"
+#include "shard/simulation/guard_diagnosis.hpp"
 #include "shard/simulation/image_boundary_limits.hpp"
 #include "shard/simulation/physics_packages.hpp"
 #include "shard/simulation/smoothing_length.hpp"
@@ -89,15 +90,22 @@ Simulation<Dim>::Simulation(Model<Dim> model)
   reorder_for_locality();
   for (const auto& package : packages_)
     package->start(p);
+  for (const Material& material : model_.materials)
+    eos_domains_.push_back(material.eos ? material.eos->domain() : EosDomain{});
   evaluate_rates();
   vote_for_time_step(0.0);
+  first_dt_ = vote_.dt;
+  initial_energy_ = total_energy(check_);
+  energy_scale_ = check_.kinetic_energy + std::abs(check_.internal_energy) +
+                  std::abs(initial_energy_ - check_.kinetic_energy - check_.internal_energy);
 }
 
 template <int Dim>
 void Simulation<Dim>::vote_for_time_step(double previous_dt) {
   const auto& p = model_.particles;
+  check_.domains = eos_domains_;
   vote_ = vote_time_step(p, model_.time_step, beta_for_signal_speed(), previous_dt,
-                         signal_speed_factors());
+                         signal_speed_factors(), &check_);
   formulation_->limit_time_step(p, vote_);
   for (const auto& package : packages_)
     package->limit_time_step(p, model_.time_step.cfl, vote_);
@@ -253,7 +261,7 @@ void Simulation<Dim>::step() {
     evaluate_rates();  // same state, new order: rates are recomputed in that order
   }
   vote_for_time_step(vote_.dt);
-  check_time_step();
+  check_guards(check_, true);
   if (time_ + vote_.dt > model_.end_time) {
     vote_.dt = model_.end_time - time_;
     vote_.limit = TimeStepLimit::end_time;
@@ -275,12 +283,60 @@ void Simulation<Dim>::step() {
 }
 
 template <int Dim>
-void Simulation<Dim>::check_time_step() const {
-  if (vote_.dt > 0.0 && std::isfinite(vote_.dt)) return;
-  std::ostringstream message;
-  message << "time step collapsed to " << vote_.dt << " s at t = " << time_ << " s (step " << step_
-          << "), limited by " << vote_.limit.name() << " at particle id " << vote_.particle_id;
-  throw std::runtime_error(message.str());
+void Simulation<Dim>::check_state() const {
+  StateCheck<Dim> check{eos_domains_};
+  (void)vote_time_step(model_.particles, model_.time_step, beta_for_signal_speed(), 0.0,
+                       signal_speed_factors(), &check);
+  check_guards(check, false);
+}
+
+template <int Dim>
+void Simulation<Dim>::check_guards(const StateCheck<Dim>& check, bool time_step) const {
+  if (check.fault_particle != kNoParticle) stop(check.fault, check.fault_particle, "");
+  const RunGuardSettings& guards = model_.guards;
+  if (time_step) {
+    const double floor = guards.min_time_step_fraction * first_dt_;
+    if (!(vote_.dt > 0.0 && std::isfinite(vote_.dt)) || vote_.dt < floor) {
+      std::ostringstream detail;
+      detail << "dt = " << vote_.dt << " s, below " << guards.min_time_step_fraction
+             << " (run.min_time_step_fraction) of the first step's " << first_dt_
+             << " s, limited by " << vote_.limit.name();
+      const bool by_particle = vote_.limit != TimeStepLimit::cap && vote_.particle_id >= 0 &&
+                               vote_.particle < model_.particles.size();
+      stop(GuardCriterion::time_step_collapse, by_particle ? vote_.particle : kNoParticle,
+           detail.str());
+    }
+  }
+  if (guards.max_energy_error > 0.0 && energy_scale_ > 0.0) {
+    const double energy = total_energy(check);
+    const double error = std::abs(energy - initial_energy_) / energy_scale_;
+    if (!(error <= guards.max_energy_error)) {
+      std::ostringstream detail;
+      detail << "|E - E0| / (K0 + |U0| + |P0|) = " << error << " above " << guards.max_energy_error
+             << " (run.max_energy_error): E = " << energy << " J (kinetic " << check.kinetic_energy
+             << ", internal " << check.internal_energy << "), E0 = " << initial_energy_ << " J";
+      stop(GuardCriterion::energy_error, kNoParticle, detail.str());
+    }
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::stop(GuardCriterion criterion, std::size_t particle,
+                           const std::string& detail) const {
+  std::ostringstream diagnosis;
+  diagnosis << "at step " << step_ << ", t = " << time_ << " s";
+  if (!detail.empty()) diagnosis << ": " << detail;
+  if (particle != kNoParticle)
+    diagnosis << "; " << describe_particle(model_, neighbours_.pairs(), particle);
+  throw GuardStop(GuardTrip{criterion, particle, diagnosis.str()});
+}
+
+template <int Dim>
+double Simulation<Dim>::total_energy(const StateCheck<Dim>& check) const {
+  double potential = -model_.gravity.dot(check.mass_moment);
+  for (const auto& package : packages_)
+    potential += package->potential_energy();
+  return check.kinetic_energy + check.internal_energy + potential;
 }
 
 template <int Dim>

@@ -25,8 +25,13 @@ class Simulation {
   explicit Simulation(Model<Dim> model);
 
   /// One step: time-step vote, kick-drift, neighbours, material state, rates (formulation and
-  /// packages), kick, end-of-step updates of the material and the packages.
+  /// packages), kick, end-of-step updates of the material and the packages. Throws GuardStop
+  /// (run_guards.hpp), before it changes the state, when the vote finds the state left by the
+  /// last step faulty, the step collapsed or the energy error too large (Model::guards).
   void step();
+  /// The guards on the state now (the one a step() would check first) but the time step's:
+  /// for the state after the last step. Throws GuardStop.
+  void check_state() const;
   bool finished() const;
 
   const Particles<Dim>& particles() const { return model_.particles; }
@@ -86,8 +91,14 @@ class Simulation {
   /// The state at the step's end: the return to the yield surface, the EOS and the packages'
   /// end-of-step updates (damage from the stress at the step's end).
   void end_step(double dt);
-  /// Throws std::runtime_error when the vote gave no usable step.
-  void check_time_step() const;
+  /// Throws GuardStop when `check` (the vote's loop over the state) found a fault, when the
+  /// vote's step is not usable (with `time_step`) or when the energy drifted too far.
+  void check_guards(const StateCheck<Dim>& check, bool time_step) const;
+  /// Throws GuardStop for criterion at particle (kNoParticle: none) with the diagnosis.
+  [[noreturn]] void stop(GuardCriterion criterion, std::size_t particle,
+                         const std::string& detail) const;
+  /// Total energy from the vote's sums and the packages' stored energies (diagnostics()).
+  double total_energy(const StateCheck<Dim>& check) const;
   /// VelocityFollowers::follow_velocities on v (the real particles' velocities, after the kinematic
   /// constraints), with the image particles' entries from their sources.
   void follow_velocities(std::span<Vec<Dim>> v);
@@ -110,6 +121,11 @@ class Simulation {
   double package_reach_ = 0.0;  // m, the largest reach of a package (the contacts')
   Leapfrog<Dim> integrator_;
   TimeStepVote vote_;
+  std::vector<EosDomain> eos_domains_;  // per material, for the guards
+  StateCheck<Dim> check_;               // the guards' part of the last vote
+  double first_dt_ = 0.0;               // s, the run's first step (the guards' reference)
+  double initial_energy_ = 0.0;         // J
+  double energy_scale_ = 0.0;           // J, K_0 + |U_0| + |P_0|
   double time_ = 0.0;
   long step_ = 0;
   long rebuilds_at_last_reorder_ = 0;

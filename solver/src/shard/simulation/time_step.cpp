@@ -15,7 +15,7 @@ namespace shard {
 template <int Dim>
 TimeStepVote vote_time_step(const Particles<Dim>& p, const TimeStepSettings& settings,
                             double beta_av, double previous_dt,
-                            std::span<const double> signal_factors) {
+                            std::span<const double> signal_factors, StateCheck<Dim>* check) {
   const std::size_t n = p.size();
   if (!signal_factors.empty() && signal_factors.size() != n)
     throw std::invalid_argument("vote_time_step: " + std::to_string(signal_factors.size()) +
@@ -24,14 +24,34 @@ TimeStepVote vote_time_step(const Particles<Dim>& p, const TimeStepSettings& set
   // Thread-local minima merged in a critical section (no allocation); ties go to the lower
   // particle index so the vote does not depend on the thread count.
   TimeStepVote vote{infinity, TimeStepLimit::cap, 0};
+  if (check) *check = StateCheck<Dim>{check->domains};
 #pragma omp parallel if (parallel_worth(n))
   {
     TimeStepVote mine{infinity, TimeStepLimit::courant, 0};
+    StateCheck<Dim> sums;  // this thread's part of *check
 #pragma omp for schedule(static) nowait
     for (std::size_t i = 0; i < n; ++i) {
       const double div_v = std::abs(p.drho[i] / p.rho[i]);
       const double factor = signal_factors.empty() ? 1.0 : signal_factors[i];
-      const double signal = factor * (p.c[i] + p.h[i] * div_v * (1.0 + 1.2 * beta_av));
+      const double v2 = p.v[i].squaredNorm();
+      const double signal =
+          factor * (p.c[i] + p.h[i] * div_v * (1.0 + 1.2 * beta_av)) + std::sqrt(v2);
+      if (check) {
+        // Static schedule: a thread's indices increase, so its first fault is its lowest.
+        if (sums.fault_particle == kNoParticle) {
+          if (const auto fault = particle_fault(p, i, check->domains[p.material[i]])) {
+            sums.fault_particle = i;
+            sums.fault = *fault;
+          }
+        }
+        sums.internal_energy += p.m[i] * p.e[i];
+        // A stress particle (formulations/stress_point.hpp) carries the internal energy only,
+        // as in measure_diagnostics.
+        if (p.stress_point[i] == 0) {
+          sums.kinetic_energy += 0.5 * p.m[i] * v2;
+          sums.mass_moment += p.m[i] * p.x[i];
+        }
+      }
       if (signal > 0.0) {
         const double dt = settings.cfl * p.h[i] / signal;
         if (dt < mine.dt) mine = {dt, TimeStepLimit::courant, i};
@@ -43,7 +63,18 @@ TimeStepVote vote_time_step(const Particles<Dim>& p, const TimeStepSettings& set
       }
     }
 #pragma omp critical(shard_time_step_vote)
-    if (mine.dt < vote.dt || (mine.dt == vote.dt && mine.particle < vote.particle)) vote = mine;
+    {
+      if (mine.dt < vote.dt || (mine.dt == vote.dt && mine.particle < vote.particle)) vote = mine;
+      if (check) {
+        if (sums.fault_particle < check->fault_particle) {
+          check->fault_particle = sums.fault_particle;
+          check->fault = sums.fault;
+        }
+        check->kinetic_energy += sums.kinetic_energy;
+        check->internal_energy += sums.internal_energy;
+        check->mass_moment += sums.mass_moment;
+      }
+    }
   }
   if (settings.max_time_step > 0.0 && settings.max_time_step < vote.dt)
     vote = {settings.max_time_step, TimeStepLimit::cap, 0};
@@ -55,10 +86,10 @@ TimeStepVote vote_time_step(const Particles<Dim>& p, const TimeStepSettings& set
 }
 
 template TimeStepVote vote_time_step(const Particles<1>&, const TimeStepSettings&, double, double,
-                                     std::span<const double>);
+                                     std::span<const double>, StateCheck<1>*);
 template TimeStepVote vote_time_step(const Particles<2>&, const TimeStepSettings&, double, double,
-                                     std::span<const double>);
+                                     std::span<const double>, StateCheck<2>*);
 template TimeStepVote vote_time_step(const Particles<3>&, const TimeStepSettings&, double, double,
-                                     std::span<const double>);
+                                     std::span<const double>, StateCheck<3>*);
 
 }  // namespace shard

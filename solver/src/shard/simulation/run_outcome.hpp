@@ -1,0 +1,52 @@
+#pragma once
+// How a run ended (docs/cli.md "Exit codes", docs/results.md "Run status"): the run loop
+// (simulation/run.hpp) tells every observer, the result writer records it as the root attribute
+// `status`, and `shard run` turns it into its exit code.
+
+#include <string>
+#include <string_view>
+
+namespace shard {
+
+/// The state of a run. `running` until the run loop ends; a file left `running` comes from a run
+/// that was killed.
+enum class RunStatus {
+  running,
+  completed,         ///< reached its end time or step limit
+  stopped_by_guard,  ///< a guard found the state unusable (simulation/run_guards.hpp)
+  interrupted,       ///< SIGINT or SIGTERM: stopped after the current step
+  failed,            ///< an error (an exception) ended it
+};
+
+/// The outcome of a run: its status and, unless completed, why (the guard's diagnosis, the
+/// signal, the error's message).
+struct RunOutcome {
+  RunStatus status = RunStatus::running;
+  std::string reason;
+  int signal = 0;  ///< the signal number of an interrupted run
+
+  bool completed() const { return status == RunStatus::completed; }
+  /// The text of the result's `status` attribute: "running", "completed",
+  /// "stopped by a guard: REASON", "interrupted: REASON", "failed: REASON".
+  std::string status_text() const {
+    std::string_view head;
+    switch (status) {
+      case RunStatus::running:
+        return "running";
+      case RunStatus::completed:
+        return "completed";
+      case RunStatus::stopped_by_guard:
+        head = "stopped by a guard";
+        break;
+      case RunStatus::interrupted:
+        head = "interrupted";
+        break;
+      case RunStatus::failed:
+        head = "failed";
+        break;
+    }
+    return reason.empty() ? std::string(head) : std::string(head) + ": " + reason;
+  }
+};
+
+}  // namespace shard
