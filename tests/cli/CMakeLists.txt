@@ -24,4 +24,10 @@ add_test(NAME cli_dry_run
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_dry_run.sh $<TARGET_FILE:shard> ${PROJECT_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/dry-run)
 set_tests_properties(cli_dry_run PROPERTIES LABELS "cli" TIMEOUT 120)
+# How a run ends (guards, interrupts) and its status in the result, through the command line.
+add_test(NAME cli_run_status
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_run_status.sh $<TARGET_FILE:shard>
+    ${CMAKE_CURRENT_BINARY_DIR}/run_status)
+set_tests_properties(cli_run_status PROPERTIES LABELS "cli" TIMEOUT 300)
+
 shard_limit_test_threads()
