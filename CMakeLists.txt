@@ -34,6 +34,7 @@ set_package_properties(CLI11 PROPERTIES TYPE REQUIRED PURPOSE "The shard command
 
 include(cmake/ShardCompileOptions.cmake)
 include(cmake/ShardTestThreads.cmake)
+include(cmake/ShardSanitizers.cmake)
 
 add_subdirectory(solver)
 add_subdirectory(preprocessor)
