@@ -1,3 +1,6 @@
+# What the fuzzers found, as unit tests of every build (the inputs in findings/<harness>/).
+shard_add_test(test_fuzz_findings SOURCES test_fuzz_findings.cpp LABELS unit)
+
 # libFuzzer harnesses of the readers (docs/testing.md, "Fuzzing"): built with SHARD_FUZZ=ON
 # (Clang only, cmake/ShardSanitizers.cmake). Each harness has a seed corpus in corpus/<name>/;
 # `scripts/bootstrap fuzz` runs each for a bounded time from it.
@@ -34,7 +37,7 @@ shard_add_fuzz_library(shard_fuzz_case ${case_sources} ${material_sources}
 target_link_libraries(shard_fuzz_case PUBLIC tomlplusplus::tomlplusplus)
 set(pre ${PROJECT_SOURCE_DIR}/preprocessor/src/shard/preprocessor)
 shard_add_fuzz_library(shard_fuzz_meshes ${pre}/triangle_mesh_reader.cpp
-  ${pre}/triangle_surface.cpp)
+  ${pre}/triangle_mesh_check.cpp ${pre}/mesh_self_intersections.cpp ${pre}/triangle_surface.cpp)
 target_link_libraries(shard_fuzz_meshes PUBLIC CGAL::CGAL)
 shard_add_fuzz_library(shard_fuzz_particle_sets ${pre}/particle_set_file.cpp
   ${src}/case/particle_set_header.cpp)

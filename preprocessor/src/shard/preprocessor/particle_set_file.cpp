@@ -1,6 +1,7 @@
 #include "shard/preprocessor/particle_set_file.hpp"
 
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -65,7 +66,22 @@ void write_particle_set(const std::filesystem::path& path, const ShapeFill& fill
                              error.message());
 }
 
-ShapeFill read_particle_set(const std::filesystem::path& path, ParticleSetInfo* info) {
+namespace {
+
+/// Runs `read` so that whatever it throws names the file: the HDF5 helpers name the attribute or
+/// dataset and HDF5's reason, not the file.
+template <class Read>
+auto naming_file(const std::filesystem::path& path, Read&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const std::runtime_error& error) {
+    const std::string message = error.what();
+    if (message.find(path.string()) != std::string::npos) throw;
+    throw std::runtime_error(path.string() + ": " + message);
+  }
+}
+
+ShapeFill read_particle_set_checked(const std::filesystem::path& path, ParticleSetInfo* info) {
   ShapeFill fill;
   fill.spacing = read_particle_set_header(path).spacing;
   hdf5::ErrorSilencer silence;
@@ -88,12 +104,33 @@ ShapeFill read_particle_set(const std::filesystem::path& path, ParticleSetInfo* 
   if (position_shape.size() != 2 || position_shape[1] != 3 || volume_shape.size() != 1 ||
       volume_shape[0] != position_shape[0])
     throw std::runtime_error(where + "'position' must be N x 3 and 'volume' N long");
+  // The writer stores both uncompressed: 32 bytes a particle cannot exceed the file, and a damaged
+  // count is refused before anything is allocated for it.
+  std::error_code size_error;
+  const std::uintmax_t file_size = std::filesystem::file_size(path, size_error);
+  if (size_error || position_shape[0] > file_size / 32)
+    throw std::runtime_error(
+        where + "'position' and 'volume' claim " + std::to_string(position_shape[0]) +
+        " particles, more than the file's " + std::to_string(file_size) + " bytes can hold");
   const std::vector<double> positions = hdf5::read_doubles(position.get());
   fill.volume = hdf5::read_doubles(volume.get());
   fill.x.resize(fill.volume.size());
-  for (std::size_t i = 0; i < fill.x.size(); ++i)
+  for (std::size_t i = 0; i < fill.x.size(); ++i) {
     fill.x[i] = Vec<3>(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
+    if (!fill.x[i].allFinite())
+      throw std::runtime_error(where + "'position' of particle " + std::to_string(i) +
+                               " is not finite");
+    if (!std::isfinite(fill.volume[i]) || fill.volume[i] <= 0.0)
+      throw std::runtime_error(where + "'volume' of particle " + std::to_string(i) + " is " +
+                               std::to_string(fill.volume[i]) + ": volumes are finite and > 0");
+  }
   return fill;
+}
+
+}  // namespace
+
+ShapeFill read_particle_set(const std::filesystem::path& path, ParticleSetInfo* info) {
+  return naming_file(path, [&] { return read_particle_set_checked(path, info); });
 }
 
 }  // namespace shard

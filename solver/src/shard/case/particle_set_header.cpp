@@ -1,5 +1,6 @@
 #include "shard/case/particle_set_header.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -7,7 +8,9 @@
 
 namespace shard {
 
-ParticleSetHeader read_particle_set_header(const std::filesystem::path& path) {
+namespace {
+
+ParticleSetHeader read_header(const std::filesystem::path& path) {
   hdf5::ErrorSilencer silence;
   const std::string where = path.string() + ": ";
   hdf5::Handle file = hdf5::checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
@@ -24,7 +27,23 @@ ParticleSetHeader read_particle_set_header(const std::filesystem::path& path) {
                              std::to_string(kParticleSetVersion) + ")");
   ParticleSetHeader header;
   header.spacing = hdf5::read_double_attribute(root, "spacing");
+  if (!std::isfinite(header.spacing) || header.spacing < 0.0)
+    throw std::runtime_error(where + "attribute spacing is " + std::to_string(header.spacing) +
+                             ": a spacing is finite and >= 0");
   return header;
+}
+
+}  // namespace
+
+ParticleSetHeader read_particle_set_header(const std::filesystem::path& path) {
+  // The HDF5 helpers name the attribute and HDF5's reason, not the file.
+  try {
+    return read_header(path);
+  } catch (const std::runtime_error& error) {
+    const std::string message = error.what();
+    if (message.find(path.string()) != std::string::npos) throw;
+    throw std::runtime_error(path.string() + ": " + message);
+  }
 }
 
 }  // namespace shard

@@ -303,6 +303,11 @@ std::string chunk_index_problem(hid_t dataset) {
       return {};
     else if (chunk[d] == 0)
       return "the dataset's chunks have a zero dimension";
+  // A chunk must lie inside the file: HDF5 allocates a chunk's stored size, as the index says,
+  // to read it, so a damaged size would allocate gigabytes.
+  Handle file = checked(H5Iget_file_id(dataset), H5Fclose, "HDF5: cannot find a dataset's file");
+  hsize_t file_size = 0;
+  check(H5Fget_filesize(file.get(), &file_size), "HDF5: cannot size a dataset's file");
   // Every chunk of the grid, in C order: offsets k * chunk[d] below dims[d].
   std::vector<hsize_t> offset(dims.size(), 0);
   while (true) {
@@ -321,6 +326,10 @@ std::string chunk_index_problem(hid_t dataset) {
       return "the chunk at " + at() + " is missing from the dataset's chunk index (damaged)";
     if (filter_mask != 0)
       return "the chunk at " + at() + " is marked as stored without its filters (damaged index)";
+    if (address > file_size || size > file_size - address)
+      return "the chunk at " + at() + " is indexed as " + std::to_string(size) + " bytes at " +
+             std::to_string(address) + ", past the end of the file (" + std::to_string(file_size) +
+             " bytes; damaged index)";
     std::size_t d = dims.size();
     while (d > 0) {
       --d;
@@ -418,15 +427,31 @@ std::string read_string_attribute(hid_t object, const std::string& name) {
   return values.front();
 }
 
-double read_double_attribute(hid_t object, const std::string& name) {
+namespace {
+
+/// Opens a numeric attribute that must hold one value: H5Aread writes every element of the
+/// attribute's dataspace, so a damaged file whose attribute holds several would write past the
+/// one value read into.
+Handle open_single_value_attribute(hid_t object, const std::string& name) {
   Handle attribute = open_attribute(object, name);
+  Handle space = checked(H5Aget_space(attribute.get()), H5Sclose, "HDF5: space of " + name);
+  const hssize_t count = H5Sget_simple_extent_npoints(space.get());
+  if (count != 1)
+    fail("attribute " + name + " holds " + std::to_string(count) + " values, not one");
+  return attribute;
+}
+
+}  // namespace
+
+double read_double_attribute(hid_t object, const std::string& name) {
+  Handle attribute = open_single_value_attribute(object, name);
   double value = 0.0;
   check(H5Aread(attribute.get(), H5T_NATIVE_DOUBLE, &value), "HDF5: cannot read attribute " + name);
   return value;
 }
 
 std::int64_t read_int_attribute(hid_t object, const std::string& name) {
-  Handle attribute = open_attribute(object, name);
+  Handle attribute = open_single_value_attribute(object, name);
   std::int64_t value = 0;
   check(H5Aread(attribute.get(), H5T_NATIVE_INT64, &value), "HDF5: cannot read attribute " + name);
   return value;

@@ -103,7 +103,9 @@ bool has_fletcher32(hid_t dataset);
 /// which has no checksum) does not hold, or holds marked as unfiltered, described as "the chunk
 /// at (0, 0) is missing from the dataset's chunk index"; empty when every chunk is there, for a
 /// contiguous dataset, and with HDF5 before 1.10.5 (no H5Dget_chunk_info_by_coord). HDF5 reads
-/// a chunk it cannot find as zeros without an error, so a reader asks first.
+/// a chunk it cannot find as zeros without an error, so a reader asks first. A chunk indexed past
+/// the end of the file is refused too ("the chunk at (0) is indexed as N bytes at A, past the end
+/// of the file"): HDF5 would allocate and clear its damaged stored size on every read.
 std::string chunk_index_problem(hid_t dataset);
 /// The class of a dataset's type (H5T_FLOAT, H5T_INTEGER, H5T_STRING, ...).
 H5T_class_t type_class(hid_t dataset);

@@ -1,0 +1,173 @@
+// What the fuzzers of tests/fuzz found, kept as unit tests of the normal build (docs/testing.md,
+// "Fuzzing"): each input a harness saved (tests/fuzz/findings/<harness>/) or the defect it
+// pointed to, rebuilt here, must now be refused with a message that names the file and says
+// what is wrong, never a crash, a hang, an overflow or an allocation sized by the damage.
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <span>
+#include <stdexcept>
+#include <string>
+
+#include "shard/case/particle_set_header.hpp"
+#include "shard/io/result_file.hpp"
+#include "shard/preprocessor/particle_set_file.hpp"
+
+namespace shard {
+namespace {
+
+/// A finding's input under tests/fuzz/findings/, in the source tree of SHARD_SOURCE_DIR.
+std::filesystem::path finding(const std::string& relative) {
+  const char* root = std::getenv("SHARD_SOURCE_DIR");
+  if (root == nullptr) root = SHARD_DEFAULT_SOURCE_DIR;
+  return std::filesystem::path(root) / "tests" / "fuzz" / "findings" / relative;
+}
+
+/// A scratch folder of its own per test.
+class FuzzFindings : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    folder_ = std::filesystem::temp_directory_path() /
+              (std::string("shard-fuzz-findings-") + info->name());
+    std::filesystem::remove_all(folder_);
+    std::filesystem::create_directories(folder_);
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    std::filesystem::remove_all(folder_, ignored);
+  }
+
+  /// A small particle set written by write_particle_set, for the tests to damage.
+  std::filesystem::path particle_set() const {
+    ShapeFill fill;
+    fill.x = {Vec<3>(0.0, 0.0, 0.0), Vec<3>(1.0, 0.0, 0.0)};
+    fill.volume = {0.5, 0.5};
+    fill.shape_volume = 1.0;
+    fill.raw_volume = 1.0;
+    fill.spacing = 1.0;
+    const auto path = folder_ / "set.h5";
+    write_particle_set(path, fill, {"cube.stl", "lattice", 1.0, "closed surface"}, true);
+    return path;
+  }
+
+  std::filesystem::path folder_;
+};
+
+/// The message of what `read` throws as std::runtime_error ("" if it throws nothing).
+template <class Read>
+std::string refusal(Read read) {
+  try {
+    read();
+  } catch (const std::runtime_error& error) {
+    return error.what();
+  }
+  return "";
+}
+
+/// Replaces the root attribute `name` of the HDF5 file at path by an int64 attribute of values.
+void replace_int_attribute(const std::filesystem::path& path, const char* name,
+                           std::span<const std::int64_t> values) {
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  ASSERT_GE(H5Adelete(file, name), 0);
+  const std::array<hsize_t, 1> dims{values.size()};
+  const hid_t space = H5Screate_simple(1, dims.data(), nullptr);
+  const hid_t attribute = H5Acreate2(file, name, H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+  ASSERT_GE(H5Awrite(attribute, H5T_NATIVE_INT64, values.data()), 0);
+  H5Aclose(attribute);
+  H5Sclose(space);
+  H5Fclose(file);
+}
+
+// fuzz_particle_set: a damaged symbol table made the reader throw HDF5's message alone
+// ("HDF5: cannot open dataset position: ... bad symbol table node signature"), which does not
+// say which file.
+TEST_F(FuzzFindings, ParticleSetRefusalsNameTheFile) {
+  const auto path = finding("particle_set/damaged-symbol-table.h5");
+  const std::string message = refusal([&] { (void)read_particle_set(path); });
+  EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
+  EXPECT_NE(message.find("position"), std::string::npos) << message;
+}
+
+// Reading a numeric attribute that holds several values wrote them all into one double or
+// int64 (a stack overflow that AddressSanitizer reports): refused now.
+TEST_F(FuzzFindings, AnAttributeOfSeveralValuesIsRefused) {
+  const auto path = particle_set();
+  const std::array<std::int64_t, 2> versions{1, 1};
+  replace_int_attribute(path, "format_version", versions);
+  const std::string message = refusal([&] { (void)read_particle_set_header(path); });
+  EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
+  EXPECT_NE(message.find("attribute format_version holds 2 values, not one"), std::string::npos)
+      << message;
+}
+
+// A particle count the file cannot hold (a chunked dataset HDF5 never allocated) was allocated
+// for before anything was read: refused from the file's size now.
+TEST_F(FuzzFindings, AParticleCountTheFileCannotHoldIsRefused) {
+  const auto path = particle_set();
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    ASSERT_GE(H5Ldelete(file, "position", H5P_DEFAULT), 0);
+    ASSERT_GE(H5Ldelete(file, "volume", H5P_DEFAULT), 0);
+    const hsize_t n = 1000000000000ull;
+    const auto add = [&](const char* name, int rank, const hsize_t* dims, const hsize_t* chunk) {
+      const hid_t space = H5Screate_simple(rank, dims, nullptr);
+      const hid_t properties = H5Pcreate(H5P_DATASET_CREATE);
+      H5Pset_chunk(properties, rank, chunk);
+      const hid_t dataset =
+          H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, properties, H5P_DEFAULT);
+      ASSERT_GE(dataset, 0);
+      H5Dclose(dataset);
+      H5Pclose(properties);
+      H5Sclose(space);
+    };
+    const std::array<hsize_t, 2> position_dims{n, 3}, position_chunk{1024, 3};
+    const std::array<hsize_t, 1> volume_dims{n}, volume_chunk{1024};
+    add("position", 2, position_dims.data(), position_chunk.data());
+    add("volume", 1, volume_dims.data(), volume_chunk.data());
+    H5Fclose(file);
+  }
+  const std::string message = refusal([&] { (void)read_particle_set(path); });
+  EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
+  EXPECT_NE(message.find("claim 1000000000000 particles"), std::string::npos) << message;
+}
+
+// Non-finite positions and volumes are refused with the particle (they became NaN masses).
+TEST_F(FuzzFindings, NonFiniteOrNonPositiveVolumesAreRefused) {
+  ShapeFill fill;
+  fill.x = {Vec<3>(0.0, 0.0, 0.0), Vec<3>(1.0, 0.0, 0.0)};
+  fill.volume = {0.5, std::numeric_limits<double>::quiet_NaN()};
+  fill.shape_volume = fill.raw_volume = fill.spacing = 1.0;
+  const auto path = folder_ / "nan.h5";
+  write_particle_set(path, fill, {"cube.stl", "lattice", 1.0, "closed surface"}, true);
+  EXPECT_NE(refusal([&] { (void)read_particle_set(path); }).find("'volume' of particle 1 is"),
+            std::string::npos);
+  fill.volume[1] = 0.5;
+  fill.x[0][1] = std::numeric_limits<double>::infinity();
+  write_particle_set(path, fill, {"cube.stl", "lattice", 1.0, "closed surface"}, true);
+  EXPECT_NE(refusal([&] {
+              (void)read_particle_set(path);
+            }).find("'position' of particle 0 is not finite"),
+            std::string::npos);
+}
+
+// fuzz_result_reader: a chunk whose stored size in the chunk index was damaged made HDF5
+// allocate and clear 4 GB on each read of the field (seconds a read, gigabytes of memory);
+// a chunk indexed past the end of the file is refused before it is read.
+TEST_F(FuzzFindings, AChunkIndexedPastTheEndOfTheFileIsRefused) {
+  const auto path = finding("result_reader/chunk-past-end.h5");
+  const std::string message = refusal([&] { (void)ResultFile(path).verify(); });
+  EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
+  EXPECT_NE(message.find("past the end of the file"), std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace shard
