@@ -1,9 +1,9 @@
 // libFuzzer harness: the triangle-mesh readers of the preprocessor (triangle_mesh_reader.hpp:
 // STL ascii and binary, OBJ, OFF, PLY through CGAL) on an arbitrary file. Built once per format
 // (SHARD_FUZZ_MESH_EXTENSION ".stl", ".obj", ".off" or ".ply": the reader dispatches on the
-// extension); each input is read both as a closed body and as an open rigid surface. A
-// GeometryError that names the file is the expected refusal; a crash, a sanitizer report, an
-// unbounded allocation or any other exception is a finding.
+// extension); each input is read both as a closed body (with the mesh checks, without repair) and
+// as an open rigid surface. A GeometryError that names the file is the expected refusal; a crash, a
+// sanitizer report, an unbounded allocation or any other exception is a finding.
 
 #include <cstddef>
 #include <cstdint>
@@ -18,13 +18,13 @@
 namespace {
 
 template <class Read>
-void read_or_refuse(Read read, const std::filesystem::path& file) {
+void read_or_refuse(const char* mode, Read read, const std::filesystem::path& file) {
   try {
     (void)read(file);
   } catch (const shard::GeometryError& refusal) {
     shard::fuzz::check_refusal(refusal, file.string());
   } catch (const std::exception& other) {
-    std::fprintf(stderr, "shard fuzz: not a GeometryError: %s\n", other.what());
+    std::fprintf(stderr, "shard fuzz: %s: not a GeometryError: %s\n", mode, other.what());
     std::abort();
   }
 }
@@ -34,7 +34,9 @@ void read_or_refuse(Read read, const std::filesystem::path& file) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::filesystem::path file =
       shard::fuzz::write_input(data, size, std::string("mesh") + SHARD_FUZZ_MESH_EXTENSION);
-  read_or_refuse(shard::read_triangle_mesh_file, file);
-  read_or_refuse(shard::read_open_triangle_mesh_file, file);
+  read_or_refuse(
+      "closed", [](const auto& path) { return shard::read_triangle_mesh_file(path); }, file);
+  read_or_refuse(
+      "open", [](const auto& path) { return shard::read_open_triangle_mesh_file(path); }, file);
   return 0;
 }

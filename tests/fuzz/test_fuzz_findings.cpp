@@ -17,7 +17,9 @@
 
 #include "shard/case/particle_set_header.hpp"
 #include "shard/io/result_file.hpp"
+#include "shard/preprocessor/geometry_error.hpp"
 #include "shard/preprocessor/particle_set_file.hpp"
+#include "shard/preprocessor/triangle_mesh_reader.hpp"
 
 namespace shard {
 namespace {
@@ -167,6 +169,57 @@ TEST_F(FuzzFindings, AChunkIndexedPastTheEndOfTheFileIsRefused) {
   const std::string message = refusal([&] { (void)ResultFile(path).verify(); });
   EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
   EXPECT_NE(message.find("past the end of the file"), std::string::npos) << message;
+}
+
+/// The message of the GeometryError `read` throws ("" if it throws none).
+template <class Read>
+std::string geometry_refusal(Read read) {
+  try {
+    read();
+  } catch (const GeometryError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+// fuzz_mesh_obj: a polygon of six corners that repeats one reached CGAL's triangulation of a
+// wall's polygon, which fails an assertion (Debug) or links null halfedges (Release).
+TEST_F(FuzzFindings, AWallPolygonThatRepeatsAVertexIsRefused) {
+  const auto path = finding("mesh/open-repeated-vertex.obj");
+  const std::string message = geometry_refusal([&] { (void)read_open_triangle_mesh_file(path); });
+  EXPECT_EQ(message.rfind(path.string() + ": OBJ face 0 cannot be triangulated", 0), 0u) << message;
+}
+
+// fuzz_mesh_off: a quad that repeats a corner; CGAL's triangulation left a face of more than
+// three corners, which overflowed the triangle being filled (a stack-buffer-overflow).
+TEST_F(FuzzFindings, AWallQuadThatRepeatsAVertexIsRefused) {
+  const auto path = finding("mesh/quad-repeated-vertex.off");
+  const std::string message = geometry_refusal([&] { (void)read_open_triangle_mesh_file(path); });
+  EXPECT_EQ(message.rfind(path.string() + ": OFF face 0 cannot be triangulated", 0), 0u) << message;
+}
+
+// fuzz_mesh_obj: a body's face CGAL could not triangulate was left a polygon, and the
+// self-intersection check that follows requires triangles (a CGAL precondition).
+TEST_F(FuzzFindings, ABodyFaceThatCannotBeTriangulatedIsRefused) {
+  const auto path = finding("mesh/closed-untriangulated.obj");
+  const std::string message = geometry_refusal([&] { (void)read_triangle_mesh_file(path); });
+  EXPECT_EQ(message.rfind(path.string() + ": OBJ has a face that cannot be triangulated", 0), 0u)
+      << message;
+}
+
+// fuzz_mesh_ply: a property line before any element line (here the element line is damaged)
+// made CGAL's PLY reader write through an empty list of elements: a segfault of `shard fill`.
+TEST_F(FuzzFindings, APlyPropertyBeforeAnyElementIsRefused) {
+  const auto path = finding("mesh/property-before-element.ply");
+  for (const bool open : {false, true}) {
+    const std::string message = geometry_refusal(
+        [&] { (void)(open ? read_open_triangle_mesh_file(path) : read_triangle_mesh_file(path)); });
+    EXPECT_EQ(message.rfind(path.string() + ": cannot read it as PLY: PLY header line 4 is a "
+                                            "property before any element",
+                            0),
+              0u)
+        << message;
+  }
 }
 
 }  // namespace

@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <fstream>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -57,6 +59,26 @@ struct PolygonSoup {
   std::vector<std::vector<std::size_t>> faces;
 };
 
+/// The PLY header's one rule CGAL 5.5's reader relies on without checking: a `property` line
+/// belongs to the `element` line above it, and one before any element makes the reader write
+/// through an empty list of elements (a segfault, found by fuzz_mesh_ply). Empty when the header
+/// keeps it, else what is wrong.
+std::string ply_header_problem(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  bool element = false;
+  for (int number = 1; std::getline(in, line); ++number) {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "end_header") break;
+    if (keyword == "element") element = true;
+    if (keyword == "property" && !element)
+      return "PLY header line " + std::to_string(number) + " is a property before any element";
+  }
+  return {};
+}
+
 /// Reads the polygons of a triangle mesh file: the checks both reading modes share. Throws
 /// GeometryError when the file is missing, not a triangle mesh file, empty, unreadable, holds no
 /// face or has a face with a vertex index out of range.
@@ -72,6 +94,9 @@ PolygonSoup read_polygon_soup(const std::filesystem::path& file) {
   PolygonSoup soup{format_name(file), {}, {}};
   const std::string& format = soup.format;
   if (std::filesystem::file_size(file, error) == 0) throw GeometryError(file, "the file is empty");
+  if (format == "PLY")
+    if (const std::string problem = ply_header_problem(file); !problem.empty())
+      throw GeometryError(file, "cannot read it as PLY: " + problem);
 
   bool read = false;
   try {
@@ -227,8 +252,12 @@ TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file, bool 
   auto source = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:source", kNewFace).first;
   for (const auto f : mesh.faces())
     source[f] = polygons.face_ids[f.idx()];
-  if (!CGAL::is_triangle_mesh(mesh))
-    PMP::triangulate_faces(mesh, CGAL::parameters::visitor(SourceFaceVisitor{source, 0}));
+  // A face CGAL cannot triangulate is left a polygon; the checks below need triangles.
+  if (!CGAL::is_triangle_mesh(mesh) &&
+      !PMP::triangulate_faces(mesh, CGAL::parameters::visitor(SourceFaceVisitor{source, 0})))
+    throw GeometryError(file, format +
+                                  " has a face that cannot be triangulated (it repeats a vertex "
+                                  "or is not planar enough)");
   if (repair) changes.flat_faces = cgal::remove_flat_faces(mesh);
 
   // Crossing faces: a ray-parity inside test leaves their overlap hollow, and the divergence
@@ -292,12 +321,17 @@ TriangleSurface read_open_triangle_mesh_file(const std::filesystem::path& file) 
       continue;
     }
     // A polygon of more vertices: triangulated on its own (a mesh of that one face), so that a
-    // polygon that is not convex is split inside its boundary.
+    // polygon that is not convex is split inside its boundary. One that repeats a vertex is
+    // refused first: CGAL's triangulation of it fails an assertion, or in a Release build links
+    // null halfedges or leaves faces of more than three corners (found by fuzz_mesh_obj, _off).
+    std::vector<std::size_t> sorted = face;
+    std::sort(sorted.begin(), sorted.end());
+    const bool repeats = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
     Mesh polygon;
     std::vector<Mesh::Vertex_index> corners;
     for (const std::size_t v : face)
       corners.push_back(polygon.add_vertex(soup.points[v]));
-    const auto added = polygon.add_face(corners);
+    const auto added = repeats ? Mesh::null_face() : polygon.add_face(corners);
     if (added == Mesh::null_face() || !PMP::triangulate_faces(polygon))
       throw GeometryError(file, soup.format + " face " + std::to_string(k) +
                                     " cannot be triangulated (it repeats a vertex or is not "
@@ -305,8 +339,13 @@ TriangleSurface read_open_triangle_mesh_file(const std::filesystem::path& file) 
     for (const auto f : polygon.faces()) {
       std::array<int, 3> triangle{};
       int corner = 0;
-      for (const auto v : CGAL::vertices_around_face(polygon.halfedge(f), polygon))
+      for (const auto v : CGAL::vertices_around_face(polygon.halfedge(f), polygon)) {
+        if (corner == 3)
+          throw GeometryError(file, soup.format + " face " + std::to_string(k) +
+                                        " cannot be triangulated (CGAL left a face of more "
+                                        "than three corners)");
         triangle[corner++] = static_cast<int>(face[v.idx()]);
+      }
       surface.triangles.push_back(triangle);
     }
   }
