@@ -314,7 +314,9 @@ void Simulation<Dim>::check_guards(const StateCheck<Dim>& check, bool time_step)
       std::ostringstream detail;
       detail << "|E - E0| / (K0 + |U0| + |P0|) = " << error << " above " << guards.max_energy_error
              << " (run.max_energy_error): E = " << energy << " J (kinetic " << check.kinetic_energy
-             << ", internal " << check.internal_energy << "), E0 = " << initial_energy_ << " J";
+             << ", internal " << check.internal_energy << "), E0 = " << initial_energy_
+             << " J. Rigid walls, friction and prescribed velocities take energy out of this "
+                "balance: where they do so by design, raise run.max_energy_error or set it to 0";
       stop(GuardCriterion::energy_error, kNoParticle, detail.str());
     }
   }
