@@ -1,6 +1,6 @@
-// The `shard` command line: run a case (or an ensemble of flaw draws), describe a result, export a
-// step as CSV, report the fragments of a step (of one run or an ensemble), fill a geometry file
-// with particles, list the material library.
+// The `shard` command line: run a case (or an ensemble of flaw draws, or continue one from its
+// checkpoint), describe a result, export a step as CSV, report the fragments of a step (of one
+// run or an ensemble), fill a geometry file with particles, list the material library.
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -87,7 +87,23 @@ int main(int argc, char** argv) {
                     "wall time) and write nothing");
   run_cmd->add_flag("--no-memory-check", run.no_memory_check,
                     "run even when the estimated memory exceeds the available memory");
+  run_cmd
+      ->add_option("--restart", run.restart_result,
+                   "continue the result (.h5) from its checkpoint, with this case (only a "
+                   "later end time or a larger step limit may differ)")
+      ->check(CLI::ExistingFile);
   run.command_line = command_line(argc, argv);
+
+  shard::cli::RunOptions resume;
+  auto* resume_cmd = app.add_subcommand(
+      "resume", "Continue a result from its checkpoint with the case the checkpoint recorded");
+  resume_cmd->add_option("result", resume.restart_result, "result file (.h5)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  resume_cmd->add_flag("-q,--quiet", resume.quiet, "no progress lines");
+  resume_cmd->add_flag("--no-memory-check", resume.no_memory_check,
+                       "run even when the estimated memory exceeds the available memory");
+  resume.command_line = run.command_line;
 
   std::filesystem::path info_file;
   bool info_case = false, info_quick = false;
@@ -144,12 +160,17 @@ int main(int argc, char** argv) {
     if (*run_cmd) {
       if (run_cmd->count("--seeds") > 0 && !run.dry_run)
         return shard::cli::run_ensemble(run, ensemble, std::cout, std::cerr);
+      if (!run.restart_result.empty() && (run_cmd->count("--seeds") > 0 || run.dry_run)) {
+        std::cerr << "shard run: --restart goes with neither --seeds nor --dry-run\n";
+        return 2;
+      }
       if (run_cmd->count("--jobs") > 0) {
         std::cerr << "shard run: --jobs goes with --seeds\n";
         return 2;
       }
       return shard::cli::run_case(run, std::cout, std::cerr);
     }
+    if (*resume_cmd) return shard::cli::restart_case(resume, std::cout, std::cerr);
     if (*fill_cmd) return shard::cli::fill_geometry(fill, std::cout);
     if (*materials_cmd) {
       shard::cli::print_materials(material_name, std::cout);

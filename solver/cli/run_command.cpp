@@ -5,14 +5,19 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <memory>
+#include <optional>
 #include <sstream>
+#include <vector>
 
 #include "dry_run.hpp"
+#include "restart.hpp"
 #include "shard/case/case_reader.hpp"
 #include "shard/case/flaw_seeds.hpp"
 #include "shard/case/smoothing_length_choice.hpp"
 #include "shard/contact/body_contact.hpp"
 #include "shard/core/extent_units.hpp"
+#include "shard/io/checkpoint_writer.hpp"
 #include "shard/io/result_writer.hpp"
 #include "shard/monitoring/progress_reporter.hpp"
 #include "shard/monitoring/time_step_tally.hpp"
@@ -40,9 +45,18 @@ double relative_change(double initial, double final_value, double scale) {
 template <int Dim>
 int run_dimension(const CaseSpec& spec, const std::string& case_text,
                   const std::filesystem::path& directory, const RunOptions& options,
-                  std::ostream& out, std::ostream& err) {
+                  const RestartPoint* restart, std::ostream& out, std::ostream& err) {
   Simulation<Dim> simulation(build_model<Dim>(spec));
   const Diagnostics initial = simulation.diagnostics();
+  if (restart) {
+    simulation.restore_state(restart->checkpoint.state);
+    if (simulation.finished() && restart->result_completed) {
+      out << "shard: " << restart->result.string() << " is complete at step "
+          << simulation.step_index() << " (t = " << simulation.time()
+          << " s) under this case's end time and step limit: nothing to do\n";
+      return 0;
+    }
+  }
   // What each contact resolved to (the rule's stiffness is not in the case), before the run.
   const auto& bodies = simulation.model().body_names;
   for (const ContactInteraction& c :
@@ -58,13 +72,31 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
     err << "\n";
   }
 
-  ResultWriter<Dim> writer(directory, spec.output.name, spec.output.interval, spec.title, case_text,
-                           options.overwrite);
-  writer.write_provenance(
-      {kShardVersion, kShardCommit, options.command_line, omp_get_max_threads()});
+  std::unique_ptr<ResultWriter<Dim>> result =
+      restart
+          ? std::make_unique<ResultWriter<Dim>>(restart->result, spec.output.interval, spec.title,
+                                                restart->resume)
+          : std::make_unique<ResultWriter<Dim>>(directory, spec.output.name, spec.output.interval,
+                                                spec.title, case_text, options.overwrite);
+  ResultWriter<Dim>& writer = *result;
+  if (restart)
+    writer.record_restart(restart_line(*restart, options.command_line, omp_get_max_threads()));
+  else
+    writer.write_provenance(
+        {kShardVersion, kShardCommit, options.command_line, omp_get_max_threads()});
+  // Checkpoints (restart.hpp); a fresh result's stale checkpoint goes.
+  const std::filesystem::path checkpoint_file = checkpoint_path(writer.h5_path());
+  if (!restart) std::filesystem::remove(checkpoint_file);
+  std::optional<CheckpointWriter<Dim>> checkpoints;
+  if (const auto& interval = spec.output.checkpoint_interval)
+    checkpoints.emplace(checkpoint_file, case_text, interval->seconds, interval->wall_clock, writer,
+                        restart_record(spec.file, options.seed_offset, omp_get_max_threads()));
   ProgressReporter<Dim> progress(err, options.quiet ? 1e30 : spec.output.progress_interval);
   TimeStepTallyObserver<Dim> limits;
-  Observer<Dim>* observers[] = {&writer, &progress, &limits};
+  std::vector<Observer<Dim>*> observers{&writer};
+  if (checkpoints) observers.push_back(&*checkpoints);  // after the writer (checkpoint_writer.hpp)
+  observers.push_back(&progress);
+  observers.push_back(&limits);
   run(simulation, std::span<Observer<Dim>* const>(observers));
 
   const Diagnostics final_state = simulation.diagnostics();
@@ -98,14 +130,34 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
   out << "  momentum change      " << momentum_drift << " (relative to sum m|v|)\n";
   out << "  mass change          " << relative_change(initial.mass, final_state.mass, initial.mass)
       << " (relative)\n";
+  if (checkpoints)
+    out << "  checkpoints          " << checkpoints->count() << " written to "
+        << checkpoints->path().filename().string() << " (" << checkpoints->bytes() / 1e6
+        << " MB each), " << checkpoints->seconds_writing() << " s writing\n";
   out << "  result               " << writer.h5_path().string() << "\n";
   out << "  ParaView             " << writer.xdmf_path().string() << "\n";
   return 0;
 }
 
+/// run_dimension<Dim> for the case's dimension.
+int run_dimension(const CaseSpec& spec, const std::string& case_text,
+                  const std::filesystem::path& directory, const RunOptions& options,
+                  const RestartPoint* restart, std::ostream& out, std::ostream& err) {
+  switch (spec.run.dimension) {
+    case 1:
+      return run_dimension<1>(spec, case_text, directory, options, restart, out, err);
+    case 2:
+      return run_dimension<2>(spec, case_text, directory, options, restart, out, err);
+    case 3:
+      return run_dimension<3>(spec, case_text, directory, options, restart, out, err);
+  }
+  return 2;
+}
+
 }  // namespace
 
 int run_case(const RunOptions& options, std::ostream& out, std::ostream& err) {
+  if (!options.restart_result.empty()) return restart_case(options, out, err);
   CaseSpec spec = read_case_file(options.case_file);
   if (options.seed_offset != 0 && offset_flaw_seeds(spec, options.seed_offset) == 0)
     throw std::invalid_argument("--seed-offset: " + options.case_file.string() +
@@ -120,15 +172,39 @@ int run_case(const RunOptions& options, std::ostream& out, std::ostream& err) {
       options.output_directory.empty()
           ? std::filesystem::current_path() / "runs" / options.case_file.stem()
           : options.output_directory;
-  switch (spec.run.dimension) {
-    case 1:
-      return run_dimension<1>(spec, case_text, directory, options, out, err);
-    case 2:
-      return run_dimension<2>(spec, case_text, directory, options, out, err);
-    case 3:
-      return run_dimension<3>(spec, case_text, directory, options, out, err);
-  }
-  return 2;
+  return run_dimension(spec, case_text, directory, options, nullptr, out, err);
+}
+
+int restart_case(const RunOptions& options, std::ostream& out, std::ostream& err) {
+  const RestartPoint restart = read_restart_point(options.restart_result);
+  if (!options.output_directory.empty())
+    throw std::invalid_argument(
+        "--restart continues the result in its own directory; -o does "
+        "not go with it");
+  if (options.seed_offset != 0 && options.seed_offset != restart.seed_offset)
+    throw std::invalid_argument("--seed-offset " + std::to_string(options.seed_offset) +
+                                ": the checkpoint's run had the seed offset " +
+                                std::to_string(restart.seed_offset));
+  // `shard resume`: the case the checkpoint recorded, read as if from its file (whose folder
+  // the case's relative paths start from).
+  const bool resume = options.case_file.empty();
+  const std::filesystem::path case_file = resume ? restart.case_file : options.case_file;
+  const std::string case_text = resume ? restart.checkpoint.case_text : read_text(case_file);
+  CaseSpec spec = resume ? read_case_string(case_text, case_file) : read_case_file(case_file);
+  if (!resume) check_restart_case(restart.checkpoint.case_text, case_text, case_file);
+  if (restart.seed_offset != 0) offset_flaw_seeds(spec, restart.seed_offset);
+  if (spec.output.name + ".h5" != restart.result.filename().string())
+    throw std::invalid_argument("--restart: the case's output.name '" + spec.output.name +
+                                "' is not the result " + restart.result.filename().string());
+  if (!options.no_memory_check) check_case_memory(spec);
+  if (restart.threads != omp_get_max_threads())
+    err << "shard: warning: the checkpoint's run had " << restart.threads << " thread(s), this one "
+        << omp_get_max_threads()
+        << ": the result continues, but not bit for bit as the run would have\n";
+  RunOptions restarted = options;
+  restarted.seed_offset = restart.seed_offset;
+  return run_dimension(spec, case_text, restart.result.parent_path(), restarted, &restart, out,
+                       err);
 }
 
 }  // namespace shard::cli

@@ -19,9 +19,17 @@ struct RunOptions {
   std::string command_line;      ///< the command as typed, recorded in the result (provenance)
   bool dry_run = false;          ///< print the estimate (dry_run.hpp) and write nothing
   bool no_memory_check = false;  ///< run even when the estimate exceeds the available memory
+  /// Continue this result from its checkpoint (restart.hpp); with an empty case_file, the case
+  /// the checkpoint recorded (`shard resume`).
+  std::filesystem::path restart_result;
 };
 
 /// Runs the case; returns the process exit code (0 success). Throws CaseError on bad input.
 int run_case(const RunOptions& options, std::ostream& out, std::ostream& err);
+
+/// `shard run CASE --restart RESULT` and `shard resume RESULT` (docs/cli.md, "Restart"): the case
+/// checked against the checkpoint's, the state restored, the result truncated to the checkpoint
+/// and continued; "nothing to do" when the run is complete under the case's limits.
+int restart_case(const RunOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace shard::cli

@@ -24,4 +24,14 @@ add_test(NAME cli_dry_run
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_dry_run.sh $<TARGET_FILE:shard> ${PROJECT_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/dry-run)
 set_tests_properties(cli_dry_run PROPERTIES LABELS "cli" TIMEOUT 120)
+# Checkpoints and restart (shard run --restart, shard resume): bit-identity through the CLI, the
+# refusals, and a result killed with SIGKILL at five random moments.
+add_test(NAME cli_restart
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.sh $<TARGET_FILE:shard> ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/restart)
+set_tests_properties(cli_restart PROPERTIES LABELS "cli" TIMEOUT 180)
+add_test(NAME cli_sigkill
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_sigkill.sh $<TARGET_FILE:shard> ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/sigkill)
+set_tests_properties(cli_sigkill PROPERTIES LABELS "cli" TIMEOUT 300)
 shard_limit_test_threads()

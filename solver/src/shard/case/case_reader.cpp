@@ -65,7 +65,8 @@ constexpr std::string_view body_keys[] = {"name",
                                           "pressure",
                                           "specific_internal_energy",
                                           "velocity_profile"};
-constexpr std::string_view output_keys[] = {"interval", "name", "progress_interval"};
+constexpr std::string_view output_keys[] = {"checkpoint_interval", "interval", "name",
+                                            "progress_interval"};
 
 RunSpec read_run(const TableReader& document) {
   const toml::table* table = document.read_table("run");
@@ -421,6 +422,42 @@ void check_image_boundary_case(const TableReader& document, const CaseSpec& spec
                   "damage" + with + limit->reason);
 }
 
+/// output.checkpoint_interval: a number of simulated seconds (> 0), or a wall-clock duration as
+/// a string "NUMBER UNIT" with the unit s, min or h ("90 s", "30 min", "2 h").
+std::optional<CheckpointIntervalSpec> read_checkpoint_interval(const TableReader& reader) {
+  constexpr std::string_view key = "checkpoint_interval";
+  const toml::node* node = reader.find(key);
+  if (!node) return std::nullopt;
+  if (!node->as_string()) return CheckpointIntervalSpec{reader.number(*node, key, positive), false};
+  const std::string text = node->as_string()->get();
+  const std::string expected =
+      "expected simulated seconds (a number) or a wall-clock time as "
+      "a number and a unit s, min or h (\"30 min\"), got " +
+      in_quotes(text);
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    reader.fail_at(*node, key, expected);
+  }
+  std::string unit = text.substr(used);
+  unit.erase(0, unit.find_first_not_of(' '));
+  unit.erase(unit.find_last_not_of(' ') + 1);
+  double scale = 0.0;
+  if (unit == "s")
+    scale = 1.0;
+  else if (unit == "min")
+    scale = 60.0;
+  else if (unit == "h")
+    scale = 3600.0;
+  else
+    reader.fail_at(*node, key, expected);
+  if (!std::isfinite(value) || !(value > 0.0))
+    reader.fail_at(*node, key, "the wall-clock time must be > 0, got " + in_quotes(text));
+  return CheckpointIntervalSpec{value * scale, true};
+}
+
 OutputSpec read_output(const TableReader& document) {
   OutputSpec output;
   const toml::table* table = document.read_table("output");
@@ -429,6 +466,7 @@ OutputSpec read_output(const TableReader& document) {
   reader.read("interval", output.interval, non_negative);
   reader.read("name", output.name);
   reader.read("progress_interval", output.progress_interval, non_negative);
+  output.checkpoint_interval = read_checkpoint_interval(reader);
   return output;
 }
 

@@ -244,11 +244,20 @@ struct BurnSpec {
   bool compression = true;  ///< whether F2, the compression burn, acts besides F1
 };
 
+/// output.checkpoint_interval: how often a run writes its checkpoint (docs/results.md,
+/// "Checkpoints"), in simulated time (a number, s) or in wall-clock time (a string with a unit,
+/// "30 min").
+struct CheckpointIntervalSpec {
+  double seconds = 0.0;     ///< > 0
+  bool wall_clock = false;  ///< true: real seconds of the run; false: simulated seconds
+};
+
 /// [output].
 struct OutputSpec {
   double interval = 0.0;           ///< s between output steps; 0: first and last only
   std::string name = "result";     ///< file stem: NAME.h5 and NAME.xdmf in the run directory
   double progress_interval = 1.0;  ///< wall-clock seconds between progress lines
+  std::optional<CheckpointIntervalSpec> checkpoint_interval;  ///< none: no checkpoints
 };
 
 struct CaseSpec {

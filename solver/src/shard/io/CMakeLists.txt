@@ -11,4 +11,5 @@ target_sources(shard_solver PRIVATE
   csv_export.cpp
   fragment_report.cpp
   checkpoint_file.cpp
+  checkpoint_writer.cpp
 )

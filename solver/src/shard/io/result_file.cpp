@@ -229,6 +229,8 @@ ResultFile::ResultFile(const std::filesystem::path& path) : path_(path) {
     provenance_.command_line = attribute(read_string, fmt::kCommandLineAttribute);
   if (has(fmt::kThreadsAttribute))
     provenance_.threads = static_cast<int>(attribute(read_int, fmt::kThreadsAttribute));
+  if (has(fmt::kRestartsAttribute))
+    provenance_.restarts = attribute(read_strings, fmt::kRestartsAttribute);
   if (has(fmt::kFinishedAttribute)) finished_ = attribute(read_string, fmt::kFinishedAttribute);
 
   // Output steps are /steps/000000, 000001, ...; a step counts once its field list is written

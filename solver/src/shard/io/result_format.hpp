@@ -32,6 +32,8 @@ inline constexpr char kShardVersionAttribute[] = "shard_version";
 inline constexpr char kShardCommitAttribute[] = "shard_commit";
 inline constexpr char kCommandLineAttribute[] = "command_line";
 inline constexpr char kThreadsAttribute[] = "threads";
+/// One string per restart from a checkpoint: when, from which step and time, the command line.
+inline constexpr char kRestartsAttribute[] = "restarts";
 
 // Root datasets and groups.
 inline constexpr char kCaseDataset[] = "/case";

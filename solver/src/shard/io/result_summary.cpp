@@ -84,6 +84,9 @@ void print_provenance(const ResultFile& file, std::ostream& out) {
   out << "  command line  " << (run.command_line.empty() ? not_recorded : run.command_line) << "\n";
   out << "  threads       " << (run.threads > 0 ? std::to_string(run.threads) : not_recorded)
       << "\n";
+  for (std::size_t k = 0; k < run.restarts.size(); ++k)
+    out << "  restart " << std::left << std::setw(6) << k + 1 << std::right << run.restarts[k]
+        << "\n";
   out << "  started       " << file.created() << "\n";
   out << "  finished      ";
   if (!file.finished().empty())

@@ -415,6 +415,95 @@ ResultWriter<Dim>::ResultWriter(std::filesystem::path directory, std::string ste
 }
 
 template <int Dim>
+ResultWriter<Dim>::ResultWriter(const std::filesystem::path& h5_path, double output_interval,
+                                std::string title, const ResultResumePoint& point)
+    : h5_path_(h5_path), title_(std::move(title)), interval_(output_interval) {
+  xdmf_path_ = std::filesystem::path(h5_path).replace_extension(".xdmf");
+  if (point.grids_xml.size() != point.steps)
+    throw std::invalid_argument("result writer: the resume point's sidecar has " +
+                                std::to_string(point.grids_xml.size()) + " grids for " +
+                                std::to_string(point.steps) + " output steps");
+  hdf5::ErrorSilencer silence;
+  const std::string where = h5_path_.string() + ": ";
+  hdf5::Handle access = hdf5::checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose,
+                                      "HDF5: cannot create file access properties");
+  hdf5::check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18),
+              "HDF5: cannot select the 1.8 file format");
+  file_ = hdf5::checked(H5Fopen(h5_path_.c_str(), H5F_ACC_RDWR, access.get()), H5Fclose,
+                        "cannot open the result file " + h5_path_.string() + " for writing");
+  const hid_t root = file_.get();
+  if (!hdf5::has_attribute(root, fmt::kFormatAttribute) ||
+      hdf5::read_string_attribute(root, fmt::kFormatAttribute) != fmt::kFormatName)
+    throw std::runtime_error(h5_path_.string() + " is not a Shard result file");
+  if (hdf5::read_int_attribute(root, fmt::kDimensionAttribute) != Dim)
+    throw std::runtime_error(where + "a result of another dimension than the checkpoint's");
+
+  // The output steps up to the checkpoint must all be there; those after it go.
+  const auto step_exists = [&](std::size_t k) {
+    return hdf5::link_exists(root, fmt::step_group_path(k));
+  };
+  for (std::size_t k = 0; k < point.steps; ++k)
+    if (!step_exists(k))
+      throw std::runtime_error(where + "output step " + std::to_string(k) +
+                               " is missing; the checkpoint counts " + std::to_string(point.steps));
+  if (point.steps > 0) {
+    hdf5::Handle last = hdf5::open_group(root, fmt::step_group_path(point.steps - 1));
+    if (hdf5::read_int_attribute(last.get(), fmt::kStepAttribute) != point.last_written_step)
+      throw std::runtime_error(where + "output step " + std::to_string(point.steps - 1) +
+                               " is not the one the checkpoint recorded (solver step " +
+                               std::to_string(point.last_written_step) + ")");
+  }
+  for (std::size_t k = point.steps; step_exists(k); ++k)
+    hdf5::check(H5Ldelete(root, fmt::step_group_path(k).c_str(), H5P_DEFAULT),
+                "HDF5: cannot remove " + fmt::step_group_path(k) + " from " + h5_path_.string());
+  const auto truncate = [&](const char* name) {
+    hdf5::Handle table = hdf5::open_dataset(root, name);
+    std::vector<hsize_t> dims = hdf5::dataset_shape(table.get());
+    if (dims.empty() || dims[0] < point.steps)
+      throw std::runtime_error(where + name + " has fewer rows than the checkpoint's " +
+                               std::to_string(point.steps) + " output steps");
+    dims[0] = point.steps;
+    hdf5::check(H5Dset_extent(table.get(), dims.data()),
+                "HDF5: cannot truncate " + std::string(name) + " in " + h5_path_.string());
+    return table;
+  };
+  diagnostics_ = truncate(fmt::kDiagnosticsDataset);
+  limits_ = truncate(fmt::kTimeStepLimitDataset);
+  if (hdf5::link_exists(root, fmt::kInterfaceForcesDataset))
+    interface_forces_ = truncate(fmt::kInterfaceForcesDataset);
+  hdf5::write_attribute(root, fmt::kCompletedAttribute, std::int64_t{0});
+  hdf5::check(H5Fflush(root, H5F_SCOPE_GLOBAL), "HDF5: cannot flush " + h5_path_.string());
+
+  grids_xml_ = point.grids_xml;
+  next_output_time_ = point.next_output_time;
+  last_written_step_ = point.last_written_step;
+  shared_connectivity_size_ = point.shared_connectivity_size;
+  resumed_ = true;
+  write_sidecar();
+}
+
+template <int Dim>
+void ResultWriter<Dim>::record_restart(const std::string& line) {
+  if (!file_.valid()) throw std::logic_error("result writer: the file is closed");
+  hdf5::ErrorSilencer silence;
+  const hid_t root = file_.get();
+  std::vector<std::string> lines;
+  if (hdf5::has_attribute(root, fmt::kRestartsAttribute))
+    lines = hdf5::read_strings_attribute(root, fmt::kRestartsAttribute);
+  lines.push_back(utc_now() + " " + line);
+  write_text(root, fmt::kRestartsAttribute, lines);
+  hdf5::check(H5Fflush(root, H5F_SCOPE_GLOBAL), "HDF5: cannot flush " + h5_path_.string());
+}
+
+template <int Dim>
+ResultResumePoint ResultWriter<Dim>::resume_point(bool with_grids) const {
+  ResultResumePoint point{
+      steps_written(), next_output_time_, last_written_step_, shared_connectivity_size_, {}};
+  if (with_grids) point.grids_xml = grids_xml_;
+  return point;
+}
+
+template <int Dim>
 void ResultWriter<Dim>::write_names(const Model<Dim>& model) {
   if (!file_.valid()) throw std::logic_error("result writer: the file is closed");
   hdf5::ErrorSilencer silence;
@@ -450,6 +539,7 @@ ResultWriter<Dim>::~ResultWriter() {
 
 template <int Dim>
 void ResultWriter<Dim>::on_start(const Simulation<Dim>& simulation) {
+  if (resumed_) return;  // the step of the checkpoint is in the file when it was due
   write_names(simulation.model());
   write_output(simulation);
   next_output_time_ = simulation.time() + interval_;

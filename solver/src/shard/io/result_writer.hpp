@@ -20,6 +20,17 @@
 
 namespace shard {
 
+/// Where a result writer stands between two steps, as a checkpoint records it (docs/results.md,
+/// "Checkpoints in runs"): a restart from that checkpoint keeps the first `steps` output steps
+/// (and as many rows of each table) and goes on from there as the writer would have.
+struct ResultResumePoint {
+  std::size_t steps = 0;                     ///< output steps written
+  double next_output_time = 0.0;             ///< s: the time of the next regular output
+  long last_written_step = -1;               ///< solver step of the last output; -1: none
+  std::size_t shared_connectivity_size = 0;  ///< length of /connectivity
+  std::vector<std::string> grids_xml;        ///< the sidecar's grid of each kept output step
+};
+
 /// Writes a run's results as it goes. Output at t = 0 (on_start), at the first step at or past
 /// each multiple of the output interval (interval 0: first and last only), and at the end. Every
 /// output step is flushed to disk and the sidecar rewritten atomically, so a crash loses at most
@@ -34,6 +45,15 @@ class ResultWriter final : public Observer<Dim> {
   /// std::invalid_argument for an empty stem or a negative or non-finite interval.
   ResultWriter(std::filesystem::path directory, std::string stem, double output_interval,
                std::string title, std::string case_text, bool overwrite = false);
+  /// Reopens the result `h5_path` of a run restarted from a checkpoint (docs/results.md,
+  /// "Checkpoints in runs"): keeps the first `point.steps` output steps and as many rows of the
+  /// diagnostics, time-step limit and interface-force tables, removes the later ones (the file
+  /// then reads as if the run had never gone past the checkpoint), rewrites the sidecar from
+  /// `point.grids_xml`, marks the file not completed, and goes on as the writer was at the
+  /// checkpoint: on_start writes nothing. Throws std::runtime_error, naming what is wrong, when
+  /// the file is not a result of this dimension or lacks steps or rows the checkpoint counts.
+  ResultWriter(const std::filesystem::path& h5_path, double output_interval, std::string title,
+               const ResultResumePoint& point);
   ~ResultWriter() override;
   ResultWriter(const ResultWriter&) = delete;
   ResultWriter& operator=(const ResultWriter&) = delete;
@@ -56,6 +76,12 @@ class ResultWriter final : public Observer<Dim> {
   /// Records where the run came from (root attributes shard_version, shard_commit,
   /// command_line, threads); `shard run` calls it before the run starts.
   void write_provenance(const RunProvenance& provenance);
+  /// Records a restart of the run: appends `line` to the root attribute `restarts` (one string
+  /// per restart, in order).
+  void record_restart(const std::string& line);
+  /// Where the writer stands now (see ResultResumePoint); with the sidecar's grids only when
+  /// `with_grids`, since a checkpoint observer takes the rest at every step.
+  ResultResumePoint resume_point(bool with_grids) const;
   /// Marks the file completed (1) or not (0), records the end time (root attribute finished)
   /// and closes it; later writes throw std::logic_error.
   void finish(bool completed);
@@ -84,6 +110,7 @@ class ResultWriter final : public Observer<Dim> {
   std::vector<std::string> grids_xml_;        ///< one XDMF grid per output step
   double next_output_time_ = 0.0;
   long last_written_step_ = -1;  ///< solver step of the last output; -1: none yet
+  bool resumed_ = false;         ///< reopened for a restart: on_start writes nothing
 };
 
 extern template class ResultWriter<1>;

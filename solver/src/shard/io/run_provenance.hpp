@@ -5,6 +5,7 @@
 // it.
 
 #include <string>
+#include <vector>
 
 namespace shard {
 
@@ -13,6 +14,9 @@ struct RunProvenance {
   std::string commit;        ///< `git describe --always --dirty` when built, or "unknown"
   std::string command_line;  ///< the command as typed, arguments quoted where needed
   int threads = 0;           ///< OpenMP threads the run used (omp_get_max_threads)
+  /// One line per restart from a checkpoint (root attribute restarts; ResultWriter::
+  /// record_restart): when, from which step and time, the threads and the command line.
+  std::vector<std::string> restarts;
 };
 
 }  // namespace shard
