@@ -30,4 +30,14 @@ add_test(NAME cli_run_status
     ${CMAKE_CURRENT_BINARY_DIR}/run_status)
 set_tests_properties(cli_run_status PROPERTIES LABELS "cli" TIMEOUT 300)
 
+# Checkpoints and restart (shard run --restart, shard resume): bit-identity through the CLI, the
+# refusals, and a result killed with SIGKILL at five random moments.
+add_test(NAME cli_restart
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.sh $<TARGET_FILE:shard> ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/restart)
+set_tests_properties(cli_restart PROPERTIES LABELS "cli" TIMEOUT 180)
+add_test(NAME cli_sigkill
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_sigkill.sh $<TARGET_FILE:shard> ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/sigkill)
+set_tests_properties(cli_sigkill PROPERTIES LABELS "cli" TIMEOUT 300)
 shard_limit_test_threads()
