@@ -17,6 +17,7 @@
 #include "shard/preprocessor/lattice_fill.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/shock_tube_analysis.hpp"
+#include "support/validation_record.hpp"
 
 namespace shard {
 namespace {
@@ -89,6 +90,27 @@ void check_bar(const std::string& formulation, double eta) {
       formulation.c_str(), eta, simulation.step_index(), c_L, speed_left,
       100 * (speed_left / c_L - 1), speed_right, 100 * (speed_right / c_L - 1), plateau.median,
       sigma_exact, 100 * (plateau.median / sigma_exact - 1), velocity.median, -V / 2);
+  // The same figures for scripts/validate (docs/validation.md, C1: speed 1 %, stress jump 2 %).
+  const auto record = [&](const char* figure, double value, double reference, double tolerance,
+                          const char* unit) {
+    testing::print_validation({"C1", figure, formulation, value, reference, tolerance,
+                               testing::ValidationKind::relative, unit, dx,
+                               static_cast<long>(p.size()), simulation.step_index()});
+  };
+  // The exact profile: sigma_exact and -V/2 between the fronts at 0.5 L - c_L t and
+  // 0.5 L + (c_L - V) t; at rest (left) and at -V (right) outside, unstressed.
+  std::vector<double> sigma_ref(x.size()), v_ref(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const bool between = x[i] > 0.5 * length - c_L * t && x[i] < 0.5 * length + (c_L - V) * t;
+    sigma_ref[i] = between ? sigma_exact : 0.0;
+    v_ref[i] = between ? -V / 2 : (x[i] < 0.5 * length ? 0.0 : -V);
+  }
+  testing::write_validation_profile("elastic-bar-" + formulation, x,
+                                    {{"sigma_xx", sigma, sigma_ref}, {"v_x", v, v_ref}});
+  record("left_front_speed", speed_left, c_L, 0.01, "m/s");
+  record("right_front_speed", speed_right, c_L, 0.01, "m/s");
+  record("stress_jump", plateau.median, sigma_exact, 0.02, "Pa");
+  record("particle_velocity", velocity.median, -V / 2, 0.02, "m/s");
   EXPECT_NEAR(speed_left / c_L, 1.0, 0.01) << formulation;
   EXPECT_NEAR(speed_right / c_L, 1.0, 0.01) << formulation;
   EXPECT_NEAR(plateau.median / sigma_exact, 1.0, 0.02) << formulation;

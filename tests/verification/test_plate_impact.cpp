@@ -15,6 +15,7 @@
 #include "shard/preprocessor/lattice_fill.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/shock_tube_analysis.hpp"
+#include "support/validation_record.hpp"
 
 namespace shard {
 namespace {
@@ -78,6 +79,26 @@ void check_plate_impact(const std::string& formulation) {
       formulation.c_str(), V, simulation.step_index(), jump, u_p, Us_left, Us_right, Us,
       100 * (0.5 * (Us_left + Us_right) / Us - 1), plateau.median, pressure,
       100 * (plateau.median / pressure - 1));
+  // The same figures for scripts/validate (docs/validation.md, D3: 3 %).
+  const auto record = [&](const char* figure, double value, double reference, const char* unit) {
+    testing::print_validation({"D3", figure, formulation, value, reference, 0.03,
+                               testing::ValidationKind::relative, unit, dx,
+                               static_cast<long>(q.size()), simulation.step_index()});
+  };
+  // The exact profile: the shocked region at rest under p between the shocks at
+  // middle -+ (Us - u_p) t; the plates ahead of them at +-u_p, unloaded.
+  std::vector<double> p_ref(x.size()), v_ref(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const bool shocked = std::abs(x[i] - middle) < reach;
+    p_ref[i] = shocked ? pressure : 0.0;
+    v_ref[i] = shocked ? 0.0 : (x[i] < middle ? u_p : -u_p);
+  }
+  testing::write_validation_profile("plate-impact-" + formulation, x,
+                                    {{"p", pr, p_ref}, {"v_x", v, v_ref}});
+  record("particle_velocity_jump", jump, u_p, "m/s");
+  record("shock_speed_left", Us_left, Us, "m/s");
+  record("shock_speed_right", Us_right, Us, "m/s");
+  record("pressure", plateau.median, pressure, "Pa");
   EXPECT_NEAR(jump / u_p, 1.0, 0.03) << formulation;
   EXPECT_NEAR(Us_left / Us, 1.0, 0.03) << formulation;
   EXPECT_NEAR(Us_right / Us, 1.0, 0.03) << formulation;

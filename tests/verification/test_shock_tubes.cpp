@@ -15,6 +15,7 @@
 #include "shard/case/case_reader.hpp"
 #include "shock_tube_run.hpp"
 #include "support/shock_tube_analysis.hpp"
+#include "support/validation_record.hpp"
 
 namespace shard::testing {
 namespace {
@@ -48,6 +49,14 @@ void write_profile(const std::string& name, const ShockTubeProfile& run,
     out << run.x[i] << ',' << run.rho[i] << ',' << run.u[i] << ',' << run.p[i] << ',' << e.rho
         << ',' << e.u << ',' << e.p << '\n';
   }
+}
+
+/// The docs/validation.md case of a sample of samples/shock-tube/: B1 Sod, B2 the reference
+/// presentation's tube, B3 Monaghan-Gingold.
+std::string case_of(const std::string& sample) {
+  if (sample.find("sod") != std::string::npos) return "B1";
+  if (sample.find("mild") != std::string::npos) return "B2";
+  return "B3";
 }
 
 /// Relative error of a plateau median.
@@ -137,6 +146,25 @@ void check_tube(const Expectation& expected, const std::string& viscosity,
       std::abs(shock_x - shock) / h_shock, contact_x, contact,
       std::abs(contact_x - contact) / h_contact, run.energy_change, run.momentum_change);
 
+  // The same figures for scripts/validate (docs/validation.md, section B: 2 % and 2 h).
+  const std::string label = variant.label() + ", " + viscosity + " viscosity";
+  const double dx = spec.bodies.front().spacing;
+  const long n = static_cast<long>(run.x.size());
+  const auto plateau = [&](const char* figure, double value, double reference) {
+    print_validation({case_of(expected.sample), figure, label, value, reference, 0.02,
+                      ValidationKind::relative, "1", dx, n, run.steps});
+  };
+  plateau("p_star", p_star.median, exact.p_star());
+  plateau("u_star", u_star.median, exact.u_star());
+  plateau("rho_star_left", rho_l.median, exact.rho_star_left());
+  plateau("rho_star_right", rho_r.median, exact.rho_star_right());
+  print_validation({case_of(expected.sample), "shock_position_error", label,
+                    std::abs(shock_x - shock) / h_shock, 2.0, 0.0, ValidationKind::maximum, "h", dx,
+                    n, run.steps});
+  print_validation({case_of(expected.sample), "contact_position_error", label,
+                    std::abs(contact_x - contact) / h_contact, 2.0, 0.0, ValidationKind::maximum,
+                    "h", dx, n, run.steps});
+
   EXPECT_LT(relative(p_star.median, exact.p_star()), 0.02);
   EXPECT_LT(relative(u_star.median, exact.u_star()), 0.02);
   EXPECT_LT(relative(rho_l.median, exact.rho_star_left()), 0.02);
@@ -163,6 +191,17 @@ void check_convergence(const char* sample, const std::string& viscosity, double 
       "%s (%s; %s viscosity): L1(rho) = %.3e, %.3e, %.3e at dx = 0.005, 0.0025, 0.00125: "
       "observed order %.2f\n",
       sample, variant.label().c_str(), viscosity.c_str(), errors[0], errors[1], errors[2], order);
+  ValidationFigure figure{case_of(sample),
+                          "l1_density_order",
+                          variant.label() + ", " + viscosity + " viscosity",
+                          order,
+                          0.7,
+                          0.0,
+                          ValidationKind::minimum,
+                          "1"};
+  figure.series_spacing.assign(std::begin(spacings), std::end(spacings));
+  figure.series_error.assign(std::begin(errors), std::end(errors));
+  print_validation(figure);
   EXPECT_LT(errors[1], errors[0]);
   EXPECT_LT(errors[2], errors[1]);
   EXPECT_GE(order, 0.7);
