@@ -44,6 +44,7 @@
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/sample_path.hpp"
+#include "support/validation_record.hpp"
 
 namespace shard {
 namespace {
@@ -178,6 +179,16 @@ Impact strike(const CaseSpec& spec, const Expected& expected) {
       impact.rebound, expected.V, 100 * (impact.rebound / expected.V - 1), V_less_viscosity,
       100 * (impact.rebound / V_less_viscosity - 1), KE0, impact.centre_of_mass,
       impact.vibration_kinetic, impact.stored, impact.heat, impact.wall);
+  // The same figures for scripts/validate (docs/validation.md, E2: 5 % each).
+  const std::string formulation =
+      std::string(kFormulationNames.name(spec.run.formulation)) + ", " + spec.output.name.c_str();
+  const auto record = [&](const char* figure, double value, double reference, const char* unit) {
+    testing::print_validation({"E2", figure, formulation, value, reference, 0.05,
+                               testing::ValidationKind::relative, unit, impact.spacing,
+                               static_cast<long>(impact.particles), impact.steps});
+  };
+  record("contact_time", impact.contact_time, expected.contact_time, "s");
+  record("rebound_velocity", impact.rebound, expected.V, "m/s");
   return impact;
 }
 

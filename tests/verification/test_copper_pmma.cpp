@@ -20,6 +20,7 @@
 #include "shard/simulation/simulation.hpp"
 #include "support/sample_path.hpp"
 #include "support/shock_tube_analysis.hpp"
+#include "support/validation_record.hpp"
 
 namespace shard {
 namespace {
@@ -79,6 +80,17 @@ TEST(CopperPmma, InterfacePressureMatchesImpedanceMatchingAndTheFlyerSeparates) 
       V, u, p * 1e-9, t * 1e6, pmma_plateau.median * 1e-9, 100 * (pmma_plateau.median / p - 1),
       pmma_velocity.median, 100 * (pmma_velocity.median / u - 1), cu_plateau.median * 1e-9,
       100 * (cu_plateau.median / p - 1));
+  // The same figures for scripts/validate (docs/validation.md, F2: 5 %, the copper 8 %).
+  const auto record = [&](const char* figure, double value, double reference, double tolerance,
+                          const char* unit) {
+    testing::print_validation({"F2", figure, "standard, von Neumann-Richtmyer viscosity", value,
+                               reference, tolerance, testing::ValidationKind::relative, unit,
+                               spec.bodies.at(0).spacing, static_cast<long>(q.size()),
+                               simulation.step_index()});
+  };
+  record("pmma_pressure", pmma_plateau.median, p, 0.05, "Pa");
+  record("pmma_particle_velocity", pmma_velocity.median, u, 0.05, "m/s");
+  record("copper_pressure", cu_plateau.median, p, 0.08, "Pa");
   EXPECT_NEAR(pmma_plateau.median / p, 1.0, 0.05);
   EXPECT_NEAR(pmma_velocity.median / u, 1.0, 0.05);
   // The copper carries a weak shock (V - u = 49 m/s), smeared over the whole shocked layer at this

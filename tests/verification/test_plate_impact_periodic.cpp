@@ -21,6 +21,7 @@
 #include "shard/simulation/simulation.hpp"
 #include "support/sample_path.hpp"
 #include "support/two_wave_solution.hpp"
+#include "support/validation_record.hpp"
 
 namespace shard {
 namespace {
@@ -99,6 +100,22 @@ TEST(PlateImpactPeriodic, TheSampleFollowsTheTwoWaveSolutionOfUniaxialStrain) {
       periodic.particles, periodic.sigma * 1e-9, 100.0 * (periodic.sigma / exact.sigma_2 - 1.0),
       periodic.u, 100.0 * (periodic.u / exact.u_2 - 1.0), periodic.front * 1e3, front * 1e3,
       periodic.lateral_speed, periodic.momentum);
+  // The same figures for scripts/validate (docs/validation.md, H2): plateaux 1 %, the front
+  // within 3 spacings (1e-4 m), no lateral motion (1e-9 V), momentum to round-off.
+  const auto record = [&](const char* figure, double value, double reference, double tolerance,
+                          testing::ValidationKind kind, const char* unit) {
+    testing::print_validation({"H2", figure, "standard, periodic lateral faces", value, reference,
+                               tolerance, kind, unit, 1e-4, static_cast<long>(periodic.particles),
+                               0});
+  };
+  record("plateau_sigma_x", periodic.sigma, exact.sigma_2, 0.01, testing::ValidationKind::relative,
+         "Pa");
+  record("plateau_velocity", periodic.u, exact.u_2, 0.01, testing::ValidationKind::relative, "m/s");
+  record("plastic_front_error", std::abs(periodic.front - front) / 1e-4, 3.0, 0.0,
+         testing::ValidationKind::maximum, "spacings");
+  record("lateral_speed_over_V", periodic.lateral_speed / V, 1e-9, 0.0,
+         testing::ValidationKind::maximum, "1");
+  record("momentum_change", periodic.momentum, 1e-12, 0.0, testing::ValidationKind::maximum, "1");
   EXPECT_NEAR(periodic.sigma / exact.sigma_2, 1.0, 0.01);
   EXPECT_NEAR(periodic.u / exact.u_2, 1.0, 0.01);
   EXPECT_NEAR(periodic.front, front, 3.0 * 1e-4);
