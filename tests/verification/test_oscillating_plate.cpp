@@ -27,6 +27,7 @@
 #include "shard/case/case_reader.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/simulation.hpp"
+#include "support/validation_record.hpp"
 
 namespace shard {
 namespace {
@@ -146,6 +147,15 @@ TEST(OscillatingPlate, TheoreticalPeriodIsTheCasesValue) {
   EXPECT_NEAR(theoretical_period(), 0.2541, 0.0002);  // CASES.md C2: 0.2541 s
 }
 
+/// The period of a run for scripts/validate (docs/validation.md, C2: 5 % of the thin-plate
+/// theory); `figure` names the resolution.
+void record_period(const std::string& formulation, const std::string& figure, double period,
+                   const PlateRun& run, double spacing) {
+  testing::print_validation({"C2", figure, formulation, period, theoretical_period(), 0.05,
+                             testing::ValidationKind::relative, "s", spacing,
+                             static_cast<long>(run.particles), run.steps});
+}
+
 /// One run's measured period, or the reason there is none.
 double period_of(const PlateRun& run, const std::string& what) {
   EXPECT_GE(run.crossings, 1) << what << ": the tip did not swing through zero";
@@ -162,9 +172,14 @@ double period_of(const PlateRun& run, const std::string& what) {
 // moved. Tolerances: 5 % on the extrapolated period (CASES.md C2), 1e-12 m on the clamp.
 TEST(OscillatingPlate, TotalLagrangianPeriodConvergesToTheoryWithinFivePercent) {
   const double T = theoretical_period();
-  const double coarse = period_of(run_plate("total-lagrangian", 0.16, H / 5, false), "H / 5");
-  const double fine = period_of(run_plate("total-lagrangian", 0.16, H / 10, false), "H / 10");
+  const PlateRun coarse_run = run_plate("total-lagrangian", 0.16, H / 5, false);
+  const PlateRun fine_run = run_plate("total-lagrangian", 0.16, H / 10, false);
+  const double coarse = period_of(coarse_run, "H / 5");
+  const double fine = period_of(fine_run, "H / 10");
   const double extrapolated = fine + (fine - coarse) / 3.0;
+  record_period("total-lagrangian", "period_at_H/10", fine, fine_run, H / 10);
+  testing::print_validation({"C2", "period_extrapolated", "total-lagrangian", extrapolated, T, 0.05,
+                             testing::ValidationKind::relative, "s"});
   std::printf(
       "C2 total-lagrangian: T(H/5) %.4f s, T(H/10) %.4f s, extrapolated %.4f s (%+.2f %%)\n",
       coarse, fine, extrapolated, 100.0 * (extrapolated / T - 1.0));
@@ -180,7 +195,9 @@ TEST(OscillatingPlate, TotalLagrangianPeriodConvergesToTheoryWithinFivePercent) 
 // +10.2 %. About 3 minutes on one thread.
 TEST(OscillatingPlate, StressPointPeriodIsWithinFivePercentAtTheSamplesResolution) {
   const double T = theoretical_period();
-  const double fine = period_of(run_plate("stress-point", 0.14, H / 10, false), "H / 10");
+  const PlateRun fine_run = run_plate("stress-point", 0.14, H / 10, false);
+  const double fine = period_of(fine_run, "H / 10");
+  record_period("stress-point", "period_at_H/10", fine, fine_run, H / 10);
   EXPECT_NEAR(fine / T, 1.0, 0.05);
 }
 
