@@ -11,7 +11,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 
+#include "support/validation_record.hpp"
 #include "taylor_bar_run.hpp"
 
 namespace shard {
@@ -101,6 +103,13 @@ TEST(TaylorBar, MovingReferentialAtCiResolution) {
   // kg m/s, 2e-5 of the impact momentum M V = 2.11 kg m/s.
   EXPECT_LT(bar.lateral_momentum, 1e-4) << "axisymmetric, frictionless wall";
   EXPECT_GT(bar.lowest_gap, -1e-12) << "no particle through the wall";
+  // The figures for scripts/validate against D1's acceptance, 3 % (docs/validation.md, D1; this
+  // test holds the radius to 10 % at the CI resolution). The sample runs standard SPH.
+  for (const auto& [figure, value, reference] :
+       {std::tuple{"final_length", bar.length, 0.0215}, {"mushroom_radius", bar.radius, 0.0071}})
+    testing::print_validation({"D1", figure, "moving-referential", 1e3 * value, 1e3 * reference,
+                               0.03, testing::ValidationKind::relative, "mm", 0.0008, 0,
+                               bar.steps});
   EXPECT_NEAR(bar.length / 0.0215, 1.0, 0.03);
   EXPECT_NEAR(bar.radius / 0.0071, 1.0, 0.10);
 }
