@@ -122,8 +122,7 @@ parameters = { linear.bulk_modulus = 1.5e11 }
 parameters = { density = 1000, linear.bulk_modulus = 2e9 }
 elastic_constants = { bulk_modulus = 2e9, shear_modulus = 1e9 }
 )"),
-                    "elastic_constants", "materials[0].elastic_constants",
-                    "has no shear modulus");
+                    "elastic_constants", "materials[0].elastic_constants", "has no shear modulus");
 }
 
 TEST(CaseReaderMaterials, TakesATillotsonMaterialDefinedByItsParameters) {

@@ -263,8 +263,12 @@ preset = "comp-b"
 [[detonations]]
 point = [-0.0125, 0.0]
 )";
+  // The programmed burn's pressure ramp does work that the energy balance does not count, 5 % of
+  // it here (docs/solver.md, "Guards"): the energy guard is off for this case.
+  std::string text = blocks_case("standard", explosive, "explosive");
+  text.replace(text.find("[run]\n"), 6, "[run]\nmax_energy_error = 0\n");
   // The gas expands fast: a step without a rebuild comes later.
-  expect_bit_identical_restart(blocks_case("standard", explosive, "explosive"), 200, 5);
+  expect_bit_identical_restart(text, 200, 5);
 }
 
 TEST(Restart, SymmetryPlanes) {

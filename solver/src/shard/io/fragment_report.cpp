@@ -26,6 +26,18 @@ std::size_t resolve_step(const ResultFile& file, std::optional<long> step) {
   return static_cast<std::size_t>(*step);
 }
 
+/// The fragment table of the step, after the whole step is checked (ResultFile::verify: its
+/// fragment table, the particles' masses and fragment indices, and every other dataset). Throws
+/// std::runtime_error when the step has none (a run without pair damage).
+DiagnosticsTable read_checked_fragments(const ResultFile& file, std::size_t step) {
+  file.verify(step);
+  DiagnosticsTable table = file.read_fragments(step);
+  if (table.columns.empty())
+    throw std::runtime_error(file.path().string() + ": output step " + std::to_string(step) +
+                             " has no fragment table (the run had no material with pair damage)");
+  return table;
+}
+
 /// The index of the body `body` names: a name among the file's body names, or an index below the
 /// body count (any index for a file without names). Throws std::invalid_argument listing the
 /// bodies otherwise.
@@ -190,13 +202,7 @@ void print_fragment_report(const std::filesystem::path& h5, const FragmentReport
                            std::ostream& out) {
   const ResultFile file(h5);
   const std::size_t step = resolve_step(file, options.step);
-  // The whole step is checked first (ResultFile::verify): its fragment table, the particles'
-  // masses and fragment indices, and every other dataset of the step.
-  file.verify(step);
-  const DiagnosticsTable table = file.read_fragments(step);
-  if (table.columns.empty())
-    throw std::runtime_error(h5.string() + ": output step " + std::to_string(step) +
-                             " has no fragment table (the run had no material with pair damage)");
+  const DiagnosticsTable table = read_checked_fragments(file, step);
   const FieldData particle_mass = file.read_field(step, "mass");
   std::optional<long> body;
   std::string body_label;
@@ -234,11 +240,7 @@ RunFragments read_run_fragments(const std::filesystem::path& h5,
                                 const FragmentReportOptions& options) {
   const ResultFile file(h5);
   const std::size_t step = resolve_step(file, options.step);
-  file.verify(step);
-  const DiagnosticsTable table = file.read_fragments(step);
-  if (table.columns.empty())
-    throw std::runtime_error(h5.string() + ": output step " + std::to_string(step) +
-                             " has no fragment table (the run had no material with pair damage)");
+  const DiagnosticsTable table = read_checked_fragments(file, step);
   const std::optional<long> body =
       options.body ? std::optional<long>(resolve_body(file, *options.body)) : std::nullopt;
   const std::size_t body_column = table.column("body"), count = table.column("particle_count"),

@@ -37,6 +37,10 @@ void Simulation<Dim>::save_state(StateArchive& archive) const {
   archive.put_text("vote/limit", std::string(vote_.limit.name()));
   archive.put_value("vote/particle", vote_.particle);
   archive.put_value("vote/particle_id", vote_.particle_id);
+  // The guards' references are the run's start, not the restart's (run_guards.hpp).
+  archive.put_value("guards/first_dt", first_dt_);
+  archive.put_value("guards/initial_energy", initial_energy_);
+  archive.put_value("guards/energy_scale", energy_scale_);
   archive.put("boundaries/plane_forces", plane_forces_);
   archive.put("boundaries/surface_forces", surface_forces_);
   model_.particles.for_each_field([&](const FieldInfo& info, const auto& values) {
@@ -84,6 +88,9 @@ void Simulation<Dim>::restore_state(const StateArchive& archive) {
   vote_.limit = time_step_limit_named(archive.get_text("vote/limit"));
   vote_.particle = archive.get_value<std::size_t>("vote/particle");
   vote_.particle_id = archive.get_value<std::int64_t>("vote/particle_id");
+  first_dt_ = archive.get_value<double>("guards/first_dt");
+  initial_energy_ = archive.get_value<double>("guards/initial_energy");
+  energy_scale_ = archive.get_value<double>("guards/energy_scale");
   archive.get("boundaries/plane_forces", plane_forces_);
   archive.get("boundaries/surface_forces", surface_forces_);
   model_.particles.for_each_field([&](const FieldInfo& info, auto& values) {
