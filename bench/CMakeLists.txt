@@ -1,4 +1,4 @@
-# Google Benchmark programs: throughput in particle-steps per second (DESIGN.md section 4).
+# Google Benchmark programs: throughput in particle-steps per second (docs/architecture.md, "Performance rules").
 # Run: build/release/bench/shard_bench --benchmark_counters_tabular=true
 add_executable(shard_bench bench_neighbours.cpp bench_step.cpp bench_contact.cpp
   bench_stress_point.cpp bench_total_lagrangian.cpp gas_lattice.hpp)

@@ -1,7 +1,7 @@
-// CASES.md E3: the cost of contact in a 3D impact step. Two elastic steel blocks, 32 x 16 x 16
-// particles each (16 384 in all, 1 mm spacing), meet face on at 2 x 50 m/s; the steps are timed
-// while the faces are loaded (after the first contact force, for 100 steps: the contact lasts
-// 2 L / c_L = 10.8 us, about 170 steps). Three set-ups of the same bodies:
+// docs/validation.md, case E3: the cost of contact in a 3D impact step. Two elastic steel blocks,
+// 32 x 16 x 16 particles each (16 384 in all, 1 mm spacing), meet face on at 2 x 50 m/s; the steps
+// are timed while the faces are loaded (after the first contact force, for 100 steps: the contact
+// lasts 2 L / c_L = 10.8 us, about 170 steps). Three set-ups of the same bodies:
 //   contact:       two continua with [[contacts]] (the contact pairs are listed in the SPH
 //                  search's cell pass, contact/body_contact.hpp adds the forces),
 //   no_interaction: two continua without contact (the blocks pass through each other: the

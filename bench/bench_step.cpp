@@ -33,7 +33,8 @@ namespace shard::bench {
 namespace {
 
 /// The pair loops alone: rates of 3D standard SPH on a fixed pair list (no neighbour rebuilds),
-/// the hot loop the per-core throughput target of DESIGN.md section 4 is about.
+/// the hot loop the per-core throughput target of docs/architecture.md, "Performance rules" is
+/// about.
 void BM_StandardSphRates3D(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
   Simulation<3> simulation(gas_cube(state.range(0)));

@@ -49,7 +49,8 @@ inline void report_throughput(benchmark::State& state, std::size_t particles, co
       benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-/// The sizes and thread counts of DESIGN.md section 4: 1e4 to 1e6 particles, 1 and 2 threads.
+/// The sizes and thread counts of docs/architecture.md, "Performance rules": 1e4 to 1e6 particles,
+/// 1 and 2 threads.
 inline void sizes_and_threads(benchmark::internal::Benchmark* b) {
   b->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
       ->ArgNames({"n", "threads"})

@@ -1,5 +1,5 @@
 # Shard::preprocessor: geometry import, particle filling and the case builder (CaseSpec -> Model).
-# The only place that knows Gmsh and CGAL (DESIGN.md section 1, docs/preprocessor.md).
+# The only place that knows Gmsh and CGAL (docs/architecture.md, "Components and front ends", docs/preprocessor.md).
 
 # Gmsh 4.8 ships no CMake config and no pkg-config file: an imported target from its header and
 # library (shared/TOOLCHAIN.md).

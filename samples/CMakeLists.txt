@@ -87,11 +87,11 @@ set_tests_properties(sample_taylor_bar_quarter_tl_summary PROPERTIES
   DEPENDS sample_taylor_bar_quarter_tl_ci LABELS "sample"
   PASS_REGULAR_EXPRESSION "final length +2[12][.][0-9]+ mm.*mushroom radius +6[.][0-9]+ mm")
 
-# oscillating-plate (CASES.md C2): the CI case (1.6 periods); tests/verification/
+# oscillating-plate (docs/validation.md, case C2): the CI case (1.6 periods); tests/verification/
 # test_oscillating_plate checks the period.
 shard_add_sample_test(oscillating_plate oscillating-plate/oscillating-plate-ci.toml)
 
-# Colliding rubber rings (CASES.md C3). The 1 mm cases take from about 20 s (standard) to several
+# Colliding rubber rings (docs/validation.md, case C3). The 1 mm cases take from about 20 s (standard) to several
 # minutes (CNSPH) on 2 cores; the sample test runs the artificial-stress case at 2 mm
 # (rings-ci.toml). tests/verification/test_rubber_rings checks the numbers of all three.
 shard_add_sample_test(rings_ci rings/rings-ci.toml)
@@ -101,11 +101,11 @@ shard_add_sample_test(rings_stress_point_ci rings/rings-stress-point-ci.toml)
 # The rings of a brittle material (pair damage): they crack and come apart (about 15 s).
 shard_add_sample_test(rings_fracture rings/rings-fracture.toml)
 
-# Plate impact 2D (CASES.md E1): two steel blocks meeting through the contact; 2000 particles, the
+# Plate impact 2D (docs/validation.md, case E1): two steel blocks meeting through the contact; 2000 particles, the
 # sample's own resolution (about 3 s). tests/verification/test_contact_plate_impact checks it.
 shard_add_sample_test(plate_impact_2d plate-impact-2d/plate-impact-2d.toml)
 
-# Elastic bar onto a rigid polyline wall (CASES.md E2): the CI case (1 mm) through the command line,
+# Elastic bar onto a rigid polyline wall (docs/validation.md, case E2): the CI case (1 mm) through the command line,
 # then the measure script on its result. tests/verification/test_bar_on_wall checks the numbers at
 # 1 mm and 0.5 mm.
 shard_add_sample_test(bar_on_wall_ci bar-on-wall/bar-on-wall-ci.toml)
@@ -121,7 +121,7 @@ set_tests_properties(sample_bar_on_wall_summary PROPERTIES FIXTURES_REQUIRED bar
 # tests/verification/test_hertz_impact checks its contact time and peak force against Hertz.
 shard_add_sample_test(hertz_sphere hertz-sphere/hertz-sphere.toml)
 
-# Spall 1D (CASES.md F1): the sample through the command line, then `shard fragments` on its result.
+# Spall 1D (docs/validation.md, case F1): the sample through the command line, then `shard fragments` on its result.
 # tests/verification/test_spall checks the spall plane and the strength threshold.
 shard_add_sample_test(spall_1d spall-1d/spall-1d.toml)
 # Grady-Kipp spall of a basalt target (3D, uniaxial strain), then `shard fragments` on its result
@@ -134,24 +134,24 @@ shard_add_sample_fragments_test(brittle_spall brittle_spall brittle-spall.h5
 shard_add_sample_fragments_test(spall_1d spall_1d spall-1d.h5
   "[3-9] fragments, mass .*relative difference -?[0-9.]+e-1[3-7].*Mott fit")
 
-# Expanding-ring fragmentation (CASES.md F3): the sample (1558 particles, about 10 s on one thread),
+# Expanding-ring fragmentation (docs/validation.md, case F3): the sample (1558 particles, about 10 s on one thread),
 # then `shard fragments`; tests/verification/test_expanding_ring checks it at two spacings.
 shard_add_sample_test(expanding_ring expanding-ring/expanding-ring.toml)
 shard_add_sample_fragments_test(expanding_ring expanding_ring expanding-ring.h5
   "[1-9][0-9] fragments, mass .*Mott fit N.*over [1-9][0-9]* fragments" --min-particles 3)
 
-# Copper onto PMMA (CASES.md F2): the sample end to end; tests/verification/test_copper_pmma checks
+# Copper onto PMMA (docs/validation.md, case F2): the sample end to end; tests/verification/test_copper_pmma checks
 # the interface pressure against impedance matching and the separation.
 shard_add_sample_test(copper_pmma copper-pmma/copper-pmma.toml)
 
-# Exploding cylinder (CASES.md F5): the sample (7238 particles, about 8 s on one thread), then
+# Exploding cylinder (docs/validation.md, case F5): the sample (7238 particles, about 8 s on one thread), then
 # `shard fragments --body wall` on the wall; test_gurney_cylinder and test_exploding_cylinder check it.
 shard_add_sample_test(exploding_cylinder exploding-cylinder/exploding-cylinder.toml)
 shard_add_sample_fragments_test(exploding_cylinder exploding_cylinder exploding-cylinder.h5
   "[1-9][0-9] of them of body 1 'wall', mass .*of body 1 'wall':.*Mott fit N.*over [1-9][0-9]* fragments"
   --body wall --min-particles 3)
 
-# Hypervelocity impact (CASES.md F4): the CI case (7824 particles, about 10 s on one thread), then
+# Hypervelocity impact (docs/validation.md, case F4): the CI case (7824 particles, about 10 s on one thread), then
 # `shard fragments` on its result (the sphere breaks into hundreds of fragments); tests/verification/
 # test_hypervelocity measures the hole and the debris cloud against time.
 shard_add_sample_test(hypervelocity_ci hypervelocity/hypervelocity-ci.toml)

@@ -41,7 +41,7 @@ awk -F, -v s="$spacing" -v until="$touching_until" -v left="$left_by" '
     K = 160e9; G = 80e9; rho = 7850; L = 0.1; V = 10
     c = sqrt(4 * G * (K + G / 3) / (K + 4 * G / 3) / rho); contact = 2 * L / c
     v = momentum / mass
-    printf "Bar on a rigid wall (%d particles, spacing %g mm), CASES.md E2:\n", n, s * 1e3
+    printf "Bar on a rigid wall (%d particles, spacing %g mm), docs/validation.md, case E2:\n", n, s * 1e3
     printf "  rebound velocity %7.4f m/s   expected %g m/s (+-5 %%: %+.2f %%)\n", v, V, 100 * (v / V - 1)
     if (left == "")
       printf "  contact          not ended by the last output step\n"

@@ -18,7 +18,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-# CASES.md C2: T = 2 pi / omega, omega^2 = E H^2 k^4 / (12 rho (1 - nu^2)), kL = 1.875104.
+# docs/validation.md, case C2: T = 2 pi / omega, omega^2 = E H^2 k^4 / (12 rho (1 - nu^2)), kL = 1.875104.
 E, NU, RHO, H, L, KL = 2.0e6, 0.3975, 1000.0, 0.02, 0.2, 1.8751040687119611
 PERIOD = 2 * math.pi / math.sqrt(E * H * H * (KL / L) ** 4 / (12 * RHO * (1 - NU * NU)))
 

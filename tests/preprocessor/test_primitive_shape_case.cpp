@@ -40,9 +40,10 @@ double total_mass(const Model<Dim>& model) {
 }
 
 TEST(PrimitiveShapeCase, TaylorBarCylinderOnRings) {
-  // CASES.md D1: a copper bar of radius 3.2 mm and length 32.4 mm standing on z = 0, at 0.4 mm:
-  // 81 layers of 8 rings at (k + 1/2) 0.4 mm holding 3, 9, 16, 22, 28, 35, 41 and 47 particles
-  // (the counts whose arc spacing is closest to 0.4 mm: 2 pi (k + 1/2) = 3.1, 9.4, ..., 47.1).
+  // docs/validation.md, case D1: a copper bar of radius 3.2 mm and length 32.4 mm standing on z =
+  // 0, at 0.4 mm: 81 layers of 8 rings at (k + 1/2) 0.4 mm holding 3, 9, 16, 22, 28, 35, 41 and 47
+  // particles (the counts whose arc spacing is closest to 0.4 mm: 2 pi (k + 1/2) = 3.1, 9.4,
+  // ..., 47.1).
   const Model<3> model = build<3>(case_text(
       3, body("bar",
               "{ type = \"cylinder\", base_centre = [0, 0, 0], axis = \"z\", radius = 0.0032, "
@@ -75,8 +76,8 @@ TEST(PrimitiveShapeCase, CylinderByItsCentreAlongADirection) {
 }
 
 TEST(PrimitiveShapeCase, CollidingRubberRingsAsAnnuli) {
-  // CASES.md C3: two rings of radii 30 and 40 mm centred at x = +-50 mm, on rings 1 mm apart:
-  // 192 + 198 + 204 + 210 + 217 + 223 + 229 + 236 + 242 + 248 = 2199 particles each
+  // docs/validation.md, case C3: two rings of radii 30 and 40 mm centred at x = +-50 mm, on rings 1
+  // mm apart: 192 + 198 + 204 + 210 + 217 + 223 + 229 + 236 + 242 + 248 = 2199 particles each
   // (test_primitive_shapes.cpp, PolarFill.AnnulusAndDiscHoldTheAnalyticCount).
   const std::string ring = ", inner_radius = 0.03, outer_radius = 0.04, fill = \"polar\" }";
   const Model<2> model = build<2>(case_text(

@@ -260,10 +260,10 @@ TEST(PolarFill, ArcSpacingWithin10PercentOfTheSpacing) {
 }
 
 TEST(PolarFill, AnnulusAndDiscHoldTheAnalyticCount) {
-  // The rubber ring of CASES.md C3 at 1 mm: 10 rings at 30.5, ..., 39.5 mm with 2 pi r / 1 mm =
-  // 191.6, 197.9, 204.2, 210.5 (210.487), 216.8, 223.1, 229.3, 235.6, 241.9, 248.2 particles,
-  // rounded to the count whose arc spacing is closest to 1 mm: 192 + 198 + 204 + 210 + 217 + 223 +
-  // 229 + 236 + 242 + 248.
+  // The rubber ring of case C3 (docs/validation.md) at 1 mm: 10 rings at 30.5, ..., 39.5 mm with 2
+  // pi r / 1 mm = 191.6, 197.9, 204.2, 210.5 (210.487), 216.8, 223.1, 229.3, 235.6, 241.9, 248.2
+  // particles, rounded to the count whose arc spacing is closest to 1 mm: 192 + 198 + 204 + 210 +
+  // 217 + 223 + 229 + 236 + 242 + 248.
   const DiscShape ring(Vec<2>(0.05, 0.0), 0.04, 0.03);
   const PrimitiveFill<2> fill = fill_polar(ring, 0.001);
   EXPECT_EQ(fill.x.size(), 2199u);
@@ -290,7 +290,8 @@ TEST(PolarFill, EachParticleHoldsItsShareOfItsRing) {
 }
 
 TEST(PolarFill, CylinderIsLayersOfRingsAlongItsAxis) {
-  // Taylor bar (CASES.md D1): radius 3.2 mm, length 32.4 mm, at 0.4 mm: 8 rings, 81 layers.
+  // Taylor bar (docs/validation.md, case D1): radius 3.2 mm, length 32.4 mm, at 0.4 mm: 8 rings, 81
+  // layers.
   const Vec<3> base(0.0, 0.0, 0.001);
   for (const Vec<3>& axis : {Vec<3>(0, 0, 1), tilted_axis}) {
     const CylinderShape bar(base, axis, 0.0032, 0.0324);

@@ -2,7 +2,7 @@
 // Exact solution of the Riemann problem for the 1D Euler equations of an ideal gas, after Toro,
 // Riemann Solvers and Numerical Methods for Fluid Dynamics, 3rd ed., chapter 4. Equation numbers
 // in the comments refer to that chapter. Reference solution for the shock-tube verification cases
-// (shared/validation/CASES.md section B).
+// (docs/validation.md, section B).
 
 namespace shard::testing {
 

@@ -1,6 +1,6 @@
 #pragma once
-// Measurements a shock-tube verification test makes on a particle profile (shared/validation/
-// CASES.md section B): L1 density error against the exact solution, plateau values, shock and
+// Measurements a shock-tube verification test makes on a particle profile (docs/validation.md,
+// section B): L1 density error against the exact solution, plateau values, shock and
 // contact positions, and the observed order of convergence. Inputs are plain arrays, one entry per
 // particle, in any order.
 

@@ -1,5 +1,5 @@
 // Unit tests of the exact Riemann solution (Toro, 3rd ed., chapter 4) against the values in
-// shared/validation/CASES.md section B and Toro's table 4.2, and of the shock-tube analysis
+// section B of docs/validation.md and Toro's table 4.2, and of the shock-tube analysis
 // functions on synthetic profiles with known answers.
 
 #include <gtest/gtest.h>
@@ -26,7 +26,7 @@ void expect_relative(double actual, double expected, double tolerance = 5e-6) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// CASES.md B1: Sod, (1, 0, 1) / (0.125, 0, 0.1), gamma 1.4, diaphragm 0.5, t = 0.2.
+// docs/validation.md, case B1: Sod, (1, 0, 1) / (0.125, 0, 0.1), gamma 1.4, diaphragm 0.5, t = 0.2.
 
 ExactRiemannSolution sod() {
   return {{1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, gamma_air, 0.5};
@@ -131,7 +131,7 @@ TEST(ExactRiemann, SpecificInternalEnergyOfIdealGas) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// CASES.md B2 and B3.
+// docs/validation.md, cases B2 and B3.
 
 TEST(ExactRiemann, WeakShockTubeMatchesCasesB2) {
   const ExactRiemannSolution s{{1.0, 0.0, 1.0}, {0.8, 0.0, 0.8}, gamma_air, 0.5};

@@ -1,4 +1,4 @@
-# Verification tests: real cases at CI resolution against exact solutions (CASES.md).
+# Verification tests: real cases at CI resolution against exact solutions (docs/validation.md).
 shard_add_test(test_shock_tubes SOURCES test_shock_tubes.cpp shock_tube_run.cpp
   LABELS verification)
 shard_add_test(test_elastic_bar SOURCES test_elastic_bar.cpp LABELS verification)

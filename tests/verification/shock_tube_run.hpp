@@ -1,6 +1,6 @@
 #pragma once
-// Runs a 1D shock-tube case and returns the particle profile on which CASES.md section B is
-// measured, with the exact Riemann solution of the case's initial states.
+// Runs a 1D shock-tube case and returns the particle profile on which section B of
+// docs/validation.md is measured, with the exact Riemann solution of the case's initial states.
 
 #include <filesystem>
 #include <string>

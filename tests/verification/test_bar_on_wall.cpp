@@ -1,4 +1,4 @@
-// E2 (CASES.md): an elastic bar onto a rigid wall, run from the sample's own case files
+// E2 (docs/validation.md): an elastic bar onto a rigid wall, run from the sample's own case files
 // (samples/bar-on-wall: spacing 0.5 mm, and 1 mm for the sample test) through the case reader and
 // builder. Plane strain (2D): the wall is a rigid triangulated surface, which in 2D is a polyline,
 // and a 1D bar could only meet a plane; 2D also gives the bar free sides, so the wave it carries is
@@ -20,10 +20,10 @@
 // at rest in its own frame, at V. With the sample's numbers: c = 5341.8 m/s, 2 L / c = 37.44 us,
 // F = 4.193 MN/m [computed here from the case's material].
 //
-// CASES.md E2 accepts the contact time within 5 % of 2 L / c and the rebound velocity within 5 %
-// of V, minus the energy the artificial viscosity takes, which is reported. Measured here (cubic
-// spline, h = 1.3 dx, standard SPH, Monaghan alpha = 0.2, beta = 0.5): see the printed lines and
-// samples/bar-on-wall/README.md.
+// Case E2 of docs/validation.md accepts the contact time within 5 % of 2 L / c and the rebound
+// velocity within 5 % of V, minus the energy the artificial viscosity takes, which is reported.
+// Measured here (cubic spline, h = 1.3 dx, standard SPH, Monaghan alpha = 0.2, beta = 0.5): see the
+// printed lines and samples/bar-on-wall/README.md.
 //
 // The energy budget: the initial kinetic energy KE0 = 1/2 M V^2 ends as the kinetic energy of the
 // centre of mass, the vibration of the bar about it (kinetic and elastic: the stored energy of the
@@ -212,13 +212,14 @@ TEST(BarOnWall, ContactTimeAndReboundOnARigidPolylineWall) {
   const Expected expected = expected_for(spec);
   const Impact fine = strike("bar-on-wall.toml", expected);
   expect_physical(fine, expected);
-  // CASES.md E2: the contact time within 5 % of 2 L / c. Measured +3.1 % at 0.5 mm: the release
-  // wave that ends the contact is spread by dispersion (the bar is W = L / 10 wide) and by the
-  // resolution, and the contact lasts until the last of it has passed.
+  // docs/validation.md, case E2: the contact time within 5 % of 2 L / c. Measured +3.1 % at 0.5 mm:
+  // the release wave that ends the contact is spread by dispersion (the bar is W = L / 10 wide) and
+  // by the resolution, and the contact lasts until the last of it has passed.
   EXPECT_NEAR(fine.contact_time / expected.contact_time, 1.0, 0.05);
-  // CASES.md E2: the rebound within 5 % of V. Measured -3.9 %: the bar keeps part of its energy
-  // as vibration (lateral inertia of a bar of finite width), the viscosity takes 2.7 % of KE0 and
-  // the wall 0.5 %. Without the viscosity's share the rebound is V sqrt(1 - heat), within 5 % too.
+  // docs/validation.md, case E2: the rebound within 5 % of V. Measured -3.9 %: the bar keeps part
+  // of its energy as vibration (lateral inertia of a bar of finite width), the viscosity takes 2.7
+  // % of KE0 and the wall 0.5 %. Without the viscosity's share the rebound is V sqrt(1 - heat),
+  // within 5 % too.
   EXPECT_NEAR(fine.rebound / expected.V, 1.0, 0.05);
   EXPECT_NEAR(fine.rebound / (expected.V * std::sqrt(1.0 - fine.heat)), 1.0, 0.05);
   // The elementary solution's wall force rho c V W, as the mean over the middle of the contact

@@ -1,5 +1,5 @@
-// CASES.md E1: the symmetric impact of two elastic-plastic steel blocks in 2D plane strain, 20 x
-// 50 particles each, meeting at 2 x 200 m/s through the penalty-potential contact
+// docs/validation.md, case E1: the symmetric impact of two elastic-plastic steel blocks in 2D plane
+// strain, 20 x 50 particles each, meeting at 2 x 200 m/s through the penalty-potential contact
 // (samples/plate-impact-2d, run as it ships). Expected: total momentum zero to round-off; no
 // interpenetration (the closest particles of the two blocks stay more than 0.5 spacing apart);
 // the deformation mirror-symmetric about the contact plane x = 0 (relative error below 1e-8).

@@ -1,13 +1,13 @@
-// F2 (CASES.md): a copper plate onto PMMA, the reference presentation's example, from the sample's
-// own case (samples/copper-pmma: 1D, flyer 2 mm at 500 m/s, target 8 mm, through the contact, von
-// Neumann-Richtmyer viscosity Q = 2.0, L = 0.2). Impedance matching of the two Mie-Grueneisen
-// Hugoniots, p = rho0 (c0 + s u_p) u_p, gives the interface particle velocity u from
+// F2 (docs/validation.md): a copper plate onto PMMA, the reference presentation's example, from the
+// sample's own case (samples/copper-pmma: 1D, flyer 2 mm at 500 m/s, target 8 mm, through the
+// contact, von Neumann-Richtmyer viscosity Q = 2.0, L = 0.2). Impedance matching of the two
+// Mie-Grueneisen Hugoniots, p = rho0 (c0 + s u_p) u_p, gives the interface particle velocity u from
 //   p_Cu(V - u) = p_PMMA(u)   (the copper's particle velocity jump is V - u)     [computed here]
 // and the interface pressure p_PMMA(u). Acceptance: the pressure plateau in the shocked PMMA within
-// 5 % of it and its particle velocity within 5 % of u (CASES.md F2), the plateau in the shocked
-// copper within 8 % (see below), before the release from the flyer's back arrives; then the run
-// goes on to separation (the flyer moves slower than the target's face and a gap of more than a
-// spacing opens).
+// 5 % of it and its particle velocity within 5 % of u (docs/validation.md, case F2), the plateau in
+// the shocked copper within 8 % (see below), before the release from the flyer's back arrives; then
+// the run goes on to separation (the flyer moves slower than the target's face and a gap of more
+// than a spacing opens).
 
 #include <gtest/gtest.h>
 

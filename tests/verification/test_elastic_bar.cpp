@@ -1,10 +1,9 @@
-// C1 (CASES.md): a 1D elastic bar in uniaxial strain with a velocity step. The right half of the
-// bar moves at -V onto the left half at rest; two compression waves run out from the middle at
-// the longitudinal speed c_L = sqrt((K + 4G/3) / rho), leaving the material between them at
-// -V/2 under the stress jump sigma_xx = -rho c_L V/2 [computed]. Acceptance: wave speed within
-// 1 %, stress jump within 2 %. Run with conventional SPH (continuity density), with CNSPH and
-// with total Lagrangian SPH; linear EOS (K) and an elastic strength model (G) through the
-// Jaumann stress rate.
+// C1 (docs/validation.md): a 1D elastic bar in uniaxial strain with a velocity step. The right half
+// of the bar moves at -V onto the left half at rest; two compression waves run out from the middle
+// at the longitudinal speed c_L = sqrt((K + 4G/3) / rho), leaving the material between them at -V/2
+// under the stress jump sigma_xx = -rho c_L V/2 [computed]. Acceptance: wave speed within 1 %,
+// stress jump within 2 %. Run with conventional SPH (continuity density), with CNSPH and with total
+// Lagrangian SPH; linear EOS (K) and an elastic strength model (G) through the Jaumann stress rate.
 
 #include <gtest/gtest.h>
 

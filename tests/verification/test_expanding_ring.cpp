@@ -1,4 +1,4 @@
-// F3 (CASES.md): expanding-ring fragmentation, the Mott ring, from the sample's own case
+// F3 (docs/validation.md): expanding-ring fragmentation, the Mott ring, from the sample's own case
 // (samples/expanding-ring): an aluminium ring given 300 m/s outwards fails at bonds of Weibull-
 // scattered strength and flies apart. Checked: the mass across the fragments is the total to
 // round-off; the ring breaks into many fragments (at least 8 of 3 particles or more, so that the

@@ -1,10 +1,10 @@
-// F5 (CASES.md), its second half: the explosive-driven cylinder of samples/exploding-cylinder
-// (4340 steel tube around Comp B, plane strain, programmed burn; the wall's bonds fail at a
-// Weibull-scattered stretch) breaks up. The acceleration to the Gurney velocity is
-// test_gurney_cylinder's; here, at the sample's spacing and at twice it: the wall's fragments
-// conserve its mass to round-off, there are at least 8 of 3 particles or more, they fly outwards
-// near the Gurney velocity (within 15 %: they are still accelerating at 12 us and the debris is
-// slower), and the run keeps a sound time step. Reported: fragment count and Mott fit.
+// F5 (docs/validation.md), its second half: the explosive-driven cylinder of
+// samples/exploding-cylinder (4340 steel tube around Comp B, plane strain, programmed burn; the
+// wall's bonds fail at a Weibull-scattered stretch) breaks up. The acceleration to the Gurney
+// velocity is test_gurney_cylinder's; here, at the sample's spacing and at twice it: the wall's
+// fragments conserve its mass to round-off, there are at least 8 of 3 particles or more, they fly
+// outwards near the Gurney velocity (within 15 %: they are still accelerating at 12 us and the
+// debris is slower), and the run keeps a sound time step. Reported: fragment count and Mott fit.
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// F5 (CASES.md): an explosive-driven cylinder in plane strain. A 4340 steel tube (preset
+// F5 (docs/validation.md): an explosive-driven cylinder in plane strain. A 4340 steel tube (preset
 // `4340-steel`: Johnson-Cook strength, Mie-Grueneisen EOS; inner radius R_i = 10 mm, wall R_i / 5)
 // filled with Comp B (preset `comp-b`, JWL), detonated on its axis at t = 0 (in plane strain a
 // point detonation at the centre is a line detonation along the axis), standard SPH, charge and
@@ -17,7 +17,7 @@
 // with M/C the metal to charge mass ratio per unit length (from the particles' masses, 2.01 here)
 // and sqrt(2E) = 2.70 km/s the Gurney constant of Comp B at 1.72 g/cm^3 (Cooper 1996, table of
 // Gurney velocities, the value the F5 brief gives; the book was not at hand to check the page):
-// V_G = 1705 m/s. CASES.md F5 accepts 5 %.
+// V_G = 1705 m/s. Case F5 of docs/validation.md accepts 5 %.
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-// F4 (CASES.md): hypervelocity impact of an aluminium sphere on a thin aluminium plate, from the
-// sample's own cases (samples/hypervelocity): D = 6.35 mm, t = 1.6 mm (t/D = 0.25), 6.7 km/s along
-// -z, Tillotson aluminium (hydrodynamic), standard SPH, pair damage at 1 GPa. The plate lies in
-// -t <= z <= 0 and the impact axis is the z axis.
+// F4 (docs/validation.md): hypervelocity impact of an aluminium sphere on a thin aluminium plate,
+// from the sample's own cases (samples/hypervelocity): D = 6.35 mm, t = 1.6 mm (t/D = 0.25), 6.7
+// km/s along -z, Tillotson aluminium (hydrodynamic), standard SPH, pair damage at 1 GPa. The plate
+// lies in -t <= z <= 0 and the impact axis is the z axis.
 //
 // Measured at every output interval (1 us), from the particles' centres:
 //   - hole diameter D_h = 2 (r_min - dx/2): r_min the smallest distance from the axis of a particle

@@ -1,11 +1,11 @@
-// C2 (CASES.md): the oscillating plate of Gray, Monaghan & Swift 2001 (CMAME 190:6641), as in
-// samples/oscillating-plate. A 2D (plane strain) plate L = 0.2 m long and H = 0.02 m thick is
+// C2 (docs/validation.md): the oscillating plate of Gray, Monaghan & Swift 2001 (CMAME 190:6641),
+// as in samples/oscillating-plate. A 2D (plane strain) plate L = 0.2 m long and H = 0.02 m thick is
 // clamped over 0.06 m beyond its root x = 0 (fixed particles) and starts in the first bending
 // mode of a cantilever with tip velocity V_f c0, V_f = 0.01, c0 = sqrt(K / rho). Thin-plate
 // (Euler-Bernoulli, plane strain) theory gives the period
 //   T = 2 pi / omega,  omega^2 = E H^2 k^4 / (12 rho (1 - nu^2)),  kL = 1.875104   [computed]
-// = 0.2540 s (CASES.md rounds it to 0.2541 s). Acceptance: the period of the tip's transverse
-// motion within 5 % of T; the clamped particles do not move.
+// = 0.2540 s (docs/validation.md rounds it to 0.2541 s). Acceptance: the period of the tip's
+// transverse motion within 5 % of T; the clamped particles do not move.
 //
 // The case is read from the sample's file; only the end time (and the formulation) are
 // overridden. The period is measured from the zero crossings of the tip's mean transverse
@@ -144,7 +144,7 @@ PlateRun run_plate(const std::string& formulation, double end_time, double spaci
 }
 
 TEST(OscillatingPlate, TheoreticalPeriodIsTheCasesValue) {
-  EXPECT_NEAR(theoretical_period(), 0.2541, 0.0002);  // CASES.md C2: 0.2541 s
+  EXPECT_NEAR(theoretical_period(), 0.2541, 0.0002);  // docs/validation.md, case C2: 0.2541 s
 }
 
 /// The period of a run for scripts/validate (docs/validation.md, C2: 5 % of the thin-plate
@@ -169,7 +169,8 @@ double period_of(const PlateRun& run, const std::string& what) {
 // assuming second order: T0 = T_10 + (T_10 - T_5) / 3), with each run over its first half-period
 // only (the first zero crossing is at T / 2) so that both fit CI. The test also asserts that the
 // finer run is the closer one by at least a factor 2 (convergence), and that no clamped particle
-// moved. Tolerances: 5 % on the extrapolated period (CASES.md C2), 1e-12 m on the clamp.
+// moved. Tolerances: 5 % on the extrapolated period (docs/validation.md, case C2), 1e-12 m on the
+// clamp.
 TEST(OscillatingPlate, TotalLagrangianPeriodConvergesToTheoryWithinFivePercent) {
   const double T = theoretical_period();
   const PlateRun coarse_run = run_plate("total-lagrangian", 0.16, H / 5, false);

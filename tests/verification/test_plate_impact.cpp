@@ -1,11 +1,11 @@
-// D3 (CASES.md): symmetric plate impact in uniaxial strain. Two copper plates of the same
+// D3 (docs/validation.md): symmetric plate impact in uniaxial strain. Two copper plates of the same
 // material meet at the closing speed V (each moving at V/2 towards the other, so the interface is
 // at rest); by symmetry the shocked material is at rest in between, i.e. at particle velocity
 // u_p = V/2 relative to either plate, and the Mie-Grueneisen (Us-up) Hugoniot gives
 //   Us = c0 + s u_p,   p = rho0 Us u_p     [computed]
 // (shock speed relative to the unshocked plate). Acceptance: u_p, Us and p within 3 %.
-// Hydrodynamic copper (OFHC copper's Mie-Grueneisen parameters, CASES.md D2, no strength) so that
-// the Hugoniot is the EOS's; continuity density, Monaghan viscosity.
+// Hydrodynamic copper (OFHC copper's Mie-Grueneisen parameters, docs/validation.md, case D2, no
+// strength) so that the Hugoniot is the EOS's; continuity density, Monaghan viscosity.
 
 #include <gtest/gtest.h>
 

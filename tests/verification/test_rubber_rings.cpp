@@ -1,4 +1,4 @@
-// C3 (CASES.md): colliding rubber rings in 2D (Gray, Monaghan & Swift 2001; Spheral's
+// C3 (docs/validation.md): colliding rubber rings in 2D (Gray, Monaghan & Swift 2001; Spheral's
 // RubberCylinders-2d). Two rings, inner radius 0.03 m, outer 0.04 m, centres at x = -+0.05, of
 // the rubber preset (rho0 1010, c0 852, K = rho0 c0^2, G = 0.22 rho0 c0^2), each moving at
 // 0.059 c0 towards the other, in one continuum (they interact through the SPH sums). They collide,
@@ -17,8 +17,9 @@
 //   neighbouring rings offset by at most half a particle); elastic strains of the rebound
 //   (v / c_L = 5 %, locally a few times more) stay well below 1.5. A ring is intact when its
 //   bridge is at most 1.5 spacings: every particle is then linked to every other through
-//   particles of its own ring less than 1.5 spacings apart (one fragment per ring, CASES.md).
-//   The count of particles with no particle of their own ring within 1.5 spacings is reported too.
+//   particles of its own ring less than 1.5 spacings apart (one fragment per ring,
+//   docs/validation.md). The count of particles with no particle of their own ring within 1.5
+//   spacings is reported too.
 //
 // SHARD_RINGS_SPACING (m) overrides the CI spacing ("sample": the sample's own 1 mm). The README's
 // 1 mm table was measured from the command-line runs with samples/rings/measure.py (same

@@ -1,5 +1,5 @@
 // Shock tubes B1 (Sod), B2 (the reference presentation's tube) and B3 (Monaghan-Gingold style)
-// against the exact Riemann solution, with the acceptance of CASES.md section B:
+// against the exact Riemann solution, with the acceptance of section B (docs/validation.md):
 //   plateau values p*, u*, rho*_L, rho*_R within 2 %,
 //   shock and contact positions within 2 smoothing lengths,
 //   L1 density error decreasing under refinement (N, 2N, 4N) at an observed order >= 0.7.
@@ -22,15 +22,18 @@ namespace {
 
 struct Expectation {
   const char* sample;
-  double exact_shock = 0;  ///< CASES.md value, to check the exact solver is the one we think
+  double exact_shock =
+      0;  ///< docs/validation.md value, to check the exact solver is the one we think
   double exact_contact = 0;
 };
 
-/// A case of Sod's tube (CASES.md B1): shock at 0.85043, contact at 0.68549 at t = 0.2.
+/// A case of Sod's tube (docs/validation.md, case B1): shock at 0.85043, contact at 0.68549 at t =
+/// 0.2.
 Expectation sod(const char* sample) {
   return {sample, 0.85043, 0.68549};
 }
-/// A case of the presentation's tube (CASES.md B2): shock at 0.74823, contact at 0.51886.
+/// A case of the presentation's tube (docs/validation.md, case B2): shock at 0.74823, contact at
+/// 0.51886.
 Expectation presentation_tube(const char* sample) {
   return {sample, 0.74823, 0.51886};
 }

@@ -1,15 +1,14 @@
-// F1 (CASES.md): 1D spall. A copper flyer of thickness d at V strikes a copper target of thickness
-// 2d at rest. The release waves from the flyer's and the target's free surfaces meet at the
-// target's mid-plane, x = 2d from the flyer's back, at t = 3d / c after impact, where the tension
-// reaches about the impact stress sigma = rho0 Us u_p (u_p = V / 2, Us = c0 + s u_p: the
+// F1 (docs/validation.md): 1D spall. A copper flyer of thickness d at V strikes a copper target of
+// thickness 2d at rest. The release waves from the flyer's and the target's free surfaces meet at
+// the target's mid-plane, x = 2d from the flyer's back, at t = 3d / c after impact, where the
+// tension reaches about the impact stress sigma = rho0 Us u_p (u_p = V / 2, Us = c0 + s u_p: the
 // symmetric impact of test_plate_impact). With the pair-damage stress criterion at copper's spall
-// strength 1.35 GPa (CASES.md F1) the target spalls at its mid-plane when sigma exceeds the
-// strength, and not below.
-// Acceptance: the spall plane (the mean initial position of the first bonds to break) within 2
-// particle spacings of the mid-plane, at 3 d / c0 after impact within 10 %; the scab (the fragment
-// of the target's back face) starts within a kernel support of the mid-plane and flies off; at the
-// low speed no bond breaks. Hydrodynamic copper (OFHC copper's Mie-Grueneisen EOS; in 1D there is
-// no deviatoric stress), standard SPH, Monaghan viscosity.
+// strength 1.35 GPa (docs/validation.md, case F1) the target spalls at its mid-plane when sigma
+// exceeds the strength, and not below. Acceptance: the spall plane (the mean initial position of
+// the first bonds to break) within 2 particle spacings of the mid-plane, at 3 d / c0 after impact
+// within 10 %; the scab (the fragment of the target's back face) starts within a kernel support of
+// the mid-plane and flies off; at the low speed no bond breaks. Hydrodynamic copper (OFHC copper's
+// Mie-Grueneisen EOS; in 1D there is no deviatoric stress), standard SPH, Monaghan viscosity.
 
 #include <gtest/gtest.h>
 
@@ -26,7 +25,7 @@ namespace {
 
 constexpr double d = 2e-3;                 // m, flyer thickness; the target is 2d
 constexpr double dx = d / 100;             // m
-constexpr double spall_strength = 1.35e9;  // Pa, CASES.md F1
+constexpr double spall_strength = 1.35e9;  // Pa, docs/validation.md, case F1
 
 struct SpallResult {
   double impact_stress;     // Pa, rho0 Us u_p

@@ -1,7 +1,7 @@
-// D1 (CASES.md): the Taylor bar of the sample samples/taylor-bar, run from its own CI case file
-// (spacing 0.8 mm, 2000 particles): a copper cylinder (L0 = 32.4 mm, R0 = 3.2 mm, bilinear
-// plasticity) strikes a rigid frictionless wall at 227 m/s. Checked: the initial kinetic energy
-// 239.8 J [computed] to 1e-3 (the polar fill's volumes add up to the cylinder's), momentum
+// D1 (docs/validation.md): the Taylor bar of the sample samples/taylor-bar, run from its own CI
+// case file (spacing 0.8 mm, 2000 particles): a copper cylinder (L0 = 32.4 mm, R0 = 3.2 mm,
+// bilinear plasticity) strikes a rigid frictionless wall at 227 m/s. Checked: the initial kinetic
+// energy 239.8 J [computed] to 1e-3 (the polar fill's volumes add up to the cylinder's), momentum
 // normal to the wall unchanged (the wall is frictionless), the bar at rest on the wall at 80 us,
 // and the final length and mushroom radius against the reference computations (21.5 mm and
 // 7.1 mm; accepted within 3 % at converged resolution: test_taylor_bar_converged). The length
@@ -24,7 +24,7 @@ using testing::TaylorBarResult;
 
 TEST(TaylorBar, StandardSphAtCiResolution) {
   const TaylorBarResult bar = run_taylor_bar("taylor-bar-ci.toml", "standard");
-  EXPECT_NEAR(bar.initial_kinetic_energy, 239.8, 0.24);  // CASES.md D1, 1e-3
+  EXPECT_NEAR(bar.initial_kinetic_energy, 239.8, 0.24);  // docs/validation.md, case D1, 1e-3
   EXPECT_LT(bar.final_kinetic_energy, 0.01 * bar.initial_kinetic_energy) << "at rest at 80 us";
   EXPECT_LT(bar.lateral_momentum, 1e-9) << "axisymmetric, frictionless wall";
   EXPECT_GT(bar.lowest_gap, -1e-12) << "no particle through the wall";
@@ -114,9 +114,9 @@ TEST(TaylorBar, MovingReferentialAtCiResolution) {
   EXPECT_NEAR(bar.radius / 0.0071, 1.0, 0.10);
 }
 
-// D2 (CASES.md): the Johnson & Cook (1983) OFHC copper test from the sample's CI case (spacing
-// 0.95 mm, 1350 particles): Johnson-Cook strength with plastic heating, Mie-Grueneisen EOS.
-// Accepted: final length in [0.62, 0.70] L0 (measured 0.638 L0; Johnson & Cook's computation
+// D2 (docs/validation.md): the Johnson & Cook (1983) OFHC copper test from the sample's CI case
+// (spacing 0.95 mm, 1350 particles): Johnson-Cook strength with plastic heating, Mie-Grueneisen
+// EOS. Accepted: final length in [0.62, 0.70] L0 (measured 0.638 L0; Johnson & Cook's computation
 // 0.678 L0); the impact-face diameter (measured 1.78 D0) within 10 % at this resolution.
 TEST(TaylorBar, JohnsonCookCopperAtCiResolution) {
   constexpr double L0 = 0.0254, D0 = 0.00762;

@@ -1,13 +1,14 @@
-// D1 (CASES.md) at the resolution its 3 % needs: the sample samples/taylor-bar/
+// D1 (docs/validation.md) at the resolution its 3 % needs: the sample samples/taylor-bar/
 // taylor-bar-quarter-tl.toml as it is. Total-Lagrangian SPH with the viscous hourglass control in
 // plastic flow, a lattice-filled quarter of the bar (symmetry planes x = 0 and y = 0) at
 // 0.267 mm, 13 552 particles, 12 across the radius; copper with bilinear plasticity on a rigid
-// frictionless wall at 227 m/s, 80 us. Accepted (CASES.md D1): final length and mushroom radius
-// within 3 % of 21.5 mm and 7.1 mm, measured as samples/taylor-bar/measure.sh does. The radius
-// converges from below (6.15, 6.81 and 6.91 mm at 0.8, 0.4 and 0.267 mm: samples/taylor-bar/
-// README.md), so no coarser spacing meets 3 %. Also checked: the wall only takes energy, and not
-// much of it (its inelastic stops), the bar is at rest at 80 us and no particle is through the
-// wall. It runs alone on every core (tests/CMakeLists.txt, SERIAL): about 30 minutes on 2.
+// frictionless wall at 227 m/s, 80 us. Accepted (docs/validation.md, case D1): final length and
+// mushroom radius within 3 % of 21.5 mm and 7.1 mm, measured as samples/taylor-bar/measure.sh does.
+// The radius converges from below (6.15, 6.81 and 6.91 mm at 0.8, 0.4 and 0.267 mm:
+// samples/taylor-bar/ README.md), so no coarser spacing meets 3 %. Also checked: the wall only
+// takes energy, and not much of it (its inelastic stops), the bar is at rest at 80 us and no
+// particle is through the wall. It runs alone on every core (tests/CMakeLists.txt, SERIAL): about
+// 30 minutes on 2.
 
 #include <gtest/gtest.h>
 

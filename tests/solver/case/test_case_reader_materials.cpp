@@ -36,7 +36,7 @@ TEST(CaseReaderMaterials, TakesAPresetWithItsParameters) {
   EXPECT_EQ(m.preset, "ofhc-copper");
   EXPECT_EQ(m.model.eos.model->name, "mie-gruneisen");
   EXPECT_EQ(m.model.strength.model->name, "johnson-cook");
-  EXPECT_DOUBLE_EQ(m.model.strength.value("A"), 90e6);  // CASES.md D2
+  EXPECT_DOUBLE_EQ(m.model.strength.value("A"), 90e6);  // docs/validation.md, case D2
   EXPECT_DOUBLE_EQ(m.model.eos.value("c0"), 3940.0);
 }
 
@@ -122,12 +122,11 @@ parameters = { linear.bulk_modulus = 1.5e11 }
 parameters = { density = 1000, linear.bulk_modulus = 2e9 }
 elastic_constants = { bulk_modulus = 2e9, shear_modulus = 1e9 }
 )"),
-                    "elastic_constants", "materials[0].elastic_constants",
-                    "has no shear modulus");
+                    "elastic_constants", "materials[0].elastic_constants", "has no shear modulus");
 }
 
 TEST(CaseReaderMaterials, TakesATillotsonMaterialDefinedByItsParameters) {
-  // CASES.md F4 aluminium, defined in the case with a von Mises strength.
+  // docs/validation.md, case F4 aluminium, defined in the case with a von Mises strength.
   const CaseSpec spec = read_case_string(solid_case(R"(eos = "tillotson"
 strength = "von-mises"
 [materials.parameters]

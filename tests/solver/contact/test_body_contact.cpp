@@ -249,7 +249,8 @@ TEST(BodyContact, TwoElasticBarsCollideAsTheExactSolutionSays) {
         "error %.2e\n",
         V, bars.contact_time * 1e6, 2e6 * L / c_L, bars.interface_stress, rho0 * c_L * V,
         bars.rebound_velocity, -V, bars.closest / dp, bars.energy_error, bars.momentum_error);
-    // CASES.md E2's tolerances: contact time and rebound within 5 %; the stress too at 100 m/s.
+    // The tolerances of docs/validation.md, case E2: contact time and rebound within 5 %; the
+    // stress too at 100 m/s.
     EXPECT_NEAR(bars.contact_time, 2.0 * L / c_L, 0.05 * 2.0 * L / c_L) << V;
     EXPECT_NEAR(bars.rebound_velocity, -V, 0.05 * V) << V;
     EXPECT_NEAR(bars.interface_stress, rho0 * c_L * V, (V > 50 ? 0.05 : 0.15) * rho0 * c_L * V)

@@ -1,6 +1,6 @@
 // Fragments (damage/fragments.hpp): a body cut into pieces gives exactly that many fragments,
 // their masses add up to the total, each fragment's centroid and velocity are its particles', and
-// bodies never share a fragment (CASES.md F3).
+// bodies never share a fragment (docs/validation.md, case F3).
 
 #include <gtest/gtest.h>
 

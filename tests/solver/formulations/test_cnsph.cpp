@@ -1,6 +1,6 @@
-// Corrected normalised SPH: the patch test (CASES.md A2), pair antisymmetry (A6), conservation of
-// linear and angular momentum over a free-body run (A3) and of energy, no stress from a rigid
-// rotation (A4).
+// Corrected normalised SPH: the patch test (docs/validation.md, case A2), pair antisymmetry (A6),
+// conservation of linear and angular momentum over a free-body run (A3) and of energy, no stress
+// from a rigid rotation (A4).
 
 #include "shard/formulations/cnsph.hpp"
 
@@ -95,9 +95,9 @@ Model<Dim> free_body(const std::string& viscosity) {
   model.materials = {{"air", std::make_shared<IdealGas>(IdealGasParameters{1.4})}};
   model.formulation = FormulationKind::cnsph;
   model.formulation_settings.viscosity.type = artificial_viscosity_type_from_name(viscosity);
-  // The gas expands freely into vacuum; the run is the 1000 steps of CASES.md A3 at a fixed step
-  // of about a quarter of the initial Courant limit (without the cap, dt grows with the
-  // expansion). The energy error is the leapfrog's, second order in dt: with no viscosity in 3D
+  // The gas expands freely into vacuum; the run is the 1000 steps of case A3 (docs/validation.md)
+  // at a fixed step of about a quarter of the initial Courant limit (without the cap, dt grows with
+  // the expansion). The energy error is the leapfrog's, second order in dt: with no viscosity in 3D
   // it was 2.7e-4 at dt = 2e-6 s and 7.3e-5 at 1e-6 s (standard SPH: 9.2e-5 at 2e-6 s).
   model.end_time = 1.0;
   model.max_steps = 1000;
@@ -204,8 +204,8 @@ double spurious_stress_of_a_revolution(const std::string& formulation, double& d
   return worst_S;
 }
 
-/// A4 (CASES.md): no spurious stress, max |S| below 1e-6 of rho c^2 after one revolution. The
-/// corrected gradient is exact for the linear velocity field of the rotation at every particle
+/// A4 (docs/validation.md): no spurious stress, max |S| below 1e-6 of rho c^2 after one revolution.
+/// The corrected gradient is exact for the linear velocity field of the rotation at every particle
 /// (A2), so D = 0 and the Jaumann rate creates no stress. Conventional SPH fails the same check
 /// (its gradient misses the linear field at the free faces, where D then is not zero): the check
 /// can fail, and CNSPH's correction is what passes it.

@@ -1,4 +1,5 @@
-// Standard SPH: pair antisymmetry (CASES.md A6), conservation of momentum and energy by the rates.
+// Standard SPH: pair antisymmetry (docs/validation.md, case A6), conservation of momentum and
+// energy by the rates.
 
 #include "shard/formulations/standard_sph.hpp"
 

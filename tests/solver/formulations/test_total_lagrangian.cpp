@@ -1,6 +1,6 @@
-// Total Lagrangian SPH: the patch test (CASES.md A2), the momentum and energy balance of the rates
-// (A3, A6), rigid rotation (A4), the reference bonds and their reorder, the hourglass control of
-// a zero-energy mode, and stability under uniform tension.
+// Total Lagrangian SPH: the patch test (docs/validation.md, case A2), the momentum and energy
+// balance of the rates (A3, A6), rigid rotation (A4), the reference bonds and their reorder, the
+// hourglass control of a zero-energy mode, and stability under uniform tension.
 
 #include "shard/formulations/total_lagrangian.hpp"
 

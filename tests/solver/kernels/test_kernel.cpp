@@ -1,4 +1,4 @@
-// Kernel normalisation and lattice moments (CASES.md A1).
+// Kernel normalisation and lattice moments (docs/validation.md, case A1).
 
 #include "shard/kernels/kernel.hpp"
 

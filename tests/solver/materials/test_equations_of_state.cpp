@@ -28,7 +28,8 @@ void expect_isentropic_sound_speed(const EquationOfState& eos, double rho, doubl
       << eos.name() << " at rho = " << rho << ", e = " << e;
 }
 
-// Rubber of the colliding rings (CASES.md C3): rho0 = 1010, c0 = 852, K = rho0 c0^2.
+// Rubber of the colliding rings (docs/validation.md, case C3): rho0 = 1010, c0 = 852, K = rho0
+// c0^2.
 LinearEosParameters rubber() {
   return {1010.0, 1010.0 * 852.0 * 852.0};
 }
@@ -120,7 +121,8 @@ TEST(PolynomialEos, EnergyForPressureRoundTrips) {
                std::invalid_argument);
 }
 
-// OFHC copper as in CASES.md D2 (Uintah MaterialData): rho0 8960, c0 3940, s 1.489, Gamma0 2.02.
+// OFHC copper as in case D2 of docs/validation.md (Uintah MaterialData): rho0 8960, c0 3940,
+// s 1.489, Gamma0 2.02.
 MieGruneisenParameters copper() {
   return {8960.0, 3940.0, 1.489, 2.02};
 }

@@ -13,13 +13,14 @@
 namespace shard {
 namespace {
 
-// TNT as CASES.md lists it (blastFoam), with E0 = 7.0 GJ/m^3 (blastFoam KingeryBulmash_wedge).
+// TNT as docs/validation.md lists it (blastFoam), with E0 = 7.0 GJ/m^3 (blastFoam
+// KingeryBulmash_wedge).
 JwlParameters tnt() {
   return {1630.0, 371.21e9, 3.23e9, 4.15, 0.95, 0.30, 7.0e9};
 }
 
-// Comp B as CASES.md F5 lists it (Uintah JWLEOSCompBProd), with E0 = 8.5 GJ/m^3 (Dobratz &
-// Crawford 1985).
+// Comp B as case F5 of docs/validation.md lists it (Uintah JWLEOSCompBProd), with E0 = 8.5 GJ/m^3
+// (Dobratz & Crawford 1985).
 JwlParameters comp_b() {
   return {1717.0, 502.95e9, 3.996e9, 4.062, 0.948, 0.35, 8.5e9};
 }
@@ -115,9 +116,9 @@ TEST(JwlEos, ChapmanJouguetStateOfTntIsTheHandbooks) {
 }
 
 // Comp B grade A at 1.717 g/cm^3 (Dobratz & Crawford 1985): D = 7.98 km/s, P_CJ = 29.5 GPa.
-// The Uintah parameters of CASES.md F5 are another fit than the handbook's; with the handbook's
-// E0 their CJ state is 8026 m/s and 29.83 GPa, 0.6 % and 1.1 % above it. The bounds (1 % and 2 %)
-// are those two fits' spread, not the digits of the handbook.
+// The Uintah parameters of case F5 (docs/validation.md) are another fit than the handbook's; with
+// the handbook's E0 their CJ state is 8026 m/s and 29.83 GPa, 0.6 % and 1.1 % above it. The bounds
+// (1 % and 2 %) are those two fits' spread, not the digits of the handbook.
 TEST(JwlEos, ChapmanJouguetStateOfCompBIsCloseToTheHandbooks) {
   const ChapmanJouguetState cj = JwlEos(comp_b()).chapman_jouguet_state();
   EXPECT_NEAR(cj.velocity, 7980.0, 0.01 * 7980.0);

@@ -69,16 +69,19 @@ TEST(MaterialLibrary, EveryPresetIsCompleteAndSourced) {
 }
 
 TEST(MaterialLibrary, PresetValuesAreThoseOfTheCases) {
-  // CASES.md C3: K = rho0 c0^2 = 1010 * 852^2, G = 0.22 rho0 c0^2; the linear EOS gives c = c0.
+  // docs/validation.md, case C3: K = rho0 c0^2 = 1010 * 852^2, G = 0.22 rho0 c0^2; the linear EOS
+  // gives c = c0.
   const auto& rubber = find_material_preset("rubber");
   EXPECT_NEAR(rubber.eos.value("bulk_modulus"), 1010.0 * 852.0 * 852.0, 1e-3);
   EXPECT_NEAR(rubber.strength.value("shear_modulus"), 0.22 * 1010.0 * 852.0 * 852.0, 1e-3);
   EXPECT_NEAR(make_equation_of_state(rubber)->evaluate(1010.0, 0.0).c, 852.0, 1e-9);
-  // CASES.md D1: E = 117 GPa, nu = 0.35: G = 117e9 / 2.7, K = 117e9 / 0.9 = 130 GPa.
+  // docs/validation.md, case D1: E = 117 GPa, nu = 0.35: G = 117e9 / 2.7, K = 117e9 / 0.9 = 130
+  // GPa.
   const auto& bar = find_material_preset("taylor-bar-copper");
   EXPECT_NEAR(bar.strength.value("shear_modulus"), 117e9 / 2.7, 1e-3);
   EXPECT_NEAR(bar.eos.value("bulk_modulus"), 130e9, 1e-3);
-  // CASES.md D2: OFHC copper, Mie-Grueneisen c = c0 at the reference state, JC A at eps_p = 0.
+  // docs/validation.md, case D2: OFHC copper, Mie-Grueneisen c = c0 at the reference state, JC A at
+  // eps_p = 0.
   const auto& cu = find_material_preset("ofhc-copper");
   EXPECT_NEAR(make_equation_of_state(cu)->evaluate(8960.0, 0.0).c, 3940.0, 1e-9);
   StrengthState s;
@@ -87,8 +90,8 @@ TEST(MaterialLibrary, PresetValuesAreThoseOfTheCases) {
 }
 
 TEST(MaterialLibrary, TillotsonAluminiumIsThatOfCaseF4) {
-  // CASES.md F4: rho 2700, A 75.2 GPa, B 65 GPa, E0 5 MJ/kg, E_iv 3 MJ/kg, E_cv 13.9 MJ/kg,
-  // a 0.5, b 1.63, alpha = beta = 5.
+  // docs/validation.md, case F4: rho 2700, A 75.2 GPa, B 65 GPa, E0 5 MJ/kg, E_iv 3 MJ/kg,
+  // E_cv 13.9 MJ/kg, a 0.5, b 1.63, alpha = beta = 5.
   const auto& al = find_material_preset("aluminium-tillotson");
   EXPECT_EQ(al.eos.model->name, "tillotson");
   EXPECT_EQ(al.strength.model->name, "hydrodynamic");
@@ -113,7 +116,8 @@ TEST(MaterialLibrary, TillotsonAluminiumIsThatOfCaseF4) {
 }
 
 TEST(MaterialLibrary, JwlPresetsAreThoseOfTheCases) {
-  // CASES.md F5: Comp B, rho 1717, A 502.95 GPa, B 3.996 GPa, R1 4.062, R2 0.948, omega 0.35.
+  // docs/validation.md, case F5: Comp B, rho 1717, A 502.95 GPa, B 3.996 GPa, R1 4.062, R2 0.948,
+  // omega 0.35.
   const auto& comp_b = find_material_preset("comp-b");
   EXPECT_EQ(comp_b.eos.model->name, "jwl");
   EXPECT_EQ(comp_b.density, 1717.0);
@@ -125,7 +129,7 @@ TEST(MaterialLibrary, JwlPresetsAreThoseOfTheCases) {
   EXPECT_EQ(material_parameter(comp_b, "jwl.E0"), 8.5e9);
   EXPECT_EQ(material_parameter_unit(comp_b, "jwl.E0"), "J/m^3");
   EXPECT_EQ(material_parameter_unit(comp_b, "jwl.A"), "Pa");
-  // CASES.md: TNT, rho 1630, A 371.21 GPa, B 3.23 GPa, R1 4.15, R2 0.95, omega 0.30.
+  // docs/validation.md: TNT, rho 1630, A 371.21 GPa, B 3.23 GPa, R1 4.15, R2 0.95, omega 0.30.
   const auto& tnt = find_material_preset("tnt");
   EXPECT_EQ(tnt.density, 1630.0);
   EXPECT_EQ(tnt.eos.value("A"), 371.21e9);

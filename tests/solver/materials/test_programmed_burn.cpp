@@ -19,7 +19,8 @@
 namespace shard {
 namespace {
 
-// Comp B as CASES.md F5 lists it (Uintah JWLEOSCompBProd), E0 = 8.5 GJ/m^3 (Dobratz & Crawford).
+// Comp B as case F5 of docs/validation.md lists it (Uintah JWLEOSCompBProd), E0 = 8.5 GJ/m^3
+// (Dobratz & Crawford).
 JwlParameters comp_b() {
   return {1717.0, 502.95e9, 3.996e9, 4.062, 0.948, 0.35, 8.5e9};
 }

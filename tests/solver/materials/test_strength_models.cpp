@@ -22,7 +22,7 @@
 namespace shard {
 namespace {
 
-// Copper of the bilinear Taylor bar (CASES.md D1): E = 117 GPa, nu = 0.35, so
+// Copper of the bilinear Taylor bar (docs/validation.md, case D1): E = 117 GPa, nu = 0.35, so
 // G = E / (2 (1 + nu)) = 117e9 / 2.7 = 43.333 GPa; Y0 = 0.4 GPa; H = 0.1 GPa.
 constexpr double kG = 117e9 / 2.7;
 constexpr double kY0 = 0.4e9;
@@ -32,8 +32,8 @@ VonMisesStrength taylor_bar_copper() {
   return VonMisesStrength({kG, kY0, kH});
 }
 
-// OFHC copper, Johnson-Cook (CASES.md D2, Uintah MaterialData): A = 90 MPa, B = 292 MPa, n = 0.31,
-// C = 0.025, m = 1.09, T_m = 1356 K, T_r = 298 K, G = 46 GPa.
+// OFHC copper, Johnson-Cook (docs/validation.md, case D2, Uintah MaterialData): A = 90 MPa, B = 292
+// MPa, n = 0.31, C = 0.025, m = 1.09, T_m = 1356 K, T_r = 298 K, G = 46 GPa.
 JohnsonCookParameters ofhc_copper_jc() {
   return {46e9, 90e6, 292e6, 0.31, 0.025, 1.09, 1.0, 298.0, 1356.0};
 }
@@ -382,7 +382,7 @@ TEST(ElasticAndHydrodynamic, LimitsOfTheStressUpdate) {
 }
 
 TEST(StrengthModels, LongitudinalSoundSpeed) {
-  // Rubber of CASES.md C3: K = rho0 c0^2, G = 0.22 rho0 c0^2, so
+  // Rubber of case C3 (docs/validation.md): K = rho0 c0^2, G = 0.22 rho0 c0^2, so
   // c_L = sqrt((K + 4G/3) / rho0) = c0 sqrt(1 + 4 * 0.22 / 3) = 852 * 1.137248 = 968.93 m/s.
   const double rho0 = 1010.0;
   const double c0 = 852.0;

@@ -15,7 +15,7 @@ namespace {
 
 using Region = TillotsonEos::Region;
 
-// Aluminium for hypervelocity impact, CASES.md F4 (miluphcuda aluminum.till.cfg).
+// Aluminium for hypervelocity impact, docs/validation.md, case F4 (miluphcuda aluminum.till.cfg).
 TillotsonParameters aluminium() {
   TillotsonParameters q;
   q.reference_density = 2700.0;

@@ -1,4 +1,4 @@
-// Cell-list pair search against brute force (CASES.md A5) and the skin rule.
+// Cell-list pair search against brute force (docs/validation.md, case A5) and the skin rule.
 
 #include "shard/neighbours/neighbour_search.hpp"
 

@@ -1,7 +1,7 @@
 #pragma once
 // The case builder: turns a validated case (CaseSpec) into a Model<Dim> the solver runs, filling
 // each body's shape with particles and setting their initial state. The one way in for the
-// command line, the GUI and the tests (DESIGN.md section 1).
+// command line, the GUI and the tests (docs/architecture.md, "Components and front ends").
 
 #include <stdexcept>
 

@@ -4,7 +4,7 @@
 // particles themselves, as in FE: their prescribed components are v_i,k = V_k at every stage of
 // the step, so they move exactly as prescribed; the material's force on them (their
 // acceleration, still computed) is the reaction. The particles stay in their continuum and carry
-// stress like any other (e.g. the clamped root of a cantilever, CASES.md C2).
+// stress like any other (e.g. the clamped root of a cantilever, docs/validation.md, case C2).
 //
 // Particle i belongs to set k - 1 when its `constraint` field is k (0: free).
 

@@ -7,7 +7,7 @@
 // pair and the potential energy stored in the contacts.
 //
 // Self-contact of a body whose bonds are broken goes through the same pair force once fracture
-// lists such pairs (DESIGN.md section 2, "Fracture and fragments").
+// lists such pairs (docs/architecture.md, "Fracture and fragments").
 
 #include <cstddef>
 #include <span>

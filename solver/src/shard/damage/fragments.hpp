@@ -1,12 +1,11 @@
 #pragma once
 // Fragments: the connected components of the particles through their intact bonds (the issue's
-// "connected components of particles through intact bonds"; CASES.md F3). Two particles are
-// connected when they share a bond of one body with D_ij < 1 whose length is still inside the
-// kernel support, r_ij < kappa h_ij (a bond stretched past the support no longer carries a force,
-// whether or not its damage law broke it), and neither particle has failed (Johnson-Cook fracture,
-// materials/johnson_cook_failure.hpp, or Grady-Kipp damage, damage/grady_kipp_model.hpp: a failed
-// particle is debris of its own). Each
-// fragment reports its body, particle count, mass,
+// "connected components of particles through intact bonds"; docs/validation.md, case F3). Two
+// particles are connected when they share a bond of one body with D_ij < 1 whose length is still
+// inside the kernel support, r_ij < kappa h_ij (a bond stretched past the support no longer carries
+// a force, whether or not its damage law broke it), and neither particle has failed (Johnson-Cook
+// fracture, materials/johnson_cook_failure.hpp, or Grady-Kipp damage, damage/grady_kipp_model.hpp:
+// a failed particle is debris of its own). Each fragment reports its body, particle count, mass,
 // centroid, velocity (of the centre of mass) and radius of gyration sqrt(sum m |x - x_c|^2 / M).
 // Fragments are numbered by decreasing mass (ties: the smaller lowest particle id first), so
 // fragment 0 is the largest. In 2D masses are per unit thickness (kg/m), in 1D per unit area.

@@ -8,7 +8,8 @@
 //
 //   reference correction  B_i = (sum_j V0_j grad0 W_ij (x) (X_j - X_i))^-1,  G_ij = B_i grad0 W_ij
 //                         (presentation: "B"; Bonet & Lok eq. 4.6), so that the sums below are
-//                         exact for linear fields at free surfaces and corners too (CASES.md A2);
+//                         exact for linear fields at free surfaces and corners too
+//                         (docs/validation.md, case A2);
 //   deformation gradient  F_i = sum_j V0_j (x_j - x_i) (x) G_ij       (presentation: <F_I>)
 //   its rate              Fdot_i = sum_j V0_j (v_j - v_i) (x) G_ij    (presentation: <Fdot_I>)
 //   mass                  rho_i = rho0_i / J_i,  J_i = det F_i        (presentation: "Mass")
@@ -25,7 +26,7 @@
 // power by v_i; Bonet & Lok section 4). Each pair term is antisymmetric (linear momentum to round-
 // off) and the torque of the stress of i is the antisymmetric part of F_i P_i^T = J_i sigma_i^T,
 // zero for a symmetric sigma (angular momentum). A rigid rotation gives F = R, J = 1 and
-// D = sym(L) = 0 exactly, so no stress is created (CASES.md A4).
+// D = sym(L) = 0 exactly, so no stress is created (docs/validation.md, case A4).
 //
 // Artificial viscosity acts in the current configuration, over the bonds, with the current kernel
 // gradient grad W(x_ij, h_ij) as in standard SPH: a_i -= sum_j m_j Pi_ij grad W_ij, de_i/dt +=

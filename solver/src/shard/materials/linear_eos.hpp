@@ -5,7 +5,8 @@
 //
 // p does not depend on e, so dp/drho|_s = dp/drho|_e = K / rho0 and c is the constant bulk sound
 // speed. This is the form of Gray, Monaghan & Swift (2001), Comput. Methods Appl. Mech. Engrg. 190:
-// p = c0^2 (rho - rho0) with K = rho0 c0^2 (used for the rubber rings, CASES.md C3).
+// p = c0^2 (rho - rho0) with K = rho0 c0^2 (used for the rubber rings, docs/validation.md, case
+// C3).
 
 #include <string_view>
 

@@ -24,12 +24,13 @@ namespace {
 
 // Citations used by several presets.
 constexpr const char* kCasesD2 =
-    "CASES.md D2 / Uintah MaterialData (Uintah/Uintah src/StandAlone/inputs/MPM/MaterialData)";
+    "docs/validation.md, case D2 / Uintah MaterialData (Uintah/Uintah "
+    "src/StandAlone/inputs/MPM/MaterialData)";
 constexpr const char* kCasesMieGruneisen =
-    "CASES.md 'Material parameter sources', Mie-Grueneisen (c0, s, Gamma0)";
+    "docs/validation.md, 'Material parameter sources', Mie-Grueneisen (c0, s, Gamma0)";
 constexpr const char* kCasesJohnsonCook =
-    "CASES.md 'Material parameter sources', Johnson-Cook (Uintah MaterialData; Johnson & Cook "
-    "1983)";
+    "docs/validation.md, 'Material parameter sources', Johnson-Cook (Uintah MaterialData; "
+    "Johnson & Cook 1983)";
 constexpr const char* kSteinberg1996Uintah =
     "Steinberg, UCRL-MA-106439 (1996), as shipped in Uintah MaterialData SCGMaterials/";
 
@@ -37,25 +38,26 @@ MaterialPreset ofhc_copper() {
   MaterialPreset m;
   m.name = "ofhc-copper";
   m.description = "OFHC copper, Johnson-Cook strength, Mie-Grueneisen EOS (Taylor bar D2)";
-  m.density = 8960.0;             // kg/m^3, CASES.md D2 (Uintah MaterialData)
+  m.density = 8960.0;             // kg/m^3, docs/validation.md, case D2 (Uintah MaterialData)
   m.initial_temperature = 298.0;  // K, room temperature of Uintah's JC inputs
   m.eos = EosChoice(mie_gruneisen_eos_model());
-  m.eos.set("c0", 3940.0);    // m/s, CASES.md D2 / MG sources
-  m.eos.set("s", 1.489);      // CASES.md D2 / MG sources
-  m.eos.set("gamma0", 2.02);  // CASES.md D2 / MG sources
+  m.eos.set("c0", 3940.0);    // m/s, docs/validation.md, case D2 / material sources
+  m.eos.set("s", 1.489);      // docs/validation.md, case D2 / material sources
+  m.eos.set("gamma0", 2.02);  // docs/validation.md, case D2 / material sources
   m.strength = StrengthChoice(johnson_cook_strength_model());
-  m.strength.set("shear_modulus", 46e9);         // Pa, CASES.md D2
-  m.strength.set("A", 90e6);                     // Pa, Johnson & Cook 1983 (CASES.md JC sources)
-  m.strength.set("B", 292e6);                    // Pa, idem
-  m.strength.set("n", 0.31);                     // idem
-  m.strength.set("C", 0.025);                    // idem
-  m.strength.set("m", 1.09);                     // idem
+  m.strength.set("shear_modulus", 46e9);  // Pa, docs/validation.md, case D2
+  m.strength.set("A", 90e6);   // Pa, Johnson & Cook 1983 (docs/validation.md, material sources)
+  m.strength.set("B", 292e6);  // Pa, idem
+  m.strength.set("n", 0.31);   // idem
+  m.strength.set("C", 0.025);  // idem
+  m.strength.set("m", 1.09);   // idem
   m.strength.set("reference_strain_rate", 1.0);  // 1/s, Johnson & Cook 1983
   m.strength.set("room_temperature", 298.0);     // K, Uintah JC inputs
-  m.strength.set("melt_temperature", 1356.0);    // K, CASES.md JC sources
-  m.plastic_heating.specific_heat = 383.0;       // J/(kg K), CASES.md D2
+  m.strength.set("melt_temperature", 1356.0);    // K, docs/validation.md, material sources
+  m.plastic_heating.specific_heat = 383.0;       // J/(kg K), docs/validation.md, case D2
   m.plastic_heating.taylor_quinney = 0.9;  // Taylor & Quinney 1934, the usual value for metals
-  m.sources = {kCasesD2, kCasesD2, std::string(kCasesJohnsonCook) + "; G from CASES.md D2"};
+  m.sources = {kCasesD2, kCasesD2,
+               std::string(kCasesJohnsonCook) + "; G from case D2 of docs/validation.md"};
   return m;
 }
 
@@ -70,11 +72,11 @@ MaterialPreset copper_steinberg_guinan() {
   m.eos.set("s", 1.489);      // idem
   m.eos.set("gamma0", 2.02);  // idem
   m.strength = StrengthChoice(steinberg_guinan_strength_model());
-  m.strength.set("G0", 47.7e9);                   // Pa, CASES.md SG sources / Steinberg 1996
-  m.strength.set("Y0", 0.12e9);                   // Pa, idem
-  m.strength.set("Y_max", 0.64e9);                // Pa, idem
-  m.strength.set("beta", 36.0);                   // idem
-  m.strength.set("n", 0.45);                      // idem
+  m.strength.set("G0", 47.7e9);     // Pa, docs/validation.md, material sources / Steinberg 1996
+  m.strength.set("Y0", 0.12e9);     // Pa, idem
+  m.strength.set("Y_max", 0.64e9);  // Pa, idem
+  m.strength.set("beta", 36.0);     // idem
+  m.strength.set("n", 0.45);        // idem
   m.strength.set("initial_plastic_strain", 0.0);  // Uintah SCG_CopperOFHC.xml epsilon_p0
   m.strength.set("A", 2.83e-11);                  // 1/Pa (2.83 /Mbar), Uintah SCG_CopperOFHC.xml
   m.strength.set("B", 3.77e-4);                   // 1/K, idem
@@ -84,28 +86,33 @@ MaterialPreset copper_steinberg_guinan() {
   m.plastic_heating.specific_heat = 383.0;        // J/(kg K), idem
   m.sources = {std::string(kSteinberg1996Uintah) + "SCG_CopperOFHC.xml",
                std::string(kSteinberg1996Uintah) + "SCG_CopperOFHC.xml",
-               std::string(kSteinberg1996Uintah) + "SCG_CopperOFHC.xml; CASES.md SG sources"};
+               std::string(kSteinberg1996Uintah) +
+                   "SCG_CopperOFHC.xml; docs/validation.md, material sources"};
   return m;
 }
 
 MaterialPreset taylor_bar_copper() {
   // E = 117 GPa, nu = 0.35: G = E / (2 (1 + nu)) = 43.33 GPa, K = E / (3 (1 - 2 nu)) = 130 GPa.
-  constexpr double E = 117e9;  // Pa, CASES.md D1
-  constexpr double nu = 0.35;  // CASES.md D1
+  constexpr double E = 117e9;  // Pa, docs/validation.md, case D1
+  constexpr double nu = 0.35;  // docs/validation.md, case D1
   MaterialPreset m;
   m.name = "taylor-bar-copper";
   m.description = "copper with bilinear plasticity of the Taylor bar D1, linear EOS";
-  m.density = 8930.0;  // kg/m^3, CASES.md D1 (SPHinXsys test_3d_taylor_bar)
+  m.density = 8930.0;  // kg/m^3, docs/validation.md, case D1 (SPHinXsys test_3d_taylor_bar)
   m.eos = EosChoice(linear_eos_model());
-  m.eos.set("bulk_modulus", E / (3.0 * (1.0 - 2.0 * nu)));  // Pa, from E and nu of CASES.md D1
+  m.eos.set("bulk_modulus",
+            E / (3.0 * (1.0 - 2.0 * nu)));  // Pa, from E and nu of case D1 (docs/validation.md)
   m.strength = StrengthChoice(von_mises_strength_model());
-  m.strength.set("shear_modulus", E / (2.0 * (1.0 + nu)));  // Pa, from E and nu of CASES.md D1
-  m.strength.set("yield_stress", 0.4e9);                    // Pa, CASES.md D1
-  m.strength.set("hardening_modulus",
-                 0.1e9);  // Pa, CASES.md D1 "linear hardening modulus", as dY/deps_p
-  m.sources = {"CASES.md D1 (SPHinXsys test_3d_taylor_bar)",
-               "CASES.md D1: K = E / (3 (1 - 2 nu)) with E = 117 GPa, nu = 0.35",
-               "CASES.md D1: G = E / (2 (1 + nu)), yield 0.4 GPa, hardening modulus 0.1 GPa"};
+  m.strength.set("shear_modulus",
+                 E / (2.0 * (1.0 + nu)));  // Pa, from E and nu of case D1 (docs/validation.md)
+  m.strength.set("yield_stress", 0.4e9);   // Pa, docs/validation.md, case D1
+  m.strength.set(
+      "hardening_modulus",
+      0.1e9);  // Pa, docs/validation.md, case D1 "linear hardening modulus", as dY/deps_p
+  m.sources = {"docs/validation.md, case D1 (SPHinXsys test_3d_taylor_bar)",
+               "docs/validation.md, case D1: K = E / (3 (1 - 2 nu)) with E = 117 GPa, nu = 0.35",
+               "docs/validation.md, case D1: G = E / (2 (1 + nu)), yield 0.4 GPa, hardening "
+               "modulus 0.1 GPa"};
   return m;
 }
 
@@ -116,7 +123,7 @@ MaterialPreset armco_iron() {
   m.density = 7890.0;             // kg/m^3, Johnson & Cook 1983, table 1
   m.initial_temperature = 298.0;  // K
   m.eos = EosChoice(mie_gruneisen_eos_model());
-  m.eos.set("c0", 3574.0);    // m/s, CASES.md MG sources (Fe)
+  m.eos.set("c0", 3574.0);    // m/s, docs/validation.md, material sources (Fe)
   m.eos.set("s", 1.92);       // idem
   m.eos.set("gamma0", 1.69);  // idem
   m.strength = StrengthChoice(johnson_cook_strength_model());
@@ -145,19 +152,19 @@ MaterialPreset steel_4340() {
   m.density = 7830.0;             // kg/m^3, Johnson & Cook 1983, table 1
   m.initial_temperature = 298.0;  // K
   m.eos = EosChoice(mie_gruneisen_eos_model());
-  m.eos.set("c0", 4578.0);    // m/s, CASES.md MG sources (4340 steel)
+  m.eos.set("c0", 4578.0);    // m/s, docs/validation.md, material sources (4340 steel)
   m.eos.set("s", 1.33);       // idem
   m.eos.set("gamma0", 1.67);  // idem
   m.strength = StrengthChoice(johnson_cook_strength_model());
-  m.strength.set("shear_modulus", 81.8e9);       // Pa, Uintah SCGPlastic4340Steel.xml mu_0
-  m.strength.set("A", 792e6);                    // Pa, CASES.md JC sources (4340 steel)
-  m.strength.set("B", 510e6);                    // Pa, idem
-  m.strength.set("n", 0.26);                     // idem
-  m.strength.set("C", 0.014);                    // idem
-  m.strength.set("m", 1.03);                     // idem
+  m.strength.set("shear_modulus", 81.8e9);  // Pa, Uintah SCGPlastic4340Steel.xml mu_0
+  m.strength.set("A", 792e6);               // Pa, docs/validation.md, material sources (4340 steel)
+  m.strength.set("B", 510e6);               // Pa, idem
+  m.strength.set("n", 0.26);                // idem
+  m.strength.set("C", 0.014);               // idem
+  m.strength.set("m", 1.03);                // idem
   m.strength.set("reference_strain_rate", 1.0);  // 1/s, Johnson & Cook 1983
   m.strength.set("room_temperature", 298.0);     // K
-  m.strength.set("melt_temperature", 1793.0);    // K, CASES.md JC sources
+  m.strength.set("melt_temperature", 1793.0);    // K, docs/validation.md, material sources
   m.plastic_heating.specific_heat = 477.0;       // J/(kg K), Johnson & Cook 1983, table 1
   m.sources = {"Johnson & Cook 1983, table 1 (density, specific heat)", kCasesMieGruneisen,
                std::string(kCasesJohnsonCook) + "; G from Uintah SCGPlastic4340Steel.xml"};
@@ -171,22 +178,23 @@ MaterialPreset al_6061_t6() {
   m.density = 2703.0;             // kg/m^3, Steinberg 1996 (Uintah SCG_Aluminum6061-T6.xml)
   m.initial_temperature = 298.0;  // K
   m.eos = EosChoice(mie_gruneisen_eos_model());
-  m.eos.set("c0", 5386.0);    // m/s, CASES.md MG sources (Al 6061)
+  m.eos.set("c0", 5386.0);    // m/s, docs/validation.md, material sources (Al 6061)
   m.eos.set("s", 1.339);      // idem
   m.eos.set("gamma0", 1.99);  // idem
   m.strength = StrengthChoice(johnson_cook_strength_model());
-  m.strength.set("shear_modulus", 27.6e9);       // Pa, CASES.md SG sources (G0 of Al 6061-T6)
-  m.strength.set("A", 324e6);                    // Pa, CASES.md JC sources (Al 6061-T6)
-  m.strength.set("B", 114e6);                    // Pa, idem
-  m.strength.set("n", 0.42);                     // idem
-  m.strength.set("C", 0.002);                    // idem
-  m.strength.set("m", 1.34);                     // idem
+  m.strength.set("shear_modulus",
+                 27.6e9);      // Pa, docs/validation.md, material sources (G0 of Al 6061-T6)
+  m.strength.set("A", 324e6);  // Pa, docs/validation.md, material sources (Al 6061-T6)
+  m.strength.set("B", 114e6);  // Pa, idem
+  m.strength.set("n", 0.42);   // idem
+  m.strength.set("C", 0.002);  // idem
+  m.strength.set("m", 1.34);   // idem
   m.strength.set("reference_strain_rate", 1.0);  // 1/s
   m.strength.set("room_temperature", 298.0);     // K
-  m.strength.set("melt_temperature", 925.0);     // K, CASES.md JC sources
+  m.strength.set("melt_temperature", 925.0);     // K, docs/validation.md, material sources
   m.plastic_heating.specific_heat = 885.0;       // J/(kg K), Uintah SCG_Aluminum6061-T6.xml
   m.sources = {std::string(kSteinberg1996Uintah) + "SCG_Aluminum6061-T6.xml", kCasesMieGruneisen,
-               std::string(kCasesJohnsonCook) + "; G = G0 of CASES.md SG sources"};
+               std::string(kCasesJohnsonCook) + "; G = G0 of docs/validation.md, material sources"};
   return m;
 }
 
@@ -201,11 +209,11 @@ MaterialPreset al_6061_t6_steinberg_guinan() {
   m.eos.set("s", 1.40);       // idem
   m.eos.set("gamma0", 1.97);  // idem
   m.strength = StrengthChoice(steinberg_guinan_strength_model());
-  m.strength.set("G0", 27.6e9);                   // Pa, CASES.md SG sources / Steinberg 1996
-  m.strength.set("Y0", 0.29e9);                   // Pa, idem
-  m.strength.set("Y_max", 0.68e9);                // Pa, idem
-  m.strength.set("beta", 125.0);                  // idem
-  m.strength.set("n", 0.1);                       // idem
+  m.strength.set("G0", 27.6e9);     // Pa, docs/validation.md, material sources / Steinberg 1996
+  m.strength.set("Y0", 0.29e9);     // Pa, idem
+  m.strength.set("Y_max", 0.68e9);  // Pa, idem
+  m.strength.set("beta", 125.0);    // idem
+  m.strength.set("n", 0.1);         // idem
   m.strength.set("initial_plastic_strain", 0.0);  // Uintah SCG_Aluminum6061-T6.xml
   m.strength.set("A", 6.52e-11);                  // 1/Pa (6.52 /Mbar), idem
   m.strength.set("B", 6.16e-4);                   // 1/K, idem
@@ -214,7 +222,7 @@ MaterialPreset al_6061_t6_steinberg_guinan() {
   m.strength.set("a", 1.5);                       // idem
   m.plastic_heating.specific_heat = 885.0;        // J/(kg K), idem
   const std::string file = std::string(kSteinberg1996Uintah) + "SCG_Aluminum6061-T6.xml";
-  m.sources = {file, file, file + "; CASES.md SG sources"};
+  m.sources = {file, file, file + "; docs/validation.md, material sources"};
   return m;
 }
 
@@ -286,19 +294,23 @@ MaterialPreset basalt() {
 }
 
 MaterialPreset rubber() {
-  // CASES.md C3: rho0 = 1010, c0 = 852, K = rho0 c0^2, G = 0.22 rho0 c0^2.
-  constexpr double rho0 = 1010.0;  // kg/m^3, CASES.md C3 (Spheral RubberCylinders-2d)
-  constexpr double c0 = 852.0;     // m/s, CASES.md C3
+  // docs/validation.md, case C3: rho0 = 1010, c0 = 852, K = rho0 c0^2, G = 0.22 rho0 c0^2.
+  constexpr double rho0 =
+      1010.0;                   // kg/m^3, docs/validation.md, case C3 (Spheral RubberCylinders-2d)
+  constexpr double c0 = 852.0;  // m/s, docs/validation.md, case C3
   MaterialPreset m;
   m.name = "rubber";
   m.description = "rubber of the colliding rings C3 (Gray, Monaghan & Swift 2001), elastic";
   m.density = rho0;
   m.eos = EosChoice(linear_eos_model());
-  m.eos.set("bulk_modulus", rho0 * c0 * c0);  // Pa, K = rho0 c0^2, CASES.md C3
+  m.eos.set("bulk_modulus", rho0 * c0 * c0);  // Pa, K = rho0 c0^2, docs/validation.md, case C3
   m.strength = StrengthChoice(elastic_strength_model());
-  m.strength.set("shear_modulus", 0.22 * rho0 * c0 * c0);  // Pa, G = 0.22 rho0 c0^2, CASES.md C3
-  m.sources = {"CASES.md C3 (Gray, Monaghan & Swift 2001; Spheral RubberCylinders-2d)",
-               "CASES.md C3: linear EOS, K = rho0 c0^2", "CASES.md C3: G = 0.22 rho0 c0^2"};
+  m.strength.set("shear_modulus",
+                 0.22 * rho0 * c0 * c0);  // Pa, G = 0.22 rho0 c0^2, docs/validation.md, case C3
+  m.sources = {
+      "docs/validation.md, case C3 (Gray, Monaghan & Swift 2001; Spheral RubberCylinders-2d)",
+      "docs/validation.md, case C3: linear EOS, K = rho0 c0^2",
+      "docs/validation.md, case C3: G = 0.22 rho0 c0^2"};
   return m;
 }
 
@@ -308,7 +320,7 @@ MaterialPreset water() {
   m.description = "water, no strength, Mie-Grueneisen EOS";
   m.density = 1000.0;  // kg/m^3, nominal density of water
   m.eos = EosChoice(mie_gruneisen_eos_model());
-  m.eos.set("c0", 1650.0);   // m/s, CASES.md MG sources (water)
+  m.eos.set("c0", 1650.0);   // m/s, docs/validation.md, material sources (water)
   m.eos.set("s", 1.92);      // idem
   m.eos.set("gamma0", 0.1);  // idem
   m.strength = StrengthChoice(hydrodynamic_strength_model());
@@ -321,9 +333,11 @@ MaterialPreset aluminium_tillotson() {
   MaterialPreset m;
   m.name = "aluminium-tillotson";
   m.description = "aluminium for hypervelocity impact (F4), no strength, Tillotson EOS";
-  m.density = 2700.0;  // kg/m^3, CASES.md F4 (miluphcuda aluminum.till.cfg)
+  m.density = 2700.0;  // kg/m^3, docs/validation.md, case F4 (miluphcuda aluminum.till.cfg)
   m.eos = EosChoice(tillotson_eos_model());
-  m.eos.set("A", 75.2e9);     // Pa, CASES.md F4; Tillotson 1962 as tabled by Melosh 1989, app. II
+  m.eos.set(
+      "A",
+      75.2e9);  // Pa, docs/validation.md, case F4; Tillotson 1962 as tabled by Melosh 1989, app. II
   m.eos.set("B", 65.0e9);     // Pa, idem
   m.eos.set("E0", 5.0e6);     // J/kg, idem
   m.eos.set("E_iv", 3.0e6);   // J/kg, idem
@@ -333,10 +347,12 @@ MaterialPreset aluminium_tillotson() {
   m.eos.set("alpha", 5.0);    // idem
   m.eos.set("beta", 5.0);     // idem
   m.strength = StrengthChoice(hydrodynamic_strength_model());
-  m.sources = {"CASES.md F4 (miluphcuda material_data aluminum.till.cfg)",
-               "CASES.md F4: Tillotson aluminium (miluphcuda aluminum.till.cfg; Tillotson 1962, "
+  m.sources = {"docs/validation.md, case F4 (miluphcuda material_data aluminum.till.cfg)",
+               "docs/validation.md, case F4: Tillotson aluminium (miluphcuda aluminum.till.cfg; "
+               "Tillotson 1962, "
                "GA-3216, as in Melosh 1989, appendix II)",
-               "none: hydrodynamic (CASES.md F4 gives the EOS only; define the material with eos = "
+               "none: hydrodynamic (case F4 of docs/validation.md gives the EOS only; define the "
+               "material with eos = "
                "'tillotson' and a strength model to add one)"};
   return m;
 }
@@ -346,9 +362,9 @@ MaterialPreset comp_b() {
   m.name = "comp-b";
   m.description =
       "Composition B detonation products (F5), JWL EOS, programmed burn by [[detonations]]";
-  m.density = 1717.0;  // kg/m^3, CASES.md F5 (Uintah JWLEOSCompBProd)
+  m.density = 1717.0;  // kg/m^3, docs/validation.md, case F5 (Uintah JWLEOSCompBProd)
   m.eos = EosChoice(jwl_eos_model());
-  m.eos.set("A", 502.95e9);  // Pa, CASES.md F5 (Uintah JWLEOSCompBProd)
+  m.eos.set("A", 502.95e9);  // Pa, docs/validation.md, case F5 (Uintah JWLEOSCompBProd)
   m.eos.set("B", 3.996e9);   // Pa, idem
   m.eos.set("R1", 4.062);    // idem
   m.eos.set("R2", 0.948);    // idem
@@ -357,8 +373,9 @@ MaterialPreset comp_b() {
   // of Bueyuek, Balaban & Penekli 2019); the Uintah input's own energy was not found.
   m.eos.set("E0", 8.5e9);
   m.strength = StrengthChoice(hydrodynamic_strength_model());
-  m.sources = {"CASES.md F5 (Uintah JWLEOSCompBProd)",
-               "CASES.md F5 (Uintah JWLEOSCompBProd: A, B, R1, R2, omega); E0 = 8.5 GJ/m^3 from "
+  m.sources = {"docs/validation.md, case F5 (Uintah JWLEOSCompBProd)",
+               "docs/validation.md, case F5 (Uintah JWLEOSCompBProd: A, B, R1, R2, omega); E0 = "
+               "8.5 GJ/m^3 from "
                "Dobratz & Crawford 1985 (Comp B, 0.085 Mbar; MaterialMap 'Bueyuek 2019' LS-DYNA "
                "card)",
                "none: detonation products (hydrodynamic)"};
@@ -369,9 +386,9 @@ MaterialPreset tnt() {
   MaterialPreset m;
   m.name = "tnt";
   m.description = "TNT detonation products, JWL EOS, programmed burn by [[detonations]]";
-  m.density = 1630.0;  // kg/m^3, CASES.md 'Material parameter sources' (blastFoam)
+  m.density = 1630.0;  // kg/m^3, docs/validation.md, 'Material parameter sources' (blastFoam)
   m.eos = EosChoice(jwl_eos_model());
-  m.eos.set("A", 371.21e9);  // Pa, CASES.md (blastFoam)
+  m.eos.set("A", 371.21e9);  // Pa, docs/validation.md (blastFoam)
   m.eos.set("B", 3.23e9);    // Pa, idem
   m.eos.set("R1", 4.15);     // idem
   m.eos.set("R2", 0.95);     // idem
@@ -380,8 +397,9 @@ MaterialPreset tnt() {
   // A, B, R1, R2, omega set); Dobratz & Crawford 1985 give 0.07 Mbar.
   m.eos.set("E0", 7.0e9);
   m.strength = StrengthChoice(hydrodynamic_strength_model());
-  m.sources = {"CASES.md 'Material parameter sources', JWL TNT (blastFoam)",
-               "CASES.md JWL TNT (blastFoam: A, B, R1, R2, omega); E0 = 7.0 GJ/m^3 from blastFoam "
+  m.sources = {"docs/validation.md, 'Material parameter sources', JWL TNT (blastFoam)",
+               "docs/validation.md, material sources, JWL TNT (blastFoam: A, B, R1, R2, omega); E0 "
+               "= 7.0 GJ/m^3 from blastFoam "
                "validation/blastFoam/KingeryBulmash/KingeryBulmash_wedge/constant/phaseProperties",
                "none: detonation products (hydrodynamic)"};
   return m;

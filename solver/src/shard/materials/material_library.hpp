@@ -1,8 +1,8 @@
 #pragma once
 // The library of named material presets: an equation of state and a strength model with their
-// parameters, each value from a cited source (CASES.md, "Material parameter sources"; the values
-// and their sources are tabled in docs/materials.md). A case names a preset and may override single
-// parameters by name ("johnson_cook.A", "mie_gruneisen.c0", "density", ...).
+// parameters, each value from a cited source (docs/validation.md, "Material parameter sources"; the
+// values and their sources are tabled in docs/materials.md). A case names a preset and may override
+// single parameters by name ("johnson_cook.A", "mie_gruneisen.c0", "density", ...).
 
 #include <memory>
 #include <optional>

@@ -37,7 +37,7 @@ class StrengthModel {
 
 /// Speed of longitudinal (P) waves in a solid with bulk sound speed c (from the EOS) and shear
 /// modulus G: c_L = sqrt(c^2 + 4 G / (3 rho)), i.e. sqrt((K + 4G/3) / rho) with K = rho c^2
-/// (CASES.md C1). The CFL time step of a solid uses it in place of c.
+/// (docs/validation.md, case C1). The CFL time step of a solid uses it in place of c.
 inline double longitudinal_sound_speed(double c, double G, double rho) {
   return std::sqrt(c * c + 4.0 * G / (3.0 * rho));
 }

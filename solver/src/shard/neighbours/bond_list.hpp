@@ -1,11 +1,11 @@
 #pragma once
-// The reference-configuration bonds of total Lagrangian SPH (DESIGN.md section 2, "a bond list"):
-// for every particle i, the particles j of the same continuum within the kernel support of the
-// reference smoothing length, |X_i - X_j| < kappa h0_ij with h0_ij = (h0_i + h0_j) / 2, built once
-// from the reference positions X and kept for the whole run. Stored as CSR (offsets + neighbour
-// indices, contiguous) with, per bond, the reference kernel value W0_ij = W(|X_ij|, h0_ij) and
-// gradient grad0 W_ij = grad_X_i W(X_ij, h0_ij), X_ij = X_i - X_j. The list is full (j in i's
-// row iff i in j's row) and h0_ij symmetric, so grad0 W_ji = -grad0 W_ij exactly.
+// The reference-configuration bonds of total Lagrangian SPH (docs/architecture.md, "Neighbours,
+// pairs and bonds"): for every particle i, the particles j of the same continuum within the kernel
+// support of the reference smoothing length, |X_i - X_j| < kappa h0_ij with h0_ij = (h0_i + h0_j) /
+// 2, built once from the reference positions X and kept for the whole run. Stored as CSR (offsets +
+// neighbour indices, contiguous) with, per bond, the reference kernel value W0_ij = W(|X_ij|,
+// h0_ij) and gradient grad0 W_ij = grad_X_i W(X_ij, h0_ij), X_ij = X_i - X_j. The list is full (j
+// in i's row iff i in j's row) and h0_ij symmetric, so grad0 W_ji = -grad0 W_ij exactly.
 
 #include <cstddef>
 #include <cstdint>

@@ -82,7 +82,7 @@ class NeighbourSearch {
 };
 
 /// Every pair with r_ij < kappa h_ij + skin within one continuum, by testing all pairs: the
-/// reference the cell-list search is tested against (CASES.md A5). O(n^2).
+/// reference the cell-list search is tested against (docs/validation.md, case A5). O(n^2).
 template <int Dim>
 PairList brute_force_pairs(const Particles<Dim>& particles, double kappa, double skin);
 

@@ -1,7 +1,7 @@
 #pragma once
 // A compressed (CSR) list of interacting pairs: the neighbours of particle i are
 // neighbours[offsets[i] .. offsets[i+1]). The list is full (j in i's list iff i in j's list), so a
-// gather loop over i needs no atomics (DESIGN.md section 4).
+// gather loop over i needs no atomics (docs/architecture.md, "Performance rules").
 
 #include <cstddef>
 #include <cstdint>
@@ -40,7 +40,8 @@ struct PairList {
 ///   acc = init(i); for each neighbour j: pair(i, j, acc); finish(i, acc).
 /// A pair functor that takes (i, j, k, acc) also gets the entry k of the pair in the list (to read
 /// per-pair data aligned with it, such as the damage weights of damage/pair_damage.hpp).
-/// Physics terms are the pair functor; the loop owns threading (DESIGN.md section 2).
+/// Physics terms are the pair functor; the loop owns threading (docs/architecture.md, "Pair terms
+/// and the pair loop").
 template <class Init, class Pair, class Finish>
 void for_each_particle_pairs(const PairList& pairs, Init&& init, Pair&& pair, Finish&& finish) {
   const std::size_t n = pairs.particle_count();

@@ -1,6 +1,7 @@
 #pragma once
 // The one declaration of a particle field: its name, symbol, SI unit and meaning. Writers, the XDMF
-// sidecar and the ParaView reader take names and units from here (DESIGN.md section 2).
+// sidecar and the ParaView reader take names and units from here (docs/architecture.md, "Particles
+// and fields").
 
 #include <string_view>
 

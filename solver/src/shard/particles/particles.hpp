@@ -1,5 +1,6 @@
 #pragma once
-// Particle state as a structure of arrays: one contiguous array per field (DESIGN.md section 2).
+// Particle state as a structure of arrays: one contiguous array per field (docs/architecture.md,
+// "Particles and fields").
 
 #include <cstddef>
 #include <cstdint>

@@ -6,10 +6,10 @@
 //   correction matrix  A_i = sum_j V_j grad_i W_ij (x) (x_j - x_i),
 //   corrected gradient G_ij = A_i^-1 grad_i W_ij,
 // so that sum_j V_j W~_ij = 1 and sum_j V_j (f_j - f_i) G_ij = grad f exactly for every linear
-// field f, at free surfaces and corners too (patch test, CASES.md A2). The Shepard factor of
-// grad W~ cancels in A^-1 grad W~, so G uses grad W directly. Where A_i is singular (a particle
-// with fewer than Dim + 1 non-coplanar neighbours, e.g. an isolated fragment) G falls back to the
-// uncorrected gradient; the count of such particles is reported.
+// field f, at free surfaces and corners too (patch test, docs/validation.md, case A2). The Shepard
+// factor of grad W~ cancels in A^-1 grad W~, so G uses grad W directly. Where A_i is singular (a
+// particle with fewer than Dim + 1 non-coplanar neighbours, e.g. an isolated fragment) G falls back
+// to the uncorrected gradient; the count of such particles is reported.
 
 #include <cstddef>
 #include <span>

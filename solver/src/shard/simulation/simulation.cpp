@@ -17,7 +17,8 @@
 namespace shard {
 
 namespace {
-/// Particles are re-sorted by cell after this many neighbour rebuilds (DESIGN.md section 4).
+/// Particles are re-sorted by cell after this many neighbour rebuilds (docs/architecture.md,
+/// "Performance rules").
 constexpr long kRebuildsPerReorder = 20;
 
 /// The formulation settings that follow from the rest of the model: solids need grad v for their
