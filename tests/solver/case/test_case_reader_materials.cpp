@@ -36,7 +36,7 @@ TEST(CaseReaderMaterials, TakesAPresetWithItsParameters) {
   EXPECT_EQ(m.preset, "ofhc-copper");
   EXPECT_EQ(m.model.eos.model->name, "mie-gruneisen");
   EXPECT_EQ(m.model.strength.model->name, "johnson-cook");
-  EXPECT_DOUBLE_EQ(m.model.strength.value("A"), 90e6);  // CASES.md D2
+  EXPECT_DOUBLE_EQ(m.model.strength.value("A"), 90e6);  // docs/validation.md, case D2
   EXPECT_DOUBLE_EQ(m.model.eos.value("c0"), 3940.0);
 }
 
@@ -126,7 +126,7 @@ elastic_constants = { bulk_modulus = 2e9, shear_modulus = 1e9 }
 }
 
 TEST(CaseReaderMaterials, TakesATillotsonMaterialDefinedByItsParameters) {
-  // CASES.md F4 aluminium, defined in the case with a von Mises strength.
+  // docs/validation.md, case F4 aluminium, defined in the case with a von Mises strength.
   const CaseSpec spec = read_case_string(solid_case(R"(eos = "tillotson"
 strength = "von-mises"
 [materials.parameters]
