@@ -1,8 +1,9 @@
 #pragma once
 // `shard run CASE --seeds N [--jobs J]`: an ensemble of N draws of a case's random flaws. Draw k
 // is the case with every flaw seed moved by k (case/flaw_seeds.hpp), run as its own `shard run`
-// process into DIR/draw-K/ (K = k with three digits), J at a time with the threads (OMP_NUM_THREADS,
-// default the cores) shared among them; `shard fragments DIR/draw-*/NAME.h5` then reports the ensemble (docs/cli.md, "Ensembles").
+// process into DIR/draw-K/ (K = k with three digits), J at a time with the threads
+// (OMP_NUM_THREADS, default the cores) shared among them; `shard fragments DIR/draw-*/NAME.h5` then
+// reports the ensemble (docs/cli.md, "Ensembles").
 
 #include <ostream>
 

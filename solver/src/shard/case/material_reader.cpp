@@ -20,8 +20,8 @@ namespace shard::case_reading {
 namespace {
 
 constexpr std::string_view material_keys[] = {
-    "name", "preset", "eos", "strength", "gamma", "parameters", "elastic_constants", "damage",
-    "failure"};
+    "name",   "preset", "eos", "strength", "gamma", "parameters", "elastic_constants",
+    "damage", "failure"};
 constexpr std::string_view elastic_keys[] = {"youngs_modulus", "poisson_ratio", "bulk_modulus",
                                              "shear_modulus", "bulk_sound_speed"};
 

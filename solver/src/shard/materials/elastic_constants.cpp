@@ -11,13 +11,15 @@ ElasticConstants elastic_constants_from(const ElasticInput& in, double rho0) {
                     in.bulk_modulus.has_value() + in.shear_modulus.has_value() +
                     in.bulk_sound_speed.has_value();
   if (given != 2)
-    throw std::invalid_argument("give exactly two elastic constants (of youngs_modulus, "
-                                "poisson_ratio, bulk_modulus, shear_modulus, bulk_sound_speed), "
-                                "not " +
-                                std::to_string(given));
+    throw std::invalid_argument(
+        "give exactly two elastic constants (of youngs_modulus, "
+        "poisson_ratio, bulk_modulus, shear_modulus, bulk_sound_speed), "
+        "not " +
+        std::to_string(given));
   if (in.bulk_modulus && in.bulk_sound_speed)
-    throw std::invalid_argument("bulk_modulus and bulk_sound_speed both give K = rho0 c0^2: give "
-                                "one of them with youngs_modulus, poisson_ratio or shear_modulus");
+    throw std::invalid_argument(
+        "bulk_modulus and bulk_sound_speed both give K = rho0 c0^2: give "
+        "one of them with youngs_modulus, poisson_ratio or shear_modulus");
   std::optional<double> K = in.bulk_modulus, G = in.shear_modulus;
   if (in.bulk_sound_speed) {
     if (!(rho0 > 0.0)) throw std::invalid_argument("bulk_sound_speed needs the density rho0 > 0");

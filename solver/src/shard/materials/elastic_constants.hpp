@@ -3,8 +3,8 @@
 // the bulk modulus K, the shear modulus G, or the bulk sound speed c0 = sqrt(K / rho0). Two of
 // them fix the others (isotropic linear elasticity; e.g. Timoshenko & Goodier 1970, or any
 // handbook's conversion table):
-//   K = E / (3 (1 - 2 nu)),  G = E / (2 (1 + nu)),  K = E G / (3 (3 G - E)),  G = 3 K E / (9 K - E),
-//   G = 3 K (1 - 2 nu) / (2 (1 + nu)),  K = 2 G (1 + nu) / (3 (1 - 2 nu)),  K = rho0 c0^2.
+//   K = E / (3 (1 - 2 nu)),  G = E / (2 (1 + nu)),  K = E G / (3 (3 G - E)),  G = 3 K E / (9 K -
+//   E), G = 3 K (1 - 2 nu) / (2 (1 + nu)),  K = 2 G (1 + nu) / (3 (1 - 2 nu)),  K = rho0 c0^2.
 // The case file's `elastic_constants` of a material (docs/case-file.md) goes through here once, to
 // the EOS's bulk stiffness and the strength model's shear modulus.
 
@@ -28,7 +28,8 @@ struct ElasticConstants {
     return 9.0 * bulk_modulus * shear_modulus / (3.0 * bulk_modulus + shear_modulus);
   }
   double poisson_ratio() const {
-    return (3.0 * bulk_modulus - 2.0 * shear_modulus) / (2.0 * (3.0 * bulk_modulus + shear_modulus));
+    return (3.0 * bulk_modulus - 2.0 * shear_modulus) /
+           (2.0 * (3.0 * bulk_modulus + shear_modulus));
   }
 };
 
