@@ -40,4 +40,9 @@ add_test(NAME cli_sigkill
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_sigkill.sh $<TARGET_FILE:shard> ${PROJECT_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/sigkill)
 set_tests_properties(cli_sigkill PROPERTIES LABELS "cli" TIMEOUT 300)
+# Ctrl-C during a run with checkpoints, then shard resume: the result equals an uninterrupted one.
+add_test(NAME cli_interrupt_restart
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_interrupt_restart.sh $<TARGET_FILE:shard>
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/interrupt_restart)
+set_tests_properties(cli_interrupt_restart PROPERTIES LABELS "cli" TIMEOUT 300)
 shard_limit_test_threads()
