@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "interrupt_signals.hpp"
 #include "shard/case/case_reader.hpp"
 #include "shard/case/flaw_seeds.hpp"
 #include "shard/monitoring/progress_reporter.hpp"
@@ -27,10 +28,6 @@
 namespace shard::cli {
 
 namespace {
-volatile std::sig_atomic_t stop_signal = 0;  // SIGINT or SIGTERM received by the driver
-extern "C" void remember_stop_signal(int signal) {
-  stop_signal = signal;
-}
 
 std::string draw_folder(int k) {
   std::ostringstream name;
@@ -107,9 +104,7 @@ int run_ensemble(const RunOptions& run, const EnsembleOptions& ensemble, std::os
     throw std::invalid_argument("--seeds: " + run.case_file.string() +
                                 " has no random draw (no failure or damage model with a seed), so "
                                 "every draw would be the same run");
-  const std::filesystem::path root =
-      run.output_directory.empty() ? std::filesystem::current_path() / "runs" / run.case_file.stem()
-                                   : run.output_directory;
+  const std::filesystem::path root = run_directory(run);
   std::vector<std::filesystem::path> results;
   for (int k = 0; k < ensemble.seeds; ++k) {
     results.push_back(root / draw_folder(k) / (spec.output.name + ".h5"));
@@ -125,13 +120,10 @@ int run_ensemble(const RunOptions& run, const EnsembleOptions& ensemble, std::os
       << seeds << " flaw seed(s), each moved by the draw's index), " << jobs << " at a time, "
       << threads << " thread(s) each, into " << root.string() << "\n";
 
-  struct sigaction action {};
-  action.sa_handler = remember_stop_signal;  // no SA_RESTART: waitpid returns on a signal
-  sigemptyset(&action.sa_mask);
-  struct sigaction old_int {
-  }, old_term{};
-  sigaction(SIGINT, &action, &old_int);
-  sigaction(SIGTERM, &action, &old_term);
+  // SIGINT / SIGTERM (interrupt_signals.hpp: no SA_RESTART, so waitpid returns on one) are passed
+  // on to the running draws; a second one ends the driver at once.
+  const InterruptSignals interrupts;
+  const volatile std::sig_atomic_t& stop_signal = *InterruptSignals::flag();
 
   const auto start = std::chrono::steady_clock::now();
   std::map<pid_t, Draw> running;
@@ -172,8 +164,6 @@ int run_ensemble(const RunOptions& run, const EnsembleOptions& ensemble, std::os
     else if (first_failure == 0)
       first_failure = code;
   }
-  sigaction(SIGINT, &old_int, nullptr);
-  sigaction(SIGTERM, &old_term, nullptr);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -187,7 +177,7 @@ int run_ensemble(const RunOptions& run, const EnsembleOptions& ensemble, std::os
       << "\n";
   out << "  fragments            shard fragments "
       << (root / "draw-*" / (spec.output.name + ".h5")).string() << "\n";
-  if (stop_signal && first_failure == 0) first_failure = 128 + stop_signal;
+  if (stop_signal && first_failure == 0) first_failure = exit_code_for_signal(stop_signal);
   return first_failure;
 }
 

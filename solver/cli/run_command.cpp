@@ -198,11 +198,13 @@ int run_case(const RunOptions& options, std::ostream& out, std::ostream& err) {
   const std::string case_text = read_text(options.case_file);
   if (const auto warning = smoothing_length_warning(spec.run))
     err << "shard: warning: " << options.case_file.string() << ": " << *warning << "\n";
-  const std::filesystem::path directory =
-      options.output_directory.empty()
-          ? std::filesystem::current_path() / "runs" / options.case_file.stem()
-          : options.output_directory;
-  return run_dimension(spec, case_text, directory, options, nullptr, out, err);
+  return run_dimension(spec, case_text, run_directory(options), options, nullptr, out, err);
+}
+
+std::filesystem::path run_directory(const RunOptions& options) {
+  return options.output_directory.empty()
+             ? std::filesystem::current_path() / "runs" / options.case_file.stem()
+             : options.output_directory;
 }
 
 int restart_case(const RunOptions& options, std::ostream& out, std::ostream& err) {

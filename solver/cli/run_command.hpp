@@ -28,6 +28,9 @@ struct RunOptions {
 /// stopped by a guard, 130 / 143 interrupted by SIGINT / SIGTERM. Throws CaseError on bad input.
 int run_case(const RunOptions& options, std::ostream& out, std::ostream& err);
 
+/// The run directory: -o's, or runs/<case stem> under the current directory.
+std::filesystem::path run_directory(const RunOptions& options);
+
 /// `shard run CASE --restart RESULT` and `shard resume RESULT` (docs/cli.md, "Restart"): the case
 /// checked against the checkpoint's, the state restored, the result truncated to the checkpoint
 /// and continued; "nothing to do" when the run is complete under the case's limits.
