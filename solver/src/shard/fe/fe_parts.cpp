@@ -29,9 +29,14 @@ void FeParts::limit_time_step(const Particles<3>& /*particles*/, double /*cfl*/,
   }
 }
 
+void FeParts::advance_bodies(double /*t*/, double dt) {
+  for (HexSolid& part : parts_)
+    part.advance(dt);
+}
+
 void FeParts::end_step(Particles<3>& /*particles*/, double /*t*/, double dt) {
   for (HexSolid& part : parts_)
-    part.step(dt);
+    part.finish_step(dt);
 }
 
 double FeParts::potential_energy() const {

@@ -53,7 +53,9 @@ class FeParts final : public PhysicsPackage<3> {
 
   void limit_time_step(const Particles<3>& particles, double cfl,
                        TimeStepVote& vote) const override;
-  /// One central-difference step of dt of every part (see above).
+  /// Every part's central-difference step up to its last half kick (see above).
+  void advance_bodies(double t, double dt) override;
+  /// Every part's last half kick.
   void end_step(Particles<3>& particles, double t, double dt) override;
   double potential_energy() const override;
   PackageTotals totals() const override;

@@ -66,6 +66,7 @@ HexSolid::HexSolid(HexMesh mesh, std::vector<Material> materials,
   S_old_.assign(ne, Mat<3>::Zero());
   f_stress_.assign(nn, Vec<3>::Zero());
   f_hourglass_ = f_stress_;
+  f_external_ = f_stress_;
 }
 
 void HexSolid::fix_velocity_component(std::size_t node, int component) {
@@ -147,7 +148,20 @@ void HexSolid::compute_forces() {
     }
     f_stress_[n] = fs;
     f_hourglass_[n] = fh;
-    mesh_.a[n] = (fs + fh) / mesh_.m[n];
+    mesh_.a[n] = (fs + fh + f_external_[n]) / mesh_.m[n];
+  }
+  constrain(mesh_.a);
+}
+
+void HexSolid::set_external_forces(const std::vector<Vec<3>>& forces) {
+  const std::size_t nn = mesh_.node_count();
+  if (forces.size() != nn)
+    throw std::invalid_argument("HexSolid::set_external_forces: " + std::to_string(forces.size()) +
+                                " forces for " + std::to_string(nn) + " nodes");
+#pragma omp parallel for schedule(static) if (parallel_worth(nn))
+  for (std::size_t n = 0; n < nn; ++n) {
+    f_external_[n] = forces[n];
+    mesh_.a[n] = (f_stress_[n] + f_hourglass_[n] + forces[n]) / mesh_.m[n];
   }
   constrain(mesh_.a);
 }
@@ -182,6 +196,11 @@ std::size_t HexSolid::time_step_element() const {
 }
 
 void HexSolid::step(double dt) {
+  advance(dt);
+  finish_step(dt);
+}
+
+void HexSolid::advance(double dt) {
   const double half = 0.5 * dt;
   const std::size_t nn = mesh_.node_count();
   const std::size_t ne = mesh_.element_count();
@@ -266,6 +285,11 @@ void HexSolid::step(double dt) {
   update_thermodynamic_state(materials_, p);
   set_characteristic_lengths();
   compute_forces();
+}
+
+void HexSolid::finish_step(double dt) {
+  const double half = 0.5 * dt;
+  const std::size_t nn = mesh_.node_count();
 #pragma omp parallel for schedule(static) if (parallel_worth(nn))
   for (std::size_t n = 0; n < nn; ++n)
     mesh_.v[n] += half * mesh_.a[n];
@@ -287,6 +311,7 @@ void HexSolid::save_state(StateArchive& archive, const std::string& prefix) cons
   archive.put(prefix + "x", mesh_.x);
   archive.put(prefix + "v", mesh_.v);
   archive.put(prefix + "a", mesh_.a);
+  archive.put(prefix + "external_forces", f_external_);
   points_.for_each_field([&](const FieldInfo& info, const auto& values) {
     archive.put(prefix + "points/" + std::string(info.name), values);
   });
@@ -308,6 +333,7 @@ void HexSolid::restore_state(const StateArchive& archive, const std::string& pre
   get("x", mesh_.x, nn);
   get("v", mesh_.v, nn);
   get("a", mesh_.a, nn);
+  get("external_forces", f_external_, nn);
   points_.for_each_field([&](const FieldInfo& info, auto& values) {
     get("points/" + std::string(info.name), values, ne);
   });

@@ -85,14 +85,29 @@ class HexSolid {
   double stable_time_step() const;
   /// The element that sets stable_time_step().
   std::size_t time_step_element() const;
-  /// One kick-drift-kick step of length dt.
+  /// One kick-drift-kick step of length dt: advance(dt), then finish_step(dt), with the external
+  /// forces of the last set_external_forces held over the step.
   void step(double dt);
+  /// The step up to its last half kick: the half kick with a_n, the drift, the elements' stress,
+  /// energy and internal forces at x_{n+1}, and a_{n+1} from them and the external forces held.
+  /// Between advance and finish_step a coupling sets the external forces of x_{n+1}
+  /// (fe/fe_parts.hpp: the SPH-FE contact, evaluated with the particles at the same time).
+  void advance(double dt);
+  /// The last half kick v_{n+1} = v_{n+1/2} + dt/2 a_{n+1}.
+  void finish_step(double dt);
+  /// Sets the external nodal forces (N, one per node, held until the next call; zero at the start)
+  /// and the accelerations a = (f_stress + f_hourglass + f_external) / m from them. Throws
+  /// std::invalid_argument for another count.
+  void set_external_forces(const std::vector<Vec<3>>& forces);
+  /// The external nodal forces held, N.
+  const std::vector<Vec<3>>& external_forces() const { return f_external_; }
 
   HexSolidEnergies energies() const;
 
   /// Puts the state that decides the later steps under `prefix` in `archive` (for a checkpoint):
-  /// the nodes' x, v and a, every field of the integration points, the stiffness-form hourglass
-  /// forces, the hourglass velocities and energies and tr D of the last step.
+  /// the nodes' x, v and a, the external forces, every field of the integration points, the
+  /// stiffness-form hourglass forces, the hourglass velocities and energies and tr D of the last
+  /// step.
   void save_state(StateArchive& archive, const std::string& prefix) const;
   /// Takes back what save_state put, into a part made from the same mesh and materials (after
   /// start()); the geometry and the nodal forces are evaluated again from it, to the same bits.
@@ -116,7 +131,7 @@ class HexSolid {
  private:
   /// The nodal forces and accelerations from the elements' stress at the current positions
   /// (geometry_ set), with the hourglass forces Q of the stiffness form or those of the viscous
-  /// form from the hourglass velocities g_.
+  /// form from the hourglass velocities g_, and the external forces held.
   void compute_forces();
   void constrain(std::vector<Vec<3>>& vectors) const;
   /// h of every element from its geometry, rho, c and G (hexahedron.hpp).
@@ -143,7 +158,7 @@ class HexSolid {
   std::vector<double> rho_middle_;     ///< rho at the midpoint configuration during a step
   std::vector<Mat<3>> S_old_;          ///< S_n during a step
   // Per node.
-  std::vector<Vec<3>> f_stress_, f_hourglass_;
+  std::vector<Vec<3>> f_stress_, f_hourglass_, f_external_;
 };
 
 }  // namespace shard

@@ -7,6 +7,8 @@
 //
 //   start            once, after the first pair list and reorder (bonds, potentials from p, c)
 //   configure        once, before the first pair list: what the neighbour search must also list
+//   advance_bodies   after the particles' drift: the package's own bodies (FE parts) take their
+//                    step up to its last half kick, to the step's new time
 //   set_time         after the drift, at the step's new time, before the EOS (burn fraction)
 //   interaction_pairs  before the formulation's rates: the pairs it sees, and their weights
 //   add_rates        after the formulation's rates: forces and heating of the package's own pairs
@@ -126,6 +128,11 @@ class PhysicsPackage {
   /// Called once, after the first pair list and the first reorder, before the first rates.
   virtual void start(const Particles<Dim>& /*particles*/) {}
 
+  /// After the particles' drift of the step of dt (s) that ends at time t (s): the package's own
+  /// bodies that are not particles move to t, so that add_rates sees them and the particles at
+  /// one time (an FE part's first half kick, drift and internal forces; its last half kick is in
+  /// end_step).
+  virtual void advance_bodies(double /*t*/, double /*dt*/) {}
   /// The state that follows from the time alone, at the step's new time t (s): after the drift,
   /// before the equation of state.
   virtual void set_time(Particles<Dim>& /*particles*/, double /*t*/) {}

@@ -367,6 +367,8 @@ void Simulation<Dim>::predict_state(double dt) {
   if (!model_.boundaries.empty()) model_.boundaries.constrain_velocity(p, time_ + dt, {}, {});
   return_to_yield_surface(model_.materials, p, dt, false);
   for (const auto& package : packages_)
+    package->advance_bodies(time_ + dt, dt);  // FE parts to the new time, before the contacts
+  for (const auto& package : packages_)
     package->set_time(p, time_ + dt);  // the burn fraction at the new time, before the EOS
   refresh_neighbours(false);
 }
