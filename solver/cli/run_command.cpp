@@ -240,6 +240,35 @@ void warn(std::ostream& err, JsonProgress* json, const std::string& message) {
   if (json) json->warnings.push_back(message);
 }
 
+/// Warns of each FE body that no [[contacts]] entry pairs with an SPH body, in a case that has
+/// SPH bodies: the two move as if the other were not there.
+void warn_unmet_fe_bodies(const CaseSpec& spec, const std::filesystem::path& case_file,
+                          std::ostream& err, JsonProgress* json) {
+  const auto is_fe = [&](const std::string& name) {
+    return std::any_of(spec.bodies.begin(), spec.bodies.end(), [&](const BodySpec& body) {
+      return body.name == name && body.discretisation == Discretisation::fe;
+    });
+  };
+  const bool has_sph = std::any_of(spec.bodies.begin(), spec.bodies.end(), [&](const BodySpec& b) {
+    return b.discretisation == Discretisation::sph;
+  });
+  if (!has_sph) return;
+  for (const BodySpec& body : spec.bodies) {
+    if (body.discretisation != Discretisation::fe) continue;
+    const bool met = std::any_of(spec.contacts.begin(), spec.contacts.end(), [&](const auto& c) {
+      return std::any_of(c.pairs.begin(), c.pairs.end(), [&](const auto& pair) {
+        return (pair.first == body.name && !is_fe(pair.second)) ||
+               (pair.second == body.name && !is_fe(pair.first));
+      });
+    });
+    if (!met)
+      warn(err, json,
+           case_file.string() + ": the FE body '" + body.name + "'" +
+               " meets no SPH body (no [[contacts]] entry names it with one): they move as if "
+               "the other were not there");
+  }
+}
+
 /// `shard run CASE` with the JSON stream's side (null for --progress text).
 int run_with(const RunOptions& options, std::ostream& out, std::ostream& err, JsonProgress* json) {
   if (!options.restart_result.empty()) return restart_with(options, out, err, json);
@@ -253,13 +282,7 @@ int run_with(const RunOptions& options, std::ostream& out, std::ostream& err, Js
   const std::string case_text = read_text(options.case_file);
   if (const auto warning = smoothing_length_warning(spec.run))
     warn(err, json, options.case_file.string() + ": " + *warning);
-  const auto is_fe = [](const BodySpec& body) { return body.discretisation == Discretisation::fe; };
-  if (std::any_of(spec.bodies.begin(), spec.bodies.end(), is_fe) &&
-      !std::all_of(spec.bodies.begin(), spec.bodies.end(), is_fe))
-    warn(err, json,
-         options.case_file.string() +
-             ": the case has FE and SPH bodies; they do not interact yet (SPH-FE contact is not "
-             "written): each moves as if the others were not there");
+  warn_unmet_fe_bodies(spec, options.case_file, err, json);
   return run_dimension(spec, case_text, run_directory(options), options, nullptr, out, err, json);
 }
 

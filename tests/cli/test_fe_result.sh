@@ -10,7 +10,7 @@ rm -rf "$work"; mkdir -p "$work"
 cp "$source/tests/cli/fe_bar_case.toml" "$work/fe.toml"
 cd "$work"
 "$shard" run fe.toml --output out > run.log 2> run.err
-grep -q "they do not interact yet" run.err || { echo "no FE-SPH warning"; cat run.err; exit 1; }
+grep -q "meets no SPH body" run.err || { echo "no FE-SPH warning"; cat run.err; exit 1; }
 "$shard" info out/fe.h5 > info.txt
 grep -q "FE part       bar: 459 nodes, 200 hexahedra" info.txt || { cat info.txt; exit 1; }
 grep -q "all with Fletcher32 checksums" info.txt || { cat info.txt; exit 1; }

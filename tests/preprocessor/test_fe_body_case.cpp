@@ -134,7 +134,8 @@ TEST(FeBodyCase, RefusedKeysAreNamed) {
   message = refusal(replaced(bar_case(), "\"fe\"", "\"fem\""));
   EXPECT_NE(message.find("bodies[0].discretisation"), std::string::npos) << message;
   EXPECT_NE(message.find("'fe'"), std::string::npos) << message;
-  // What FE bodies do not meet yet: a wall acting on every body, contact with an SPH body.
+  // What FE bodies do not meet yet: a wall acting on every body, contact between FE bodies
+  // (contact with an SPH body reads).
   message = refusal(bar_case(
       "", "[[boundaries]]\ntype = \"rigid-plane\"\npoint = [0, 0, 0]\nnormal = [1, 0, 0]\n"));
   EXPECT_NE(message.find("boundaries[0]"), std::string::npos) << message;
@@ -142,9 +143,12 @@ TEST(FeBodyCase, RefusedKeysAreNamed) {
   const std::string block =
       "[[bodies]]\nname = \"block\"\nmaterial = \"steel\"\nshape = { type = \"box\", min = [-0.02, "
       "-0.002, -0.002], max = [-0.01, 0.002, 0.002] }\nspacing = 0.002\n";
-  message = refusal(bar_case("", block + "[[contacts]]\nbodies = [\"bar\", \"block\"]\n"));
+  EXPECT_EQ(refusal(bar_case("", block + "[[contacts]]\nbodies = [\"bar\", \"block\"]\n")), "");
+  const std::string fe_block =
+      replaced(block, "spacing = 0.002\n", "spacing = 0.002\ndiscretisation = \"fe\"\n");
+  message = refusal(bar_case("", fe_block + "[[contacts]]\nbodies = [\"bar\", \"block\"]\n"));
   EXPECT_NE(message.find("contacts[0].bodies"), std::string::npos) << message;
-  EXPECT_NE(message.find("not written yet"), std::string::npos) << message;
+  EXPECT_NE(message.find("FE-FE contact is not written yet"), std::string::npos) << message;
   // In 2D.
   text = replaced(bar_case(), "dimension = 3", "dimension = 2");
   text = replaced(text, "min = [0.01, -0.002, -0.002], max = [0.11, 0.002, 0.002]",

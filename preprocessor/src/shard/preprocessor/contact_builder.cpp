@@ -13,8 +13,31 @@ void build_contacts(const CaseSpec& spec, Model<Dim>& model) {
       throw std::invalid_argument("contact: unknown body '" + name + "'");
     return static_cast<int>(found - model.body_names.begin());
   };
+  const auto fe_index_of = [&](const std::string& name) {
+    for (std::size_t k = 0; k < model.fe_bodies.size(); ++k)
+      if (model.fe_bodies[k].name == name) return static_cast<int>(k);
+    return -1;
+  };
   for (const ContactSpec& contact : spec.contacts) {
     for (const auto& [a, b] : contact.pairs) {
+      const int fe_a = fe_index_of(a), fe_b = fe_index_of(b);
+      if (fe_a >= 0 && fe_b >= 0)
+        throw std::invalid_argument("contact between '" + a + "' and '" + b +
+                                    "': FE-FE contact is not written yet");
+      if (fe_a >= 0 || fe_b >= 0) {
+        // An SPH body and an FE body (fe/particle_face_contact.hpp).
+        ParticleFaceContactDefinition d;
+        d.body = index_of(fe_a >= 0 ? b : a);
+        d.fe_body = fe_a >= 0 ? fe_a : fe_b;
+        d.stiffness = contact.stiffness;
+        d.exponent = contact.exponent;
+        d.spacing = contact.spacing;
+        d.friction.static_coefficient = contact.static_friction;
+        d.friction.dynamic_coefficient = contact.dynamic_friction.value_or(contact.static_friction);
+        d.friction.decay = contact.friction_decay;
+        model.fe_contacts.push_back(d);
+        continue;
+      }
       ContactDefinition d;
       d.body_a = index_of(a);
       d.body_b = index_of(b);

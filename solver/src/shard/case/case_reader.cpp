@@ -489,7 +489,7 @@ void check_image_boundary_case(const TableReader& document, const CaseSpec& spec
 
 /// What FE bodies do not meet yet, refused at the entry that asks for it: walls, prescribed sets,
 /// symmetry planes and periodic boundaries act on particles only, and contact is between SPH
-/// bodies (SPH-FE contact is not written yet, docs/case-file.md).
+/// bodies or an SPH and an FE body (FE-FE contact is not written yet, docs/case-file.md).
 void check_fe_interactions(const CaseSpec& spec) {
   const auto is_fe = [&](const std::string& name) {
     return std::any_of(spec.bodies.begin(), spec.bodies.end(), [&](const BodySpec& body) {
@@ -531,13 +531,12 @@ void check_fe_interactions(const CaseSpec& spec) {
   }
   for (std::size_t k = 0; k < spec.contacts.size(); ++k)
     for (const auto& [a, b] : spec.contacts[k].pairs)
-      if (is_fe(a) || is_fe(b)) {
+      if (is_fe(a) && is_fe(b)) {
         const ContactSpec& contact = spec.contacts[k];
         throw CaseError(contact.where.file, contact.where.line, contact.where.column,
                         indexed("contacts", k) + ".bodies",
-                        "SPH-FE and FE-FE contact is not written yet; " +
-                            in_quotes(is_fe(a) ? a : b) +
-                            " is an FE body (list the SPH bodies in `bodies`)");
+                        "FE-FE contact is not written yet; " + in_quotes(a) + " and " +
+                            in_quotes(b) + " are FE bodies (an FE body meets SPH bodies)");
       }
 }
 

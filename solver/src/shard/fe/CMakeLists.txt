@@ -6,5 +6,7 @@ target_sources(shard_solver PRIVATE
   hex_hourglass.cpp
   hex_solid.cpp
   fe_parts.cpp
+  hex_surface.cpp
+  particle_face_contact.cpp
   quadrilateral.cpp
 )

@@ -1,7 +1,8 @@
 #pragma once
 // An FE body of a model (a case's [[bodies]] entry with discretisation = "fe", docs/case-file.md):
 // its name, its mesh of 8-node hexahedra in the initial state and its material. The Simulation
-// steps it as a HexSolid (fe/fe_parts.hpp); FE bodies and particles do not interact yet.
+// steps it as a HexSolid (fe/fe_parts.hpp); it meets the SPH bodies a [[contacts]] entry pairs
+// it with (fe/particle_face_contact.hpp).
 
 #include <cstdint>
 #include <string>

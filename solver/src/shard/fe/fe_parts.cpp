@@ -1,14 +1,23 @@
 #include "shard/fe/fe_parts.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "shard/particles/material_fields.hpp"
 
 namespace shard {
 
 FeParts::FeParts(const std::vector<FeBody>& bodies, const std::vector<Material>& materials,
-                 HexSolidParameters parameters) {
+                 HexSolidParameters parameters)
+    : FeParts(bodies, materials, {}, Particles<3>{}, {}, KernelType::cubic_spline, parameters) {}
+
+FeParts::FeParts(const std::vector<FeBody>& bodies, const std::vector<Material>& materials,
+                 const std::vector<ParticleFaceContactDefinition>& contacts,
+                 const Particles<3>& particles, const std::vector<std::string>& body_names,
+                 KernelType kernel, HexSolidParameters parameters)
+    : body_names_(body_names) {
   parts_.reserve(bodies.size());
   for (const FeBody& body : bodies) {
     names_.push_back(body.name);
@@ -16,16 +25,44 @@ FeParts::FeParts(const std::vector<FeBody>& bodies, const std::vector<Material>&
     parts_.emplace_back(body.mesh, materials, std::move(element_material), parameters);
     parts_.back().start();
   }
+  for (const ParticleFaceContactDefinition& contact : contacts)
+    if (contact.fe_body < 0 || static_cast<std::size_t>(contact.fe_body) >= parts_.size())
+      throw std::invalid_argument("SPH-FE contact: the FE body index names no FE body");
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    // The elements' mean P-wave modulus rho c^2 at the start, for the stiffness rule.
+    const Particles<3>& points = parts_[k].points();
+    double modulus = 0.0;
+    for (std::size_t e = 0; e < points.size(); ++e)
+      modulus += points.rho[e] * points.c[e] * points.c[e] / static_cast<double>(points.size());
+    std::vector<ParticleFaceInteraction> interactions;
+    for (const ParticleFaceContactDefinition& contact : contacts)
+      if (static_cast<std::size_t>(contact.fe_body) == k)
+        interactions.push_back(resolve_particle_face_contact(
+            contact, particles, body_names, names_[k], modulus, Kernel<3>(kernel)));
+    contacts_.emplace_back(parts_[k].mesh(), std::move(interactions));
+    contact_forces_.emplace_back(parts_[k].mesh().node_count(), Vec<3>::Zero());
+  }
   displacement_.resize(parts_.size());
   stress_.resize(parts_.size());
 }
 
-void FeParts::limit_time_step(const Particles<3>& /*particles*/, double /*cfl*/,
-                              TimeStepVote& vote) const {
+void FeParts::limit_time_step(const Particles<3>& particles, double cfl, TimeStepVote& vote) const {
   for (const HexSolid& part : parts_) {
     const double dt = part.stable_time_step();
     if (dt < vote.dt)
       vote = {dt, TimeStepLimit::fe_element, std::numeric_limits<std::size_t>::max(), -1};
+  }
+  for (const ParticleFaceContact& contact : contacts_)
+    contact.limit_time_step(particles, cfl, vote);
+}
+
+void FeParts::add_rates(Particles<3>& particles, const RateInputs& inputs) {
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    if (contacts_[k].interactions().empty()) continue;
+    std::vector<Vec<3>>& forces = contact_forces_[k];
+    std::fill(forces.begin(), forces.end(), Vec<3>::Zero());
+    contacts_[k].add_forces(particles, inputs.rated, parts_[k].mesh(), inputs.dt, forces);
+    parts_[k].set_external_forces(forces);
   }
 }
 
@@ -37,13 +74,24 @@ void FeParts::advance_bodies(double /*t*/, double dt) {
 void FeParts::end_step(Particles<3>& /*particles*/, double /*t*/, double dt) {
   for (HexSolid& part : parts_)
     part.finish_step(dt);
+  for (const ParticleFaceContact& contact : contacts_)
+    penetrations_ += contact.penetrating_particles();
 }
 
 double FeParts::potential_energy() const {
-  double hourglass = 0.0;
+  double stored = 0.0;
   for (const HexSolid& part : parts_)
-    hourglass += part.energies().hourglass;
-  return hourglass;
+    stored += part.energies().hourglass;
+  for (const ParticleFaceContact& contact : contacts_)
+    stored += contact.energy();
+  return stored;
+}
+
+std::vector<RunCounter> FeParts::counters() const {
+  const bool any = std::any_of(contacts_.begin(), contacts_.end(),
+                               [](const auto& contact) { return !contact.interactions().empty(); });
+  if (!any) return {};
+  return {{"particle-steps behind an FE face", penetrations_}};
 }
 
 PackageTotals FeParts::totals() const {
@@ -82,7 +130,8 @@ void FeParts::write_outputs(PackageOutputs<3>& out) const {
                           {fe_fields::displacement, nullptr, &displacement_[k], nullptr},
                           {fields::velocity, nullptr, &mesh.v, nullptr},
                           {fields::acceleration, nullptr, &mesh.a, nullptr},
-                          {fields::mass, &mesh.m, nullptr, nullptr}};
+                          {fields::mass, &mesh.m, nullptr, nullptr},
+                          {fe_fields::contact_force, nullptr, &contact_forces_[k], nullptr}};
     output.element_fields = {{fe_fields::stress, nullptr, nullptr, &stress_[k]},
                              {fields::deviatoric_stress, nullptr, nullptr, &points.S},
                              {fields::pressure, &points.p, nullptr, nullptr},
@@ -96,19 +145,38 @@ void FeParts::write_outputs(PackageOutputs<3>& out) const {
                              {fields::mass, &points.m, nullptr, nullptr}};
     out.hex_part(output);
   }
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    const ParticleFaceContact& contact = contacts_[k];
+    for (std::size_t c = 0; c < contact.interactions().size(); ++c) {
+      const int body = contact.interactions()[c].body;
+      out.interface_force("contact(" + body_names_[body] + "," + names_[k] + ")",
+                          contact.interaction_forces()[c]);
+    }
+  }
 }
 
 void FeParts::save_state(StateArchive& archive) const {
   archive.put_value("part_count", parts_.size());
-  for (std::size_t k = 0; k < parts_.size(); ++k)
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
     parts_[k].save_state(archive, "part/" + std::to_string(k) + "/");
+    contacts_[k].save_state(archive, "part/" + std::to_string(k) + "/contact/");
+    archive.put("part/" + std::to_string(k) + "/contact_forces", contact_forces_[k]);
+  }
+  archive.put_value("penetrations", penetrations_);
 }
 
 void FeParts::restore_state(const StateArchive& archive) {
   if (archive.get_value<std::size_t>("part_count") != parts_.size())
     throw StateArchiveError("the state has another number of FE parts");
-  for (std::size_t k = 0; k < parts_.size(); ++k)
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
     parts_[k].restore_state(archive, "part/" + std::to_string(k) + "/");
+    contacts_[k].restore_state(archive, "part/" + std::to_string(k) + "/contact/");
+    archive.get("part/" + std::to_string(k) + "/contact_forces", contact_forces_[k]);
+    if (contact_forces_[k].size() != parts_[k].mesh().node_count())
+      throw StateArchiveError("the state's contact forces of FE part " + std::to_string(k) +
+                              " have another node count");
+  }
+  penetrations_ = archive.get_value<long>("penetrations");
 }
 
 }  // namespace shard

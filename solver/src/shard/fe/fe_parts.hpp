@@ -25,6 +25,7 @@
 
 #include "shard/fe/fe_body.hpp"
 #include "shard/fe/hex_solid.hpp"
+#include "shard/fe/particle_face_contact.hpp"
 #include "shard/physics/physics_package.hpp"
 
 namespace shard {
@@ -40,6 +41,11 @@ inline constexpr FieldInfo stress{"stress", "sigma", "Pa",
                                   FieldRank::tensor};
 inline constexpr FieldInfo bulk_viscosity{
     "bulk_viscosity", "q", "Pa", "element bulk viscosity of the last step", FieldRank::scalar};
+inline constexpr FieldInfo contact_force{
+    "contact_force", "f_c", "N",
+    "force of the SPH particles in contact on the node (normal and "
+    "friction)",
+    FieldRank::vector};
 }  // namespace fe_fields
 
 class FeParts final : public PhysicsPackage<3> {
@@ -48,6 +54,13 @@ class FeParts final : public PhysicsPackage<3> {
   /// std::invalid_argument for an inverted element or a material without a reference density).
   FeParts(const std::vector<FeBody>& bodies, const std::vector<Material>& materials,
           HexSolidParameters parameters = {});
+  /// The same, with the SPH-FE contacts of `contacts` between the particles' bodies (p, c set by
+  /// the EOS, for the stiffness rule) and the parts (resolve_particle_face_contact; throws
+  /// std::invalid_argument as it does, and for an FE body index out of range).
+  FeParts(const std::vector<FeBody>& bodies, const std::vector<Material>& materials,
+          const std::vector<ParticleFaceContactDefinition>& contacts, const Particles<3>& particles,
+          const std::vector<std::string>& body_names, KernelType kernel,
+          HexSolidParameters parameters = {});
   /// An empty package (Simulation::package<FeParts>() of a model without FE bodies).
   FeParts() = default;
 
@@ -55,20 +68,34 @@ class FeParts final : public PhysicsPackage<3> {
                        TimeStepVote& vote) const override;
   /// Every part's central-difference step up to its last half kick (see above).
   void advance_bodies(double t, double dt) override;
+  /// The SPH-FE contact forces with the particles and nodes at the step's new time: added to the
+  /// particles' rates, and held as the parts' external forces for their last half kick.
+  void add_rates(Particles<3>& particles, const RateInputs& inputs) override;
   /// Every part's last half kick.
   void end_step(Particles<3>& particles, double t, double dt) override;
+  /// The hourglass energy of the parts and the energy stored in the SPH-FE contacts.
   double potential_energy() const override;
   PackageTotals totals() const override;
+  /// Each part's mesh and fields, then the force of each SPH-FE contact on its SPH body as the
+  /// interface "contact(SPH,FE)" (the SPH and FE bodies' names).
   void write_outputs(PackageOutputs<3>& out) const override;
+  /// The particles found behind an FE face over the run (summed over the steps).
+  std::vector<RunCounter> counters() const override;
   void save_state(StateArchive& archive) const override;
   void restore_state(const StateArchive& archive) override;
 
   std::span<const std::string> names() const { return names_; }
   std::span<const HexSolid> parts() const { return parts_; }
+  /// Per part, its contact with the SPH bodies (empty interactions for none).
+  std::span<const ParticleFaceContact> contacts() const { return contacts_; }
 
  private:
   std::vector<std::string> names_;
+  std::vector<std::string> body_names_;  ///< the particles' bodies
   std::vector<HexSolid> parts_;
+  std::vector<ParticleFaceContact> contacts_;
+  std::vector<std::vector<Vec<3>>> contact_forces_;  ///< per part and node, N
+  long penetrations_ = 0;  ///< sum over the steps of the particles behind a face
   // Output buffers (write_outputs is const): per part, displacements and Cauchy stresses.
   mutable std::vector<std::vector<Vec<3>>> displacement_;
   mutable std::vector<std::vector<Mat<3>>> stress_;

@@ -12,6 +12,7 @@
 #include "shard/contact/contact_definition.hpp"
 #include "shard/damage/initial_crack.hpp"
 #include "shard/fe/fe_body.hpp"
+#include "shard/fe/particle_face_contact_definition.hpp"
 #include "shard/formulations/formulation.hpp"
 #include "shard/formulations/formulation_kind.hpp"
 #include "shard/materials/material.hpp"
@@ -53,6 +54,9 @@ struct Model {
   std::vector<PeriodicBoundary<Dim>> periodic_boundaries;
   /// Body pairs in contact (contact/body_contact.hpp), at most one entry per pair.
   std::vector<ContactDefinition> contacts;
+  /// SPH bodies in contact with FE bodies (fe/particle_face_contact.hpp), at most one entry per
+  /// pair.
+  std::vector<ParticleFaceContactDefinition> fe_contacts;
   /// Planes of broken bonds at the start, for materials with pair damage.
   std::vector<InitialCrack<Dim>> initial_cracks;
   /// Detonation points of the programmed burn (materials/programmed_burn.hpp); the Simulation

@@ -51,7 +51,8 @@ std::vector<std::unique_ptr<PhysicsPackage<Dim>>> make_physics_packages(Model<Di
   auto flaws = std::make_unique<FlawDamage<Dim>>(model.materials, p, Kernel<Dim>::support());
   const bool closes_by_contact = closes_cracks_by_contact(model.materials);
   // The default contact stiffnesses come from rho c^2 at t = 0: the EOS goes first.
-  if (!model.contacts.empty() || closes_by_contact) update_thermodynamic_state(model.materials, p);
+  if (!model.contacts.empty() || !model.fe_contacts.empty() || closes_by_contact)
+    update_thermodynamic_state(model.materials, p);
   std::unique_ptr<BodyContact<Dim>> contact;
   if (!model.contacts.empty())
     contact = std::make_unique<BodyContact<Dim>>(
@@ -70,10 +71,11 @@ std::vector<std::unique_ptr<PhysicsPackage<Dim>>> make_physics_packages(Model<Di
   if (crack_contact) packages.push_back(std::move(crack_contact));
   if (damage->active()) packages.push_back(std::move(damage));
   if (flaws->active()) packages.push_back(std::move(flaws));
-  // The FE bodies, stepped at the end of each step (they meet no particle yet).
+  // The FE bodies and their contact with the particles (fe/fe_parts.hpp).
   if (!model.fe_bodies.empty()) {
     if constexpr (Dim == 3)
-      packages.push_back(std::make_unique<FeParts>(model.fe_bodies, model.materials));
+      packages.push_back(std::make_unique<FeParts>(model.fe_bodies, model.materials,
+                                                   model.fe_contacts, p, model.body_names, kernel));
     else
       throw std::invalid_argument("FE bodies are 3D; the model is " + std::to_string(Dim) + "D");
   }
