@@ -5,9 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -134,11 +137,7 @@ TEST(FeBodyCase, RefusedKeysAreNamed) {
   message = refusal(replaced(bar_case(), "\"fe\"", "\"fem\""));
   EXPECT_NE(message.find("bodies[0].discretisation"), std::string::npos) << message;
   EXPECT_NE(message.find("'fe'"), std::string::npos) << message;
-  // What FE bodies do not meet yet: a wall acting on every body, contact with an SPH body.
-  message = refusal(bar_case(
-      "", "[[boundaries]]\ntype = \"rigid-plane\"\npoint = [0, 0, 0]\nnormal = [1, 0, 0]\n"));
-  EXPECT_NE(message.find("boundaries[0]"), std::string::npos) << message;
-  EXPECT_NE(message.find("do not act on FE bodies yet"), std::string::npos) << message;
+  // What FE bodies do not meet yet: contact with an SPH body.
   const std::string block =
       "[[bodies]]\nname = \"block\"\nmaterial = \"steel\"\nshape = { type = \"box\", min = [-0.02, "
       "-0.002, -0.002], max = [-0.01, 0.002, 0.002] }\nspacing = 0.002\n";
@@ -152,6 +151,77 @@ TEST(FeBodyCase, RefusedKeysAreNamed) {
   message = refusal(text);
   EXPECT_NE(message.find("bodies[0].discretisation"), std::string::npos) << message;
   EXPECT_NE(message.find("3D"), std::string::npos) << message;
+}
+
+TEST(FeBodyCase, EachBoundaryTypeOnAnFeBodyIsAcceptedOrRefusedAtItsKey) {
+  const std::string plane = "[[boundaries]]\ntype = \"rigid-plane\"\npoint = [0, 0, -0.003]\n";
+  // Accepted: a rigid plane (on every body, or listing the FE body), a clamp, a prescribed
+  // velocity with its components and region, a symmetry plane along an axis.
+  for (const std::string entry :
+       {plane + "normal = [0, 0, 1]\n", plane + "normal = [0, 0, 1]\nbodies = [\"bar\"]\n",
+        std::string("[[boundaries]]\ntype = \"fixed\"\nbody = \"bar\"\nregion = { min = "
+                    "[0.0, -1, -1], max = [0.01, 1, 1] }\n"),
+        std::string("[[boundaries]]\ntype = \"prescribed-velocity\"\nbody = \"bar\"\nvelocity = "
+                    "[1, 0, 0]\ncomponents = [\"x\"]\n"),
+        std::string("[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, -0.002, 0]\nnormal "
+                    "= [0, 1, 0]\n")})
+    EXPECT_EQ(refusal(bar_case("", entry)), "") << entry;
+  // Refused at the key, with the file and line: a rigid surface on the FE body, a symmetry plane
+  // off the axes, a periodic boundary.
+  const auto refused_at = [&](const std::string& entry, const std::string& key,
+                              const std::string& words) {
+    const std::string message = refusal(bar_case("", entry));
+    EXPECT_NE(message.find("fe.toml:"), std::string::npos) << message;
+    EXPECT_NE(message.find(key), std::string::npos) << message;
+    EXPECT_NE(message.find(words), std::string::npos) << message;
+  };
+  const std::filesystem::path wall =
+      std::filesystem::temp_directory_path() / "shard-FeBodyCase.wall.stl";
+  std::ofstream(wall) << "solid wall\nendsolid wall\n";
+  refused_at("[[boundaries]]\ntype = \"rigid-surface\"\nfile = \"" + wall.string() +
+                 "\"\nbodies = [\"bar\"]\n",
+             "boundaries[0].bodies", "rigid surfaces do not act on FE bodies yet");
+  refused_at("[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, 0, 0]\nnormal = [1, 1, 0]\n",
+             "boundaries[0].normal", "normal along an axis");
+  refused_at(
+      "[[boundaries]]\ntype = \"periodic\"\npoint = [0.01, 0, 0]\nnormal = [1, 0, "
+      "0]\nperiod = 0.1\n",
+      "boundaries[0].type", "periodic boundaries do not act on FE bodies yet");
+  std::filesystem::remove(wall);
+}
+
+TEST(FeBodyCase, TheBoundariesSelectTheFeNodes) {
+  const Model<3> model = build(
+      bar_case("",
+               "[[boundaries]]\ntype = \"fixed\"\nbody = \"bar\"\nregion = { min = [0.0, -1, "
+               "-1], max = [0.01, 1, 1] }\n[[boundaries]]\ntype = \"rigid-plane\"\npoint = [0, "
+               "0, -0.003]\nnormal = [0, 0, 2]\nfriction = 0.2\n[[boundaries]]\ntype = "
+               "\"symmetry-plane\"\npoint = [0, -0.002, 0]\nnormal = [0, 1, 0]\n"));
+  const FeBody& bar = model.fe_bodies[0];
+  ASSERT_EQ(bar.prescribed.size(), 2u);
+  // The clamp: the 3 x 3 nodes of the face x = 0.01, every component, reported as prescribed(0).
+  EXPECT_EQ(bar.prescribed[0].name, "prescribed(0)");
+  EXPECT_EQ(bar.prescribed[0].nodes.size(), 9u);
+  for (const std::int32_t n : bar.prescribed[0].nodes)
+    EXPECT_NEAR(bar.mesh.X[static_cast<std::size_t>(n)].x(), 0.01, 1e-15);
+  // The symmetry plane y = -0.002: its 51 x 3 nodes, the y component only, not reported.
+  EXPECT_EQ(bar.prescribed[1].name, "");
+  EXPECT_EQ(bar.prescribed[1].nodes.size(), 51u * 3u);
+  EXPECT_EQ(bar.prescribed[1].components, (std::array<bool, 3>{false, true, false}));
+  // The wall, its normal normalised, named as the plane's interface force.
+  ASSERT_EQ(bar.walls.size(), 1u);
+  EXPECT_EQ(bar.walls[0].name, "plane(0)");
+  EXPECT_EQ(bar.walls[0].normal, Vec<3>(0, 0, 1));
+  EXPECT_EQ(bar.walls[0].friction, 0.2);
+  // A region without nodes and a node behind a symmetry plane are refused.
+  EXPECT_THROW(build(bar_case("",
+                              "[[boundaries]]\ntype = \"fixed\"\nbody = \"bar\"\nregion = "
+                              "{ min = [0.2, -1, -1], max = [0.3, 1, 1] }\n")),
+               std::invalid_argument);
+  EXPECT_THROW(build(bar_case("",
+                              "[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, 0, "
+                              "0]\nnormal = [0, 1, 0]\n")),
+               std::invalid_argument);
 }
 
 /// Records the bar's elongation (the mean x of its right end's nodes less its left end's) and the
@@ -230,8 +300,9 @@ TEST(FeBodyCase, FreeBarVibratesAtTheBarWaveSpeedAndConservesEnergy) {
               crossing, speed, c, 100.0 * (speed - c) / c, worst);
 }
 
-TEST(FeBodyCase, ARestartEqualsTheUninterruptedRun) {
-  const std::string text = bar_case(kAxialProfile + "velocity = [0.0, 0.5, 0.0]\n");
+/// Runs text for 60 steps, and again from a checkpoint file written at step 23: the two end
+/// states are the same bits.
+void expect_restart_equals_the_uninterrupted_run(const std::string& text) {
   const auto state_of = [](const Simulation<3>& s) {
     StateArchive archive;
     s.save_state(archive);
@@ -267,6 +338,26 @@ TEST(FeBodyCase, ARestartEqualsTheUninterruptedRun) {
   }
   EXPECT_EQ(whole.time(), restarted.time());
   EXPECT_GT(a.energies().internal, 0.0);  // the bar deformed before and after the checkpoint
+}
+
+TEST(FeBodyCase, ARestartEqualsTheUninterruptedRun) {
+  expect_restart_equals_the_uninterrupted_run(
+      bar_case(kAxialProfile + "velocity = [0.0, 0.5, 0.0]\n"));
+}
+
+TEST(FeBodyCase, ARestartWithBoundaryConditionsEqualsTheUninterruptedRun) {
+  // A clamp at x = 0.01, a roller driven at 0.5 m/s along x at the other end, and the bar falling
+  // at 20 m/s onto a plane 0.01 mm below it, which it reaches before the checkpoint.
+  // The clamp and the plane take energy out by design: no energy guard.
+  expect_restart_equals_the_uninterrupted_run(replaced(
+      bar_case(
+          "velocity = [0.0, 0.0, -20.0]\n",
+          "[[boundaries]]\ntype = \"fixed\"\nbody = \"bar\"\nregion = { min = [0.0, -1, "
+          "-1], max = [0.01, 1, 1] }\n[[boundaries]]\ntype = \"prescribed-velocity\"\nbody = "
+          "\"bar\"\nvelocity = [0.5, 0, 0]\ncomponents = [\"x\"]\nregion = { min = [0.11, "
+          "-1, -1], max = [0.2, 1, 1] }\n[[boundaries]]\ntype = \"rigid-plane\"\npoint = [0, 0, "
+          "-0.00201]\nnormal = [0, 0, 1]\nfriction = 0.1\n"),
+      "dimension = 3", "dimension = 3\nmax_energy_error = 0"));
 }
 
 }  // namespace

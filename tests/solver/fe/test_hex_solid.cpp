@@ -142,9 +142,9 @@ HexSolid uniaxial_strain_bar(const Material& material, double v0) {
     for (int j = 0; j <= ny; ++j)
       for (int i = 0; i <= nx; ++i) {
         const std::size_t n = bar_node(i, j, k);
-        if (i == 0) solid.fix_velocity_component(n, 0);
-        if (j == 0 || j == ny) solid.fix_velocity_component(n, 1);
-        if (k == 0 || k == ny) solid.fix_velocity_component(n, 2);
+        if (i == 0) solid.prescribe_velocity(n, 0, 0.0);
+        if (j == 0 || j == ny) solid.prescribe_velocity(n, 1, 0.0);
+        if (k == 0 || k == ny) solid.prescribe_velocity(n, 2, 0.0);
       }
   solid.start();
   return solid;

@@ -19,6 +19,12 @@ int body_index(const std::vector<std::string>& names, const std::string& name) {
   return static_cast<int>(found - names.begin());
 }
 
+bool is_fe_body(const CaseSpec& spec, const std::string& name) {
+  return std::any_of(spec.bodies.begin(), spec.bodies.end(), [&](const BodySpec& body) {
+    return body.name == name && body.discretisation == Discretisation::fe;
+  });
+}
+
 /// "boundaries[k] (case.toml line L)" for messages.
 std::string entry_name(const BoundarySpec& boundary, std::size_t k) {
   return "boundaries[" + std::to_string(k) + "] (" + boundary.where.file.filename().string() +
@@ -30,6 +36,7 @@ std::string entry_name(const BoundarySpec& boundary, std::size_t k) {
 double wall_spacing(const BoundarySpec& boundary, const std::vector<BodySpec>& bodies) {
   double spacing = 0.0;
   for (const BodySpec& body : bodies) {
+    if (body.discretisation == Discretisation::fe) continue;  // its nodes touch at no offset
     if (!boundary.bodies.empty() && std::find(boundary.bodies.begin(), boundary.bodies.end(),
                                               body.name) == boundary.bodies.end())
       continue;
@@ -65,7 +72,9 @@ RigidPlane<Dim> make_plane(const BoundarySpec& boundary, const CaseSpec& spec,
   plane.velocity = first_components<Dim>(boundary.velocity);
   plane.friction = boundary.friction;
   for (const std::string& body : boundary.bodies)
-    plane.bodies.push_back(body_index(names, body));
+    if (!is_fe_body(spec, body)) plane.bodies.push_back(body_index(names, body));
+  // A plane listing FE bodies only acts on no particle (-1 is no body's index).
+  if (!boundary.bodies.empty() && plane.bodies.empty()) plane.bodies.push_back(-1);
   plane.offset = wall_offset_fraction(spec) * wall_spacing(boundary, bodies);
   return plane;
 }
@@ -201,15 +210,88 @@ void build_prescribed_velocity(const BoundarySpec& boundary, std::size_t k, Mode
   }
 }
 
+/// The FE body called name.
+FeBody& fe_body_called(std::vector<FeBody>& bodies, const std::string& name) {
+  const auto found = std::find_if(bodies.begin(), bodies.end(),
+                                  [&](const FeBody& body) { return body.name == name; });
+  if (found == bodies.end()) throw std::invalid_argument("unknown FE body '" + name + "'");
+  return *found;
+}
+
+/// A "fixed" or "prescribed-velocity" entry (the k-th of the case) on an FE body: the nodes in
+/// its region at t = 0, within kFeNodeTolerance of the body's smallest edge, become a prescribed
+/// set named `name`. Throws std::invalid_argument when the region selects no node.
+void build_fe_prescribed_velocity(const BoundarySpec& boundary, std::size_t k,
+                                  const std::string& name, FeBody& body) {
+  FeNodeVelocity set;
+  set.name = name;
+  if (boundary.type == BoundaryType::prescribed_velocity)
+    set.velocity = first_components<3>(boundary.velocity);
+  set.components = boundary.components;
+  const double tolerance = kFeNodeTolerance * smallest_edge(body.mesh);
+  for (std::size_t n = 0; n < body.mesh.node_count(); ++n) {
+    const Vec<3>& x = body.mesh.X[n];
+    bool inside = true;
+    if (boundary.region_min)
+      for (int d = 0; d < 3; ++d)
+        inside = inside && x[d] >= (*boundary.region_min)[d] - tolerance &&
+                 x[d] <= (*boundary.region_max)[d] + tolerance;
+    if (inside) set.nodes.push_back(static_cast<std::int32_t>(n));
+  }
+  if (set.nodes.empty())
+    throw std::invalid_argument(entry_name(boundary, k) +
+                                ": the region selects no node of FE body '" + body.name + "'");
+  body.prescribed.push_back(std::move(set));
+}
+
+/// A symmetry plane (the k-th entry, its normal along an axis: the reader refuses others with
+/// FE bodies) on an FE body: the nodes on it, within kFeNodeTolerance of the smallest edge, have
+/// their normal velocity component held at zero. Throws std::invalid_argument when a node lies
+/// behind the plane: an FE body is not clipped, the case gives its modelled part.
+void build_fe_symmetry_plane(const BoundarySpec& boundary, std::size_t k, FeBody& body) {
+  const Vec<3> normal = first_components<3>(boundary.normal).normalized();
+  const Vec<3> point = first_components<3>(boundary.point);
+  int axis = 0;
+  normal.cwiseAbs().maxCoeff(&axis);
+  FeNodeVelocity set;  // unnamed: no reaction reported, as for the particles' images
+  set.components = {false, false, false};
+  set.components[static_cast<std::size_t>(axis)] = true;
+  const double tolerance = kFeNodeTolerance * smallest_edge(body.mesh);
+  for (std::size_t n = 0; n < body.mesh.node_count(); ++n) {
+    const double d = (body.mesh.X[n] - point).dot(normal);
+    if (d < -tolerance) {
+      std::ostringstream message;
+      message << entry_name(boundary, k) << ": FE body '" << body.name << "' has a node " << -d
+              << " m behind the symmetry plane; FE bodies are not clipped to the modelled side: "
+                 "give the body's modelled part (its face on the plane)";
+      throw std::invalid_argument(message.str());
+    }
+    if (d <= tolerance) set.nodes.push_back(static_cast<std::int32_t>(n));
+  }
+  if (!set.nodes.empty()) body.prescribed.push_back(std::move(set));
+}
+
 }  // namespace
 
 template <int Dim>
 void build_boundaries(const CaseSpec& spec, Model<Dim>& model) {
+  std::size_t prescribed_entries = 0;  // the "fixed" and "prescribed-velocity" entries so far
   for (std::size_t k = 0; k < spec.boundaries.size(); ++k) {
     const BoundarySpec& boundary = spec.boundaries[k];
     switch (boundary.type) {
       case BoundaryType::rigid_plane:
         model.boundaries.planes.push_back(make_plane<Dim>(boundary, spec, model.body_names));
+        if constexpr (Dim == 3)
+          for (FeBody& body : model.fe_bodies) {
+            if (!boundary.bodies.empty() &&
+                std::find(boundary.bodies.begin(), boundary.bodies.end(), body.name) ==
+                    boundary.bodies.end())
+              continue;
+            const RigidPlane<3>& plane = model.boundaries.planes.back();
+            body.walls.push_back(
+                {"plane(" + std::to_string(model.boundaries.planes.size() - 1) + ")", plane.point,
+                 plane.normal, plane.velocity, plane.friction});
+          }
         break;
       case BoundaryType::rigid_surface:
         model.boundaries.surfaces.push_back(make_surface<Dim>(boundary, k, spec, model.body_names));
@@ -217,12 +299,25 @@ void build_boundaries(const CaseSpec& spec, Model<Dim>& model) {
                                          wall_spacing(boundary, spec.bodies));
         break;
       case BoundaryType::symmetry_plane:
-      case BoundaryType::periodic:
-        break;  // build_model: Model::symmetry_planes and Model::periodic_boundaries
-      case BoundaryType::fixed:
-      case BoundaryType::prescribed_velocity:
-        build_prescribed_velocity(boundary, k, model);
+        // The particles: build_model, Model::symmetry_planes.
+        if constexpr (Dim == 3)
+          for (FeBody& body : model.fe_bodies)
+            build_fe_symmetry_plane(boundary, k, body);
         break;
+      case BoundaryType::periodic:
+        break;  // build_model: Model::periodic_boundaries
+      case BoundaryType::fixed:
+      case BoundaryType::prescribed_velocity: {
+        const std::string name = "prescribed(" + std::to_string(prescribed_entries++) + ")";
+        if (!is_fe_body(spec, boundary.body)) {
+          build_prescribed_velocity(boundary, k, model);
+          break;
+        }
+        if constexpr (Dim == 3)
+          build_fe_prescribed_velocity(boundary, k, name,
+                                       fe_body_called(model.fe_bodies, boundary.body));
+        break;
+      }
     }
   }
 }

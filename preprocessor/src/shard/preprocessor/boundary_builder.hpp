@@ -3,7 +3,10 @@
 // rigid planes, rigid surfaces (a triangle mesh file read as an open surface in 3D, a polyline in
 // 2D) and prescribed-velocity sets, whose particles (a body's, inside the optional region at
 // t = 0) are marked in Particles::constraint. Walls touch particles at half the spacing of the
-// bodies they act on (the smallest, with several).
+// bodies they act on (the smallest, with several). On FE bodies (fe/fe_body.hpp) the entries
+// become the bodies' walls (named "plane(K)" as the plane's interface force), prescribed node sets
+// ("prescribed(K)", K counting the case's "fixed" and "prescribed-velocity" entries) and the
+// symmetry planes' normal components of the nodes on them.
 
 #include "shard/case/case_spec.hpp"
 #include "shard/simulation/model.hpp"

@@ -420,8 +420,11 @@ FeBody fe_body(const BodySpec& body, int material) {
   std::array<int, 3> n{};
   for (int d = 0; d < 3; ++d)
     n[d] = std::max(1, static_cast<int>(std::lround((hi[d] - lo[d]) / body.spacing)));
-  FeBody fe{body.name, box_hex_mesh(n[0], n[1], n[2], hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]),
-            material};
+  FeBody fe{body.name,
+            box_hex_mesh(n[0], n[1], n[2], hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]),
+            material,
+            {},
+            {}};
   const Vec<3> origin(lo[0], lo[1], lo[2]);
   for (std::size_t k = 0; k < fe.mesh.node_count(); ++k) {
     fe.mesh.X[k] += origin;

@@ -487,9 +487,10 @@ void check_image_boundary_case(const TableReader& document, const CaseSpec& spec
                   "damage" + with + limit->reason);
 }
 
-/// What FE bodies do not meet yet, refused at the entry that asks for it: walls, prescribed sets,
-/// symmetry planes and periodic boundaries act on particles only, and contact is between SPH
-/// bodies (SPH-FE contact is not written yet, docs/case-file.md).
+/// What FE bodies do not meet yet, refused at the entry that asks for it: rigid surfaces and
+/// periodic boundaries act on particles only, a symmetry plane acts on FE nodes with a normal
+/// along an axis only, and contact is between SPH bodies (SPH-FE contact is not written yet,
+/// docs/case-file.md). Rigid planes and prescribed sets act on FE nodes.
 void check_fe_interactions(const CaseSpec& spec) {
   const auto is_fe = [&](const std::string& name) {
     return std::any_of(spec.bodies.begin(), spec.bodies.end(), [&](const BodySpec& body) {
@@ -509,24 +510,32 @@ void check_fe_interactions(const CaseSpec& spec) {
     };
     switch (boundary.type) {
       case BoundaryType::rigid_plane:
-      case BoundaryType::rigid_surface:
-        if (boundary.bodies.empty())
-          refuse("", "rigid walls" + not_yet + " (" + in_quotes(first_fe->name) +
-                         " is one): list the SPH bodies the wall acts on in `bodies`");
-        for (const std::string& name : boundary.bodies)
-          if (is_fe(name))
-            refuse(".bodies", "rigid walls" + not_yet + "; " + in_quotes(name) + " is one");
-        break;
       case BoundaryType::fixed:
       case BoundaryType::prescribed_velocity:
-        if (is_fe(boundary.body))
-          refuse(".body",
-                 "prescribed velocities" + not_yet + "; " + in_quotes(boundary.body) + " is one");
+        break;  // on FE nodes too (docs/solver.md, "FE bodies in a case")
+      case BoundaryType::rigid_surface:
+        if (boundary.bodies.empty())
+          refuse("", "rigid surfaces" + not_yet + " (" + in_quotes(first_fe->name) +
+                         " is one): list the SPH bodies the surface acts on in `bodies`");
+        for (const std::string& name : boundary.bodies)
+          if (is_fe(name))
+            refuse(".bodies", "rigid surfaces" + not_yet + "; " + in_quotes(name) + " is one");
         break;
-      case BoundaryType::symmetry_plane:
+      case BoundaryType::symmetry_plane: {
+        // On FE nodes the plane holds the normal velocity component at zero, exactly only for a
+        // normal along an axis (a component of the nodes' velocity).
+        int along = 0;
+        for (const double n : boundary.normal)
+          along += n != 0.0 ? 1 : 0;
+        if (along != 1)
+          refuse(".normal", "a symmetry plane in a case with FE bodies (" +
+                                in_quotes(first_fe->name) +
+                                " is one) takes a normal along an axis, such as [1, 0, 0]");
+        break;
+      }
       case BoundaryType::periodic:
-        refuse(".type", "symmetry planes and periodic boundaries" + not_yet + " (" +
-                            in_quotes(first_fe->name) + " is one)");
+        refuse(".type",
+               "periodic boundaries" + not_yet + " (" + in_quotes(first_fe->name) + " is one)");
     }
   }
   for (std::size_t k = 0; k < spec.contacts.size(); ++k)

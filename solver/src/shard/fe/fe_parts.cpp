@@ -1,5 +1,6 @@
 #include "shard/fe/fe_parts.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -14,7 +15,16 @@ FeParts::FeParts(const std::vector<FeBody>& bodies, const std::vector<Material>&
     names_.push_back(body.name);
     std::vector<std::int32_t> element_material(body.mesh.element_count(), body.material);
     parts_.emplace_back(body.mesh, materials, std::move(element_material), parameters);
-    parts_.back().start();
+    HexSolid& part = parts_.back();
+    for (const FeNodeVelocity& set : body.prescribed)
+      for (const std::int32_t node : set.nodes)
+        for (int i = 0; i < 3; ++i)
+          if (set.components[i])
+            part.prescribe_velocity(static_cast<std::size_t>(node), i, set.velocity[i]);
+    for (const FeWall& wall : body.walls)
+      part.add_wall(wall);
+    prescribed_.push_back(body.prescribed);
+    part.start();
   }
   displacement_.resize(parts_.size());
   stress_.resize(parts_.size());
@@ -29,9 +39,9 @@ void FeParts::limit_time_step(const Particles<3>& /*particles*/, double /*cfl*/,
   }
 }
 
-void FeParts::advance_bodies(double /*t*/, double dt) {
+void FeParts::advance_bodies(double t, double dt) {
   for (HexSolid& part : parts_)
-    part.advance(dt);
+    part.advance(dt, t - dt);
 }
 
 void FeParts::end_step(Particles<3>& /*particles*/, double /*t*/, double dt) {
@@ -96,6 +106,38 @@ void FeParts::write_outputs(PackageOutputs<3>& out) const {
                              {fields::mass, &points.m, nullptr, nullptr}};
     out.hex_part(output);
   }
+  write_interface_forces(out);
+}
+
+void FeParts::write_interface_forces(PackageOutputs<3>& out) const {
+  // One column per name over the parts (a wall acting on two bodies is one interface).
+  std::vector<std::string> names;
+  std::vector<Vec<3>> forces;
+  const auto add = [&](const std::string& name, const Vec<3>& force) {
+    const auto found = std::find(names.begin(), names.end(), name);
+    if (found == names.end()) {
+      names.push_back(name);
+      forces.push_back(force);
+    } else {
+      forces[static_cast<std::size_t>(found - names.begin())] += force;
+    }
+  };
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    const HexSolid& part = parts_[k];
+    for (const FeNodeVelocity& set : prescribed_[k]) {
+      if (set.name.empty()) continue;
+      Vec<3> reaction = Vec<3>::Zero();
+      for (const std::int32_t node : set.nodes)
+        for (int i = 0; i < 3; ++i)
+          if (set.components[i])
+            reaction[i] += part.constraint_force(static_cast<std::size_t>(node))[i];
+      add(set.name, reaction);
+    }
+    for (std::size_t w = 0; w < part.walls().size(); ++w)
+      add(part.walls()[w].name, part.wall_forces()[w]);
+  }
+  for (std::size_t j = 0; j < names.size(); ++j)
+    out.interface_force(names[j], forces[j]);
 }
 
 void FeParts::save_state(StateArchive& archive) const {

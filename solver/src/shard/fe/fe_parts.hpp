@@ -59,6 +59,9 @@ class FeParts final : public PhysicsPackage<3> {
   void end_step(Particles<3>& particles, double t, double dt) override;
   double potential_energy() const override;
   PackageTotals totals() const override;
+  /// The parts' meshes and fields, and the interface forces of their boundary conditions: each
+  /// prescribed-velocity set's reaction and each wall's force on the nodes (HexSolid::
+  /// constraint_force, wall_forces), summed over the parts by name.
   void write_outputs(PackageOutputs<3>& out) const override;
   void save_state(StateArchive& archive) const override;
   void restore_state(const StateArchive& archive) override;
@@ -69,6 +72,9 @@ class FeParts final : public PhysicsPackage<3> {
  private:
   std::vector<std::string> names_;
   std::vector<HexSolid> parts_;
+  /// Per part, its bodies' prescribed-velocity sets (for their reactions).
+  std::vector<std::vector<FeNodeVelocity>> prescribed_;
+  void write_interface_forces(PackageOutputs<3>& out) const;
   // Output buffers (write_outputs is const): per part, displacements and Cauchy stresses.
   mutable std::vector<std::vector<Vec<3>>> displacement_;
   mutable std::vector<std::vector<Mat<3>>> stress_;

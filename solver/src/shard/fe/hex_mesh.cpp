@@ -1,5 +1,7 @@
 #include "shard/fe/hex_mesh.hpp"
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -19,6 +21,17 @@ std::array<Vec<3>, 8> HexMesh::element_velocities(std::size_t k) const {
   for (int I = 0; I < 8; ++I)
     out[I] = v[elements[k][I]];
   return out;
+}
+
+double smallest_edge(const HexMesh& mesh) {
+  // The edges of the node order of hex_mesh.hpp: the two faces' rings and the four risers.
+  static constexpr int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                                        {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const HexConnectivity& element : mesh.elements)
+    for (const auto& edge : kEdges)
+      shortest = std::min(shortest, (mesh.x[element[edge[0]]] - mesh.x[element[edge[1]]]).norm());
+  return mesh.elements.empty() ? 0.0 : shortest;
 }
 
 HexMesh box_hex_mesh(int nx, int ny, int nz, double lx, double ly, double lz) {

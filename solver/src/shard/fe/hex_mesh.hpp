@@ -43,6 +43,10 @@ struct HexMesh {
 /// + nx (j + ny k). Throws std::invalid_argument unless every count and length is positive.
 HexMesh box_hex_mesh(int nx, int ny, int nz, double lx, double ly, double lz);
 
+/// The shortest of the elements' twelve edges at the current positions, m (0 for a mesh without
+/// elements): the length scale of the nodes' geometric tolerances (fe/fe_body.hpp, fe_wall.hpp).
+double smallest_edge(const HexMesh& mesh);
+
 /// Throws std::invalid_argument naming the first element, and its node, where the Jacobian
 /// det(dx/dxi) of the current positions is not positive at one of its eight corners: nodes out of
 /// the order above (an inverted element) or a degenerate or badly warped one. The corners'

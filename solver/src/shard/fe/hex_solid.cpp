@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "shard/boundaries/kinematic_constraint.hpp"
 #include "shard/core/parallel.hpp"
 #include "shard/materials/strength_update.hpp"
 
@@ -43,7 +44,9 @@ HexSolid::HexSolid(HexMesh mesh, std::vector<Material> materials,
     for (const std::int32_t node : mesh_.elements[k])
       mesh_.m[node] += points_.m[k] / 8.0;
   }
-  fixed_.assign(nn, 0);
+  prescribed_.assign(nn, 0);
+  prescribed_velocity_.assign(nn, Vec<3>::Zero());
+  touching_length_ = smallest_edge(mesh_);
   // Node -> element incidence.
   incidence_offsets_.assign(nn + 1, 0);
   for (const auto& element : mesh_.elements)
@@ -69,23 +72,68 @@ HexSolid::HexSolid(HexMesh mesh, std::vector<Material> materials,
   f_external_ = f_stress_;
 }
 
-void HexSolid::fix_velocity_component(std::size_t node, int component) {
-  if (node >= fixed_.size() || component < 0 || component > 2)
-    throw std::invalid_argument("HexSolid::fix_velocity_component: node or component out of range");
-  fixed_[node] |= static_cast<std::uint8_t>(1u << component);
-  mesh_.v[node][component] = 0.0;
+void HexSolid::prescribe_velocity(std::size_t node, int component, double value) {
+  if (node >= prescribed_.size() || component < 0 || component > 2)
+    throw std::invalid_argument("HexSolid::prescribe_velocity: node or component out of range");
+  const auto bit = static_cast<std::uint8_t>(1u << component);
+  if ((prescribed_[node] & bit) && prescribed_velocity_[node][component] != value)
+    throw std::invalid_argument("HexSolid::prescribe_velocity: component " +
+                                std::to_string(component) + " of node " + std::to_string(node) +
+                                " is prescribed already at another value");
+  prescribed_[node] |= bit;
+  prescribed_velocity_[node][component] = value;
+  mesh_.v[node][component] = value;
   mesh_.a[node][component] = 0.0;
 }
 
-void HexSolid::constrain(std::vector<Vec<3>>& vectors) const {
-  for (std::size_t n = 0; n < vectors.size(); ++n)
-    if (fixed_[n])
+Vec<3> HexSolid::constraint_force(std::size_t node) const {
+  Vec<3> force = Vec<3>::Zero();
+  for (int i = 0; i < 3; ++i)
+    if (prescribed_[node] & (1u << i))
+      force[i] = -(f_stress_[node][i] + f_hourglass_[node][i] + f_external_[node][i]);
+  return force;
+}
+
+void HexSolid::add_wall(const FeWall& wall) {
+  if (!(std::abs(wall.normal.norm() - 1.0) < 1e-12))
+    throw std::invalid_argument("HexSolid::add_wall: the normal must be a unit vector");
+  if (!(wall.friction >= 0.0))
+    throw std::invalid_argument("HexSolid::add_wall: friction must be >= 0");
+  walls_.push_back(wall);
+  wall_impulses_.assign(walls_.size(), Vec<3>::Zero());
+  wall_forces_ = wall_impulses_;
+}
+
+void HexSolid::constrain_velocities(std::vector<Vec<3>>& v) const {
+  for (std::size_t n = 0; n < v.size(); ++n)
+    if (prescribed_[n])
       for (int i = 0; i < 3; ++i)
-        if (fixed_[n] & (1u << i)) vectors[n][i] = 0.0;
+        if (prescribed_[n] & (1u << i)) v[n][i] = prescribed_velocity_[n][i];
+}
+
+void HexSolid::constrain_accelerations(std::vector<Vec<3>>& a) const {
+  for (std::size_t n = 0; n < a.size(); ++n)
+    if (prescribed_[n])
+      for (int i = 0; i < 3; ++i)
+        if (prescribed_[n] & (1u << i)) a[n][i] = 0.0;
+}
+
+template <class Rule>
+void HexSolid::constrain_walls(double t, const Rule& rule) {
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const FeWall& wall = walls_[w];
+    const kinematic_constraint::LocalPlane<3> plane{wall.point + t * wall.velocity, wall.normal,
+                                                    wall.velocity, 0.0, wall.friction};
+    wall_impulses_[w] += kinematic_constraint::sum_over_particles<3>(
+        mesh_.node_count(), [&](std::size_t n) -> Vec<3> {
+          return kinematic_constraint::constrain_particle<3>(plane, mesh_.x[n], mesh_.m[n],
+                                                             touching_length_, mesh_.v[n], rule);
+        });
+  }
 }
 
 void HexSolid::start() {
-  constrain(mesh_.v);
+  constrain_velocities(mesh_.v);
   const std::size_t ne = mesh_.element_count();
   Particles<3>& p = points_;
 #pragma omp parallel for schedule(static) if (parallel_worth(ne))
@@ -150,7 +198,7 @@ void HexSolid::compute_forces() {
     f_hourglass_[n] = fh;
     mesh_.a[n] = (fs + fh + f_external_[n]) / mesh_.m[n];
   }
-  constrain(mesh_.a);
+  constrain_accelerations(mesh_.a);
 }
 
 void HexSolid::set_external_forces(const std::vector<Vec<3>>& forces) {
@@ -163,7 +211,7 @@ void HexSolid::set_external_forces(const std::vector<Vec<3>>& forces) {
     f_external_[n] = forces[n];
     mesh_.a[n] = (f_stress_[n] + f_hourglass_[n] + forces[n]) / mesh_.m[n];
   }
-  constrain(mesh_.a);
+  constrain_accelerations(mesh_.a);
 }
 
 double HexSolid::element_time_step(std::size_t k) const {
@@ -195,12 +243,12 @@ std::size_t HexSolid::time_step_element() const {
   return best;
 }
 
-void HexSolid::step(double dt) {
-  advance(dt);
+void HexSolid::step(double dt, double t) {
+  advance(dt, t);
   finish_step(dt);
 }
 
-void HexSolid::advance(double dt) {
+void HexSolid::advance(double dt, double t) {
   const double half = 0.5 * dt;
   const std::size_t nn = mesh_.node_count();
   const std::size_t ne = mesh_.element_count();
@@ -209,7 +257,13 @@ void HexSolid::advance(double dt) {
 #pragma omp parallel for schedule(static) if (parallel_worth(nn))
   for (std::size_t n = 0; n < nn; ++n)
     mesh_.v[n] += half * mesh_.a[n];
-  constrain(mesh_.v);
+  // The walls, then the prescribed components (which win, as for the particles).
+  step_end_time_ = t + dt;
+  if (!walls_.empty()) {
+    wall_impulses_.assign(walls_.size(), Vec<3>::Zero());
+    constrain_walls(t, kinematic_constraint::DriftRule{dt});
+  }
+  constrain_velocities(mesh_.v);
 #pragma omp parallel for schedule(static) if (parallel_worth(nn))
   for (std::size_t n = 0; n < nn; ++n)
     mesh_.x[n] += dt * mesh_.v[n];
@@ -293,7 +347,12 @@ void HexSolid::finish_step(double dt) {
 #pragma omp parallel for schedule(static) if (parallel_worth(nn))
   for (std::size_t n = 0; n < nn; ++n)
     mesh_.v[n] += half * mesh_.a[n];
-  constrain(mesh_.v);
+  if (!walls_.empty()) {
+    constrain_walls(step_end_time_, kinematic_constraint::ContactRule{});
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      wall_forces_[w] = wall_impulses_[w] / dt;
+  }
+  constrain_velocities(mesh_.v);
 }
 
 HexSolidEnergies HexSolid::energies() const {
@@ -312,6 +371,7 @@ void HexSolid::save_state(StateArchive& archive, const std::string& prefix) cons
   archive.put(prefix + "v", mesh_.v);
   archive.put(prefix + "a", mesh_.a);
   archive.put(prefix + "external_forces", f_external_);
+  if (!walls_.empty()) archive.put(prefix + "wall_forces", wall_forces_);
   points_.for_each_field([&](const FieldInfo& info, const auto& values) {
     archive.put(prefix + "points/" + std::string(info.name), values);
   });
@@ -334,6 +394,7 @@ void HexSolid::restore_state(const StateArchive& archive, const std::string& pre
   get("v", mesh_.v, nn);
   get("a", mesh_.a, nn);
   get("external_forces", f_external_, nn);
+  if (!walls_.empty()) get("wall_forces", wall_forces_, walls_.size());
   points_.for_each_field([&](const FieldInfo& info, auto& values) {
     get("points/" + std::string(info.name), values, ne);
   });

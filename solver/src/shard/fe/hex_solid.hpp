@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "shard/core/state_archive.hpp"
+#include "shard/fe/fe_wall.hpp"
 #include "shard/fe/hex_hourglass.hpp"
 #include "shard/fe/hex_mesh.hpp"
 #include "shard/materials/material.hpp"
@@ -71,9 +72,25 @@ class HexSolid {
   HexSolid(HexMesh mesh, std::vector<Material> materials,
            std::vector<std::int32_t> element_material, HexSolidParameters parameters = {});
 
-  /// Fixes component i (0, 1, 2) of node n's velocity at zero (a symmetry plane or a clamp of the
-  /// tests; the Simulation's boundary conditions take this role once FE parts are wired in).
-  void fix_velocity_component(std::size_t node, int component);
+  /// Prescribes component i (0, 1, 2) of node n's velocity at `value` (m/s, constant in time, as
+  /// the SPH particles' prescribed-velocity sets, boundaries/prescribed_velocity.hpp): a clamp
+  /// (0), a roller or a symmetry plane (the normal component 0), a driven face. The component is
+  /// set in v now and after each half kick, and its acceleration is zero after each force
+  /// evaluation; the force the material exerts on it is the constraint's reaction
+  /// (constraint_force). Throws std::invalid_argument for a node or component out of range, or a
+  /// component prescribed already at another value.
+  void prescribe_velocity(std::size_t node, int component, double value);
+  /// The force the prescribed components exert on node n at the last force evaluation, N: in each
+  /// prescribed component, minus the sum of the stress, hourglass and external forces (which the
+  /// constraint cancels, the prescribed velocity being constant); zero in the others.
+  Vec<3> constraint_force(std::size_t node) const;
+  /// Adds a rigid plane the nodes may not cross (fe/fe_wall.hpp). Throws std::invalid_argument
+  /// for a normal that is not a unit vector or a negative friction coefficient.
+  void add_wall(const FeWall& wall);
+  const std::vector<FeWall>& walls() const { return walls_; }
+  /// Each wall's force on the nodes over the last step (its impulses at the drift and at the last
+  /// half kick, divided by dt), N.
+  const std::vector<Vec<3>>& wall_forces() const { return wall_forces_; }
 
   /// Evaluates the state and the rates at the current configuration: call once before the first
   /// step (and after changing points() or the mesh's velocities).
@@ -85,15 +102,18 @@ class HexSolid {
   double stable_time_step() const;
   /// The element that sets stable_time_step().
   std::size_t time_step_element() const;
-  /// One kick-drift-kick step of length dt: advance(dt), then finish_step(dt), with the external
-  /// forces of the last set_external_forces held over the step.
-  void step(double dt);
-  /// The step up to its last half kick: the half kick with a_n, the drift, the elements' stress,
+  /// One kick-drift-kick step of length dt from time t (s; it places moving walls): advance(dt,
+  /// t), then finish_step(dt), with the external forces of the last set_external_forces held over
+  /// the step.
+  void step(double dt, double t = 0.0);
+  /// The step from time t (s) up to its last half kick: the half kick with a_n, the prescribed
+  /// components and the walls' drift constraint on v_{n+1/2}, the drift, the elements' stress,
   /// energy and internal forces at x_{n+1}, and a_{n+1} from them and the external forces held.
   /// Between advance and finish_step a coupling sets the external forces of x_{n+1}
   /// (fe/fe_parts.hpp: the SPH-FE contact, evaluated with the particles at the same time).
-  void advance(double dt);
-  /// The last half kick v_{n+1} = v_{n+1/2} + dt/2 a_{n+1}.
+  void advance(double dt, double t = 0.0);
+  /// The last half kick v_{n+1} = v_{n+1/2} + dt/2 a_{n+1}, then the walls' contact constraint
+  /// and the prescribed components on v_{n+1}.
   void finish_step(double dt);
   /// Sets the external nodal forces (N, one per node, held until the next call; zero at the start)
   /// and the accelerations a = (f_stress + f_hourglass + f_external) / m from them. Throws
@@ -105,9 +125,9 @@ class HexSolid {
   HexSolidEnergies energies() const;
 
   /// Puts the state that decides the later steps under `prefix` in `archive` (for a checkpoint):
-  /// the nodes' x, v and a, the external forces, every field of the integration points, the
-  /// stiffness-form hourglass forces, the hourglass velocities and energies and tr D of the last
-  /// step.
+  /// the nodes' x, v and a, the external forces, the walls' forces (with walls), every field of the
+  /// integration points, the stiffness-form hourglass forces, the hourglass velocities and energies
+  /// and tr D of the last step.
   void save_state(StateArchive& archive, const std::string& prefix) const;
   /// Takes back what save_state put, into a part made from the same mesh and materials (after
   /// start()); the geometry and the nodal forces are evaluated again from it, to the same bits.
@@ -133,7 +153,13 @@ class HexSolid {
   /// (geometry_ set), with the hourglass forces Q of the stiffness form or those of the viscous
   /// form from the hourglass velocities g_, and the external forces held.
   void compute_forces();
-  void constrain(std::vector<Vec<3>>& vectors) const;
+  /// The prescribed components: the values in the velocities, zero in the accelerations.
+  void constrain_velocities(std::vector<Vec<3>>& v) const;
+  void constrain_accelerations(std::vector<Vec<3>>& a) const;
+  /// Applies the walls' rule (boundaries/kinematic_constraint.hpp) at time t to mesh_.v, adding
+  /// each wall's impulse to wall_impulses_.
+  template <class Rule>
+  void constrain_walls(double t, const Rule& rule);
   /// h of every element from its geometry, rho, c and G (hexahedron.hpp).
   void set_characteristic_lengths();
   /// Element k's stable step, before time_step_fraction, s.
@@ -143,7 +169,12 @@ class HexSolid {
   std::vector<Material> materials_;
   HexSolidParameters parameters_;
   Particles<3> points_;
-  std::vector<std::uint8_t> fixed_;  ///< per node: bit i fixes velocity component i
+  std::vector<std::uint8_t> prescribed_;     ///< per node: bit i prescribes velocity component i
+  std::vector<Vec<3>> prescribed_velocity_;  ///< per node: the prescribed values, m/s
+  std::vector<FeWall> walls_;
+  std::vector<Vec<3>> wall_impulses_, wall_forces_;  ///< per wall, N s and N
+  double step_end_time_ = 0.0;                       ///< t + dt of the step under way, s
+  double touching_length_ = 0.0;  ///< the smallest element edge at the start, m (wall tolerance)
   // Node -> (element, local node) incidence, CSR, for the parallel gather of nodal forces.
   std::vector<std::size_t> incidence_offsets_;
   std::vector<std::int32_t> incidence_;  ///< 8 k + I

@@ -685,8 +685,24 @@ void ResultWriter<Dim>::append_interface_forces(const Simulation<Dim>& simulatio
   InterfaceForceOutputs<Dim> packages;
   for (const auto& package : simulation.packages())
     package->write_outputs(packages);
-  const auto plane_forces = simulation.plane_forces();
+  std::vector<Vec<Dim>> plane_forces(simulation.plane_forces().begin(),
+                                     simulation.plane_forces().end());
   const auto surface_forces = simulation.surface_forces();
+  // A package's force named as a rigid plane's column (an FE body's nodes on that plane,
+  // fe/fe_parts.hpp) is part of the plane's force on the bodies.
+  for (std::size_t j = 0; j < packages.names.size();) {
+    const std::string& name = packages.names[j];
+    std::size_t k = 0;
+    while (k < plane_forces.size() && name != "plane(" + std::to_string(k) + ")")
+      ++k;
+    if (k == plane_forces.size()) {
+      ++j;
+      continue;
+    }
+    plane_forces[k] += packages.forces[j];
+    packages.names.erase(packages.names.begin() + static_cast<std::ptrdiff_t>(j));
+    packages.forces.erase(packages.forces.begin() + static_cast<std::ptrdiff_t>(j));
+  }
   const std::size_t interfaces =
       packages.forces.size() + plane_forces.size() + surface_forces.size();
   if (interfaces == 0) return;
