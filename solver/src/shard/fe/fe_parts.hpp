@@ -76,8 +76,10 @@ class FeParts final : public PhysicsPackage<3> {
   /// The hourglass energy of the parts and the energy stored in the SPH-FE contacts.
   double potential_energy() const override;
   PackageTotals totals() const override;
-  /// Each part's mesh and fields, then the force of each SPH-FE contact on its SPH body as the
-  /// interface "contact(SPH,FE)" (the SPH and FE bodies' names).
+  /// The parts' meshes and fields, and the interface forces: each prescribed-velocity set's
+  /// reaction and each wall's force on the nodes (HexSolid::constraint_force, wall_forces),
+  /// summed over the parts by name, then the force of each SPH-FE contact on its SPH body as
+  /// "contact(SPH,FE)" (the SPH and FE bodies' names).
   void write_outputs(PackageOutputs<3>& out) const override;
   /// The particles found behind an FE face over the run (summed over the steps).
   std::vector<RunCounter> counters() const override;
@@ -96,6 +98,9 @@ class FeParts final : public PhysicsPackage<3> {
   std::vector<ParticleFaceContact> contacts_;
   std::vector<std::vector<Vec<3>>> contact_forces_;  ///< per part and node, N
   long penetrations_ = 0;  ///< sum over the steps of the particles behind a face
+  /// Per part, its bodies' prescribed-velocity sets (for their reactions).
+  std::vector<std::vector<FeNodeVelocity>> prescribed_;
+  void write_interface_forces(PackageOutputs<3>& out) const;
   // Output buffers (write_outputs is const): per part, displacements and Cauchy stresses.
   mutable std::vector<std::vector<Vec<3>>> displacement_;
   mutable std::vector<std::vector<Mat<3>>> stress_;
