@@ -2,21 +2,24 @@
 // The FE bodies of a model as a physics package (docs/solver.md, "FE bodies in a case"): one
 // HexSolid per body, stepped inside the Simulation's step with the Simulation's dt.
 //
-// Integration: each part takes one whole step of its own central difference (HexSolid::step,
-// kick-drift-kick) in end_step, with the dt the vote chose for the step, rather than having its
-// kick and drift split across the SPH Leapfrog's phases. Both integrators then stay exactly what
+// Integration: each part takes its own central difference (HexSolid, kick-drift-kick) with the
+// dt the vote chose for the step, in two stages around the particles' rates: advance_bodies,
+// after the particles' drift, takes the part to the step's new time up to its last half kick
+// (HexSolid::advance); add_rates evaluates the SPH-FE contact (fe/particle_face_contact.hpp)
+// with the particles and nodes both at x_{n+1} and holds its reactions as the part's external
+// forces; end_step takes the last half kick (HexSolid::finish_step). Both integrators stay what
 // they are on their own: the SPH particles' predictor-corrector leapfrog, and the elements'
 // central difference with S from the half-step velocities (fe/hex_solid.hpp explains why the
-// elements must not take the Leapfrog's predicted state). At the end of every Simulation step the
-// nodes and elements are at the step's new time, as the particles are, so the diagnostics, the
-// output and a checkpoint see one time. Splitting the step at the drift only matters once forces
-// pass between particles and nodes (SPH-FE contact), which is not written yet: FE and SPH bodies
-// of one case do not interact.
+// elements must not take the Leapfrog's predicted state); the contact's forces act on both sides
+// in the same two half kicks, so the momentum they exchange is conserved to round-off. At the end
+// of every Simulation step the nodes and elements are at the step's new time, as the particles
+// are, so the diagnostics, the output and a checkpoint see one time.
 //
 // Time step: each part's stable_time_step() (its own fraction 0.9 of the element bound, not the
 // Courant number of the SPH vote) under the limit "fe-element"; the vote names no particle.
-// Energies: the parts' kinetic and internal energies in totals(), their hourglass energy in
-// potential_energy(), so the diagnostics' energy balance and the energy guard hold them.
+// Energies: the parts' kinetic and internal energies in totals(), their hourglass energy and the
+// contacts' stored energy in potential_energy(), so the diagnostics' energy balance and the
+// energy guard hold them.
 
 #include <memory>
 #include <span>
