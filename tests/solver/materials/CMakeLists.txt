@@ -8,3 +8,4 @@ shard_add_test(test_programmed_burn SOURCES test_programmed_burn.cpp LABELS unit
 shard_add_test(test_model_registry SOURCES test_model_registry.cpp LABELS unit)
 shard_add_test(test_materials_doc SOURCES test_materials_doc.cpp LABELS unit)
 shard_add_test(test_elastic_constants SOURCES test_elastic_constants.cpp LABELS unit)
+shard_add_test(test_cavitation SOURCES test_cavitation.cpp LABELS unit)

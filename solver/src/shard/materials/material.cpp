@@ -36,6 +36,8 @@ void update_thermodynamic_state(const std::vector<Material>& materials, Particle
     particles.p[i] = has_failed(particles, i) ? std::max(state.p, 0.0)
                      : state.p < 0.0          ? intact_fraction(particles, i) * state.p
                                               : state.p;
+    // Cavitation: no tension beyond -p_min (Material::minimum_pressure).
+    particles.p[i] = std::max(particles.p[i], material.minimum_pressure);
     // An explosive a detonation lights: p = F p_JWL, c the products' (programmed_burn.hpp).
     if (particles.detonation_velocity[i] > 0.0) particles.p[i] *= particles.burn_fraction[i];
     particles.c[i] = state.c;

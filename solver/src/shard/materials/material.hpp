@@ -2,6 +2,7 @@
 // A material: an equation of state and, for a solid, a strength model with the parameters of its
 // thermal state; and the table-wide updates of the particles' thermodynamic state.
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -22,7 +23,12 @@ struct Material {
   std::shared_ptr<const EquationOfState> eos;
   /// Null for a fluid (no deviatoric stress).
   std::shared_ptr<const StrengthModel> strength = nullptr;
-  double reference_density = 0.0;      ///< rho0, kg/m^3: compression eta = rho / rho0
+  double reference_density = 0.0;  ///< rho0, kg/m^3: compression eta = rho / rho0
+  /// p_min, Pa (<= 0): the pressure of the EOS is cut off below it, p = max(p_EOS, p_min): the
+  /// material cavitates instead of carrying a tension beyond -p_min, as a liquid does (the
+  /// pressure cut-off of hydrocodes' fluid models, e.g. LS-DYNA's *MAT_NULL PC, used for water
+  /// and bird substitutes; docs/materials.md). -infinity: the EOS's tension is kept.
+  double minimum_pressure = -std::numeric_limits<double>::infinity();
   PlasticHeatingParameters heating{};  ///< c_p = 0: no plastic heating
   /// Inter-particle damage of the bonds between particles of this material (damage/
   /// pair_damage.hpp); none: the bonds never break.

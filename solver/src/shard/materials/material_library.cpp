@@ -439,6 +439,7 @@ const CommonParameter kCommonParameters[] = {
      [](MaterialPreset& m) -> double& { return m.plastic_heating.specific_heat; }},
     {"taylor_quinney", "1",
      [](MaterialPreset& m) -> double& { return m.plastic_heating.taylor_quinney; }},
+    {"minimum_pressure", "Pa", [](MaterialPreset& m) -> double& { return m.minimum_pressure; }},
 };
 
 // One parameter of a preset: its unit and where its value is.
@@ -591,6 +592,10 @@ Material make_material(const MaterialPreset& preset, const std::string& name) {
   if (!(preset.plastic_heating.taylor_quinney >= 0.0 &&
         preset.plastic_heating.taylor_quinney <= 1.0))
     throw std::invalid_argument("material '" + name + "': taylor_quinney must be in [0, 1]");
+  if (!(preset.minimum_pressure <= 0.0))
+    throw std::invalid_argument("material '" + name +
+                                "': minimum_pressure must be <= 0 (a cavitation pressure)");
+  material.minimum_pressure = preset.minimum_pressure;
   if (material.strength && preset.plastic_heating.specific_heat > 0.0)
     material.heating = preset.plastic_heating;
   const auto set_fracture_model = [&](const auto& choice) {

@@ -4,6 +4,7 @@
 // values and their sources are tabled in docs/materials.md). A case names a preset and may override
 // single parameters by name ("johnson_cook.A", "mie_gruneisen.c0", "density", ...).
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -37,7 +38,10 @@ struct MaterialPreset {
   std::string description;             ///< one line for listings
   double density = 0.0;                ///< rho0, kg/m^3
   double initial_temperature = 298.0;  ///< T0, K
-  EosChoice eos{ideal_gas_model()};    ///< an ideal gas until one is set
+  /// p_min, Pa (<= 0): the pressure never falls below it (cavitation, Material::minimum_pressure);
+  /// -infinity: the EOS's tension is kept.
+  double minimum_pressure = -std::numeric_limits<double>::infinity();
+  EosChoice eos{ideal_gas_model()};                        ///< an ideal gas until one is set
   StrengthChoice strength{hydrodynamic_strength_model()};  ///< none until one is set
   /// c_p and chi for the temperature from plastic work; specific_heat = 0 where a preset gives none
   /// (a material without plasticity).
