@@ -100,7 +100,7 @@ std::vector<RunCounter> FeParts::counters() const {
   const bool any = std::any_of(contacts_.begin(), contacts_.end(),
                                [](const auto& contact) { return !contact.interactions().empty(); });
   if (!any) return {};
-  return {{"particle-steps behind an FE face", penetrations_}};
+  return {{"FE face penetrations", penetrations_}};
 }
 
 PackageTotals FeParts::totals() const {

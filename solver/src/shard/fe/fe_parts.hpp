@@ -84,7 +84,7 @@ class FeParts final : public PhysicsPackage<3> {
   /// summed over the parts by name, then the force of each SPH-FE contact on its SPH body as
   /// "contact(SPH,FE)" (the SPH and FE bodies' names).
   void write_outputs(PackageOutputs<3>& out) const override;
-  /// The particles found behind an FE face over the run (summed over the steps).
+  /// "FE face penetrations": the particles found behind an FE face, summed over the steps.
   std::vector<RunCounter> counters() const override;
   void save_state(StateArchive& archive) const override;
   void restore_state(const StateArchive& archive) override;
