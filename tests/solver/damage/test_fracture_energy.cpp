@@ -1,0 +1,198 @@
+// Crack energy against resolution (pair damage, damage/pair_damage_model.hpp; docs/solver.md,
+// "Fracture energy"): a 1D elastic bar whose two halves are pulled apart breaks at a notch in its
+// middle, at three spacings, each half the last. The energy the crack takes out of the mechanical
+// energy, per unit crack area (the bar's cross-section: 1D masses are per unit area), is
+//   dissipated = E_0 - (kinetic + elastic + potential) at the end,
+// E_0 the initial (kinetic) energy, "elastic" the strain energy of the particles' stress state and
+// density (not the integrated internal energy, which also holds what the damage dissipated).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "shard/damage/pair_damage.hpp"
+#include "shard/simulation/simulation.hpp"
+#include "support/elastic_material.hpp"
+#include "support/lattice.hpp"
+
+namespace shard {
+namespace {
+
+// An aluminium-like linear-elastic solid (K and G of Al 6061-T6: rho0 c0^2 and the shear modulus
+// of the al-6061-t6 preset).
+constexpr double kRho = 2703.0;                          // kg/m^3
+constexpr double kBulk = kRho * 5386.0 * 5386.0;         // Pa
+constexpr double kShear = 27.6e9;                        // Pa
+constexpr double kModulus = kBulk + 4.0 / 3.0 * kShear;  // Pa, the uniaxial-strain modulus M
+constexpr double kLength = 20e-3;                        // m, the bar
+constexpr double kRamp = 0.5e-3;                         // m, of the initial velocity's tanh
+constexpr double kEta = 1.3;                             // h / dx
+
+/// A run of the bar: energies per unit cross-section (J/m^2) and the bonds.
+struct BarBreak {
+  double initial = 0.0;   ///< E_0, all kinetic
+  double kinetic = 0.0;   ///< at the end
+  double elastic = 0.0;   ///< at the end: sum V0 [K (J - 1 - ln J) + S:S / (4 G) J]
+  double internal = 0.0;  ///< at the end: sum m e
+  double potential = 0.0;
+  double energy_error = 0.0;  ///< |E_end - E_0| / E_0
+  std::size_t broken_bonds = 0;
+  std::size_t partly_damaged = 0;  ///< bond entries with 0 < D < 1 at the end
+  double dissipated() const { return initial - kinetic - elastic - potential; }
+};
+
+/// How the bar is notched and loaded.
+struct BarSetup {
+  /// The notch: the particles within notch_width dx of the middle are of a material whose bond
+  /// threshold is `notch` times the bar's (the lower material index governs a bond,
+  /// damage/pair_damage.hpp), so that the crack runs there.
+  double notch = 0.75;
+  double notch_width = 1.0;
+  bool bar_breaks = true;  ///< whether the bar's own bonds can fail (else only the notch's)
+  double transits = 3.0;   ///< end time, in wave transits of the half bar
+};
+
+/// The bar [0, kLength] at spacing dx (h = kEta dx), its halves given -V and +V (tanh profile of
+/// width kRamp about the middle), so that the middle's tension rises to rho c V. No artificial
+/// viscosity, so that the damage is all that dissipates. `law` = nullopt: no damage.
+BarBreak pull_bar_apart(double dx, const std::optional<PairDamageModel>& law, double V,
+                        FormulationKind formulation, const BarSetup& setup = {}) {
+  Model<1> model;
+  const int n = static_cast<int>(std::lround(kLength / dx));
+  model.particles = testing::lattice_particles<1>(n, dx, kEta, kRho);
+  Material weak = testing::elastic_material("notch", kRho, kBulk, kShear);
+  Material bar = testing::elastic_material("bar", kRho, kBulk, kShear);
+  weak.pair_damage = law;
+  if (setup.bar_breaks) bar.pair_damage = law;
+  if (law) {
+    weak.pair_damage->strength *= setup.notch;
+    weak.pair_damage->strain *= setup.notch;
+  }
+  model.materials = {weak, bar};
+  model.formulation = formulation;
+  model.formulation_settings.viscosity.type = ArtificialViscosityType::none;
+  model.smoothing_length.variable = false;
+  auto& p = model.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.v[i][0] = V * std::tanh((p.x[i][0] - 0.5 * kLength) / kRamp);
+    p.material[i] = std::abs(p.x[i][0] - 0.5 * kLength) < setup.notch_width * dx ? 0 : 1;
+    p.T[i] = 298.0;
+  }
+  const double c = std::sqrt(kModulus / kRho);
+  model.end_time = setup.transits * 0.5 * kLength / c;
+  Simulation<1> simulation(std::move(model));
+  BarBreak out;
+  const Diagnostics start = simulation.diagnostics();
+  out.initial = start.total_energy();
+  while (!simulation.finished())
+    simulation.step();
+  const Diagnostics end = simulation.diagnostics();
+  out.kinetic = end.kinetic_energy;
+  out.internal = end.internal_energy;
+  out.potential = end.potential_energy;
+  out.energy_error = std::abs(end.total_energy() - start.total_energy()) / start.total_energy();
+  // The strain energy of the linear EOS p = K (1/J - 1), J = rho0 / rho: K (J - 1 - ln J) per
+  // reference volume, and of the deviator (1D: S_yy = S_zz = -S_xx / 2, S:S = 1.5 S_xx^2).
+  const Particles<1>& q = simulation.particles();
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const double V0 = q.m[i] / kRho, J = kRho / q.rho[i], S = q.S[i](0, 0);
+    out.elastic += V0 * (kBulk * (J - 1.0 - std::log(J)) + J * 1.5 * S * S / (4.0 * kShear));
+  }
+  if (law) {
+    const auto& damage = simulation.package<PairDamage<1>>();
+    out.broken_bonds = damage.broken_bond_count();
+    const auto D = damage.bond_damage();
+    out.partly_damaged = static_cast<std::size_t>(
+        std::count_if(D.begin(), D.end(), [](double d) { return d > 0.0 && d < 1.0; }));
+  }
+  return out;
+}
+
+void report(const std::string& what, double dx, const BarBreak& b) {
+  std::printf(
+      "%-28s dx %.4f mm: E0 %8.2f KE %8.2f elastic %7.2f internal %8.2f dissipated %8.3f J/m^2, "
+      "%zu broken, %zu partly, error %.1e\n",
+      what.c_str(), dx * 1e3, b.initial, b.kinetic, b.elastic, b.internal, b.dissipated(),
+      b.broken_bonds, b.partly_damaged, b.energy_error);
+}
+
+constexpr double kSpacings[] = {0.2e-3, 0.1e-3, 0.05e-3};  // m
+const double kWaveSpeed = std::sqrt(kModulus / kRho);      // m/s
+
+/// The balance closes on an uncracked run: without damage (and with a damage model whose bonds
+/// never reach their threshold) what the kinetic energy lost is the elastic energy at the end, to
+/// 1e-3 of E_0 at every spacing (measured: 4.6e-4, 2.6e-4, 1.9e-4 of E_0), so that "dissipated"
+/// measures the damage's dissipation alone.
+TEST(FractureEnergy, BalanceClosesWithoutCracking) {
+  PairDamageModel unreached;
+  unreached.criterion = PairDamageCriterion::stress;
+  unreached.strength = 1e9;  // Pa, 5.5 times the loading's rho c V
+  unreached.evolution = PairDamageEvolution::linear_strain;
+  unreached.softening_strain = 0.001;
+  const double V = 180e6 / (kRho * kWaveSpeed);
+  for (const std::optional<PairDamageModel>& law :
+       {std::optional<PairDamageModel>{}, std::optional<PairDamageModel>{unreached}}) {
+    for (const double dx : kSpacings) {
+      const BarBreak b = pull_bar_apart(dx, law, V, FormulationKind::total_lagrangian);
+      EXPECT_EQ(b.broken_bonds, 0u);
+      EXPECT_GT(b.elastic, 0.9 * b.initial) << "the bar is not near its largest stretch";
+      EXPECT_LT(std::abs(b.dissipated()), 1e-3 * b.initial) << "dx = " << dx;
+      EXPECT_LT(b.energy_error, 1e-3) << "dx = " << dx;
+    }
+  }
+}
+
+/// The bond laws of main tried against the spacing (docs/solver.md, "Fracture energy"): prints
+/// the dissipated energy per unit crack area. Disabled: none is independent of the spacing.
+/// Measured (total-lagrangian, J/m^2 at dx = 0.2, 0.1, 0.05 mm; E_0 the initial kinetic energy):
+///   A: bar breakable, 2-particle notch (0.75), rho c V = 0.9 x 200 MPa (E_0 = 2672), 3 transits
+///     instantaneous, 200 MPa                 156.0    -4.8     3.6  (energy error 5e-3..2e-2)
+///     linear-strain 0.001                     15.2    23.0    -8.3  (1e-3..1.8e-2)
+///     linear-strain 0.005                      0.7  -254.6  -114.5  (0.2: no crack; error 0.1)
+///   B: only the 4-particle notch breakable (0.75), rho c V = 1.3 x its strength, 4 transits
+///     crack band, linear-strain e_s = 0.014 x (0.1 mm / dx), 200 MPa (E_0 = 5574)
+///                                            221.2  (no crack: KE = 0.99 E_0, 10 bond entries
+///                                                    part damaged, 0 broken, at 0.1 and 0.05)
+///     instantaneous, 400 MPa x sqrt(0.1 mm / dx) (critical stress as 1/sqrt(horizon))
+///                                             15.5  -121.9  -628.3  (error 1.3e-2..3.8e-2)
+/// Negative values are energy created: the particles next to a part-damaged bond keep the stress
+/// that its opening put into them (their stress rate takes the opening at full weight).
+TEST(FractureEnergy, DISABLED_ExploreBondLaws) {
+  struct Variant {
+    const char* name;
+    PairDamageEvolution evolution;
+    double strength;        // Pa at dx = 0.1 mm
+    double strength_power;  // strength x (0.1 mm / dx)^power
+    double softening;       // at dx = 0.1 mm
+    double softening_power;
+    double load;  // rho c V / (notch x strength)
+    BarSetup setup;
+  };
+  const BarSetup a{};
+  const BarSetup b{0.75, 2.0, false, 4.0};
+  const Variant variants[] = {
+      {"A instantaneous", PairDamageEvolution::instantaneous, 200e6, 0.0, 0.0, 0.0, 1.2, a},
+      {"A linear-strain 0.001", PairDamageEvolution::linear_strain, 200e6, 0.0, 0.001, 0.0, 1.2, a},
+      {"A linear-strain 0.005", PairDamageEvolution::linear_strain, 200e6, 0.0, 0.005, 0.0, 1.2, a},
+      {"B crack band", PairDamageEvolution::linear_strain, 200e6, 0.0, 0.014, 1.0, 1.3 / 0.75, b},
+      {"B critical stress 1/sqrt(h)", PairDamageEvolution::instantaneous, 400e6, 0.5, 0.0, 0.0,
+       1.3 / 0.75, b},
+  };
+  for (const Variant& v : variants) {
+    for (const double dx : kSpacings) {
+      PairDamageModel law;
+      law.criterion = PairDamageCriterion::stress;
+      law.strength = v.strength * std::pow(0.1e-3 / dx, v.strength_power);
+      law.evolution = v.evolution;
+      law.softening_strain = v.softening * std::pow(0.1e-3 / dx, v.softening_power);
+      const double V = v.load * v.setup.notch * law.strength / (kRho * kWaveSpeed);
+      report(v.name, dx, pull_bar_apart(dx, law, V, FormulationKind::total_lagrangian, v.setup));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace shard
