@@ -146,7 +146,8 @@ TEST(FractureEnergy, BalanceClosesWithoutCracking) {
 }
 
 /// The bond laws of main tried against the spacing (docs/solver.md, "Fracture energy"): prints
-/// the dissipated energy per unit crack area. Disabled: none is independent of the spacing.
+/// the dissipated energy per unit crack area, total-lagrangian then cnsph. Disabled: none is
+/// independent of the spacing, so there is nothing to assert yet.
 /// Measured (total-lagrangian, J/m^2 at dx = 0.2, 0.1, 0.05 mm; E_0 the initial kinetic energy):
 ///   A: bar breakable, 2-particle notch (0.75), rho c V = 0.9 x 200 MPa (E_0 = 2672), 3 transits
 ///     instantaneous, 200 MPa                 156.0    -4.8     3.6  (energy error 5e-3..2e-2)
@@ -158,6 +159,12 @@ TEST(FractureEnergy, BalanceClosesWithoutCracking) {
 ///                                                    part damaged, 0 broken, at 0.1 and 0.05)
 ///     instantaneous, 400 MPa x sqrt(0.1 mm / dx) (critical stress as 1/sqrt(horizon))
 ///                                             15.5  -121.9  -628.3  (error 1.3e-2..3.8e-2)
+///   cnsph, same runs (uncracked: -0.3, 0.3, 0.4; energy error 6e-6..2e-4)
+///     A instantaneous                        -68.5   -31.6   -79.2  (error 1.7e-3..1.1e-2)
+///     A linear-strain 0.001                 -880.9   -60.2  -397.6  (2.2e-3..1.2e-2)
+///     A linear-strain 0.005                -1788.9 -1031.6  -316.9  (1.9e-2..3.8e-2)
+///     B crack band                         -5419.3 -1148.8  -685.0  (1.1e-2..2.0e-2)
+///     B critical stress 1/sqrt(h)           -127.4  -128.3  -190.7  (1.2e-3..1.7e-3)
 /// Negative values are energy created: the particles next to a part-damaged bond keep the stress
 /// that its opening put into them (their stress rate takes the opening at full weight).
 TEST(FractureEnergy, DISABLED_ExploreBondLaws) {
@@ -181,15 +188,22 @@ TEST(FractureEnergy, DISABLED_ExploreBondLaws) {
       {"B critical stress 1/sqrt(h)", PairDamageEvolution::instantaneous, 400e6, 0.5, 0.0, 0.0,
        1.3 / 0.75, b},
   };
-  for (const Variant& v : variants) {
-    for (const double dx : kSpacings) {
-      PairDamageModel law;
-      law.criterion = PairDamageCriterion::stress;
-      law.strength = v.strength * std::pow(0.1e-3 / dx, v.strength_power);
-      law.evolution = v.evolution;
-      law.softening_strain = v.softening * std::pow(0.1e-3 / dx, v.softening_power);
-      const double V = v.load * v.setup.notch * law.strength / (kRho * kWaveSpeed);
-      report(v.name, dx, pull_bar_apart(dx, law, V, FormulationKind::total_lagrangian, v.setup));
+  for (const FormulationKind formulation :
+       {FormulationKind::total_lagrangian, FormulationKind::cnsph}) {
+    for (const double dx : kSpacings)
+      report(std::string(kFormulationNames.name(formulation)) + " no damage", dx,
+             pull_bar_apart(dx, std::nullopt, 180e6 / (kRho * kWaveSpeed), formulation));
+    for (const Variant& v : variants) {
+      for (const double dx : kSpacings) {
+        PairDamageModel law;
+        law.criterion = PairDamageCriterion::stress;
+        law.strength = v.strength * std::pow(0.1e-3 / dx, v.strength_power);
+        law.evolution = v.evolution;
+        law.softening_strain = v.softening * std::pow(0.1e-3 / dx, v.softening_power);
+        const double V = v.load * v.setup.notch * law.strength / (kRho * kWaveSpeed);
+        report(std::string(kFormulationNames.name(formulation)) + " " + v.name, dx,
+               pull_bar_apart(dx, law, V, formulation, v.setup));
+      }
     }
   }
 }
