@@ -159,3 +159,9 @@ shard_add_sample_fragments_test(hypervelocity hypervelocity_ci hypervelocity-ci.
   "[1-9][0-9][0-9]+ fragments, mass .*relative difference (0|-?[0-9.]+e-1[1-9]).*Mott fit")
 
 shard_limit_test_threads()
+
+# Water jet on an FE plate (docs/validation.md, cases G1 and G2): the rigid plate (about 20 s) and
+# the clamped aluminium plate (about 60 s) through the SPH-FE contact; tests/verification/
+# test_water_jet_plate checks their figures (Wilbeck's pressures, the momentum balance).
+shard_add_sample_test(water_jet_rigid_plate water-jet-plate/rigid-plate.toml)
+shard_add_sample_test(water_jet_aluminium_plate water-jet-plate/aluminium-plate.toml)

@@ -28,3 +28,4 @@ shard_add_test(test_planar_detonation SOURCES test_planar_detonation.cpp LABELS 
 shard_add_test(test_hypervelocity SOURCES test_hypervelocity.cpp LABELS verification)
 shard_add_test(test_grady_kipp_rate SOURCES test_grady_kipp_rate.cpp LABELS verification)
 shard_add_test(test_brittle_spall SOURCES test_brittle_spall.cpp LABELS verification)
+shard_add_test(test_water_jet_plate SOURCES test_water_jet_plate.cpp LABELS verification)
