@@ -4,8 +4,7 @@
     python3 samples/water-jet-plate/measure.py RESULT.h5
 
 At every output step: the pressure on the plate under the jet's centre (the SPH-FE contact's
-force on the plate's top nodes within 1 mm of the axis over their tributary area; the elements
-are 0.5 mm), the total force of the jet on the plate, and the plate's deflection under the centre;
+force on the plate's top nodes within 1 mm of the axis over their tributary area), the total force of the jet on the plate, and the plate's deflection under the centre;
 then the peak pressure against Wilbeck's Hugoniot pressure rho0 (c0 + s u0) u0 and the late mean
 pressure and force against the stagnation pressure rho0 u0^2 / 2 and the momentum flux
 rho0 u0^2 A (a quarter of the jet). The output steps are 2 or 5 us apart: the peak between them is
@@ -23,7 +22,7 @@ RHO, SPEED, RADIUS, C0, S = 1000.0, 100.0, 0.005, 1650.0, 1.92  # the cases' jet
 def main(path):
     result = h5py.File(path, "r")
     X = result["fe_parts/plate/reference_position"][:]
-    edge = 0.0005
+    edge = np.diff(np.unique(np.round(X[:, 0], 12))).min()  # the elements' edge along x
     far = X[:, 0].max()
     side = lambda c: np.where(np.isclose(c, 0.0) | np.isclose(c, far), edge / 2, edge)
     area = side(X[:, 0]) * side(X[:, 1])
