@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "shard/fe/fe_parts.hpp"
 #include "shard/monitoring/progress_reporter.hpp"
 #include "shard/preprocessor/available_memory.hpp"
 #include "shard/preprocessor/case_builder.hpp"
@@ -27,7 +28,7 @@ constexpr int kSampleSteps = 5;
 constexpr double kSampleSeconds = 2.0;
 
 struct Sample {
-  double particles = 0.0;
+  double particles = 0.0;  ///< the work units: particles and FE elements
   long steps = 0;
   double setup_seconds = 0.0;  ///< building the model and the Simulation
   double step_seconds = 0.0;
@@ -42,6 +43,9 @@ Sample time_steps(const CaseSpec& spec) {
   const auto built = Clock::now();
   Sample sample;
   sample.particles = static_cast<double>(simulation.particles().size());
+  if constexpr (Dim == 3)
+    for (const HexSolid& part : simulation.template package<FeParts>().parts())
+      sample.particles += static_cast<double>(part.mesh().element_count());
   sample.setup_seconds = std::chrono::duration<double>(built - start).count();
   while (sample.steps < kSampleSteps && !simulation.finished() &&
          (sample.steps == 0 || sample.step_seconds < kSampleSeconds)) {
@@ -110,15 +114,23 @@ int dry_run(const CaseSpec& spec, std::ostream& out) {
   out << "Estimate of " << (spec.title.empty() ? spec.file.filename().string() : spec.title) << " ("
       << e.dimension << "D, " << kFormulationNames.name(spec.run.formulation)
       << "; dry run: nothing is written)\n";
-  for (const BodyEstimate& body : e.bodies)
-    row("body " + body.name) << count(body.particles) << " particles (" << body.basis
-                             << "), spacing " << body.spacing << " m\n";
+  for (const BodyEstimate& body : e.bodies) {
+    if (body.elements > 0.0)
+      row("body " + body.name) << count(body.elements) << " hexahedra, " << count(body.nodes)
+                               << " nodes (" << body.basis << "), edge " << body.spacing << " m\n";
+    else
+      row("body " + body.name) << count(body.particles) << " particles (" << body.basis
+                               << "), spacing " << body.spacing << " m\n";
+  }
   row("particles") << count(e.particles) << "\n";
+  if (e.fe_elements > 0.0)
+    row("FE elements") << count(e.fe_elements) << " hexahedra, " << count(e.fe_nodes) << " nodes\n";
   row("neighbours") << e.neighbours << " per particle (interior: B (kappa eta (1 + skin))^"
                     << e.dimension << " - 1)\n";
   row("memory") << format_bytes(e.memory_bytes) << " (" << e.bytes_per_particle()
                 << " bytes a particle: fields " << e.field_bytes << ", pairs and arrays "
-                << e.other_bytes << (e.bonds ? " with the bonds of damage" : "") << "), "
+                << e.other_bytes << (e.bonds ? " with the bonds of damage" : "")
+                << (e.fe_elements > 0.0 ? "; FE elements and nodes beside" : "") << "), "
                 << (available ? format_bytes(*available) + " available"
                               : std::string("available memory unknown (no MemAvailable)"))
                 << (fits ? "" : ": shard run would refuse it") << "\n";
@@ -126,7 +138,9 @@ int dry_run(const CaseSpec& spec, std::ostream& out) {
   speeds << std::setprecision(4);
   for (std::size_t k = 0; k < e.bodies.size(); ++k)
     speeds << (k ? ", " : "") << e.bodies[k].sound_speed;
-  row("first time step") << e.first_time_step << " s (cfl h / c0, c0 = " << speeds.str() << " m/s"
+  row("first time step") << e.first_time_step << " s (cfl h / c0"
+                         << (e.fe_elements > 0.0 ? "; FE elements 0.9 l / c0" : "")
+                         << ", c0 = " << speeds.str() << " m/s"
                          << (spec.run.max_time_step > 0.0 ? ", capped" : "") << ")\n";
   row("output") << count(e.output_steps) << " output steps, " << format_bytes(e.output_bytes)
                 << " (" << e.field_bytes << " bytes a particle a step)\n";
@@ -144,11 +158,11 @@ int dry_run(const CaseSpec& spec, std::ostream& out) {
   std::optional<Sample> sample;
   double factor = 1.0;
   try {
-    if (fits && e.particles <= kSampledModelParticles) {
+    if (fits && e.particles + e.fe_elements <= kSampledModelParticles) {
       sample = time_steps(spec);
       basis = "the model";
     } else {
-      factor = std::pow(e.particles / kSubsetParticles, 1.0 / e.dimension);
+      factor = std::pow((e.particles + e.fe_elements) / kSubsetParticles, 1.0 / e.dimension);
       std::ostringstream what;
       what << std::setprecision(3) << "a coarser copy at " << factor << " times the spacing";
       sample = time_steps(coarsened(spec, factor));
@@ -171,14 +185,17 @@ int dry_run(const CaseSpec& spec, std::ostream& out) {
   out << "; the Courant limit at rest, " << e.first_time_step << " s, gives " << count(e.steps)
       << max_steps << ")\n";
   const double rate = sample->rate();
-  // The setup (the fill, the first pair list) grows with the particles as the steps do.
-  const double wall =
-      steps * e.particles / rate + sample->setup_seconds * e.particles / sample->particles;
+  // The work of a step: the particles and the FE elements, each counted as one (the timed
+  // sample has both in about the same proportion). The setup (the fill, the first pair list)
+  // grows with them as the steps do.
+  const double work = e.particles + e.fe_elements;
+  const std::string units = e.fe_elements > 0.0 ? "particles and elements" : "particles";
+  const double wall = steps * work / rate + sample->setup_seconds * work / sample->particles;
   row("wall time") << "about " << format_duration(wall) << " on " << omp_get_max_threads()
                    << " thread" << (omp_get_max_threads() == 1 ? "" : "s") << " (" << count(steps)
-                   << " steps x " << count(e.particles) << " particles at " << rate
-                   << " particle-steps/s, timed on " << sample->steps << " steps of " << basis
-                   << ", " << count(sample->particles) << " particles, and its setup time, "
+                   << " steps x " << count(work) << " " << units << " at " << rate << " " << units
+                   << " x steps/s, timed on " << sample->steps << " steps of " << basis << ", "
+                   << count(sample->particles) << " " << units << ", and its setup time, "
                    << format_duration(sample->setup_seconds) << ", scaled alike)\n";
   return 0;
 }

@@ -288,5 +288,34 @@ TEST(RunEstimate, FormatBytes) {
   EXPECT_EQ(format_bytes(7.45e9), "7.45 GB");
 }
 
+// An FE body (discretisation = "fe"): its hexahedra and nodes are counted exactly (the builder's
+// mesh), not as particles, and the memory of a built and stepped Simulation holding it is the
+// estimate's (the per-element and per-node bytes of run_estimate.hpp) within 25 %.
+TEST(RunEstimate, FeBodiesAreCountedAsElementsAndNodes) {
+  std::string text =
+      case_text(3, "standard", 1.3, kSteel,
+                "{ type = \"box\", min = [0, 0, 0], max = [0.04, 0.04, 0.01] }", 0.0005);
+  text.replace(text.find("spacing = "), 0, "discretisation = \"fe\"\n");
+  const CaseSpec spec = read_case_string(text, "case.toml");
+  const RunEstimate estimate = estimate_run(spec);
+  const Model<3> model = build_model<3>(spec);
+  ASSERT_EQ(model.fe_bodies.size(), 1u);
+  EXPECT_EQ(estimate.particles, 0.0);
+  EXPECT_EQ(estimate.fe_elements, static_cast<double>(model.fe_bodies[0].mesh.element_count()));
+  EXPECT_EQ(estimate.fe_nodes, static_cast<double>(model.fe_bodies[0].mesh.node_count()));
+  EXPECT_EQ(estimate.bodies[0].elements, 80.0 * 80.0 * 20.0);
+  // The element step, 0.9 l / c with c the longitudinal speed sqrt((K + 4 G / 3) / rho).
+  EXPECT_NEAR(estimate.first_time_step, 0.9 * 0.0005 / std::sqrt((160e9 + 4.0 / 3.0 * 80e9) / 7850),
+              1e-3 * estimate.first_time_step);
+  const double before = resident_bytes();
+  Simulation<3> simulation(build_model<3>(spec));
+  simulation.step();
+  simulation.step();
+  const double grown = resident_bytes() - before;
+  std::cout << "FE box: " << estimate.fe_elements << " hexahedra, estimate "
+            << estimate.memory_bytes / 1e6 << " MB, resident growth " << grown / 1e6 << " MB\n";
+  EXPECT_NEAR(estimate.memory_bytes / grown, 1.0, 0.25);
+}
+
 }  // namespace
 }  // namespace shard

@@ -260,6 +260,29 @@ RunEstimate estimate_dimension(const CaseSpec& spec) {
   const double neighbours = neighbours_per_particle(Dim, eta, spec.run.neighbour_skin);
   double smallest_dt = std::numeric_limits<double>::infinity();
   for (const BodySpec& body : spec.bodies) {
+    if (body.discretisation == Discretisation::fe) {
+      // A box meshed with n_d = max(1, round(L_d / spacing)) hexahedra along each axis (the case
+      // builder's fe_body), whose element step is about 0.9 l / c (fe/hex_solid.hpp).
+      BodyEstimate b;
+      b.name = body.name;
+      b.spacing = body.spacing;
+      b.basis = "exact: the box meshed";
+      b.elements = b.nodes = 1.0;
+      for (int d = 0; d < 3; ++d) {
+        const double n =
+            std::max(1.0, std::round((body.shape.max[d] - body.shape.min[d]) / body.spacing));
+        b.elements *= n;
+        b.nodes *= n + 1.0;
+      }
+      b.sound_speed = initial_sound_speed(spec, body);
+      b.first_time_step = b.sound_speed > 0.0 ? 0.9 * body.spacing / b.sound_speed
+                                              : std::numeric_limits<double>::infinity();
+      smallest_dt = std::min(smallest_dt, b.first_time_step);
+      estimate.fe_elements += b.elements;
+      estimate.fe_nodes += b.nodes;
+      estimate.bodies.push_back(std::move(b));
+      continue;
+    }
     const Count count = body_count<Dim>(spec, body);
     BodyEstimate b;
     b.name = body.name;
@@ -284,7 +307,9 @@ RunEstimate estimate_dimension(const CaseSpec& spec) {
     materials.push_back(make_material(m.model, m.name));
   estimate.bonds = keeps_bonds(materials);
   if (estimate.bonds) estimate.other_bytes += kBondBytesPerNeighbour * neighbours;
-  estimate.memory_bytes = estimate.particles * estimate.bytes_per_particle();
+  estimate.memory_bytes = estimate.particles * estimate.bytes_per_particle() +
+                          estimate.fe_elements * (particle_field_bytes(3) + kFeElementBytes) +
+                          estimate.fe_nodes * kFeNodeBytes;
   if (spec.run.max_time_step > 0.0) smallest_dt = std::min(smallest_dt, spec.run.max_time_step);
   estimate.first_time_step = smallest_dt;
   estimate.steps = std::isfinite(smallest_dt) ? std::ceil(spec.run.end_time / smallest_dt) : 0.0;
@@ -292,7 +317,9 @@ RunEstimate estimate_dimension(const CaseSpec& spec) {
     estimate.steps = std::min(estimate.steps, static_cast<double>(spec.run.max_steps));
   estimate.output_steps =
       spec.output.interval > 0.0 ? std::floor(spec.run.end_time / spec.output.interval) + 1.0 : 2.0;
-  estimate.output_bytes = estimate.output_steps * estimate.particles * estimate.field_bytes;
+  estimate.output_bytes = estimate.output_steps * (estimate.particles * estimate.field_bytes +
+                                                   estimate.fe_nodes * kFeNodeOutputBytes +
+                                                   estimate.fe_elements * kFeElementOutputBytes);
   return estimate;
 }
 

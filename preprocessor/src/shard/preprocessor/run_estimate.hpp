@@ -45,7 +45,9 @@ namespace shard {
 
 struct BodyEstimate {
   std::string name;
-  double particles = 0.0;        ///< after the symmetry planes
+  double particles = 0.0;        ///< after the symmetry planes (0 for an FE body)
+  double elements = 0.0;         ///< an FE body's hexahedra (discretisation = "fe"), else 0
+  double nodes = 0.0;            ///< an FE body's nodes, else 0
   double spacing = 0.0;          ///< m, the spacing that sets its h (0 for a mesh-filled set)
   std::string basis;             ///< how the count was made, for the dry run's output
   double neighbours = 0.0;       ///< per interior particle
@@ -56,16 +58,22 @@ struct BodyEstimate {
 struct RunEstimate {
   int dimension = 3;
   std::vector<BodyEstimate> bodies;
-  double particles = 0.0;        ///< in all
-  double neighbours = 0.0;       ///< per particle, the particle-weighted mean over the bodies
-  double field_bytes = 0.0;      ///< per particle, the fields of Particles<Dim>
-  double other_bytes = 0.0;      ///< per particle: pairs, integrator, formulation, bonds
-  bool bonds = false;            ///< the materials keep bonds (damage): 96 bytes a neighbour more
-  double memory_bytes = 0.0;     ///< particles x (field_bytes + other_bytes)
+  double particles = 0.0;    ///< in all
+  double neighbours = 0.0;   ///< per particle, the particle-weighted mean over the bodies
+  double field_bytes = 0.0;  ///< per particle, the fields of Particles<Dim>
+  double other_bytes = 0.0;  ///< per particle: pairs, integrator, formulation, bonds
+  bool bonds = false;        ///< the materials keep bonds (damage): 96 bytes a neighbour more
+  double fe_elements = 0.0;  ///< the FE bodies' hexahedra, in all
+  double fe_nodes = 0.0;     ///< the FE bodies' nodes, in all
+  /// particles x (field_bytes + other_bytes) + the FE bodies' elements x kFeElementBytes and
+  /// nodes x kFeNodeBytes
+  double memory_bytes = 0.0;
   double first_time_step = 0.0;  ///< s, the smallest over the bodies
   double steps = 0.0;            ///< to the end time (or run.max_steps)
   double output_steps = 0.0;     ///< output steps written
-  double output_bytes = 0.0;     ///< of the result file: output steps x particles x field bytes
+  /// of the result file: output steps x (particles x field bytes + the FE parts' nodal and
+  /// element fields)
+  double output_bytes = 0.0;
 
   double bytes_per_particle() const { return field_bytes + other_bytes; }
 };
@@ -77,6 +85,19 @@ RunEstimate estimate_run(const CaseSpec& spec);
 
 /// Bytes of the fields of Particles<Dim> for one particle, counted from the struct.
 double particle_field_bytes(int dimension);
+
+/// An FE body's memory (fe/hex_solid.hpp's arrays), beside its integration point (a
+/// Particles<3> entry, particle_field_bytes(3)): per hexahedron its geometry (V, B and the
+/// hourglass vectors gamma: 57 doubles), nodal and hourglass forces (48), hourglass forces and
+/// velocities (24), S_n (9), 6 scalars, 8 incidence entries and the model's copy of its
+/// connectivity (int32 each); per node X, x, v, a, three force arrays and the contact force (8
+/// vectors), m, the prescribed components, and the model's copy of X, x and v.
+inline constexpr double kFeElementBytes = 8.0 * (57 + 48 + 24 + 9 + 6) + 4.0 * 16;
+inline constexpr double kFeNodeBytes = 8.0 * (8 * 3 + 1) + 8.0 + 8.0 * 9;
+/// Bytes a step of the result file takes per FE node (position, displacement, velocity,
+/// acceleration, contact force, mass) and per element (stress and deviatoric stress, 9 scalars).
+inline constexpr double kFeNodeOutputBytes = 8.0 * (5 * 3 + 1);
+inline constexpr double kFeElementOutputBytes = 8.0 * (2 * 9 + 9);
 
 /// The memory per particle besides the fields (the measured a + b n_nb above), in bytes.
 double other_bytes_per_particle(int dimension, FormulationKind formulation, double neighbours);

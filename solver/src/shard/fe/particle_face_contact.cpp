@@ -95,7 +95,9 @@ ParticleFaceInteraction resolve_particle_face_contact(const ParticleFaceContactD
 
 ParticleFaceContact::ParticleFaceContact(const HexMesh& mesh,
                                          std::vector<ParticleFaceInteraction> interactions)
-    : interactions_(std::move(interactions)), faces_(hex_boundary_faces(mesh)) {
+    : interactions_(std::move(interactions)) {
+  if (interactions_.empty()) return;  // no surface to find: no SPH body meets the part
+  faces_ = hex_boundary_faces(mesh);
   int bodies = 0;
   for (const ParticleFaceInteraction& c : interactions_) {
     bodies = std::max(bodies, c.body + 1);
@@ -107,7 +109,7 @@ ParticleFaceContact::ParticleFaceContact(const HexMesh& mesh,
   skin_ = 0.5 * reach_;
   interaction_forces_.assign(interactions_.size(), Vec<3>::Zero());
   boxes_.resize(4 * faces_.size());
-  if (!interactions_.empty()) build_grid(mesh);
+  build_grid(mesh);
 }
 
 void ParticleFaceContact::build_grid(const HexMesh& mesh) {

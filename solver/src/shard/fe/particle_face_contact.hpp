@@ -74,7 +74,8 @@ ParticleFaceInteraction resolve_particle_face_contact(
 class ParticleFaceContact {
  public:
   ParticleFaceContact() = default;
-  /// The contact of the interactions' bodies with the surface of `mesh` (its boundary faces).
+  /// The contact of the interactions' bodies with the surface of `mesh` (its boundary faces;
+  /// none are found without interactions).
   ParticleFaceContact(const HexMesh& mesh, std::vector<ParticleFaceInteraction> interactions);
 
   /// Adds the contact and friction forces to the first `rated` particles' p.a and the friction
