@@ -30,3 +30,9 @@ shard_add_test(test_result_checks
   SOURCES test_result_checks.cpp
   LABELS unit
   LIBRARIES shard_result_corruption)
+
+# The FE parts of a real result read through ResultFile, intact and damaged.
+shard_add_test(test_fe_result_reader
+  SOURCES test_fe_result_reader.cpp
+  LABELS unit
+  LIBRARIES shard_result_corruption)

@@ -306,6 +306,157 @@ std::vector<ResultFePart> ResultFile::fe_parts() const {
   return parts;
 }
 
+void ResultFile::check_fe_part(std::string_view part) const {
+  if (std::find(fe_part_names_.begin(), fe_part_names_.end(), part) == fe_part_names_.end())
+    throw std::out_of_range(path_.string() + " has no FE part " + std::string(part));
+}
+
+std::size_t ResultFile::fe_count(std::string_view part, FeCentre centre) const {
+  const std::string path =
+      std::string(fmt::kFePartsGroup) + "/" + std::string(part) + "/" +
+      (centre == FeCentre::nodes ? fmt::kReferencePositionName : fmt::kHexahedraName);
+  const Where w = where(path);
+  if (!exists(path))
+    w.refuse("FE part " + std::string(part) + " is named but has no " +
+             (centre == FeCentre::nodes ? fmt::kReferencePositionName : fmt::kHexahedraName));
+  hdf5::Handle d = guarded(w, [&] { return hdf5::open_dataset(file_.get(), path); });
+  const std::vector<std::size_t> shape = shape_of(w, d.get());
+  if (shape.size() != 2) w.refuse("shape " + result_checks::shape_text(shape) + ", not a table");
+  return shape[0];
+}
+
+std::string ResultFile::fe_group_path(std::size_t step, std::string_view part,
+                                      FeCentre centre) const {
+  return fmt::step_group_path(step) + "/" + fmt::kStepFeGroup + "/" + std::string(part) + "/" +
+         (centre == FeCentre::nodes ? fmt::kFeNodesGroup : fmt::kFeElementsGroup);
+}
+
+ResultFeMesh ResultFile::read_fe_mesh(std::string_view part) const {
+  check_fe_part(part);
+  hdf5::ErrorSilencer silence;
+  ResultFeMesh mesh;
+  mesh.nodes = fe_count(part, FeCentre::nodes);
+  mesh.elements = fe_count(part, FeCentre::elements);
+  const std::string group = std::string(fmt::kFePartsGroup) + "/" + std::string(part) + "/";
+
+  const std::string x_path = group + fmt::kReferencePositionName;
+  const Where xw = where(x_path);
+  hdf5::Handle x = guarded(xw, [&] { return hdf5::open_dataset(file_.get(), x_path); });
+  const H5T_class_t x_class = guarded(xw, [&] { return hdf5::type_class(x.get()); });
+  if (x_class != H5T_FLOAT)
+    xw.refuse("stored as " + class_name(x_class) + ", not as floating point positions");
+  result_checks::check_shape(xw, shape_of(xw, x.get()), std::vector<std::size_t>{mesh.nodes, 3},
+                             "the reference positions");
+  check_storage(xw, x.get(), file_size_);
+  mesh.reference_positions =
+      read_checksummed(xw, x.get(), [&] { return hdf5::read_doubles(x.get()); });
+  for (std::size_t i = 0; i < mesh.reference_positions.size(); ++i)
+    if (!std::isfinite(mesh.reference_positions[i]))
+      xw.refuse("value " + result_checks::number_text(mesh.reference_positions[i]) +
+                " at node index " + std::to_string(i / 3) + ": reference positions must be finite");
+
+  const std::string c_path = group + fmt::kHexahedraName;
+  const Where cw = where(c_path);
+  hdf5::Handle c = guarded(cw, [&] { return hdf5::open_dataset(file_.get(), c_path); });
+  const H5T_class_t c_class = guarded(cw, [&] { return hdf5::type_class(c.get()); });
+  if (c_class != H5T_INTEGER)
+    cw.refuse("stored as " + class_name(c_class) + ", not as node indices");
+  result_checks::check_shape(cw, shape_of(cw, c.get()), std::vector<std::size_t>{mesh.elements, 8},
+                             "the hexahedra");
+  check_storage(cw, c.get(), file_size_);
+  mesh.hexahedra = read_checksummed(cw, c.get(), [&] { return hdf5::read_int64s(c.get()); });
+  for (std::size_t k = 0; k < mesh.hexahedra.size(); ++k)
+    if (mesh.hexahedra[k] < 0 || static_cast<std::uint64_t>(mesh.hexahedra[k]) >= mesh.nodes)
+      cw.refuse("node index " + std::to_string(mesh.hexahedra[k]) + " of hexahedron " +
+                std::to_string(k / 8) + " is not in [0, " + std::to_string(mesh.nodes) +
+                "): the part has " + std::to_string(mesh.nodes) + " nodes");
+  return mesh;
+}
+
+std::vector<ResultField> ResultFile::fe_fields(std::size_t step, std::string_view part,
+                                               FeCentre centre) const {
+  check_step(step);
+  check_fe_part(part);
+  hdf5::ErrorSilencer silence;
+  const std::string group_path = fe_group_path(step, part, centre);
+  const Where group_where = where(group_path);
+  if (!exists(group_path))
+    group_where.refuse("FE part " + std::string(part) + " has no " +
+                       (centre == FeCentre::nodes ? fmt::kFeNodesGroup : fmt::kFeElementsGroup) +
+                       " at this step");
+  hdf5::Handle group =
+      guarded(group_where, [&] { return hdf5::open_group(file_.get(), group_path); });
+  const std::vector<std::string> names = guarded(group_where, [&] {
+    return hdf5::read_strings_attribute(group.get(), fmt::kFieldsAttribute);
+  });
+  const std::size_t n = fe_count(part, centre);
+  const std::string counted = "FE part " + std::string(part) + " has " + std::to_string(n) +
+                              (centre == FeCentre::nodes ? " nodes" : " elements");
+  std::set<std::string> seen;
+  std::vector<ResultField> out;
+  for (const auto& name : names) {
+    if (name.empty() || !printable(name) || name.find('/') != std::string::npos)
+      group_where.refuse("attribute fields lists a name that is not a dataset name");
+    if (!seen.insert(name).second) group_where.refuse("attribute fields lists " + name + " twice");
+    const Where w = where(group_path + "/" + name);
+    if (!guarded(w, [&] { return hdf5::link_exists(group.get(), name); }))
+      w.refuse("listed in the group's fields, but the group has no such dataset");
+    hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(group.get(), name); });
+    const hid_t d = dataset.get();
+    ResultField field;
+    field.name = name;
+    guarded(w, [&] {
+      field.unit = hdf5::read_string_attribute(d, fmt::kUnitAttribute);
+      field.symbol = hdf5::read_string_attribute(d, fmt::kSymbolAttribute);
+      field.description = hdf5::read_string_attribute(d, fmt::kDescriptionAttribute);
+      return 0;
+    });
+    const std::string rank_text =
+        guarded(w, [&] { return hdf5::read_string_attribute(d, fmt::kRankAttribute); });
+    const auto rank = fmt::rank_from_name(rank_text);
+    if (!rank) w.refuse("attribute rank is '" + rank_text + "', not scalar, vector or tensor");
+    field.rank = *rank;
+    const H5T_class_t type_class = guarded(w, [&] { return hdf5::type_class(d); });
+    if (type_class != H5T_FLOAT && type_class != H5T_INTEGER)
+      w.refuse("stored as " + class_name(type_class) + ", a field is stored as numbers");
+    field.integer = type_class == H5T_INTEGER;
+    const std::vector<std::size_t> shape = shape_of(w, d);
+    const auto expected = result_checks::field_shape(field.rank, dimension_, n);
+    if (shape != expected)
+      w.refuse("shape " + result_checks::shape_text(shape) + ", a " + rank_text + " field has " +
+               result_checks::shape_text(expected) + ": " + counted);
+    out.push_back(std::move(field));
+  }
+  return out;
+}
+
+FieldData ResultFile::read_fe_field(std::size_t step, std::string_view part, FeCentre centre,
+                                    std::string_view name) const {
+  const std::vector<ResultField> listed = fe_fields(step, part, centre);
+  const auto field = std::find_if(listed.begin(), listed.end(),
+                                  [&](const ResultField& f) { return f.name == name; });
+  const std::string group_path = fe_group_path(step, part, centre);
+  if (field == listed.end())
+    throw std::out_of_range(path_.string() + ": " + group_path + " lists no field " +
+                            std::string(name));
+  hdf5::ErrorSilencer silence;
+  const std::string object = group_path + "/" + std::string(name);
+  const Where w = where(object);
+  hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(file_.get(), object); });
+  FieldData data;
+  data.shape = shape_of(w, dataset.get());  // checked by fe_fields
+  check_storage(w, dataset.get(), file_size_);
+  data.values =
+      read_checksummed(w, dataset.get(), [&] { return hdf5::read_doubles(dataset.get()); });
+  if (result_checks::value_rule(name) == result_checks::ValueRule::finite_positive)
+    for (std::size_t i = 0; i < data.values.size(); ++i)
+      if (!(std::isfinite(data.values[i]) && data.values[i] > 0.0))
+        w.refuse("value " + result_checks::number_text(data.values[i]) + " at " +
+                 (centre == FeCentre::nodes ? "node" : "element") + " index " + std::to_string(i) +
+                 ": masses must be finite and positive");
+  return data;
+}
+
 bool ResultFile::exists(const std::string& object) const {
   hdf5::ErrorSilencer silence;
   return guarded(where(object), [&] { return hdf5::link_exists(file_.get(), object); });
@@ -642,21 +793,14 @@ VerifyReport ResultFile::verify(std::size_t step) const {
 
 void ResultFile::verify_fe_parts(std::size_t step, VerifyReport& report) const {
   hdf5::ErrorSilencer silence;
-  const std::string fe_path = fmt::step_group_path(step) + "/" + fmt::kStepFeGroup;
   for (const std::string& part : fe_part_names_)
-    for (const char* centre : {fmt::kFeNodesGroup, fmt::kFeElementsGroup}) {
-      const std::string path = fe_path + "/" + part + "/" + centre;
-      const Where gw = where(path);
-      if (!exists(path)) gw.refuse("FE part " + part + " has no " + centre + " at this step");
-      hdf5::Handle group = guarded(gw, [&] { return hdf5::open_group(file_.get(), path); });
-      const std::vector<std::string> names = guarded(
-          gw, [&] { return hdf5::read_strings_attribute(group.get(), fmt::kFieldsAttribute); });
-      for (const std::string& name : names) {
-        const std::string object = path + "/" + name;
+    for (const FeCentre centre : {FeCentre::nodes, FeCentre::elements}) {
+      const std::string path = fe_group_path(step, part, centre);
+      for (const ResultField& field : fe_fields(step, part, centre)) {
+        read_fe_field(step, part, centre, field.name);
+        const std::string object = path + "/" + field.name;
         const Where w = where(object);
         hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(file_.get(), object); });
-        check_storage(w, dataset.get(), file_size_);
-        read_checksummed(w, dataset.get(), [&] { return hdf5::read_doubles(dataset.get()); });
         note(report, w, dataset.get());
       }
     }
@@ -696,6 +840,11 @@ VerifyReport ResultFile::verify() const {
   count(fmt::kTimeStepLimitDataset);
   read_interface_forces();
   count(fmt::kInterfaceForcesDataset);
+  for (const std::string& part : fe_part_names_) {
+    read_fe_mesh(part);
+    for (const char* dataset : {fmt::kReferencePositionName, fmt::kHexahedraName})
+      count((std::string(fmt::kFePartsGroup) + "/" + part + "/" + dataset).c_str());
+  }
   for (std::size_t k = 0; k < step_count(); ++k) {
     const VerifyReport step = verify(k);
     report.datasets += step.datasets;

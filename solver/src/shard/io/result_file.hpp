@@ -35,6 +35,18 @@ struct ResultFePart {
   std::size_t elements = 0;  ///< rows of /fe_parts/NAME/hexahedra
 };
 
+/// The mesh of an FE part (docs/results.md, "FE parts"), as written once at its first output.
+struct ResultFeMesh {
+  std::size_t nodes = 0;
+  std::size_t elements = 0;
+  std::vector<double> reference_positions;  ///< nodes x 3, row-major: X of each node, m
+  std::vector<std::int64_t> hexahedra;      ///< elements x 8, row-major: node indices in [0, nodes)
+                                            ///< in the Hexahedron order of VTK and XDMF
+};
+
+/// Where the fields of an FE part sit: on its nodes (group nodes/) or its elements (elements/).
+enum class FeCentre { nodes, elements };
+
 /// The values of one dataset, converted to double, in the file's C (row-major) order.
 struct FieldData {
   std::vector<double> values;
@@ -101,6 +113,22 @@ class ResultFile {
   /// The FE parts named by the root attribute fe_part_names, with their mesh sizes (empty for a
   /// result without FE bodies); throws ResultFileError when a named part has no mesh.
   std::vector<ResultFePart> fe_parts() const;
+  /// The mesh of FE part `part`: /fe_parts/NAME/reference_position (float, (N, 3), finite) and
+  /// /fe_parts/NAME/hexahedra (integers, (E, 8), every node index in [0, N)), read through their
+  /// checksums; throws std::out_of_range when the file names no such part and ResultFileError,
+  /// naming the dataset, when either breaks the format.
+  ResultFeMesh read_fe_mesh(std::string_view part) const;
+  /// The fields of FE part `part` at output step `step` on its nodes or elements, as the group's
+  /// attribute fields lists them (docs/results.md, "FE parts"). Checked as fields() checks the
+  /// particles': every listed dataset exists with its attributes, holds numbers and has the shape
+  /// of its rank for the part's node or element count.
+  std::vector<ResultField> fe_fields(std::size_t step, std::string_view part,
+                                     FeCentre centre) const;
+  /// One field of FE part `part` at output step `step`; throws std::out_of_range for an unknown
+  /// step, part or field (a name the group's fields do not list). Checked as read_field checks a
+  /// particle field: the shape, the checksum, and masses finite and positive.
+  FieldData read_fe_field(std::size_t step, std::string_view part, FeCentre centre,
+                          std::string_view name) const;
   /// Version, commit, command line and threads of the run that wrote the file (empty and 0 in
   /// files written before provenance was recorded, or by a writer that was given none).
   const RunProvenance& provenance() const { return provenance_; }
@@ -141,13 +169,19 @@ class ResultFile {
   /// step is reported; throws ResultFileError naming the first damaged dataset.
   VerifyReport verify(std::size_t step) const;
   /// Reads and checks every dataset of the file: /case, /connectivity, the diagnostics and
-  /// interface-force tables, and every output step.
+  /// interface-force tables, the FE parts' meshes, and every output step.
   VerifyReport verify() const;
 
  private:
   /// verify(step)'s part for the FE parts' fields of the step (their checksums).
   void verify_fe_parts(std::size_t step, VerifyReport& report) const;
   void check_step(std::size_t step) const;
+  /// Throws std::out_of_range unless the file names FE part `part`.
+  void check_fe_part(std::string_view part) const;
+  /// The group /steps/NNNNNN/fe/PART/{nodes, elements} of an FE part's fields.
+  std::string fe_group_path(std::size_t step, std::string_view part, FeCentre centre) const;
+  /// The node or element count of FE part `part`, from its mesh's shape.
+  std::size_t fe_count(std::string_view part, FeCentre centre) const;
   result_checks::Where where(std::string object) const { return {path_.string(), object}; }
   /// Whether the link `object` exists; refuses (ResultFileError) when HDF5 cannot tell, as in a
   /// group whose header or link index is damaged, so that a damaged group never reads as absent.
