@@ -1,7 +1,7 @@
 # Tests of the ParaView plugin (paraview-plugin/), label "plugin": the reader and the filters
 # against the solver's own view of the exploding-cylinder sample (test_reader.py), a picture of
-# its fragments and cracks rendered with tools/render.py under xvfb-run (test_render.sh), and the
-# plugin's standalone build. Without ParaView (or xvfb-run) one test says so and is skipped.
+# its fragments and cracks rendered with tools/render.py under xvfb-run (test_render.sh), the FE
+# parts of an FE result against its sidecar (test_fe_parts.sh), and the plugin's standalone build. Without ParaView (or xvfb-run) one test says so and is skipped.
 find_program(SHARD_PVPYTHON pvpython)
 find_program(SHARD_XVFB_RUN xvfb-run)
 if(NOT TARGET ShardPlugin OR NOT SHARD_PVPYTHON OR NOT SHARD_XVFB_RUN)
@@ -30,6 +30,13 @@ add_test(NAME plugin_damaged_file
     $<TARGET_FILE:ShardPlugin> $<TARGET_FILE:shard> $<TARGET_FILE:corrupt_result>
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/damaged)
 set_tests_properties(plugin_damaged_file PROPERTIES LABELS "plugin" TIMEOUT 300)
+
+# FE parts (output 3) against the XDMF sidecar, at two steps, and a damaged mesh reported.
+add_test(NAME plugin_fe_parts
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_fe_parts.sh ${SHARD_PVPYTHON}
+    $<TARGET_FILE:ShardPlugin> $<TARGET_FILE:shard> $<TARGET_FILE:corrupt_result>
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fe_parts)
+set_tests_properties(plugin_fe_parts PROPERTIES LABELS "plugin" TIMEOUT 300)
 
 # The plugin builds on its own too (paraview-plugin/CMakeLists.txt as the top level).
 add_test(NAME plugin_standalone_build

@@ -14,6 +14,7 @@ Checks, each against `shard info` / `shard fragments` or the result's own fields
   - the fragment table has the fragment count of `shard fragments`, and its rows are that
     command's rows; the Shard Fragments filter recomputes them from the particles (counts exact,
     masses and centroids to 1e-9 relative);
+  - the FE Parts output has no blocks (the sample has no FE bodies);
   - Shard Crack Surfaces gives one facet per broken bond, normal to it, and with Fragment
     Boundaries Only one per bond between different fragments.
 Exits 1 with every failed check listed.
@@ -124,6 +125,11 @@ broken = sum(wall.GetPointData().GetArray("broken_bond_count [1]").GetValue(i)
              for i in range(wall_count))
 check(lines > 0 and 2 * lines == broken,
       "%d broken-bond lines, half the sum of broken_bond_count (%d)" % (lines, broken))
+
+# A result without FE parts: the FE Parts output (3) is an empty multiblock.
+fe_parts = servermanager.Fetch(reader, idx=3)
+check(fe_parts.IsA("vtkMultiBlockDataSet") and fe_parts.GetNumberOfBlocks() == 0,
+      "FE Parts is empty without FE bodies (%d blocks)" % fe_parts.GetNumberOfBlocks())
 
 # The fragment table against `shard fragments`.
 table = servermanager.Fetch(reader, idx=2)

@@ -16,6 +16,7 @@
 #include "shard/io/result_file.hpp"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCellType.h"
 #include "vtkCompositeDataPipeline.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArraySelection.h"
@@ -33,6 +34,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
 #include "vtkTypeInt64Array.h"
+#include "vtkUnstructuredGrid.h"
 
 vtkStandardNewMacro(vtkShardReader);
 
@@ -41,7 +43,8 @@ namespace {
 constexpr int kParticlesPort = 0;
 constexpr int kBrokenBondsPort = 1;
 constexpr int kFragmentsPort = 2;
-constexpr int kPortCount = 3;
+constexpr int kFePartsPort = 3;
+constexpr int kPortCount = 4;
 
 /// The array name ParaView shows: "NAME [UNIT]", as the XDMF sidecar names its attributes.
 std::string display_name(const std::string& name, const std::string& unit) {
@@ -240,6 +243,61 @@ void fill_fragment_table(const shard::DiagnosticsTable& table, vtkTable* fragmen
   }
 }
 
+/// Output 3: one vtkUnstructuredGrid per FE part of the result (docs/results.md, "FE parts"),
+/// named after it: the points at the step's node positions, a VTK_HEXAHEDRON per element (the
+/// file stores VTK's node order), every node field but the position as point data and every
+/// element field as cell data, named "NAME [UNIT]"; no blocks for a result without FE parts.
+void fill_fe_parts(const shard::ResultFile& file, std::size_t step, vtkMultiBlockDataSet* parts) {
+  const int dim = file.dimension();
+  parts->SetNumberOfBlocks(0);
+  unsigned int block = 0;
+  for (const shard::ResultFePart& part : file.fe_parts()) {
+    const shard::ResultFeMesh mesh = file.read_fe_mesh(part.name);
+    const shard::FieldData position =
+        file.read_fe_field(step, part.name, shard::FeCentre::nodes, "position");
+    const auto n = static_cast<vtkIdType>(mesh.nodes);
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(n);
+    for (vtkIdType i = 0; i < n; ++i) {
+      double x[3] = {0.0, 0.0, 0.0};
+      for (int d = 0; d < dim; ++d)
+        x[d] = position.values[static_cast<std::size_t>(i) * dim + d];
+      points->SetPoint(i, x);
+    }
+    vtkNew<vtkCellArray> cells;
+    cells->AllocateExact(static_cast<vtkIdType>(mesh.elements), 8 * mesh.elements);
+    for (std::size_t k = 0; k < mesh.elements; ++k) {
+      vtkIdType nodes[8];
+      for (int c = 0; c < 8; ++c)
+        nodes[c] = static_cast<vtkIdType>(mesh.hexahedra[8 * k + c]);
+      cells->InsertNextCell(8, nodes);
+    }
+    vtkNew<vtkUnstructuredGrid> grid;
+    grid->SetPoints(points);
+    grid->SetCells(VTK_HEXAHEDRON, cells);
+    for (const shard::FeCentre centre : {shard::FeCentre::nodes, shard::FeCentre::elements}) {
+      const std::size_t count = centre == shard::FeCentre::nodes ? mesh.nodes : mesh.elements;
+      std::vector<vtkIdType> all(count);
+      for (std::size_t i = 0; i < count; ++i)
+        all[i] = static_cast<vtkIdType>(i);
+      vtkDataSetAttributes* attributes =
+          centre == shard::FeCentre::nodes
+              ? static_cast<vtkDataSetAttributes*>(grid->GetPointData())
+              : grid->GetCellData();
+      for (const shard::ResultField& field : file.fe_fields(step, part.name, centre)) {
+        if (centre == shard::FeCentre::nodes && field.name == "position") continue;
+        attributes->AddArray(
+            gather(field, file.read_fe_field(step, part.name, centre, field.name), all, dim));
+      }
+    }
+    add_step_information(grid, dim, file.time(step));
+    parts->SetBlock(block, grid);
+    parts->GetMetaData(block)->Set(vtkCompositeDataSet::NAME(), part.name);
+    ++block;
+  }
+}
+
 /// The particles of the bodies `bodies` enables, by body and material, and all of them in file
 /// order.
 LoadedParticles loaded_particles(StepDatasets& datasets, const std::vector<std::string>& body_names,
@@ -373,6 +431,8 @@ int vtkShardReader::FillOutputPortInformation(int port, vtkInformation* info) {
     info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkPolyData");
   else if (port == kFragmentsPort)
     info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+  else if (port == kFePartsPort)
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkMultiBlockDataSet");
   else
     return 0;
   return 1;
@@ -492,6 +552,10 @@ int vtkShardReader::RequestData(vtkInformation*, vtkInformationVector**,
     auto* fragments = vtkTable::GetData(outputs, kFragmentsPort);
     fill_fragment_table(file.read_fragments(step), fragments);
     add_step_information(fragments, dim, time);
+
+    auto* fe_parts = vtkMultiBlockDataSet::GetData(outputs, kFePartsPort);
+    fill_fe_parts(file, step, fe_parts);
+    add_step_information(fe_parts, dim, time);
   } catch (const shard::ResultFileError& error) {
     // The reader (shard::ResultFile) checks every dataset it reads against the format: a
     // damaged file ends here with the file and the dataset named, never in a crash of ParaView.

@@ -13,7 +13,13 @@
 //     broken bond (the step's broken_bonds), point arrays id, body, particle_radius and, when
 //     the run has pair damage, damage and fragment; cell array bond_length [m];
 //   2 "Fragments": the step's fragment table as a vtkTable (one row per fragment, heaviest first;
-//     columns with their units; empty without pair damage).
+//     columns with their units; empty without pair damage);
+//   3 "FE Parts": a vtkMultiBlockDataSet with one vtkUnstructuredGrid per FE part (a body with
+//     discretisation = "fe"), named after the part: its nodes at the step's positions, one
+//     VTK_HEXAHEDRON per element, every node field (but the position, which the points are) as
+//     a point array and every element field as a cell array, named "NAME [UNIT]" as the
+//     particles' are (vectors with 3 components, tensors with 9); no blocks without FE parts.
+//     The Fields and Bodies selections apply to the particles only.
 // Every output carries the field data "dimension" (1, 2 or 3) and "time [s]".
 #pragma once
 
