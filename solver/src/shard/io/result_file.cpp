@@ -384,50 +384,11 @@ std::vector<ResultField> ResultFile::fe_fields(std::size_t step, std::string_vie
     group_where.refuse("FE part " + std::string(part) + " has no " +
                        (centre == FeCentre::nodes ? fmt::kFeNodesGroup : fmt::kFeElementsGroup) +
                        " at this step");
-  hdf5::Handle group =
-      guarded(group_where, [&] { return hdf5::open_group(file_.get(), group_path); });
-  const std::vector<std::string> names = guarded(group_where, [&] {
-    return hdf5::read_strings_attribute(group.get(), fmt::kFieldsAttribute);
-  });
   const std::size_t n = fe_count(part, centre);
-  const std::string counted = "FE part " + std::string(part) + " has " + std::to_string(n) +
-                              (centre == FeCentre::nodes ? " nodes" : " elements");
-  std::set<std::string> seen;
-  std::vector<ResultField> out;
-  for (const auto& name : names) {
-    if (name.empty() || !printable(name) || name.find('/') != std::string::npos)
-      group_where.refuse("attribute fields lists a name that is not a dataset name");
-    if (!seen.insert(name).second) group_where.refuse("attribute fields lists " + name + " twice");
-    const Where w = where(group_path + "/" + name);
-    if (!guarded(w, [&] { return hdf5::link_exists(group.get(), name); }))
-      w.refuse("listed in the group's fields, but the group has no such dataset");
-    hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(group.get(), name); });
-    const hid_t d = dataset.get();
-    ResultField field;
-    field.name = name;
-    guarded(w, [&] {
-      field.unit = hdf5::read_string_attribute(d, fmt::kUnitAttribute);
-      field.symbol = hdf5::read_string_attribute(d, fmt::kSymbolAttribute);
-      field.description = hdf5::read_string_attribute(d, fmt::kDescriptionAttribute);
-      return 0;
-    });
-    const std::string rank_text =
-        guarded(w, [&] { return hdf5::read_string_attribute(d, fmt::kRankAttribute); });
-    const auto rank = fmt::rank_from_name(rank_text);
-    if (!rank) w.refuse("attribute rank is '" + rank_text + "', not scalar, vector or tensor");
-    field.rank = *rank;
-    const H5T_class_t type_class = guarded(w, [&] { return hdf5::type_class(d); });
-    if (type_class != H5T_FLOAT && type_class != H5T_INTEGER)
-      w.refuse("stored as " + class_name(type_class) + ", a field is stored as numbers");
-    field.integer = type_class == H5T_INTEGER;
-    const std::vector<std::size_t> shape = shape_of(w, d);
-    const auto expected = result_checks::field_shape(field.rank, dimension_, n);
-    if (shape != expected)
-      w.refuse("shape " + result_checks::shape_text(shape) + ", a " + rank_text + " field has " +
-               result_checks::shape_text(expected) + ": " + counted);
-    out.push_back(std::move(field));
-  }
-  return out;
+  return listed_fields(group_path, n,
+                       "FE part " + std::string(part) + " has " + std::to_string(n) +
+                           (centre == FeCentre::nodes ? " nodes" : " elements"),
+                       "group");
 }
 
 FieldData ResultFile::read_fe_field(std::size_t step, std::string_view part, FeCentre centre,
@@ -487,15 +448,19 @@ std::size_t ResultFile::particle_count(std::size_t step) const {
 
 std::vector<ResultField> ResultFile::fields(std::size_t step) const {
   check_step(step);
+  return listed_fields(fmt::step_group_path(step), particle_counts_[step], std::nullopt, "step");
+}
+
+std::vector<ResultField> ResultFile::listed_fields(const std::string& group_path, std::size_t count,
+                                                   const std::optional<std::string>& counted,
+                                                   const std::string& container) const {
   hdf5::ErrorSilencer silence;
-  const std::string group_path = fmt::step_group_path(step);
   const Where group_where = where(group_path);
   hdf5::Handle group =
       guarded(group_where, [&] { return hdf5::open_group(file_.get(), group_path); });
   const std::vector<std::string> names = guarded(group_where, [&] {
     return hdf5::read_strings_attribute(group.get(), fmt::kFieldsAttribute);
   });
-  const std::size_t n = particle_counts_[step];
   std::set<std::string> seen;
   std::vector<ResultField> out;
   for (const auto& name : names) {
@@ -504,7 +469,8 @@ std::vector<ResultField> ResultFile::fields(std::size_t step) const {
     if (!seen.insert(name).second) group_where.refuse("attribute fields lists " + name + " twice");
     const Where w = where(group_path + "/" + name);
     if (!guarded(w, [&] { return hdf5::link_exists(group.get(), name); }))
-      w.refuse("listed in the step's fields, but the step has no such dataset");
+      w.refuse("listed in the " + container + "'s fields, but the " + container +
+               " has no such dataset");
     hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(group.get(), name); });
     const hid_t d = dataset.get();
     ResultField field;
@@ -526,10 +492,15 @@ std::vector<ResultField> ResultFile::fields(std::size_t step) const {
     field.integer = type_class == H5T_INTEGER;
     if (result_checks::integer_field(name) && !field.integer)
       w.refuse("stored as " + class_name(type_class) + "; " + name + " is an integer field");
-    const auto expected = result_checks::field_shape(field.rank, dimension_, n);
-    result_checks::check_shape(
-        w, shape_of(w, d), expected,
-        "a " + rank_text + " field of a " + std::to_string(dimension_) + "D result");
+    const auto expected = result_checks::field_shape(field.rank, dimension_, count);
+    const std::vector<std::size_t> shape = shape_of(w, d);
+    if (!counted)  // a step's particle fields, in the particles' words
+      result_checks::check_shape(
+          w, shape, expected,
+          "a " + rank_text + " field of a " + std::to_string(dimension_) + "D result");
+    else if (shape != expected)
+      w.refuse("shape " + result_checks::shape_text(shape) + ", a " + rank_text + " field has " +
+               result_checks::shape_text(expected) + ": " + *counted);
     out.push_back(std::move(field));
   }
   return out;

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -183,6 +184,14 @@ class ResultFile {
   /// The node or element count of FE part `part`, from its mesh's shape.
   std::size_t fe_count(std::string_view part, FeCentre centre) const;
   result_checks::Where where(std::string object) const { return {path_.string(), object}; }
+  /// The fields the group `group_path` lists in its attribute `fields`, each checked: present
+  /// with its unit, symbol, description and rank, stored as numbers (integers for the integer
+  /// fields), of the shape of its rank for `count` entries. `counted` says what counts them in a
+  /// refusal ("FE part P has N nodes"); none: the step's particles. `container` is what the
+  /// group is ("step", "group").
+  std::vector<ResultField> listed_fields(const std::string& group_path, std::size_t count,
+                                         const std::optional<std::string>& counted,
+                                         const std::string& container) const;
   /// Whether the link `object` exists; refuses (ResultFileError) when HDF5 cannot tell, as in a
   /// group whose header or link index is damaged, so that a damaged group never reads as absent.
   bool exists(const std::string& object) const;
