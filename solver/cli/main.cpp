@@ -149,6 +149,13 @@ int main(int argc, char** argv) {
   export_cmd->add_option("--step", export_step, "output step index, or 'last'");
   export_cmd->add_option("--csv", csv_file, "CSV file to write")->required();
   export_cmd->add_flag("--overwrite", export_overwrite, "replace an existing CSV file");
+  std::string export_fe_part;
+  bool export_elements = false;
+  export_cmd->add_option("--fe-part", export_fe_part,
+                         "write this FE part's nodes (or, with --elements, its hexahedra) "
+                         "instead of the particles");
+  export_cmd->add_flag("--elements", export_elements,
+                       "with --fe-part: one row per hexahedron (its nodes and element fields)");
 
   std::vector<std::filesystem::path> fragments_files;
   std::string fragments_step = "last";
@@ -223,7 +230,13 @@ int main(int argc, char** argv) {
     if (*export_cmd) {
       std::optional<long> step;
       if (!parse_step("export", export_step, step)) return 2;
-      shard::export_csv(export_file, step, csv_file, export_overwrite);
+      if (export_elements && export_fe_part.empty())
+        throw std::invalid_argument("--elements needs --fe-part NAME");
+      if (!export_fe_part.empty())
+        shard::export_fe_csv(export_file, step, export_fe_part, export_elements, csv_file,
+                             export_overwrite);
+      else
+        shard::export_csv(export_file, step, csv_file, export_overwrite);
       std::cout << "wrote " << csv_file.string() << "\n";
       return 0;
     }

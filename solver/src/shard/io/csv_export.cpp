@@ -56,21 +56,55 @@ void append_number(std::string& line, double value) {
   line.append(buffer, result.ptr);
 }
 
-}  // namespace
-
-void export_csv(const std::filesystem::path& h5, std::optional<long> step,
-                const std::filesystem::path& csv, bool overwrite) {
-  const ResultFile file(h5);
+/// The step index `step` asks for (the last for none), refusing one outside the file and an
+/// existing `csv` unless overwriting.
+std::size_t checked_step(const ResultFile& file, const std::filesystem::path& h5,
+                         std::optional<long> step, const std::filesystem::path& csv,
+                         bool overwrite) {
   const std::size_t steps = file.step_count();
   if (steps == 0) throw std::runtime_error(h5.string() + " has no output steps");
   if (step && (*step < 0 || static_cast<std::size_t>(*step) >= steps))
     throw std::out_of_range("output step " + std::to_string(*step) +
                             " is out of range: " + h5.string() + " has output steps 0.." +
                             std::to_string(steps - 1) + " (or last)");
-  const std::size_t k = step ? static_cast<std::size_t>(*step) : steps - 1;
   if (!overwrite && std::filesystem::exists(csv))
     throw std::runtime_error("CSV file " + csv.string() +
                              " exists; refusing to overwrite it (ask for overwrite to replace it)");
+  return step ? static_cast<std::size_t>(*step) : steps - 1;
+}
+
+/// The header row and `rows` rows of `columns`.
+void write_columns(const std::filesystem::path& csv, const std::vector<Column>& columns,
+                   std::size_t rows) {
+  std::ofstream out(csv, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot write CSV file " + csv.string());
+  std::string line;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (c > 0) line += ',';
+    line += columns[c].header;
+  }
+  line += '\n';
+  out << line;
+  for (std::size_t i = 0; i < rows; ++i) {
+    line.clear();
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      if (c > 0) line += ',';
+      const Column& column = columns[c];
+      append_number(line, column.values[i * column.stride + column.component]);
+    }
+    line += '\n';
+    out << line;
+  }
+  out.flush();
+  if (!out) throw std::runtime_error("cannot write CSV file " + csv.string());
+}
+
+}  // namespace
+
+void export_csv(const std::filesystem::path& h5, std::optional<long> step,
+                const std::filesystem::path& csv, bool overwrite) {
+  const ResultFile file(h5);
+  const std::size_t k = checked_step(file, h5, step, csv, overwrite);
 
   // Every dataset of the step is read and checked first, so that a damaged step is refused as a
   // whole (ResultFileError naming the dataset) rather than exported in part.
@@ -117,27 +151,68 @@ void export_csv(const std::filesystem::path& h5, std::optional<long> step,
       throw std::runtime_error(h5.string() + ": column " + column.header +
                                " does not have one value per particle");
 
-  std::ofstream out(csv, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write CSV file " + csv.string());
-  std::string line;
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    if (c > 0) line += ',';
-    line += columns[c].header;
+  write_columns(csv, columns, n);
+}
+
+void export_fe_csv(const std::filesystem::path& h5, std::optional<long> step,
+                   const std::string& part, bool elements, const std::filesystem::path& csv,
+                   bool overwrite) {
+  const ResultFile file(h5);
+  const std::size_t k = checked_step(file, h5, step, csv, overwrite);
+  std::string names;
+  bool found = false;
+  for (const ResultFePart& p : file.fe_parts()) {
+    if (!names.empty()) names += ", ";
+    names += p.name;
+    found |= p.name == part;
   }
-  line += '\n';
-  out << line;
-  for (std::size_t i = 0; i < n; ++i) {
-    line.clear();
-    for (std::size_t c = 0; c < columns.size(); ++c) {
-      if (c > 0) line += ',';
-      const Column& column = columns[c];
-      append_number(line, column.values[i * column.stride + column.component]);
-    }
-    line += '\n';
-    out << line;
+  if (!found)
+    throw std::out_of_range(h5.string() + " has no FE part " + part +
+                            (names.empty() ? " (it has none)" : "; it has: " + names));
+  file.verify(k);  // the whole step first, as export_csv does
+  const FeCentre centre = elements ? FeCentre::elements : FeCentre::nodes;
+  const std::vector<ResultField> fields = file.fe_fields(k, part, centre);
+  std::vector<Column> columns;
+  std::vector<std::string> used;
+  const auto add_vector = [&](const std::string& name, const std::string& prefix) {
+    for (const ResultField& field : fields)
+      if (field.name == name && field.rank == FieldRank::vector) {
+        used.push_back(name);
+        const std::vector<double> values = file.read_fe_field(k, part, centre, name).values;
+        const char* axes[3] = {"x", "y", "z"};
+        for (std::size_t d = 0; d < 3; ++d)
+          columns.push_back({header_for(prefix + axes[d], field.unit), values, 3, d});
+      }
+  };
+  std::size_t rows = 0;
+  if (elements) {
+    const ResultFeMesh mesh = file.read_fe_mesh(part);
+    rows = mesh.elements;
+    std::vector<double> index(rows), nodes(mesh.hexahedra.begin(), mesh.hexahedra.end());
+    for (std::size_t e = 0; e < rows; ++e)
+      index[e] = static_cast<double>(e);
+    columns.push_back({"element", index, 1, 0});
+    for (std::size_t a = 0; a < 8; ++a)
+      columns.push_back({std::string(1, 'n').append(std::to_string(a)), nodes, 8, a});
+  } else {
+    add_vector("position", "");
+    add_vector("velocity", "v");
+    add_vector("displacement", "u");
+    for (const ResultField& field : fields)
+      if (field.rank == FieldRank::vector &&
+          std::find(used.begin(), used.end(), field.name) == used.end())
+        add_vector(field.name, field.name);
+    if (!columns.empty()) rows = columns.front().values.size() / 3;
   }
-  out.flush();
-  if (!out) throw std::runtime_error("cannot write CSV file " + csv.string());
+  for (const ResultField& field : fields)
+    if (field.rank == FieldRank::scalar)
+      columns.push_back({header_for(field.name, field.unit),
+                         file.read_fe_field(k, part, centre, field.name).values, 1, 0});
+  for (const Column& column : columns)
+    if (column.values.size() != rows * column.stride)
+      throw std::runtime_error(h5.string() + ": FE part " + part + ": column " + column.header +
+                               " does not have one value per " + (elements ? "element" : "node"));
+  write_columns(csv, columns, rows);
 }
 
 }  // namespace shard

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 
 namespace shard {
 
@@ -17,5 +18,15 @@ namespace shard {
 /// and std::runtime_error naming the path if `csv` exists and `overwrite` is false.
 void export_csv(const std::filesystem::path& h5, std::optional<long> step,
                 const std::filesystem::path& csv, bool overwrite = false);
+
+/// Writes FE part `part` of output step `step` (std::nullopt: the last) to `csv`: with
+/// `elements` false one row per node, "x[m],y[m],z[m],vx[m/s],vy[m/s],vz[m/s],ux[m],uy[m],uz[m]"
+/// then every further vector field by component (e.g. "contact_forcex[N]") and every scalar
+/// field; with `elements` true one row per hexahedron, "element,n0,...,n7" (its node indices)
+/// then every scalar element field (docs/results.md, "CSV export"). Throws as export_csv does,
+/// and std::out_of_range naming the parts the result has for a part it has not.
+void export_fe_csv(const std::filesystem::path& h5, std::optional<long> step,
+                   const std::string& part, bool elements, const std::filesystem::path& csv,
+                   bool overwrite = false);
 
 }  // namespace shard
