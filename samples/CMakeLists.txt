@@ -165,3 +165,7 @@ shard_limit_test_threads()
 # test_water_jet_plate checks their figures (Wilbeck's pressures, the momentum balance).
 shard_add_sample_test(water_jet_rigid_plate water-jet-plate/rigid-plate.toml)
 shard_add_sample_test(water_jet_aluminium_plate water-jet-plate/aluminium-plate.toml)
+# An FE projectile perforating an SPH plate with pair damage (about 10 s), then `shard fragments`
+# on its result: perforated, the plate and the plug at least (4 fragments measured, README.md).
+shard_add_sample_test(fe_projectile fe-projectile/fe-projectile.toml)
+shard_add_sample_fragments_test(fe_projectile fe_projectile fe-projectile.h5 "[2-9] fragments, mass")
