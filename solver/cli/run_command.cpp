@@ -244,11 +244,6 @@ void warn(std::ostream& err, JsonProgress* json, const std::string& message) {
 /// SPH bodies: the two move as if the other were not there.
 void warn_unmet_fe_bodies(const CaseSpec& spec, const std::filesystem::path& case_file,
                           std::ostream& err, JsonProgress* json) {
-  const auto is_fe = [&](const std::string& name) {
-    return std::any_of(spec.bodies.begin(), spec.bodies.end(), [&](const BodySpec& body) {
-      return body.name == name && body.discretisation == Discretisation::fe;
-    });
-  };
   const bool has_sph = std::any_of(spec.bodies.begin(), spec.bodies.end(), [&](const BodySpec& b) {
     return b.discretisation == Discretisation::sph;
   });
@@ -257,8 +252,8 @@ void warn_unmet_fe_bodies(const CaseSpec& spec, const std::filesystem::path& cas
     if (body.discretisation != Discretisation::fe) continue;
     const bool met = std::any_of(spec.contacts.begin(), spec.contacts.end(), [&](const auto& c) {
       return std::any_of(c.pairs.begin(), c.pairs.end(), [&](const auto& pair) {
-        return (pair.first == body.name && !is_fe(pair.second)) ||
-               (pair.second == body.name && !is_fe(pair.first));
+        return (pair.first == body.name && !is_fe_body(spec, pair.second)) ||
+               (pair.second == body.name && !is_fe_body(spec, pair.first));
       });
     });
     if (!met)

@@ -20,6 +20,7 @@
 #include "shard/io/checkpoint_file.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/run.hpp"
+#include "support/saved_state.hpp"
 
 namespace shard {
 namespace {
@@ -306,17 +307,12 @@ TEST(FeBodyCase, FreeBarVibratesAtTheBarWaveSpeedAndConservesEnergy) {
 /// Runs text for 60 steps, and again from a checkpoint file written at step 23: the two end
 /// states are the same bits.
 void expect_restart_equals_the_uninterrupted_run(const std::string& text) {
-  const auto state_of = [](const Simulation<3>& s) {
-    StateArchive archive;
-    s.save_state(archive);
-    return archive;
-  };
   Simulation<3> whole(build(text));
   StateArchive checkpoint;
   const long steps = 60, k = 23;
   while (whole.step_index() < steps) {
     whole.step();
-    if (whole.step_index() == k) checkpoint = state_of(whole);
+    if (whole.step_index() == k) checkpoint = testing::saved_state(whole);
   }
   const std::filesystem::path file =
       std::filesystem::temp_directory_path() / "shard-FeBodyCase.restart.checkpoint.h5";
@@ -325,10 +321,10 @@ void expect_restart_equals_the_uninterrupted_run(const std::string& text) {
   std::filesystem::remove(file);
   Simulation<3> restarted(build(read.case_text));
   restarted.restore_state(read.state);
-  EXPECT_TRUE(state_of(restarted) == checkpoint) << "restore lost state";
+  EXPECT_TRUE(testing::saved_state(restarted) == checkpoint) << "restore lost state";
   while (restarted.step_index() < steps)
     restarted.step();
-  EXPECT_TRUE(state_of(whole) == state_of(restarted));
+  EXPECT_TRUE(testing::saved_state(whole) == testing::saved_state(restarted));
   const HexSolid& a = whole.package<FeParts>().parts()[0];
   const HexSolid& b = restarted.package<FeParts>().parts()[0];
   for (std::size_t n = 0; n < a.mesh().node_count(); ++n) {

@@ -17,6 +17,7 @@
 #include "shard/fe/fe_parts.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/run.hpp"
+#include "support/saved_state.hpp"
 
 namespace shard {
 namespace {
@@ -177,26 +178,21 @@ TEST(FeContactCase, ARestartWithContactAndFrictionEqualsTheUninterruptedRun) {
   // The block slides as it falls (a tangential velocity), with Coulomb friction.
   std::string text = drop_case(30.0, 1.0, 0.6e-3, "static_friction = 0.3");
   text.replace(text.find("velocity = [0.0, 0.0, "), 22, "velocity = [5.0, 0.0, ");
-  const auto state_of = [](const Simulation<3>& s) {
-    StateArchive archive;
-    s.save_state(archive);
-    return archive;
-  };
   Simulation<3> whole(build(text));
   StateArchive checkpoint;
   const long steps = 90, k = 41;
   while (whole.step_index() < steps) {
     whole.step();
-    if (whole.step_index() == k) checkpoint = state_of(whole);
+    if (whole.step_index() == k) checkpoint = testing::saved_state(whole);
   }
   ASSERT_GT(std::abs(whole.package<FeParts>().contacts()[0].interaction_forces()[0].x()), 0.0)
       << "no friction acted";
   Simulation<3> restarted(build(text));
   restarted.restore_state(checkpoint);
-  EXPECT_TRUE(state_of(restarted) == checkpoint) << "restore lost state";
+  EXPECT_TRUE(testing::saved_state(restarted) == checkpoint) << "restore lost state";
   while (restarted.step_index() < steps)
     restarted.step();
-  EXPECT_TRUE(state_of(whole) == state_of(restarted));
+  EXPECT_TRUE(testing::saved_state(whole) == testing::saved_state(restarted));
   const Particles<3>& a = whole.particles();
   const Particles<3>& b = restarted.particles();
   for (std::size_t i = 0; i < a.size(); ++i)

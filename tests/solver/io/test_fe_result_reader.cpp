@@ -21,6 +21,7 @@
 #include "shard/io/result_writer.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/run.hpp"
+#include "support/result_refusal.hpp"
 
 namespace shard {
 namespace {
@@ -87,28 +88,8 @@ class FeResult : public ::testing::Test {
 };
 ScratchDirectory* FeResult::directory_ = nullptr;
 
-/// The message of the ResultFileError that `read` throws ("" if none).
-template <class Read>
-std::string refusal(Read&& read) {
-  try {
-    read();
-  } catch (const ResultFileError& error) {
-    return error.what();
-  }
-  return {};
-}
-
-/// `message` starts with "FILE: DATASET" and contains `what`.
-::testing::AssertionResult names(const std::string& message, const std::filesystem::path& file,
-                                 const std::string& dataset, const std::string& what) {
-  if (message.empty()) return ::testing::AssertionFailure() << "nothing was refused";
-  if (message.rfind(file.string() + ": " + dataset, 0) != 0)
-    return ::testing::AssertionFailure()
-           << "'" << message << "' does not start with the file " << file << " and " << dataset;
-  if (message.find(what) == std::string::npos)
-    return ::testing::AssertionFailure() << "'" << message << "' does not say '" << what << "'";
-  return ::testing::AssertionSuccess();
-}
+using testing::names;
+using testing::refusal;
 
 const ResultField* find(const std::vector<ResultField>& fields, const std::string& name) {
   for (const ResultField& field : fields)

@@ -23,6 +23,7 @@
 #include "shard/io/result_writer.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/run.hpp"
+#include "support/result_refusal.hpp"
 #include "support/sample_path.hpp"
 
 namespace shard {
@@ -70,28 +71,8 @@ class DamagedResult : public ::testing::Test {
 };
 ScratchDirectory* DamagedResult::directory_ = nullptr;
 
-/// Runs `read` and returns the message of the ResultFileError it throws ("" if none).
-template <class Read>
-std::string refusal(Read&& read) {
-  try {
-    read();
-  } catch (const ResultFileError& error) {
-    return error.what();
-  }
-  return {};
-}
-
-/// `message` names the file and `dataset` and contains `what`.
-::testing::AssertionResult names(const std::string& message, const std::filesystem::path& file,
-                                 const std::string& dataset, const std::string& what) {
-  if (message.empty()) return ::testing::AssertionFailure() << "nothing was refused";
-  if (message.rfind(file.string() + ": " + dataset, 0) != 0)
-    return ::testing::AssertionFailure()
-           << "'" << message << "' does not start with the file " << file << " and " << dataset;
-  if (message.find(what) == std::string::npos)
-    return ::testing::AssertionFailure() << "'" << message << "' does not say '" << what << "'";
-  return ::testing::AssertionSuccess();
-}
+using testing::names;
+using testing::refusal;
 
 /// Every reader behind the command line refuses `file` with a message naming `dataset`:
 /// verify() (`shard info`), print_result_info, export_csv and print_fragment_report on the

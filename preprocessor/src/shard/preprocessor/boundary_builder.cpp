@@ -19,12 +19,6 @@ int body_index(const std::vector<std::string>& names, const std::string& name) {
   return static_cast<int>(found - names.begin());
 }
 
-bool is_fe_body(const CaseSpec& spec, const std::string& name) {
-  return std::any_of(spec.bodies.begin(), spec.bodies.end(), [&](const BodySpec& body) {
-    return body.name == name && body.discretisation == Discretisation::fe;
-  });
-}
-
 /// "boundaries[k] (case.toml line L)" for messages.
 std::string entry_name(const BoundarySpec& boundary, std::size_t k) {
   return "boundaries[" + std::to_string(k) + "] (" + boundary.where.file.filename().string() +

@@ -5,6 +5,24 @@
 
 namespace shard {
 
+namespace {
+
+/// A contact definition (ContactDefinition, ParticleFaceContactDefinition) with the parameters
+/// of a [[contacts]] entry; the bodies are the caller's.
+template <class Definition>
+Definition with_parameters(const ContactSpec& contact) {
+  Definition d;
+  d.stiffness = contact.stiffness;
+  d.exponent = contact.exponent;
+  d.spacing = contact.spacing;
+  d.friction.static_coefficient = contact.static_friction;
+  d.friction.dynamic_coefficient = contact.dynamic_friction.value_or(contact.static_friction);
+  d.friction.decay = contact.friction_decay;
+  return d;
+}
+
+}  // namespace
+
 template <int Dim>
 void build_contacts(const CaseSpec& spec, Model<Dim>& model) {
   const auto index_of = [&](const std::string& name) {
@@ -26,27 +44,15 @@ void build_contacts(const CaseSpec& spec, Model<Dim>& model) {
                                     "': FE-FE contact is not written yet");
       if (fe_a >= 0 || fe_b >= 0) {
         // An SPH body and an FE body (fe/particle_face_contact.hpp).
-        ParticleFaceContactDefinition d;
+        auto d = with_parameters<ParticleFaceContactDefinition>(contact);
         d.body = index_of(fe_a >= 0 ? b : a);
         d.fe_body = fe_a >= 0 ? fe_a : fe_b;
-        d.stiffness = contact.stiffness;
-        d.exponent = contact.exponent;
-        d.spacing = contact.spacing;
-        d.friction.static_coefficient = contact.static_friction;
-        d.friction.dynamic_coefficient = contact.dynamic_friction.value_or(contact.static_friction);
-        d.friction.decay = contact.friction_decay;
         model.fe_contacts.push_back(d);
         continue;
       }
-      ContactDefinition d;
+      auto d = with_parameters<ContactDefinition>(contact);
       d.body_a = index_of(a);
       d.body_b = index_of(b);
-      d.stiffness = contact.stiffness;
-      d.exponent = contact.exponent;
-      d.spacing = contact.spacing;
-      d.friction.static_coefficient = contact.static_friction;
-      d.friction.dynamic_coefficient = contact.dynamic_friction.value_or(contact.static_friction);
-      d.friction.decay = contact.friction_decay;
       model.contacts.push_back(d);
     }
   }

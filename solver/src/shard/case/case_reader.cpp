@@ -492,11 +492,6 @@ void check_image_boundary_case(const TableReader& document, const CaseSpec& spec
 /// along an axis only, and contact is between SPH bodies or an SPH and an FE body (FE-FE contact
 /// is not written yet, docs/case-file.md). Rigid planes and prescribed sets act on FE nodes.
 void check_fe_interactions(const CaseSpec& spec) {
-  const auto is_fe = [&](const std::string& name) {
-    return std::any_of(spec.bodies.begin(), spec.bodies.end(), [&](const BodySpec& body) {
-      return body.name == name && body.discretisation == Discretisation::fe;
-    });
-  };
   const auto first_fe = std::find_if(spec.bodies.begin(), spec.bodies.end(), [](const BodySpec& b) {
     return b.discretisation == Discretisation::fe;
   });
@@ -518,7 +513,7 @@ void check_fe_interactions(const CaseSpec& spec) {
           refuse("", "rigid surfaces" + not_yet + " (" + in_quotes(first_fe->name) +
                          " is one): list the SPH bodies the surface acts on in `bodies`");
         for (const std::string& name : boundary.bodies)
-          if (is_fe(name))
+          if (is_fe_body(spec, name))
             refuse(".bodies", "rigid surfaces" + not_yet + "; " + in_quotes(name) + " is one");
         break;
       case BoundaryType::symmetry_plane: {
@@ -540,7 +535,7 @@ void check_fe_interactions(const CaseSpec& spec) {
   }
   for (std::size_t k = 0; k < spec.contacts.size(); ++k)
     for (const auto& [a, b] : spec.contacts[k].pairs)
-      if (is_fe(a) && is_fe(b)) {
+      if (is_fe_body(spec, a) && is_fe_body(spec, b)) {
         const ContactSpec& contact = spec.contacts[k];
         throw CaseError(contact.where.file, contact.where.line, contact.where.column,
                         indexed("contacts", k) + ".bodies",

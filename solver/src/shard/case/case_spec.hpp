@@ -3,10 +3,12 @@
 // (case/case_reader.hpp) fills it from TOML; the case builder (preprocessor) turns it into a Model.
 // Every key is documented in docs/case-file.md.
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -291,5 +293,12 @@ struct CaseSpec {
   std::vector<InitialCrackSpec> initial_cracks;
   OutputSpec output;
 };
+
+/// Whether the case has a body of that name with discretisation = "fe".
+inline bool is_fe_body(const CaseSpec& spec, std::string_view name) {
+  return std::any_of(spec.bodies.begin(), spec.bodies.end(), [&](const BodySpec& body) {
+    return body.name == name && body.discretisation == Discretisation::fe;
+  });
+}
 
 }  // namespace shard
