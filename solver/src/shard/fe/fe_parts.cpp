@@ -140,7 +140,7 @@ void FeParts::write_outputs(PackageOutputs<3>& out) const {
                           {fields::velocity, nullptr, &mesh.v, nullptr},
                           {fields::acceleration, nullptr, &mesh.a, nullptr},
                           {fields::mass, &mesh.m, nullptr, nullptr},
-                          {fe_fields::contact_force, nullptr, &contact_forces_[k], nullptr}};
+                          {fe_fields::contact_force, nullptr, &part.external_forces(), nullptr}};
     output.element_fields = {{fe_fields::stress, nullptr, nullptr, &stress_[k]},
                              {fields::deviatoric_stress, nullptr, nullptr, &points.S},
                              {fields::pressure, &points.p, nullptr, nullptr},
@@ -200,7 +200,6 @@ void FeParts::save_state(StateArchive& archive) const {
   for (std::size_t k = 0; k < parts_.size(); ++k) {
     parts_[k].save_state(archive, "part/" + std::to_string(k) + "/");
     contacts_[k].save_state(archive, "part/" + std::to_string(k) + "/contact/");
-    archive.put("part/" + std::to_string(k) + "/contact_forces", contact_forces_[k]);
   }
   archive.put_value("penetrations", penetrations_);
 }
@@ -211,10 +210,6 @@ void FeParts::restore_state(const StateArchive& archive) {
   for (std::size_t k = 0; k < parts_.size(); ++k) {
     parts_[k].restore_state(archive, "part/" + std::to_string(k) + "/");
     contacts_[k].restore_state(archive, "part/" + std::to_string(k) + "/contact/");
-    archive.get("part/" + std::to_string(k) + "/contact_forces", contact_forces_[k]);
-    if (contact_forces_[k].size() != parts_[k].mesh().node_count())
-      throw StateArchiveError("the state's contact forces of FE part " + std::to_string(k) +
-                              " have another node count");
   }
   penetrations_ = archive.get_value<long>("penetrations");
 }

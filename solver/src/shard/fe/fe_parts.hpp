@@ -99,7 +99,9 @@ class FeParts final : public PhysicsPackage<3> {
   std::vector<std::string> body_names_;  ///< the particles' bodies
   std::vector<HexSolid> parts_;
   std::vector<ParticleFaceContact> contacts_;
-  std::vector<std::vector<Vec<3>>> contact_forces_;  ///< per part and node, N
+  /// Per part and node, the contact's reactions being summed (N), handed to the part as its
+  /// external forces, which hold them (and are its output contact_force and checkpoint).
+  std::vector<std::vector<Vec<3>>> contact_forces_;
   long penetrations_ = 0;  ///< sum over the steps of the particles behind a face
   /// Per part, its bodies' prescribed-velocity sets (for their reactions).
   std::vector<std::vector<FeNodeVelocity>> prescribed_;

@@ -1,6 +1,7 @@
 #include "shard/fe/particle_face_contact.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -161,18 +162,19 @@ void ParticleFaceContact::add_forces(Particles<3>& p, std::size_t rated, const H
     double best = reach * reach;
     std::size_t nearest = std::numeric_limits<std::size_t>::max();
     Vec<3> q_best = Vec<3>::Zero();
+    std::array<Vec<3>, 3> corners;  // of the nearest triangle
     grid_.for_each_near(y, reach, [&](std::size_t t) {
-      const auto corners = triangle_corners(faces_, mesh, t);
-      const Vec<3> q = closest_point_on_triangle(y, corners[0], corners[1], corners[2]);
+      const auto candidate = triangle_corners(faces_, mesh, t);
+      const Vec<3> q = closest_point_on_triangle(y, candidate[0], candidate[1], candidate[2]);
       const double r2 = (y - q).squaredNorm();
       if (r2 < best || (r2 == best && t < nearest)) {
         best = r2;
         nearest = t;
         q_best = q;
+        corners = candidate;
       }
     });
     if (nearest == std::numeric_limits<std::size_t>::max()) continue;
-    const auto corners = triangle_corners(faces_, mesh, nearest);
     const Vec<3> normal = (corners[1] - corners[0]).cross(corners[2] - corners[0]).normalized();
     const Vec<3> offset = y - q_best;
     const double distance = offset.norm();
