@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <numeric>
 #include <sstream>
@@ -110,6 +111,14 @@ PolygonSoup read_polygon_soup(const std::filesystem::path& file) {
                                   ": the file is truncated, corrupt or not in that format");
   if (soup.faces.empty() || soup.points.empty())
     throw GeometryError(file, format + " holds no complete face (empty or truncated)");
+  // A NaN or infinite coordinate (a binary PLY or STL can hold one) has no place in a solid, and
+  // CGAL's exact predicates abort on it (found by fuzz_mesh_ply).
+  for (std::size_t k = 0; k < soup.points.size(); ++k) {
+    const Point& p = soup.points[k];
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+      throw GeometryError(file, format + " vertex " + std::to_string(k) +
+                                    " has a coordinate that is not finite (NaN or infinity)");
+  }
   for (const auto& face : soup.faces)
     for (const std::size_t vertex : face)
       if (vertex >= soup.points.size())
