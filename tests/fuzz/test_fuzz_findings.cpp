@@ -10,12 +10,15 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <span>
 #include <stdexcept>
 #include <string>
 
 #include "shard/case/particle_set_header.hpp"
+#include "shard/io/hdf5_support.hpp"
 #include "shard/io/result_file.hpp"
 #include "shard/preprocessor/geometry_error.hpp"
 #include "shard/preprocessor/particle_set_file.hpp"
@@ -91,11 +94,109 @@ void replace_int_attribute(const std::filesystem::path& path, const char* name,
 // fuzz_particle_set: a damaged symbol table made the reader throw HDF5's message alone
 // ("HDF5: cannot open dataset position: ... bad symbol table node signature"), which does not
 // say which file.
+// The finding is a version 1 set, which is now refused at its version (below); the same damage to
+// a version 2 set is the second case.
 TEST_F(FuzzFindings, ParticleSetRefusalsNameTheFile) {
   const auto path = finding("particle_set/damaged-symbol-table.h5");
   const std::string message = refusal([&] { (void)read_particle_set(path); });
+  EXPECT_EQ(message.rfind(path.string() + ": particle set format version 1", 0), 0u) << message;
+
+  const auto set = particle_set();
+  {
+    // The dataset's object header signature ("OHDR" in the 1.8 format) damaged.
+    const hid_t file = H5Fopen(set.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    H5O_info_t info;
+    ASSERT_GE(H5Oget_info_by_name(file, "position", &info, H5P_DEFAULT), 0);  // HDF5 1.10
+    H5Fclose(file);
+    std::fstream bytes(set, std::ios::in | std::ios::out | std::ios::binary);
+    bytes.seekg(static_cast<std::streamoff>(info.addr));
+    std::array<char, 4> signature{};
+    bytes.read(signature.data(), 4);
+    ASSERT_EQ(std::string(signature.data(), 4), "OHDR");
+    bytes.seekp(static_cast<std::streamoff>(info.addr));
+    bytes.write("XHDR", 4);
+  }
+  const std::string damaged = refusal([&] { (void)read_particle_set(set); });
+  EXPECT_EQ(damaged.rfind(set.string() + ": ", 0), 0u) << damaged;
+  EXPECT_NE(damaged.find("position"), std::string::npos) << damaged;
+}
+
+// fuzz_particle_set: a string attribute's type damaged into a variable-length string made HDF5
+// 1.10 follow the bytes as a global-heap reference (a segfault in H5HG_read); version 2 stores
+// fixed-length strings only and refuses another before reading it. A damaged fixed length that
+// claims more than the file is refused before its buffer is allocated.
+TEST_F(FuzzFindings, AVariableLengthOrOversizedStringInAParticleSetIsRefused) {
+  const auto path = particle_set();
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    ASSERT_GE(H5Adelete(file, "method"), 0);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, H5T_VARIABLE);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t attribute = H5Acreate2(file, "method", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    const char* text = "lattice";
+    ASSERT_GE(H5Awrite(attribute, type, &text), 0);
+    H5Aclose(attribute);
+    H5Sclose(space);
+    H5Tclose(type);
+    H5Fclose(file);
+  }
+  ParticleSetInfo info;
+  const std::string message = refusal([&] { (void)read_particle_set(path, &info); });
   EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
-  EXPECT_NE(message.find("position"), std::string::npos) << message;
+  EXPECT_NE(message.find("attribute method is a variable-length string, which this format does "
+                         "not store (damaged)"),
+            std::string::npos)
+      << message;
+}
+
+// A string dataset's fixed-length type whose stored size is damaged (here raised to 2^31 - 1
+// bytes, in an object header of the older format, which has no checksum) would size the read
+// buffer: refused from the file's size before anything is allocated. (HDF5 checks an
+// attribute's size against its header itself.)
+TEST_F(FuzzFindings, AStringLongerThanItsFileIsRefused) {
+  const auto path = folder_ / "strings.h5";
+  std::size_t size = 0;
+  char flags = 0;
+  {
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    hdf5::write_string_dataset(file, "case_text", "[run]");
+    const hid_t dataset = H5Dopen2(file, "case_text", H5P_DEFAULT);
+    const hid_t stored = H5Dget_type(dataset);
+    size = H5Tget_size(stored);
+    flags = static_cast<char>(H5Tget_strpad(stored) | (H5Tget_cset(stored) << 4));
+    H5Tclose(stored);
+    H5Dclose(dataset);
+    H5Fclose(file);
+  }
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  // The datatype message of a version 1 string type: class 3, its padding and character set,
+  // then the size in 4 bytes (little-endian).
+  ASSERT_LT(size, 256u);
+  const std::string type{'\x13', flags, '\0', '\0', static_cast<char>(size), '\0', '\0', '\0'};
+  const std::size_t at = bytes.find(type);
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_EQ(bytes.find(type, at + 1), std::string::npos);
+  bytes.replace(at + 4, 4, std::string("\xff\xff\xff\x7f", 4));
+  {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << bytes;
+  }
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  const std::string message = refusal([&] { (void)hdf5::read_string_dataset(file, "case_text"); });
+  H5Fclose(file);
+  EXPECT_NE(message.find("dataset case_text claims 1 strings of 2147483647 bytes, more than the "
+                         "file's"),
+            std::string::npos)
+      << message;
 }
 
 // Reading a numeric attribute that holds several values wrote them all into one double or

@@ -261,14 +261,17 @@ TEST(CaseReaderShapes, RefusesFillMethodsTheShapeDoesNotTake) {
                        "fill", "is not for type = 'plate' shapes");
 }
 
-/// A file with just the header of a particle set (case/particle_set_header.hpp) filled at spacing.
-std::filesystem::path write_particle_set_header(const std::string& name, double spacing) {
+/// A file with just the header of a particle set (case/particle_set_header.hpp) filled at
+/// spacing, of format `version`, its format string stored as `storage`.
+std::filesystem::path write_particle_set_header(
+    const std::string& name, double spacing, std::int64_t version = kParticleSetVersion,
+    hdf5::StringStorage storage = hdf5::StringStorage::fixed) {
   const std::filesystem::path path = temporary_path(name);
   const hdf5::Handle file =
       hdf5::checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
                     "cannot create " + path.string());
-  hdf5::write_attribute(file.get(), "format", kParticleSetFormat);
-  hdf5::write_attribute(file.get(), "format_version", kParticleSetVersion);
+  hdf5::write_attribute(file.get(), "format", kParticleSetFormat, storage);
+  hdf5::write_attribute(file.get(), "format_version", version);
   hdf5::write_attribute(file.get(), "spacing", spacing);
   return path;
 }
@@ -299,6 +302,20 @@ TEST(CaseReaderShapes, AParticleSetGivesItsBodyTheSpacingItWasFilledAt) {
                 .bodies.at(0)
                 .spacing,
             0.003);
+}
+
+// Version 1 stored variable-length strings, which a damaged file can crash HDF5 on
+// (case/particle_set_header.hpp): refused with what to do; version 2 with such a string is damaged.
+TEST(CaseReaderShapes, RefusesAVersion1ParticleSetAndAVariableLengthString) {
+  const auto old = write_particle_set_header("old.h5", 0.001, 1, hdf5::StringStorage::variable);
+  expect_refused_at(particle_set_case(old, ""), "shape =", "bodies[0].shape.path",
+                    "particle set format version 1, written by an older shard fill, is no longer "
+                    "read: fill the shape again with shard fill");
+  const auto damaged = write_particle_set_header("damaged.h5", 0.001, kParticleSetVersion,
+                                                 hdf5::StringStorage::variable);
+  expect_refused_at(particle_set_case(damaged, ""), "shape =", "bodies[0].shape.path",
+                    "attribute format is a variable-length string, which this format does not "
+                    "store (damaged)");
 }
 
 TEST(CaseReaderShapes, RefusesAParticleSetFileThatIsNone) {

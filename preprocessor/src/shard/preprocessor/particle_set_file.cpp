@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "shard/io/hdf5_support.hpp"
@@ -24,20 +26,30 @@ void write_particle_set(const std::filesystem::path& path, const ShapeFill& fill
   partial += ".partial";
   {
     hdf5::ErrorSilencer silence;
+    // As the result files (io/result_writer.cpp): the HDF5 1.8 format, whose object headers carry
+    // checksums, fixed-length strings under them, and the datasets in checksummed chunks, so a
+    // damaged set is refused rather than read (docs/preprocessor.md, "Particle set files").
+    hdf5::Handle access = hdf5::checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose,
+                                        "HDF5: cannot create file access properties");
+    hdf5::check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18),
+                "HDF5: cannot select the 1.8 file format");
     hdf5::Handle file =
-        hdf5::checked(H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-                      "cannot create particle set file " + partial.string());
+        hdf5::checked(H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()),
+                      H5Fclose, "cannot create particle set file " + partial.string());
     const hid_t root = file.get();
-    hdf5::write_attribute(root, "format", kParticleSetFormat);
+    const auto text = [&](hid_t object, const char* name, std::string_view value) {
+      hdf5::write_attribute(object, name, value, hdf5::StringStorage::fixed);
+    };
+    text(root, "format", kParticleSetFormat);
     hdf5::write_attribute(root, "format_version", kParticleSetVersion);
     hdf5::write_attribute(root, "dimension", std::int64_t{3});
-    hdf5::write_attribute(root, "source", info.source);
-    hdf5::write_attribute(root, "method", info.method);
+    text(root, "source", info.source);
+    text(root, "method", info.method);
     hdf5::write_attribute(root, "scale", info.scale);
     hdf5::write_attribute(root, "spacing", fill.spacing);
     hdf5::write_attribute(root, "shape_volume", fill.shape_volume);
     hdf5::write_attribute(root, "raw_volume", fill.raw_volume);
-    hdf5::write_attribute(root, "volume_source", info.volume_source);
+    text(root, "volume_source", info.volume_source);
     hdf5::write_attribute(root, "count", static_cast<std::int64_t>(fill.x.size()));
 
     std::vector<double> positions(3 * fill.x.size());
@@ -45,16 +57,17 @@ void write_particle_set(const std::filesystem::path& path, const ShapeFill& fill
       for (int d = 0; d < 3; ++d)
         positions[3 * i + d] = fill.x[i][d];
     const std::array<hsize_t, 2> position_dims{fill.x.size(), 3};
-    hdf5::Handle position = hdf5::write_dataset(root, kPosition, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE,
-                                                position_dims, positions.data());
-    hdf5::write_attribute(position.get(), "unit", "m");
-    hdf5::write_attribute(position.get(), "description", "particle centre");
+    hdf5::Handle position =
+        hdf5::write_dataset(root, kPosition, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, position_dims,
+                            positions.data(), hdf5::Checksum::fletcher32);
+    text(position.get(), "unit", "m");
+    text(position.get(), "description", "particle centre");
     const std::array<hsize_t, 1> volume_dims{fill.volume.size()};
-    hdf5::Handle volume = hdf5::write_dataset(root, kVolume, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE,
-                                              volume_dims, fill.volume.data());
-    hdf5::write_attribute(volume.get(), "unit", "m^3");
-    hdf5::write_attribute(volume.get(), "description",
-                          "volume the particle represents (mass = density * volume)");
+    hdf5::Handle volume =
+        hdf5::write_dataset(root, kVolume, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, volume_dims,
+                            fill.volume.data(), hdf5::Checksum::fletcher32);
+    text(volume.get(), "unit", "m^3");
+    text(volume.get(), "description", "volume the particle represents (mass = density * volume)");
     position.close();
     volume.close();
     file.close();
@@ -92,10 +105,11 @@ ShapeFill read_particle_set_checked(const std::filesystem::path& path, ParticleS
   fill.shape_volume = hdf5::read_double_attribute(root, "shape_volume");
   fill.raw_volume = hdf5::read_double_attribute(root, "raw_volume");
   if (info) {
-    info->source = hdf5::read_string_attribute(root, "source");
-    info->method = hdf5::read_string_attribute(root, "method");
+    constexpr auto fixed = hdf5::StringsAccepted::fixed_only;
+    info->source = hdf5::read_string_attribute(root, "source", fixed);
+    info->method = hdf5::read_string_attribute(root, "method", fixed);
     info->scale = hdf5::read_double_attribute(root, "scale");
-    info->volume_source = hdf5::read_string_attribute(root, "volume_source");
+    info->volume_source = hdf5::read_string_attribute(root, "volume_source", fixed);
   }
   hdf5::Handle position = hdf5::open_dataset(root, kPosition);
   hdf5::Handle volume = hdf5::open_dataset(root, kVolume);
@@ -104,14 +118,19 @@ ShapeFill read_particle_set_checked(const std::filesystem::path& path, ParticleS
   if (position_shape.size() != 2 || position_shape[1] != 3 || volume_shape.size() != 1 ||
       volume_shape[0] != position_shape[0])
     throw std::runtime_error(where + "'position' must be N x 3 and 'volume' N long");
-  // The writer stores both uncompressed: 32 bytes a particle cannot exceed the file, and a damaged
-  // count is refused before anything is allocated for it.
+  // The writer stores both uncompressed (checksummed chunks): 32 bytes a particle cannot exceed the
+  // file, and a damaged count is refused before anything is allocated for it.
   std::error_code size_error;
   const std::uintmax_t file_size = std::filesystem::file_size(path, size_error);
   if (size_error || position_shape[0] > file_size / 32)
     throw std::runtime_error(
         where + "'position' and 'volume' claim " + std::to_string(position_shape[0]) +
         " particles, more than the file's " + std::to_string(file_size) + " bytes can hold");
+  // HDF5 reads a chunk missing from a damaged chunk index as zeros, without an error.
+  for (const auto& [name, dataset] :
+       {std::pair{kPosition, position.get()}, {kVolume, volume.get()}})
+    if (const std::string problem = hdf5::chunk_index_problem(dataset); !problem.empty())
+      throw std::runtime_error(where + "'" + name + "': " + problem);
   const std::vector<double> positions = hdf5::read_doubles(position.get());
   fill.volume = hdf5::read_doubles(volume.get());
   fill.x.resize(fill.volume.size());

@@ -16,15 +16,26 @@ ParticleSetHeader read_header(const std::filesystem::path& path) {
   hdf5::Handle file = hdf5::checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
                                     "cannot open particle set file " + path.string());
   const hid_t root = file.get();
-  if (!hdf5::has_attribute(root, "format") ||
-      hdf5::read_string_attribute(root, "format") != kParticleSetFormat)
+  if (!hdf5::has_attribute(root, "format") || !hdf5::has_attribute(root, "format_version"))
     throw std::runtime_error(where + "not a Shard particle set (no format = '" +
                              std::string(kParticleSetFormat) + "' attribute)");
+  // The version first, an integer: version 1 stored its strings with variable length, which
+  // this build does not read (particle_set_header.hpp).
   const std::int64_t version = hdf5::read_int_attribute(root, "format_version");
+  if (version == 1)
+    throw std::runtime_error(where +
+                             "particle set format version 1, written by an older shard "
+                             "fill, is no longer read: fill the shape again with shard "
+                             "fill (this build writes and reads version " +
+                             std::to_string(kParticleSetVersion) + ")");
   if (version != kParticleSetVersion)
     throw std::runtime_error(where + "particle set format version " + std::to_string(version) +
                              " is not known (this build reads version " +
                              std::to_string(kParticleSetVersion) + ")");
+  if (hdf5::read_string_attribute(root, "format", hdf5::StringsAccepted::fixed_only) !=
+      kParticleSetFormat)
+    throw std::runtime_error(where + "not a Shard particle set (no format = '" +
+                             std::string(kParticleSetFormat) + "' attribute)");
   ParticleSetHeader header;
   header.spacing = hdf5::read_double_attribute(root, "spacing");
   if (!std::isfinite(header.spacing) || header.spacing < 0.0)

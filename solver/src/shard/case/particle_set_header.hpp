@@ -10,7 +10,11 @@
 namespace shard {
 
 inline constexpr const char* kParticleSetFormat = "shard-particle-set";
-inline constexpr std::int64_t kParticleSetVersion = 1;
+/// Version 2 stores every string with fixed length and the datasets in checksummed chunks, in the
+/// HDF5 1.8 format. Version 1's variable-length strings are not read: HDF5 1.10 follows a damaged
+/// one's global-heap reference into a segfault (found by fuzz_particle_set); a set is filled again
+/// from its geometry.
+inline constexpr std::int64_t kParticleSetVersion = 2;
 
 /// The root attributes of a particle set that the case reader checks.
 struct ParticleSetHeader {

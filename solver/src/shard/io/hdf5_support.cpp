@@ -74,18 +74,41 @@ Handle open_attribute(hid_t object, const std::string& name) {
                  "HDF5: cannot open attribute " + name);
 }
 
-/// Reads the strings of an attribute or dataset (`read` reads with a given memory type), whether
-/// they are stored as variable-length or fixed-length strings.
+/// The size of the file that holds `object`, in bytes (0 when HDF5 cannot say).
+hsize_t containing_file_size(hid_t object) {
+  const hid_t file = H5Iget_file_id(object);
+  if (file < 0) return 0;
+  hsize_t size = 0;
+  if (H5Fget_filesize(file, &size) < 0) size = 0;
+  H5Fclose(file);
+  return size;
+}
+
+/// Reads the strings of an attribute or dataset of `object` (`read` reads with a given memory
+/// type), stored as variable-length or fixed-length strings (`accepted` says which may be read).
+/// A fixed-length string's stored bytes lie in the file: a damaged type or shape that claims more
+/// is refused before the buffer is allocated.
 template <class Read>
-std::vector<std::string> read_strings(hid_t file_type, hid_t space, Read read,
-                                      const std::string& what) {
+std::vector<std::string> read_strings(hid_t object, hid_t file_type, hid_t space, Read read,
+                                      const std::string& what,
+                                      StringsAccepted accepted = StringsAccepted::any) {
   if (H5Tget_class(file_type) != H5T_STRING) fail(what + " is not a string");
   const hssize_t count = H5Sget_simple_extent_npoints(space);
   if (count < 0) fail("HDF5: cannot size " + what);
-  std::vector<std::string> values;
-  values.reserve(static_cast<std::size_t>(count));
   const htri_t variable = H5Tis_variable_str(file_type);
   if (variable < 0) fail("HDF5: cannot inspect the string type of " + what);
+  if (variable > 0 && accepted == StringsAccepted::fixed_only)
+    fail(what + " is a variable-length string, which this format does not store (damaged)");
+  if (variable == 0) {
+    const hsize_t file_size = containing_file_size(object);
+    const std::size_t size = H5Tget_size(file_type);
+    if (size == 0) fail("HDF5: cannot size the string type of " + what);
+    if (file_size > 0 && (size > file_size || static_cast<hsize_t>(count) > file_size / size))
+      fail(what + " claims " + std::to_string(count) + " strings of " + std::to_string(size) +
+           " bytes, more than the file's " + std::to_string(file_size) + " bytes hold");
+  }
+  std::vector<std::string> values;
+  values.reserve(static_cast<std::size_t>(count));
   // The memory type takes the stored character set: HDF5 converts no string between ASCII and
   // UTF-8.
   const H5T_cset_t cset = H5Tget_cset(file_type);
@@ -119,16 +142,17 @@ std::vector<std::string> read_strings(hid_t file_type, hid_t space, Read read,
   return values;
 }
 
-std::vector<std::string> read_attribute_strings(hid_t object, const std::string& name) {
+std::vector<std::string> read_attribute_strings(hid_t object, const std::string& name,
+                                                StringsAccepted accepted = StringsAccepted::any) {
   Handle attribute = open_attribute(object, name);
   Handle type = checked(H5Aget_type(attribute.get()), H5Tclose, "HDF5: type of " + name);
   Handle space = checked(H5Aget_space(attribute.get()), H5Sclose, "HDF5: space of " + name);
   return read_strings(
-      type.get(), space.get(),
+      object, type.get(), space.get(),
       [&](hid_t memory_type, void* buffer) {
         return H5Aread(attribute.get(), memory_type, buffer);
       },
-      "attribute " + name);
+      "attribute " + name, accepted);
 }
 
 /// Every value of a dataset converted (by HDF5, on read) to memory type `type`, in C order.
@@ -421,8 +445,8 @@ bool has_attribute(hid_t object, const std::string& name) {
   return exists > 0;
 }
 
-std::string read_string_attribute(hid_t object, const std::string& name) {
-  auto values = read_attribute_strings(object, name);
+std::string read_string_attribute(hid_t object, const std::string& name, StringsAccepted accepted) {
+  auto values = read_attribute_strings(object, name, accepted);
   if (values.size() != 1) fail("attribute " + name + " is not a single string");
   return values.front();
 }
@@ -475,7 +499,7 @@ std::string read_string_dataset(hid_t location, const std::string& name) {
   Handle type = checked(H5Dget_type(dataset.get()), H5Tclose, "HDF5: type of " + name);
   Handle space = checked(H5Dget_space(dataset.get()), H5Sclose, "HDF5: space of " + name);
   auto values = read_strings(
-      type.get(), space.get(),
+      dataset.get(), type.get(), space.get(),
       [&](hid_t memory_type, void* buffer) {
         return H5Dread(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer);
       },

@@ -135,8 +135,16 @@ void write_attribute(hid_t object, const std::string& name, std::int64_t value);
 void write_attribute(hid_t object, const std::string& name, std::span<const std::string> values,
                      StringStorage storage = StringStorage::variable);
 
+/// Which stored strings a reader accepts. `fixed_only` is for a format whose writer stores
+/// fixed-length strings alone (the particle sets since version 2): a variable-length string type
+/// in such a file can only be damage, and HDF5 1.10 follows a damaged variable-length string's
+/// global-heap reference without checking it (a segfault in H5HG_read, found by
+/// fuzz_particle_set), so it is refused before it is read.
+enum class StringsAccepted { any, fixed_only };
+
 bool has_attribute(hid_t object, const std::string& name);
-std::string read_string_attribute(hid_t object, const std::string& name);
+std::string read_string_attribute(hid_t object, const std::string& name,
+                                  StringsAccepted accepted = StringsAccepted::any);
 double read_double_attribute(hid_t object, const std::string& name);
 std::int64_t read_int_attribute(hid_t object, const std::string& name);
 std::vector<std::string> read_strings_attribute(hid_t object, const std::string& name);
