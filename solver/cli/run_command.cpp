@@ -200,9 +200,18 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
   if (final_state.potential_energy != 0.0 || initial.potential_energy != 0.0)
     out << ", potential " << final_state.potential_energy;
   out << ", total " << final_state.total_energy() << "\n";
-  out << "  total energy change  "
-      << relative_change(initial.total_energy(), final_state.total_energy(), energy_scale)
-      << " (relative)\n";
+  // Walls and prescribed velocities that do work: the balance is E - W_b (constraint_work.hpp).
+  const double work = final_state.boundary_work - initial.boundary_work;
+  if (work != 0.0) {
+    out << "  boundary work        " << work << " (rigid walls and prescribed velocities)\n";
+    out << "  energy balance       "
+        << relative_change(initial.energy_balance(), final_state.energy_balance(), energy_scale)
+        << " (relative change of E less the boundary work)\n";
+  } else {
+    out << "  total energy change  "
+        << relative_change(initial.total_energy(), final_state.total_energy(), energy_scale)
+        << " (relative)\n";
+  }
   out << "  momentum change      " << momentum_drift << " (relative to sum m|v|)\n";
   out << "  mass change          " << relative_change(initial.mass, final_state.mass, initial.mass)
       << " (relative)\n";

@@ -85,7 +85,8 @@ def check(events, args, problems):
         for key in ("t", "dt", "fraction", "wall", "particle_steps_per_second"):
             if not isinstance(e.get(key), (int, float)) or not math.isfinite(e[key]):
                 problems.append(f"step {e.get('step')}: {key} = {e.get(key)!r}")
-        for key in ("kinetic", "internal", "contact", "potential", "total", "relative_error"):
+        for key in ("kinetic", "internal", "contact", "potential", "total", "boundary_work",
+                    "relative_error"):
             if not isinstance(e.get("energy", {}).get(key), (int, float)):
                 problems.append(f"step {e.get('step')}: energy.{key} missing")
         if len(e.get("momentum", [])) != dimension:

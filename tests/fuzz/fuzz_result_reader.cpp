@@ -4,10 +4,14 @@
 // read: the root, every step's fields and datasets, the tables, verify(), the fragment report and
 // the CSV export. A refusal that names the file is expected (ResultFileError, or
 // std::out_of_range for a step the file lacks); a crash, a sanitizer report, an unbounded
-// allocation or a refusal that does not say which file is a finding.
+// allocation, a refusal that does not say which file, or an HDF5 object left open is a finding.
+
+#include <hdf5.h>
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <sstream>
 
@@ -68,5 +72,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                           /*overwrite=*/true);
       },
       file);
+  // Every HDF5 object the readers opened is closed again, refusal or not: the ParaView plugin
+  // reads many files in one process, and a leaked file identifier keeps its file open.
+  if (const ssize_t open = H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL); open != 0) {
+    std::fprintf(stderr, "shard fuzz: %zd HDF5 objects left open\n", open);
+    std::abort();
+  }
   return 0;
 }

@@ -22,6 +22,7 @@
 #include "shard/io/result_summary.hpp"
 #include "shard/io/result_writer.hpp"
 #include "shard/preprocessor/case_builder.hpp"
+#include "shard/simulation/diagnostics.hpp"
 #include "shard/simulation/run.hpp"
 #include "support/result_refusal.hpp"
 #include "support/sample_path.hpp"
@@ -296,7 +297,8 @@ TEST_F(DamagedResult, AMissingFieldIsRefused) {
 
 TEST_F(DamagedResult, ANonFiniteDiagnosticsTimeIsRefused) {
   const auto file = copy();
-  testing::set_value(file, "/diagnostics", 2 * 12 + 1, std::numeric_limits<double>::infinity());
+  testing::set_value(file, "/diagnostics", 2 * kDiagnosticsColumns.size() + 1,
+                     std::numeric_limits<double>::infinity());
   const ResultFile result(file);
   EXPECT_TRUE(names(refusal([&] { result.read_diagnostics(); }), file, "/diagnostics",
                     "row 2, column time: value inf: must be finite and >= 0"));

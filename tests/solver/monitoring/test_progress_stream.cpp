@@ -138,7 +138,8 @@ TEST(ProgressStream, ACompletedRunInTheDocumentedOrder) {
     EXPECT_EQ(energy.at("kinetic").get<double>(), record.diagnostics.kinetic_energy);
     EXPECT_EQ(energy.at("internal").get<double>(), record.diagnostics.internal_energy);
     EXPECT_EQ(energy.at("total").get<double>(), record.diagnostics.total_energy());
-    EXPECT_EQ(energy.at("contact").get<double>(), 0.0);  // no contact in the model
+    EXPECT_EQ(energy.at("contact").get<double>(), 0.0);        // no contact in the model
+    EXPECT_EQ(energy.at("boundary_work").get<double>(), 0.0);  // no wall either
     EXPECT_DOUBLE_EQ(energy.at("relative_error").get<double>(),
                      (record.diagnostics.total_energy() - initial.total_energy()) / scale);
     ASSERT_EQ(step.at("momentum").size(), 2u);

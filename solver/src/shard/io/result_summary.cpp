@@ -35,7 +35,10 @@ ConservationDrift conservation_drift(const DiagnosticsTable& table) {
   drift.energy_scale =
       std::max(std::abs(table.at(first, energy)), max_abs(table.column("kinetic_energy")));
   drift.energy_relative = drift.energy_scale > 0.0;
-  drift.energy = drift.energy_relative ? change(energy) / drift.energy_scale : change(energy);
+  if (std::find(table.columns.begin(), table.columns.end(), "boundary_work") != table.columns.end())
+    drift.boundary_work = change(table.column("boundary_work"));
+  const double balance = change(energy) - drift.boundary_work;
+  drift.energy = drift.energy_relative ? balance / drift.energy_scale : balance;
 
   drift.momentum_scale = max_abs(table.column("momentum_scale"));
   drift.momentum_relative = drift.momentum_scale > 0.0;
@@ -184,10 +187,17 @@ void print_result_info(const std::filesystem::path& h5, std::ostream& out_stream
         out, "mass", drift.mass, drift.mass_relative,
         "M0 = " + with_precision(table.at(0, table.column("mass")), 4) + " " + mass_unit,
         mass_unit);
+    // With walls or prescribed velocities that did work, the balance is E - W_b.
+    const bool worked = drift.boundary_work != 0.0;
     print_drift_line(
-        out, "total energy", drift.energy, drift.energy_relative,
+        out, worked ? "energy balance" : "total energy", drift.energy, drift.energy_relative,
         "max(|E0|, max kinetic) = " + with_precision(drift.energy_scale, 4) + " " + energy_unit,
         energy_unit);
+    if (worked)
+      out << "    " << std::left << std::setw(14) << "boundary work" << std::right
+          << std::scientific << std::setprecision(2) << std::setw(10) << drift.boundary_work
+          << std::defaultfloat << " " << energy_unit
+          << "  (by rigid walls and prescribed velocities; the balance is E less it)\n";
     const char* axes = "xyz";
     for (int d = 0; d < file.dimension(); ++d)
       print_drift_line(

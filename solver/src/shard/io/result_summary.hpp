@@ -13,8 +13,10 @@ namespace shard {
 
 /// Conservation drift from the first to the last diagnostics row (docs/results.md):
 ///   mass:     (M_last - M_0) / M_0
-///   energy:   (E_last - E_0) / max(|E_0|, max_k K_k), E total, K kinetic energy over all rows,
-///             so a run that starts with E_0 ~ 0 is measured against its kinetic energy scale
+///   energy:   (B_last - B_0) / max(|E_0|, max_k K_k), B = E - W_b the energy balance (E total,
+///             W_b the boundaries' work: column boundary_work, zero in files that lack it), K
+///             kinetic energy over all rows, so a run that starts with E_0 ~ 0 is measured
+///             against its kinetic energy scale
 ///   momentum: (P_last - P_0)_d / max_k (sum_i m_i |v_i|)_k, per component d < dimension
 /// A scale that is zero leaves the drift as the absolute change (`*_relative` false).
 struct ConservationDrift {
@@ -24,6 +26,7 @@ struct ConservationDrift {
   double energy = 0.0;
   double energy_scale = 0.0;  ///< J, the denominator used
   bool energy_relative = true;
+  double boundary_work = 0.0;  ///< J, W_b over the rows (0 when the file has no such column)
   std::array<double, 3> momentum{0, 0, 0};
   double momentum_scale = 0.0;  ///< kg m/s, the denominator used
   bool momentum_relative = true;

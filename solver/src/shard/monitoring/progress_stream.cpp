@@ -220,8 +220,9 @@ void ProgressStream<Dim>::write_step(const Simulation<Dim>& simulation) {
                 {"contact", number(contact)},
                 {"potential", number(d.potential_energy - contact)},
                 {"total", number(d.total_energy())},
-                {"relative_error", number(relative_change(reference_.total_energy(),
-                                                          d.total_energy(), energy_scale_))}}},
+                {"boundary_work", number(d.boundary_work)},
+                {"relative_error", number(relative_change(reference_.energy_balance(),
+                                                          d.energy_balance(), energy_scale_))}}},
               {"momentum", momentum},
               {"mass", number(d.mass)},
               {"contact_force", contact_force(simulation)}});

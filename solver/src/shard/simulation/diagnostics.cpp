@@ -4,7 +4,7 @@
 
 namespace shard {
 
-std::array<double, 12> diagnostics_row(const Diagnostics& d) {
+std::array<double, kDiagnosticsColumns.size()> diagnostics_row(const Diagnostics& d) {
   return {static_cast<double>(d.step),
           d.time,
           d.dt,
@@ -16,7 +16,8 @@ std::array<double, 12> diagnostics_row(const Diagnostics& d) {
           d.kinetic_energy,
           d.internal_energy,
           d.potential_energy,
-          d.total_energy()};
+          d.total_energy(),
+          d.boundary_work};
 }
 
 template <int Dim>

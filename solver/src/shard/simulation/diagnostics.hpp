@@ -22,7 +22,12 @@ struct Diagnostics {
   /// J: stored in the contacts (contact/body_contact.hpp) plus the gravitational potential
   /// -sum m_i g . x_i (zero at x = 0).
   double potential_energy = 0.0;
+  /// J, the work the rigid walls, rigid surfaces and prescribed velocities did on the particles
+  /// since the run's start (simulation/constraint_work.hpp).
+  double boundary_work = 0.0;
   double total_energy() const { return kinetic_energy + internal_energy + potential_energy; }
+  /// J, E - W_b: what a run that conserves energy keeps constant while its boundaries do work.
+  double energy_balance() const { return total_energy() - boundary_work; }
 };
 
 /// One column of the diagnostics table: name and SI unit (docs/results.md).
@@ -30,7 +35,7 @@ struct DiagnosticsColumn {
   std::string_view name;
   std::string_view unit;
 };
-inline constexpr std::array<DiagnosticsColumn, 12> kDiagnosticsColumns{{
+inline constexpr std::array<DiagnosticsColumn, 13> kDiagnosticsColumns{{
     {"step", "1"},
     {"time", "s"},
     {"dt", "s"},
@@ -43,10 +48,11 @@ inline constexpr std::array<DiagnosticsColumn, 12> kDiagnosticsColumns{{
     {"internal_energy", "J"},
     {"potential_energy", "J"},
     {"total_energy", "J"},
+    {"boundary_work", "J"},
 }};
 
 /// The row for kDiagnosticsColumns, in order.
-std::array<double, 12> diagnostics_row(const Diagnostics& d);
+std::array<double, kDiagnosticsColumns.size()> diagnostics_row(const Diagnostics& d);
 
 /// Sums over all particles, the gravitational potential for the body force per unit mass gravity
 /// (m/s^2) included (time, dt, step and the contact energy are left for the caller).

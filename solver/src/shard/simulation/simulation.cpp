@@ -9,6 +9,7 @@
 #include "shard/core/parallel.hpp"
 #include "shard/formulations/reference_images.hpp"
 #include "shard/materials/strength_update.hpp"
+#include "shard/simulation/constraint_work.hpp"
 #include "shard/simulation/guard_diagnosis.hpp"
 #include "shard/simulation/image_boundary_limits.hpp"
 #include "shard/simulation/physics_packages.hpp"
@@ -316,14 +317,16 @@ void Simulation<Dim>::check_guards(const StateCheck<Dim>& check, bool time_step)
   }
   if (guards.max_energy_error > 0.0 && energy_scale_ > 0.0) {
     const double energy = total_energy(check);
-    const double error = std::abs(energy - initial_energy_) / energy_scale_;
+    const double error = std::abs(energy - boundary_work_ - initial_energy_) / energy_scale_;
     if (!(error <= guards.max_energy_error)) {
       std::ostringstream detail;
-      detail << "|E - E0| / (K0 + |U0| + |P0|) = " << error << " above " << guards.max_energy_error
-             << " (run.max_energy_error): E = " << energy << " J (kinetic " << check.kinetic_energy
-             << ", internal " << check.internal_energy << "), E0 = " << initial_energy_
-             << " J. Rigid walls, friction and prescribed velocities take energy out of this "
-                "balance: where they do so by design, raise run.max_energy_error or set it to 0";
+      detail << "|E - W_b - E0| / (K0 + |U0| + |P0|) = " << error << " above "
+             << guards.max_energy_error << " (run.max_energy_error): E = " << energy
+             << " J (kinetic " << check.kinetic_energy << ", internal " << check.internal_energy
+             << "), the boundaries' work W_b = " << boundary_work_ << " J, E0 = " << initial_energy_
+             << " J. Inelastic stops on rigid walls, contact friction and the programmed burn's "
+                "pressure ramp are not in this balance: where they dominate by design, raise "
+                "run.max_energy_error or set it to 0";
       stop(GuardCriterion::energy_error, kNoParticle, detail.str());
     }
   }
@@ -356,9 +359,11 @@ template <int Dim>
 void Simulation<Dim>::constrain_drift(double dt) {
   const auto& boundaries = model_.boundaries;
   if (boundaries.empty()) return;
-  boundaries.constrain_drift(model_.particles, integrator_.v_half(), time_, dt, plane_forces_,
-                             surface_forces_);
-  follow_velocities(integrator_.v_half());
+  const std::span<Vec<Dim>> v_half = integrator_.v_half();
+  constraint_before_.assign(v_half.begin(), v_half.end());
+  boundaries.constrain_drift(model_.particles, v_half, time_, dt, plane_forces_, surface_forces_);
+  boundary_work_ += constraint_work<Dim>(model_.particles, constraint_before_, v_half);
+  follow_velocities(v_half);
 }
 
 template <int Dim>
@@ -376,8 +381,11 @@ void Simulation<Dim>::predict_state(double dt) {
 template <int Dim>
 void Simulation<Dim>::constrain_velocities(double dt) {
   if (model_.boundaries.empty()) return;
+  auto& v = model_.particles.v;
+  constraint_before_.assign(v.begin(), v.end());
   model_.boundaries.constrain_velocity(model_.particles, time_ + dt, plane_forces_,
                                        surface_forces_);
+  boundary_work_ += constraint_work<Dim>(model_.particles, constraint_before_, v);
   for (auto* forces : {&plane_forces_, &surface_forces_})
     for (Vec<Dim>& force : *forces)
       force /= dt;  // the step's impulses, as forces
@@ -414,6 +422,7 @@ Diagnostics Simulation<Dim>::diagnostics() const {
     d.internal_energy += totals.internal_energy;
   }
   d.potential_energy += stored;
+  d.boundary_work = boundary_work_;
   d.time = time_;
   d.dt = step_ > 0 ? vote_.dt : 0.0;
   d.step = step_;

@@ -137,6 +137,8 @@ class Simulation {
   double first_dt_ = 0.0;               // s, the run's first step (the guards' reference)
   double initial_energy_ = 0.0;         // J
   double energy_scale_ = 0.0;           // J, K_0 + |U_0| + |P_0|
+  double boundary_work_ = 0.0;  // J, the constraints' work on the particles (constraint_work.hpp)
+  std::vector<Vec<Dim>> constraint_before_;  // the velocities before a constraint
   double time_ = 0.0;
   long step_ = 0;
   long rebuilds_at_last_reorder_ = 0;

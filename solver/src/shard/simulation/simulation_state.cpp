@@ -41,6 +41,7 @@ void Simulation<Dim>::save_state(StateArchive& archive) const {
   archive.put_value("guards/first_dt", first_dt_);
   archive.put_value("guards/initial_energy", initial_energy_);
   archive.put_value("guards/energy_scale", energy_scale_);
+  archive.put_value("guards/boundary_work", boundary_work_);
   archive.put("boundaries/plane_forces", plane_forces_);
   archive.put("boundaries/surface_forces", surface_forces_);
   model_.particles.for_each_field([&](const FieldInfo& info, const auto& values) {
@@ -91,6 +92,11 @@ void Simulation<Dim>::restore_state(const StateArchive& archive) {
   first_dt_ = archive.get_value<double>("guards/first_dt");
   initial_energy_ = archive.get_value<double>("guards/initial_energy");
   energy_scale_ = archive.get_value<double>("guards/energy_scale");
+  // A checkpoint written before the boundaries' work was kept has none: the work is then counted
+  // from the restart on.
+  boundary_work_ = archive.contains("guards/boundary_work")
+                       ? archive.get_value<double>("guards/boundary_work")
+                       : 0.0;
   archive.get("boundaries/plane_forces", plane_forces_);
   archive.get("boundaries/surface_forces", surface_forces_);
   model_.particles.for_each_field([&](const FieldInfo& info, auto& values) {

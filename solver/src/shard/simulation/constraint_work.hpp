@@ -1,0 +1,46 @@
+#pragma once
+// The work the kinematic constraints (rigid walls, rigid surfaces, prescribed velocities:
+// boundaries/boundary_conditions.hpp) do on the particles, so that the energy balance can credit
+// it: a block that friction on a rigid plane brings to rest, or a body driven at a prescribed
+// velocity, conserves E - W_b, not E (docs/solver.md, "Guards").
+//
+// A constraint changes a particle's velocity from v to v' by the impulse J = m (v' - v). The
+// leapfrog moves the particle with the velocity after it, x_{n+1} = x_n + dt v_{n+1/2}, so the
+// impulse's work on that path is
+//   W = J . v',
+// the discrete counterpart of F . dx (a force F in both half kicks changes the kinetic energy by
+// dt (F_n + F_{n+1})/2 . v_{n+1/2}, plus dt^2 (|F_{n+1}|^2 - |F_n|^2)/8, which telescopes over
+// the steps; Hairer, Lubich & Wanner, "Geometric numerical integration", 2006, ch. I.1.4).
+// The rest of the kinetic energy the jump changes, -|J|^2 / (2 m), is not work: for a particle
+// held on a wall it returns what the half kick before gave it (the particle does not move, and
+// the held particle's kinetic energy at the full steps stays zero), and for a particle arriving
+// at a wall it is the energy of the inelastic stop (-m u_n^2 / 2 for an approach speed u_n),
+// which the balance keeps as the physical loss it is. The end-of-step constraint is credited
+// with the velocity it leaves at the step's end; the drift that follows uses that velocity and
+// one half kick more, a difference of second order.
+
+#include <cstddef>
+#include <span>
+
+#include "shard/core/parallel.hpp"
+#include "shard/core/tensor_types.hpp"
+#include "shard/particles/particles.hpp"
+
+namespace shard {
+
+/// sum_i m_i (after_i - before_i) . after_i (J) over the particles of p that carry momentum (a
+/// stress particle moves with its velocity particles and carries none: simulation/diagnostics.hpp).
+template <int Dim>
+double constraint_work(const Particles<Dim>& p, std::span<const Vec<Dim>> before,
+                       std::span<const Vec<Dim>> after) {
+  double work = 0.0;
+  const std::size_t n = p.size();
+#pragma omp parallel for reduction(+ : work) schedule(static) if (parallel_worth(n))
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.stress_point[i] != 0) continue;
+    work += p.m[i] * (after[i] - before[i]).dot(after[i]);
+  }
+  return work;
+}
+
+}  // namespace shard
