@@ -8,7 +8,9 @@
 //   dv_x = -mu (g dt + dv_y)
 // (the friction of a pair at any angle has a horizontal part mu times the vertical part of its
 // normal force), and dv_y averages out over the window, so the mean deceleration is mu g.
-// Acceptance (issue 4): within 2 % of mu g.
+// Acceptance (issue 4): within 2 % of mu g. The energy guard runs at its default: the contact's
+// friction heats the bodies, and the rigid plane's is its work in the balance (docs/solver.md,
+// "Guards").
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,7 +32,6 @@ title = "block sliding under gravity"
 dimension = 2
 end_time = 2.2e-3
 gravity = [0.0, -5.0e3]
-max_energy_error = 0  # the friction takes the kinetic energy without heating, by design
 [artificial_viscosity]
 type = "monaghan"
 alpha = 1.0
