@@ -1,5 +1,5 @@
 // What the energy balance's boundary work costs a step with walls or prescribed velocities
-// (simulation/constraint_work.hpp): the velocities copied before a constraint and the sum
+// (boundaries/constraint_work.hpp): the velocities copied before a constraint and the sum
 // m (v' - v) . v' after it, twice a step. Particles per second of one such pass; against
 // BM_StandardSphStep3D's particle-steps per second it gives the share of a step.
 
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "gas_lattice.hpp"
-#include "shard/simulation/constraint_work.hpp"
+#include "shard/boundaries/constraint_work.hpp"
 
 namespace shard::bench {
 namespace {

@@ -1,6 +1,7 @@
 // Boundary conditions on an FE part's nodes (fe/hex_solid.hpp, fe/fe_wall.hpp): prescribed
 // velocity components (a clamped-free bar in axial vibration, a clamped cantilever in bending)
-// with their reaction, and a rigid plane the nodes do not cross (a block dropped on it).
+// with their reaction and their work (a bar pulled at one end), and a rigid plane the nodes do not
+// cross (a block dropped on it).
 
 #include <gtest/gtest.h>
 
@@ -202,6 +203,47 @@ TEST(HexSolidConstraints, ABlockDroppedOnARigidPlaneStaysOnItsSide) {
       "block on a plane: momentum change (%.4g, %.4g, %.4g), wall impulse (%.4g, %.4g, %.4g)"
       " N s, lowest node z %.3g m\n",
       change.x(), change.y(), change.z(), impulse.x(), impulse.y(), impulse.z(), lowest);
+}
+
+TEST(HexSolidConstraints, TheDrivenEndsWorkIsTheEnergyTheBarGains) {
+  // The clamped bar of 100 x 4 x 4 mm (50 x 2 x 2 hexahedra) at rest, its end x = L pulled at
+  // 0.5 m/s along x: a wave of strain v / c_bar runs into it and reflects at the clamp. The work
+  // the driven components do (boundaries/constraint_work.hpp; the clamp, at rest, does none) is
+  // the kinetic, internal and hourglass energy the bar gains, to the integrator's error.
+  const double L = 0.1, side = 0.004, v = 0.5;
+  HexSolid bar = clamped_box(50, 2, 2, L, side, side);
+  for (std::size_t n = 0; n < bar.mesh().node_count(); ++n)
+    if (bar.mesh().X[n].x() == L) {
+      bar.prescribe_velocity(n, 0, v);
+      bar.mesh().v[n].x() = v;
+    }
+  bar.start();
+  const HexSolidEnergies start = bar.energies();
+  const double T = 4.0 * L / std::sqrt(youngs_modulus() / kRho);
+  double t = 0.0, largest_error = 0.0;
+  while (t < 0.75 * T) {
+    const double dt = bar.stable_time_step();
+    bar.step(dt, t);
+    t += dt;
+    const HexSolidEnergies now = bar.energies();
+    largest_error = std::max(
+        largest_error,
+        std::abs(now.total() - start.total() - (now.constraint_work - start.constraint_work)));
+  }
+  const HexSolidEnergies end = bar.energies();
+  const double gained = end.total() - start.total();
+  // The 1D bar's waves: the end's force is F = A E v / c_bar until the wave the clamp reflects
+  // (doubled) returns at T / 2, then 3 F (the driven end reflects it with the stress's sign), so
+  // the work is F v (T / 2 + 3 (t - T / 2)).
+  const double force = side * side * youngs_modulus() * v / std::sqrt(youngs_modulus() / kRho);
+  const double expected = force * v * (0.5 * T + 3.0 * (t - 0.5 * T));
+  std::printf(
+      "driven bar: energy gained %.6g J (1D waves: %.6g J), the constraints' work %.6g J, "
+      "largest |E - E0 - W| %.3g J\n",
+      gained, expected, end.constraint_work, largest_error);
+  EXPECT_NEAR(gained, expected, 0.03 * expected);
+  EXPECT_NEAR(end.constraint_work, gained, 1e-3 * gained);
+  EXPECT_LT(largest_error, 1e-3 * gained);
 }
 
 }  // namespace

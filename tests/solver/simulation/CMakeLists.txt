@@ -3,4 +3,3 @@ shard_add_test(test_symmetry_planes SOURCES test_symmetry_planes.cpp LABELS unit
 shard_add_test(test_periodic_boundaries SOURCES test_periodic_boundaries.cpp LABELS unit)
 shard_add_test(test_restart SOURCES test_restart.cpp LABELS unit)
 shard_add_test(test_run_guards SOURCES test_run_guards.cpp LABELS unit)
-shard_add_test(test_constraint_work SOURCES test_constraint_work.cpp LABELS unit)

@@ -116,6 +116,7 @@ PackageTotals FeParts::totals() const {
     const HexSolidEnergies energies = part.energies();
     totals.kinetic_energy += energies.kinetic;
     totals.internal_energy += energies.internal;
+    totals.boundary_work += energies.constraint_work;
   }
   return totals;
 }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "shard/boundaries/constraint_work.hpp"
 #include "shard/boundaries/kinematic_constraint.hpp"
 #include "shard/core/parallel.hpp"
 #include "shard/materials/strength_update.hpp"
@@ -92,6 +93,15 @@ Vec<3> HexSolid::constraint_force(std::size_t node) const {
     if (prescribed_[node] & (1u << i))
       force[i] = -(f_stress_[node][i] + f_hourglass_[node][i] + f_external_[node][i]);
   return force;
+}
+
+double HexSolid::prescribed_power() const {
+  double power = 0.0;
+  const std::size_t nn = mesh_.node_count();
+#pragma omp parallel for reduction(+ : power) schedule(static) if (parallel_worth(nn))
+  for (std::size_t n = 0; n < nn; ++n)
+    if (prescribed_[n]) power += constraint_force(n).dot(mesh_.v[n]);
+  return power;
 }
 
 void HexSolid::add_wall(const FeWall& wall) {
@@ -259,11 +269,16 @@ void HexSolid::advance(double dt, double t) {
     mesh_.v[n] += half * mesh_.a[n];
   // The walls, then the prescribed components (which win, as for the particles).
   step_end_time_ = t + dt;
+  v_before_constraints_.assign(mesh_.v.begin(), mesh_.v.end());
   if (!walls_.empty()) {
     wall_impulses_.assign(walls_.size(), Vec<3>::Zero());
     constrain_walls(t, kinematic_constraint::DriftRule{dt});
   }
   constrain_velocities(mesh_.v);
+  // The walls' impulses change v; the prescribed components' reaction R_n is taken out of a_n, so
+  // its half kick's impulse is dt R_n / 2 (constraint_work.hpp: the impulse times v').
+  constraint_work_ +=
+      constraint_work<3>(mesh_.m, v_before_constraints_, mesh_.v) + half * prescribed_power();
 #pragma omp parallel for schedule(static) if (parallel_worth(nn))
   for (std::size_t n = 0; n < nn; ++n)
     mesh_.x[n] += dt * mesh_.v[n];
@@ -347,12 +362,17 @@ void HexSolid::finish_step(double dt) {
 #pragma omp parallel for schedule(static) if (parallel_worth(nn))
   for (std::size_t n = 0; n < nn; ++n)
     mesh_.v[n] += half * mesh_.a[n];
+  v_before_constraints_.assign(mesh_.v.begin(), mesh_.v.end());
   if (!walls_.empty()) {
     constrain_walls(step_end_time_, kinematic_constraint::ContactRule{});
     for (std::size_t w = 0; w < walls_.size(); ++w)
       wall_forces_[w] = wall_impulses_[w] / dt;
   }
   constrain_velocities(mesh_.v);
+  // The walls' impulses change v; the prescribed components' reaction R_n is taken out of a_n, so
+  // its half kick's impulse is dt R_n / 2 (constraint_work.hpp: the impulse times v').
+  constraint_work_ +=
+      constraint_work<3>(mesh_.m, v_before_constraints_, mesh_.v) + half * prescribed_power();
 }
 
 HexSolidEnergies HexSolid::energies() const {
@@ -363,6 +383,7 @@ HexSolidEnergies HexSolid::energies() const {
     out.internal += points_.m[k] * points_.e[k];
     out.hourglass += hourglass_energy_[k];
   }
+  out.constraint_work = constraint_work_;
   return out;
 }
 
@@ -379,6 +400,7 @@ void HexSolid::save_state(StateArchive& archive, const std::string& prefix) cons
   archive.put(prefix + "hourglass_velocities", g_);
   archive.put(prefix + "hourglass_energy", hourglass_energy_);
   archive.put(prefix + "trace_D", trace_D_);
+  archive.put_value(prefix + "constraint_work", constraint_work_);
 }
 
 void HexSolid::restore_state(const StateArchive& archive, const std::string& prefix) {
@@ -402,6 +424,10 @@ void HexSolid::restore_state(const StateArchive& archive, const std::string& pre
   get("hourglass_velocities", g_, ne);
   get("hourglass_energy", hourglass_energy_, ne);
   get("trace_D", trace_D_, ne);
+  // A checkpoint from before the constraints' work was kept has none: counted from here on.
+  constraint_work_ = archive.contains(prefix + "constraint_work")
+                         ? archive.get_value<double>(prefix + "constraint_work")
+                         : 0.0;
   for (std::size_t k = 0; k < ne; ++k)
     geometry_[k] = hex_geometry(mesh_.element_positions(k));
   compute_forces();

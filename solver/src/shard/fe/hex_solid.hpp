@@ -57,6 +57,9 @@ struct HexSolidEnergies {
   double kinetic = 0.0;    ///< sum_nodes m |v|^2 / 2
   double internal = 0.0;   ///< sum_elements m e
   double hourglass = 0.0;  ///< the work of the hourglass forces (stored or dissipated)
+  /// The work the prescribed components and the rigid walls did on the nodes since the start
+  /// (boundaries/constraint_work.hpp): total() - constraint_work is what a part conserves.
+  double constraint_work = 0.0;
   double total() const { return kinetic + internal + hourglass; }
 };
 
@@ -155,6 +158,8 @@ class HexSolid {
   void compute_forces();
   /// The prescribed components: the values in the velocities, zero in the accelerations.
   void constrain_velocities(std::vector<Vec<3>>& v) const;
+  /// sum over the nodes of constraint_force(n) . v_n (W): the prescribed components' power.
+  double prescribed_power() const;
   void constrain_accelerations(std::vector<Vec<3>>& a) const;
   /// Applies the walls' rule (boundaries/kinematic_constraint.hpp) at time t to mesh_.v, adding
   /// each wall's impulse to wall_impulses_.
@@ -173,6 +178,8 @@ class HexSolid {
   std::vector<Vec<3>> prescribed_velocity_;  ///< per node: the prescribed values, m/s
   std::vector<FeWall> walls_;
   std::vector<Vec<3>> wall_impulses_, wall_forces_;  ///< per wall, N s and N
+  double constraint_work_ = 0.0;                     ///< J, HexSolidEnergies::constraint_work
+  std::vector<Vec<3>> v_before_constraints_;         ///< the nodes' velocities, m/s
   double step_end_time_ = 0.0;                       ///< t + dt of the step under way, s
   double touching_length_ = 0.0;  ///< the smallest element edge at the start, m (wall tolerance)
   // Node -> (element, local node) incidence, CSR, for the parallel gather of nodal forces.

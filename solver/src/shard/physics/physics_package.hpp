@@ -71,6 +71,9 @@ struct PackageTotals {
   double momentum_scale = 0.0;              ///< kg m/s, sum m |v|
   double kinetic_energy = 0.0;              ///< J
   double internal_energy = 0.0;             ///< J
+  /// J, the work the package's own constraints did on its bodies since the start (an FE part's
+  /// prescribed components and walls: boundaries/constraint_work.hpp)
+  double boundary_work = 0.0;
 };
 
 /// One field of a mesh part at an output step: its declaration and its values per node or per

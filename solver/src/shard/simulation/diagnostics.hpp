@@ -23,7 +23,7 @@ struct Diagnostics {
   /// -sum m_i g . x_i (zero at x = 0).
   double potential_energy = 0.0;
   /// J, the work the rigid walls, rigid surfaces and prescribed velocities did on the particles
-  /// since the run's start (simulation/constraint_work.hpp).
+  /// since the run's start (boundaries/constraint_work.hpp).
   double boundary_work = 0.0;
   double total_energy() const { return kinetic_energy + internal_energy + potential_energy; }
   /// J, E - W_b: what a run that conserves energy keeps constant while its boundaries do work.

@@ -6,10 +6,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "shard/boundaries/constraint_work.hpp"
 #include "shard/core/parallel.hpp"
 #include "shard/formulations/reference_images.hpp"
 #include "shard/materials/strength_update.hpp"
-#include "shard/simulation/constraint_work.hpp"
 #include "shard/simulation/guard_diagnosis.hpp"
 #include "shard/simulation/image_boundary_limits.hpp"
 #include "shard/simulation/physics_packages.hpp"
@@ -316,14 +316,15 @@ void Simulation<Dim>::check_guards(const StateCheck<Dim>& check, bool time_step)
     }
   }
   if (guards.max_energy_error > 0.0 && energy_scale_ > 0.0) {
-    const double energy = total_energy(check);
-    const double error = std::abs(energy - boundary_work_ - initial_energy_) / energy_scale_;
+    double work = 0.0;
+    const double energy = total_energy(check, &work);
+    const double error = std::abs(energy - work - initial_energy_) / energy_scale_;
     if (!(error <= guards.max_energy_error)) {
       std::ostringstream detail;
       detail << "|E - W_b - E0| / (K0 + |U0| + |P0|) = " << error << " above "
              << guards.max_energy_error << " (run.max_energy_error): E = " << energy
              << " J (kinetic " << check.kinetic_energy << ", internal " << check.internal_energy
-             << "), the boundaries' work W_b = " << boundary_work_ << " J, E0 = " << initial_energy_
+             << "), the boundaries' work W_b = " << work << " J, E0 = " << initial_energy_
              << " J. Inelastic stops on rigid walls, contact friction and the programmed burn's "
                 "pressure ramp are not in this balance: where they dominate by design, raise "
                 "run.max_energy_error or set it to 0";
@@ -344,13 +345,15 @@ void Simulation<Dim>::stop(GuardCriterion criterion, std::size_t particle,
 }
 
 template <int Dim>
-double Simulation<Dim>::total_energy(const StateCheck<Dim>& check) const {
+double Simulation<Dim>::total_energy(const StateCheck<Dim>& check, double* work) const {
   double potential = -model_.gravity.dot(check.mass_moment);
   double bodies = 0.0;  // the packages' own bodies (FE parts)
+  if (work) *work = boundary_work_;
   for (const auto& package : packages_) {
     potential += package->potential_energy();
     const PackageTotals totals = package->totals();
     bodies += totals.kinetic_energy + totals.internal_energy;
+    if (work) *work += totals.boundary_work;
   }
   return check.kinetic_energy + check.internal_energy + potential + bodies;
 }
@@ -420,9 +423,10 @@ Diagnostics Simulation<Dim>::diagnostics() const {
     d.momentum_scale += totals.momentum_scale;
     d.kinetic_energy += totals.kinetic_energy;
     d.internal_energy += totals.internal_energy;
+    d.boundary_work += totals.boundary_work;
   }
   d.potential_energy += stored;
-  d.boundary_work = boundary_work_;
+  d.boundary_work += boundary_work_;
   d.time = time_;
   d.dt = step_ > 0 ? vote_.dt : 0.0;
   d.step = step_;

@@ -108,8 +108,9 @@ class Simulation {
   /// Throws GuardStop for criterion at particle (kNoParticle: none) with the diagnosis.
   [[noreturn]] void stop(GuardCriterion criterion, std::size_t particle,
                          const std::string& detail) const;
-  /// Total energy from the vote's sums and the packages' stored energies (diagnostics()).
-  double total_energy(const StateCheck<Dim>& check) const;
+  /// Total energy from the vote's sums and the packages' stored energies (diagnostics()); with
+  /// `work`, also the boundaries' work W_b, the particles' and the packages' (J).
+  double total_energy(const StateCheck<Dim>& check, double* work = nullptr) const;
   /// VelocityFollowers::follow_velocities on v (the real particles' velocities, after the kinematic
   /// constraints), with the image particles' entries from their sources.
   void follow_velocities(std::span<Vec<Dim>> v);

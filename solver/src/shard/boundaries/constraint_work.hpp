@@ -20,6 +20,7 @@
 // one half kick more, a difference of second order.
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 
 #include "shard/core/parallel.hpp"
@@ -28,19 +29,27 @@
 
 namespace shard {
 
-/// sum_i m_i (after_i - before_i) . after_i (J) over the particles of p that carry momentum (a
-/// stress particle moves with its velocity particles and carries none: simulation/diagnostics.hpp).
+/// sum_i m_i (after_i - before_i) . after_i (J) over the points with mass m_i, leaving out those
+/// whose `skip` entry is not zero (when `skip` is given).
+template <int Dim>
+double constraint_work(std::span<const double> m, std::span<const Vec<Dim>> before,
+                       std::span<const Vec<Dim>> after, std::span<const std::int32_t> skip = {}) {
+  double work = 0.0;
+  const std::size_t n = m.size();
+#pragma omp parallel for reduction(+ : work) schedule(static) if (parallel_worth(n))
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!skip.empty() && skip[i] != 0) continue;
+    work += m[i] * (after[i] - before[i]).dot(after[i]);
+  }
+  return work;
+}
+
+/// The work over the particles of p that carry momentum (a stress particle moves with its
+/// velocity particles and carries none: simulation/diagnostics.hpp).
 template <int Dim>
 double constraint_work(const Particles<Dim>& p, std::span<const Vec<Dim>> before,
                        std::span<const Vec<Dim>> after) {
-  double work = 0.0;
-  const std::size_t n = p.size();
-#pragma omp parallel for reduction(+ : work) schedule(static) if (parallel_worth(n))
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p.stress_point[i] != 0) continue;
-    work += p.m[i] * (after[i] - before[i]).dot(after[i]);
-  }
-  return work;
+  return constraint_work<Dim>(p.m, before, after, p.stress_point);
 }
 
 }  // namespace shard

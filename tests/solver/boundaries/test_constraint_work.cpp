@@ -1,10 +1,10 @@
-// The boundaries' work in the energy balance (simulation/constraint_work.hpp): a body that a
+// The boundaries' work in the energy balance (boundaries/constraint_work.hpp): a body that a
 // prescribed velocity drives against gravity, a block that a rigid plane holds under gravity, and
 // a block that a frictional rigid plane brings to rest. Each keeps E - W_b to round-off or to the
 // integrator's error, while E alone changes by the work; the energy guard (run.max_energy_error,
 // default 5 %) lets them run.
 
-#include "shard/simulation/constraint_work.hpp"
+#include "shard/boundaries/constraint_work.hpp"
 
 #include <gtest/gtest.h>
 
