@@ -199,6 +199,17 @@ TEST_F(FuzzFindings, AStringLongerThanItsFileIsRefused) {
       << message;
 }
 
+// fuzz_particle_set: the root group's object header claims 13 GB. HDF5 1.10 allocates what a
+// header claims before it checks it against the file (H5C_protect); the allocation is refused
+// (no overcommit, or the fuzzers' max_allocation_size_mb) or left untouched, and the open fails
+// with "addr overflow". Refused in well under a second, naming the file.
+TEST_F(FuzzFindings, AHeaderThatClaimsMoreThanTheFileIsRefused) {
+  const auto path = finding("particle_set/root-header-13-gb.h5");
+  const std::string message = refusal([&] { (void)read_particle_set(path); });
+  EXPECT_EQ(message.rfind("cannot open particle set file " + path.string() + ": ", 0), 0u)
+      << message;
+}
+
 // Reading a numeric attribute that holds several values wrote them all into one double or
 // int64 (a stack overflow that AddressSanitizer reports): refused now.
 TEST_F(FuzzFindings, AnAttributeOfSeveralValuesIsRefused) {
