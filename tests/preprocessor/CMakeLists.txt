@@ -17,3 +17,7 @@ shard_add_test(test_fe_contact_case SOURCES test_fe_contact_case.cpp LABELS unit
 shard_add_test(test_staggered_fill SOURCES test_staggered_fill.cpp LABELS unit)
 shard_add_test(test_mesh_checks SOURCES test_mesh_checks.cpp LABELS unit LIBRARIES Gmsh::Gmsh)
 shard_add_test(test_run_estimate SOURCES test_run_estimate.cpp LABELS unit)
+# Mesh files' polygons and Shard's own OFF reader (the OFF test compares with CGAL's reader).
+shard_add_test(test_polygon_triangulation SOURCES test_polygon_triangulation.cpp LABELS unit)
+find_package(CGAL REQUIRED)
+shard_add_test(test_off_file SOURCES test_off_file.cpp LABELS unit LIBRARIES CGAL::CGAL)

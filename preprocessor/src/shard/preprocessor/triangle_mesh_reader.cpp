@@ -5,7 +5,6 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <algorithm>
 #include <cctype>
@@ -19,6 +18,8 @@
 #include "shard/preprocessor/cgal_surface_mesh.hpp"
 #include "shard/preprocessor/geometry_error.hpp"
 #include "shard/preprocessor/mesh_self_intersections.hpp"
+#include "shard/preprocessor/off_file.hpp"
+#include "shard/preprocessor/polygon_triangulation.hpp"
 #include "shard/preprocessor/triangle_mesh_check.hpp"
 
 namespace shard {
@@ -99,12 +100,23 @@ PolygonSoup read_polygon_soup(const std::filesystem::path& file) {
     if (const std::string problem = ply_header_problem(file); !problem.empty())
       throw GeometryError(file, "cannot read it as PLY: " + problem);
 
+  // OFF through our own reader: CGAL 5.5's OFF scanner converts a negative index to an unsigned
+  // one and reads a colour past its buffer (found by fuzz_mesh_off).
   bool read = false;
-  try {
-    read = CGAL::IO::read_polygon_soup(file.string(), soup.points, soup.faces,
-                                       CGAL::parameters::verbose(false));
-  } catch (const std::exception& reason) {
-    throw GeometryError(file, "cannot read it as " + format + ": " + reason.what());
+  if (format == "OFF") {
+    OffPolygons off = read_off_file(file);
+    soup.points.reserve(off.points.size());
+    for (const Vec<3>& x : off.points)
+      soup.points.emplace_back(x[0], x[1], x[2]);
+    soup.faces = std::move(off.faces);
+    read = true;
+  } else {
+    try {
+      read = CGAL::IO::read_polygon_soup(file.string(), soup.points, soup.faces,
+                                         CGAL::parameters::verbose(false));
+    } catch (const std::exception& reason) {
+      throw GeometryError(file, "cannot read it as " + format + ": " + reason.what());
+    }
   }
   if (!read)
     throw GeometryError(file, "cannot read it as " + format +
@@ -162,14 +174,39 @@ Vec<3> face_centroid(const Mesh& mesh, Mesh::Face_index f) {
   return sum / corners;
 }
 
-/// Keeps, through triangulation, the file face id of each triangle cut from a polygon.
-struct SourceFaceVisitor {
-  Mesh::Property_map<Mesh::Face_index, std::size_t> source;
-  std::size_t current = 0;
-  void before_subface_creations(Mesh::Face_index f) { current = source[f]; }
-  void after_subface_created(Mesh::Face_index f) { source[f] = current; }
-  void after_subface_creations() {}
-};
+/// The polygons cut into triangles (polygon_triangulation.hpp), each triangle keeping its
+/// polygon's file face id and orientation. Throws GeometryError naming the file face id of a
+/// polygon that cannot be triangulated.
+void triangulate_polygons(const std::filesystem::path& file, const std::string& format,
+                          IndexedPolygons& polygons) {
+  std::vector<std::vector<std::size_t>> triangles;
+  std::vector<std::size_t> ids;
+  triangles.reserve(polygons.faces.size());
+  ids.reserve(polygons.faces.size());
+  std::vector<Vec<3>> corners;
+  for (std::size_t k = 0; k < polygons.faces.size(); ++k) {
+    const std::vector<std::size_t>& face = polygons.faces[k];
+    if (face.size() == 3) {
+      triangles.push_back(face);
+      ids.push_back(polygons.face_ids[k]);
+      continue;
+    }
+    corners.clear();
+    for (const std::size_t v : face)
+      corners.push_back(polygons.points[v]);
+    try {
+      for (const auto& t : triangulate_polygon(corners, polygons.face_ids[k])) {
+        triangles.push_back({face[t[0]], face[t[1]], face[t[2]]});
+        ids.push_back(polygons.face_ids[k]);
+      }
+    } catch (const PolygonTriangulationError& error) {
+      throw GeometryError(file, format + " has a face that cannot be triangulated: face " +
+                                    std::to_string(error.face()) + ", " + error.reason());
+    }
+  }
+  polygons.faces = std::move(triangles);
+  polygons.face_ids = std::move(ids);
+}
 
 /// The self-intersection fault of the mesh (count 0 when it has none), naming file face ids.
 MeshFault self_intersection_fault(const Mesh& mesh,
@@ -250,6 +287,14 @@ TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file, bool 
       refuse(file, format, topology.faults, " (left after the repair: cannot be repaired)");
   }
 
+  // Polygons cut into triangles by our own ear clipping (CGAL 5.5's triangulation of a face has
+  // preconditions a Release build does not check: fuzz_mesh_obj). A diagonal can only break the
+  // topology checked above by joining two corners that an edge of another face already joins:
+  // checked again on the triangles, naming the file's faces.
+  triangulate_polygons(file, format, polygons);
+  if (const TopologyCheck triangles = check_topology(polygons); !triangles.faults.empty())
+    refuse(file, format, triangles.faults, " (once its polygons are triangulated)");
+
   Mesh mesh;
   {
     std::vector<Point> points;
@@ -261,12 +306,6 @@ TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file, bool 
   auto source = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:source", kNewFace).first;
   for (const auto f : mesh.faces())
     source[f] = polygons.face_ids[f.idx()];
-  // A face CGAL cannot triangulate is left a polygon; the checks below need triangles.
-  if (!CGAL::is_triangle_mesh(mesh) &&
-      !PMP::triangulate_faces(mesh, CGAL::parameters::visitor(SourceFaceVisitor{source, 0})))
-    throw GeometryError(file, format +
-                                  " has a face that cannot be triangulated (it repeats a vertex "
-                                  "or is not planar enough)");
   if (repair) changes.flat_faces = cgal::remove_flat_faces(mesh);
 
   // Crossing faces: a ray-parity inside test leaves their overlap hollow, and the divergence
@@ -329,33 +368,20 @@ TriangleSurface read_open_triangle_mesh_file(const std::filesystem::path& file) 
           {static_cast<int>(face[0]), static_cast<int>(face[1]), static_cast<int>(face[2])});
       continue;
     }
-    // A polygon of more vertices: triangulated on its own (a mesh of that one face), so that a
-    // polygon that is not convex is split inside its boundary. One that repeats a vertex is
-    // refused first: CGAL's triangulation of it fails an assertion, or in a Release build links
-    // null halfedges or leaves faces of more than three corners (found by fuzz_mesh_obj, _off).
-    std::vector<std::size_t> sorted = face;
-    std::sort(sorted.begin(), sorted.end());
-    const bool repeats = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
-    Mesh polygon;
-    std::vector<Mesh::Vertex_index> corners;
+    // A polygon of more vertices: cut into triangles inside its boundary (polygon_triangulation
+    // .hpp), so that a polygon that is not convex is split correctly. One that repeats a vertex,
+    // crosses itself or has no normal is refused (CGAL's triangulation of such a polygon failed
+    // assertions, or in a Release build linked null halfedges: fuzz_mesh_obj, _off).
+    std::vector<Vec<3>> corners;
+    corners.reserve(face.size());
     for (const std::size_t v : face)
-      corners.push_back(polygon.add_vertex(soup.points[v]));
-    const auto added = repeats ? Mesh::null_face() : polygon.add_face(corners);
-    if (added == Mesh::null_face() || !PMP::triangulate_faces(polygon))
-      throw GeometryError(file, soup.format + " face " + std::to_string(k) +
-                                    " cannot be triangulated (it repeats a vertex or is not "
-                                    "planar enough)");
-    for (const auto f : polygon.faces()) {
-      std::array<int, 3> triangle{};
-      int corner = 0;
-      for (const auto v : CGAL::vertices_around_face(polygon.halfedge(f), polygon)) {
-        if (corner == 3)
-          throw GeometryError(file, soup.format + " face " + std::to_string(k) +
-                                        " cannot be triangulated (CGAL left a face of more "
-                                        "than three corners)");
-        triangle[corner++] = static_cast<int>(face[v.idx()]);
-      }
-      surface.triangles.push_back(triangle);
+      corners.push_back(surface.vertices[v]);
+    try {
+      for (const auto& t : triangulate_polygon(corners, k))
+        surface.triangles.push_back({static_cast<int>(face[t[0]]), static_cast<int>(face[t[1]]),
+                                     static_cast<int>(face[t[2]])});
+    } catch (const PolygonTriangulationError& error) {
+      throw GeometryError(file, soup.format + " " + error.what());
     }
   }
   return surface;
