@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <span>
 #include <stdexcept>
@@ -220,6 +221,88 @@ TEST_F(FuzzFindings, APlyPropertyBeforeAnyElementIsRefused) {
               0u)
         << message;
   }
+}
+
+// fuzz_mesh_obj: polygons of a wall whose corners coincide once projected on the polygon's
+// plane, or whose edges cross, reached CGAL's constrained triangulation (preconditions such as
+// `vaa != vbb`, compiled out in Release); our own ear clipping refuses them, naming the face.
+TEST_F(FuzzFindings, AWallPolygonCgalCouldNotTriangulateIsRefusedByOurs) {
+  const auto coincide = finding("mesh/open-polygon-corners-coincide.obj");
+  EXPECT_EQ(geometry_refusal([&] { (void)read_open_triangle_mesh_file(coincide); }),
+            coincide.string() +
+                ": OBJ face 0 cannot be triangulated: its corners 0 and 3 (0-based) coincide once "
+                "projected on its plane");
+  const auto crossing = finding("mesh/open-polygon-not-simple.obj");
+  EXPECT_EQ(geometry_refusal([&] { (void)read_open_triangle_mesh_file(crossing); }),
+            crossing.string() +
+                ": OBJ face 0 cannot be triangulated: its edges 0 and 1 (0-based, edge k from "
+                "corner k) cross or overlap once projected on its plane: not a simple polygon");
+}
+
+// fuzz_mesh_off: a bow tie whose two lobes cancel (a zero Newell normal) as a body's face and as
+// a wall's; the body's refusal names the file face id.
+TEST_F(FuzzFindings, AFaceOfZeroNormalIsRefusedNamingIt) {
+  const auto path = finding("mesh/bow-tie-zero-normal.off");
+  EXPECT_EQ(geometry_refusal([&] { (void)read_triangle_mesh_file(path); }),
+            path.string() +
+                ": OFF has a face that cannot be triangulated: face 1, its normal is zero (its "
+                "corners are collinear or its turns cancel)");
+  EXPECT_EQ(geometry_refusal([&] { (void)read_open_triangle_mesh_file(path); }),
+            path.string() +
+                ": OFF face 1 cannot be triangulated: its normal is zero (its corners are "
+                "collinear or its turns cancel)");
+}
+
+// fuzz_mesh_off: CGAL's OFF scanner converted a negative index to an unsigned one (undefined
+// behaviour, File_scanner_OFF.h:751) and read a face's colour past its buffer; Shard's own OFF
+// reader refuses both, naming the line.
+TEST_F(FuzzFindings, OffIndicesAndCornerCountsAreCheckedNamingTheLine) {
+  const auto negative = finding("mesh/negative-index.off");
+  const auto past = finding("mesh/corner-count-past-its-line.off");
+  for (const bool open : {false, true}) {
+    const auto read = [&](const std::filesystem::path& path) {
+      (void)(open ? read_open_triangle_mesh_file(path) : read_triangle_mesh_file(path));
+    };
+    EXPECT_EQ(geometry_refusal([&] { read(negative); }),
+              negative.string() +
+                  ": cannot read it as OFF: line 11: face 0's vertex index -1 is negative");
+    EXPECT_EQ(geometry_refusal([&] { read(past); }),
+              past.string() +
+                  ": cannot read it as OFF: line 7: face 0 lists 8 corners, but its line holds 2 "
+                  "numbers after the count");
+  }
+}
+
+// fuzz_mesh_ply: a body whose points all lie on a line (the y and z properties are misnamed) has
+// only faces of no area; CGAL's orientation of the surface failed an assertion on them
+// (orientation.h:117). Refused as flat faces now; as a wall, the rigid surface names them.
+TEST_F(FuzzFindings, ABodyOfFlatFacesIsRefusedBeforeItIsOriented) {
+  const auto path = finding("mesh/collinear-body.ply");
+  const std::string message = geometry_refusal([&] { (void)read_triangle_mesh_file(path); });
+  EXPECT_EQ(message.rfind(path.string() + ": PLY has 10 flat faces: three collinear corners, "
+                                          "no area (faces 0 at",
+                          0),
+            0u)
+      << message;
+  EXPECT_NE(message.find("shard fill --repair"), std::string::npos) << message;
+  // The repair removes every face, and the empty mesh went on to CGAL's orientation (a null
+  // dereference).
+  EXPECT_EQ(geometry_refusal([&] { (void)read_triangle_mesh_file(path, true); }),
+            path.string() + ": PLY holds only faces of no area (the repair removed them all)");
+}
+
+// Found replaying the findings with the repair on: a flat tetrahedron (its four corners in one
+// plane) went to CGAL's autorefinement, whose orientation step fails the assertion
+// `orientation_3(p1, p2, p3, p4) != COPLANAR`; refused as a flat component, with or without repair.
+TEST_F(FuzzFindings, AFlatComponentIsRefusedBeforeAutorefinement) {
+  const auto path = folder_ / "flat.off";
+  std::ofstream(path) << "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n"
+                         "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  for (const bool repair : {false, true})
+    EXPECT_EQ(geometry_refusal([&] { (void)read_triangle_mesh_file(path, repair); }),
+              path.string() +
+                  ": OFF has 1 flat component: every point in one plane, no volume enclosed "
+                  "(face 0 at (0.333333, 0.333333, 0))");
 }
 
 }  // namespace

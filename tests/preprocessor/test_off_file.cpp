@@ -77,6 +77,8 @@ TEST(OffFile, RefusesHeadersItDoesNotRead) {
   EXPECT_EQ(refusal("PLY\n3 1 0\n"),
             "line 1: the file does not start with the OFF keyword (found 'PLY')");
   EXPECT_EQ(refusal("XOFF\n"), "line 1: 'XOFF' is not an OFF header keyword");
+  EXPECT_EQ(refusal("OFF\x01\x80\n"),
+            "line 1: the file does not start with the OFF keyword (found 'OFF??')");
   EXPECT_EQ(refusal("OFF BINARY\n"),
             "line 1: binary OFF is not read: convert the file to ASCII OFF (or to binary STL or "
             "PLY)");

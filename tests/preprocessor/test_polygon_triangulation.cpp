@@ -154,5 +154,18 @@ TEST(PolygonTriangulation, RefusesAPolygonThatIsNotSimple) {
                        "not a simple polygon"));
 }
 
+TEST(PolygonTriangulation, RefusesAPolygonPinchedWithinRounding) {
+  // Corner 1 lies on edge 2 up to rounding (found by a random search): the simplicity test, on
+  // doubles, sees no touch in the default x86-64 build, and then no corner is an ear. Where other
+  // rounding (fused multiply-adds) shows the touch, it is refused as not simple.
+  const std::string reason =
+      refusal({Vec<3>(0, 0.30000000000000004, 0),
+               Vec<3>(0.20000000000000001, 0.10000000000000001, -3.0000000000000001e-17),
+               Vec<3>(0.30000000000000004, 0.20000000000000001, 2.0000000000000001e-17),
+               Vec<3>(0.10000000000000001, 0, 2.0000000000000001e-17)});
+  EXPECT_TRUE(contains(reason, "no ear is found") || contains(reason, "not a simple polygon"))
+      << reason;
+}
+
 }  // namespace
 }  // namespace shard

@@ -66,10 +66,11 @@ class Lines {
   throw OffFormatError("line " + std::to_string(line) + ": " + problem);
 }
 
-/// "'abc'" for messages, cut to 20 characters.
+/// "'abc'" for messages, cut to 20 characters, a byte that is not printable ASCII shown as '?'.
 std::string quoted(std::string_view word) {
   std::string text = "'";
-  text.append(word.substr(0, 20));
+  for (const char c : word.substr(0, 20))
+    text += c >= ' ' && c <= '~' ? c : '?';
   text += word.size() > 20 ? "...'" : "'";
   return text;
 }

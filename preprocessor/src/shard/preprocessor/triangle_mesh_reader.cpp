@@ -229,6 +229,80 @@ MeshFault self_intersection_fault(const Mesh& mesh,
   return fault;
 }
 
+/// The faces of no area of the triangle mesh (three collinear corners, an exact predicate), as a
+/// fault naming file face ids (count 0 when there are none).
+MeshFault flat_face_fault(const Mesh& mesh,
+                          const Mesh::Property_map<Mesh::Face_index, std::size_t>& source) {
+  MeshFault fault{"flat faces", "three collinear corners, no area", 0, {}, {}};
+  for (const auto f : mesh.faces()) {
+    const auto h = mesh.halfedge(f);
+    if (!CGAL::collinear(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
+                         mesh.point(mesh.target(mesh.next(h)))))
+      continue;
+    ++fault.count;
+    if (fault.faces.size() < kMeshFaultFaces) {
+      fault.faces.push_back(source[f]);
+      fault.positions.push_back(face_centroid(mesh, f));
+    }
+  }
+  return fault;
+}
+
+/// The connected components of the mesh whose points all lie in one plane (exact predicates), as
+/// a fault naming one face of each: such a component encloses no volume, and CGAL's orientation
+/// of the surface assumes that none is flat (an autorefined flat tetrahedron failed its assertion
+/// `orientation_3(p1, p2, p3, p4) != COPLANAR`, called by autorefinement).
+MeshFault flat_component_fault(const Mesh& mesh,
+                               const Mesh::Property_map<Mesh::Face_index, std::size_t>& source) {
+  MeshFault fault{"flat components", "every point in one plane, no volume enclosed", 0, {}, {}};
+  // Components by union-find over the faces' corners.
+  std::vector<std::size_t> parent(mesh.num_vertices());
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  const auto root = [&](std::size_t v) {
+    while (parent[v] != v)
+      v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const auto f : mesh.faces())
+    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      parent[root(v.idx())] = root(mesh.target(mesh.halfedge(f)).idx());
+  std::vector<std::vector<Mesh::Vertex_index>> members(parent.size());
+  for (const auto v : mesh.vertices())
+    if (!mesh.is_isolated(v)) members[root(v.idx())].push_back(v);
+  std::vector<char> flat(parent.size(), 0);
+  for (std::size_t r = 0; r < members.size(); ++r) {
+    const auto& vertices = members[r];
+    if (vertices.empty()) continue;
+    const Point& a = mesh.point(vertices.front());
+    std::size_t b = 1;
+    while (b < vertices.size() && mesh.point(vertices[b]) == a)
+      ++b;
+    std::size_t c = b + 1;
+    while (c < vertices.size() &&
+           CGAL::collinear(a, mesh.point(vertices[b]), mesh.point(vertices[c])))
+      ++c;
+    bool planar = c >= vertices.size();
+    if (!planar) {
+      planar = true;
+      for (const auto v : vertices)
+        if (!CGAL::coplanar(a, mesh.point(vertices[b]), mesh.point(vertices[c]), mesh.point(v))) {
+          planar = false;
+          break;
+        }
+    }
+    flat[r] = planar;
+    fault.count += planar;
+  }
+  for (const auto f : mesh.faces()) {
+    const std::size_t r = root(mesh.target(mesh.halfedge(f)).idx());
+    if (!flat[r] || fault.faces.size() >= kMeshFaultFaces) continue;
+    flat[r] = 0;  // one face per component
+    fault.faces.push_back(source[f]);
+    fault.positions.push_back(face_centroid(mesh, f));
+  }
+  return fault;
+}
+
 /// The source id of a face that autorefinement made (no face of the file).
 constexpr std::size_t kNewFace = kMeshFaultNewFace;
 
@@ -307,6 +381,19 @@ TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file, bool 
   for (const auto f : mesh.faces())
     source[f] = polygons.face_ids[f.idx()];
   if (repair) changes.flat_faces = cgal::remove_flat_faces(mesh);
+  if (mesh.number_of_faces() == 0)
+    throw GeometryError(file,
+                        format + " holds only faces of no area (the repair removed them all)");
+  // A face of no area is a self-intersection to CGAL (self_intersections reports it paired with
+  // itself), and its orientation of the surface below assumes there is none: it failed an
+  // assertion in a Debug build (fuzz_mesh_ply) and decides on a collinear projection in Release.
+  if (const MeshFault flat = flat_face_fault(mesh, source); flat.count > 0)
+    refuse(file, format, {flat},
+           repair ? " (left after the repair: cannot be repaired)" : kRepairHint);
+  // A component in one plane (a flattened solid) fails assertions of CGAL's autorefinement and
+  // orientation, which assume that each component bounds some volume.
+  if (const MeshFault flat = flat_component_fault(mesh, source); flat.count > 0)
+    refuse(file, format, {flat}, "");
 
   // Crossing faces: a ray-parity inside test leaves their overlap hollow, and the divergence
   // theorem counts it twice.
