@@ -1,5 +1,6 @@
 // libFuzzer harness: the triangle-mesh readers of the preprocessor (triangle_mesh_reader.hpp:
-// STL ascii and binary, OBJ, OFF, PLY through CGAL) on an arbitrary file. Built once per format
+// STL ascii and binary, OBJ and PLY through CGAL, OFF through off_file.hpp; polygons cut by
+// polygon_triangulation.hpp) on an arbitrary file. Built once per format
 // (SHARD_FUZZ_MESH_EXTENSION ".stl", ".obj", ".off" or ".ply": the reader dispatches on the
 // extension); each input is read both as a closed body (with the mesh checks, without repair) and
 // as an open rigid surface. A GeometryError that names the file is the expected refusal; a crash, a
