@@ -305,5 +305,34 @@ TEST_F(FuzzFindings, AFlatComponentIsRefusedBeforeAutorefinement) {
                   "(face 0 at (0.333333, 0.333333, 0))");
 }
 
+// fuzz_mesh_ply: headers CGAL's PLY reader takes as they come -- an element count followed by
+// junk ("8ply"), a damaged format line, an element count the file cannot hold -- made it allocate
+// past 2 GB or loop for over 10 s; the header is checked first, naming the line.
+TEST_F(FuzzFindings, PlyHeadersAreCheckedBeforeCgalReadsThem) {
+  const auto count = finding("mesh/malformed-element-count.ply");
+  const auto format = finding("mesh/malformed-format-line.ply");
+  const auto large = folder_ / "large.ply";
+  std::ofstream(large) << "ply\nformat ascii 1.0\nelement vertex 1000000000000\n"
+                          "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+                          "property list uchar int vertex_indices\nend_header\n0 0 0\n3 0 0 0\n";
+  for (const bool open : {false, true}) {
+    const auto read = [&](const std::filesystem::path& path) {
+      (void)(open ? read_open_triangle_mesh_file(path) : read_triangle_mesh_file(path));
+    };
+    EXPECT_EQ(geometry_refusal([&] { read(count); }),
+              count.string() +
+                  ": cannot read it as PLY: PLY header line 3 is not 'element NAME "
+                  "COUNT' with a whole number COUNT");
+    EXPECT_EQ(geometry_refusal([&] { read(format); }),
+              format.string() +
+                  ": cannot read it as PLY: PLY header line 2 is not 'format "
+                  "ascii|binary_little_endian|binary_big_endian 1.0'");
+    EXPECT_EQ(geometry_refusal([&] { read(large); }),
+              large.string() +
+                  ": cannot read it as PLY: PLY header line 3 claims 1000000000000 elements, more "
+                  "than the 14 bytes after the header can hold (truncated?)");
+  }
+}
+
 }  // namespace
 }  // namespace shard

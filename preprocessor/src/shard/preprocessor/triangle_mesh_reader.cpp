@@ -61,22 +61,113 @@ struct PolygonSoup {
   std::vector<std::vector<std::size_t>> faces;
 };
 
-/// The PLY header's one rule CGAL 5.5's reader relies on without checking: a `property` line
-/// belongs to the `element` line above it, and one before any element makes the reader write
-/// through an empty list of elements (a segfault, found by fuzz_mesh_ply). Empty when the header
-/// keeps it, else what is wrong.
+/// The size in bytes of a PLY scalar type, 0 for a name that is none.
+std::size_t ply_type_size(const std::string& type) {
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
+      type == "float32")
+    return 4;
+  if (type == "double" || type == "float64") return 8;
+  return 0;
+}
+
+/// What CGAL 5.5's PLY reader relies on without checking, checked on the header (the PLY format:
+/// G. Turk, "The PLY Polygon File Format", 1994): "ply", a format line, then element lines
+/// "element NAME COUNT", each followed by its property lines ("property TYPE NAME" or "property
+/// list COUNT_TYPE TYPE NAME"), comments and "end_header". A property before any element made the
+/// reader write through an empty list of elements (a segfault), and an element count larger than
+/// the file can hold, or a malformed one, made it allocate or loop by that count (out of memory
+/// and timeouts, found by fuzz_mesh_ply). Empty when the header keeps the rules, else what is
+/// wrong, naming the line.
 std::string ply_header_problem(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::string line;
-  bool element = false;
+  // A property before any element line first, whatever else the header breaks.
+  bool element_seen = false;
   for (int number = 1; std::getline(in, line); ++number) {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
     if (keyword == "end_header") break;
-    if (keyword == "element") element = true;
-    if (keyword == "property" && !element)
+    if (keyword == "element") element_seen = true;
+    if (keyword == "property" && !element_seen)
       return "PLY header line " + std::to_string(number) + " is a property before any element";
+  }
+  in.clear();
+  in.seekg(0);
+  bool binary = false;
+  struct Element {
+    std::size_t count = 0;
+    std::size_t bytes = 0;  ///< the fewest bytes one takes in the file
+    int line = 0;
+    bool properties = false;
+  };
+  std::vector<Element> elements;
+  const auto at = [](int number) { return "PLY header line " + std::to_string(number) + " "; };
+  int number = 1;
+  bool ended = false;
+  for (; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream stream(line);
+    std::vector<std::string> words;
+    for (std::string word; stream >> word;)
+      words.push_back(word);
+    const std::string keyword = words.empty() ? "" : words[0];
+    if (number == 1) {
+      if (keyword != "ply") return at(number) + "is not 'ply'";
+      continue;
+    }
+    if (keyword == "end_header") {
+      ended = true;
+      break;
+    }
+    if (keyword == "comment" || keyword == "obj_info") continue;
+    if (keyword == "format") {
+      if (words.size() != 3 || (words[1] != "ascii" && words[1] != "binary_little_endian" &&
+                                words[1] != "binary_big_endian"))
+        return at(number) + "is not 'format ascii|binary_little_endian|binary_big_endian 1.0'";
+      binary = words[1] != "ascii";
+      continue;
+    }
+    if (keyword == "element") {
+      const std::string count = words.size() == 3 ? words[2] : "";
+      if (count.empty() || count.size() > 18 ||
+          !std::all_of(count.begin(), count.end(), [](char c) { return c >= '0' && c <= '9'; }))
+        return at(number) + "is not 'element NAME COUNT' with a whole number COUNT";
+      elements.push_back({std::stoull(count), 0, number, false});
+      continue;
+    }
+    if (keyword == "property") {
+      if (elements.empty()) return at(number) + "is a property before any element";
+      Element& element = elements.back();
+      element.properties = true;
+      if (words.size() == 5 && words[1] == "list" && ply_type_size(words[2]) > 0 &&
+          ply_type_size(words[3]) > 0)
+        element.bytes += binary ? ply_type_size(words[2]) : 2;  // the list's length, at least
+      else if (words.size() == 3 && ply_type_size(words[1]) > 0)
+        element.bytes += binary ? ply_type_size(words[1]) : 2;  // "0 " in ASCII
+      else
+        return at(number) + "is not 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME'";
+      continue;
+    }
+    return at(number) +
+           "starts with none of element, property, comment, obj_info, format, end_header";
+  }
+  if (!ended) return "the PLY header has no end_header line";
+  std::error_code error;
+  const auto size = std::filesystem::file_size(file, error);
+  const std::streamoff start = in.tellg();
+  const std::size_t left = error || start < 0 ? 0 : size - static_cast<std::size_t>(start) + 1;
+  for (const Element& element : elements) {
+    if (element.count == 0) continue;
+    if (!element.properties)
+      return at(element.line) + "is an element of " + std::to_string(element.count) +
+             " with no property";
+    if (element.count > left / element.bytes)
+      return at(element.line) + "claims " + std::to_string(element.count) +
+             " elements, more than the " + std::to_string(left - 1) +
+             " bytes after the header can hold (truncated?)";
   }
   return {};
 }

@@ -3,7 +3,8 @@
 // (CGAL::IO::read_polygon_soup) and from OFF files through Shard's own reader (off_file.hpp), in
 // two modes that share the reading and its checks (readable, non-empty, vertex indices in range):
 // closed meshes that bound a volume (a manifold surface, no boundary edges) for bodies, and open
-// surfaces (any triangles: sheets, non-manifold edges) for rigid walls. One of the two translation units that include CGAL.
+// surfaces (any triangles: sheets, non-manifold edges) for rigid walls. One of the two
+// translation units that include CGAL.
 
 #include <filesystem>
 
