@@ -306,11 +306,14 @@ TEST_F(FuzzFindings, AFlatComponentIsRefusedBeforeAutorefinement) {
 }
 
 // fuzz_mesh_ply: headers CGAL's PLY reader takes as they come -- an element count followed by
-// junk ("8ply"), a damaged format line, an element count the file cannot hold -- made it allocate
-// past 2 GB or loop for over 10 s; the header is checked first, naming the line.
+// junk ("8ply"), a damaged format line, an element count or a binary list length the file cannot
+// hold -- made it allocate past 2 GB or loop for over 10 s; the header (and a binary file's list
+// lengths) are checked first, naming the line or the element.
 TEST_F(FuzzFindings, PlyHeadersAreCheckedBeforeCgalReadsThem) {
   const auto count = finding("mesh/malformed-element-count.ply");
   const auto format = finding("mesh/malformed-format-line.ply");
+  // A binary face's list length damaged: CGAL allocated by it (past 2 GB).
+  const auto list = finding("mesh/list-length-past-the-end.ply");
   const auto large = folder_ / "large.ply";
   std::ofstream(large) << "ply\nformat ascii 1.0\nelement vertex 1000000000000\n"
                           "property float x\nproperty float y\nproperty float z\nelement face 1\n"
@@ -327,6 +330,10 @@ TEST_F(FuzzFindings, PlyHeadersAreCheckedBeforeCgalReadsThem) {
               format.string() +
                   ": cannot read it as PLY: PLY header line 2 is not 'format "
                   "ascii|binary_little_endian|binary_big_endian 1.0'");
+    EXPECT_EQ(geometry_refusal([&] { read(list); }),
+              list.string() +
+                  ": cannot read it as PLY: PLY element 0 of header line 7 has a list of "
+                  "1634035807 items, more than the 152 bytes left can hold");
     EXPECT_EQ(geometry_refusal([&] { read(large); }),
               large.string() +
                   ": cannot read it as PLY: PLY header line 3 claims 1000000000000 elements, more "

@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <iterator>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -97,11 +99,20 @@ std::string ply_header_problem(const std::filesystem::path& file) {
   in.clear();
   in.seekg(0);
   bool binary = false;
+  bool big_endian = false;
+  /// A property: a scalar of `size` bytes, or a list whose length is a `size`-byte integer
+  /// (`is_signed`) followed by that many items of `item` bytes.
+  struct Property {
+    std::size_t size = 0;
+    std::size_t item = 0;  ///< 0 for a scalar
+    bool is_signed = false;
+  };
   struct Element {
     std::size_t count = 0;
     std::size_t bytes = 0;  ///< the fewest bytes one takes in the file
     int line = 0;
     bool properties = false;
+    std::vector<Property> layout;
   };
   std::vector<Element> elements;
   const auto at = [](int number) { return "PLY header line " + std::to_string(number) + " "; };
@@ -128,6 +139,7 @@ std::string ply_header_problem(const std::filesystem::path& file) {
                                 words[1] != "binary_big_endian"))
         return at(number) + "is not 'format ascii|binary_little_endian|binary_big_endian 1.0'";
       binary = words[1] != "ascii";
+      big_endian = words[1] == "binary_big_endian";
       continue;
     }
     if (keyword == "element") {
@@ -135,7 +147,7 @@ std::string ply_header_problem(const std::filesystem::path& file) {
       if (count.empty() || count.size() > 18 ||
           !std::all_of(count.begin(), count.end(), [](char c) { return c >= '0' && c <= '9'; }))
         return at(number) + "is not 'element NAME COUNT' with a whole number COUNT";
-      elements.push_back({std::stoull(count), 0, number, false});
+      elements.push_back({std::stoull(count), 0, number, false, {}});
       continue;
     }
     if (keyword == "property") {
@@ -143,12 +155,16 @@ std::string ply_header_problem(const std::filesystem::path& file) {
       Element& element = elements.back();
       element.properties = true;
       if (words.size() == 5 && words[1] == "list" && ply_type_size(words[2]) > 0 &&
-          ply_type_size(words[3]) > 0)
+          ply_type_size(words[3]) > 0) {
         element.bytes += binary ? ply_type_size(words[2]) : 2;  // the list's length, at least
-      else if (words.size() == 3 && ply_type_size(words[1]) > 0)
+        element.layout.push_back({ply_type_size(words[2]), ply_type_size(words[3]),
+                                  words[2].find('u') == std::string::npos});
+      } else if (words.size() == 3 && ply_type_size(words[1]) > 0) {
         element.bytes += binary ? ply_type_size(words[1]) : 2;  // "0 " in ASCII
-      else
+        element.layout.push_back({ply_type_size(words[1]), 0, false});
+      } else {
         return at(number) + "is not 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME'";
+      }
       continue;
     }
     return at(number) +
@@ -169,6 +185,38 @@ std::string ply_header_problem(const std::filesystem::path& file) {
              " elements, more than the " + std::to_string(left - 1) +
              " bytes after the header can hold (truncated?)";
   }
+  if (!binary) return {};
+  // A binary file's lists: each length read as CGAL will read it, and checked against the bytes
+  // left before CGAL allocates or loops by it (a damaged length: out of memory, fuzz_mesh_ply).
+  std::vector<unsigned char> body((std::istreambuf_iterator<char>(in)),
+                                  std::istreambuf_iterator<char>());
+  std::size_t at_byte = 0;
+  for (const Element& element : elements)
+    for (std::size_t k = 0; k < element.count; ++k)
+      for (const Property& property : element.layout) {
+        if (body.size() - at_byte < property.size)
+          return "PLY ends inside element " + std::to_string(k) + " of header line " +
+                 std::to_string(element.line) + " (truncated)";
+        if (property.item == 0) {
+          at_byte += property.size;
+          continue;
+        }
+        std::uint64_t length = 0;
+        for (std::size_t b = 0; b < property.size; ++b) {
+          const std::size_t byte = big_endian ? b : property.size - 1 - b;
+          length = (length << 8) | body[at_byte + byte];
+        }
+        at_byte += property.size;
+        if (property.is_signed && (length >> (8 * property.size - 1)) != 0)
+          return "PLY element " + std::to_string(k) + " of header line " +
+                 std::to_string(element.line) + " has a list of negative length";
+        if (length > (body.size() - at_byte) / property.item)
+          return "PLY element " + std::to_string(k) + " of header line " +
+                 std::to_string(element.line) + " has a list of " + std::to_string(length) +
+                 " items, more than the " + std::to_string(body.size() - at_byte) +
+                 " bytes left can hold";
+        at_byte += length * property.item;
+      }
   return {};
 }
 
