@@ -5,12 +5,13 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <iterator>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -19,6 +20,8 @@
 #include "shard/preprocessor/cgal_surface_mesh.hpp"
 #include "shard/preprocessor/geometry_error.hpp"
 #include "shard/preprocessor/mesh_self_intersections.hpp"
+#include "shard/preprocessor/off_file.hpp"
+#include "shard/preprocessor/polygon_triangulation.hpp"
 #include "shard/preprocessor/triangle_mesh_check.hpp"
 
 namespace shard {
@@ -60,23 +63,160 @@ struct PolygonSoup {
   std::vector<std::vector<std::size_t>> faces;
 };
 
-/// The PLY header's one rule CGAL 5.5's reader relies on without checking: a `property` line
-/// belongs to the `element` line above it, and one before any element makes the reader write
-/// through an empty list of elements (a segfault, found by fuzz_mesh_ply). Empty when the header
-/// keeps it, else what is wrong.
+/// The size in bytes of a PLY scalar type, 0 for a name that is none.
+std::size_t ply_type_size(const std::string& type) {
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
+      type == "float32")
+    return 4;
+  if (type == "double" || type == "float64") return 8;
+  return 0;
+}
+
+/// What CGAL 5.5's PLY reader relies on without checking, checked on the header (the PLY format:
+/// G. Turk, "The PLY Polygon File Format", 1994): "ply", a format line, then element lines
+/// "element NAME COUNT", each followed by its property lines ("property TYPE NAME" or "property
+/// list COUNT_TYPE TYPE NAME"), comments and "end_header". A property before any element made the
+/// reader write through an empty list of elements (a segfault), and an element count larger than
+/// the file can hold, or a malformed one, made it allocate or loop by that count (out of memory
+/// and timeouts, found by fuzz_mesh_ply). Empty when the header keeps the rules, else what is
+/// wrong, naming the line.
 std::string ply_header_problem(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::string line;
-  bool element = false;
+  // A property before any element line first, whatever else the header breaks.
+  bool element_seen = false;
   for (int number = 1; std::getline(in, line); ++number) {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
     if (keyword == "end_header") break;
-    if (keyword == "element") element = true;
-    if (keyword == "property" && !element)
+    if (keyword == "element") element_seen = true;
+    if (keyword == "property" && !element_seen)
       return "PLY header line " + std::to_string(number) + " is a property before any element";
   }
+  in.clear();
+  in.seekg(0);
+  bool binary = false;
+  bool big_endian = false;
+  /// A property: a scalar of `size` bytes, or a list whose length is a `size`-byte integer
+  /// (`is_signed`) followed by that many items of `item` bytes.
+  struct Property {
+    std::size_t size = 0;
+    std::size_t item = 0;  ///< 0 for a scalar
+    bool is_signed = false;
+  };
+  struct Element {
+    std::size_t count = 0;
+    std::size_t bytes = 0;  ///< the fewest bytes one takes in the file
+    int line = 0;
+    bool properties = false;
+    std::vector<Property> layout;
+  };
+  std::vector<Element> elements;
+  const auto at = [](int number) { return "PLY header line " + std::to_string(number) + " "; };
+  int number = 1;
+  bool ended = false;
+  for (; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream stream(line);
+    std::vector<std::string> words;
+    for (std::string word; stream >> word;)
+      words.push_back(word);
+    const std::string keyword = words.empty() ? "" : words[0];
+    if (number == 1) {
+      if (keyword != "ply") return at(number) + "is not 'ply'";
+      continue;
+    }
+    if (keyword == "end_header") {
+      ended = true;
+      break;
+    }
+    if (keyword == "comment" || keyword == "obj_info") continue;
+    if (keyword == "format") {
+      if (words.size() != 3 || (words[1] != "ascii" && words[1] != "binary_little_endian" &&
+                                words[1] != "binary_big_endian"))
+        return at(number) + "is not 'format ascii|binary_little_endian|binary_big_endian 1.0'";
+      binary = words[1] != "ascii";
+      big_endian = words[1] == "binary_big_endian";
+      continue;
+    }
+    if (keyword == "element") {
+      const std::string count = words.size() == 3 ? words[2] : "";
+      if (count.empty() || count.size() > 18 ||
+          !std::all_of(count.begin(), count.end(), [](char c) { return c >= '0' && c <= '9'; }))
+        return at(number) + "is not 'element NAME COUNT' with a whole number COUNT";
+      elements.push_back({std::stoull(count), 0, number, false, {}});
+      continue;
+    }
+    if (keyword == "property") {
+      if (elements.empty()) return at(number) + "is a property before any element";
+      Element& element = elements.back();
+      element.properties = true;
+      if (words.size() == 5 && words[1] == "list" && ply_type_size(words[2]) > 0 &&
+          ply_type_size(words[3]) > 0) {
+        element.bytes += binary ? ply_type_size(words[2]) : 2;  // the list's length, at least
+        element.layout.push_back({ply_type_size(words[2]), ply_type_size(words[3]),
+                                  words[2].find('u') == std::string::npos});
+      } else if (words.size() == 3 && ply_type_size(words[1]) > 0) {
+        element.bytes += binary ? ply_type_size(words[1]) : 2;  // "0 " in ASCII
+        element.layout.push_back({ply_type_size(words[1]), 0, false});
+      } else {
+        return at(number) + "is not 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME'";
+      }
+      continue;
+    }
+    return at(number) +
+           "starts with none of element, property, comment, obj_info, format, end_header";
+  }
+  if (!ended) return "the PLY header has no end_header line";
+  std::error_code error;
+  const auto size = std::filesystem::file_size(file, error);
+  const std::streamoff start = in.tellg();
+  const std::size_t left = error || start < 0 ? 0 : size - static_cast<std::size_t>(start) + 1;
+  for (const Element& element : elements) {
+    if (element.count == 0) continue;
+    if (!element.properties)
+      return at(element.line) + "is an element of " + std::to_string(element.count) +
+             " with no property";
+    if (element.count > left / element.bytes)
+      return at(element.line) + "claims " + std::to_string(element.count) +
+             " elements, more than the " + std::to_string(left - 1) +
+             " bytes after the header can hold (truncated?)";
+  }
+  if (!binary) return {};
+  // A binary file's lists: each length read as CGAL will read it, and checked against the bytes
+  // left before CGAL allocates or loops by it (a damaged length: out of memory, fuzz_mesh_ply).
+  std::vector<unsigned char> body((std::istreambuf_iterator<char>(in)),
+                                  std::istreambuf_iterator<char>());
+  std::size_t at_byte = 0;
+  for (const Element& element : elements)
+    for (std::size_t k = 0; k < element.count; ++k)
+      for (const Property& property : element.layout) {
+        if (body.size() - at_byte < property.size)
+          return "PLY ends inside element " + std::to_string(k) + " of header line " +
+                 std::to_string(element.line) + " (truncated)";
+        if (property.item == 0) {
+          at_byte += property.size;
+          continue;
+        }
+        std::uint64_t length = 0;
+        for (std::size_t b = 0; b < property.size; ++b) {
+          const std::size_t byte = big_endian ? b : property.size - 1 - b;
+          length = (length << 8) | body[at_byte + byte];
+        }
+        at_byte += property.size;
+        if (property.is_signed && (length >> (8 * property.size - 1)) != 0)
+          return "PLY element " + std::to_string(k) + " of header line " +
+                 std::to_string(element.line) + " has a list of negative length";
+        if (length > (body.size() - at_byte) / property.item)
+          return "PLY element " + std::to_string(k) + " of header line " +
+                 std::to_string(element.line) + " has a list of " + std::to_string(length) +
+                 " items, more than the " + std::to_string(body.size() - at_byte) +
+                 " bytes left can hold";
+        at_byte += length * property.item;
+      }
   return {};
 }
 
@@ -99,12 +239,23 @@ PolygonSoup read_polygon_soup(const std::filesystem::path& file) {
     if (const std::string problem = ply_header_problem(file); !problem.empty())
       throw GeometryError(file, "cannot read it as PLY: " + problem);
 
+  // OFF through our own reader: CGAL 5.5's OFF scanner converts a negative index to an unsigned
+  // one and reads a colour past its buffer (found by fuzz_mesh_off).
   bool read = false;
-  try {
-    read = CGAL::IO::read_polygon_soup(file.string(), soup.points, soup.faces,
-                                       CGAL::parameters::verbose(false));
-  } catch (const std::exception& reason) {
-    throw GeometryError(file, "cannot read it as " + format + ": " + reason.what());
+  if (format == "OFF") {
+    OffPolygons off = read_off_file(file);
+    soup.points.reserve(off.points.size());
+    for (const Vec<3>& x : off.points)
+      soup.points.emplace_back(x[0], x[1], x[2]);
+    soup.faces = std::move(off.faces);
+    read = true;
+  } else {
+    try {
+      read = CGAL::IO::read_polygon_soup(file.string(), soup.points, soup.faces,
+                                         CGAL::parameters::verbose(false));
+    } catch (const std::exception& reason) {
+      throw GeometryError(file, "cannot read it as " + format + ": " + reason.what());
+    }
   }
   if (!read)
     throw GeometryError(file, "cannot read it as " + format +
@@ -162,14 +313,39 @@ Vec<3> face_centroid(const Mesh& mesh, Mesh::Face_index f) {
   return sum / corners;
 }
 
-/// Keeps, through triangulation, the file face id of each triangle cut from a polygon.
-struct SourceFaceVisitor {
-  Mesh::Property_map<Mesh::Face_index, std::size_t> source;
-  std::size_t current = 0;
-  void before_subface_creations(Mesh::Face_index f) { current = source[f]; }
-  void after_subface_created(Mesh::Face_index f) { source[f] = current; }
-  void after_subface_creations() {}
-};
+/// The polygons cut into triangles (polygon_triangulation.hpp), each triangle keeping its
+/// polygon's file face id and orientation. Throws GeometryError naming the file face id of a
+/// polygon that cannot be triangulated.
+void triangulate_polygons(const std::filesystem::path& file, const std::string& format,
+                          IndexedPolygons& polygons) {
+  std::vector<std::vector<std::size_t>> triangles;
+  std::vector<std::size_t> ids;
+  triangles.reserve(polygons.faces.size());
+  ids.reserve(polygons.faces.size());
+  std::vector<Vec<3>> corners;
+  for (std::size_t k = 0; k < polygons.faces.size(); ++k) {
+    const std::vector<std::size_t>& face = polygons.faces[k];
+    if (face.size() == 3) {
+      triangles.push_back(face);
+      ids.push_back(polygons.face_ids[k]);
+      continue;
+    }
+    corners.clear();
+    for (const std::size_t v : face)
+      corners.push_back(polygons.points[v]);
+    try {
+      for (const auto& t : triangulate_polygon(corners, polygons.face_ids[k])) {
+        triangles.push_back({face[t[0]], face[t[1]], face[t[2]]});
+        ids.push_back(polygons.face_ids[k]);
+      }
+    } catch (const PolygonTriangulationError& error) {
+      throw GeometryError(file, format + " has a face that cannot be triangulated: face " +
+                                    std::to_string(error.face()) + ", " + error.reason());
+    }
+  }
+  polygons.faces = std::move(triangles);
+  polygons.face_ids = std::move(ids);
+}
 
 /// The self-intersection fault of the mesh (count 0 when it has none), naming file face ids.
 MeshFault self_intersection_fault(const Mesh& mesh,
@@ -188,6 +364,80 @@ MeshFault self_intersection_fault(const Mesh& mesh,
       fault.positions.push_back(face_centroid(mesh, face));
     }
     if (fault.faces.size() >= kMeshFaultFaces) break;
+  }
+  return fault;
+}
+
+/// The faces of no area of the triangle mesh (three collinear corners, an exact predicate), as a
+/// fault naming file face ids (count 0 when there are none).
+MeshFault flat_face_fault(const Mesh& mesh,
+                          const Mesh::Property_map<Mesh::Face_index, std::size_t>& source) {
+  MeshFault fault{"flat faces", "three collinear corners, no area", 0, {}, {}};
+  for (const auto f : mesh.faces()) {
+    const auto h = mesh.halfedge(f);
+    if (!CGAL::collinear(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
+                         mesh.point(mesh.target(mesh.next(h)))))
+      continue;
+    ++fault.count;
+    if (fault.faces.size() < kMeshFaultFaces) {
+      fault.faces.push_back(source[f]);
+      fault.positions.push_back(face_centroid(mesh, f));
+    }
+  }
+  return fault;
+}
+
+/// The connected components of the mesh whose points all lie in one plane (exact predicates), as
+/// a fault naming one face of each: such a component encloses no volume, and CGAL's orientation
+/// of the surface assumes that none is flat (an autorefined flat tetrahedron failed its assertion
+/// `orientation_3(p1, p2, p3, p4) != COPLANAR`, called by autorefinement).
+MeshFault flat_component_fault(const Mesh& mesh,
+                               const Mesh::Property_map<Mesh::Face_index, std::size_t>& source) {
+  MeshFault fault{"flat components", "every point in one plane, no volume enclosed", 0, {}, {}};
+  // Components by union-find over the faces' corners.
+  std::vector<std::size_t> parent(mesh.num_vertices());
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  const auto root = [&](std::size_t v) {
+    while (parent[v] != v)
+      v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const auto f : mesh.faces())
+    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      parent[root(v.idx())] = root(mesh.target(mesh.halfedge(f)).idx());
+  std::vector<std::vector<Mesh::Vertex_index>> members(parent.size());
+  for (const auto v : mesh.vertices())
+    if (!mesh.is_isolated(v)) members[root(v.idx())].push_back(v);
+  std::vector<char> flat(parent.size(), 0);
+  for (std::size_t r = 0; r < members.size(); ++r) {
+    const auto& vertices = members[r];
+    if (vertices.empty()) continue;
+    const Point& a = mesh.point(vertices.front());
+    std::size_t b = 1;
+    while (b < vertices.size() && mesh.point(vertices[b]) == a)
+      ++b;
+    std::size_t c = b + 1;
+    while (c < vertices.size() &&
+           CGAL::collinear(a, mesh.point(vertices[b]), mesh.point(vertices[c])))
+      ++c;
+    bool planar = c >= vertices.size();
+    if (!planar) {
+      planar = true;
+      for (const auto v : vertices)
+        if (!CGAL::coplanar(a, mesh.point(vertices[b]), mesh.point(vertices[c]), mesh.point(v))) {
+          planar = false;
+          break;
+        }
+    }
+    flat[r] = planar;
+    fault.count += planar;
+  }
+  for (const auto f : mesh.faces()) {
+    const std::size_t r = root(mesh.target(mesh.halfedge(f)).idx());
+    if (!flat[r] || fault.faces.size() >= kMeshFaultFaces) continue;
+    flat[r] = 0;  // one face per component
+    fault.faces.push_back(source[f]);
+    fault.positions.push_back(face_centroid(mesh, f));
   }
   return fault;
 }
@@ -250,6 +500,14 @@ TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file, bool 
       refuse(file, format, topology.faults, " (left after the repair: cannot be repaired)");
   }
 
+  // Polygons cut into triangles by our own ear clipping (CGAL 5.5's triangulation of a face has
+  // preconditions a Release build does not check: fuzz_mesh_obj). A diagonal can only break the
+  // topology checked above by joining two corners that an edge of another face already joins:
+  // checked again on the triangles, naming the file's faces.
+  triangulate_polygons(file, format, polygons);
+  if (const TopologyCheck triangles = check_topology(polygons); !triangles.faults.empty())
+    refuse(file, format, triangles.faults, " (once its polygons are triangulated)");
+
   Mesh mesh;
   {
     std::vector<Point> points;
@@ -261,13 +519,20 @@ TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file, bool 
   auto source = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:source", kNewFace).first;
   for (const auto f : mesh.faces())
     source[f] = polygons.face_ids[f.idx()];
-  // A face CGAL cannot triangulate is left a polygon; the checks below need triangles.
-  if (!CGAL::is_triangle_mesh(mesh) &&
-      !PMP::triangulate_faces(mesh, CGAL::parameters::visitor(SourceFaceVisitor{source, 0})))
-    throw GeometryError(file, format +
-                                  " has a face that cannot be triangulated (it repeats a vertex "
-                                  "or is not planar enough)");
   if (repair) changes.flat_faces = cgal::remove_flat_faces(mesh);
+  if (mesh.number_of_faces() == 0)
+    throw GeometryError(file,
+                        format + " holds only faces of no area (the repair removed them all)");
+  // A face of no area is a self-intersection to CGAL (self_intersections reports it paired with
+  // itself), and its orientation of the surface below assumes there is none: it failed an
+  // assertion in a Debug build (fuzz_mesh_ply) and decides on a collinear projection in Release.
+  if (const MeshFault flat = flat_face_fault(mesh, source); flat.count > 0)
+    refuse(file, format, {flat},
+           repair ? " (left after the repair: cannot be repaired)" : kRepairHint);
+  // A component in one plane (a flattened solid) fails assertions of CGAL's autorefinement and
+  // orientation, which assume that each component bounds some volume.
+  if (const MeshFault flat = flat_component_fault(mesh, source); flat.count > 0)
+    refuse(file, format, {flat}, "");
 
   // Crossing faces: a ray-parity inside test leaves their overlap hollow, and the divergence
   // theorem counts it twice.
@@ -329,33 +594,20 @@ TriangleSurface read_open_triangle_mesh_file(const std::filesystem::path& file) 
           {static_cast<int>(face[0]), static_cast<int>(face[1]), static_cast<int>(face[2])});
       continue;
     }
-    // A polygon of more vertices: triangulated on its own (a mesh of that one face), so that a
-    // polygon that is not convex is split inside its boundary. One that repeats a vertex is
-    // refused first: CGAL's triangulation of it fails an assertion, or in a Release build links
-    // null halfedges or leaves faces of more than three corners (found by fuzz_mesh_obj, _off).
-    std::vector<std::size_t> sorted = face;
-    std::sort(sorted.begin(), sorted.end());
-    const bool repeats = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
-    Mesh polygon;
-    std::vector<Mesh::Vertex_index> corners;
+    // A polygon of more vertices: cut into triangles inside its boundary (polygon_triangulation
+    // .hpp), so that a polygon that is not convex is split correctly. One that repeats a vertex,
+    // crosses itself or has no normal is refused (CGAL's triangulation of such a polygon failed
+    // assertions, or in a Release build linked null halfedges: fuzz_mesh_obj, _off).
+    std::vector<Vec<3>> corners;
+    corners.reserve(face.size());
     for (const std::size_t v : face)
-      corners.push_back(polygon.add_vertex(soup.points[v]));
-    const auto added = repeats ? Mesh::null_face() : polygon.add_face(corners);
-    if (added == Mesh::null_face() || !PMP::triangulate_faces(polygon))
-      throw GeometryError(file, soup.format + " face " + std::to_string(k) +
-                                    " cannot be triangulated (it repeats a vertex or is not "
-                                    "planar enough)");
-    for (const auto f : polygon.faces()) {
-      std::array<int, 3> triangle{};
-      int corner = 0;
-      for (const auto v : CGAL::vertices_around_face(polygon.halfedge(f), polygon)) {
-        if (corner == 3)
-          throw GeometryError(file, soup.format + " face " + std::to_string(k) +
-                                        " cannot be triangulated (CGAL left a face of more "
-                                        "than three corners)");
-        triangle[corner++] = static_cast<int>(face[v.idx()]);
-      }
-      surface.triangles.push_back(triangle);
+      corners.push_back(surface.vertices[v]);
+    try {
+      for (const auto& t : triangulate_polygon(corners, k))
+        surface.triangles.push_back({static_cast<int>(face[t[0]]), static_cast<int>(face[t[1]]),
+                                     static_cast<int>(face[t[2]])});
+    } catch (const PolygonTriangulationError& error) {
+      throw GeometryError(file, soup.format + " " + error.what());
     }
   }
   return surface;
