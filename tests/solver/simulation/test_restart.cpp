@@ -122,8 +122,10 @@ std::string first_difference(const StateArchive& a, const StateArchive& b) {
   for (const auto& [name, entry] : a.entries()) {
     const auto other = b.entries().find(name);
     if (other == b.entries().end()) return name + " (missing after restart)";
+    // An empty entry's data() may be null, which memcmp may not be given even for 0 bytes.
     if (entry.bytes.size() != other->second.bytes.size() ||
-        std::memcmp(entry.bytes.data(), other->second.bytes.data(), entry.bytes.size()) != 0)
+        (!entry.bytes.empty() &&
+         std::memcmp(entry.bytes.data(), other->second.bytes.data(), entry.bytes.size()) != 0))
       return name;
   }
   if (a.entries().size() != b.entries().size()) return "(extra entries after restart)";
