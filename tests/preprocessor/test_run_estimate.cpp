@@ -183,6 +183,19 @@ TEST(RunEstimate, FirstTimeStepIsTheCourantLimitAtRest) {
 /// The memory of a built and stepped Simulation (the growth of the resident set) against the
 /// estimate, within `tolerance` (measured: 0.2 % to 2.5 %).
 void expect_memory(const std::string& text, double tolerance) {
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  constexpr bool kAddressSanitizer = true;
+#else
+  constexpr bool kAddressSanitizer = false;
+#endif
+#else
+  constexpr bool kAddressSanitizer = false;
+#endif
+  // Under AddressSanitizer the resident set holds its shadow memory and quarantine as well.
+  if (kAddressSanitizer) GTEST_SKIP() << "the resident set under AddressSanitizer is not the run's";
   const CaseSpec spec = read_case_string(text, "case.toml");
   const RunEstimate estimate = estimate_run(spec);
   const Measured measured = measure(spec);
