@@ -82,6 +82,7 @@ void HexSolid::prescribe_velocity(std::size_t node, int component, double value)
                                 std::to_string(component) + " of node " + std::to_string(node) +
                                 " is prescribed already at another value");
   prescribed_[node] |= bit;
+  any_prescribed_ = true;
   prescribed_velocity_[node][component] = value;
   mesh_.v[node][component] = value;
   mesh_.a[node][component] = 0.0;
@@ -269,7 +270,8 @@ void HexSolid::advance(double dt, double t) {
     mesh_.v[n] += half * mesh_.a[n];
   // The walls, then the prescribed components (which win, as for the particles).
   step_end_time_ = t + dt;
-  v_before_constraints_.assign(mesh_.v.begin(), mesh_.v.end());
+  const bool constrained = any_prescribed_ || !walls_.empty();
+  if (constrained) v_before_constraints_.assign(mesh_.v.begin(), mesh_.v.end());
   if (!walls_.empty()) {
     wall_impulses_.assign(walls_.size(), Vec<3>::Zero());
     constrain_walls(t, kinematic_constraint::DriftRule{dt});
@@ -277,8 +279,9 @@ void HexSolid::advance(double dt, double t) {
   constrain_velocities(mesh_.v);
   // The walls' impulses change v; the prescribed components' reaction R_n is taken out of a_n, so
   // its half kick's impulse is dt R_n / 2 (constraint_work.hpp: the impulse times v').
-  constraint_work_ +=
-      constraint_work<3>(mesh_.m, v_before_constraints_, mesh_.v) + half * prescribed_power();
+  if (constrained)
+    constraint_work_ +=
+        constraint_work<3>(mesh_.m, v_before_constraints_, mesh_.v) + half * prescribed_power();
 #pragma omp parallel for schedule(static) if (parallel_worth(nn))
   for (std::size_t n = 0; n < nn; ++n)
     mesh_.x[n] += dt * mesh_.v[n];
@@ -362,17 +365,20 @@ void HexSolid::finish_step(double dt) {
 #pragma omp parallel for schedule(static) if (parallel_worth(nn))
   for (std::size_t n = 0; n < nn; ++n)
     mesh_.v[n] += half * mesh_.a[n];
-  v_before_constraints_.assign(mesh_.v.begin(), mesh_.v.end());
+  const bool constrained = any_prescribed_ || !walls_.empty();
+  if (constrained) v_before_constraints_.assign(mesh_.v.begin(), mesh_.v.end());
   if (!walls_.empty()) {
     constrain_walls(step_end_time_, kinematic_constraint::ContactRule{});
     for (std::size_t w = 0; w < walls_.size(); ++w)
       wall_forces_[w] = wall_impulses_[w] / dt;
   }
   constrain_velocities(mesh_.v);
-  // The walls' impulses change v; the prescribed components' reaction R_n is taken out of a_n, so
-  // its half kick's impulse is dt R_n / 2 (constraint_work.hpp: the impulse times v').
-  constraint_work_ +=
-      constraint_work<3>(mesh_.m, v_before_constraints_, mesh_.v) + half * prescribed_power();
+  // The walls' impulses change v; the prescribed components' reaction R_{n+1} is taken out of
+  // a_{n+1}, so its half kick's impulse is dt R_{n+1} / 2 (constraint_work.hpp: the impulse times
+  // v').
+  if (constrained)
+    constraint_work_ +=
+        constraint_work<3>(mesh_.m, v_before_constraints_, mesh_.v) + half * prescribed_power();
 }
 
 HexSolidEnergies HexSolid::energies() const {

@@ -176,6 +176,7 @@ class HexSolid {
   Particles<3> points_;
   std::vector<std::uint8_t> prescribed_;     ///< per node: bit i prescribes velocity component i
   std::vector<Vec<3>> prescribed_velocity_;  ///< per node: the prescribed values, m/s
+  bool any_prescribed_ = false;              ///< whether a node has a prescribed component
   std::vector<FeWall> walls_;
   std::vector<Vec<3>> wall_impulses_, wall_forces_;  ///< per wall, N s and N
   double constraint_work_ = 0.0;                     ///< J, HexSolidEnergies::constraint_work
