@@ -325,8 +325,8 @@ void Simulation<Dim>::check_guards(const StateCheck<Dim>& check, bool time_step)
              << guards.max_energy_error << " (run.max_energy_error): E = " << energy
              << " J (kinetic " << check.kinetic_energy << ", internal " << check.internal_energy
              << "), the boundaries' work W_b = " << work << " J, E0 = " << initial_energy_
-             << " J. Inelastic stops on rigid walls, contact friction and the programmed burn's "
-                "pressure ramp are not in this balance: where they dominate by design, raise "
+             << " J. The inelastic stops on rigid walls and the programmed burn's pressure ramp "
+                "are not in this balance: where they dominate by design, raise "
                 "run.max_energy_error or set it to 0";
       stop(GuardCriterion::energy_error, kNoParticle, detail.str());
     }
