@@ -10,6 +10,7 @@ function(shard_add_result_reader source_dir)
   endif()
   add_library(shard_result_reader STATIC
     ${source_dir}/shard/io/hdf5_support.cpp
+    ${source_dir}/shard/io/hdf5_superblock.cpp
     ${source_dir}/shard/io/result_format.cpp
     ${source_dir}/shard/io/result_file.cpp
     ${source_dir}/shard/io/result_checks.cpp)

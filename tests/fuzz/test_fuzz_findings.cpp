@@ -18,6 +18,7 @@
 #include <string>
 
 #include "shard/case/particle_set_header.hpp"
+#include "shard/io/hdf5_superblock.hpp"
 #include "shard/io/hdf5_support.hpp"
 #include "shard/io/result_file.hpp"
 #include "shard/preprocessor/geometry_error.hpp"
@@ -200,14 +201,42 @@ TEST_F(FuzzFindings, AStringLongerThanItsFileIsRefused) {
 }
 
 // fuzz_particle_set: the root group's object header claims 13 GB. HDF5 1.10 allocates what a
-// header claims before it checks it against the file (H5C_protect); the allocation is refused
-// (no overcommit, or the fuzzers' max_allocation_size_mb) or left untouched, and the open fails
-// with "addr overflow". Refused in well under a second, naming the file.
+// header claims before it checks it against the file (H5C_protect); in Release the open failed
+// with "addr overflow" in 0.6 s, the allocation untouched, and under ASan it timed out (hence the
+// fuzzers' max_allocation_size_mb). The input's superblock is of version 0 as well, so it is now
+// refused before HDF5 opens it (below).
 TEST_F(FuzzFindings, AHeaderThatClaimsMoreThanTheFileIsRefused) {
   const auto path = finding("particle_set/root-header-13-gb.h5");
   const std::string message = refusal([&] { (void)read_particle_set(path); });
-  EXPECT_EQ(message.rfind("cannot open particle set file " + path.string() + ": ", 0), 0u)
-      << message;
+  EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
+  EXPECT_NE(message.find("its HDF5 superblock is of version 0"), std::string::npos) << message;
+}
+
+// fuzz_particle_set: the superblock's version byte damaged from 2 to 0 made HDF5 1.10 read the
+// file in the older format, which has no checksums, and parse bytes as unchecked object headers
+// (a segfault in H5Aexists, in Release too). The superblock is checked before HDF5 opens the
+// file (io/hdf5_superblock.hpp); its checksum and the root header's signature as well.
+TEST_F(FuzzFindings, ADamagedSuperblockVersionIsRefusedBeforeHdf5ReadsIt) {
+  const auto path = finding("particle_set/superblock-version-0.h5");
+  const std::string message = refusal([&] { (void)read_particle_set(path); });
+  EXPECT_EQ(message.rfind(path.string() + ": particle set format version 1", 0), 0u) << message;
+  EXPECT_NE(message.find("its HDF5 superblock is of version 0"), std::string::npos) << message;
+  // A byte of the superblock's addresses changed: its checksum no longer holds.
+  const auto set = particle_set();
+  {
+    std::fstream bytes(set, std::ios::in | std::ios::out | std::ios::binary);
+    bytes.seekp(30);
+    bytes.put('\x7f');
+  }
+  const std::string checksum = refusal([&] { (void)read_particle_set(set); });
+  EXPECT_NE(checksum.find("the superblock's checksum does not match (damaged)"), std::string::npos)
+      << checksum;
+  // The lookup3 hash of the specification's test vector (Jenkins 2006: "Four score and seven
+  // years ago" with initial value 0 hashes to 0x17770551).
+  const std::string text = "Four score and seven years ago";
+  EXPECT_EQ(hdf5::jenkins_lookup3(
+                std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size())),
+            0x17770551u);
 }
 
 // Reading a numeric attribute that holds several values wrote them all into one double or

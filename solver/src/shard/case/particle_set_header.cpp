@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "shard/io/hdf5_superblock.hpp"
 #include "shard/io/hdf5_support.hpp"
 
 namespace shard {
@@ -13,6 +14,19 @@ namespace {
 ParticleSetHeader read_header(const std::filesystem::path& path) {
   hdf5::ErrorSilencer silence;
   const std::string where = path.string() + ": ";
+  // Version 2 sets are in the HDF5 1.8 format: a damaged superblock version would make HDF5
+  // read the file without its checksums (io/hdf5_superblock.hpp). A file that is not HDF5 at all
+  // is left to H5Fopen's refusal.
+  const hdf5::SuperblockCheck check = hdf5::check_superblock(path);
+  if (check.hdf5 && check.version < 2)  // the format of version 1 sets (or damage)
+    throw std::runtime_error(
+        where +
+        "particle set format version 1, written by an older shard fill, is no longer "
+        "read: fill the shape again with shard fill (or the file is damaged: its HDF5 "
+        "superblock is of version " +
+        std::to_string(check.version) + ", this build writes and reads version 2)");
+  if (check.hdf5 && !check.problem.empty())
+    throw std::runtime_error(where + "not a readable particle set: " + check.problem);
   hdf5::Handle file = hdf5::checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
                                     "cannot open particle set file " + path.string());
   const hid_t root = file.get();
