@@ -22,9 +22,9 @@ ParticleSetHeader read_header(const std::filesystem::path& path) {
     throw std::runtime_error(
         where +
         "particle set format version 1, written by an older shard fill, is no longer "
-        "read: fill the shape again with shard fill (or the file is damaged: its HDF5 "
-        "superblock is of version " +
-        std::to_string(check.version) + ", this build writes and reads version 2)");
+        "read: fill the shape again with shard fill (or the file is not a particle set, or "
+        "is damaged: its HDF5 superblock is of version " +
+        std::to_string(check.version) + "; this build writes and reads version 2)");
   if (check.hdf5 && !check.problem.empty())
     throw std::runtime_error(where + "not a readable particle set: " + check.problem);
   hdf5::Handle file = hdf5::checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
