@@ -163,8 +163,7 @@ TEST(FileShapeCase, ParticleSetGivesItsSpacing) {
   {
     // In the HDF5 1.8 format, as Shard writes its files (an older format is refused before its
     // attributes are read: case/particle_set_header.cpp).
-    const hdf5::Handle access = hdf5::checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "access");
-    H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18);
+    const hdf5::Handle access = hdf5::checksummed_format_access();
     const hdf5::Handle file = hdf5::checked(
         H5Fcreate((dir / "other.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), H5Fclose,
         "test");

@@ -268,8 +268,8 @@ std::filesystem::path write_particle_set_header(
     hdf5::StringStorage storage = hdf5::StringStorage::fixed) {
   const std::filesystem::path path = temporary_path(name);
   // Version 2 sets are in the HDF5 1.8 format (version 1 ones were not: the older format).
-  const hdf5::Handle access = hdf5::checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "access");
-  if (version >= 2) H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18);
+  const hdf5::Handle access = version >= 2 ? hdf5::checksummed_format_access()
+                                           : hdf5::Handle(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   const hdf5::Handle file =
       hdf5::checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), H5Fclose,
                     "cannot create " + path.string());

@@ -29,10 +29,7 @@ void write_particle_set(const std::filesystem::path& path, const ShapeFill& fill
     // As the result files (io/result_writer.cpp): the HDF5 1.8 format, whose object headers carry
     // checksums, fixed-length strings under them, and the datasets in checksummed chunks, so a
     // damaged set is refused rather than read (docs/preprocessor.md, "Particle set files").
-    hdf5::Handle access = hdf5::checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose,
-                                        "HDF5: cannot create file access properties");
-    hdf5::check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18),
-                "HDF5: cannot select the 1.8 file format");
+    const hdf5::Handle access = hdf5::checksummed_format_access();
     hdf5::Handle file =
         hdf5::checked(H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()),
                       H5Fclose, "cannot create particle set file " + partial.string());

@@ -255,6 +255,14 @@ std::vector<hsize_t> chunk_shape(std::span<const hsize_t> dims, std::size_t valu
   return chunk;
 }
 
+Handle checksummed_format_access() {
+  Handle access =
+      checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "HDF5: cannot create file access properties");
+  check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18),
+        "HDF5: cannot select the 1.8 file format");
+  return access;
+}
+
 Handle dataset_creation(std::span<const hsize_t> dims, hid_t file_type, Checksum checksum) {
   Handle properties =
       checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "HDF5: cannot create dataset properties");

@@ -86,6 +86,11 @@ inline constexpr std::size_t kChunkBytes = std::size_t{1} << 20;
 /// within kChunkBytes (at least one row a chunk).
 std::vector<hsize_t> chunk_shape(std::span<const hsize_t> dims, std::size_t value_bytes);
 
+/// File access properties that select the HDF5 1.8 file format (readable by HDF5 1.8 and later),
+/// whose superblock, object headers (with their attributes and links) and heaps carry checksums:
+/// what Shard's results and particle sets are written in.
+Handle checksummed_format_access();
+
 /// Dataset creation properties for `checksum`: the default (contiguous) for none or an empty
 /// dataset, else chunks of chunk_shape() with the Fletcher32 filter.
 Handle dataset_creation(std::span<const hsize_t> dims, hid_t file_type, Checksum checksum);

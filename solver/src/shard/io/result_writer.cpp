@@ -463,10 +463,7 @@ ResultWriter<Dim>::ResultWriter(std::filesystem::path directory, std::string ste
   // The HDF5 1.8 file format (readable by HDF5 1.8 and later): its superblock, object headers
   // (with their attributes and links) and heaps carry checksums, so a damaged header is reported
   // instead of being trusted; the datasets carry their own (kChecksum).
-  hdf5::Handle access = hdf5::checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose,
-                                      "HDF5: cannot create file access properties");
-  hdf5::check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18),
-              "HDF5: cannot select the 1.8 file format");
+  const hdf5::Handle access = hdf5::checksummed_format_access();
   // Each checksummed dataset has a chunk index (a version 1 B-tree) whose nodes HDF5 sizes for
   // 2 K entries: with the default K = 32 they take about 2 KiB a dataset, a third of a small
   // result, for datasets of one or a few chunks. K = 4 keeps them small.
@@ -517,10 +514,7 @@ ResultWriter<Dim>::ResultWriter(const std::filesystem::path& h5_path, double out
                                 std::to_string(point.steps) + " output steps");
   hdf5::ErrorSilencer silence;
   const std::string where = h5_path_.string() + ": ";
-  hdf5::Handle access = hdf5::checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose,
-                                      "HDF5: cannot create file access properties");
-  hdf5::check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18),
-              "HDF5: cannot select the 1.8 file format");
+  const hdf5::Handle access = hdf5::checksummed_format_access();
   file_ = hdf5::checked(H5Fopen(h5_path_.c_str(), H5F_ACC_RDWR, access.get()), H5Fclose,
                         "cannot open the result file " + h5_path_.string() + " for writing");
   const hid_t root = file_.get();
