@@ -87,12 +87,14 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
       out << "shard: " << restart->result.string() << " is complete at step "
           << simulation.step_index() << " (t = " << simulation.time()
           << " s) under this case's end time and step limit: nothing to do\n";
+      const std::string end = simulation.end_reason();  // [run].stop_when
+      if (!end.empty()) out << "shard: ended: " << end << "\n";
       if (json) {  // a run of no steps: start, its one step event, finish
         ProgressStream<Dim> stream(json->out, 0.0, stream_run(restart->result), nullptr, nullptr);
         for (std::string& warning : json->warnings)
           stream.warn(std::move(warning));
         stream.on_start(simulation);
-        stream.on_finish(simulation, RunOutcome{RunStatus::completed, {}, 0});
+        stream.on_finish(simulation, RunOutcome{RunStatus::completed, end, 0});
         json->finished = true;
       }
       return 0;
@@ -169,6 +171,8 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
   } else if (outcome.status == RunStatus::interrupted) {
     err << "shard: interrupted by " << outcome.reason << " after step " << simulation.step_index()
         << " at t = " << simulation.time() << " s\n";
+  } else if (!outcome.reason.empty()) {  // completed, with [run].stop_when
+    err << "shard: ended: " << outcome.reason << "\n";
   }
   if (!outcome.completed())
     err << "shard: the last state is output step " << writer.steps_written() - 1 << " of "
@@ -188,6 +192,8 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
   out << "  particles            " << simulation.particles().size() << " (" << Dim << "D)\n";
   out << "  steps                " << simulation.step_index() << " to t = " << simulation.time()
       << " s\n";
+  if (outcome.completed() && !outcome.reason.empty())  // [run].stop_when
+    out << "  ended                " << outcome.reason << "\n";
   out << "  time step set by     " << limits.tally().summary() << "\n";
   for (const RunCounter& counter : simulation.counters())
     out << "  " << std::left << std::setw(21) << counter.label << std::right << counter.value

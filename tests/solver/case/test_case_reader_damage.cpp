@@ -77,6 +77,45 @@ TEST(CaseReaderDamage, ReadsEachCriterionAndEvolution) {
                     "must be > 0 (got 0)");
 }
 
+// [run].stop_when (docs/case-file.md; simulation/broken_bonds_settled.hpp): the window and the
+// fraction, and the refusals located at the key.
+TEST(CaseReaderDamage, ReadsTheStopCriterionOnBrokenBondsAndRefusesBadValues) {
+  const auto with_stop = [](std::string_view stop, bool damage = true) {
+    const std::string text = replace(minimal_case, "end_time = 1e-3",
+                                     "end_time = 1e-3\nstop_when = " + std::string(stop));
+    return damage ? text +
+                        "\n[[materials]]\nname = \"steel\"\npreset = \"4340-steel\"\n"
+                        "[materials.damage]\nstrength = 1.35e9\n"
+                  : text;
+  };
+  EXPECT_FALSE(read_case_string(with_damage("strength = 1.35e9"), "case.toml").run.stop_when);
+  CaseSpec spec = read_case_string(with_stop("{ broken_bonds_settled = 5e-5 }"), "case.toml");
+  ASSERT_TRUE(spec.run.stop_when.has_value());
+  EXPECT_EQ(spec.run.stop_when->window, 5e-5);
+  EXPECT_EQ(spec.run.stop_when->new_fraction, 0.0);
+  spec = read_case_string(with_stop("{ broken_bonds_settled = 5e-5, new_bond_fraction = 0.01 }"),
+                          "case.toml");
+  EXPECT_EQ(spec.run.stop_when->new_fraction, 0.01);
+
+  expect_refused_at(with_stop("5e-5"), "stop_when", "run.stop_when", "expected a table");
+  expect_refused_at(with_stop("{ settle_time = 5e-5 }"), "stop_when", "run.stop_when.settle_time",
+                    "unknown key");
+  expect_refused_at(with_stop("{ new_bond_fraction = 0.01 }"), "stop_when",
+                    "run.stop_when.broken_bonds_settled", "missing required value");
+  expect_refused_at(with_stop("{ broken_bonds_settled = 0 }"), "stop_when",
+                    "run.stop_when.broken_bonds_settled", "must be > 0 (got 0)");
+  expect_refused_at(with_stop("{ broken_bonds_settled = 1e-3 }"), "stop_when",
+                    "run.stop_when.broken_bonds_settled",
+                    "must be shorter than run.end_time (0.001 s)");
+  expect_refused_at(with_stop("{ broken_bonds_settled = 5e-5, new_bond_fraction = 1 }"),
+                    "stop_when", "run.stop_when.new_bond_fraction", "must be in [0, 1) (got 1)");
+  expect_refused_at(with_stop("{ broken_bonds_settled = 5e-5, new_bond_fraction = -0.1 }"),
+                    "stop_when", "run.stop_when.new_bond_fraction", "must be in [0, 1)");
+  // No material whose bonds can break: the criterion could never be met.
+  expect_refused_at(with_stop("{ broken_bonds_settled = 5e-5 }", false), "stop_when",
+                    "run.stop_when", "no material has pair damage");
+}
+
 TEST(CaseReaderDamage, RefusesMissingForeignAndBadValues) {
   expect_refused_at(with_damage("criterion = \"strain\""), "[materials.damage]",
                     "materials[1].damage.strain", "missing the pair stretch");

@@ -3,3 +3,5 @@ shard_add_test(test_symmetry_planes SOURCES test_symmetry_planes.cpp LABELS unit
 shard_add_test(test_periodic_boundaries SOURCES test_periodic_boundaries.cpp LABELS unit)
 shard_add_test(test_restart SOURCES test_restart.cpp LABELS unit)
 shard_add_test(test_run_guards SOURCES test_run_guards.cpp LABELS unit)
+shard_add_test(test_broken_bonds_settled SOURCES test_broken_bonds_settled.cpp LABELS unit)
+shard_add_test(test_run_stop_criterion SOURCES test_run_stop_criterion.cpp LABELS unit)

@@ -355,7 +355,7 @@ FormulationSettings formulation_settings(const CaseSpec& spec) {
 }
 
 /// What [run] sets besides the formulation's settings: the time step, the smoothing length, the
-/// neighbour search, the end and gravity.
+/// neighbour search, the end (and the stop criterion) and gravity.
 template <int Dim>
 void set_run(const RunSpec& run, Model<Dim>& model) {
   model.formulation = run.formulation;
@@ -366,6 +366,7 @@ void set_run(const RunSpec& run, Model<Dim>& model) {
   model.neighbour_skin_fraction = run.neighbour_skin;
   model.end_time = run.end_time;
   model.max_steps = run.max_steps;
+  model.stop_when = run.stop_when;
   model.guards = {run.min_time_step_fraction, run.max_energy_error};
   model.gravity = first_components<Dim>(run.gravity);
 }

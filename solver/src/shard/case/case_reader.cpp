@@ -52,7 +52,9 @@ constexpr std::string_view run_keys[] = {"dimension",
                                          "max_time_step",
                                          "neighbour_skin",
                                          "min_time_step_fraction",
-                                         "max_energy_error"};
+                                         "max_energy_error",
+                                         "stop_when"};
+constexpr std::string_view stop_when_keys[] = {"broken_bonds_settled", "new_bond_fraction"};
 constexpr std::string_view artificial_viscosity_keys[] = {"type", "alpha", "beta", "quadratic",
                                                           "linear"};
 constexpr std::string_view artificial_stress_keys[] = {"epsilon", "exponent"};
@@ -78,6 +80,23 @@ constexpr std::string_view sph_only_body_keys[] = {"continuum", "density", "pres
                                                    "specific_internal_energy"};
 constexpr std::string_view output_keys[] = {"checkpoint_interval", "interval", "name",
                                             "progress_interval"};
+
+/// run.stop_when = { broken_bonds_settled = w, new_bond_fraction = f }
+/// (simulation/broken_bonds_settled.hpp): w > 0 and shorter than end_time (else the run could
+/// never end by it before its cap), f in [0, 1).
+std::optional<BrokenBondsSettledSettings> read_stop_when(const TableReader& run, double end_time) {
+  const toml::table* table = run.read_table("stop_when");
+  if (!table) return std::nullopt;
+  const TableReader reader(*table, run.path_of("stop_when"), stop_when_keys, run.file());
+  BrokenBondsSettledSettings settings;
+  reader.read_required("broken_bonds_settled", settings.window, positive);
+  if (!(settings.window < end_time))
+    reader.fail_at(*reader.find("broken_bonds_settled"), "broken_bonds_settled",
+                   "must be shorter than run.end_time (" + format_number(end_time) +
+                       " s), the cap of the run (got " + format_number(settings.window) + ")");
+  reader.read("new_bond_fraction", settings.new_fraction, fraction_below_one);
+  return settings;
+}
 
 RunSpec read_run(const TableReader& document) {
   const toml::table* table = document.read_table("run");
@@ -114,7 +133,23 @@ RunSpec read_run(const TableReader& document) {
   reader.read("neighbour_skin", run.neighbour_skin, non_negative);
   reader.read("min_time_step_fraction", run.min_time_step_fraction, fraction_below_one);
   reader.read("max_energy_error", run.max_energy_error, non_negative);
+  run.stop_when = read_stop_when(reader, run.end_time);
   return run;
+}
+
+/// What a case's bonds can do for run.stop_when: it counts broken bonds, so some material must
+/// have pair damage ([materials.damage]); the failure of particles ([materials.failure]) breaks
+/// no bond. Refused at run.stop_when.
+void check_stop_when(const TableReader& document, const CaseSpec& spec) {
+  if (!spec.run.stop_when) return;
+  const bool breaks = std::any_of(spec.materials.begin(), spec.materials.end(),
+                                  [](const MaterialSpec& m) { return m.model.damage.has_value(); });
+  if (breaks) return;
+  const TableReader run(*document.read_table("run"), "run", run_keys, document.file());
+  run.fail_at(*run.find("stop_when"), "stop_when",
+              "the criterion counts broken bonds, and no material has pair damage "
+              "([materials.damage]) whose bonds can break (the failure of particles, "
+              "[materials.failure], breaks none)");
 }
 
 ArtificialViscositySpec read_artificial_viscosity(const TableReader& document) {
@@ -625,6 +660,7 @@ CaseSpec read_case_string(std::string_view toml_text,
   if (spec.run.formulation == FormulationKind::stress_point) check_stress_point_case(reader, spec);
   check_image_boundary_case(reader, spec);
   check_fe_interactions(spec);
+  check_stop_when(reader, spec);
   spec.output = read_output(reader);
   return spec;
 }

@@ -19,6 +19,7 @@
 #include "shard/materials/elastic_constants.hpp"
 #include "shard/materials/material_library.hpp"
 #include "shard/physics/artificial_viscosity.hpp"
+#include "shard/simulation/broken_bonds_settled.hpp"
 
 namespace shard {
 
@@ -51,6 +52,10 @@ struct RunSpec {
   /// The guards: a total energy error above this (relative to K0 + |U0| + |P0|) stops the run;
   /// 0: not checked.
   double max_energy_error = 0.05;
+  /// stop_when = { broken_bonds_settled = w, new_bond_fraction = f }: the run ends once its bonds
+  /// stopped breaking (simulation/broken_bonds_settled.hpp), end_time being the cap; none: at
+  /// end_time.
+  std::optional<BrokenBondsSettledSettings> stop_when;
 };
 
 /// [artificial_viscosity].

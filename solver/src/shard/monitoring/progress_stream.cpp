@@ -164,15 +164,18 @@ template <int Dim>
 void ProgressStream<Dim>::on_finish(const Simulation<Dim>& simulation, const RunOutcome& outcome) {
   if (last_step_reported_ != simulation.step_index()) write_step(simulation);
   write_new_files(simulation);
-  write_line(out_, {{"event", "finish"},
-                    {"status", outcome.status_text()},
-                    {"exit_code", outcome.exit_code()},
-                    {"steps", simulation.step_index()},
-                    {"t", number(simulation.time())},
-                    {"wall", number(elapsed_seconds())},
-                    {"particle_steps_per_second", number(particle_steps_per_second(simulation))},
-                    {"output_steps", writer_ ? json(writer_->steps_written()) : json(nullptr)},
-                    {"result", run_.result.string()}});
+  json finish = {{"event", "finish"},
+                 {"status", outcome.status_text()},
+                 {"exit_code", outcome.exit_code()},
+                 {"steps", simulation.step_index()},
+                 {"t", number(simulation.time())},
+                 {"wall", number(elapsed_seconds())},
+                 {"particle_steps_per_second", number(particle_steps_per_second(simulation))},
+                 {"output_steps", writer_ ? json(writer_->steps_written()) : json(nullptr)},
+                 {"result", run_.result.string()}};
+  // A completed run of a case with [run].stop_when: how it ended by the criterion, or why not.
+  if (outcome.completed() && !outcome.reason.empty()) finish["end"] = outcome.reason;
+  write_line(out_, finish);
   finished_ = true;
 }
 

@@ -3,6 +3,7 @@
 // or directly by a test: particles in their initial state, materials and numerical settings.
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "shard/materials/material.hpp"
 #include "shard/materials/programmed_burn.hpp"
 #include "shard/particles/particles.hpp"
+#include "shard/simulation/broken_bonds_settled.hpp"
 #include "shard/simulation/run_guards.hpp"
 
 namespace shard {
@@ -72,6 +74,10 @@ struct Model {
   double neighbour_skin_fraction = 0.1;
   double end_time = 0.0;  ///< s
   long max_steps = 0;     ///< 0: no limit
+  /// The stop criterion on the broken bonds ([run].stop_when, simulation/broken_bonds_settled.hpp):
+  /// the run ends, completed, once its bonds stopped breaking, end_time and max_steps being the
+  /// cap; none: at end_time.
+  std::optional<BrokenBondsSettledSettings> stop_when;
   /// The thresholds of the run's guards (run_guards.hpp).
   RunGuardSettings guards;
 };

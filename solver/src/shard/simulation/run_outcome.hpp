@@ -12,14 +12,15 @@ namespace shard {
 /// that was killed.
 enum class RunStatus {
   running,
-  completed,         ///< reached its end time or step limit
+  completed,         ///< reached its end time or step limit, or met its stop criterion
   stopped_by_guard,  ///< a guard found the state unusable (simulation/run_guards.hpp)
   interrupted,       ///< SIGINT or SIGTERM: stopped after the current step
   failed,            ///< an error (an exception) ended it
 };
 
-/// The outcome of a run: its status and, unless completed, why (the guard's diagnosis, the
-/// signal, the error's message).
+/// The outcome of a run: its status and why (the guard's diagnosis, the signal, the error's
+/// message); for a completed run, empty, or with a stop criterion ([run].stop_when,
+/// simulation/broken_bonds_settled.hpp) how it ended by it or why the criterion was not met.
 struct RunOutcome {
   RunStatus status = RunStatus::running;
   std::string reason;
@@ -43,7 +44,7 @@ struct RunOutcome {
     }
     return 1;
   }
-  /// The text of the result's `status` attribute: "running", "completed",
+  /// The text of the result's `status` attribute: "running", "completed" (whatever the reason),
   /// "stopped by a guard: REASON", "interrupted: REASON", "failed: REASON".
   std::string status_text() const {
     std::string_view head;

@@ -8,6 +8,7 @@
 
 #include "shard/boundaries/constraint_work.hpp"
 #include "shard/core/parallel.hpp"
+#include "shard/damage/pair_damage.hpp"
 #include "shard/formulations/reference_images.hpp"
 #include "shard/materials/strength_update.hpp"
 #include "shard/simulation/guard_diagnosis.hpp"
@@ -106,6 +107,8 @@ Simulation<Dim>::Simulation(Model<Dim> model)
     internal += totals.internal_energy;
   }
   energy_scale_ = kinetic + std::abs(internal) + std::abs(initial_energy_ - kinetic - internal);
+  // The bonds of the initial cracks are broken by now (PairDamage::start): not counted.
+  if (model_.stop_when) stop_when_.emplace(*model_.stop_when, broken_bonds());
 }
 
 template <int Dim>
@@ -288,6 +291,7 @@ void Simulation<Dim>::step() {
 
   time_ += dt;
   ++step_;
+  if (stop_when_) stop_when_->record(time_, broken_bonds());
 }
 
 template <int Dim>
@@ -406,8 +410,23 @@ void Simulation<Dim>::end_step(double dt) {
 
 template <int Dim>
 bool Simulation<Dim>::finished() const {
+  if (stop_when_ && stop_when_->met()) return true;
   if (model_.max_steps > 0 && step_ >= model_.max_steps) return true;
   return time_ >= model_.end_time * (1.0 - 1e-14);
+}
+
+template <int Dim>
+std::string Simulation<Dim>::end_reason() const {
+  if (!stop_when_ || !finished()) return {};
+  if (stop_when_->met()) return stop_when_->describe();
+  const bool step_limit = model_.max_steps > 0 && step_ >= model_.max_steps;
+  return std::string(step_limit ? "step limit reached; " : "end time reached; ") +
+         stop_when_->describe();
+}
+
+template <int Dim>
+std::int64_t Simulation<Dim>::broken_bonds() const {
+  return static_cast<std::int64_t>(package<PairDamage<Dim>>().broken_bond_count());
 }
 
 template <int Dim>

@@ -2,7 +2,9 @@
 // The time loop of one model: Simulation<Dim>::step() advances the state by one time step.
 
 #include <memory>
+#include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "shard/boundaries/image_particles.hpp"
@@ -33,7 +35,15 @@ class Simulation {
   /// The guards on the state now (the one a step() would check first) but the time step's:
   /// for the state after the last step. Throws GuardStop.
   void check_state() const;
+  /// Whether the run is at its end: end_time or max_steps reached, or the stop criterion
+  /// (Model::stop_when) met at the last step's end.
   bool finished() const;
+  /// With a stop criterion (Model::stop_when), how the run ended by it, or why it was not met at
+  /// the end time or step limit (BrokenBondsSettled::describe); empty without one, or before the
+  /// run is finished.
+  std::string end_reason() const;
+  /// The stop criterion's state (none without Model::stop_when).
+  const std::optional<BrokenBondsSettled>& stop_criterion() const { return stop_when_; }
 
   const Particles<Dim>& particles() const { return model_.particles; }
   const Model<Dim>& model() const { return model_; }
@@ -114,6 +124,8 @@ class Simulation {
   /// VelocityFollowers::follow_velocities on v (the real particles' velocities, after the kinematic
   /// constraints), with the image particles' entries from their sources.
   void follow_velocities(std::span<Vec<Dim>> v);
+  /// Bonds broken now, each counted once (the pair-damage package's; 0 without it).
+  std::int64_t broken_bonds() const;
   /// The formulation's signal-speed factors of the real particles (time_step.hpp).
   std::span<const double> signal_speed_factors() const;
   /// The depth of the layer of images (m): the kernel supports the formulation's rates read and
@@ -146,6 +158,7 @@ class Simulation {
   std::vector<Vec<Dim>> follow_buffer_;  // follow_velocities with images: real, then images
   std::vector<Vec<Dim>> plane_forces_;
   std::vector<Vec<Dim>> surface_forces_;
+  std::optional<BrokenBondsSettled> stop_when_;  // Model::stop_when's state
 };
 
 extern template class Simulation<1>;

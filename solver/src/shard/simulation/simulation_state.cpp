@@ -60,6 +60,7 @@ void Simulation<Dim>::save_state(StateArchive& archive) const {
     package.put_text("class", typeid(*packages_[k]).name());
     archive.merge(package_key(k), package);
   }
+  if (stop_when_) stop_when_->save_state(archive, "stop_when/");
 }
 
 template <int Dim>
@@ -112,6 +113,7 @@ void Simulation<Dim>::restore_state(const StateArchive& archive) {
   formulation_->restore_state(archive.section("formulation"));
   for (std::size_t k = 0; k < packages_.size(); ++k)
     packages_[k]->restore_state(archive.section(package_key(k)));
+  if (stop_when_) stop_when_->restore_state(archive, "stop_when/");
 }
 
 template void Simulation<1>::save_state(StateArchive&) const;
