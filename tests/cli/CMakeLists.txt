@@ -57,3 +57,8 @@ add_test(NAME cli_fe_result
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_fe_result.sh $<TARGET_FILE:shard> ${PROJECT_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/fe-result /usr/bin/pvpython)
 set_tests_properties(cli_fe_result PROPERTIES LABELS "cli" TIMEOUT 120)
+# A run that its stop criterion ([run].stop_when) ends, and one it does not, through the command line.
+add_test(NAME cli_stop_when
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_stop_when.sh $<TARGET_FILE:shard>
+    ${CMAKE_CURRENT_BINARY_DIR}/stop_when)
+set_tests_properties(cli_stop_when PROPERTIES LABELS "cli" TIMEOUT 120)
