@@ -98,7 +98,8 @@ shard_add_sample_test(rings_ci rings/rings-ci.toml)
 shard_add_sample_test(rings_contact_ci rings/rings-contact-ci.toml)
 shard_add_sample_test(rings_total_lagrangian_ci rings/rings-total-lagrangian-ci.toml)
 shard_add_sample_test(rings_stress_point_ci rings/rings-stress-point-ci.toml)
-# The rings of a brittle material (pair damage): they crack and come apart (about 15 s).
+# The rings of a brittle material (pair damage): they crack and come apart (about 15 s to the end
+# by [run].stop_when at 2.97 ms).
 shard_add_sample_test(rings_fracture rings/rings-fracture.toml)
 
 # Plate impact 2D (docs/validation.md, case E1): two steel blocks meeting through the contact; 2000 particles, the
@@ -134,7 +135,8 @@ shard_add_sample_fragments_test(brittle_spall brittle_spall brittle-spall.h5
 shard_add_sample_fragments_test(spall_1d spall_1d spall-1d.h5
   "[3-9] fragments, mass .*relative difference -?[0-9.]+e-1[3-7].*Mott fit")
 
-# Expanding-ring fragmentation (docs/validation.md, case F3): the sample (1558 particles, about 10 s on one thread),
+# Expanding-ring fragmentation (docs/validation.md, case F3): the sample (1558 particles, about 25 s on one thread
+# to its end by [run].stop_when at 47 us),
 # then `shard fragments`; tests/verification/test_expanding_ring checks it at two spacings.
 shard_add_sample_test(expanding_ring expanding-ring/expanding-ring.toml)
 shard_add_sample_fragments_test(expanding_ring expanding_ring expanding-ring.h5

@@ -3,7 +3,7 @@
 # runs each draw as its own result, draw k is the run with the seed offset k, the draws differ,
 # `shard fragments` over the draws reports the ensemble, and what must be refused is refused
 # before any draw starts. The case: the expanding-ring sample at 0.5 mm to 20 us (about 400
-# particles, a few seconds a draw).
+# particles, a few seconds a draw; its stop criterion taken out, so that each draw ends at 20 us).
 # Usage: test_ensemble.sh SHARD SOURCE_DIR WORK_DIR
 set -u
 shard=$1
@@ -12,7 +12,8 @@ work=$3
 . "$(dirname "$0")/checks.sh"
 rm -rf "$work" && mkdir -p "$work"
 case_file="$work/ring.toml"
-sed -e 's/^spacing = 2.5e-4$/spacing = 5.0e-4/' -e 's/^end_time = 3.0e-5$/end_time = 2.0e-5/' \
+sed -e 's/^spacing = 2.5e-4$/spacing = 5.0e-4/' -e 's/^end_time = 1.0e-4$/end_time = 2.0e-5/' \
+  -e '/^stop_when = /d' \
   -e 's/^name = "expanding-ring"$/name = "ring"/' \
   "$source_dir/samples/expanding-ring/expanding-ring.toml" >"$case_file"
 
