@@ -147,6 +147,9 @@ int dry_run(const CaseSpec& spec, std::ostream& out) {
 
   const std::string max_steps =
       spec.run.max_steps > 0 ? ", run.max_steps " + std::to_string(spec.run.max_steps) : "";
+  // The end time is the cap of a run that run.stop_when may end earlier.
+  const std::string cap =
+      spec.run.stop_when ? "; the cap: run.stop_when may end the run earlier" : "";
   const auto steps_to = [&](double dt) {
     double steps = std::ceil(spec.run.end_time / dt);
     if (spec.run.max_steps > 0) steps = std::min(steps, static_cast<double>(spec.run.max_steps));
@@ -170,7 +173,7 @@ int dry_run(const CaseSpec& spec, std::ostream& out) {
     }
   } catch (const std::exception& error) {
     row("steps") << count(e.steps) << " to t = " << spec.run.end_time
-                 << " s (the Courant limit at rest" << max_steps << ")\n";
+                 << " s (the Courant limit at rest" << max_steps << cap << ")\n";
     row("wall time") << "not measured: " << error.what() << "\n";
     return 0;
   }
@@ -183,7 +186,7 @@ int dry_run(const CaseSpec& spec, std::ostream& out) {
   if (factor != 1.0)
     out << ", divided by " << std::setprecision(3) << factor << std::setprecision(4);
   out << "; the Courant limit at rest, " << e.first_time_step << " s, gives " << count(e.steps)
-      << max_steps << ")\n";
+      << max_steps << cap << ")\n";
   const double rate = sample->rate();
   // The work of a step: the particles and the FE elements, each counted as one (the timed
   // sample has both in about the same proportion). The setup (the fill, the first pair list)
