@@ -148,6 +148,12 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   export_cmd->add_option("--step", export_step, "output step index, or 'last'");
   export_cmd->add_option("--csv", csv_file, "CSV file to write")->required();
+  std::string export_table;
+  export_cmd
+      ->add_option("--table", export_table,
+                   "write a table instead of a step: diagnostics, or interface_forces (a row at "
+                   "each output step and each [output].diagnostics_interval)")
+      ->check(CLI::IsMember({"diagnostics", "interface_forces"}));
   export_cmd->add_flag("--overwrite", export_overwrite, "replace an existing CSV file");
   std::string export_fe_part;
   bool export_elements = false;
@@ -232,7 +238,15 @@ int main(int argc, char** argv) {
       if (!parse_step("export", export_step, step)) return 2;
       if (export_elements && export_fe_part.empty())
         throw std::invalid_argument("--elements needs --fe-part NAME");
-      if (!export_fe_part.empty())
+      if (!export_table.empty() && (!export_fe_part.empty() || export_step != "last"))
+        throw std::invalid_argument("--table writes a whole table: not with --step or --fe-part");
+      if (!export_table.empty())
+        shard::export_table_csv(export_file,
+                                export_table == "diagnostics"
+                                    ? shard::ExportTable::diagnostics
+                                    : shard::ExportTable::interface_forces,
+                                csv_file, export_overwrite);
+      else if (!export_fe_part.empty())
         shard::export_fe_csv(export_file, step, export_fe_part, export_elements, csv_file,
                              export_overwrite);
       else

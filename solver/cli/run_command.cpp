@@ -60,6 +60,58 @@ double relative_change(double initial, double final_value, double scale) {
   return reference > 0 ? (final_value - initial) / reference : 0.0;
 }
 
+/// The run summary's momentum lines (Diagnostics::external_impulse): the balance
+/// max_d |dP_d - J_d| / max(sum m|v|) over the directions that have no symmetry plane across them,
+/// and the external impulse J when there is one.
+struct MomentumBalance {
+  double error = 0.0;               ///< relative to max(sum m|v|) at the start and the end
+  std::array<double, 3> impulse{};  ///< kg m/s, J over the run
+  int dimension = 3;
+  std::string symmetric_axes;  ///< "x", "xy": not in the balance
+};
+
+template <int Dim>
+MomentumBalance momentum_balance(const Diagnostics& initial, const Diagnostics& final_state,
+                                 const Model<Dim>& model) {
+  MomentumBalance balance;
+  balance.dimension = Dim;
+  const double scale = std::max({initial.momentum_scale, final_state.momentum_scale, 1e-300});
+  const char* axes = "xyz";
+  for (int d = 0; d < Dim; ++d) {
+    balance.impulse[d] = final_state.external_impulse[d] - initial.external_impulse[d];
+    const bool mirrored = std::any_of(
+        model.symmetry_planes.begin(), model.symmetry_planes.end(),
+        [&](const SymmetryPlane<Dim>& plane) { return std::abs(plane.normal[d]) > 1e-12; });
+    if (mirrored) {
+      balance.symmetric_axes += axes[d];
+      continue;
+    }
+    const double dp = final_state.momentum[d] - initial.momentum[d] - balance.impulse[d];
+    balance.error = std::max(balance.error, std::abs(dp) / scale);
+  }
+  return balance;
+}
+
+void print_momentum_balance(std::ostream& out, const MomentumBalance& balance,
+                            std::string_view unit) {
+  const bool pushed = std::any_of(balance.impulse.begin(), balance.impulse.end(),
+                                  [](double j) { return j != 0.0; });
+  if (pushed) {
+    out << "  external impulse     (";
+    for (int d = 0; d < balance.dimension; ++d)
+      out << (d ? ", " : "") << balance.impulse[d];
+    out << ") " << unit << " (rigid walls, prescribed velocities and gravity)\n";
+  }
+  out << "  " << std::left << std::setw(21) << (pushed ? "momentum balance" : "momentum change")
+      << std::right << balance.error << " (relative to sum m|v|"
+      << (pushed ? "; the change less the external impulse" : "");
+  if (balance.symmetric_axes.size() == static_cast<std::size_t>(balance.dimension))
+    out << "; every direction has a symmetry plane across it: none conserved";
+  else if (!balance.symmetric_axes.empty())
+    out << "; not along " << balance.symmetric_axes << ", across a symmetry plane";
+  out << ")\n";
+}
+
 template <int Dim>
 int run_dimension(const CaseSpec& spec, const std::string& case_text,
                   const std::filesystem::path& directory, const RunOptions& options,
@@ -113,6 +165,21 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
     err << "\n";
   }
 
+  // The fields [output] selects must be ones this run writes, before any file is made.
+  if (!spec.output.fields.empty()) {
+    const std::vector<std::string> available = ResultWriter<Dim>::available_fields(simulation);
+    for (std::size_t k = 0; k < spec.output.fields.size(); ++k) {
+      const std::string& name = spec.output.fields[k];
+      if (std::find(available.begin(), available.end(), name) != available.end()) continue;
+      std::string list;
+      for (const std::string& field : available)
+        list += (list.empty() ? "" : ", ") + field;
+      const SourcePosition& where = spec.output.field_positions.at(k);
+      throw CaseError(where.file, where.line, where.column,
+                      "output.fields[" + std::to_string(k) + "]",
+                      "this run has no particle field \"" + name + "\"; its fields are " + list);
+    }
+  }
   std::unique_ptr<ResultWriter<Dim>> result =
       restart
           ? std::make_unique<ResultWriter<Dim>>(restart->result, spec.output.interval, spec.title,
@@ -120,6 +187,9 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
           : std::make_unique<ResultWriter<Dim>>(directory, spec.output.name, spec.output.interval,
                                                 spec.title, case_text, options.overwrite);
   ResultWriter<Dim>& writer = *result;
+  if (spec.output.diagnostics_interval)
+    writer.set_diagnostics_interval(*spec.output.diagnostics_interval);
+  writer.select_fields(spec.output.fields);
   if (restart)
     writer.record_restart(restart_line(*restart, options.command_line, omp_get_max_threads()));
   else
@@ -178,11 +248,10 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
   const Diagnostics final_state = simulation.diagnostics();
   const double energy_scale = initial.kinetic_energy + std::abs(initial.internal_energy) +
                               std::abs(initial.potential_energy);
-  double momentum_drift = 0.0;
-  for (int d = 0; d < 3; ++d)
-    momentum_drift = std::max(
-        momentum_drift, std::abs(final_state.momentum[d] - initial.momentum[d]) /
-                            std::max({initial.momentum_scale, final_state.momentum_scale, 1e-300}));
+  // The momentum balance: the change less the external impulse of walls, prescribed velocities
+  // and gravity, along the directions that have no symmetry plane across them (its mirror images
+  // push on the bodies: the momentum along its normal is not conserved).
+  const MomentumBalance momentum = momentum_balance<Dim>(initial, final_state, simulation.model());
 
   out << "Summary of " << (spec.title.empty() ? spec.file.filename().string() : spec.title) << "\n";
   out << "  particles            " << simulation.particles().size() << " (" << Dim << "D)\n";
@@ -212,7 +281,7 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
         << relative_change(initial.total_energy(), final_state.total_energy(), energy_scale)
         << " (relative)\n";
   }
-  out << "  momentum change      " << momentum_drift << " (relative to sum m|v|)\n";
+  print_momentum_balance(out, momentum, unit_in_dimension("kg m/s", Dim));
   out << "  mass change          " << relative_change(initial.mass, final_state.mass, initial.mass)
       << " (relative)\n";
   if (checkpoints)

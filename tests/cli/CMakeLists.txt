@@ -45,6 +45,12 @@ add_test(NAME cli_interrupt_restart
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_interrupt_restart.sh $<TARGET_FILE:shard>
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/interrupt_restart)
 set_tests_properties(cli_interrupt_restart PROPERTIES LABELS "cli" TIMEOUT 300)
+# The [output] section: the diagnostics interval, the field selection, the tables as CSV and the
+# summary's momentum balance.
+add_test(NAME cli_output_section
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_output_section.sh $<TARGET_FILE:shard>
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output_section)
+set_tests_properties(cli_output_section PROPERTIES LABELS "cli" TIMEOUT 120)
 # `shard run --progress json`: the JSON Lines stream of docs/progress-stream.md.
 add_test(NAME cli_progress_json
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_progress_json.sh $<TARGET_FILE:shard>

@@ -3,7 +3,7 @@
 # "Checkpoints in runs"): the spall-1d sample with a checkpoint every 5e-7 s, run uninterrupted,
 # and run stopped part-way (run.max_steps = 700) then restarted with the case as written; every
 # output step of the two results is equal field for field (same thread count), and so are the
-# sidecars. Then what a restart refuses (a changed case, naming the difference; a shorter end
+# sidecars and the diagnostics rows written every 5e-8 s between the output steps. Then what a restart refuses (a changed case, naming the difference; a shorter end
 # time; no checkpoint), a later end time, "nothing to do", and the checks of the key.
 # Usage: test_restart.sh SHARD SOURCE_DIR WORK_DIR
 set -u
@@ -15,7 +15,7 @@ rm -rf "$work" && mkdir -p "$work"
 : "${OMP_NUM_THREADS:=2}"  # every run of the script with the same thread count
 export OMP_NUM_THREADS
 full="$work/full.toml"
-sed -e 's/^name = "spall-1d"$/name = "spall"\ncheckpoint_interval = 5e-7/' \
+sed -e 's/^name = "spall-1d"$/name = "spall"\ncheckpoint_interval = 5e-7\ndiagnostics_interval = 5e-8/' \
   "$source_dir/samples/spall-1d/spall-1d.toml" >"$full"
 part="$work/part.toml"
 sed -e 's/^dimension = 1$/dimension = 1\nmax_steps = 700/' "$full" >"$part"
@@ -48,6 +48,14 @@ done
 check "every output step ($steps) of the restarted run equals the uninterrupted run's, field for field" \
   test "$same" -eq "$steps" -a "$steps" -gt 5
 check "the sidecars are the same" cmp -s "$work/whole/spall.xdmf" "$work/split/spall.xdmf"
+"$shard" export "$work/whole/spall.h5" --table diagnostics --csv "$work/whole-diagnostics.csv" \
+  >/dev/null 2>&1
+"$shard" export "$work/split/spall.h5" --table diagnostics --csv "$work/split-diagnostics.csv" \
+  >/dev/null 2>&1
+check "the diagnostics rows of the diagnostics interval are the same, row for row" \
+  cmp -s "$work/whole-diagnostics.csv" "$work/split-diagnostics.csv"
+check "and there are more of them than output steps (5e-8 s against 2.5e-7 s)" \
+  test "$(wc -l <"$work/whole-diagnostics.csv")" -gt $((steps * 4))
 "$shard" info "$work/split/spall.h5" >"$work/info.out" 2>&1
 check "shard info reads the restarted result and checks every dataset" test $? -eq 0
 check "it says the run completed" grep -q "^  completed     yes" "$work/info.out"

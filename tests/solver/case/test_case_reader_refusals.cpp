@@ -2,6 +2,9 @@
 // problem (docs/case-file.md, "Error messages").
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "case_reader_test_support.hpp"
 
 namespace shard {
@@ -470,6 +473,40 @@ TEST(CaseReader, RefusesNegativeArtificialViscosityCoefficients) {
 TEST(CaseReader, RefusesANegativeOutputInterval) {
   expect_refused(replace(sod_case, "interval = 0.02", "interval = -0.02"), 34, "output.interval",
                  "must be >= 0 (got -0.02)");
+}
+
+TEST(CaseReader, RefusesADiagnosticsIntervalThatIsNotPositiveOrLongerThanTheOutputs) {
+  expect_refused(replace(sod_case, "interval = 0.02", "interval = 0.02\ndiagnostics_interval = 0"),
+                 35, "output.diagnostics_interval", "must be > 0 (got 0)");
+  expect_refused(
+      replace(sod_case, "interval = 0.02", "interval = 0.02\ndiagnostics_interval = 0.05"), 35,
+      "output.diagnostics_interval", "must not be longer than output.interval (0.02 s)");
+}
+
+TEST(CaseReader, ReadsTheDiagnosticsIntervalAndTheFieldsWithTheirLines) {
+  const CaseSpec spec = read_case_string(
+      replace(sod_case, "interval = 0.02",
+              "interval = 0.02\ndiagnostics_interval = 0.001\nfields = [\"pressure\",\n "
+              "\"velocity\"]"),
+      "sod.toml");
+  ASSERT_TRUE(spec.output.diagnostics_interval.has_value());
+  EXPECT_DOUBLE_EQ(*spec.output.diagnostics_interval, 0.001);
+  EXPECT_EQ(spec.output.fields, (std::vector<std::string>{"pressure", "velocity"}));
+  ASSERT_EQ(spec.output.field_positions.size(), 2u);
+  EXPECT_EQ(spec.output.field_positions[0].line, 36);
+  EXPECT_EQ(spec.output.field_positions[1].line, 37);
+}
+
+TEST(CaseReader, RefusesFieldsThatAreNotANonEmptyListOfDistinctNames) {
+  expect_refused(replace(sod_case, "interval = 0.02", "interval = 0.02\nfields = []"), 35,
+                 "output.fields", "expected a non-empty array of field names");
+  expect_refused(replace(sod_case, "interval = 0.02", "interval = 0.02\nfields = \"pressure\""), 35,
+                 "output.fields", "expected a non-empty array of field names");
+  expect_refused(replace(sod_case, "interval = 0.02", "interval = 0.02\nfields = [\"p\", 3]"), 35,
+                 "output.fields[1]", "expected a string");
+  expect_refused(replace(sod_case, "interval = 0.02",
+                         "interval = 0.02\nfields = [\"pressure\", \"pressure\"]"),
+                 35, "output.fields[1]", "given twice");
 }
 
 TEST(CaseReader, RefusesANegativeMaxSteps) {

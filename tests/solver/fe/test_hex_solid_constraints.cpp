@@ -197,6 +197,8 @@ TEST(HexSolidConstraints, ABlockDroppedOnARigidPlaneStaysOnItsSide) {
   EXPECT_GT(change.z(), 0.1 * std::abs(p0.z()));  // the wall stopped the block's bottom
   EXPECT_LT(change.x(), 0.0);                     // and its friction slowed it
   EXPECT_LT((change - impulse).norm(), 1e-12 * p0.norm());
+  // The part's own count of its constraints' impulse (the momentum balance's) is the same.
+  EXPECT_LT((block.constraint_impulse() - change).norm(), 1e-12 * p0.norm());
   // Coulomb: the tangential impulse is at most mu times the normal one.
   EXPECT_LE(std::abs(impulse.x()), 0.3 * impulse.z() * (1.0 + 1e-12));
   std::printf(
@@ -219,6 +221,13 @@ TEST(HexSolidConstraints, TheDrivenEndsWorkIsTheEnergyTheBarGains) {
     }
   bar.start();
   const HexSolidEnergies start = bar.energies();
+  const auto momentum = [&] {
+    Vec<3> p = Vec<3>::Zero();
+    for (std::size_t n = 0; n < bar.mesh().node_count(); ++n)
+      p += bar.mesh().m[n] * bar.mesh().v[n];
+    return p;
+  };
+  const Vec<3> p0 = momentum();
   const double T = 4.0 * L / std::sqrt(youngs_modulus() / kRho);
   double t = 0.0, largest_error = 0.0;
   while (t < 0.75 * T) {
@@ -244,6 +253,12 @@ TEST(HexSolidConstraints, TheDrivenEndsWorkIsTheEnergyTheBarGains) {
   EXPECT_NEAR(gained, expected, 0.03 * expected);
   EXPECT_NEAR(end.constraint_work, gained, 1e-3 * gained);
   EXPECT_LT(largest_error, 1e-3 * gained);
+  // The clamp's and the driven end's reactions are the bar's momentum change (their half kicks'
+  // impulses dt R / 2), to round-off against the driven end's impulse F t.
+  const Vec<3> change = momentum() - p0;
+  std::printf("driven bar: momentum change %.6g N s, the constraints' impulse %.6g N s\n",
+              change.x(), bar.constraint_impulse().x());
+  EXPECT_LT((bar.constraint_impulse() - change).norm(), 1e-9 * force * t);
 }
 
 }  // namespace

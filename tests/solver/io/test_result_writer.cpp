@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -376,6 +377,95 @@ TEST(ResultWriterRun, IntervalZeroWritesFirstAndLast) {
   EXPECT_EQ(file.time(0), 0.0);
   EXPECT_NEAR(file.time(1), 0.05, 1e-12);
   EXPECT_GT(simulation.step_index(), 1);
+}
+
+// A diagnostics interval finer than the output interval: a row at the first step reaching each
+// of its multiples and at every output step (one row where both fall on the same step), in
+// time order; the output steps are those the output interval alone gives.
+TEST(ResultWriterRun, ADiagnosticsIntervalAddsRowsBetweenTheOutputSteps) {
+  ScratchDirectory dir;
+  const double interval = 0.1, diagnostics = 0.025, end_time = 0.4;
+  Simulation<2> simulation(testing::tiny_gas_model<2>(4, end_time));
+  ResultWriter<2> writer(dir.path(), "gas", interval, "", "");
+  writer.set_diagnostics_interval(diagnostics);
+  TimeProbe<2> probe;
+  std::vector<Observer<2>*> observers{&writer, &probe};
+  run(simulation, std::span<Observer<2>* const>(observers));
+
+  // The first step reaching each multiple of either interval, and the start and the end.
+  const auto reaching = [&](double spacing) {
+    std::vector<double> times{probe.times.front()};
+    for (int m = 1; m * spacing < end_time * (1 - 1e-12); ++m)
+      for (double t : probe.times)
+        if (t >= m * spacing * (1 - 1e-9)) {
+          if (t > times.back()) times.push_back(t);
+          break;
+        }
+    if (probe.times.back() > times.back()) times.push_back(probe.times.back());
+    return times;
+  };
+  std::vector<double> rows = reaching(diagnostics);
+  for (double t : reaching(interval))
+    if (std::find(rows.begin(), rows.end(), t) == rows.end()) rows.push_back(t);
+  std::sort(rows.begin(), rows.end());
+
+  const ResultFile file(writer.h5_path());
+  EXPECT_EQ(file.times(), reaching(interval));
+  const DiagnosticsTable table = file.read_diagnostics();
+  ASSERT_EQ(table.rows, rows.size());
+  EXPECT_GT(table.rows, file.step_count() + 5);
+  for (std::size_t r = 0; r < table.rows; ++r)
+    EXPECT_EQ(table.at(r, table.column("time")), rows[r]) << "row " << r;
+  EXPECT_EQ(table.limit_reasons.size(), table.rows);
+  // Every output step has its row, matched by the solver step.
+  for (std::size_t k = 0; k < file.step_count(); ++k) {
+    const auto step = static_cast<double>(file.solver_step(k));
+    std::size_t matches = 0;
+    for (std::size_t r = 0; r < table.rows; ++r)
+      matches += table.at(r, table.column("step")) == step;
+    EXPECT_EQ(matches, 1u) << "output step " << k;
+  }
+  EXPECT_THROW(writer.set_diagnostics_interval(0.0), std::invalid_argument);
+}
+
+// A field selection writes the selected fields and the ones every result has, nothing else; the
+// available fields are those a full output step writes.
+TEST(ResultWriterRun, ASelectionWritesItsFieldsAndTheOnesEveryResultHas) {
+  ScratchDirectory dir;
+  Simulation<2> simulation(testing::tiny_gas_model<2>(4, 0.02));
+  const std::vector<std::string> available = ResultWriter<2>::available_fields(simulation);
+  ResultWriter<2> full(dir.path(), "full", 0.0, "", "");
+  full.write_step(simulation.particles(), simulation.diagnostics(), simulation.last_vote(),
+                  simulation.packages());
+  full.finish(true);
+  std::vector<std::string> written;
+  for (const auto& field : ResultFile(full.h5_path()).fields(0))
+    written.push_back(field.name);
+  EXPECT_EQ(written, available);
+
+  ResultWriter<2> some(dir.path(), "some", 0.0, "", "");
+  some.select_fields({"pressure", "velocity"});
+  std::vector<Observer<2>*> observers{&some};
+  run(simulation, std::span<Observer<2>* const>(observers));
+  const ResultFile file(some.h5_path());
+  ASSERT_EQ(file.step_count(), 2u);
+  std::vector<std::string> selected;
+  for (const auto& field : file.fields(1))
+    selected.push_back(field.name);
+  // In the fields' order: the particles' declarations (position first).
+  std::vector<std::string> expected;
+  for (const std::string& name : available)
+    if (name == "pressure" || name == "velocity" ||
+        std::find(std::begin(kAlwaysWrittenFields), std::end(kAlwaysWrittenFields), name) !=
+            std::end(kAlwaysWrittenFields))
+      expected.push_back(name);
+  EXPECT_EQ(selected, expected);
+  EXPECT_LT(selected.size(), available.size());
+  EXPECT_EQ(file.read_field(1, "pressure").values.size(), simulation.particles().size());
+  EXPECT_FALSE(file.has_dataset(1, "density"));
+  const std::string xdmf = read_text(some.xdmf_path());
+  EXPECT_EQ(xdmf.find("Name=\"density"), std::string::npos);
+  EXPECT_NE(xdmf.find("Name=\"pressure"), std::string::npos);
 }
 
 // A run that stops on an error keeps the last state and is marked completed = 0.

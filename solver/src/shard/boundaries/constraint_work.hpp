@@ -44,12 +44,44 @@ double constraint_work(std::span<const double> m, std::span<const Vec<Dim>> befo
   return work;
 }
 
+/// sum_i m_i (after_i - before_i) (N s), the impulse J the constraints gave the points with mass
+/// m_i, leaving out those whose `skip` entry is not zero (when `skip` is given): what the bodies'
+/// momentum change owes to the walls and prescribed velocities (the run summary's momentum
+/// balance, docs/results.md).
+template <int Dim>
+Vec<Dim> constraint_impulse(std::span<const double> m, std::span<const Vec<Dim>> before,
+                            std::span<const Vec<Dim>> after,
+                            std::span<const std::int32_t> skip = {}) {
+  double jx = 0.0, jy = 0.0, jz = 0.0;
+  const std::size_t n = m.size();
+#pragma omp parallel for reduction(+ : jx, jy, jz) schedule(static) if (parallel_worth(n))
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!skip.empty() && skip[i] != 0) continue;
+    const Vec<Dim> j = m[i] * (after[i] - before[i]);
+    jx += j[0];
+    if constexpr (Dim > 1) jy += j[1];
+    if constexpr (Dim > 2) jz += j[2];
+  }
+  Vec<Dim> impulse;
+  impulse[0] = jx;
+  if constexpr (Dim > 1) impulse[1] = jy;
+  if constexpr (Dim > 2) impulse[2] = jz;
+  return impulse;
+}
+
 /// The work over the particles of p that carry momentum (a stress particle moves with its
 /// velocity particles and carries none: simulation/diagnostics.hpp).
 template <int Dim>
 double constraint_work(const Particles<Dim>& p, std::span<const Vec<Dim>> before,
                        std::span<const Vec<Dim>> after) {
   return constraint_work<Dim>(p.m, before, after, p.stress_point);
+}
+
+/// The impulse over the particles of p that carry momentum.
+template <int Dim>
+Vec<Dim> constraint_impulse(const Particles<Dim>& p, std::span<const Vec<Dim>> before,
+                            std::span<const Vec<Dim>> after) {
+  return constraint_impulse<Dim>(p.m, before, after, p.stress_point);
 }
 
 }  // namespace shard

@@ -76,8 +76,9 @@ constexpr std::string_view body_keys[] = {"name",
 /// (fe/hex_solid.hpp), and a box is meshed, not filled.
 constexpr std::string_view sph_only_body_keys[] = {"continuum", "density", "pressure",
                                                    "specific_internal_energy"};
-constexpr std::string_view output_keys[] = {"checkpoint_interval", "interval", "name",
-                                            "progress_interval"};
+constexpr std::string_view output_keys[] = {
+    "checkpoint_interval", "diagnostics_interval", "fields", "interval", "name",
+    "progress_interval"};
 
 RunSpec read_run(const TableReader& document) {
   const toml::table* table = document.read_table("run");
@@ -589,6 +590,28 @@ OutputSpec read_output(const TableReader& document) {
   reader.read("name", output.name);
   reader.read("progress_interval", output.progress_interval, non_negative);
   output.checkpoint_interval = read_checkpoint_interval(reader);
+  if (reader.read("diagnostics_interval", output.diagnostics_interval, positive) &&
+      output.interval > 0.0 && *output.diagnostics_interval > output.interval)
+    reader.fail_at(*reader.find("diagnostics_interval"), "diagnostics_interval",
+                   "must not be longer than output.interval (" + format_number(output.interval) +
+                       " s): every output step has its diagnostics row already");
+  // The field names are the run's (the packages declare theirs): checked when it starts.
+  if (const toml::node* node = reader.find("fields")) {
+    const auto* array = node->as_array();
+    if (!array || array->empty())
+      reader.fail_at(*node, "fields", "expected a non-empty array of field names");
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const toml::node& entry = *array->get(i);
+      const std::string key = indexed("fields", i);
+      const auto* name = entry.as_string();
+      if (!name) reader.fail_at(entry, key, "expected a string, got " + type_name(entry));
+      if (std::find(output.fields.begin(), output.fields.end(), name->get()) != output.fields.end())
+        reader.fail_at(entry, key, "given twice");
+      output.fields.push_back(name->get());
+      output.field_positions.push_back({reader.file(), static_cast<int>(entry.source().begin.line),
+                                        static_cast<int>(entry.source().begin.column)});
+    }
+  }
   return output;
 }
 

@@ -273,6 +273,13 @@ struct OutputSpec {
   std::string name = "result";     ///< file stem: NAME.h5 and NAME.xdmf in the run directory
   double progress_interval = 1.0;  ///< wall-clock seconds between progress lines
   std::optional<CheckpointIntervalSpec> checkpoint_interval;  ///< none: no checkpoints
+  /// s between rows of the diagnostics and interface-force tables besides the output steps';
+  /// none: at the output steps only (io/result_writer.hpp, set_diagnostics_interval)
+  std::optional<double> diagnostics_interval;
+  /// The particle fields the output steps write besides the ones every result has; empty: all.
+  /// Checked against the run's fields when it starts (the packages declare theirs).
+  std::vector<std::string> fields;
+  std::vector<SourcePosition> field_positions;  ///< where each of `fields` is in the file
 };
 
 struct CaseSpec {

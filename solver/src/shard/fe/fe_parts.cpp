@@ -117,6 +117,8 @@ PackageTotals FeParts::totals() const {
     totals.kinetic_energy += energies.kinetic;
     totals.internal_energy += energies.internal;
     totals.boundary_work += energies.constraint_work;
+    for (int d = 0; d < 3; ++d)
+      totals.boundary_impulse[d] += part.constraint_impulse()[d];
   }
   return totals;
 }

@@ -105,6 +105,20 @@ double HexSolid::prescribed_power() const {
   return power;
 }
 
+Vec<3> HexSolid::prescribed_reaction() const {
+  Vec<3> reaction = Vec<3>::Zero();
+  for (std::size_t n = 0; n < mesh_.node_count(); ++n)
+    if (prescribed_[n]) reaction += constraint_force(n);
+  return reaction;
+}
+
+void HexSolid::add_constraint_effect(double half) {
+  constraint_work_ +=
+      constraint_work<3>(mesh_.m, v_before_constraints_, mesh_.v) + half * prescribed_power();
+  constraint_impulse_ += shard::constraint_impulse<3>(mesh_.m, v_before_constraints_, mesh_.v) +
+                         half * prescribed_reaction();
+}
+
 void HexSolid::add_wall(const FeWall& wall) {
   if (!(std::abs(wall.normal.norm() - 1.0) < 1e-12))
     throw std::invalid_argument("HexSolid::add_wall: the normal must be a unit vector");
@@ -279,9 +293,7 @@ void HexSolid::advance(double dt, double t) {
   constrain_velocities(mesh_.v);
   // The walls' impulses change v; the prescribed components' reaction R_n is taken out of a_n, so
   // its half kick's impulse is dt R_n / 2 (constraint_work.hpp: the impulse times v').
-  if (constrained)
-    constraint_work_ +=
-        constraint_work<3>(mesh_.m, v_before_constraints_, mesh_.v) + half * prescribed_power();
+  if (constrained) add_constraint_effect(half);
 #pragma omp parallel for schedule(static) if (parallel_worth(nn))
   for (std::size_t n = 0; n < nn; ++n)
     mesh_.x[n] += dt * mesh_.v[n];
@@ -376,9 +388,7 @@ void HexSolid::finish_step(double dt) {
   // The walls' impulses change v; the prescribed components' reaction R_{n+1} is taken out of
   // a_{n+1}, so its half kick's impulse is dt R_{n+1} / 2 (constraint_work.hpp: the impulse times
   // v').
-  if (constrained)
-    constraint_work_ +=
-        constraint_work<3>(mesh_.m, v_before_constraints_, mesh_.v) + half * prescribed_power();
+  if (constrained) add_constraint_effect(half);
 }
 
 HexSolidEnergies HexSolid::energies() const {
@@ -407,6 +417,7 @@ void HexSolid::save_state(StateArchive& archive, const std::string& prefix) cons
   archive.put(prefix + "hourglass_energy", hourglass_energy_);
   archive.put(prefix + "trace_D", trace_D_);
   archive.put_value(prefix + "constraint_work", constraint_work_);
+  archive.put(prefix + "constraint_impulse", std::vector<Vec<3>>{constraint_impulse_});
 }
 
 void HexSolid::restore_state(const StateArchive& archive, const std::string& prefix) {
@@ -434,6 +445,12 @@ void HexSolid::restore_state(const StateArchive& archive, const std::string& pre
   constraint_work_ = archive.contains(prefix + "constraint_work")
                          ? archive.get_value<double>(prefix + "constraint_work")
                          : 0.0;
+  constraint_impulse_ = Vec<3>::Zero();
+  if (archive.contains(prefix + "constraint_impulse")) {
+    std::vector<Vec<3>> impulse;
+    get("constraint_impulse", impulse, 1);
+    constraint_impulse_ = impulse[0];
+  }
   for (std::size_t k = 0; k < ne; ++k)
     geometry_[k] = hex_geometry(mesh_.element_positions(k));
   compute_forces();

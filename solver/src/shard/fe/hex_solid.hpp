@@ -126,6 +126,9 @@ class HexSolid {
   const std::vector<Vec<3>>& external_forces() const { return f_external_; }
 
   HexSolidEnergies energies() const;
+  /// The impulse (N s) the prescribed components and the rigid walls gave the nodes since the
+  /// start, counted as constraint_work is: the momentum change the part owes to them.
+  const Vec<3>& constraint_impulse() const { return constraint_impulse_; }
 
   /// Puts the state that decides the later steps under `prefix` in `archive` (for a checkpoint):
   /// the nodes' x, v and a, the external forces, the walls' forces (with walls), every field of the
@@ -160,6 +163,12 @@ class HexSolid {
   void constrain_velocities(std::vector<Vec<3>>& v) const;
   /// sum over the nodes of constraint_force(n) . v_n (W): the prescribed components' power.
   double prescribed_power() const;
+  /// sum over the nodes of constraint_force(n) (N): the prescribed components' reaction.
+  Vec<3> prescribed_reaction() const;
+  /// Adds the constraints' work and impulse of a half kick of `half` (s) to constraint_work_ and
+  /// constraint_impulse_: the velocity jump from v_before_constraints_ and the reaction's half
+  /// kick.
+  void add_constraint_effect(double half);
   void constrain_accelerations(std::vector<Vec<3>>& a) const;
   /// Applies the walls' rule (boundaries/kinematic_constraint.hpp) at time t to mesh_.v, adding
   /// each wall's impulse to wall_impulses_.
@@ -180,6 +189,7 @@ class HexSolid {
   std::vector<FeWall> walls_;
   std::vector<Vec<3>> wall_impulses_, wall_forces_;  ///< per wall, N s and N
   double constraint_work_ = 0.0;                     ///< J, HexSolidEnergies::constraint_work
+  Vec<3> constraint_impulse_ = Vec<3>::Zero();       ///< N s, constraint_impulse()
   std::vector<Vec<3>> v_before_constraints_;         ///< the nodes' velocities, m/s
   double step_end_time_ = 0.0;                       ///< t + dt of the step under way, s
   double touching_length_ = 0.0;  ///< the smallest element edge at the start, m (wall tolerance)

@@ -22,6 +22,9 @@ void save_resume_point(StateArchive& archive, const ResultResumePoint& point) {
     grids += grid;
     lengths.push_back(grid.size());
   }
+  archive.put_value("result/rows", static_cast<std::uint64_t>(point.rows));
+  archive.put_value("result/next_row_time", point.next_row_time);
+  archive.put_value("result/last_row_step", static_cast<std::int64_t>(point.last_row_step));
   archive.put_text("result/grids", grids);
   archive.put("result/grid_lengths", lengths);
 }
@@ -33,6 +36,15 @@ ResultResumePoint load_resume_point(const StateArchive& archive) {
   point.last_written_step = archive.get_value<std::int64_t>("result/last_written_step");
   point.shared_connectivity_size =
       archive.get_value<std::uint64_t>("result/shared_connectivity_size");
+  // A checkpoint from before the diagnostics interval wrote a row at each output step only.
+  const bool has_rows = archive.contains("result/rows");
+  point.rows = has_rows ? archive.get_value<std::uint64_t>("result/rows") : point.steps;
+  point.next_row_time =
+      has_rows ? archive.get_value<double>("result/next_row_time") : point.next_output_time;
+  point.last_row_step =
+      has_rows ? archive.get_value<std::int64_t>("result/last_row_step") : point.last_written_step;
+  if (point.rows < point.steps)
+    throw StateArchiveError("state entry result/rows counts fewer rows than result/steps");
   const std::string grids = archive.get_text("result/grids");
   std::vector<std::uint64_t> lengths;
   archive.get("result/grid_lengths", lengths);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdint>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -21,6 +22,8 @@ struct Column {
   std::vector<double> values;
   std::size_t stride = 1;
   std::size_t component = 0;
+  std::vector<std::string> text;               ///< a column of words instead (values empty)
+  const std::vector<double>* table = nullptr;  ///< values read from a table's instead of `values`
 };
 
 std::string header_for(std::string_view label, std::string_view unit) {
@@ -90,7 +93,11 @@ void write_columns(const std::filesystem::path& csv, const std::vector<Column>& 
     for (std::size_t c = 0; c < columns.size(); ++c) {
       if (c > 0) line += ',';
       const Column& column = columns[c];
-      append_number(line, column.values[i * column.stride + column.component]);
+      if (!column.text.empty())
+        line += column.text[i];
+      else
+        append_number(line, (column.table ? *column.table
+                                          : column.values)[i * column.stride + column.component]);
     }
     line += '\n';
     out << line;
@@ -212,6 +219,53 @@ void export_fe_csv(const std::filesystem::path& h5, std::optional<long> step,
     if (column.values.size() != rows * column.stride)
       throw std::runtime_error(h5.string() + ": FE part " + part + ": column " + column.header +
                                " does not have one value per " + (elements ? "element" : "node"));
+  write_columns(csv, columns, rows);
+}
+
+void export_table_csv(const std::filesystem::path& h5, ExportTable table,
+                      const std::filesystem::path& csv, bool overwrite) {
+  const ResultFile file(h5);
+  if (!overwrite && std::filesystem::exists(csv))
+    throw std::runtime_error("CSV file " + csv.string() +
+                             " exists; refusing to overwrite it (ask for overwrite to replace it)");
+  const DiagnosticsTable diagnostics = file.read_diagnostics();
+  std::vector<Column> columns;
+  const auto add_columns = [&](const DiagnosticsTable& from, std::size_t first, std::size_t last) {
+    for (std::size_t c = first; c < last; ++c)
+      columns.push_back({header_for(from.columns[c], from.units[c]),
+                         {},
+                         from.columns.size(),
+                         c,
+                         {},
+                         &from.values});
+  };
+  std::size_t rows = diagnostics.rows;
+  if (table == ExportTable::diagnostics) {
+    add_columns(diagnostics, 0, diagnostics.columns.size());
+    // The limit of each row, where every row has one (a killed run may leave the last without).
+    if (diagnostics.limit_reasons.size() == rows) {
+      columns.push_back({"limit", {}, 1, 0, diagnostics.limit_reasons});
+      std::vector<std::string> ids;
+      for (const std::int64_t id : diagnostics.limit_particle_ids)
+        ids.push_back(std::to_string(id));
+      columns.push_back({"limit_particle_id", {}, 1, 0, ids});
+    }
+    write_columns(csv, columns, rows);
+    return;
+  }
+  const DiagnosticsTable forces = file.read_interface_forces();
+  if (forces.columns.empty())
+    throw std::runtime_error(h5.string() +
+                             " has no interface forces (the run had no contacts, rigid planes or "
+                             "rigid surfaces)");
+  // Each row of the two tables is written at once; a run killed between them leaves one more
+  // diagnostics row.
+  rows = std::min(rows, forces.rows);
+  for (const char* name : {"step", "time"}) {
+    const std::size_t c = diagnostics.column(name);
+    add_columns(diagnostics, c, c + 1);
+  }
+  add_columns(forces, 0, forces.columns.size());
   write_columns(csv, columns, rows);
 }
 

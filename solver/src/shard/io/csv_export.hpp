@@ -29,4 +29,16 @@ void export_fe_csv(const std::filesystem::path& h5, std::optional<long> step,
                    const std::string& part, bool elements, const std::filesystem::path& csv,
                    bool overwrite = false);
 
+/// The tables `shard export --table` writes (docs/results.md, "CSV export").
+enum class ExportTable { diagnostics, interface_forces };
+
+/// Writes a table of result file `h5` to `csv`, one row per table row, headers "name[unit]":
+/// the diagnostics (every column, then the time-step limit and its particle id, "limit" and
+/// "limit_particle_id"), or the interface forces after the diagnostics' "step" and "time" of each
+/// row. Rows come at every output step and, with [output].diagnostics_interval, between them: a
+/// force history at the resolution the case asked for. Throws as export_csv does, and
+/// std::runtime_error when the result has no such table (a run without interfaces).
+void export_table_csv(const std::filesystem::path& h5, ExportTable table,
+                      const std::filesystem::path& csv, bool overwrite = false);
+
 }  // namespace shard

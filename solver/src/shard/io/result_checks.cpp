@@ -204,6 +204,11 @@ void check_diagnostics(const Where& where, const DiagnosticsTable& table, int di
     }
   check_unused_components(where, table.values, table.columns.size(), table.column("momentum_x"), 1,
                           dimension, table.columns);
+  // The external impulse, in results written since it was kept.
+  const auto impulse = std::find(table.columns.begin(), table.columns.end(), "external_impulse_x");
+  if (impulse != table.columns.end() && impulse + 3 <= table.columns.end())
+    check_unused_components(where, table.values, table.columns.size(),
+                            table.column("external_impulse_x"), 1, dimension, table.columns);
 }
 
 void check_broken_bonds(const Where& where, std::span<const std::int64_t> pairs,

@@ -95,8 +95,8 @@ void check_fragment_table(const Where& where, const DiagnosticsTable& table, std
 
 /// The diagnostics table of a `dimension`-D result: the documented columns; step, time and dt
 /// finite and >= 0, the time non-decreasing; the mass finite and >= 0; zeros in the unused
-/// momentum components (energies and momenta may be non-finite in the last state of a run
-/// stopped by a guard).
+/// momentum and external-impulse components (energies and momenta may be non-finite in the last
+/// state of a run stopped by a guard).
 void check_diagnostics(const Where& where, const DiagnosticsTable& table, int dimension);
 
 /// The broken bonds of a step, flattened (id_i, id_j) pairs: id_i < id_j, both ids of the step

@@ -43,8 +43,11 @@ ConservationDrift conservation_drift(const DiagnosticsTable& table) {
   drift.momentum_scale = max_abs(table.column("momentum_scale"));
   drift.momentum_relative = drift.momentum_scale > 0.0;
   const char* components[3] = {"momentum_x", "momentum_y", "momentum_z"};
+  const char* impulses[3] = {"external_impulse_x", "external_impulse_y", "external_impulse_z"};
   for (int d = 0; d < 3; ++d) {
-    const double dp = change(table.column(components[d]));
+    if (std::find(table.columns.begin(), table.columns.end(), impulses[d]) != table.columns.end())
+      drift.external_impulse[d] = change(table.column(impulses[d]));
+    const double dp = change(table.column(components[d])) - drift.external_impulse[d];
     drift.momentum[d] = drift.momentum_relative ? dp / drift.momentum_scale : dp;
   }
   return drift;
@@ -198,12 +201,25 @@ void print_result_info(const std::filesystem::path& h5, std::ostream& out_stream
           << std::scientific << std::setprecision(2) << std::setw(10) << drift.boundary_work
           << std::defaultfloat << " " << energy_unit
           << "  (by rigid walls and prescribed velocities; the balance is E less it)\n";
+    // With walls, prescribed velocities or gravity that gave an impulse, the balance is P - J.
     const char* axes = "xyz";
+    const bool pushed = std::any_of(drift.external_impulse.begin(), drift.external_impulse.end(),
+                                    [](double j) { return j != 0.0; });
     for (int d = 0; d < file.dimension(); ++d)
       print_drift_line(
-          out, std::string("momentum ") + axes[d], drift.momentum[d], drift.momentum_relative,
+          out, std::string(pushed ? "mom. bal. " : "momentum ") + axes[d], drift.momentum[d],
+          drift.momentum_relative,
           "max sum m|v| = " + with_precision(drift.momentum_scale, 4) + " " + momentum_unit,
           momentum_unit);
+    if (pushed) {
+      out << "    " << std::left << std::setw(14) << "ext. impulse" << std::right << " ("
+          << std::scientific << std::setprecision(2);
+      for (int d = 0; d < file.dimension(); ++d)
+        out << (d ? ", " : "") << drift.external_impulse[d];
+      out << std::defaultfloat << ") " << momentum_unit
+          << "  (by rigid walls, prescribed velocities and gravity; the balance is P less it; "
+             "along a symmetry plane's normal P is not conserved)\n";
+    }
     // The limit of the last row (a killed run can leave one row without its limit record).
     if (!table.limit_reasons.empty() && table.limit_reasons.size() == table.rows) {
       out << "  last time step " << with_precision(table.at(last, table.column("dt")), 4)

@@ -17,7 +17,9 @@ namespace shard {
 ///             W_b the boundaries' work: column boundary_work, zero in files that lack it), K
 ///             kinetic energy over all rows, so a run that starts with E_0 ~ 0 is measured
 ///             against its kinetic energy scale
-///   momentum: (P_last - P_0)_d / max_k (sum_i m_i |v_i|)_k, per component d < dimension
+///   momentum: (P_last - P_0 - J_last + J_0)_d / max_k (sum_i m_i |v_i|)_k, per component
+///             d < dimension: the momentum balance, J the external impulse of walls, prescribed
+///             velocities and gravity (columns external_impulse_*, zero in files that lack them)
 /// A scale that is zero leaves the drift as the absolute change (`*_relative` false).
 struct ConservationDrift {
   std::size_t rows = 0;
@@ -28,6 +30,8 @@ struct ConservationDrift {
   bool energy_relative = true;
   double boundary_work = 0.0;  ///< J, W_b over the rows (0 when the file has no such column)
   std::array<double, 3> momentum{0, 0, 0};
+  /// kg m/s, J over the rows (zero when the file has no such columns)
+  std::array<double, 3> external_impulse{0, 0, 0};
   double momentum_scale = 0.0;  ///< kg m/s, the denominator used
   bool momentum_relative = true;
 };

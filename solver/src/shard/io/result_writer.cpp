@@ -1,5 +1,6 @@
 #include "shard/io/result_writer.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -284,12 +285,23 @@ void write_broken_bonds(hid_t group, const std::string& group_path, const Partic
 /// What the packages hand over at an output step, written into the step's group: their fields
 /// (of the particle count only: none before the first rates) and, for their bonds, the field
 /// `fragment`, the fragments table and the broken bonds.
+/// Whether an output step writes the particle field `name` under the selection `fields`
+/// (empty: all; ResultWriter::select_fields).
+bool field_selected(std::span<const std::string> fields, std::string_view name) {
+  if (fields.empty()) return true;
+  if (std::find(std::begin(kAlwaysWrittenFields), std::end(kAlwaysWrittenFields), name) !=
+      std::end(kAlwaysWrittenFields))
+    return true;
+  return std::find(fields.begin(), fields.end(), name) != fields.end();
+}
+
 template <int Dim>
 class StepGroupOutputs final : public PackageOutputs<Dim> {
  public:
   StepGroupOutputs(hid_t file, hid_t group, const std::string& group_path,
                    const Particles<Dim>& particles, XdmfGrid& grid, std::vector<std::string>& names,
-                   std::vector<std::string>& fe_grids_xml, std::string h5_file_name)
+                   std::vector<std::string>& fe_grids_xml, std::string h5_file_name,
+                   std::span<const std::string> selection)
       : file_(file),
         group_(group),
         path_(group_path),
@@ -297,7 +309,8 @@ class StepGroupOutputs final : public PackageOutputs<Dim> {
         grid_(grid),
         names_(names),
         fe_grids_xml_(fe_grids_xml),
-        h5_file_name_(std::move(h5_file_name)) {}
+        h5_file_name_(std::move(h5_file_name)),
+        selection_(selection) {}
 
   /// The part's mesh under /fe_parts/NAME (at its first output step), its fields under
   /// STEP/fe/NAME/nodes and /elements, and its Hexahedron grid for the sidecar.
@@ -401,7 +414,7 @@ class StepGroupOutputs final : public PackageOutputs<Dim> {
  private:
   template <class T>
   void put(const FieldInfo& info, const std::vector<T>& values) {
-    if (values.size() != particles_.size()) return;
+    if (values.size() != particles_.size() || !field_selected(selection_, info.name)) return;
     write_field<Dim>(group_, path_, info, values, grid_);
     names_.emplace_back(info.name);
   }
@@ -414,6 +427,35 @@ class StepGroupOutputs final : public PackageOutputs<Dim> {
   std::vector<std::string>& names_;
   std::vector<std::string>& fe_grids_xml_;
   std::string h5_file_name_;
+  std::span<const std::string> selection_;
+};
+
+/// The names of the per-particle fields the packages hand over at an output step, in order.
+template <int Dim>
+class FieldNameOutputs final : public PackageOutputs<Dim> {
+ public:
+  explicit FieldNameOutputs(std::size_t particles) : particles_(particles) {}
+  void field(const FieldInfo& info, const std::vector<double>& values) override {
+    add(info, values.size());
+  }
+  void field(const FieldInfo& info, const std::vector<std::int32_t>& values) override {
+    add(info, values.size());
+  }
+  void field(const FieldInfo& info, const std::vector<Vec<Dim>>& values) override {
+    add(info, values.size());
+  }
+  void bonds(const BondList<Dim>& bonds, std::span<const double>) override {
+    if (bonds.particle_count() == particles_) names.emplace_back(fields::fragment.name);
+  }
+  void interface_force(const std::string&, const Vec<Dim>&) override {}
+
+  std::vector<std::string> names;
+
+ private:
+  void add(const FieldInfo& info, std::size_t size) {
+    if (size == particles_) names.emplace_back(info.name);
+  }
+  std::size_t particles_;
 };
 
 /// The packages' interface forces at an output step, in their order: names and forces.
@@ -512,6 +554,10 @@ ResultWriter<Dim>::ResultWriter(const std::filesystem::path& h5_path, double out
     throw std::invalid_argument("result writer: the resume point's sidecar has " +
                                 std::to_string(point.grids_xml.size()) + " grids for " +
                                 std::to_string(point.steps) + " output steps");
+  if (point.rows < point.steps)
+    throw std::invalid_argument(
+        "result writer: the resume point counts " + std::to_string(point.rows) +
+        " table rows for " + std::to_string(point.steps) + " output steps, each of which has one");
   hdf5::ErrorSilencer silence;
   const std::string where = h5_path_.string() + ": ";
   const hdf5::Handle access = hdf5::checksummed_format_access();
@@ -545,10 +591,10 @@ ResultWriter<Dim>::ResultWriter(const std::filesystem::path& h5_path, double out
   const auto truncate = [&](const char* name) {
     hdf5::Handle table = hdf5::open_dataset(root, name);
     std::vector<hsize_t> dims = hdf5::dataset_shape(table.get());
-    if (dims.empty() || dims[0] < point.steps)
+    if (dims.empty() || dims[0] < point.rows)
       throw std::runtime_error(where + name + " has fewer rows than the checkpoint's " +
-                               std::to_string(point.steps) + " output steps");
-    dims[0] = point.steps;
+                               std::to_string(point.rows));
+    dims[0] = point.rows;
     hdf5::check(H5Dset_extent(table.get(), dims.data()),
                 "HDF5: cannot truncate " + std::string(name) + " in " + h5_path_.string());
     return table;
@@ -562,6 +608,9 @@ ResultWriter<Dim>::ResultWriter(const std::filesystem::path& h5_path, double out
 
   grids_xml_ = point.grids_xml;
   next_output_time_ = point.next_output_time;
+  rows_ = point.rows;
+  next_row_time_ = point.next_row_time;
+  last_row_step_ = point.last_row_step;
   last_written_step_ = point.last_written_step;
   shared_connectivity_size_ = point.shared_connectivity_size;
   resumed_ = true;
@@ -584,7 +633,8 @@ void ResultWriter<Dim>::record_restart(const std::string& line) {
 template <int Dim>
 ResultResumePoint ResultWriter<Dim>::resume_point(bool with_grids) const {
   ResultResumePoint point{
-      steps_written(), next_output_time_, last_written_step_, shared_connectivity_size_, {}};
+      steps_written(), next_output_time_, last_written_step_, shared_connectivity_size_, {},
+      rows_,           next_row_time_,    last_row_step_};
   if (with_grids) point.grids_xml = grids_xml_;
   return point;
 }
@@ -633,16 +683,66 @@ void ResultWriter<Dim>::on_start(const Simulation<Dim>& simulation) {
   write_names(simulation.model());
   write_output(simulation);
   next_output_time_ = simulation.time() + interval_;
+  next_row_time_ = simulation.time() + diagnostics_interval_;
 }
 
 template <int Dim>
 void ResultWriter<Dim>::on_step(const Simulation<Dim>& simulation) {
-  if (!(interval_ > 0.0)) return;
   // A small tolerance so that a time a few ulps short of a multiple still counts as reaching it.
-  const double tolerance = 1e-9 * interval_;
-  if (simulation.time() < next_output_time_ - tolerance) return;
-  write_output(simulation);
-  next_output_time_ = interval_ * (std::floor(simulation.time() / interval_ + 1e-9) + 1.0);
+  const auto reached = [&](double next, double interval) {
+    return interval > 0.0 && simulation.time() >= next - 1e-9 * interval;
+  };
+  const auto next_multiple = [&](double interval) {
+    return interval * (std::floor(simulation.time() / interval + 1e-9) + 1.0);
+  };
+  if (reached(next_output_time_, interval_)) {
+    write_output(simulation);
+    next_output_time_ = next_multiple(interval_);
+  }
+  if (reached(next_row_time_, diagnostics_interval_)) {
+    if (simulation.step_index() != last_row_step_) append_rows(simulation);
+    next_row_time_ = next_multiple(diagnostics_interval_);
+  }
+}
+
+template <int Dim>
+void ResultWriter<Dim>::append_rows(const Simulation<Dim>& simulation) {
+  if (!file_.valid())
+    throw std::logic_error("result writer: " + h5_path_.string() + " is already finished");
+  hdf5::ErrorSilencer silence;
+  append_diagnostics(simulation.diagnostics(), simulation.last_vote());
+  append_interface_forces(simulation);  // flushes when there are interfaces
+  hdf5::check(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "HDF5: cannot flush " + h5_path_.string());
+}
+
+template <int Dim>
+void ResultWriter<Dim>::set_diagnostics_interval(double seconds) {
+  if (!(seconds > 0.0) || !std::isfinite(seconds))
+    throw std::invalid_argument("result writer: the diagnostics interval must be > 0 s, not " +
+                                std::to_string(seconds));
+  diagnostics_interval_ = seconds;
+}
+
+template <int Dim>
+void ResultWriter<Dim>::select_fields(std::vector<std::string> names) {
+  fields_ = std::move(names);
+}
+
+template <int Dim>
+bool ResultWriter<Dim>::selected(std::string_view name) const {
+  return field_selected(fields_, name);
+}
+
+template <int Dim>
+std::vector<std::string> ResultWriter<Dim>::available_fields(const Simulation<Dim>& simulation) {
+  std::vector<std::string> names;
+  simulation.particles().for_each_field(
+      [&](const FieldInfo& info, const auto&) { names.emplace_back(info.name); });
+  FieldNameOutputs<Dim> outputs(simulation.particles().size());
+  for (const auto& package : simulation.packages())
+    package->write_outputs(outputs);
+  names.insert(names.end(), outputs.names.begin(), outputs.names.end());
+  return names;
 }
 
 template <int Dim>
@@ -768,12 +868,13 @@ void ResultWriter<Dim>::write_step(const Particles<Dim>& particles, const Diagno
   grid.points = n;
   std::vector<std::string> names;
   particles.for_each_field([&](const FieldInfo& info, const auto& array) {
+    if (!selected(info.name)) return;
     write_field<Dim>(group.get(), group_path, info, array, grid);
     names.emplace_back(info.name);
   });
   std::vector<std::string> fe_grids_xml;
   StepGroupOutputs<Dim> outputs(file_.get(), group.get(), group_path, particles, grid, names,
-                                fe_grids_xml, h5_path_.filename().string());
+                                fe_grids_xml, h5_path_.filename().string(), fields_);
   for (const auto& package : packages)
     package->write_outputs(outputs);
   write_text(group.get(), fmt::kFieldsAttribute, names);
@@ -824,6 +925,8 @@ void ResultWriter<Dim>::write_step(const Particles<Dim>& particles, const Diagno
 template <int Dim>
 void ResultWriter<Dim>::append_diagnostics(const Diagnostics& diagnostics,
                                            const TimeStepVote& vote) {
+  ++rows_;
+  last_row_step_ = diagnostics.step;
   const auto row = diagnostics_row(diagnostics);
   append_row(diagnostics_.get(), H5T_NATIVE_DOUBLE, row.data(), fmt::kDiagnosticsDataset);
 

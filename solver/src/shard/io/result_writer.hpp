@@ -10,6 +10,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "shard/io/hdf5_support.hpp"
@@ -29,6 +30,11 @@ struct ResultResumePoint {
   long last_written_step = -1;               ///< solver step of the last output; -1: none
   std::size_t shared_connectivity_size = 0;  ///< length of /connectivity
   std::vector<std::string> grids_xml;        ///< the sidecar's grid of each kept output step
+  /// rows of the diagnostics, time-step limit and interface-force tables written (the output
+  /// steps' and the diagnostics interval's)
+  std::size_t rows = 0;
+  double next_row_time = 0.0;  ///< s: the time of the next row of the diagnostics interval
+  long last_row_step = -1;     ///< solver step of the last row; -1: none
 };
 
 /// Writes a run's results as it goes. Output at t = 0 (on_start), at the first step at or past
@@ -37,6 +43,12 @@ struct ResultResumePoint {
 /// one interval and never corrupts what was written. Every dataset carries a Fletcher32 checksum
 /// and the file's metadata the 1.8 format's checksums, so that readers detect damaged bytes
 /// (docs/results.md, "Integrity"). Not copyable (it owns the open file).
+/// The particle fields every output step writes, whatever [output].fields selects: the
+/// positions (the XDMF geometry), the ids (broken bonds are id pairs), the bodies (the plugin's
+/// blocks), the masses (the fragments' masses) and the fragments (the plugin's fragment filters).
+inline constexpr std::string_view kAlwaysWrittenFields[] = {"position", "id", "body", "mass",
+                                                            "fragment"};
+
 template <int Dim>
 class ResultWriter final : public Observer<Dim> {
  public:
@@ -57,6 +69,19 @@ class ResultWriter final : public Observer<Dim> {
   ~ResultWriter() override;
   ResultWriter(const ResultWriter&) = delete;
   ResultWriter& operator=(const ResultWriter&) = delete;
+
+  /// Rows of the diagnostics, time-step limit and interface-force tables also at the first step
+  /// at or past each multiple of `seconds` (> 0), besides those of the output steps (a contact
+  /// time wants a finer force history than the fields; [output].diagnostics_interval). Before
+  /// the run starts; throws std::invalid_argument for a value that is not finite and > 0.
+  void set_diagnostics_interval(double seconds);
+  /// Writes only these particle fields at each output step, besides those every result has
+  /// (kAlwaysWrittenFields: the readers, the plugin and `shard fragments` need them), in the
+  /// fields' order; empty: all ([output].fields). Before the run starts.
+  void select_fields(std::vector<std::string> names);
+  /// The names of the particle fields an output step of `simulation` would write, in order,
+  /// the selection left aside.
+  static std::vector<std::string> available_fields(const Simulation<Dim>& simulation);
 
   void on_start(const Simulation<Dim>& simulation) override;
   void on_step(const Simulation<Dim>& simulation) override;
@@ -98,6 +123,10 @@ class ResultWriter final : public Observer<Dim> {
 
  private:
   void write_output(const Simulation<Dim>& simulation);
+  /// A row of each table from the simulation's state, between output steps; then a flush.
+  void append_rows(const Simulation<Dim>& simulation);
+  /// Whether the field is one the output steps write (the selection's or an always-written one).
+  bool selected(std::string_view name) const;
   void append_diagnostics(const Diagnostics& diagnostics, const TimeStepVote& vote);
   void append_interface_forces(const Simulation<Dim>& simulation);
   void write_sidecar() const;
@@ -114,8 +143,13 @@ class ResultWriter final : public Observer<Dim> {
   std::size_t shared_connectivity_size_ = 0;  ///< length of /connectivity; 0: not written yet
   std::vector<std::string> grids_xml_;        ///< one XDMF grid per output step
   double next_output_time_ = 0.0;
-  long last_written_step_ = -1;  ///< solver step of the last output; -1: none yet
-  bool resumed_ = false;         ///< reopened for a restart: on_start writes nothing
+  double diagnostics_interval_ = 0.0;  ///< s; 0: rows at the output steps only
+  double next_row_time_ = 0.0;
+  std::size_t rows_ = 0;             ///< rows of the tables written
+  long last_row_step_ = -1;          ///< solver step of the last row; -1: none yet
+  std::vector<std::string> fields_;  ///< the selection; empty: all
+  long last_written_step_ = -1;      ///< solver step of the last output; -1: none yet
+  bool resumed_ = false;             ///< reopened for a restart: on_start writes nothing
 };
 
 extern template class ResultWriter<1>;

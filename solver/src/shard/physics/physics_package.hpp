@@ -74,6 +74,9 @@ struct PackageTotals {
   /// J, the work the package's own constraints did on its bodies since the start (an FE part's
   /// prescribed components and walls: boundaries/constraint_work.hpp)
   double boundary_work = 0.0;
+  /// kg m/s, the impulse the package's own constraints gave its bodies since the start
+  /// (Diagnostics::external_impulse)
+  std::array<double, 3> boundary_impulse{0, 0, 0};
 };
 
 /// One field of a mesh part at an output step: its declaration and its values per node or per

@@ -17,7 +17,10 @@ std::array<double, kDiagnosticsColumns.size()> diagnostics_row(const Diagnostics
           d.internal_energy,
           d.potential_energy,
           d.total_energy(),
-          d.boundary_work};
+          d.boundary_work,
+          d.external_impulse[0],
+          d.external_impulse[1],
+          d.external_impulse[2]};
 }
 
 template <int Dim>

@@ -25,6 +25,11 @@ struct Diagnostics {
   /// J, the work the rigid walls, rigid surfaces and prescribed velocities did on the particles
   /// since the run's start (boundaries/constraint_work.hpp).
   double boundary_work = 0.0;
+  /// kg m/s, the impulse the bodies received from outside since the run's start: the rigid
+  /// walls', rigid surfaces' and prescribed velocities' (boundaries/constraint_work.hpp, an FE
+  /// part's too) and gravity's, sum_steps M g dt. A run conserves momentum - external_impulse,
+  /// except along the normal of a symmetry plane, whose mirror images push on the bodies.
+  std::array<double, 3> external_impulse{0, 0, 0};
   double total_energy() const { return kinetic_energy + internal_energy + potential_energy; }
   /// J, E - W_b: what a run that conserves energy keeps constant while its boundaries do work.
   double energy_balance() const { return total_energy() - boundary_work; }
@@ -35,7 +40,7 @@ struct DiagnosticsColumn {
   std::string_view name;
   std::string_view unit;
 };
-inline constexpr std::array<DiagnosticsColumn, 13> kDiagnosticsColumns{{
+inline constexpr std::array<DiagnosticsColumn, 16> kDiagnosticsColumns{{
     {"step", "1"},
     {"time", "s"},
     {"dt", "s"},
@@ -49,6 +54,9 @@ inline constexpr std::array<DiagnosticsColumn, 13> kDiagnosticsColumns{{
     {"potential_energy", "J"},
     {"total_energy", "J"},
     {"boundary_work", "J"},
+    {"external_impulse_x", "kg m/s"},
+    {"external_impulse_y", "kg m/s"},
+    {"external_impulse_z", "kg m/s"},
 }};
 
 /// The row for kDiagnosticsColumns, in order.

@@ -97,6 +97,7 @@ Simulation<Dim>::Simulation(Model<Dim> model)
   evaluate_rates();
   vote_for_time_step(0.0);
   first_dt_ = vote_.dt;
+  particle_mass_ = measure_diagnostics(p).mass;
   initial_energy_ = total_energy(check_);
   // The FE parts' kinetic and internal energies count as the particles' do.
   double kinetic = check_.kinetic_energy, internal = check_.internal_energy;
@@ -285,6 +286,8 @@ void Simulation<Dim>::step() {
   integrator_.kick(p, dt);
   constrain_velocities(dt);
   end_step(dt);
+  // Gravity's impulse on the particles over the step: both half kicks add m g dt / 2.
+  external_impulse_ += particle_mass_ * dt * model_.gravity;
 
   time_ += dt;
   ++step_;
@@ -366,6 +369,7 @@ void Simulation<Dim>::constrain_drift(double dt) {
   constraint_before_.assign(v_half.begin(), v_half.end());
   boundaries.constrain_drift(model_.particles, v_half, time_, dt, plane_forces_, surface_forces_);
   boundary_work_ += constraint_work<Dim>(model_.particles, constraint_before_, v_half);
+  external_impulse_ += constraint_impulse<Dim>(model_.particles, constraint_before_, v_half);
   follow_velocities(v_half);
 }
 
@@ -389,6 +393,7 @@ void Simulation<Dim>::constrain_velocities(double dt) {
   model_.boundaries.constrain_velocity(model_.particles, time_ + dt, plane_forces_,
                                        surface_forces_);
   boundary_work_ += constraint_work<Dim>(model_.particles, constraint_before_, v);
+  external_impulse_ += constraint_impulse<Dim>(model_.particles, constraint_before_, v);
   for (auto* forces : {&plane_forces_, &surface_forces_})
     for (Vec<Dim>& force : *forces)
       force /= dt;  // the step's impulses, as forces
@@ -424,9 +429,13 @@ Diagnostics Simulation<Dim>::diagnostics() const {
     d.kinetic_energy += totals.kinetic_energy;
     d.internal_energy += totals.internal_energy;
     d.boundary_work += totals.boundary_work;
+    for (int k = 0; k < 3; ++k)
+      d.external_impulse[k] += totals.boundary_impulse[k];
   }
   d.potential_energy += stored;
   d.boundary_work += boundary_work_;
+  for (int k = 0; k < Dim; ++k)
+    d.external_impulse[k] += external_impulse_[k];
   d.time = time_;
   d.dt = step_ > 0 ? vote_.dt : 0.0;
   d.step = step_;

@@ -139,6 +139,9 @@ class Simulation {
   double initial_energy_ = 0.0;         // J
   double energy_scale_ = 0.0;           // J, K_0 + |U_0| + |P_0|
   double boundary_work_ = 0.0;  // J, the constraints' work on the particles (constraint_work.hpp)
+  // kg m/s, the constraints' and gravity's impulse on the particles (Diagnostics::external_impulse)
+  Vec<Dim> external_impulse_ = Vec<Dim>::Zero();
+  double particle_mass_ = 0.0;  // kg, the momentum-carrying particles' (constant over a run)
   std::vector<Vec<Dim>> constraint_before_;  // the velocities before a constraint
   double time_ = 0.0;
   long step_ = 0;

@@ -42,6 +42,8 @@ void Simulation<Dim>::save_state(StateArchive& archive) const {
   archive.put_value("guards/initial_energy", initial_energy_);
   archive.put_value("guards/energy_scale", energy_scale_);
   archive.put_value("guards/boundary_work", boundary_work_);
+  archive.put("guards/external_impulse",
+              std::vector<double>(external_impulse_.data(), external_impulse_.data() + Dim));
   archive.put("boundaries/plane_forces", plane_forces_);
   archive.put("boundaries/surface_forces", surface_forces_);
   model_.particles.for_each_field([&](const FieldInfo& info, const auto& values) {
@@ -97,6 +99,19 @@ void Simulation<Dim>::restore_state(const StateArchive& archive) {
   boundary_work_ = archive.contains("guards/boundary_work")
                        ? archive.get_value<double>("guards/boundary_work")
                        : 0.0;
+  // The same for the external impulse (a checkpoint from before it was kept).
+  external_impulse_ = Vec<Dim>::Zero();
+  if (archive.contains("guards/external_impulse")) {
+    std::vector<double> impulse;
+    archive.get("guards/external_impulse", impulse);
+    if (impulse.size() != static_cast<std::size_t>(Dim))
+      throw StateArchiveError("state entry guards/external_impulse has " +
+                              std::to_string(impulse.size()) + " values for " +
+                              std::to_string(Dim));
+    for (int k = 0; k < Dim; ++k)
+      external_impulse_[k] = impulse[static_cast<std::size_t>(k)];
+  }
+  particle_mass_ = measure_diagnostics(model_.particles).mass;
   archive.get("boundaries/plane_forces", plane_forces_);
   archive.get("boundaries/surface_forces", surface_forces_);
   model_.particles.for_each_field([&](const FieldInfo& info, auto& values) {
