@@ -63,7 +63,7 @@ TEST(CaseKeyCatalogue, CountsTheKeysOfEachTable) {
   EXPECT_EQ(keys_in("detonations"), 4u);
   EXPECT_EQ(keys_in("burn"), 2u);
   EXPECT_EQ(keys_in("initial_cracks"), 3u);
-  EXPECT_EQ(keys_in("output"), 4u);
+  EXPECT_EQ(keys_in("output"), 6u);
 }
 
 TEST(CaseKeyCatalogue, GivesUnitsDefaultsAndRequiredInPlainText) {
