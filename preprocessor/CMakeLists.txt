@@ -15,8 +15,9 @@ if(Gmsh_FOUND AND NOT TARGET Gmsh::Gmsh)
     INTERFACE_INCLUDE_DIRECTORIES "${GMSH_INCLUDE_DIR}")
 endif()
 
-# CGAL 5.5 is header-only and heavy to compile: it is used in exactly three translation units,
-# triangle_mesh_reader.cpp, mesh_self_intersections.cpp and surface_inside_test.cpp.
+# CGAL 5.5 is header-only and heavy to compile: it is used in exactly four translation units,
+# triangle_mesh_reader.cpp, mesh_self_intersections.cpp, surface_inside_test.cpp and
+# surface_distance.cpp.
 find_package(CGAL REQUIRED)
 set_package_properties(CGAL PROPERTIES TYPE REQUIRED URL "https://www.cgal.org"
   PURPOSE "STL, OBJ, OFF and PLY import and inside tests (preprocessor)")
@@ -41,6 +42,11 @@ add_library(shard_preprocessor
   src/shard/preprocessor/triangle_mesh_reader.cpp
   src/shard/preprocessor/mesh_self_intersections.cpp
   src/shard/preprocessor/surface_inside_test.cpp
+  src/shard/preprocessor/surface_distance.cpp
+  src/shard/preprocessor/primitive_distance.cpp
+  src/shard/preprocessor/level_set_grid.cpp
+  src/shard/preprocessor/particle_relaxation.cpp
+  src/shard/preprocessor/relaxed_fill.cpp
   src/shard/preprocessor/geometry.cpp
   src/shard/preprocessor/shape_fill.cpp
   src/shard/preprocessor/contact_builder.cpp

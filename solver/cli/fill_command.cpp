@@ -24,8 +24,11 @@ CLI::App* add_fill_command(CLI::App& app, FillOptions& options) {
                    "element size for CAD and .geo files)")
       ->required()
       ->check(CLI::PositiveNumber);
-  command->add_option("-m,--method", options.method, "lattice (cubic), hcp or mesh")
-      ->check(CLI::IsMember({"lattice", "hcp", "mesh"}));
+  command
+      ->add_option("-m,--method", options.method,
+                   "lattice (cubic), hcp, mesh, or relaxed (the cubic lattice relaxed to fit the "
+                   "surface)")
+      ->check(CLI::IsMember({"lattice", "hcp", "mesh", "relaxed"}));
   command->add_option("--scale", options.scale, "metres per file unit (0.001 for mm)")
       ->check(CLI::PositiveNumber);
   command
@@ -89,6 +92,15 @@ int fill_geometry(const FillOptions& options, std::ostream& out) {
   out << std::setprecision(6);
   if (method == FillMethod::mesh) {
     out << "  cells               " << geometry.mesh->cell_count() << "\n";
+  } else if (fill.relaxation) {
+    const RelaxationReport& r = *fill.relaxation;
+    out << "  kernel volume       " << fill.raw_volume << " m^3 (sum of 1 / sum_j W_ij), error "
+        << std::setprecision(3) << r.volume_error << " before the correction\n";
+    out << "  relaxation          " << r.iterations << " iterations, residual " << r.residual_before
+        << " -> " << r.residual_after << ", " << r.seconds << " s\n";
+    out << "  surface error       RMS " << r.surface_before.rms << " -> " << r.surface_after.rms
+        << ", max " << r.surface_before.max << " -> " << r.surface_after.max
+        << " spacings (outer layer from half a spacing in: lattice -> relaxed)\n";
   } else {
     out << "  lattice volume      " << fill.raw_volume << " m^3 (particles x volume per lattice "
         << "point), error " << std::setprecision(3) << relative(fill.raw_volume)

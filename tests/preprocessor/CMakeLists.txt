@@ -21,3 +21,5 @@ shard_add_test(test_run_estimate SOURCES test_run_estimate.cpp LABELS unit)
 shard_add_test(test_polygon_triangulation SOURCES test_polygon_triangulation.cpp LABELS unit)
 find_package(CGAL REQUIRED)
 shard_add_test(test_off_file SOURCES test_off_file.cpp LABELS unit LIBRARIES CGAL::CGAL)
+# The body-fitted particle relaxation and the relaxed fill (meshes written by the tests).
+shard_add_test(test_particle_relaxation SOURCES test_particle_relaxation.cpp LABELS unit)

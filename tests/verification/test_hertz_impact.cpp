@@ -16,7 +16,7 @@
 // Accepted (issue 29): the contact time within 10 % and the peak force within 15 % when the
 // contact spans at least three spacings (a >= 3 s; the sample has a = 3.1 s). Measured: see the
 // printed lines and the comments below; half and a quarter of the shells, and a lattice, are run
-// too.
+// too, and the relaxed fill (fill = "relaxed").
 
 #include <gtest/gtest.h>
 
@@ -158,6 +158,24 @@ TEST(HertzImpact, FewerShells) {
   const Impact five = drop(coarse, hertz);
   EXPECT_NEAR(five.contact_time / hertz.contact_time, 1.0, 0.15);
   EXPECT_NEAR(five.peak_force / hertz.peak_force, 1.0, 0.15);
+}
+
+// The same quarter sphere on the relaxed fill (fill = "relaxed", preprocessor/relaxed_fill.hpp):
+// the cubic lattice of one octant relaxed in the sphere's level set with the three coordinate
+// planes as mirrors, mirrored into the ball, so that the quarter model's symmetry planes lie
+// between particles as the polar fill's do. Issue 29's acceptance: contact time within 10 %, peak
+// force within 15 %. Measured (Release, one thread): 8388 particles in the quarter, 1089 steps,
+// contact time +4.4 %, peak force -7.1 %, rebound -1.8 % (the lattice: -32.9 % and +27.9 %,
+// above); 43 s with the relaxation.
+TEST(HertzImpact, RelaxedFillMeetsHertz) {
+  CaseSpec spec = sample();
+  const Hertz hertz = hertz_for(spec);
+  spec.bodies.at(0).shape.fill = FillMethod::relaxed;
+  const Impact relaxed = drop(spec, hertz);
+  EXPECT_NEAR(relaxed.contact_time / hertz.contact_time, 1.0, 0.10);
+  EXPECT_NEAR(relaxed.peak_force / hertz.peak_force, 1.0, 0.15);
+  EXPECT_GT(relaxed.rebound, 0.8 * hertz.V);
+  EXPECT_LE(relaxed.rebound, 1.0 * hertz.V);
 }
 
 // Two equal spheres meeting at +-V through the penalty contact (contact/body_contact.hpp): by

@@ -244,11 +244,29 @@ TEST(CaseReaderShapes, RefusesBothCentres) {
                        "base_centre", "give either centre or base_centre, not both");
 }
 
+TEST(CaseReaderShapes, ReadsTheRelaxedFillOfSpheresAndCylinders) {
+  EXPECT_EQ(
+      read_shape_of(3, R"({ type = "sphere", centre = [0, 0, 0], radius = 1, fill = "relaxed" })")
+          .fill,
+      FillMethod::relaxed);
+  EXPECT_EQ(read_shape_of(3, R"({ type = "cylinder", centre = [0, 0, 0], axis = "z", )"
+                             R"(radius = 1, length = 2, fill = "relaxed" })")
+                .fill,
+            FillMethod::relaxed);
+}
+
 TEST(CaseReaderShapes, RefusesFillMethodsTheShapeDoesNotTake) {
   expect_shape_refused(3, R"({ type = "sphere", centre = [0, 0, 0], radius = 1, fill = "mesh" })",
                        "fill",
                        "fill = 'mesh' is not for type = 'sphere' shapes (they take 'lattice', "
+                       "'hcp', 'polar' or 'relaxed')");
+  // The relaxed fill is 3D: not for discs, nor for boxes (a lattice fits them).
+  expect_shape_refused(2, R"({ type = "disc", centre = [0, 0], radius = 1, fill = "relaxed" })",
+                       "fill",
+                       "fill = 'relaxed' is not for type = 'disc' shapes (they take 'lattice', "
                        "'hcp' or 'polar')");
+  expect_shape_refused(3, R"({ min = [0, 0, 0], max = [1, 1, 1], fill = "relaxed" })", "fill",
+                       "fill = 'relaxed' is not for type = 'box' shapes");
   expect_shape_refused(2, R"({ type = "disc", centre = [0, 0], radius = 1, fill = "mesh" })",
                        "fill",
                        "fill = 'mesh' is not for type = 'disc' shapes (they take 'lattice', "

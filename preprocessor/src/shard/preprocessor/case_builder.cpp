@@ -103,6 +103,9 @@ BodyFill<2> fill_area_file_shape(const BodySpec& body) {
   options.spacing = body.spacing;
   const PlanarShape planar = load_planar_shape(shape.path, options);
   const FillMethod method = shape.fill;
+  if (method == FillMethod::relaxed)
+    throw std::invalid_argument("body '" + body.name +
+                                "': the relaxed fill fills 3D bodies only, not a planar shape");
   AreaFill fill =
       method == FillMethod::mesh
           ? fill_area_mesh(planar.mesh)

@@ -12,6 +12,10 @@ constexpr double kBytesPerParticle = 2 * 24 + 8 + 24;
 constexpr double kBytesPerCandidate = 24 + 1;
 /// Bytes of a cell's moments in a mesh fill (volume and centroid).
 constexpr double kBytesPerCell = 32;
+/// Bytes a particle costs the relaxation besides (particle_relaxation.cpp): its signed distance,
+/// distance moved, normal, force, its copy and images for the cell list (reserved twice), and
+/// the cell list's index and sort entries.
+constexpr double kBytesPerRelaxedParticle = 8 + 8 + 24 + 24 + 2 * 24 + 8 + 4;
 }  // namespace
 
 FillEstimate estimate_fill(const Geometry& geometry, FillMethod method, double spacing) {
@@ -29,6 +33,8 @@ FillEstimate estimate_fill(const Geometry& geometry, FillMethod method, double s
   const double candidates = size.prod() / point_volume;
   estimate.particles = geometry.volume / point_volume;
   estimate.bytes = candidates * kBytesPerCandidate + estimate.particles * kBytesPerParticle;
+  if (method == FillMethod::relaxed)
+    estimate.bytes += estimate.particles * kBytesPerRelaxedParticle;
   return estimate;
 }
 

@@ -5,7 +5,8 @@
 // (shape_fill.hpp: the candidates, 24 bytes each, and their inside flags, 1 byte) and keeps the
 // points inside (24 bytes, up to twice that while the vector grows), each with its volume (8
 // bytes), and the particle set writer copies the positions once more (24 bytes); a mesh fill holds
-// each cell's moments (32 bytes) beside the particles.
+// each cell's moments (32 bytes) beside the particles; a relaxed fill is the cubic lattice's and
+// the relaxation's work arrays (124 bytes a particle, particle_relaxation.hpp).
 
 #include "shard/preprocessor/geometry.hpp"
 #include "shard/preprocessor/memory_check.hpp"

@@ -7,6 +7,7 @@
 #include "shard/preprocessor/case_vector.hpp"
 #include "shard/preprocessor/lattice_fill.hpp"
 #include "shard/preprocessor/polar_fill.hpp"
+#include "shard/preprocessor/relaxed_fill.hpp"
 #include "shard/preprocessor/staggered_fill.hpp"
 
 namespace shard {
@@ -36,7 +37,8 @@ PrimitiveFill<Dim> fill_box_shape(const BoxShape<Dim>& box, FillMethod fill, dou
   refuse_fill(fill, box.describe());
 }
 
-/// A round shape on the cubic or hcp lattice, or on rings (and shells).
+/// A round shape on the cubic or hcp lattice, on rings (and shells), or relaxed (a sphere or
+/// cylinder).
 template <class Shape>
 PrimitiveFill<Shape::dimension> fill_round_shape(const Shape& shape, FillMethod fill,
                                                  double spacing) {
@@ -47,6 +49,10 @@ PrimitiveFill<Shape::dimension> fill_round_shape(const Shape& shape, FillMethod 
       return fill_primitive_lattice(shape, LatticeType::hcp, spacing);
     case FillMethod::polar:
       return fill_polar(shape, spacing);
+    case FillMethod::relaxed:
+      if constexpr (std::is_same_v<Shape, SphereShape> || std::is_same_v<Shape, CylinderShape>)
+        return fill_relaxed(shape, spacing);
+      break;
     case FillMethod::mesh:
       break;
   }

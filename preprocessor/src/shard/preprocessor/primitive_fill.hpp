@@ -4,11 +4,13 @@
 // filled (shape_fill.hpp) but with an exact inside test instead of a surface mesh. The polar fill
 // of round shapes is in polar_fill.hpp.
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
 #include "shard/preprocessor/lattice_points.hpp"
 #include "shard/preprocessor/primitive_shape.hpp"
+#include "shard/preprocessor/relaxation_report.hpp"
 
 namespace shard {
 
@@ -22,6 +24,8 @@ struct PrimitiveFill {
   /// (the lattice point's volume; spacing^Dim for a polar fill), before any correction. Its error
   /// against shape_volume measures how well the spacing resolves the shape.
   double raw_volume = 0.0;
+  /// The relaxed fill's report (relaxed_fill.hpp); empty for the other fills.
+  std::optional<RelaxationReport> relaxation;
 };
 
 /// The lattice points of type (at nearest-neighbour distance spacing) that the shape contains,

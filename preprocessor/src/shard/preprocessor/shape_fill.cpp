@@ -5,6 +5,7 @@
 
 #include "shard/preprocessor/fill_resolution.hpp"
 #include "shard/preprocessor/planar_inside_test.hpp"
+#include "shard/preprocessor/relaxed_fill.hpp"
 #include "shard/preprocessor/surface_inside_test.hpp"
 
 namespace shard {
@@ -74,6 +75,8 @@ ShapeFill fill_shape(const Geometry& geometry, FillMethod method, double spacing
       return fill_lattice(geometry, LatticeType::hcp, spacing);
     case FillMethod::mesh:
       return fill_mesh(geometry);
+    case FillMethod::relaxed:
+      return fill_relaxed(geometry, spacing);
     case FillMethod::polar:
       break;
   }

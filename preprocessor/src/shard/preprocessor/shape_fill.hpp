@@ -3,6 +3,7 @@
 // surface, or one per cell of its volume mesh. Each particle carries its own volume; a body's
 // particle masses are its density times these volumes.
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,11 +11,12 @@
 #include "shard/case/case_kinds.hpp"
 #include "shard/preprocessor/geometry.hpp"
 #include "shard/preprocessor/lattice_points.hpp"
+#include "shard/preprocessor/relaxation_report.hpp"
 
 namespace shard {
 
-/// "lattice", "hcp" or "mesh" (the names of the case file and of `shard fill --method`,
-/// kFillMethodNames of case/case_kinds.hpp).
+/// "lattice", "hcp", "mesh", "polar" or "relaxed" (the names of the case file and of `shard fill
+/// --method`, kFillMethodNames of case/case_kinds.hpp).
 std::string_view to_string(FillMethod method);
 
 /// A filled shape.
@@ -27,6 +29,8 @@ struct ShapeFill {
   /// error against shape_volume measures how well the particles resolve the shape.
   double raw_volume = 0.0;
   double spacing = 0.0;  ///< m, the lattice spacing (0 for a mesh fill)
+  /// The relaxed fill's report (relaxed_fill.hpp); empty for the other fills.
+  std::optional<RelaxationReport> relaxation;
 };
 
 /// Lattice points inside the shape's surface at nearest-neighbour distance spacing. The particle
@@ -40,7 +44,8 @@ ShapeFill fill_lattice(const Geometry& geometry, LatticeType type, double spacin
 /// Throws std::invalid_argument when the geometry has no volume mesh or a cell has no volume.
 ShapeFill fill_mesh(const Geometry& geometry);
 
-/// fill_lattice or fill_mesh by method; spacing is ignored by the mesh fill. Throws
+/// fill_lattice, fill_mesh or fill_relaxed (relaxed_fill.hpp) by method; spacing is ignored by
+/// the mesh fill. Throws
 /// std::invalid_argument for the polar fill (round primitive shapes only, polar_fill.hpp).
 ShapeFill fill_shape(const Geometry& geometry, FillMethod method, double spacing);
 

@@ -43,21 +43,24 @@ inline constexpr NameTable<ShapeType, 8> kShapeTypeNames{{{
 }}};
 static_assert(is_complete(kShapeTypeNames, 8));
 
-/// bodies[].shape.fill, and `shard fill --method` (lattice, hcp, mesh): how a shape is filled.
+/// bodies[].shape.fill, and `shard fill --method` (lattice, hcp, mesh, relaxed): how a shape is
+/// filled.
 enum class FillMethod {
   lattice,  ///< simple cubic lattice (square in 2D)
   hcp,      ///< hexagonal close-packed lattice (hexagonal in 2D)
   mesh,     ///< one particle per volume-mesh cell, at its centroid, with its volume (files)
   polar,    ///< rings about the axis (cylinder, disc, annulus; preprocessor/polar_fill.hpp)
+  relaxed,  ///< a lattice relaxed to fit the surface (files, sphere, cylinder; relaxed_fill.hpp)
 };
 
-inline constexpr NameTable<FillMethod, 4> kFillMethodNames{{{
+inline constexpr NameTable<FillMethod, 5> kFillMethodNames{{{
     {FillMethod::lattice, "lattice"},
     {FillMethod::hcp, "hcp"},
     {FillMethod::mesh, "mesh"},
     {FillMethod::polar, "polar"},
+    {FillMethod::relaxed, "relaxed"},
 }}};
-static_assert(is_complete(kFillMethodNames, 4));
+static_assert(is_complete(kFillMethodNames, 5));
 
 /// bodies[].velocity_profile.type (VelocityProfileSpec, case_spec.hpp).
 enum class VelocityProfileType {

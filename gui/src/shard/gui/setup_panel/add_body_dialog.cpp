@@ -125,7 +125,7 @@ AddBodyDialog::AddBodyDialog(int dimension, const QStringList& materials, QStrin
   spacing_ = new QLineEdit("0.0005", this);
   velocity_ = new QLineEdit(zeros(dimension), this);
   fill_ = new QComboBox(this);
-  fill_->addItems({"", "lattice", "hcp", "polar", "mesh"});
+  fill_->addItems({"", "lattice", "hcp", "polar", "relaxed", "mesh"});
   fill_->setToolTip("How the shape is filled (docs/case-file.md, shape.fill); empty: the lattice");
 
   auto* form = new QFormLayout;

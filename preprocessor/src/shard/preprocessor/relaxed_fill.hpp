@@ -1,0 +1,36 @@
+#pragma once
+// The relaxed fill (fill = "relaxed"): the cubic lattice fill of a closed surface, relaxed into a
+// body-fitted distribution (particle_relaxation.hpp), so that a curved body's outer layer
+// follows its surface half a spacing in instead of a staircase. For geometry files (their
+// triangle surface: STL, OBJ, OFF, PLY, and CAD solids as Gmsh meshes them) and for a ball,
+// spherical shell, cylinder or tube (docs/preprocessor.md, "Relaxed fill").
+
+#include "shard/preprocessor/geometry.hpp"
+#include "shard/preprocessor/particle_relaxation.hpp"
+#include "shard/preprocessor/primitive_fill.hpp"
+#include "shard/preprocessor/shape_fill.hpp"
+
+namespace shard {
+
+/// fill_lattice (cubic) relaxed in the geometry's triangle surface (surface_distance.hpp). The
+/// volumes add up to geometry.volume; raw_volume is the sum of the kernel volumes, and
+/// fill.relaxation the report. Throws as fill_lattice does.
+ShapeFill fill_relaxed(const Geometry& geometry, double spacing,
+                       const RelaxationOptions& options = {});
+
+/// A ball or shell: the cubic lattice of one octant, at ((i + 1/2) s, (j + 1/2) s, (k + 1/2) s)
+/// from the centre, relaxed with the three coordinate planes through the centre as mirrors, then
+/// mirrored into the other seven octants. So the fill is mirror-symmetric about those planes, as
+/// the polar fill is, and a quarter or an eighth model on symmetry planes through the centre
+/// (case_builder.hpp keeps a side) gets the relaxed octants. options.mirrors is ignored. Throws
+/// std::invalid_argument for spacing <= 0, too many points, or a spacing that does not resolve
+/// the shape (fill_resolution.hpp).
+PrimitiveFill<3> fill_relaxed(const SphereShape& sphere, double spacing,
+                              const RelaxationOptions& options = {});
+
+/// A cylinder or tube: fill_primitive_lattice (cubic), relaxed whole in its exact signed
+/// distance. Throws as fill_primitive_lattice does.
+PrimitiveFill<3> fill_relaxed(const CylinderShape& cylinder, double spacing,
+                              const RelaxationOptions& options = {});
+
+}  // namespace shard

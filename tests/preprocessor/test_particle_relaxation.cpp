@@ -1,0 +1,170 @@
+// Body-fitted particle relaxation (particle_relaxation.hpp): relaxed in a sphere's triangle mesh
+// (an icosahedron subdivided four times, written as STL), the outer layer stands half a spacing
+// under the surface much more closely than the cubic lattice's staircase does, and the kernel
+// volumes add up to the enclosed volume; a uniform lattice in a box is nearly a fixed point;
+// without the surface's half support the outer layer drifts out onto the surface.
+
+#include "shard/preprocessor/particle_relaxation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <utility>
+
+#include "geometry_test_support.hpp"
+#include "shard/preprocessor/relaxed_fill.hpp"
+#include "shard/preprocessor/surface_distance.hpp"
+
+namespace shard {
+namespace {
+
+using test::ScratchDirectory;
+
+/// A sphere of radius R about the origin: an icosahedron whose triangles are split into four
+/// levels times, the new vertices pushed out onto the sphere; oriented outwards.
+TriangleSurface icosphere(double R, int levels) {
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  TriangleSurface s;
+  for (const auto& v : {Vec<3>(-1, t, 0), Vec<3>(1, t, 0), Vec<3>(-1, -t, 0), Vec<3>(1, -t, 0),
+                        Vec<3>(0, -1, t), Vec<3>(0, 1, t), Vec<3>(0, -1, -t), Vec<3>(0, 1, -t),
+                        Vec<3>(t, 0, -1), Vec<3>(t, 0, 1), Vec<3>(-t, 0, -1), Vec<3>(-t, 0, 1)})
+    s.vertices.push_back(R * v.normalized());
+  s.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                 {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                 {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                 {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for (int level = 0; level < levels; ++level) {
+    std::map<std::pair<int, int>, int> middle;
+    const auto mid = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      const auto [it, added] = middle.try_emplace(key, static_cast<int>(s.vertices.size()));
+      if (added) s.vertices.push_back(R * (s.vertices[a] + s.vertices[b]).normalized());
+      return it->second;
+    };
+    std::vector<std::array<int, 3>> finer;
+    for (const auto& [a, b, c] : s.triangles) {
+      const int ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+      finer.insert(finer.end(), {{a, ab, ca}, {b, bc, ab}, {c, ca, bc}, {ab, bc, ca}});
+    }
+    s.triangles = std::move(finer);
+  }
+  return s;
+}
+
+/// The sphere of radius 1 m as an STL file, loaded.
+Geometry sphere_geometry(const ScratchDirectory& dir) {
+  test::write_text(dir / "sphere.stl", test::stl_text(icosphere(1.0, 4)));
+  return load_geometry(dir / "sphere.stl", {});
+}
+
+void print(const char* what, const RelaxationReport& r, std::size_t particles) {
+  std::printf(
+      "[ info ] %s: %zu particles, %d iterations, %.2f s, residual %.3g -> %.3g\n"
+      "         surface error RMS %.4f -> %.4f, max %.4f -> %.4f spacings (%zu -> %zu in the "
+      "layer), kernel volume error %+.4f\n",
+      what, particles, r.iterations, r.seconds, r.residual_before, r.residual_after,
+      r.surface_before.rms, r.surface_after.rms, r.surface_before.max, r.surface_after.max,
+      r.surface_before.layer, r.surface_after.layer, r.volume_error);
+}
+
+// The sphere mesh at R = 10 s. Measured (Release): 4224 particles, 400 iterations, residual 0.121
+// -> 0.0038; surface error RMS 0.280 (lattice) -> 0.140 (relaxed) spacings, max 0.45 -> 0.48
+// (the max is of a particle of the second layer within a spacing of the surface); kernel volume
+// error -0.9 %. (At R = 8 s the RMS falls only to 0.19 of 0.29: the coarser, the more the
+// curvature tells.)
+TEST(ParticleRelaxation, SphereMeshOuterLayerFitsTheSurface) {
+  ScratchDirectory dir;
+  const Geometry geometry = sphere_geometry(dir);
+  const double s = 0.1;
+  const ShapeFill fill = fill_relaxed(geometry, s);
+  ASSERT_TRUE(fill.relaxation);
+  const RelaxationReport& r = *fill.relaxation;
+  print("sphere mesh", r, fill.x.size());
+  // The lattice's figure is the lattice fill's own.
+  const ShapeFill lattice = fill_lattice(geometry, LatticeType::cubic, s);
+  const SurfaceDistance surface(geometry.surface);
+  const SurfaceError staircase = surface_error(lattice.x, s, surface);
+  EXPECT_DOUBLE_EQ(staircase.rms, r.surface_before.rms);
+  EXPECT_EQ(lattice.x.size(), fill.x.size());
+  EXPECT_LT(r.residual_after, 0.1 * r.residual_before);
+  // Accepted: the relaxed outer layer's RMS error at most 0.6 of the lattice's.
+  EXPECT_LT(r.surface_after.rms, 0.6 * r.surface_before.rms);
+  // Accepted: the kernel volumes within 2 % of the enclosed volume.
+  EXPECT_LT(std::abs(r.volume_error), 0.02);
+  EXPECT_NEAR(r.kernel_volume, (1.0 + r.volume_error) * geometry.volume, 1e-9 * geometry.volume);
+  double total = 0.0;
+  for (const double v : fill.volume)
+    total += v;
+  EXPECT_NEAR(total, geometry.volume, 1e-9 * geometry.volume);
+  for (const Vec<3>& x : fill.x) {
+    Vec<3> normal;
+    EXPECT_LE(surface(x, normal), 1e-9) << "a particle outside the surface";
+  }
+}
+
+/// 10^3 particles of the cubic lattice filling the unit box, the first layer half a spacing in.
+std::vector<Vec<3>> box_lattice(double s) {
+  std::vector<Vec<3>> x;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      for (int k = 0; k < 10; ++k)
+        x.emplace_back(s * (i + 0.5), s * (j + 0.5), s * (k + 0.5));
+  return x;
+}
+
+// A uniform lattice whose outer layer stands half a spacing in: the surface's half support
+// cancels the boundary's pull. Measured: residual 0.062 with it, 0.86 without (a sphere's lattice
+// has 0.12); after 20 iterations the particles moved 0.026 spacings RMS, 0.13 at most. (A simple
+// cubic lattice is an equilibrium of the relaxation but not its minimum: left to run for hundreds
+// of iterations the box's lattice rearranges, as any repulsive packing would.)
+TEST(ParticleRelaxation, UniformLatticeInABoxIsNearlyAFixedPoint) {
+  const double s = 0.1, L = 1.0;
+  const SurfaceDistance surface(test::box_surface(Vec<3>::Zero(), Vec<3>::Constant(L)));
+  std::vector<Vec<3>> x = box_lattice(s);
+  const std::vector<Vec<3>> start = x;
+  std::vector<double> volume;
+  RelaxationOptions options;
+  options.max_iterations = 20;
+  const RelaxationReport r = relax_particles(x, volume, s, L * L * L, surface, options);
+  print("box lattice", r, x.size());
+  double largest = 0.0, sum2 = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double d = (x[i] - start[i]).norm() / s;
+    largest = std::max(largest, d);
+    sum2 += d * d;
+  }
+  const double rms = std::sqrt(sum2 / static_cast<double>(x.size()));
+  std::printf("[ info ] box lattice: moved RMS %.4f, max %.4f spacings\n", rms, largest);
+
+  std::vector<Vec<3>> y = box_lattice(s);
+  options.surface_term = false;
+  options.max_iterations = 0;
+  const RelaxationReport without = relax_particles(y, volume, s, L * L * L, surface, options);
+  std::printf("[ info ] box lattice without the surface term: residual %.4f\n",
+              without.residual_before);
+  EXPECT_LT(r.residual_before, 0.1 * without.residual_before);
+  EXPECT_LT(rms, 0.05);
+  EXPECT_LT(largest, 0.2);
+  EXPECT_LT(r.surface_after.rms, 0.05);
+}
+
+// The ball of radius 10 s, relaxed (its octant on three mirrors): with the surface's half support
+// the outer layer stands 0.4 s in (RMS error 0.12 s, the lattice's 0.28 s); without it the layer
+// is drawn out onto the surface (measured RMS 0.50: every particle of the layer at the surface).
+TEST(ParticleRelaxation, WithoutTheSurfaceTermTheOuterLayerDrifts) {
+  const SphereShape sphere(Vec<3>::Zero(), 1.0);
+  const PrimitiveFill<3> with = fill_relaxed(sphere, 0.1);
+  print("ball", *with.relaxation, with.x.size());
+  RelaxationOptions options;
+  options.surface_term = false;
+  const PrimitiveFill<3> without = fill_relaxed(sphere, 0.1, options);
+  print("ball without the surface term", *without.relaxation, without.x.size());
+  EXPECT_LT(with.relaxation->surface_after.rms, 0.2);
+  EXPECT_GT(without.relaxation->surface_after.rms, 0.4);
+  EXPECT_GT(without.relaxation->surface_after.rms, 2.0 * with.relaxation->surface_after.rms);
+}
+
+}  // namespace
+}  // namespace shard
