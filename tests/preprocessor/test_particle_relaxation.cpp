@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "geometry_test_support.hpp"
+#include "shard/preprocessor/primitive_distance.hpp"
 #include "shard/preprocessor/relaxed_fill.hpp"
 #include "shard/preprocessor/surface_distance.hpp"
 
@@ -164,6 +165,30 @@ TEST(ParticleRelaxation, WithoutTheSurfaceTermTheOuterLayerDrifts) {
   EXPECT_LT(with.relaxation->surface_after.rms, 0.2);
   EXPECT_GT(without.relaxation->surface_after.rms, 0.4);
   EXPECT_GT(without.relaxation->surface_after.rms, 2.0 * with.relaxation->surface_after.rms);
+}
+
+// A cylinder of radius 6 s and length 20 s, relaxed whole in its exact signed distance (its rims
+// are edges). Measured: 2240 particles, 400 iterations, 2.6 s, residual 0.14 -> 0.0037, surface
+// error RMS 0.196 -> 0.116 spacings, kernel volume error -1.6 %. Accepted: the relaxed layer's RMS
+// error at most 0.75 of the lattice's, the kernel volumes within 3 %.
+TEST(ParticleRelaxation, CylinderOuterLayerFitsTheSurface) {
+  const double s = 0.05;
+  const CylinderShape cylinder(Vec<3>::Zero(), Vec<3>::UnitZ(), 0.3, 1.0);
+  const PrimitiveFill<3> fill = fill_relaxed(cylinder, s);
+  ASSERT_TRUE(fill.relaxation);
+  const RelaxationReport& r = *fill.relaxation;
+  print("cylinder", r, fill.x.size());
+  EXPECT_LT(r.surface_after.rms, 0.75 * r.surface_before.rms);
+  EXPECT_LT(std::abs(r.volume_error), 0.03);
+  double total = 0.0;
+  for (const double v : fill.volume)
+    total += v;
+  EXPECT_NEAR(total, cylinder.volume(), 1e-9 * cylinder.volume());
+  const CylinderDistance surface(cylinder);
+  for (const Vec<3>& x : fill.x) {
+    Vec<3> normal;
+    EXPECT_LE(surface(x, normal), 1e-9) << "a particle outside the cylinder";
+  }
 }
 
 }  // namespace

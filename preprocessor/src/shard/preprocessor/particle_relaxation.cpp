@@ -14,14 +14,16 @@ namespace shard {
 
 namespace {
 
-/// The level-set grid's step, in spacings: fine enough that the kernel (h = 1.3 s) is integrated
-/// over the outside by the midpoint rule to a fraction of a percent.
+/// The level-set grid's step, in spacings; its cells are the quadrature of the outside integral.
+/// (On the ball of radius 10 s, a grid of s/4 changed the relaxed surface error by 0.001 s; the
+/// field of S on s/2 nodes instead of s/4 ones raised its RMS from 0.12 s to 0.18 s.)
 constexpr double kGridStep = 0.5;
 /// The largest move of a particle in one iteration, in smoothing lengths.
 constexpr double kMaxStep = 0.2;
-/// The descent step beta / h^2 while no particle would move more than kMaxStep h: about a third
-/// of 1 / k for the stiffness k = 2 s^3 |W''(0)| = 1.9 / h^2 of a particle displaced in a uniform
-/// lattice (h = 1.3 s), safe for the coupled modes of neighbours too.
+/// The descent step beta / h^2 while no particle would move more than kMaxStep h. For comparison,
+/// 1 / k = 0.53 h^2 for the stiffness k = 2 s^3 |W''(0)| = 1.9 / h^2 of one particle displaced in
+/// a uniform lattice (h = 1.3 s); measured on the ball of radius 10 s, 0.5 h^2 and 1.0 h^2 let
+/// the residual grow, 0.2 h^2 lets it fall steadily.
 constexpr double kStepCoefficient = 0.2;
 
 /// The 3D Wendland C2 kernel at smoothing length h.

@@ -8,16 +8,16 @@
 //
 // Every particle is pushed by a constant background pressure, the zero-order consistency residual
 // of the kernel sum,
-//   F_i = -2 (sum_j V_j grad_i W_ij + G(d_i) n_i),
-// which vanishes where the particles are uniform (sum_j V_j grad W_ij is then the gradient of a
-// constant). V_j = s^3, W the Wendland C2 kernel (kernels/wendland_c2.hpp) at h = 1.3 s. The
-// surface, the level set phi (signed_distance.hpp), supplies the part of the kernel's support
-// beyond it that no particle fills: for a particle at depth d = -phi under the surface, with the
-// outward normal n, the integral of V grad_i W over the half space beyond the tangent plane is,
-// by the divergence theorem, n times the kernel's integral over that plane,
-//   G(d) = 2 pi int_d^2h W(r) r dr,
-// so the outer layer is not sucked out towards the surface but settles half a spacing under it.
-// F_i is minus the gradient of sum_ij W_ij plus a surface potential, so the relaxation is a
+//   F_i = -2 (sum_j V_j grad_i W_ij + S(x_i)),   S(x) = int_outside grad_x W(x - y) dy,
+// which vanishes where the particles are uniform up to the surface (the sum over the particles and
+// the integral over the outside together are the gradient of a constant). V_j = s^3, W the
+// Wendland C2 kernel (kernels/wendland_c2.hpp) at h = 1.3 s. S is the part of the kernel's support
+// beyond the surface that no particle fills: without it the outer layer is sucked out onto the
+// surface. The surface is the level set phi (signed_distance.hpp) on a grid of step s/2
+// (level_set_grid.hpp); S is the midpoint rule over its cells, each weighted by the fraction of it
+// outside at the centroid of that part, and depends on x alone, so it is integrated once at the
+// nodes of a grid of step s/4 in the band near the surface and interpolated trilinearly. F_i is
+// minus the gradient of sum_ij W_ij plus a potential of the surface, so the relaxation is a
 // descent to a minimum: each iteration moves x_i by beta F_i, beta = min(0.2 h^2, 0.2 h / max_i
 // |F_i|), so that no particle moves more than 0.2 h; a particle that leaves the body is projected
 // back onto the surface along the normal, x_i - phi n_i (the paper's level-set constraint). It
@@ -27,11 +27,11 @@
 // of a plane see their mirror images, and one that crosses it is reflected back, so that the
 // relaxed part may be mirrored into the whole body.
 //
-// Volumes afterwards are the kernel volumes V~_i = 1 / (sum_j W_ij + Gamma(d_i) / s^3), with
-// Gamma(d) the kernel's integral over the half space beyond the surface (so the outer layer is
-// not given twice its share), scaled by V / sum_i V~_i so that they add up to the shape's exact
-// volume V: the scaling keeps the body's mass exact, the kernel volumes keep a particle's share
-// proportional to the room it has. Their sum's error against V is reported.
+// Volumes afterwards are the kernel volumes V~_i = 1 / (sum_j W_ij + int_outside W(x_i - y) dy /
+// s^3) (the second term, the support beyond the surface, so that the outer layer is not given
+// twice its share), scaled by V / sum_i V~_i so that they add up to the shape's exact volume V:
+// the scaling keeps the body's mass exact, as every other fill does, and the kernel volumes keep a
+// particle's share proportional to the room it has. Their sum's error against V is reported.
 
 #include <span>
 #include <vector>
@@ -51,7 +51,7 @@ struct RelaxationOptions {
   double smoothing_ratio = 1.3;  ///< h / s
   int max_iterations = 400;
   double residual_drop = 0.01;  ///< stop when the residual is this fraction of the lattice's
-  /// The surface's half support G(d) in the force (off only to show what it does: without it
+  /// The surface term S in the force (off only to show what it does: without it
   /// the outer layer drifts out onto the surface).
   bool surface_term = true;
   /// Mutually perpendicular planes (at most three), or none.
