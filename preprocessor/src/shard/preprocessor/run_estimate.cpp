@@ -68,7 +68,8 @@ double particle_set_count(const std::filesystem::path& path) {
   return static_cast<double>(shape[0]);
 }
 
-/// Lattice points per spacing^Dim of a fill method (1 for the cubic lattice and the polar fill).
+/// Lattice points per spacing^Dim of a fill method (1 for the cubic lattice, the polar fill and
+/// the relaxed fill, which keeps the cubic lattice's points).
 double points_per_cell(FillMethod fill, int dimension) {
   if (fill != FillMethod::hcp) return 1.0;
   return dimension == 3 ? std::numbers::sqrt2 : 2.0 / std::numbers::sqrt3;
