@@ -50,7 +50,7 @@ TEST(CaseKeyCatalogue, CountsTheKeysOfEachTable) {
   // The rows of docs/case-file.md's tables, counted by hand (the failure section's two tables:
   // Johnson-Cook's 5 rows with D1 ... D5 as five keys, then Grady-Kipp's 5).
   EXPECT_EQ(keys_in(""), 15u);
-  EXPECT_EQ(keys_in("run"), 15u);
+  EXPECT_EQ(keys_in("run"), 16u);
   EXPECT_EQ(keys_in("artificial_viscosity"), 5u);
   EXPECT_EQ(keys_in("materials"), 9u);
   EXPECT_EQ(keys_in("materials.damage"), 11u);
@@ -169,9 +169,11 @@ TEST(CaseKeyCatalogue, GivesEachShapeTypesKeysPerDimension) {
 
 TEST(CaseKeyCatalogue, TooltipHasMeaningTypeUnitDefaultAndAllowed) {
   const std::string text = tooltip_text(*find_case_key_doc("run.end_time"));
-  EXPECT_EQ(text,
-            "Simulated time at which the run stops.\nType: number\nUnit: s\nDefault: required\n"
-            "Allowed: > 0");
+  EXPECT_EQ(
+      text,
+      "Simulated time at which the run stops (with stop_when: at the latest).\nType: number\nUnit: "
+      "s\nDefault: required\n"
+      "Allowed: > 0");
   // "–" (no unit) is left out.
   EXPECT_EQ(tooltip_text(*find_case_key_doc("run.dimension")).find("Unit:"), std::string::npos);
 }
