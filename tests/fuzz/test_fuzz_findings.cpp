@@ -11,11 +11,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
 #include <limits>
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "shard/case/particle_set_header.hpp"
 #include "shard/io/hdf5_superblock.hpp"
@@ -479,6 +481,64 @@ TEST_F(FuzzFindings, PlyHeadersAreCheckedBeforeCgalReadsThem) {
                   ": cannot read it as PLY: PLY header line 3 claims 1000000000000 elements, more "
                   "than the 14 bytes after the header can hold (truncated?)");
   }
+}
+
+/// A copy of the 1D shock tube result of the fuzzers' corpus in `folder`, with the bytes at
+/// the given offsets replaced.
+std::filesystem::path damaged_result(const std::filesystem::path& folder, const std::string& name,
+                                     std::initializer_list<std::pair<std::streamoff, char>> bytes) {
+  const char* root = std::getenv("SHARD_SOURCE_DIR");
+  if (root == nullptr) root = SHARD_DEFAULT_SOURCE_DIR;
+  const auto path = folder / name;
+  std::filesystem::copy_file(std::filesystem::path(root) / "tests" / "fuzz" / "corpus" /
+                                 "result_reader" / "shock-tube-1d.h5",
+                             path, std::filesystem::copy_options::overwrite_existing);
+  std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
+  for (const auto& [offset, value] : bytes) {
+    file.seekp(offset);
+    file.put(value);
+  }
+  return path;
+}
+
+// Result files' superblocks are checked before HDF5 opens them (io/hdf5_superblock.hpp), as
+// particle sets' are: results since the HDF5 1.8 format have a version 2 superblock with a
+// checksum. In Release, HDF5 1.10 refused each of these damages too, but with its own words
+// ("bad byte number in an address", "bad object header version number" once the file was open);
+// a version byte damaged to 0 is one HDF5 would read in the format without checksums.
+TEST_F(FuzzFindings, ADamagedResultSuperblockIsRefusedBeforeHdf5OpensIt) {
+  const auto good = damaged_result(folder_, "good.h5", {});
+  EXPECT_EQ(hdf5::check_superblock(good).version, 2);
+  EXPECT_NO_THROW((void)ResultFile(good));
+  const auto refused = [](const std::filesystem::path& path, const std::string& problem) {
+    EXPECT_EQ(refusal([&] { (void)ResultFile(path); }), path.string() + ": superblock: " + problem);
+  };
+  // The version byte (offset 8) damaged to 0 or 1: the bytes after it are a version 2 one's.
+  refused(damaged_result(folder_, "v0.h5", {{8, '\0'}}),
+          "the superblock's version is 0, but its bytes 9 to 12 are not the zeros of that format "
+          "(8, 8, 0, 0): a damaged version byte");
+  refused(damaged_result(folder_, "v1.h5", {{8, '\1'}}),
+          "the superblock's version is 1, but its bytes 9 to 12 are not the zeros of that format "
+          "(8, 8, 0, 0): a damaged version byte");
+  refused(damaged_result(folder_, "v7.h5", {{8, '\7'}}),
+          "the superblock's version is 7, not the 2 this format is written in (damaged, or not "
+          "written by this build)");
+  // A byte of the end-of-file address, and one of the root group's address: the checksum.
+  refused(damaged_result(folder_, "eof.h5", {{30, '\x7f'}}),
+          "the superblock's checksum does not match (damaged)");
+  refused(damaged_result(folder_, "root.h5", {{37, '\x40'}}),
+          "the superblock's checksum does not match (damaged)");
+  // The root group's object header (at 0x61 in this file) without its signature.
+  refused(damaged_result(folder_, "ohdr.h5", {{0x61, 'X'}}),
+          "the root group has no version 2 object header (damaged)");
+  // A version 0 superblock of the older format's layout is let through to HDF5, which reads it
+  // (or refuses it with its own message): here the bytes that follow are not such a file's. Its
+  // sizes of offsets and lengths (bytes 13 and 14) must be 2, 4 or 8.
+  const auto older = damaged_result(folder_, "older.h5",
+                                    {{8, '\0'}, {9, '\0'}, {10, '\0'}, {13, '\x08'}, {14, '\x08'}});
+  EXPECT_TRUE(hdf5::check_superblock(older).older_format_problem.empty());
+  const std::string message = refusal([&] { (void)ResultFile(older); });
+  EXPECT_EQ(message.rfind(older.string() + ": /: cannot open the file", 0), 0u) << message;
 }
 
 }  // namespace

@@ -97,6 +97,21 @@ std::string superblock_problem(std::ifstream& in, const std::array<std::uint8_t,
   return {};
 }
 
+/// What is wrong with a superblock of version 0 or 1 (`block`, signature checked): its version
+/// bytes (free-space storage, root group symbol table entry, shared header message format) and
+/// the reserved byte after them must be 0, and the sizes of offsets and lengths 2, 4 or 8.
+std::string older_superblock_problem(const std::array<std::uint8_t, 48>& block) {
+  if (block[9] != 0 || block[10] != 0 || block[11] != 0 || block[12] != 0)
+    return "the superblock's version is " + std::to_string(block[8]) +
+           ", but its bytes 9 to 12 are not the zeros of that format (" + std::to_string(block[9]) +
+           ", " + std::to_string(block[10]) + ", " + std::to_string(block[11]) + ", " +
+           std::to_string(block[12]) + "): a damaged version byte";
+  const auto size = [](int bytes) { return bytes == 2 || bytes == 4 || bytes == 8; };
+  if (!size(block[13]) || !size(block[14]))
+    return "the superblock's offset or length size is not 2, 4 or 8 (damaged)";
+  return {};
+}
+
 }  // namespace
 
 SuperblockCheck check_superblock(const std::filesystem::path& path) {
@@ -106,7 +121,10 @@ SuperblockCheck check_superblock(const std::filesystem::path& path) {
   if (!in.read(reinterpret_cast<char*>(block.data()), block.size()) ||
       std::memcmp(block.data(), kSignature, 8) != 0)
     return {};
-  return {true, block[8], superblock_problem(in, block, path)};
+  SuperblockCheck check{true, block[8], superblock_problem(in, block, path), {}};
+  if (check.version == 0 || check.version == 1)
+    check.older_format_problem = older_superblock_problem(block);
+  return check;
 }
 
 }  // namespace shard::hdf5

@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "shard/io/hdf5_superblock.hpp"
 #include "shard/io/result_format.hpp"
 
 namespace shard {
@@ -169,6 +170,19 @@ ResultFile::ResultFile(const std::filesystem::path& path) : path_(path) {
     throw std::runtime_error(where_text + " is not an HDF5 file");
   }
   const Where root_where = where("/");
+  // Results since the 1.8 file format have a version 2 superblock (version 3 while HDF5 holds
+  // them open for writing): checked before HDF5 reads it, since HDF5 1.10 takes the version from
+  // the file and reads a damaged one (2 to 0) in the older format, without checksums
+  // (io/hdf5_superblock.hpp). Results written before have version 0 and are let through, unless
+  // their bytes are those of a newer superblock (a damaged version byte).
+  if (const hdf5::SuperblockCheck check = hdf5::check_superblock(path); check.hdf5) {
+    if (check.version == 0 || check.version == 1) {
+      if (!check.older_format_problem.empty())
+        throw ResultFileError(where_text, "superblock", check.older_format_problem);
+    } else if (!check.problem.empty()) {
+      throw ResultFileError(where_text, "superblock", check.problem);
+    }
+  }
   file_ = guarded(root_where, [&] {
     // Closing the file closes whatever HDF5 still holds open in it: after a failed metadata
     // checksum HDF5 1.10 can keep an object of the file open internally.
