@@ -38,6 +38,7 @@ add_library(shard_preprocessor
   src/shard/preprocessor/gmsh_import.cpp
   src/shard/preprocessor/triangle_mesh_check.cpp
   src/shard/preprocessor/off_file.cpp
+  src/shard/preprocessor/ply_file_check.cpp
   src/shard/preprocessor/polygon_triangulation.cpp
   src/shard/preprocessor/triangle_mesh_reader.cpp
   src/shard/preprocessor/mesh_self_intersections.cpp

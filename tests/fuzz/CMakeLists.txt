@@ -38,7 +38,7 @@ target_link_libraries(shard_fuzz_case PUBLIC tomlplusplus::tomlplusplus)
 set(pre ${PROJECT_SOURCE_DIR}/preprocessor/src/shard/preprocessor)
 shard_add_fuzz_library(shard_fuzz_meshes ${pre}/triangle_mesh_reader.cpp
   ${pre}/triangle_mesh_check.cpp ${pre}/mesh_self_intersections.cpp ${pre}/triangle_surface.cpp
-  ${pre}/polygon_triangulation.cpp ${pre}/off_file.cpp)
+  ${pre}/polygon_triangulation.cpp ${pre}/off_file.cpp ${pre}/ply_file_check.cpp)
 target_link_libraries(shard_fuzz_meshes PUBLIC CGAL::CGAL)
 shard_add_fuzz_library(shard_fuzz_particle_sets ${pre}/particle_set_file.cpp
   ${src}/case/particle_set_header.cpp)
@@ -57,6 +57,12 @@ shard_add_fuzzer(fuzz_case_reader SOURCES fuzz_case_reader.cpp LIBRARIES shard_f
 foreach(format stl obj off ply)
   shard_add_fuzzer(fuzz_mesh_${format} SOURCES fuzz_triangle_mesh.cpp
     LIBRARIES shard_fuzz_meshes DEFINITIONS SHARD_FUZZ_MESH_EXTENSION=".${format}")
+endforeach()
+# The closed read with the repair (shard fill --repair), for the formats a repair is asked of.
+foreach(format stl obj)
+  shard_add_fuzzer(fuzz_mesh_${format}_repair SOURCES fuzz_triangle_mesh.cpp
+    LIBRARIES shard_fuzz_meshes
+    DEFINITIONS SHARD_FUZZ_MESH_EXTENSION=".${format}" SHARD_FUZZ_MESH_REPAIR)
 endforeach()
 shard_add_fuzzer(fuzz_particle_set SOURCES fuzz_particle_set.cpp LIBRARIES shard_fuzz_particle_sets)
 shard_add_fuzzer(fuzz_result_reader SOURCES fuzz_result_reader.cpp LIBRARIES shard_fuzz_results)

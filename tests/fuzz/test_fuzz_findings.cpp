@@ -26,6 +26,7 @@
 #include "shard/preprocessor/geometry_error.hpp"
 #include "shard/preprocessor/particle_set_file.hpp"
 #include "shard/preprocessor/triangle_mesh_reader.hpp"
+#include "shard/preprocessor/triangle_surface.hpp"
 
 namespace shard {
 namespace {
@@ -483,6 +484,68 @@ TEST_F(FuzzFindings, PlyHeadersAreCheckedBeforeCgalReadsThem) {
   }
 }
 
+// ASCII PLY list lengths were taken as they came: CGAL resized each list to the length it read (a
+// count of 10^9: 4 GB; a negative one: 2^64 - 1) and read the following lines' numbers as the
+// list's items. Each line is now checked before CGAL reads the file, naming it.
+TEST_F(FuzzFindings, AsciiPlyListsAreCheckedNamingTheLine) {
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list COUNT int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  const auto write = [&](const std::string& name, const std::string& count,
+                         const std::string& first_face) {
+    std::string text = header;
+    text.replace(text.find("COUNT"), 5, count);
+    const auto path = folder_ / name;
+    std::ofstream(path) << text << first_face << "\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+    return path;
+  };
+  const auto refused = [](const std::filesystem::path& path, const std::string& problem) {
+    for (const bool open : {false, true})
+      EXPECT_EQ(geometry_refusal([&] {
+                  (void)(open ? read_open_triangle_mesh_file(path) : read_triangle_mesh_file(path));
+                }),
+                path.string() + ": cannot read it as PLY: PLY line 14 (face 0 of header line 7) " +
+                    problem);
+  };
+  // The well-formed tetrahedron is read.
+  EXPECT_EQ(read_triangle_mesh_file(write("good.ply", "uchar", "3 0 2 1")).triangles.size(), 4u);
+  refused(write("long.ply", "uchar", "4 0 2 1"),
+          "has a list vertex_indices of 4 items, but 3 numbers follow it");
+  refused(write("huge.ply", "int", "1000000000 0 2 1"),
+          "has a list vertex_indices of 1000000000 items, but 3 numbers follow it");
+  refused(write("wide.ply", "uchar", "300 0 2 1"),
+          "has a list vertex_indices of 300 items, more than its length type holds");
+  refused(write("negative.ply", "int", "-1 0 2 1"),
+          "has a list vertex_indices of negative length -1");
+  refused(write("index.ply", "uchar", "3 0 2 4"),
+          "has vertex index '4', not one of the 4 vertices (0 to 3)");
+  refused(write("below.ply", "uchar", "3 0 -2 1"),
+          "has vertex index '-2', not one of the 4 vertices (0 to 3)");
+  refused(write("short.ply", "uchar", "3 0 2 1 7"),
+          "has 5 numbers, 1 more than its properties take");
+  refused(write("word.ply", "uchar", "x 0 2 1"),
+          "has 'x' for the length of its list vertex_indices, not a whole number");
+  // A vertex line short of a coordinate, and a file that ends before its last face.
+  const auto vertex = folder_ / "vertex.ply";
+  std::string text = header;
+  text.replace(text.find("COUNT"), 5, "uchar");
+  text.replace(text.find("0 0 1\n"), 6, "0 0\n");
+  std::ofstream(vertex) << text << "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  EXPECT_EQ(geometry_refusal([&] { (void)read_triangle_mesh_file(vertex); }),
+            vertex.string() +
+                ": cannot read it as PLY: PLY line 13 (vertex 3 of header line 3) "
+                "ends before its property z");
+  const auto truncated = folder_ / "truncated.ply";
+  text = header;
+  text.replace(text.find("COUNT"), 5, "uchar");
+  std::ofstream(truncated) << text << "3 0 2 1\n3 0 1 3\n3 0 3 2\n";
+  EXPECT_EQ(geometry_refusal([&] { (void)read_triangle_mesh_file(truncated); }),
+            truncated.string() +
+                ": cannot read it as PLY: PLY ends before (face 3 of header line "
+                "7) (truncated)");
+}
+
 /// A copy of the 1D shock tube result of the fuzzers' corpus in `folder`, with the bytes at
 /// the given offsets replaced.
 std::filesystem::path damaged_result(const std::filesystem::path& folder, const std::string& name,
@@ -539,6 +602,80 @@ TEST_F(FuzzFindings, ADamagedResultSuperblockIsRefusedBeforeHdf5OpensIt) {
   EXPECT_TRUE(hdf5::check_superblock(older).older_format_problem.empty());
   const std::string message = refusal([&] { (void)ResultFile(older); });
   EXPECT_EQ(message.rfind(older.string() + ": /: cannot open the file", 0), 0u) << message;
+}
+
+// The repair's class of faults, which a trial build reading with the repair found in
+// fuzz_mesh_obj (those inputs were not kept), reproduced by generated inputs: 2 to 4 boxes (and a
+// few tetrahedra) whose corners lie on a grid of 0.25, so that their faces overlap in one plane,
+// edges lie on faces and corners on edges. CGAL 5.5's
+// experimental autorefinement failed its assertions on 84 of 400 such inputs, and a Release build
+// (assertions compiled out) segfaulted on 30, ran past 20 s on 1 and threw CGAL's exceptions
+// ("Non-handled triple intersection of input triangles"), which name no file, on 48. A crossing
+// that is not in general position is now refused before autorefinement, naming the faces; without
+// the repair the surface is refused as before, with the repair hint.
+TEST_F(FuzzFindings, SelfIntersectionsNotInGeneralPositionAreRefusedBeforeAutorefinement) {
+  for (const char* name :
+       {"repair-vertex-node-segfault.obj", "repair-vertex-node-hang.obj",
+        "repair-triple-intersection.obj", "repair-left-turn-segfault.obj",
+        "repair-segments-segfault.obj", "repair-coincident-vertices-segfault.obj",
+        "repair-coplanar-orientation.obj"}) {
+    const auto path = finding(std::string("mesh/") + name);
+    const std::string repaired =
+        geometry_refusal([&] { (void)read_triangle_mesh_file(path, true); });
+    EXPECT_EQ(repaired.rfind(path.string() + ": OBJ has ", 0), 0u) << repaired;
+    EXPECT_NE(repaired.find(" degenerate self-intersection"), std::string::npos) << repaired;
+    EXPECT_NE(repaired.find("(cannot be repaired: move or scale one of the parts by a small "
+                            "amount so that they cross)"),
+              std::string::npos)
+        << repaired;
+    const std::string plain = geometry_refusal([&] { (void)read_triangle_mesh_file(path); });
+    EXPECT_EQ(plain.rfind(path.string() + ": OBJ has ", 0), 0u) << plain;
+    EXPECT_NE(plain.find("shard fill --repair"), std::string::npos) << plain;
+  }
+  // Two unit cubes, the second moved by half along x: four of their faces overlap in the planes
+  // y = 0, y = 1, z = 0 and z = 1. Moved also by 0.25 along y and 0.375 along z, they cross in
+  // general position (no corner on a face's plane, no edge through another face's edge) and are
+  // repaired into their union, of volume 2 - 0.5 * 0.75 * 0.625.
+  const auto write_boxes = [&](const std::string& name, double dy, double dz) {
+    const auto path = folder_ / name;
+    std::ofstream out(path);
+    for (const double x0 : {0.0, 0.5}) {
+      const double y0 = x0 > 0.0 ? dy : 0.0;
+      const double z0 = x0 > 0.0 ? dz : 0.0;
+      for (const double z : {z0, z0 + 1.0})
+        for (const auto& [x, y] :
+             {std::pair{x0, y0}, {x0 + 1.0, y0}, {x0 + 1.0, y0 + 1.0}, {x0, y0 + 1.0}})
+          out << "v " << x << " " << y << " " << z << "\n";
+    }
+    for (const int o : {0, 8})
+      for (const auto& [a, b, c] : {std::array{0, 2, 1},
+                                    {0, 3, 2},
+                                    {4, 5, 6},
+                                    {4, 6, 7},
+                                    {0, 1, 5},
+                                    {0, 5, 4},
+                                    {1, 2, 6},
+                                    {1, 6, 5},
+                                    {2, 3, 7},
+                                    {2, 7, 6},
+                                    {3, 0, 4},
+                                    {3, 4, 7}})
+        out << "f " << a + o + 1 << " " << b + o + 1 << " " << c + o + 1 << "\n";
+    return path;
+  };
+  const auto coplanar = write_boxes("coplanar.obj", 0.0, 0.0);
+  const std::string refused =
+      geometry_refusal([&] { (void)read_triangle_mesh_file(coplanar, true); });
+  EXPECT_EQ(refused.rfind(coplanar.string() + ": OBJ has ", 0), 0u) << refused;
+  EXPECT_NE(refused.find(" degenerate self-intersections: pairs of crossing faces where a corner "
+                         "of one lies in the other's plane"),
+            std::string::npos)
+      << refused;
+  MeshRepairReport report;
+  const TriangleSurface crossing =
+      read_triangle_mesh_file(write_boxes("crossing.obj", 0.25, 0.375), true, &report);
+  EXPECT_GT(report.self_intersections, 0u);
+  EXPECT_NEAR(enclosed_volume(crossing), 2.0 - 0.5 * 0.75 * 0.625, 1e-12);
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "shard/preprocessor/geometry_error.hpp"
 #include "shard/preprocessor/mesh_self_intersections.hpp"
 #include "shard/preprocessor/off_file.hpp"
+#include "shard/preprocessor/ply_file_check.hpp"
 #include "shard/preprocessor/polygon_triangulation.hpp"
 #include "shard/preprocessor/triangle_mesh_check.hpp"
 
@@ -63,163 +64,6 @@ struct PolygonSoup {
   std::vector<std::vector<std::size_t>> faces;
 };
 
-/// The size in bytes of a PLY scalar type, 0 for a name that is none.
-std::size_t ply_type_size(const std::string& type) {
-  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
-  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
-  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
-      type == "float32")
-    return 4;
-  if (type == "double" || type == "float64") return 8;
-  return 0;
-}
-
-/// What CGAL 5.5's PLY reader relies on without checking, checked on the header (the PLY format:
-/// G. Turk, "The PLY Polygon File Format", 1994): "ply", a format line, then element lines
-/// "element NAME COUNT", each followed by its property lines ("property TYPE NAME" or "property
-/// list COUNT_TYPE TYPE NAME"), comments and "end_header". A property before any element made the
-/// reader write through an empty list of elements (a segfault), and an element count larger than
-/// the file can hold, or a malformed one, made it allocate or loop by that count (out of memory
-/// and timeouts, found by fuzz_mesh_ply). Empty when the header keeps the rules, else what is
-/// wrong, naming the line.
-std::string ply_header_problem(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::string line;
-  // A property before any element line first, whatever else the header breaks.
-  bool element_seen = false;
-  for (int number = 1; std::getline(in, line); ++number) {
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    if (keyword == "end_header") break;
-    if (keyword == "element") element_seen = true;
-    if (keyword == "property" && !element_seen)
-      return "PLY header line " + std::to_string(number) + " is a property before any element";
-  }
-  in.clear();
-  in.seekg(0);
-  bool binary = false;
-  bool big_endian = false;
-  /// A property: a scalar of `size` bytes, or a list whose length is a `size`-byte integer
-  /// (`is_signed`) followed by that many items of `item` bytes.
-  struct Property {
-    std::size_t size = 0;
-    std::size_t item = 0;  ///< 0 for a scalar
-    bool is_signed = false;
-  };
-  struct Element {
-    std::size_t count = 0;
-    std::size_t bytes = 0;  ///< the fewest bytes one takes in the file
-    int line = 0;
-    bool properties = false;
-    std::vector<Property> layout;
-  };
-  std::vector<Element> elements;
-  const auto at = [](int number) { return "PLY header line " + std::to_string(number) + " "; };
-  int number = 1;
-  bool ended = false;
-  for (; std::getline(in, line); ++number) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream stream(line);
-    std::vector<std::string> words;
-    for (std::string word; stream >> word;)
-      words.push_back(word);
-    const std::string keyword = words.empty() ? "" : words[0];
-    if (number == 1) {
-      if (keyword != "ply") return at(number) + "is not 'ply'";
-      continue;
-    }
-    if (keyword == "end_header") {
-      ended = true;
-      break;
-    }
-    if (keyword == "comment" || keyword == "obj_info") continue;
-    if (keyword == "format") {
-      if (words.size() != 3 || (words[1] != "ascii" && words[1] != "binary_little_endian" &&
-                                words[1] != "binary_big_endian"))
-        return at(number) + "is not 'format ascii|binary_little_endian|binary_big_endian 1.0'";
-      binary = words[1] != "ascii";
-      big_endian = words[1] == "binary_big_endian";
-      continue;
-    }
-    if (keyword == "element") {
-      const std::string count = words.size() == 3 ? words[2] : "";
-      if (count.empty() || count.size() > 18 ||
-          !std::all_of(count.begin(), count.end(), [](char c) { return c >= '0' && c <= '9'; }))
-        return at(number) + "is not 'element NAME COUNT' with a whole number COUNT";
-      elements.push_back({std::stoull(count), 0, number, false, {}});
-      continue;
-    }
-    if (keyword == "property") {
-      if (elements.empty()) return at(number) + "is a property before any element";
-      Element& element = elements.back();
-      element.properties = true;
-      if (words.size() == 5 && words[1] == "list" && ply_type_size(words[2]) > 0 &&
-          ply_type_size(words[3]) > 0) {
-        element.bytes += binary ? ply_type_size(words[2]) : 2;  // the list's length, at least
-        element.layout.push_back({ply_type_size(words[2]), ply_type_size(words[3]),
-                                  words[2].find('u') == std::string::npos});
-      } else if (words.size() == 3 && ply_type_size(words[1]) > 0) {
-        element.bytes += binary ? ply_type_size(words[1]) : 2;  // "0 " in ASCII
-        element.layout.push_back({ply_type_size(words[1]), 0, false});
-      } else {
-        return at(number) + "is not 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME'";
-      }
-      continue;
-    }
-    return at(number) +
-           "starts with none of element, property, comment, obj_info, format, end_header";
-  }
-  if (!ended) return "the PLY header has no end_header line";
-  std::error_code error;
-  const auto size = std::filesystem::file_size(file, error);
-  const std::streamoff start = in.tellg();
-  const std::size_t left = error || start < 0 ? 0 : size - static_cast<std::size_t>(start) + 1;
-  for (const Element& element : elements) {
-    if (element.count == 0) continue;
-    if (!element.properties)
-      return at(element.line) + "is an element of " + std::to_string(element.count) +
-             " with no property";
-    if (element.count > left / element.bytes)
-      return at(element.line) + "claims " + std::to_string(element.count) +
-             " elements, more than the " + std::to_string(left - 1) +
-             " bytes after the header can hold (truncated?)";
-  }
-  if (!binary) return {};
-  // A binary file's lists: each length read as CGAL will read it, and checked against the bytes
-  // left before CGAL allocates or loops by it (a damaged length: out of memory, fuzz_mesh_ply).
-  std::vector<unsigned char> body((std::istreambuf_iterator<char>(in)),
-                                  std::istreambuf_iterator<char>());
-  std::size_t at_byte = 0;
-  for (const Element& element : elements)
-    for (std::size_t k = 0; k < element.count; ++k)
-      for (const Property& property : element.layout) {
-        if (body.size() - at_byte < property.size)
-          return "PLY ends inside element " + std::to_string(k) + " of header line " +
-                 std::to_string(element.line) + " (truncated)";
-        if (property.item == 0) {
-          at_byte += property.size;
-          continue;
-        }
-        std::uint64_t length = 0;
-        for (std::size_t b = 0; b < property.size; ++b) {
-          const std::size_t byte = big_endian ? b : property.size - 1 - b;
-          length = (length << 8) | body[at_byte + byte];
-        }
-        at_byte += property.size;
-        if (property.is_signed && (length >> (8 * property.size - 1)) != 0)
-          return "PLY element " + std::to_string(k) + " of header line " +
-                 std::to_string(element.line) + " has a list of negative length";
-        if (length > (body.size() - at_byte) / property.item)
-          return "PLY element " + std::to_string(k) + " of header line " +
-                 std::to_string(element.line) + " has a list of " + std::to_string(length) +
-                 " items, more than the " + std::to_string(body.size() - at_byte) +
-                 " bytes left can hold";
-        at_byte += length * property.item;
-      }
-  return {};
-}
-
 /// Reads the polygons of a triangle mesh file: the checks both reading modes share. Throws
 /// GeometryError when the file is missing, not a triangle mesh file, empty, unreadable, holds no
 /// face or has a face with a vertex index out of range.
@@ -236,7 +80,7 @@ PolygonSoup read_polygon_soup(const std::filesystem::path& file) {
   const std::string& format = soup.format;
   if (std::filesystem::file_size(file, error) == 0) throw GeometryError(file, "the file is empty");
   if (format == "PLY")
-    if (const std::string problem = ply_header_problem(file); !problem.empty())
+    if (const std::string problem = ply_file_problem(file); !problem.empty())
       throw GeometryError(file, "cannot read it as PLY: " + problem);
 
   // OFF through our own reader: CGAL 5.5's OFF scanner converts a negative index to an unsigned
@@ -445,6 +289,68 @@ MeshFault flat_component_fault(const Mesh& mesh,
 /// The source id of a face that autorefinement made (no face of the file).
 constexpr std::size_t kNewFace = kMeshFaultNewFace;
 
+/// The triangle mesh as polygons on vertex indices, each face with its source id, for the
+/// topology checks (triangle_mesh_check.hpp).
+IndexedPolygons mesh_polygons(const Mesh& mesh,
+                              const Mesh::Property_map<Mesh::Face_index, std::size_t>& source) {
+  IndexedPolygons polygons;
+  std::vector<std::size_t> index(mesh.num_vertices(), 0);
+  for (const auto v : mesh.vertices()) {
+    index[v.idx()] = polygons.points.size();
+    const Point& p = mesh.point(v);
+    polygons.points.emplace_back(p.x(), p.y(), p.z());
+  }
+  for (const auto f : mesh.faces()) {
+    std::vector<std::size_t>& face = polygons.faces.emplace_back();
+    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      face.push_back(index[v.idx()]);
+    polygons.face_ids.push_back(source[f]);
+  }
+  return polygons;
+}
+
+/// The pairs of crossing faces that are not in general position (cgal::degenerate_crossings), as
+/// a fault naming file face ids (count 0 when every crossing is in general position).
+MeshFault degenerate_crossing_fault(
+    const Mesh& mesh, const Mesh::Property_map<Mesh::Face_index, std::size_t>& source) {
+  MeshFault fault{"degenerate self-intersections",
+                  "pairs of crossing faces where a corner of one lies in the other's plane (faces "
+                  "overlapping in one plane, an edge or a corner on a face), which autorefinement "
+                  "(CGAL 5.5) does not handle",
+                  0,
+                  {},
+                  {}};
+  const auto pairs = cgal::degenerate_crossings(mesh, cgal::self_intersecting_faces(mesh));
+  fault.count = pairs.size();
+  for (const auto& [f, g] : pairs)
+    for (const std::size_t k : {f, g}) {
+      const Mesh::Face_index face(static_cast<Mesh::size_type>(k));
+      if (fault.faces.size() >= kMeshFaultFaces) break;
+      if (std::find(fault.faces.begin(), fault.faces.end(), source[face]) != fault.faces.end())
+        continue;
+      fault.faces.push_back(source[face]);
+      fault.positions.push_back(face_centroid(mesh, face));
+    }
+  return fault;
+}
+
+/// Refuses the mesh a repair step made (`step`: "the removal of faces of no area",
+/// "autorefinement") unless it is still a closed, manifold, consistently oriented surface
+/// without faces of no area or flat components: CGAL's repair functions assume it of their input
+/// and do not promise it of their output.
+void check_repaired(const std::filesystem::path& file, const std::string& format, const Mesh& mesh,
+                    const Mesh::Property_map<Mesh::Face_index, std::size_t>& source,
+                    const std::string& step) {
+  const std::string tail = " (left after " + step + ": cannot be repaired)";
+  if (const TopologyCheck topology = check_topology(mesh_polygons(mesh, source));
+      !topology.faults.empty())
+    refuse(file, format, topology.faults, tail);
+  if (const MeshFault flat = flat_face_fault(mesh, source); flat.count > 0)
+    refuse(file, format, {flat}, tail);
+  if (const MeshFault flat = flat_component_fault(mesh, source); flat.count > 0)
+    refuse(file, format, {flat}, tail);
+}
+
 const char* const kRepairHint = "; shard fill --repair (case file: repair = true) repairs it";
 
 }  // namespace
@@ -519,10 +425,20 @@ TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file, bool 
   auto source = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:source", kNewFace).first;
   for (const auto f : mesh.faces())
     source[f] = polygons.face_ids[f.idx()];
-  if (repair) changes.flat_faces = cgal::remove_flat_faces(mesh);
-  if (mesh.number_of_faces() == 0)
-    throw GeometryError(file,
-                        format + " holds only faces of no area (the repair removed them all)");
+  if (repair && flat_face_fault(mesh, source).count > 0) {
+    try {
+      changes.flat_faces = cgal::remove_flat_faces(mesh);
+    } catch (const std::exception& failure) {  // CGAL's assertions, where compiled in
+      throw GeometryError(file, format +
+                                    " has faces of no area that the repair could not "
+                                    "remove: " +
+                                    failure.what());
+    }
+    if (mesh.number_of_faces() == 0)
+      throw GeometryError(file,
+                          format + " holds only faces of no area (the repair removed them all)");
+    check_repaired(file, format, mesh, source, "the removal of faces of no area");
+  }
   // A face of no area is a self-intersection to CGAL (self_intersections reports it paired with
   // itself), and its orientation of the surface below assumes there is none: it failed an
   // assertion in a Debug build (fuzz_mesh_ply) and decides on a collinear projection in Release.
@@ -540,13 +456,27 @@ TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file, bool 
   if (crossing.count > 0) {
     if (!repair) refuse(file, format, {crossing}, kRepairHint);
     changes.self_intersections = crossing.count;
-    if (!cgal::autorefine_self_intersections(mesh))
+    // CGAL 5.5's autorefinement fails on contacts that are not crossings in general position
+    // (faces in one plane, a corner or an edge on another face): refused before it is called.
+    if (const MeshFault contact = degenerate_crossing_fault(mesh, source); contact.count > 0)
+      refuse(file, format, {contact},
+             " (cannot be repaired: move or scale one of the parts by a small amount so that "
+             "they cross)");
+    bool removed = false;
+    try {
+      removed = cgal::autorefine_self_intersections(mesh);
+    } catch (const std::runtime_error& failure) {
+      refuse(file, format, {crossing},
+             std::string(" (cannot be repaired: ") + failure.what() + ")");
+    }
+    if (!removed)
       refuse(file, format, {crossing},
              " (cannot be repaired: autorefinement could not remove every intersection)");
     mesh.collect_garbage();
     const MeshFault left = self_intersection_fault(mesh, source);
     if (left.count > 0)
       refuse(file, format, {left}, " (left after autorefinement: cannot be repaired)");
+    check_repaired(file, format, mesh, source, "autorefinement");
   }
   changes.faces_after = mesh.number_of_faces();
   if (report) *report = changes;
