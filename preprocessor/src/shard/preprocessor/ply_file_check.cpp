@@ -57,6 +57,22 @@ bool whole_number(const std::string& word, long long& value) {
   return true;
 }
 
+/// The words of the line (separated by blanks), into words (its strings reused).
+void split_words(const std::string& line, std::vector<std::string>& words) {
+  words.clear();
+  const auto blank = [](char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
+  };
+  for (std::size_t k = 0; k < line.size();) {
+    while (k < line.size() && blank(line[k]))
+      ++k;
+    const std::size_t start = k;
+    while (k < line.size() && !blank(line[k]))
+      ++k;
+    if (k > start) words.emplace_back(line, start, k - start);
+  }
+}
+
 /// The body of an ASCII file (after end_header, whose next line is `first_line`): each element
 /// on a line of its own (blank lines skipped), with exactly the numbers its properties take.
 /// CGAL reads the numbers one after the other and resizes each list to the length it reads, so
@@ -81,35 +97,33 @@ std::string ascii_body_problem(std::istream& in, int first_line,
       while (words.empty()) {
         if (!std::getline(in, line)) return "PLY ends before" + item() + " (truncated)";
         ++number;
-        std::istringstream stream(line);
-        for (std::string word; stream >> word;)
-          words.push_back(word);
+        split_words(line, words);
       }
-      const std::string at = "PLY line " + std::to_string(number) + item();
+      const auto at = [&] { return "PLY line " + std::to_string(number) + item(); };
       std::size_t w = 0;
       for (const AsciiProperty& property : element.properties) {
-        if (w == words.size()) return at + " ends before its property " + property.name;
+        if (w == words.size()) return at() + " ends before its property " + property.name;
         if (!property.list) {
           if (!is_number(words[w]))
-            return at + " has '" + words[w] + "' for its property " + property.name +
+            return at() + " has '" + words[w] + "' for its property " + property.name +
                    ", not a number";
           ++w;
           continue;
         }
         long long length = 0;
         if (!whole_number(words[w], length))
-          return at + " has '" + words[w] + "' for the length of its list " + property.name +
+          return at() + " has '" + words[w] + "' for the length of its list " + property.name +
                  ", not a whole number";
         if (length < 0)
-          return at + " has a list " + property.name + " of negative length " + words[w];
+          return at() + " has a list " + property.name + " of negative length " + words[w];
         const int bits = 8 * static_cast<int>(property.size) - (property.is_signed ? 1 : 0);
         if (bits < 63 && length >= (1LL << bits))
-          return at + " has a list " + property.name + " of " + words[w] +
+          return at() + " has a list " + property.name + " of " + words[w] +
                  " items, more than its length type holds";
         ++w;
         const std::size_t left = words.size() - w;
         if (static_cast<unsigned long long>(length) > left)
-          return at + " has a list " + property.name + " of " + words[w - 1] + " items, but " +
+          return at() + " has a list " + property.name + " of " + words[w - 1] + " items, but " +
                  std::to_string(left) + " numbers follow it";
         const bool indices =
             face && (property.name == "vertex_indices" || property.name == "vertex_index");
@@ -118,16 +132,16 @@ std::string ascii_body_problem(std::istream& in, int first_line,
           if (indices) {
             if (!whole_number(words[w], index) || index < 0 ||
                 static_cast<unsigned long long>(index) >= vertices)
-              return at + " has vertex index '" + words[w] + "', not one of the " +
+              return at() + " has vertex index '" + words[w] + "', not one of the " +
                      std::to_string(vertices) + " vertices (0 to " +
                      std::to_string(vertices == 0 ? 0 : vertices - 1) + ")";
           } else if (!is_number(words[w])) {
-            return at + " has '" + words[w] + "' in its list " + property.name + ", not a number";
+            return at() + " has '" + words[w] + "' in its list " + property.name + ", not a number";
           }
         }
       }
       if (w != words.size())
-        return at + " has " + std::to_string(words.size()) + " numbers, " +
+        return at() + " has " + std::to_string(words.size()) + " numbers, " +
                std::to_string(words.size() - w) + " more than its properties take";
     }
   }
