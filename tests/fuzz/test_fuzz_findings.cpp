@@ -678,5 +678,20 @@ TEST_F(FuzzFindings, SelfIntersectionsNotInGeneralPositionAreRefusedBeforeAutore
   EXPECT_NEAR(enclosed_volume(crossing), 2.0 - 0.5 * 0.75 * 0.625, 1e-12);
 }
 
+// fuzz_mesh_obj_repair: autorefinement's output is not promised to be a closed manifold surface.
+// Here (two overlapping boxes, one with a corner moved) it left a vertex where two sheets meet,
+// and the reader before went on to orient and fill it ("repaired", 16 triangles); the mesh is now
+// checked again after autorefinement, as a file's is.
+TEST_F(FuzzFindings, WhatAutorefinementLeavesIsCheckedAgain) {
+  const auto path = finding("mesh/repair-non-manifold-after-autorefinement.obj");
+  const std::string message = geometry_refusal([&] { (void)read_triangle_mesh_file(path, true); });
+  EXPECT_EQ(message.rfind(path.string() + ": OBJ has 1 non-manifold vertex: separate sheets of "
+                                          "faces meet at a point (faces 2 at",
+                          0),
+            0u)
+      << message;
+  EXPECT_TRUE(message.ends_with("(left after autorefinement: cannot be repaired)")) << message;
+}
+
 }  // namespace
 }  // namespace shard
