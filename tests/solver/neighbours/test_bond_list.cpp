@@ -60,17 +60,22 @@ TEST(BondList, MatchesBruteForceWithVariableHAndContinua) {
   const BondSet found = bond_set(bonds);
   EXPECT_EQ(found, brute_force(p, p.size()));
   EXPECT_EQ(found.size(), bonds.bond_entries()) << "no duplicates";
-  // Full, with grad0 W_ji = -grad0 W_ij exactly and W0 symmetric.
+  // Full, with grad0 W_ji = -grad0 W_ij exactly and its scalar symmetric; the gradient is
+  // Kernel::gradient's to the last bit.
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k) {
       const std::size_t j = bonds.neighbours[k];
+      const Vec<2> X_ij = p.x[i] - p.x[j];
+      EXPECT_EQ(bonds.reference_gradient(k, X_ij),
+                kernel.gradient(X_ij, X_ij.norm(), 0.5 * (p.h[i] + p.h[j])));
       const auto row = std::span(bonds.neighbours)
                            .subspan(bonds.offsets[j], bonds.offsets[j + 1] - bonds.offsets[j]);
       const auto at = std::find(row.begin(), row.end(), static_cast<std::uint32_t>(i));
       ASSERT_NE(at, row.end()) << i << " in " << j << "'s row";
       const std::size_t back = bonds.offsets[j] + static_cast<std::size_t>(at - row.begin());
-      EXPECT_EQ(bonds.dW0[back], (-bonds.dW0[k]).eval());
-      EXPECT_EQ(bonds.W0[back], bonds.W0[k]);
+      EXPECT_EQ(bonds.dW0_scale[back], bonds.dW0_scale[k]);
+      EXPECT_EQ(bonds.reference_gradient(back, p.x[j] - p.x[i]),
+                (-bonds.reference_gradient(k, X_ij)).eval());
     }
 }
 
@@ -93,7 +98,11 @@ TEST(BondList, GivesRowsToTheFirstPointsOnlyAndKeepsTheOthersThroughAReorder) {
   std::vector<std::size_t> new_to_old(rows);
   std::iota(new_to_old.rbegin(), new_to_old.rend(), std::size_t{0});
   const BondList<2> before = bonds;
-  bonds.permute(new_to_old);
+  // A per-bond array of the caller's moves with the bonds: here each entry's old index.
+  std::vector<double> entry(bonds.bond_entries());
+  std::iota(entry.begin(), entry.end(), 0.0);
+  std::vector<double>* with_bonds[] = {&entry};
+  bonds.permute(new_to_old, with_bonds);
   ASSERT_EQ(bonds.particle_count(), rows);
   for (std::size_t k = 0; k < rows; ++k) {
     const std::size_t old = new_to_old[k];
@@ -103,7 +112,8 @@ TEST(BondList, GivesRowsToTheFirstPointsOnlyAndKeepsTheOthersThroughAReorder) {
       const std::size_t j_old = before.neighbours[before.offsets[old] + e];
       const std::size_t j_new = bonds.neighbours[bonds.offsets[k] + e];
       EXPECT_EQ(j_new, j_old < rows ? rows - 1 - j_old : j_old);
-      EXPECT_EQ(bonds.dW0[bonds.offsets[k] + e], before.dW0[before.offsets[old] + e]);
+      EXPECT_EQ(bonds.dW0_scale[bonds.offsets[k] + e], before.dW0_scale[before.offsets[old] + e]);
+      EXPECT_EQ(entry[bonds.offsets[k] + e], static_cast<double>(before.offsets[old] + e));
     }
   }
 }

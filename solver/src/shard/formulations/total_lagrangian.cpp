@@ -130,7 +130,7 @@ void TotalLagrangianSph<Dim>::compute_correction() {
         continue;
       }
       const std::size_t j = bonds_.neighbours[k];
-      A += V0_[j] * bonds_.dW0[k] * (X0_[j] - X0_[i]).transpose();
+      A += V0_[j] * bonds_.reference_gradient(k, X0_[i] - X0_[j]) * (X0_[j] - X0_[i]).transpose();
     }
     const double det = A.determinant();
     if (std::abs(det) > kMinDeterminant && std::isfinite(det)) {
@@ -181,7 +181,10 @@ void TotalLagrangianSph<Dim>::on_reorder(std::span<const std::size_t> new_to_old
   const std::size_t n = id_.size();
   if (new_to_old.size() != n)
     throw std::invalid_argument("total-lagrangian: reorder of a different particle count");
-  bonds_.permute(new_to_old);
+  // The hourglass weights move with their bonds: the same values as computed again from the
+  // permuted reference, without the kernel values they were computed from.
+  std::vector<double>* with_bonds[] = {&hourglass_weights_};
+  bonds_.permute(new_to_old, with_bonds);
   // X0_, V0_, reference_h_ and regular_ keep their images' entries in place
   // (permute_per_particle); the images' sources are renumbered.
   old_to_new_.resize(n);
@@ -197,7 +200,6 @@ void TotalLagrangianSph<Dim>::on_reorder(std::span<const std::size_t> new_to_old
   permute_per_particle(amplification_, permute_scalars_, new_to_old);
   permute_per_particle(regular_, permute_flags_, new_to_old);
   permute_per_particle(id_, permute_ids_, new_to_old);
-  compute_hourglass_weights();
 }
 
 template <int Dim>
@@ -208,7 +210,10 @@ void TotalLagrangianSph<Dim>::compute_hourglass_weights() {
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t k = bonds_.offsets[i]; k < bonds_.offsets[i + 1]; ++k) {
       const std::size_t j = bonds_.neighbours[k];
-      hourglass_weights_[k] = V0_[i] * V0_[j] * bonds_.W0[k] / (X0_[i] - X0_[j]).squaredNorm();
+      const Vec<Dim> X_ij = X0_[i] - X0_[j];
+      // W0_ij = W(|X_ij|, h0_ij), h0_ij = (h0_i + h0_j) / 2, as the bonds were selected with.
+      const double W0 = kernel_.value(X_ij.norm(), 0.5 * (reference_h_[i] + reference_h_[j]));
+      hourglass_weights_[k] = V0_[i] * V0_[j] * W0 / X_ij.squaredNorm();
     }
   }
 }
@@ -235,13 +240,13 @@ void TotalLagrangianSph<Dim>::kinematics(const Particles<Dim>& p, bool rate) {
     // F_i = sum_j V0_j x_ji (x) B_i grad0 W_ij = (sum_j V0_j x_ji (x) grad0 W_ij) B_i^T. The
     // outer products accumulate in place (noalias): a temporary per bond costs a store-forward
     // stall each.
-    const Vec<Dim> x_i = p.x[i], v_i = p.v[i];
+    const Vec<Dim> x_i = p.x[i], v_i = p.v[i], X_i = X0_[i];
     Mat<Dim> x_dW = Mat<Dim>::Zero(), v_dW = Mat<Dim>::Zero(), v_dW_weighted = Mat<Dim>::Zero();
     for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
       const double w = bond_weight(k);
       if (w <= 0.0) continue;  // a broken bond, as in B_i
       const std::size_t j = neighbours[k];
-      const Vec<Dim> V0_dW = V0_[j] * bonds_.dW0[k];
+      const Vec<Dim> V0_dW = V0_[j] * bonds_.reference_gradient(k, X_i - X0_[j]);
       x_dW.noalias() += (position(p, j) - x_i) * V0_dW.transpose();
       if (rate) {
         const Vec<Dim> v_ji = velocity(p, j) - v_i;
@@ -399,7 +404,8 @@ void TotalLagrangianSph<Dim>::forces(Particles<Dim>& p) {
       if (w <= 0.0) continue;
       const std::size_t j = neighbours[k];
       const std::size_t s = source(j);  // j itself, or the real particle j is an image of
-      sum.add_stress(tl::stress_term(w, V0_[j], bonds_.dW0[k]), PB_[j]);
+      sum.add_stress(tl::stress_term(w, V0_[j], bonds_.reference_gradient(k, X_i - X0_[j])),
+                     PB_[j]);
       const tl::CurrentBond<Dim> bond =
           tl::current_bond<Dim>(x_i - position(p, j), v_i - velocity(p, j));
       if (monaghan && bond.v_dot_x < 0.0)

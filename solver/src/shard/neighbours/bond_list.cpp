@@ -41,8 +41,7 @@ void BondList<Dim>::build(std::span<const Vec<Dim>> X, std::span<const double> h
   for (std::size_t i = 0; i < n; ++i)
     offsets[i + 1] += offsets[i];
   neighbours.resize(offsets[n]);
-  dW0.resize(offsets[n]);
-  W0.resize(offsets[n]);
+  dW0_scale.resize(offsets[n]);
 #pragma omp parallel for schedule( \
     dynamic, 256) if (parallel_worth_pairs(n * kBondsPerParticleEstimate <Dim>))
   for (std::size_t i = 0; i < n; ++i) {
@@ -53,62 +52,73 @@ void BondList<Dim>::build(std::span<const Vec<Dim>> X, std::span<const double> h
               neighbours.begin() + static_cast<std::ptrdiff_t>(offsets[i + 1]));
     for (k = offsets[i]; k < offsets[i + 1]; ++k) {
       const std::size_t j = neighbours[k];
-      const Vec<Dim> X_ij = X[i] - X[j];
-      const double r = X_ij.norm(), h_ij = 0.5 * (h0[i] + h0[j]);
-      W0[k] = kernel.value(r, h_ij);
-      dW0[k] = kernel.gradient(X_ij, r, h_ij);
+      const double r = (X[i] - X[j]).norm(), h_ij = 0.5 * (h0[i] + h0[j]);
+      // The scalar of Kernel::gradient, (dW/dr) / r, computed as it computes it.
+      dW0_scale[k] = r > 0.0 ? kernel.derivative(r, h_ij) / r : 0.0;
     }
   }
 }
 
-template <int Dim>
-void BondList<Dim>::permute(std::span<const std::size_t> new_to_old) {
-  const std::size_t n = particle_count();
-  if (new_to_old.size() != n)
-    throw std::invalid_argument("BondList::permute: the order has the wrong length");
-  old_to_new_.resize(n);
-  for (std::size_t k = 0; k < n; ++k)
-    old_to_new_[new_to_old[k]] = k;
-  offsets_scratch_.resize(n + 1);
-  offsets_scratch_[0] = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t old = new_to_old[k];
-    offsets_scratch_[k + 1] = offsets_scratch_[k] + (offsets[old + 1] - offsets[old]);
-  }
-  neighbours_scratch_.resize(neighbours.size());
-  dW0_scratch_.resize(dW0.size());
-  W0_scratch_.resize(W0.size());
+namespace {
+/// values, one per bond entry of the rows `offsets`, rearranged into the rows `new_offsets` of
+/// the reordered particles (new row k is old row new_to_old[k]), through a buffer of its own.
+template <class T>
+void permute_rows(std::vector<T>& values, std::span<const std::size_t> offsets,
+                  std::span<const std::size_t> new_offsets,
+                  std::span<const std::size_t> new_to_old) {
+  std::vector<T> moved(values.size());
+  const std::size_t n = new_to_old.size();
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t old = new_to_old[k];
-    std::size_t to = offsets_scratch_[k];
-    for (std::size_t from = offsets[old]; from < offsets[old + 1]; ++from, ++to) {
-      const std::size_t j = neighbours[from];
-      neighbours_scratch_[to] = static_cast<std::uint32_t>(j < n ? old_to_new_[j] : j);
-      dW0_scratch_[to] = dW0[from];
-      W0_scratch_[to] = W0[from];
-    }
+    std::copy(values.begin() + static_cast<std::ptrdiff_t>(offsets[old]),
+              values.begin() + static_cast<std::ptrdiff_t>(offsets[old + 1]),
+              moved.begin() + static_cast<std::ptrdiff_t>(new_offsets[k]));
   }
-  offsets.swap(offsets_scratch_);
-  neighbours.swap(neighbours_scratch_);
-  dW0.swap(dW0_scratch_);
-  W0.swap(W0_scratch_);
+  values.swap(moved);
+}
+}  // namespace
+
+template <int Dim>
+void BondList<Dim>::permute(std::span<const std::size_t> new_to_old,
+                            std::span<std::vector<double>* const> with_bonds) {
+  const std::size_t n = particle_count();
+  if (new_to_old.size() != n)
+    throw std::invalid_argument("BondList::permute: the order has the wrong length");
+  for (const std::vector<double>* values : with_bonds)
+    if (values->size() != bond_entries())
+      throw std::invalid_argument("BondList::permute: a per-bond array has the wrong length");
+  std::vector<std::size_t> old_to_new(n), new_offsets(n + 1);
+  for (std::size_t k = 0; k < n; ++k)
+    old_to_new[new_to_old[k]] = k;
+  new_offsets[0] = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t old = new_to_old[k];
+    new_offsets[k + 1] = new_offsets[k] + (offsets[old + 1] - offsets[old]);
+  }
+  permute_rows(neighbours, offsets, new_offsets, new_to_old);
+  const std::size_t entries = neighbours.size();
+#pragma omp parallel for schedule(static) if (parallel_worth(entries))
+  for (std::size_t k = 0; k < entries; ++k)
+    if (neighbours[k] < n) neighbours[k] = static_cast<std::uint32_t>(old_to_new[neighbours[k]]);
+  permute_rows(dW0_scale, offsets, new_offsets, new_to_old);
+  for (std::vector<double>* values : with_bonds)
+    permute_rows(*values, offsets, new_offsets, new_to_old);
+  offsets.swap(new_offsets);
 }
 
 template <int Dim>
 void BondList<Dim>::save_state(StateArchive& archive, const std::string& prefix) const {
   archive.put(prefix + "offsets", offsets);
   archive.put(prefix + "neighbours", neighbours);
-  archive.put(prefix + "dW0", dW0);
-  archive.put(prefix + "W0", W0);
+  archive.put(prefix + "dW0_scale", dW0_scale);
 }
 
 template <int Dim>
 void BondList<Dim>::restore_state(const StateArchive& archive, const std::string& prefix) {
   archive.get(prefix + "offsets", offsets);
   archive.get(prefix + "neighbours", neighbours);
-  archive.get(prefix + "dW0", dW0);
-  archive.get(prefix + "W0", W0);
+  archive.get(prefix + "dW0_scale", dW0_scale);
 }
 
 template struct BondList<1>;
