@@ -167,6 +167,46 @@ TEST(NeighbourSearch, ContactPairsMatchBruteForce) {
   expect_contact_pairs_as_brute_force<3>(10);
 }
 
+// A search that does not list the SPH pairs keeps everything else of a listing one: the same
+// contact pairs, cells, skin and rebuilds, and listed_count() gives the rows it would have had,
+// at the positions of the last build (the particles have moved since).
+TEST(NeighbourSearch, WithoutListingKeepsTheContactsAndCountsTheRows) {
+  Particles<2> p = testing::lattice_particles<2>(30, 0.01, 1.3);
+  testing::jitter(p, 0.002, 0.3, 5);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.body[i] = p.continuum[i] = p.x[i][0] < 0.15 ? 0 : 1;
+  const std::vector<double> reach = {0.0, 0.03, 0.03, 0.0};
+  NeighbourSearch<2> listing({2.0, 0.1}), counting({2.0, 0.1});
+  listing.set_contact_reach(reach, 2);
+  counting.set_contact_reach(reach, 2);
+  counting.set_list_pairs(false);
+  EXPECT_TRUE(listing.lists_pairs());
+  EXPECT_FALSE(counting.lists_pairs());
+  for (int move = 0; move < 3; ++move) {
+    listing.update(p);
+    counting.update(p);
+    ASSERT_EQ(counting.rebuild_count(), listing.rebuild_count());
+    EXPECT_EQ(counting.skin(), listing.skin());
+    EXPECT_EQ(counting.pairs().pair_entries(), 0u);
+    EXPECT_EQ(counting.pairs().particle_count(), p.size()) << "empty rows, not none";
+    EXPECT_EQ(counting.contact_pairs().offsets, listing.contact_pairs().offsets);
+    EXPECT_EQ(counting.contact_pairs().neighbours, listing.contact_pairs().neighbours);
+    std::size_t listed = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const std::size_t row = listing.pairs().offsets[i + 1] - listing.pairs().offsets[i];
+      EXPECT_EQ(counting.listed_count(p.continuum, i), row) << "particle " << i;
+      EXPECT_EQ(listing.listed_count(p.continuum, i), row) << "particle " << i;
+      listed += row;
+    }
+    EXPECT_GT(listed, 0u);
+    for (auto& x : p.x)
+      x[0] += 0.0015;  // beyond half the skin (0.0026 / 2) over two moves: a rebuild
+    p.x[0][1] += 0.004;
+  }
+  EXPECT_GE(listing.rebuild_count(), 2);
+  EXPECT_EQ(counting.listed_count(p.continuum, p.size()), 0u) << "beyond the rows";
+}
+
 TEST(NeighbourSearch, NoContactReachMeansNoContactList) {
   Particles<2> p = testing::lattice_particles<2>(10, 0.01, 1.3);
   for (std::size_t i = 0; i < p.size(); ++i)

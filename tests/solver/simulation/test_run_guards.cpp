@@ -120,6 +120,44 @@ TEST(RunGuards, ANonFiniteVelocityStopsTheRunWithADiagnosis) {
       << outcome.status_text();
 }
 
+/// The N of "N neighbours" in a guard's diagnosis.
+std::size_t neighbours_named(const std::string& what) {
+  const std::size_t end = what.rfind(" neighbours");
+  const std::size_t begin = what.rfind(' ', end - 1) + 1;
+  return std::stoul(what.substr(begin, end - begin));
+}
+
+/// The diagnosis of a run whose particle 37 has a non-finite velocity, in `formulation`.
+std::string diagnosis_of_a_bad_velocity(FormulationKind formulation, std::size_t& listed) {
+  Model<2> model = converging_gas(20.0, 2.0e-4);
+  model.formulation = formulation;
+  model.particles.v[37].x() = kNaN;
+  Simulation<2> simulation(std::move(model));
+  listed = simulation.pairs().pair_entries();
+  try {
+    simulation.step();
+  } catch (const GuardStop& stop) {
+    return stop.what();
+  }
+  ADD_FAILURE() << "the guard did not stop the step";
+  return {};
+}
+
+// Total-Lagrangian SPH reads its bonds only: the Simulation keeps no pair list for it, and the
+// diagnosis counts the particle's neighbours as the list would have had them.
+TEST(RunGuards, WithoutAPairListTheDiagnosisCountsTheNeighboursAsTheListWould) {
+  std::size_t standard_pairs = 0, tl_pairs = 0;
+  const std::string standard =
+      diagnosis_of_a_bad_velocity(FormulationKind::standard, standard_pairs);
+  const std::string tl = diagnosis_of_a_bad_velocity(FormulationKind::total_lagrangian, tl_pairs);
+  EXPECT_GT(standard_pairs, 0u);
+  EXPECT_EQ(tl_pairs, 0u) << "a pair list kept for total-Lagrangian SPH";
+  ASSERT_NE(standard.find(" neighbours"), std::string::npos) << standard;
+  ASSERT_NE(tl.find(" neighbours"), std::string::npos) << tl;
+  EXPECT_GT(neighbours_named(standard), 4u) << standard;
+  EXPECT_EQ(neighbours_named(tl), neighbours_named(standard)) << tl;
+}
+
 TEST(RunGuards, AnEnergyOutsideTheEquationOfStatesDomainStopsTheRun) {
   Model<2> model = converging_gas(20.0, 2.0e-4);
   model.particles.e[5] = -10.0;  // an ideal gas below e = 0

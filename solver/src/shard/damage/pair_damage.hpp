@@ -96,6 +96,8 @@ class PairDamage final : public PhysicsPackage<Dim> {
   /// The same, with pair_weights(), bond_weights() and weights_revision() in `weights`.
   const PairList& interaction_pairs(const PairList& search_pairs, const Particles<Dim>& p,
                                     PairWeights& weights) override;
+  /// It reads them: the separated pairs of the crack contact are taken from them.
+  bool reads_pairs() const override { return true; }
   /// The separated pairs of search_pairs whose model closes cracks by contact, as of the last
   /// interaction_pairs (both entries of each pair; empty rows for the others).
   const PairList& separated_pairs() const { return separated_; }

@@ -51,6 +51,10 @@ class Formulation {
   /// (summation density, corrected gradients). Symmetry planes mirror that deep
   /// (boundaries/image_particles.hpp); test_symmetry_planes fails with 1 for those that say 2.
   virtual int supports_read() const { return 2; }
+  /// Whether update_density() and compute_rates() read their `pairs` (the neighbour search's
+  /// list of the current configuration). A formulation that says no lets the Simulation skip the
+  /// list where no package reads it either (total-Lagrangian SPH: its bonds are its own).
+  virtual bool reads_pairs() const { return true; }
   /// Called by whoever reorders the particles (Simulation::reorder_for_locality), right after
   /// Particles::permute(new_to_old): new particle k is old particle new_to_old[k]. Formulations
   /// that keep per-particle state of their own (the reference configuration and bonds of

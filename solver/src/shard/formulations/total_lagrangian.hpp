@@ -163,6 +163,8 @@ class TotalLagrangianSph final : public Formulation<Dim>, public ReferenceImages
   void on_reorder(std::span<const std::size_t> new_to_old) override;
   /// Its rates read only the real particles (and its own images, above).
   int supports_read() const override { return 1; }
+  /// Its sums run over its bonds: the pair list of the current configuration is not read.
+  bool reads_pairs() const override { return false; }
   /// Mirrors the reference configuration across `planes` (see "Symmetry planes"); the first
   /// real_count particles of every call are the real ones. Throws std::logic_error once the
   /// reference is taken.

@@ -102,7 +102,7 @@ void NeighbourSearch<Dim>::rebuild(const Particles<Dim>& p) {
       const std::size_t before = list.size(), contacts_before = contacts.size();
       cells_.for_each_nearby(cells_.cell_of(p.x[i]), [&](std::size_t j) {
         if (within_reach(p, i, j, kappa, skin_)) {
-          list.push_back(static_cast<std::uint32_t>(j));
+          if (list_pairs_) list.push_back(static_cast<std::uint32_t>(j));
         } else if (contact && p.continuum[i] != p.continuum[j]) {
           const double reach = contact_reach_[static_cast<std::size_t>(p.body[i]) * bodies +
                                               static_cast<std::size_t>(p.body[j])];
@@ -142,6 +142,21 @@ void NeighbourSearch<Dim>::assemble(PairList& list,
         thread_lists[t].begin(), thread_lists[t].end(),
         list.neighbours.begin() + static_cast<std::ptrdiff_t>(list.offsets[thread_first_[t]]));
   }
+}
+
+template <int Dim>
+std::size_t NeighbourSearch<Dim>::listed_count(std::span<const std::int32_t> continuum,
+                                               std::size_t i) const {
+  const std::size_t n = x_at_build_.size();
+  if (i >= n || i >= row_limit_ || continuum.size() < n) return 0;
+  std::size_t count = 0;
+  // within_reach at the build's positions and h.
+  cells_.for_each_nearby(cells_.cell_of(x_at_build_[i]), [&](std::size_t j) {
+    if (j == i || continuum[i] != continuum[j]) return;
+    const double reach = settings_.kappa * 0.5 * (h_at_build_[i] + h_at_build_[j]) + skin_;
+    if ((x_at_build_[i] - x_at_build_[j]).squaredNorm() < reach * reach) ++count;
+  });
+  return count;
 }
 
 template <int Dim>

@@ -8,6 +8,7 @@
 // times the largest growth of h. It is rebuilt when that bound is crossed.
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -38,6 +39,16 @@ class NeighbourSearch {
   /// empty rows, though they are still neighbours of the first): the mirrored particles of
   /// symmetry planes, when the formulation reads only their state. Default: every particle.
   void set_row_limit(std::size_t rows) { row_limit_ = rows; }
+  /// Whether the pairs within reach are listed in pairs() (the default). Without, every row of
+  /// pairs() is empty from the next build on, and nothing is kept for them: the cells, the
+  /// contact pairs, the skin test and the rebuild count are those of a listing search (total-
+  /// Lagrangian SPH, whose bonds are its own, where no package reads the pairs).
+  void set_list_pairs(bool list) { list_pairs_ = list; }
+  bool lists_pairs() const { return list_pairs_; }
+  /// The entries of particle i's row as a listing search has them at the last build (i's
+  /// neighbours within reach at the positions and h of that build): counted again from the cells,
+  /// for a search that does not list them. `continuum` is the particles' (unchanged since).
+  std::size_t listed_count(std::span<const std::int32_t> continuum, std::size_t i) const;
 
   /// Rebuilds the pair list if the skin bound is crossed (or nothing was built yet).
   /// Returns true when it rebuilt.
@@ -79,6 +90,7 @@ class NeighbourSearch {
   double skin_ = 0.0;
   long rebuilds_ = 0;
   std::size_t row_limit_ = static_cast<std::size_t>(-1);
+  bool list_pairs_ = true;
 };
 
 /// Every pair with r_ij < kappa h_ij + skin within one continuum, by testing all pairs: the

@@ -145,6 +145,10 @@ class PhysicsPackage {
   /// The pairs the formulation's rates take from `pairs` (all of them by default); a package that
   /// removes or weights pairs returns its own list (valid until its next call) and sets
   /// `weights`.
+  /// Whether interaction_pairs reads `pairs` (the default passes them on unread): a package that
+  /// overrides it says so, or the Simulation may hand it an empty list where the formulation does
+  /// not read the pairs (Formulation::reads_pairs).
+  virtual bool reads_pairs() const { return false; }
   virtual const PairList& interaction_pairs(const PairList& pairs,
                                             const Particles<Dim>& /*particles*/,
                                             PairWeights& /*weights*/) {

@@ -22,7 +22,7 @@ std::string name_or_index(const std::vector<std::string>& names, int index) {
 }  // namespace
 
 template <int Dim>
-std::string describe_particle(const Model<Dim>& model, const PairList& pairs, std::size_t i) {
+std::string describe_particle(const Model<Dim>& model, std::size_t neighbours, std::size_t i) {
   const auto& p = model.particles;
   std::ostringstream out;
   out.imbue(std::locale::classic());
@@ -30,8 +30,6 @@ std::string describe_particle(const Model<Dim>& model, const PairList& pairs, st
   std::vector<std::string> materials;
   for (const Material& material : model.materials)
     materials.push_back(material.name);
-  const std::size_t neighbours =
-      i + 1 < pairs.offsets.size() ? pairs.offsets[i + 1] - pairs.offsets[i] : 0;
   out << "particle id " << p.id[i] << " (index " << i << ") of body "
       << name_or_index(model.body_names, p.body[i]) << ", material "
       << name_or_index(materials, p.material[i]) << ", at x = ";
@@ -44,8 +42,8 @@ std::string describe_particle(const Model<Dim>& model, const PairList& pairs, st
   return out.str();
 }
 
-template std::string describe_particle(const Model<1>&, const PairList&, std::size_t);
-template std::string describe_particle(const Model<2>&, const PairList&, std::size_t);
-template std::string describe_particle(const Model<3>&, const PairList&, std::size_t);
+template std::string describe_particle(const Model<1>&, std::size_t, std::size_t);
+template std::string describe_particle(const Model<2>&, std::size_t, std::size_t);
+template std::string describe_particle(const Model<3>&, std::size_t, std::size_t);
 
 }  // namespace shard

@@ -11,9 +11,9 @@
 namespace shard {
 
 /// "particle id I (index K) of body B, material M, at x = (..) m: v = (..) m/s, rho, e, p, c, h,
-/// von Mises stress, N neighbours" for particle i of the model; `pairs` the last pair list (its
-/// rows give the neighbour count; a particle beyond them has none listed).
+/// von Mises stress, N neighbours" for particle i of the model; `neighbours` the entries of its
+/// row of the last pair list (0 for a particle beyond the rows).
 template <int Dim>
-std::string describe_particle(const Model<Dim>& model, const PairList& pairs, std::size_t i);
+std::string describe_particle(const Model<Dim>& model, std::size_t neighbours, std::size_t i);
 
 }  // namespace shard

@@ -89,6 +89,15 @@ Simulation<Dim>::Simulation(Model<Dim> model)
     package->configure(neighbours_);
     package_reach_ = std::max(package_reach_, package->reach());
   }
+  // The pair list of the current configuration only where something reads it: total-Lagrangian
+  // SPH sums over its own bonds, and without damage (whose crack contact takes its pairs from the
+  // list) nothing else does (docs/performance.md, "Memory"). Image particles keep it: the
+  // guards' diagnosis counts a particle's listed neighbours again from the cells otherwise, and
+  // the images are gone by then.
+  bool pairs_read = formulation_->reads_pairs() || images_.active();
+  for (const auto& package : packages_)
+    pairs_read = pairs_read || package->reads_pairs();
+  neighbours_.set_list_pairs(pairs_read);
   refresh_neighbours(true);
   reorder_for_locality();
   for (const auto& package : packages_)
@@ -346,8 +355,15 @@ void Simulation<Dim>::stop(GuardCriterion criterion, std::size_t particle,
   std::ostringstream diagnosis;
   diagnosis << "at step " << step_ << ", t = " << time_ << " s";
   if (!detail.empty()) diagnosis << ": " << detail;
-  if (particle != kNoParticle)
-    diagnosis << "; " << describe_particle(model_, neighbours_.pairs(), particle);
+  if (particle != kNoParticle) {
+    const PairList& pairs = neighbours_.pairs();
+    const std::size_t listed = !neighbours_.lists_pairs()
+                                   ? neighbours_.listed_count(model_.particles.continuum, particle)
+                               : particle + 1 < pairs.offsets.size()
+                                   ? pairs.offsets[particle + 1] - pairs.offsets[particle]
+                                   : 0;
+    diagnosis << "; " << describe_particle(model_, listed, particle);
+  }
   throw GuardStop(GuardTrip{criterion, particle, diagnosis.str()});
 }
 
