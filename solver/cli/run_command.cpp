@@ -124,7 +124,18 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
           << " Pa, nu = " << material.elastic->poisson_ratio()
           << ", K = " << material.elastic->bulk_modulus
           << " Pa, G = " << material.elastic->shear_modulus << " Pa (elastic_constants)\n";
-  Simulation<Dim> simulation(build_model<Dim>(spec));
+  BuildReport built;
+  Simulation<Dim> simulation(build_model<Dim>(spec, &built));
+  // What each relaxed fill measured (relaxation_report.hpp), as `shard fill` prints it.
+  for (const BuildReport::Relaxation& relaxed : built.relaxations) {
+    const RelaxationReport& r = relaxed.report;
+    err << "shard: body " << relaxed.body << ": relaxed fill, " << r.iterations
+        << " iterations (residual " << r.residual_before << " -> " << r.residual_after
+        << "), outer layer's surface error RMS " << r.surface_before.rms << " -> "
+        << r.surface_after.rms << " spacings (max " << r.surface_before.max << " -> "
+        << r.surface_after.max << "), kernel volume error " << r.volume_error
+        << " before scaling to the shape's volume, " << r.seconds << " s\n";
+  }
   const Diagnostics initial = simulation.diagnostics();
   // What the stream's start event names (progress_stream.hpp); its reference is the model at
   // t = 0, as the summary's.

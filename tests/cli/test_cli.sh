@@ -83,4 +83,28 @@ check "shard info lists the contact fields" grep -Eq "contact_pressure +scalar +
 check "shard info reports the force between the bodies" \
   grep -Eq "contact\(left,right\) +\(.*\), largest \|F\| [0-9.]+e\+08" "$work/plate-info.out"
 
+# A relaxed fill (docs/preprocessor.md, "Relaxed fill"): shard run prints what its relaxation
+# measured before the run, as shard fill does.
+cat >"$work/relaxed.toml" <<'CASE'
+[run]
+dimension = 3
+end_time = 1e-6
+max_steps = 1
+[[materials]]
+name = "steel"
+eos = "linear"
+strength = "elastic"
+parameters = { density = 7850, linear.bulk_modulus = 1.6e11, elastic.shear_modulus = 8e10 }
+[[bodies]]
+name = "ball"
+material = "steel"
+shape = { type = "sphere", centre = [0, 0, 0], radius = 0.004, fill = "relaxed" }
+spacing = 0.001
+CASE
+"$shard" run "$work/relaxed.toml" -o "$work/relaxed" -q >"$work/relaxed.out" 2>"$work/relaxed.err"
+check "a relaxed sphere runs" test $? -eq 0
+check "shard run prints its relaxation: iterations, residuals, surface and volume errors" \
+  grep -Eq "^shard: body ball: relaxed fill, [0-9]+ iterations \(residual [0-9.e+-]+ -> [0-9.e+-]+\), outer layer's surface error RMS [0-9.e+-]+ -> [0-9.e+-]+ spacings \(max [0-9.e+-]+ -> [0-9.e+-]+\), kernel volume error [0-9.e+-]+ before scaling to the shape's volume" \
+  "$work/relaxed.err"
+
 finish_checks

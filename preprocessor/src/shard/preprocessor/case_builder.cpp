@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -39,6 +40,7 @@ template <int Dim>
 struct BodyFill {
   std::vector<Vec<Dim>> x;
   std::vector<double> volume;  ///< m^Dim
+  std::optional<RelaxationReport> relaxation;  ///< a relaxed fill's figures
 };
 
 /// The staggered sets of a body (staggered_fill.hpp): velocity particles, then stress particles,
@@ -81,7 +83,7 @@ BodyFill<3> fill_file_shape(const BodySpec& body) {
   options.repair = shape.repair;
   const Geometry geometry = load_geometry(shape.path, options);
   ShapeFill fill = fill_shape(geometry, method, body.spacing);
-  return {std::move(fill.x), std::move(fill.volume)};
+  return {std::move(fill.x), std::move(fill.volume), fill.relaxation};
 }
 
 /// A particle set written by `shard fill` (particle_set_file.hpp), turned and moved; 3D only.
@@ -125,7 +127,7 @@ BodyFill<Dim> fill_body(const BodySpec& body) {
     case ShapeType::disc:
     case ShapeType::annulus: {
       PrimitiveFill<Dim> fill = fill_primitive_body<Dim>(body);
-      return {std::move(fill.x), std::move(fill.volume)};
+      return {std::move(fill.x), std::move(fill.volume), fill.relaxation};
     }
     case ShapeType::file:
       if constexpr (Dim == 2) return fill_area_file_shape(body);
@@ -380,12 +382,14 @@ void set_run(const RunSpec& run, Model<Dim>& model) {
 /// first.
 template <int Dim>
 Particles<Dim> body_particles(const BodySpec& body, const CaseSpec& spec, const Model<Dim>& model,
-                              int body_index, int material, int continuum, std::int64_t first_id) {
+                              int body_index, int material, int continuum, std::int64_t first_id,
+                              BuildReport* report) {
   const bool staggered = spec.run.formulation == FormulationKind::stress_point;
   // Stress-point bodies: velocity particles on the lattice nodes, stress particles in the
   // cells (staggered_body_fill); the reader allows only primitive shapes for them.
   std::vector<std::int32_t> stress;
   BodyFill<Dim> fill = staggered ? staggered_body_fill<Dim>(body, stress) : fill_body<Dim>(body);
+  if (report && fill.relaxation) report->relaxations.push_back({body.name, *fill.relaxation});
   stress.resize(fill.x.size(), 0);
   keep_modelled_side(body, spec, fill, stress);
   fit_to_periodic_cells(body, spec, fill, stress);
@@ -442,7 +446,7 @@ FeBody fe_body(const BodySpec& body, int material) {
 
 /// The case's materials, then its bodies' particles, in the order of the case.
 template <int Dim>
-void build_bodies(const CaseSpec& spec, Model<Dim>& model) {
+void build_bodies(const CaseSpec& spec, Model<Dim>& model, BuildReport* report) {
   std::map<std::string, int> material_index;
   for (const auto& m : spec.materials) {
     material_index[m.name] = static_cast<int>(model.materials.size());
@@ -469,7 +473,7 @@ void build_bodies(const CaseSpec& spec, Model<Dim>& model) {
     model.body_names.push_back(body.name);
     const auto first_id = static_cast<std::int64_t>(model.particles.size());
     model.particles.append(
-        body_particles(body, spec, model, body_index, found->second, continuum, first_id));
+        body_particles(body, spec, model, body_index, found->second, continuum, first_id, report));
   }
 }
 
@@ -498,7 +502,7 @@ void build_initial_cracks(const CaseSpec& spec, Model<Dim>& model) {
 }  // namespace
 
 template <int Dim>
-Model<Dim> build_model(const CaseSpec& spec) {
+Model<Dim> build_model(const CaseSpec& spec, BuildReport* report) {
   if (spec.run.dimension != Dim)
     throw std::invalid_argument("build_model<" + std::to_string(Dim) + ">: the case is " +
                                 std::to_string(spec.run.dimension) + "D");
@@ -508,7 +512,7 @@ Model<Dim> build_model(const CaseSpec& spec) {
   model.formulation_settings = formulation_settings(spec);
   model.symmetry_planes = symmetry_planes<Dim>(spec);
   model.periodic_boundaries = periodic_boundaries<Dim>(spec);
-  build_bodies(spec, model);
+  build_bodies(spec, model, report);
   check_bodies_apart(model);
   build_boundaries<Dim>(spec, model);
   build_contacts<Dim>(spec, model);
@@ -519,8 +523,8 @@ Model<Dim> build_model(const CaseSpec& spec) {
   return model;
 }
 
-template Model<1> build_model(const CaseSpec&);
-template Model<2> build_model(const CaseSpec&);
-template Model<3> build_model(const CaseSpec&);
+template Model<1> build_model(const CaseSpec&, BuildReport*);
+template Model<2> build_model(const CaseSpec&, BuildReport*);
+template Model<3> build_model(const CaseSpec&, BuildReport*);
 
 }  // namespace shard

@@ -4,8 +4,11 @@
 // command line, the GUI and the tests (docs/architecture.md, "Components and front ends").
 
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "shard/case/case_spec.hpp"
+#include "shard/preprocessor/relaxation_report.hpp"
 #include "shard/simulation/model.hpp"
 
 namespace shard {
@@ -16,7 +19,18 @@ namespace shard {
 /// read and placed (particle_set_file.hpp), each particle's mass being the density times its
 /// volume. Throws std::invalid_argument when the case cannot be built (its dimension differs from
 /// Dim, or two bodies overlap: body_overlap.hpp) and GeometryError for an unusable geometry file.
+/// With `report`, fills it as well.
+/// What building a model measured that the user should see before the run (`shard run` prints
+/// it): the relaxation of each body a relaxed fill filled (relaxation_report.hpp).
+struct BuildReport {
+  struct Relaxation {
+    std::string body;
+    RelaxationReport report;
+  };
+  std::vector<Relaxation> relaxations;
+};
+
 template <int Dim>
-Model<Dim> build_model(const CaseSpec& spec);
+Model<Dim> build_model(const CaseSpec& spec, BuildReport* report = nullptr);
 
 }  // namespace shard
