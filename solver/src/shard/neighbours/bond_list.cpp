@@ -116,6 +116,13 @@ void BondList<Dim>::save_state(StateArchive& archive, const std::string& prefix)
 
 template <int Dim>
 void BondList<Dim>::restore_state(const StateArchive& archive, const std::string& prefix) {
+  // Checkpoints of builds before the scalar reference gradient stored the vectors grad0 W and
+  // W0 per bond; their bonds cannot be taken back bit for bit.
+  if (!archive.contains(prefix + "dW0_scale") && archive.contains(prefix + "dW0"))
+    throw StateArchiveError(
+        "the checkpoint's bonds are in the format of an older Shard (" + prefix +
+        "dW0: a reference gradient vector per bond), which this build does not restart: run the "
+        "case again from the start");
   archive.get(prefix + "offsets", offsets);
   archive.get(prefix + "neighbours", neighbours);
   archive.get(prefix + "dW0_scale", dW0_scale);
