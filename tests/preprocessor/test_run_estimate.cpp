@@ -7,6 +7,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -207,6 +209,25 @@ void expect_memory(const std::string& text, double tolerance) {
   EXPECT_NEAR(estimate.memory_bytes / measured.bytes, 1.0, tolerance);
 }
 
+// The calibration of kOtherBytes and kBondBytesPerNeighbour (run_estimate.cpp), one case a
+// process: SHARD_ESTIMATE_CASE names a case file; prints the resident growth of its built and
+// twice-stepped Simulation per particle, less the fields, and the estimate's interior neighbours.
+// Run with --gtest_also_run_disabled_tests --gtest_filter=RunEstimate.DISABLED_MeasureOtherBytes.
+TEST(RunEstimate, DISABLED_MeasureOtherBytes) {
+  const char* path = std::getenv("SHARD_ESTIMATE_CASE");
+  if (!path) GTEST_SKIP() << "SHARD_ESTIMATE_CASE names no case file";
+  const CaseSpec spec = read_case_file(path);
+  const Measured measured = measure(spec);
+  const int dim = spec.run.dimension;
+  std::printf(
+      "%dD %s, eta %.2f: %.0f particles, %.1f bytes a particle besides the %.0f of the "
+      "fields, %.2f interior neighbours\n",
+      dim, std::string(kFormulationNames.name(spec.run.formulation)).c_str(),
+      spec.run.smoothing_length_factor, measured.particles,
+      measured.bytes / measured.particles - particle_field_bytes(dim), particle_field_bytes(dim),
+      neighbours_per_particle(dim, spec.run.smoothing_length_factor, spec.run.neighbour_skin));
+}
+
 // Samples apart from the calibration's (boxes at eta 1.2 and 1.5): other shapes and sizes at the
 // default eta 1.3. Each test is a process of its own (gtest_discover_tests), so the resident
 // growth is this model's.
@@ -238,7 +259,7 @@ TEST(RunEstimate, MemoryOf1dMovingReferentialBar) {
 }
 
 TEST(RunEstimate, MemoryOf2dStandardPlateWithPairDamage) {
-  // The bonds of damage: 96 bytes a neighbour more than the plate without damage.
+  // The bonds of damage: 76 bytes a neighbour more than the plate without damage.
   const std::string damage =
       "preset = \"al-6061-t6\"\n\n[materials.damage]\ncriterion = \"strain\"\nstrain = 0.1\n"
       "weibull_modulus = 8.0\nseed = 1\n";

@@ -34,27 +34,31 @@ constexpr double kTetrahedronVolumeFactor = 0.22;
 /// 3D stress-point 78 376 and 73 261). It holds the integrator's half-step state, the neighbour
 /// search (positions and h at the build, the cell list), the pair list (4 bytes a neighbour, and
 /// as much again in the per-thread lists it is assembled from), the formulation's own arrays
-/// (total-lagrangian: the reference bonds with their kernel gradients) and, in 1D, the
-/// allocator's granularity. Packages' arrays (pair damage's bond state, contact pairs) are not
-/// in it. Index: dimension - 1, then FormulationKind.
+/// (total-lagrangian: the reference bonds with their scalar kernel gradients and hourglass
+/// weights; no pair list, which it does not read) and, in 1D, the allocator's granularity. The
+/// total-lagrangian row was measured again after the bonds shrank (docs/performance.md,
+/// "Memory"), with the test's RunEstimate.DISABLED_MeasureOtherBytes. Packages' arrays (pair
+/// damage's bond state, contact pairs) are not in it. Index: dimension - 1, then FormulationKind.
 struct OtherBytes {
   double per_particle;
   double per_neighbour;
 };
 constexpr OtherBytes kOtherBytes[3][5] = {
     // standard, cnsph, total-lagrangian, moving-referential, stress-point
-    {{63, 21.8}, {80, 22.0}, {196, 41.3}, {68, 20.9}, {285, 12.7}},  // 1D
-    {{149, 9.5}, {181, 9.8}, {754, 23.4}, {146, 9.6}, {68, 44.2}},   // 2D
-    {{376, 6.5}, {462, 6.4}, {759, 36.0}, {382, 6.4}, {347, 33.9}},  // 3D
+    {{63, 21.8}, {80, 22.0}, {223, 22.6}, {68, 20.9}, {285, 12.7}},  // 1D
+    {{149, 9.5}, {181, 9.8}, {648, 7.3}, {146, 9.6}, {68, 44.2}},    // 2D
+    {{376, 6.5}, {462, 6.4}, {627, 14.0}, {382, 6.4}, {347, 33.9}},  // 3D
 };
 
 /// The bytes a neighbour adds when the materials keep bonds (keeps_bonds, physics_packages.hpp:
 /// pair damage, Johnson-Cook fracture or Grady-Kipp damage): the bond list with its reference
-/// kernel values and gradients, the damage state of each bond and their scratch. Measured with
-/// the peak resident set of `shard run` on boxes of al-6061-t6 with strain pair damage (2D 110 889
-/// particles, 3D 125 000 and 1D 100 000: 96, 96 and 93 bytes a neighbour) and of basalt with
-/// Grady-Kipp damage (3D 125 000: 97), against the same boxes without damage.
-constexpr double kBondBytesPerNeighbour = 96;
+/// kernel gradients (one scalar a bond), the damage state of each bond and their scratch.
+/// Measured with RunEstimate.DISABLED_MeasureOtherBytes (tests/preprocessor/test_run_estimate.cpp:
+/// the resident growth of the built and twice-stepped Simulation) on boxes of al-6061-t6 with
+/// strain pair damage (2D 110 889 particles, 3D 125 000 and 1D 100 000: 79, 73 and 90 bytes a
+/// neighbour), against the same boxes without damage; 96 before the bonds' reference gradient
+/// became a scalar.
+constexpr double kBondBytesPerNeighbour = 76;
 
 /// The number of particles in a particle set file: the length of its /volume dataset.
 double particle_set_count(const std::filesystem::path& path) {
