@@ -39,7 +39,7 @@ double initial_temperature(const MaterialSpec& m) {
 template <int Dim>
 struct BodyFill {
   std::vector<Vec<Dim>> x;
-  std::vector<double> volume;  ///< m^Dim
+  std::vector<double> volume;                  ///< m^Dim
   std::optional<RelaxationReport> relaxation;  ///< a relaxed fill's figures
 };
 
