@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "shard/io/result_file.hpp"
@@ -18,6 +19,12 @@ namespace {
 /// One CSV column: its header and where its values come from (component `component` of a
 /// dataset with `stride` values per particle).
 struct Column {
+  Column(std::string header_text, std::vector<double> column_values, std::size_t values_stride,
+         std::size_t values_component)
+      : header(std::move(header_text)),
+        values(std::move(column_values)),
+        stride(values_stride),
+        component(values_component) {}
   std::string header;
   std::vector<double> values;
   std::size_t stride = 1;
@@ -231,24 +238,24 @@ void export_table_csv(const std::filesystem::path& h5, ExportTable table,
   const DiagnosticsTable diagnostics = file.read_diagnostics();
   std::vector<Column> columns;
   const auto add_columns = [&](const DiagnosticsTable& from, std::size_t first, std::size_t last) {
-    for (std::size_t c = first; c < last; ++c)
-      columns.push_back({header_for(from.columns[c], from.units[c]),
-                         {},
-                         from.columns.size(),
-                         c,
-                         {},
-                         &from.values});
+    for (std::size_t c = first; c < last; ++c) {
+      columns.emplace_back(header_for(from.columns[c], from.units[c]), std::vector<double>{},
+                           from.columns.size(), c);
+      columns.back().table = &from.values;
+    }
   };
   std::size_t rows = diagnostics.rows;
   if (table == ExportTable::diagnostics) {
     add_columns(diagnostics, 0, diagnostics.columns.size());
     // The limit of each row, where every row has one (a killed run may leave the last without).
     if (diagnostics.limit_reasons.size() == rows) {
-      columns.push_back({"limit", {}, 1, 0, diagnostics.limit_reasons});
+      columns.emplace_back("limit", std::vector<double>{}, 1, 0);
+      columns.back().text = diagnostics.limit_reasons;
       std::vector<std::string> ids;
       for (const std::int64_t id : diagnostics.limit_particle_ids)
         ids.push_back(std::to_string(id));
-      columns.push_back({"limit_particle_id", {}, 1, 0, ids});
+      columns.emplace_back("limit_particle_id", std::vector<double>{}, 1, 0);
+      columns.back().text = std::move(ids);
     }
     write_columns(csv, columns, rows);
     return;
