@@ -273,6 +273,27 @@ TEST(RunEstimate, MemoryOf2dStandardPlateWithPairDamage) {
                 0.1);
 }
 
+// The result's size counts the fields [output].fields writes: a selection writes less than all,
+// and adding the velocity (3 doubles) to it adds 24 bytes a particle and output step.
+TEST(RunEstimate, TheOutputCountsTheSelectedFields) {
+  const std::string text =
+      case_text(3, "standard", 1.3, kSteel,
+                "{ type = \"box\", min = [0, 0, 0], max = [0.01, 0.01, 0.01] }", 0.001);
+  const auto with_fields = [&](const std::string& fields) {
+    const std::string selected =
+        text.substr(0, text.find("interval = 1e-6")) + "fields = " + fields + "\ninterval = 1e-6\n";
+    return estimate_run(read_case_string(selected, "case.toml"));
+  };
+  const RunEstimate all = estimate_run(read_case_string(text, "case.toml"));
+  const RunEstimate pressure = with_fields("[\"pressure\"]");
+  const RunEstimate both = with_fields("[\"pressure\", \"velocity\"]");
+  EXPECT_LT(pressure.output_bytes, 0.5 * all.output_bytes);
+  EXPECT_GT(pressure.output_bytes, 0.0);
+  EXPECT_DOUBLE_EQ(both.output_bytes - pressure.output_bytes,
+                   24.0 * all.particles * all.output_steps);
+  EXPECT_EQ(pressure.memory_bytes, all.memory_bytes);  // the run holds every field
+}
+
 TEST(RunEstimate, ImpossibleBoxIsRefusedFromItsEstimateAlone) {
   // 1e12 particles: a cubic metre at 0.1 mm. Had anything been allocated for them the test would
   // fail with std::bad_alloc or be killed; the estimate takes microseconds.

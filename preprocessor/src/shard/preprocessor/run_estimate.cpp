@@ -7,8 +7,11 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "shard/io/hdf5_support.hpp"
+#include "shard/io/result_writer.hpp"
 #include "shard/kernels/kernel.hpp"
 #include "shard/materials/material.hpp"
 #include "shard/materials/material_library.hpp"
@@ -247,11 +250,18 @@ double initial_sound_speed(const CaseSpec& spec, const BodySpec& body) {
   return particle.c[0];
 }
 
+/// The bytes a particle's fields take (those named in `selection` and those every result writes,
+/// when `selection` is given: an output step of [output].fields, io/result_writer.hpp).
 template <int Dim>
-double field_bytes() {
+double field_bytes(const std::vector<std::string>* selection = nullptr) {
   Particles<Dim> particles;
   double bytes = 0.0;
-  particles.for_each_field([&](const FieldInfo&, const auto& array) {
+  particles.for_each_field([&](const FieldInfo& info, const auto& array) {
+    const auto named = [&](const auto& names) {
+      return std::find(std::begin(names), std::end(names), info.name) != std::end(names);
+    };
+    if (selection && !selection->empty() && !named(*selection) && !named(kAlwaysWrittenFields))
+      return;
     bytes += sizeof(typename std::decay_t<decltype(array)>::value_type);
   });
   return bytes;
@@ -322,9 +332,10 @@ RunEstimate estimate_dimension(const CaseSpec& spec) {
     estimate.steps = std::min(estimate.steps, static_cast<double>(spec.run.max_steps));
   estimate.output_steps =
       spec.output.interval > 0.0 ? std::floor(spec.run.end_time / spec.output.interval) + 1.0 : 2.0;
-  estimate.output_bytes = estimate.output_steps * (estimate.particles * estimate.field_bytes +
-                                                   estimate.fe_nodes * kFeNodeOutputBytes +
-                                                   estimate.fe_elements * kFeElementOutputBytes);
+  estimate.output_bytes =
+      estimate.output_steps *
+      (estimate.particles * field_bytes<Dim>(&spec.output.fields) +
+       estimate.fe_nodes * kFeNodeOutputBytes + estimate.fe_elements * kFeElementOutputBytes);
   return estimate;
 }
 

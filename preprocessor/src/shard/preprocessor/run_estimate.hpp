@@ -71,8 +71,9 @@ struct RunEstimate {
   double first_time_step = 0.0;  ///< s, the smallest over the bodies
   double steps = 0.0;            ///< to the end time (or run.max_steps)
   double output_steps = 0.0;     ///< output steps written
-  /// of the result file: output steps x (particles x field bytes + the FE parts' nodal and
-  /// element fields)
+  /// of the result file: output steps x (particles x the bytes of the fields an output step
+  /// writes, [output].fields with those every result has, + the FE parts' nodal and element
+  /// fields)
   double output_bytes = 0.0;
 
   double bytes_per_particle() const { return field_bytes + other_bytes; }
