@@ -12,43 +12,8 @@ work=$2
 . "$(dirname "$0")/checks.sh"
 rm -rf "$work" && mkdir -p "$work"
 
-write_case() {  # write_case FILE FLYER_SPEED
-  cat >"$1" <<TOML
-title = "Spall 1D at 0.1 mm with a stop criterion"
-[run]
-dimension = 1
-end_time = 2.0e-5
-formulation = "standard"
-smoothing_length_factor = 2.0
-stop_when = { broken_bonds_settled = 5.0e-7 }
-[artificial_viscosity]
-type = "monaghan"
-alpha = 1.0
-beta = 2.0
-[[materials]]
-name = "copper"
-preset = "ofhc-copper"
-[materials.damage]
-criterion = "stress"
-strength = 1.35e9
-[[bodies]]
-name = "flyer"
-material = "copper"
-continuum = "plates"
-shape = { type = "box", min = [0.0], max = [0.002] }
-spacing = 1.0e-4
-velocity = [$2]
-[[bodies]]
-name = "target"
-material = "copper"
-continuum = "plates"
-shape = { type = "box", min = [0.002], max = [0.006] }
-spacing = 1.0e-4
-[output]
-interval = 1.0e-6
-checkpoint_interval = 1.0e-6
-name = "spall"
-TOML
+write_case() {  # write_case FILE FLYER_SPEED: the shared case with the flyer at that speed
+  sed -e "s/^velocity = \\[100.0\\]$/velocity = [$2]/" "$(dirname "$0")/../support/spall-stop-when.toml" >"$1"
 }
 
 write_case "$work/spall.toml" 100.0

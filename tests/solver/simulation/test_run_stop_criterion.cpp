@@ -7,6 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "shard/case/case_reader.hpp"
@@ -20,44 +24,20 @@ namespace {
 constexpr double kEndTime = 2.0e-5;  // s, the cap (end_time of the case)
 constexpr double kWindow = 5.0e-7;   // s, stop_when.broken_bonds_settled of the case
 
-/// The spall sample at 0.1 mm (60 particles) with the flyer at `speed` and the criterion.
+/// The spall sample at 0.1 mm (60 particles) with the flyer at `speed` and the criterion: the
+/// case tests/support/spall-stop-when.toml, which the CLI test shares.
 std::string spall_case(double speed = 100.0) {
-  return R"(
-[run]
-dimension = 1
-end_time = 2.0e-5
-formulation = "standard"
-smoothing_length_factor = 2.0
-stop_when = { broken_bonds_settled = 5.0e-7 }
-[artificial_viscosity]
-type = "monaghan"
-alpha = 1.0
-beta = 2.0
-[[materials]]
-name = "copper"
-preset = "ofhc-copper"
-[materials.damage]
-criterion = "stress"
-strength = 1.35e9
-[[bodies]]
-name = "flyer"
-material = "copper"
-continuum = "plates"
-shape = { type = "box", min = [0.0], max = [0.002] }
-spacing = 1.0e-4
-velocity = [)" +
-         std::to_string(speed) +
-         R"(]
-[[bodies]]
-name = "target"
-material = "copper"
-continuum = "plates"
-shape = { type = "box", min = [0.002], max = [0.006] }
-spacing = 1.0e-4
-[output]
-interval = 1.0e-6
-name = "spall"
-)";
+  std::ifstream in(std::filesystem::path(SHARD_DEFAULT_SOURCE_DIR) / "tests" / "support" /
+                   "spall-stop-when.toml");
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string toml = text.str();
+  const std::string flyer = "\nvelocity = [100.0]";  // the line, not the comment
+  const std::size_t at = toml.find(flyer);
+  if (at == std::string::npos) throw std::runtime_error("spall-stop-when.toml has no " + flyer);
+  std::ostringstream velocity;
+  velocity << "\nvelocity = [" << speed << "]";
+  return toml.replace(at, flyer.size(), velocity.str());
 }
 
 Simulation<1> make_simulation(const std::string& text) {
