@@ -11,6 +11,7 @@ function(shard_add_result_reader source_dir)
   add_library(shard_result_reader STATIC
     ${source_dir}/shard/io/hdf5_support.cpp
     ${source_dir}/shard/io/hdf5_superblock.cpp
+    ${source_dir}/shard/io/hdf5_object_headers.cpp
     ${source_dir}/shard/io/result_format.cpp
     ${source_dir}/shard/io/result_file.cpp
     ${source_dir}/shard/io/result_checks.cpp)

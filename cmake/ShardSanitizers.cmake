@@ -6,9 +6,16 @@
 #   SHARD_FUZZ=ON      Clang only: coverage instrumentation for libFuzzer on every target
 #                      (-fsanitize=fuzzer-no-link), the sanitizers above, and the harnesses of
 #                      tests/fuzz.
+#   SHARD_FUZZ_SANITIZERS  the sanitizers of a SHARD_FUZZ build (default address,undefined).
+#                      "undefined" alone is the build for long campaigns: HDF5 callocs and clears
+#                      its metadata cache on every open, which AddressSanitizer's allocator makes
+#                      the cost of an input (14 ms of the result harness's 14.3 ms); without it the
+#                      HDF5 harnesses run several times faster. Findings are replayed under ASan.
 option(SHARD_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHARD_FUZZ "Build the libFuzzer harnesses of tests/fuzz (Clang only; implies SHARD_SANITIZE)"
   OFF)
+set(SHARD_FUZZ_SANITIZERS "address,undefined" CACHE STRING
+  "The -fsanitize= list of a SHARD_FUZZ build: address,undefined, or undefined for long campaigns")
 add_feature_info(Sanitizers SHARD_SANITIZE "ASan + UBSan on every target")
 add_feature_info(Fuzzing SHARD_FUZZ "libFuzzer harnesses in tests/fuzz")
 
@@ -28,7 +35,11 @@ if(SHARD_SANITIZE)
   endif()
   # -O1 keeps the instrumented tests fast enough and the stacks exact; the frame pointer gives
   # ASan's reports whole stacks.
-  add_compile_options(-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined
+  set(sanitizers address,undefined)
+  if(SHARD_FUZZ)
+    set(sanitizers ${SHARD_FUZZ_SANITIZERS})
+  endif()
+  add_compile_options(-O1 -g -fno-omit-frame-pointer -fsanitize=${sanitizers}
     -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  add_link_options(-fsanitize=${sanitizers})
 endif()

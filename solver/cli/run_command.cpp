@@ -207,7 +207,7 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
     writer.record_restart(restart_line(*restart, options.command_line, omp_get_max_threads()));
   else
     writer.write_provenance(
-        {kShardVersion, kShardCommit, options.command_line, omp_get_max_threads()});
+        {kShardVersion, kShardCommit, options.command_line, omp_get_max_threads(), {}});
   // Checkpoints (restart.hpp); a fresh result's stale checkpoint goes.
   const std::filesystem::path checkpoint_file = checkpoint_path(writer.h5_path());
   if (!restart) std::filesystem::remove(checkpoint_file);

@@ -29,7 +29,8 @@ function(shard_add_fuzz_library name)
   target_link_libraries(${name} PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX HDF5::HDF5
     PRIVATE shard_compile_options)
 endfunction()
-shard_add_fuzz_library(shard_fuzz_hdf5 ${src}/io/hdf5_support.cpp ${src}/io/hdf5_superblock.cpp)
+shard_add_fuzz_library(shard_fuzz_hdf5 ${src}/io/hdf5_support.cpp ${src}/io/hdf5_superblock.cpp
+  ${src}/io/hdf5_object_headers.cpp)
 shard_add_fuzz_library(shard_fuzz_results ${src}/io/result_format.cpp ${src}/io/result_file.cpp
   ${src}/io/result_checks.cpp ${src}/io/csv_export.cpp ${src}/io/fragment_report.cpp)
 shard_add_fuzz_library(shard_fuzz_case ${case_sources} ${material_sources}

@@ -119,11 +119,13 @@ TEST_F(FuzzFindings, ParticleSetRefusalsNameTheFile) {
     bytes.read(signature.data(), 4);
     ASSERT_EQ(std::string(signature.data(), 4), "OHDR");
     bytes.seekp(static_cast<std::streamoff>(info.addr));
-    bytes.write("XHDR", 4);
+    // A first byte of 1 is the damage HDF5 1.10 would read as a version 1 header, unchecked.
+    bytes.write("\1HDR", 4);
   }
   const std::string damaged = refusal([&] { (void)read_particle_set(set); });
-  EXPECT_EQ(damaged.rfind(set.string() + ": ", 0), 0u) << damaged;
-  EXPECT_NE(damaged.find("position"), std::string::npos) << damaged;
+  EXPECT_EQ(damaged, set.string() +
+                         ": the object header of /position is not a version 2 header (its "
+                         "signature is damaged)");
 }
 
 // fuzz_particle_set: a string attribute's type damaged into a variable-length string made HDF5
@@ -594,14 +596,48 @@ TEST_F(FuzzFindings, ADamagedResultSuperblockIsRefusedBeforeHdf5OpensIt) {
   // The root group's object header (at 0x61 in this file) without its signature.
   refused(damaged_result(folder_, "ohdr.h5", {{0x61, 'X'}}),
           "the root group has no version 2 object header (damaged)");
-  // A version 0 superblock of the older format's layout is let through to HDF5, which reads it
-  // (or refuses it with its own message): here the bytes that follow are not such a file's. Its
-  // sizes of offsets and lengths (bytes 13 and 14) must be 2, 4 or 8.
+  // A version 0 superblock of the older format's layout (its sizes of offsets and lengths,
+  // bytes 13 and 14, 2, 4 or 8) is refused before HDF5 reads it: that format has no checksums.
   const auto older = damaged_result(folder_, "older.h5",
                                     {{8, '\0'}, {9, '\0'}, {10, '\0'}, {13, '\x08'}, {14, '\x08'}});
   EXPECT_TRUE(hdf5::check_superblock(older).older_format_problem.empty());
   const std::string message = refusal([&] { (void)ResultFile(older); });
-  EXPECT_EQ(message.rfind(older.string() + ": /: cannot open the file", 0), 0u) << message;
+  EXPECT_EQ(
+      message.rfind(
+          older.string() + ": superblock: the file is in the HDF5 format without checksums", 0),
+      0u)
+      << message;
+  EXPECT_FALSE(ResultFile::is_result_file(older));
+}
+
+/// The address of the object header that the link `object` of the file at `path` points to.
+std::streamoff header_address(const std::filesystem::path& path, const char* object) {
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  H5L_info_t info{};
+  EXPECT_GE(H5Lget_info(file, object, &info, H5P_DEFAULT), 0) << object;
+  H5Fclose(file);
+  return static_cast<std::streamoff>(info.u.address);
+}
+
+// HDF5 1.10 tells a version 2 object header (checksummed) from a version 1 one (not) by its
+// signature "OHDR" alone: a signature damaged so that its first byte reads 1 made it parse the
+// header's bytes unchecked (here it then refused them as "actual len exceeds EOA", in its own
+// words). The headers on the way to every object the reader opens are now checked first
+// (io/hdf5_object_headers.hpp), the groups' as well as the datasets'.
+TEST_F(FuzzFindings, AResultObjectHeaderWithADamagedSignatureIsRefusedBeforeHdf5ParsesIt) {
+  const auto good = damaged_result(folder_, "good.h5", {});
+  for (const char* object :
+       {"/steps", "/steps/000000", "/steps/000000/position", "/diagnostics", "/case"}) {
+    const auto path = damaged_result(folder_, "header.h5", {{header_address(good, object), '\1'}});
+    const std::string message = refusal([&] {
+      const ResultFile result(path);
+      (void)result.case_text();
+      (void)result.read_diagnostics();
+      (void)result.read_field(0, "position");
+    });
+    EXPECT_EQ(message, path.string() + ": " + object + ": the object header of " + object +
+                           " is not a version 2 header (its signature is damaged)");
+  }
 }
 
 // The repair's class of faults, which a trial build reading with the repair found in

@@ -302,15 +302,29 @@ TEST(ResultFileOpen, RefusesMissingAndForeignFiles) {
     text << "not HDF5\n";
   }
   EXPECT_THROW(ResultFile(dir.path() / "text.h5"), std::runtime_error);
-  const hid_t other =
-      H5Fcreate((dir.path() / "other.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  H5Fclose(other);
-  try {
-    ResultFile file(dir.path() / "other.h5");
-    FAIL() << "opened a foreign HDF5 file";
-  } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("shard-result"), std::string::npos);
-  }
+  // A foreign HDF5 file in the checksummed format (as results are written) is refused by its
+  // root attribute; one in HDF5's default format, without checksums, by its superblock, before
+  // HDF5 reads anything of it (as a result written before checksums would be, with the advice).
+  const auto foreign = [&](const char* name, hid_t access) {
+    H5Fclose(H5Fcreate((dir.path() / name).c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access));
+    try {
+      ResultFile file(dir.path() / name);
+      ADD_FAILURE() << "opened a foreign HDF5 file";
+      return std::string();
+    } catch (const std::runtime_error& error) {
+      return std::string(error.what());
+    }
+  };
+  const hid_t checksummed = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_libver_bounds(checksummed, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+  const std::string other = foreign("other.h5", checksummed);
+  H5Pclose(checksummed);
+  EXPECT_NE(other.find("is not a shard-result file"), std::string::npos) << other;
+  const std::string older = foreign("older.h5", H5P_DEFAULT);
+  EXPECT_NE(older.find("older.h5: superblock: the file is in the HDF5 format without checksums"),
+            std::string::npos)
+      << older;
+  EXPECT_NE(older.find("h5repack --latest --filter=FLET"), std::string::npos) << older;
 }
 
 /// Records the time after every step, to predict the writer's output times independently.

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "shard/io/hdf5_object_headers.hpp"
 #include "shard/io/hdf5_support.hpp"
 
 namespace shard {
@@ -108,6 +109,11 @@ ShapeFill read_particle_set_checked(const std::filesystem::path& path, ParticleS
     info->scale = hdf5::read_double_attribute(root, "scale");
     info->volume_source = hdf5::read_string_attribute(root, "volume_source", fixed);
   }
+  // Their headers are checked first: one whose signature is damaged would be read unchecked.
+  for (const char* name : {kPosition, kVolume})
+    if (const std::string problem = hdf5::object_headers_problem(root, path, name);
+        !problem.empty())
+      throw std::runtime_error(where + problem);
   hdf5::Handle position = hdf5::open_dataset(root, kPosition);
   hdf5::Handle volume = hdf5::open_dataset(root, kVolume);
   const auto position_shape = hdf5::dataset_shape(position.get());

@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "shard/io/hdf5_object_headers.hpp"
 #include "shard/io/hdf5_superblock.hpp"
 #include "shard/io/result_format.hpp"
 
@@ -121,6 +122,14 @@ void note(VerifyReport& report, const Where& where, hid_t dataset) {
   if (guarded(where, [&] { return hdf5::has_fletcher32(dataset); })) ++report.checksummed;
 }
 
+/// The refusal of a result in the HDF5 format without checksums, and how to read an intact one.
+constexpr char kOlderFormatAdvice[] =
+    "the file is in the HDF5 format without checksums, so it is not a shard-result as this build "
+    "writes them: it is another program's file, or a result of a shard from before its results "
+    "carried checksums, which this build does not read, since damage in it cannot be told from "
+    "data. Run the case again, or convert an intact result to the checksummed format with "
+    "HDF5's h5repack (Debian package hdf5-tools): h5repack --latest --filter=FLET OLD.h5 NEW.h5";
+
 bool printable(std::string_view text) {
   return std::all_of(text.begin(), text.end(),
                      [](char ch) { return static_cast<unsigned char>(ch) >= 0x20 && ch != 0x7f; });
@@ -143,6 +152,11 @@ bool ResultFile::is_result_file(const std::filesystem::path& path) noexcept {
       H5Eclear2(H5E_DEFAULT);
       return false;
     }
+    // Only a superblock as results are written (version 2 or 3, its checksum, the root's
+    // version 2 header) is read further: the root's attributes of anything else are unchecked.
+    if (const hdf5::SuperblockCheck check = hdf5::check_superblock(path);
+        !check.hdf5 || check.version < 2 || !check.problem.empty())
+      return false;
     const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (id < 0) {
       H5Eclear2(H5E_DEFAULT);
@@ -173,15 +187,17 @@ ResultFile::ResultFile(const std::filesystem::path& path) : path_(path) {
   // Results since the 1.8 file format have a version 2 superblock (version 3 while HDF5 holds
   // them open for writing): checked before HDF5 reads it, since HDF5 1.10 takes the version from
   // the file and reads a damaged one (2 to 0) in the older format, without checksums
-  // (io/hdf5_superblock.hpp). Results written before have version 0 and are let through, unless
-  // their bytes are those of a newer superblock (a damaged version byte).
+  // (io/hdf5_superblock.hpp). Results written before, in that older format (version 0), are
+  // refused: nothing in them can tell damage from data, and HDF5 1.10 segfaults on some damages
+  // of it (a string type damaged into a variable-length one, read as a global heap reference)
+  // instead of refusing them. An intact one can be converted.
   if (const hdf5::SuperblockCheck check = hdf5::check_superblock(path); check.hdf5) {
     if (check.version == 0 || check.version == 1) {
       if (!check.older_format_problem.empty())
         throw ResultFileError(where_text, "superblock", check.older_format_problem);
-    } else if (!check.problem.empty()) {
-      throw ResultFileError(where_text, "superblock", check.problem);
+      throw ResultFileError(where_text, "superblock", kOlderFormatAdvice);
     }
+    if (!check.problem.empty()) throw ResultFileError(where_text, "superblock", check.problem);
   }
   file_ = guarded(root_where, [&] {
     // Closing the file closes whatever HDF5 still holds open in it: after a failed metadata
@@ -252,13 +268,12 @@ ResultFile::ResultFile(const std::filesystem::path& path) : path_(path) {
 
   // Output steps are /steps/000000, 000001, ...; a step counts once its field list is written
   // (the writer sets it last), so a step cut short by a crash is left out.
-  const bool has_steps =
-      guarded(root_where, [&] { return hdf5::link_exists(root, fmt::kStepsGroup); });
+  const bool has_steps = exists(fmt::kStepsGroup);
   for (std::size_t k = 0; has_steps; ++k) {
     const std::string group_path = fmt::step_group_path(k);
     const Where step_where = where(group_path);
-    if (!guarded(step_where, [&] { return hdf5::link_exists(root, group_path); })) break;
-    hdf5::Handle group = guarded(step_where, [&] { return hdf5::open_group(root, group_path); });
+    if (!exists(group_path)) break;
+    hdf5::Handle group = guarded(step_where, [&] { return open_group(group_path); });
     const hid_t g = group.get();
     if (!guarded(step_where, [&] { return hdf5::has_attribute(g, fmt::kFieldsAttribute); })) break;
     const auto step_attribute = [&](auto read, const char* name) {
@@ -291,8 +306,7 @@ std::string ResultFile::case_text() const {
   hdf5::ErrorSilencer silence;
   if (!exists(fmt::kCaseDataset)) return {};
   const Where w = where(fmt::kCaseDataset);
-  hdf5::Handle dataset =
-      guarded(w, [&] { return hdf5::open_dataset(file_.get(), fmt::kCaseDataset); });
+  hdf5::Handle dataset = guarded(w, [&] { return open_dataset(fmt::kCaseDataset); });
   check_storage(w, dataset.get(), file_size_);
   return read_checksummed(
       w, dataset.get(), [&] { return hdf5::read_string_dataset(file_.get(), fmt::kCaseDataset); });
@@ -310,7 +324,7 @@ std::vector<ResultFePart> ResultFile::fe_parts() const {
       const std::string path = mesh + "/" + dataset;
       const Where w = where(path);
       if (!exists(path)) w.refuse("FE part " + name + " is named but has no " + dataset);
-      hdf5::Handle d = guarded(w, [&] { return hdf5::open_dataset(file_.get(), path); });
+      hdf5::Handle d = guarded(w, [&] { return open_dataset(path); });
       const std::vector<std::size_t> shape = shape_of(w, d.get());
       if (shape.size() != 2) w.refuse("not a table");
       *count = shape[0];
@@ -333,7 +347,7 @@ std::size_t ResultFile::fe_count(std::string_view part, FeCentre centre) const {
   if (!exists(path))
     w.refuse("FE part " + std::string(part) + " is named but has no " +
              (centre == FeCentre::nodes ? fmt::kReferencePositionName : fmt::kHexahedraName));
-  hdf5::Handle d = guarded(w, [&] { return hdf5::open_dataset(file_.get(), path); });
+  hdf5::Handle d = guarded(w, [&] { return open_dataset(path); });
   const std::vector<std::size_t> shape = shape_of(w, d.get());
   if (shape.size() != 2) w.refuse("shape " + result_checks::shape_text(shape) + ", not a table");
   return shape[0];
@@ -355,7 +369,7 @@ ResultFeMesh ResultFile::read_fe_mesh(std::string_view part) const {
 
   const std::string x_path = group + fmt::kReferencePositionName;
   const Where xw = where(x_path);
-  hdf5::Handle x = guarded(xw, [&] { return hdf5::open_dataset(file_.get(), x_path); });
+  hdf5::Handle x = guarded(xw, [&] { return open_dataset(x_path); });
   const H5T_class_t x_class = guarded(xw, [&] { return hdf5::type_class(x.get()); });
   if (x_class != H5T_FLOAT)
     xw.refuse("stored as " + class_name(x_class) + ", not as floating point positions");
@@ -371,7 +385,7 @@ ResultFeMesh ResultFile::read_fe_mesh(std::string_view part) const {
 
   const std::string c_path = group + fmt::kHexahedraName;
   const Where cw = where(c_path);
-  hdf5::Handle c = guarded(cw, [&] { return hdf5::open_dataset(file_.get(), c_path); });
+  hdf5::Handle c = guarded(cw, [&] { return open_dataset(c_path); });
   const H5T_class_t c_class = guarded(cw, [&] { return hdf5::type_class(c.get()); });
   if (c_class != H5T_INTEGER)
     cw.refuse("stored as " + class_name(c_class) + ", not as node indices");
@@ -417,7 +431,7 @@ FieldData ResultFile::read_fe_field(std::size_t step, std::string_view part, FeC
   hdf5::ErrorSilencer silence;
   const std::string object = group_path + "/" + std::string(name);
   const Where w = where(object);
-  hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(file_.get(), object); });
+  hdf5::Handle dataset = guarded(w, [&] { return open_dataset(object); });
   FieldData data;
   data.shape = shape_of(w, dataset.get());  // checked by fe_fields
   check_storage(w, dataset.get(), file_size_);
@@ -434,7 +448,24 @@ FieldData ResultFile::read_fe_field(std::size_t step, std::string_view part, FeC
 
 bool ResultFile::exists(const std::string& object) const {
   hdf5::ErrorSilencer silence;
+  check_object_headers(object);
   return guarded(where(object), [&] { return hdf5::link_exists(file_.get(), object); });
+}
+
+void ResultFile::check_object_headers(const std::string& object) const {
+  hdf5::ErrorSilencer silence;
+  const std::string problem = hdf5::object_headers_problem(file_.get(), path_, object);
+  if (!problem.empty()) where(object).refuse(problem);
+}
+
+hdf5::Handle ResultFile::open_dataset(const std::string& object) const {
+  check_object_headers(object);
+  return hdf5::open_dataset(file_.get(), object);
+}
+
+hdf5::Handle ResultFile::open_group(const std::string& object) const {
+  check_object_headers(object);
+  return hdf5::open_group(file_.get(), object);
 }
 
 void ResultFile::check_step(std::size_t step) const {
@@ -470,8 +501,7 @@ std::vector<ResultField> ResultFile::listed_fields(const std::string& group_path
                                                    const std::string& container) const {
   hdf5::ErrorSilencer silence;
   const Where group_where = where(group_path);
-  hdf5::Handle group =
-      guarded(group_where, [&] { return hdf5::open_group(file_.get(), group_path); });
+  hdf5::Handle group = guarded(group_where, [&] { return open_group(group_path); });
   const std::vector<std::string> names = guarded(group_where, [&] {
     return hdf5::read_strings_attribute(group.get(), fmt::kFieldsAttribute);
   });
@@ -485,7 +515,7 @@ std::vector<ResultField> ResultFile::listed_fields(const std::string& group_path
     if (!guarded(w, [&] { return hdf5::link_exists(group.get(), name); }))
       w.refuse("listed in the " + container + "'s fields, but the " + container +
                " has no such dataset");
-    hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(group.get(), name); });
+    hdf5::Handle dataset = guarded(w, [&] { return open_dataset(group_path + "/" + name); });
     const hid_t d = dataset.get();
     ResultField field;
     field.name = name;
@@ -530,7 +560,7 @@ std::size_t ResultFile::fragment_rows(std::size_t step) const {
   const std::string name = fmt::step_group_path(step) + "/" + fmt::kFragmentsName;
   if (!exists(name)) return 0;
   const Where w = where(name);
-  hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(file_.get(), name); });
+  hdf5::Handle dataset = guarded(w, [&] { return open_dataset(name); });
   const auto shape = shape_of(w, dataset.get());
   return shape.empty() ? 0 : shape[0];
 }
@@ -542,7 +572,7 @@ FieldData ResultFile::read_field(std::size_t step, std::string_view name) const 
   hdf5::ErrorSilencer silence;
   const std::string object = fmt::step_group_path(step) + "/" + std::string(name);
   const Where w = where(object);
-  hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(file_.get(), object); });
+  hdf5::Handle dataset = guarded(w, [&] { return open_dataset(object); });
   const hid_t d = dataset.get();
   const std::size_t n = particle_counts_[step];
   const H5T_class_t type_class = guarded(w, [&] { return hdf5::type_class(d); });
@@ -620,7 +650,7 @@ FieldData ResultFile::read_field(std::size_t step, std::string_view name) const 
 DiagnosticsTable ResultFile::read_table(const std::string& name) const {
   const Where w = where(name);
   DiagnosticsTable table;
-  hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(file_.get(), name); });
+  hdf5::Handle dataset = guarded(w, [&] { return open_dataset(name); });
   const hid_t d = dataset.get();
   guarded(w, [&] {
     table.columns = hdf5::read_strings_attribute(d, fmt::kColumnsAttribute);
@@ -669,7 +699,7 @@ std::vector<std::int64_t> ResultFile::read_broken_bonds(std::size_t step) const 
   const std::string name = fmt::step_group_path(step) + "/" + fmt::kBrokenBondsName;
   if (!exists(name)) return {};
   const Where w = where(name);
-  hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(file_.get(), name); });
+  hdf5::Handle dataset = guarded(w, [&] { return open_dataset(name); });
   const hid_t d = dataset.get();
   const auto shape = shape_of(w, d);
   if (shape.size() != 2 || shape[1] != 2)
@@ -695,8 +725,7 @@ DiagnosticsTable ResultFile::read_diagnostics() const {
 
   if (exists(fmt::kTimeStepLimitDataset)) {
     const Where lw = where(fmt::kTimeStepLimitDataset);
-    hdf5::Handle limits =
-        guarded(lw, [&] { return hdf5::open_dataset(file_.get(), fmt::kTimeStepLimitDataset); });
+    hdf5::Handle limits = guarded(lw, [&] { return open_dataset(fmt::kTimeStepLimitDataset); });
     const hid_t l = limits.get();
     const H5T_class_t type_class = guarded(lw, [&] { return hdf5::type_class(l); });
     if (type_class != H5T_COMPOUND)
@@ -742,8 +771,7 @@ VerifyReport ResultFile::verify(std::size_t step) const {
   const auto count = [&](std::string_view name) {
     hdf5::ErrorSilencer silence;
     const std::string object = group_path + "/" + std::string(name);
-    hdf5::Handle dataset =
-        guarded(where(object), [&] { return hdf5::open_dataset(file_.get(), object); });
+    hdf5::Handle dataset = guarded(where(object), [&] { return open_dataset(object); });
     note(report, where(object), dataset.get());
   };
   std::set<std::string> done;
@@ -755,8 +783,7 @@ VerifyReport ResultFile::verify(std::size_t step) const {
   std::vector<std::string> links;
   {
     hdf5::ErrorSilencer silence;
-    hdf5::Handle group =
-        guarded(where(group_path), [&] { return hdf5::open_group(file_.get(), group_path); });
+    hdf5::Handle group = guarded(where(group_path), [&] { return open_group(group_path); });
     links = guarded(where(group_path), [&] { return link_names(group.get()); });
   }
   for (const std::string& name : links) {
@@ -785,7 +812,7 @@ void ResultFile::verify_fe_parts(std::size_t step, VerifyReport& report) const {
         read_fe_field(step, part, centre, field.name);
         const std::string object = path + "/" + field.name;
         const Where w = where(object);
-        hdf5::Handle dataset = guarded(w, [&] { return hdf5::open_dataset(file_.get(), object); });
+        hdf5::Handle dataset = guarded(w, [&] { return open_dataset(object); });
         note(report, w, dataset.get());
       }
     }
@@ -796,8 +823,7 @@ VerifyReport ResultFile::verify() const {
   const auto count = [&](const char* object) {
     hdf5::ErrorSilencer silence;
     if (!exists(object)) return;
-    hdf5::Handle dataset =
-        guarded(where(object), [&] { return hdf5::open_dataset(file_.get(), object); });
+    hdf5::Handle dataset = guarded(where(object), [&] { return open_dataset(object); });
     note(report, where(object), dataset.get());
   };
   case_text();
@@ -806,8 +832,7 @@ VerifyReport ResultFile::verify() const {
     hdf5::ErrorSilencer silence;
     if (exists(fmt::kConnectivityDataset)) {
       const Where w = where(fmt::kConnectivityDataset);
-      hdf5::Handle dataset =
-          guarded(w, [&] { return hdf5::open_dataset(file_.get(), fmt::kConnectivityDataset); });
+      hdf5::Handle dataset = guarded(w, [&] { return open_dataset(fmt::kConnectivityDataset); });
       const auto shape = shape_of(w, dataset.get());
       if (shape.size() != 1) w.refuse("shape " + result_checks::shape_text(shape) + ", not (n,)");
       check_storage(w, dataset.get(), file_size_);

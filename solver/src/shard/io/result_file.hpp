@@ -195,6 +195,14 @@ class ResultFile {
   /// Whether the link `object` exists; refuses (ResultFileError) when HDF5 cannot tell, as in a
   /// group whose header or link index is damaged, so that a damaged group never reads as absent.
   bool exists(const std::string& object) const;
+  /// The dataset or group at `object` (a path from the root), opened once the object headers on
+  /// the way to it are checked (io/hdf5_object_headers.hpp): a header whose signature was damaged
+  /// would be parsed without its checksum.
+  hdf5::Handle open_dataset(const std::string& object) const;
+  hdf5::Handle open_group(const std::string& object) const;
+  /// Refuses (ResultFileError at `object`) unless the object headers on the way to it are version
+  /// 2 headers.
+  void check_object_headers(const std::string& object) const;
   /// A float64 (rows, columns) table with `columns` and `units` attributes.
   DiagnosticsTable read_table(const std::string& name) const;
   /// The number of rows of the step's fragment table (0 without one), from its shape alone.
