@@ -7,10 +7,12 @@
 #                      (-fsanitize=fuzzer-no-link), the sanitizers above, and the harnesses of
 #                      tests/fuzz.
 #   SHARD_FUZZ_SANITIZERS  the sanitizers of a SHARD_FUZZ build (default address,undefined).
-#                      "undefined" alone is the build for long campaigns: HDF5 callocs and clears
-#                      its metadata cache on every open, which AddressSanitizer's allocator makes
-#                      the cost of an input (14 ms of the result harness's 14.3 ms); without it the
-#                      HDF5 harnesses run several times faster. Findings are replayed under ASan.
+#                      "undefined" alone is the build for long campaigns of the HDF5 harnesses:
+#                      HDF5 callocs and clears its metadata cache on every open, and under
+#                      AddressSanitizer's allocator that (its memset, the page faults of fresh
+#                      memory, the allocator itself) is most of an input's time. Measured on the
+#                      result harness: 70 inputs a second with ASan, 250 to 300 without. The inputs
+#                      such a campaign ends with are replayed under ASan.
 option(SHARD_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHARD_FUZZ "Build the libFuzzer harnesses of tests/fuzz (Clang only; implies SHARD_SANITIZE)"
   OFF)
