@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -14,10 +15,16 @@
 #include <initializer_list>
 #include <iterator>
 #include <limits>
+#include <map>
+#include <numeric>
 #include <span>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
+
+#include <Eigen/Geometry>
 
 #include "shard/case/particle_set_header.hpp"
 #include "shard/io/hdf5_superblock.hpp"
@@ -548,6 +555,78 @@ TEST_F(FuzzFindings, AsciiPlyListsAreCheckedNamingTheLine) {
                 "7) (truncated)");
 }
 
+/// The volume of the union of the parts of an OBJ file of convex parts (each connected
+/// component, by shared vertices, a convex polyhedron), estimated on the midpoints of an n^3 grid
+/// over the bounding box: a point is inside a part when it lies on the inner side of each of the
+/// part's face planes (the side of the part's centroid). Independent of the reader and of CGAL.
+double convex_parts_union_volume(const std::filesystem::path& path, int n) {
+  std::vector<Vec<3>> points;
+  std::vector<std::vector<std::size_t>> faces;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string kind;
+    words >> kind;
+    if (kind == "v") {
+      Vec<3> x;
+      words >> x[0] >> x[1] >> x[2];
+      points.push_back(x);
+    } else if (kind == "f") {
+      std::vector<std::size_t>& face = faces.emplace_back();
+      for (std::string corner; words >> corner;)
+        face.push_back(std::stoul(corner) - 1);
+    }
+  }
+  std::vector<std::size_t> part(points.size());
+  std::iota(part.begin(), part.end(), std::size_t{0});
+  const auto root = [&](std::size_t v) {
+    while (part[v] != v)
+      v = part[v] = part[part[v]];
+    return v;
+  };
+  for (const auto& face : faces)
+    for (const std::size_t v : face)
+      part[root(v)] = root(face[0]);
+  struct Plane {
+    Vec<3> point, normal;
+  };
+  std::map<std::size_t, std::vector<Plane>> planes;
+  std::map<std::size_t, std::pair<Vec<3>, int>> centroid;
+  for (std::size_t v = 0; v < points.size(); ++v) {
+    auto& [sum, count] = centroid.try_emplace(root(v), Vec<3>::Zero(), 0).first->second;
+    sum += points[v];
+    ++count;
+  }
+  for (const auto& face : faces) {
+    const Vec<3>& a = points[face[0]];
+    const Vec<3> normal = (points[face[1]] - a).cross(points[face[2]] - a);
+    if (normal.norm() == 0.0) continue;
+    const auto& [sum, count] = centroid.at(root(face[0]));
+    const double side = (sum / count - a).dot(normal) >= 0.0 ? 1.0 : -1.0;
+    planes[root(face[0])].push_back({a, side * normal});
+  }
+  Vec<3> low = points[0], high = points[0];
+  for (const Vec<3>& x : points) {
+    low = low.cwiseMin(x);
+    high = high.cwiseMax(x);
+  }
+  const Vec<3> cell = (high - low) / n;
+  std::size_t inside = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const Vec<3> x = low + Vec<3>(i + 0.5, j + 0.5, k + 0.5).cwiseProduct(cell);
+        for (const auto& [r, bounds] : planes)
+          if (std::all_of(bounds.begin(), bounds.end(), [&](const Plane& plane) {
+                return (x - plane.point).dot(plane.normal) >= 0.0;
+              })) {
+            ++inside;
+            break;
+          }
+      }
+  return static_cast<double>(inside) * cell.prod();
+}
+
 /// A copy of the 1D shock tube result of the fuzzers' corpus in `folder`, with the bytes at
 /// the given offsets replaced.
 std::filesystem::path damaged_result(const std::filesystem::path& folder, const std::string& name,
@@ -643,36 +722,40 @@ TEST_F(FuzzFindings, AResultObjectHeaderWithADamagedSignatureIsRefusedBeforeHdf5
 // The repair's class of faults, which a trial build reading with the repair found in
 // fuzz_mesh_obj (those inputs were not kept), reproduced by generated inputs: 2 to 4 boxes (and a
 // few tetrahedra) whose corners lie on a grid of 0.25, so that their faces overlap in one plane,
-// edges lie on faces and corners on edges. CGAL 5.5's
-// experimental autorefinement failed its assertions on 84 of 400 such inputs, and a Release build
-// (assertions compiled out) segfaulted on 30, ran past 20 s on 1 and threw CGAL's exceptions
-// ("Non-handled triple intersection of input triangles"), which name no file, on 48. A crossing
-// that is not in general position is now refused before autorefinement, naming the faces; without
-// the repair the surface is refused as before, with the repair hint.
-TEST_F(FuzzFindings, SelfIntersectionsNotInGeneralPositionAreRefusedBeforeAutorefinement) {
+// edges lie on faces and corners on edges. CGAL 5.5's experimental autorefinement failed its
+// assertions on 84 of 400 such inputs, and a Release build (assertions compiled out) segfaulted
+// on 30, ran past 20 s on 1 and threw CGAL's exceptions ("Non-handled triple intersection of
+// input triangles"), which name no file, on 48. Such contacts were then refused before
+// autorefinement; now the parts are first moved apart by a millionth of the size, so that they
+// cross in general position, and the crossing parts turned outward (two of these inputs have a
+// part turned inward, which autorefinement took for a cavity: 0.305 instead of 0.863). Each is
+// repaired into the union of its parts, whose volume is estimated independently here: the parts
+// are boxes and tetrahedra, convex, so a point is inside one when it is on the inner side of each
+// of its faces' planes (the midpoints of a 120^3 grid over the bounding box; the estimate's own
+// error is a few 1e-3). Without the repair the surface is refused, with the repair hint.
+TEST_F(FuzzFindings, TouchingPartsAreMovedApartAndRepairedIntoTheirUnion) {
   for (const char* name :
        {"repair-vertex-node-segfault.obj", "repair-vertex-node-hang.obj",
         "repair-triple-intersection.obj", "repair-left-turn-segfault.obj",
         "repair-segments-segfault.obj", "repair-coincident-vertices-segfault.obj",
         "repair-coplanar-orientation.obj"}) {
     const auto path = finding(std::string("mesh/") + name);
-    const std::string repaired =
-        geometry_refusal([&] { (void)read_triangle_mesh_file(path, true); });
-    EXPECT_EQ(repaired.rfind(path.string() + ": OBJ has ", 0), 0u) << repaired;
-    EXPECT_NE(repaired.find(" degenerate self-intersection"), std::string::npos) << repaired;
-    EXPECT_NE(repaired.find("(cannot be repaired: move or scale one of the parts by a small "
-                            "amount so that they cross)"),
-              std::string::npos)
-        << repaired;
+    MeshRepairReport report;
+    const TriangleSurface repaired = read_triangle_mesh_file(path, true, &report);
+    EXPECT_GT(report.moved_parts, 0u) << name;
+    EXPECT_GT(report.self_intersections, 0u) << name;
+    const double union_volume = convex_parts_union_volume(path, 120);
+    EXPECT_NEAR(enclosed_volume(repaired), union_volume, 1e-2 * union_volume) << name;
     const std::string plain = geometry_refusal([&] { (void)read_triangle_mesh_file(path); });
     EXPECT_EQ(plain.rfind(path.string() + ": OBJ has ", 0), 0u) << plain;
     EXPECT_NE(plain.find("shard fill --repair"), std::string::npos) << plain;
   }
   // Two unit cubes, the second moved by half along x: four of their faces overlap in the planes
-  // y = 0, y = 1, z = 0 and z = 1. Moved also by 0.25 along y and 0.375 along z, they cross in
-  // general position (no corner on a face's plane, no edge through another face's edge) and are
-  // repaired into their union, of volume 2 - 0.5 * 0.75 * 0.625.
-  const auto write_boxes = [&](const std::string& name, double dy, double dz) {
+  // y = 0, y = 1, z = 0 and z = 1; moved apart, they are repaired into their union, of volume 1.5
+  // to the move's order (1e-6 of the size). Moved also by 0.25 along y and 0.375 along z, they
+  // cross in general position and are repaired without a move, of volume 2 - 0.5 * 0.75 * 0.625.
+  // The second cube turned inside out is turned back, and the union is the same.
+  const auto write_boxes = [&](const std::string& name, double dy, double dz, bool inward) {
     const auto path = folder_ / name;
     std::ofstream out(path);
     for (const double x0 : {0.0, 0.5}) {
@@ -695,23 +778,90 @@ TEST_F(FuzzFindings, SelfIntersectionsNotInGeneralPositionAreRefusedBeforeAutore
                                     {2, 3, 7},
                                     {2, 7, 6},
                                     {3, 0, 4},
-                                    {3, 4, 7}})
-        out << "f " << a + o + 1 << " " << b + o + 1 << " " << c + o + 1 << "\n";
+                                    {3, 4, 7}}) {
+        if (inward && o == 8)
+          out << "f " << a + o + 1 << " " << c + o + 1 << " " << b + o + 1 << "\n";
+        else
+          out << "f " << a + o + 1 << " " << b + o + 1 << " " << c + o + 1 << "\n";
+      }
     return path;
   };
-  const auto coplanar = write_boxes("coplanar.obj", 0.0, 0.0);
-  const std::string refused =
-      geometry_refusal([&] { (void)read_triangle_mesh_file(coplanar, true); });
-  EXPECT_EQ(refused.rfind(coplanar.string() + ": OBJ has ", 0), 0u) << refused;
-  EXPECT_NE(refused.find(" degenerate self-intersections: pairs of crossing faces where a corner "
-                         "of one lies in the other's plane"),
-            std::string::npos)
-      << refused;
+  for (const bool inward : {false, true}) {
+    MeshRepairReport report;
+    const TriangleSurface coplanar = read_triangle_mesh_file(
+        write_boxes(inward ? "coplanar-inward.obj" : "coplanar.obj", 0.0, 0.0, inward), true,
+        &report);
+    EXPECT_EQ(report.moved_parts, 1u);
+    EXPECT_GT(report.largest_move, 0.0);
+    EXPECT_LT(report.largest_move, 1e-5);
+    EXPECT_EQ(report.turned_parts, inward ? 1u : 0u);
+    EXPECT_NEAR(enclosed_volume(coplanar), 1.5, 1e-5);
+    EXPECT_NE(report.summary().find("1 part moved by up to "), std::string::npos)
+        << report.summary();
+  }
   MeshRepairReport report;
   const TriangleSurface crossing =
-      read_triangle_mesh_file(write_boxes("crossing.obj", 0.25, 0.375), true, &report);
+      read_triangle_mesh_file(write_boxes("crossing.obj", 0.25, 0.375, false), true, &report);
   EXPECT_GT(report.self_intersections, 0u);
+  EXPECT_EQ(report.moved_parts, 0u);
   EXPECT_NEAR(enclosed_volume(crossing), 2.0 - 0.5 * 0.75 * 0.625, 1e-12);
+}
+
+// Two unit cubes side by side, [0, 1]^3 and [1, 2] x [0, 1]^2, written as quadrilaterals: the
+// face x = 1 is each cube's, in opposite orientations. The repair removes both (the union has no
+// face there) and the surface is the box [0, 2] x [0, 1]^2; without the repair the shared face
+// is refused (its edges have four faces). Written as triangles with different diagonals on that
+// face, the two cubes are one part through their shared corners, whose edges on that face are
+// not shared as whole edges: refused as before, not repaired.
+TEST_F(FuzzFindings, AFaceTwoTouchingPartsShareIsRemovedByTheRepair) {
+  const auto path = folder_ / "side-by-side.obj";
+  {
+    std::ofstream out(path);
+    for (const double x0 : {0.0, 1.0})
+      for (const double z : {0.0, 1.0})
+        for (const auto& [x, y] : {std::pair{x0, 0.0}, {x0 + 1.0, 0.0}, {x0 + 1.0, 1.0}, {x0, 1.0}})
+          out << "v " << x << " " << y << " " << z << "\n";
+    for (const int o : {0, 8})
+      for (const auto& q : {std::array{0, 3, 2, 1},
+                            {4, 5, 6, 7},
+                            {0, 1, 5, 4},
+                            {1, 2, 6, 5},
+                            {2, 3, 7, 6},
+                            {3, 0, 4, 7}})
+        out << "f " << q[0] + o + 1 << " " << q[1] + o + 1 << " " << q[2] + o + 1 << " "
+            << q[3] + o + 1 << "\n";
+  }
+  MeshRepairReport report;
+  const TriangleSurface box = read_triangle_mesh_file(path, true, &report);
+  EXPECT_EQ(report.shared_faces, 1u);
+  EXPECT_EQ(report.moved_parts, 0u);
+  EXPECT_NEAR(enclosed_volume(box), 2.0, 1e-12);
+  EXPECT_NE(report.summary().find("1 face two touching parts shared removed (both sides)"),
+            std::string::npos)
+      << report.summary();
+  const std::string plain = geometry_refusal([&] { (void)read_triangle_mesh_file(path); });
+  EXPECT_NE(plain.find("non-manifold edges"), std::string::npos) << plain;
+
+  const auto triangles = folder_ / "side-by-side-triangles.obj";
+  {
+    std::ofstream out(triangles);
+    for (const double x0 : {0.0, 1.0})
+      for (const double z : {0.0, 1.0})
+        for (const auto& [x, y] : {std::pair{x0, 0.0}, {x0 + 1.0, 0.0}, {x0 + 1.0, 1.0}, {x0, 1.0}})
+          out << "v " << x << " " << y << " " << z << "\n";
+    // Cube 0's face x = 1 (corners 1, 2, 6, 5) split along 1-6, cube 1's (8, 12, 15, 11) along
+    // 11-12: the two triangulations overlap in one plane, and no triangle repeats another.
+    for (const auto& t :
+         {std::array{0, 2, 1}, {0, 3, 2},   {4, 5, 6},    {4, 6, 7},    {0, 1, 5},   {0, 5, 4},
+          {1, 2, 6},           {1, 6, 5},   {2, 3, 7},    {2, 7, 6},    {3, 0, 4},   {3, 4, 7},
+          {8, 10, 9},          {8, 11, 10}, {12, 13, 14}, {12, 14, 15}, {8, 9, 13},  {8, 13, 12},
+          {9, 10, 14},         {9, 14, 13}, {10, 11, 15}, {10, 15, 14}, {11, 8, 12}, {11, 12, 15}})
+      out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  }
+  const std::string refused =
+      geometry_refusal([&] { (void)read_triangle_mesh_file(triangles, true); });
+  EXPECT_EQ(refused.rfind(triangles.string() + ": OBJ has ", 0), 0u) << refused;
+  EXPECT_NE(refused.find("cannot be repaired"), std::string::npos) << refused;
 }
 
 // fuzz_mesh_obj_repair: autorefinement's output is not promised to be a closed manifold surface.

@@ -120,7 +120,7 @@ TEST(MeshChecks, RefusesAFlippedFaceAndRepairReorientsIt) {
   EXPECT_EQ(geometry.repair.summary(), "1 face reoriented");
 }
 
-TEST(MeshChecks, RefusesANonManifoldEdgeEvenWhenRepairing) {
+TEST(MeshChecks, RefusesANonManifoldEdgeAndRepairsItIntoTheTwoSolids) {
   ScratchDirectory dir;
   // Two boxes that share the edge x = y = 1, 0 <= z <= 1: four faces on it.
   const TriangleSurface boxes =
@@ -130,14 +130,17 @@ TEST(MeshChecks, RefusesANonManifoldEdgeEvenWhenRepairing) {
   EXPECT_TRUE(
       contains(problem, "STL has 1 non-manifold edge: shared by more than two faces (faces "))
       << problem;
-  // Separated at the edge, the two solids still touch along it: crossing faces that
-  // autorefinement cannot remove, so the repair refuses them, saying so.
-  const std::string repair = refusal(dir / "edge.stl", true);
-  EXPECT_TRUE(contains(repair, " self-intersections: ")) << repair;
-  EXPECT_TRUE(contains(repair, "cannot be repaired")) << repair;
+  // Separated at the edge, the two solids still touch along it, which autorefinement (CGAL 5.5)
+  // does not handle; the repair moves the second apart by 1e-6 of the size, so that they no
+  // longer touch, and says so. The volume is the two boxes' to the move's order.
+  const Geometry geometry = repaired(dir / "edge.stl");
+  EXPECT_NEAR(geometry.volume, 2.0, 1e-5);
+  EXPECT_EQ(geometry.repair.moved_parts, 1u);
+  EXPECT_TRUE(contains(geometry.repair.summary(), "1 part moved by up to "))
+      << geometry.repair.summary();
 }
 
-TEST(MeshChecks, RefusesANonManifoldVertexEvenWhenRepairing) {
+TEST(MeshChecks, RefusesANonManifoldVertexAndRepairsItIntoTheTwoSolids) {
   ScratchDirectory dir;
   // Two boxes touching at the corner (1, 1, 1) only.
   const TriangleSurface boxes =
@@ -157,9 +160,10 @@ TEST(MeshChecks, RefusesANonManifoldVertexEvenWhenRepairing) {
                        "OFF has 1 non-manifold vertex: separate sheets of faces meet at "
                        "a point (faces "))
       << problem;
-  const std::string repair = refusal(dir / "corner.off", true);
-  EXPECT_TRUE(contains(repair, " self-intersections: ")) << repair;
-  EXPECT_TRUE(contains(repair, "cannot be repaired")) << repair;
+  // Separated at the corner, and moved apart by 1e-6 of the size, as the edge above.
+  const Geometry geometry = repaired(dir / "corner.off");
+  EXPECT_NEAR(geometry.volume, 2.0, 1e-5);
+  EXPECT_EQ(geometry.repair.moved_parts, 1u);
 }
 
 TEST(MeshChecks, RepairOfASoundMeshChangesNothing) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
@@ -63,6 +64,18 @@ std::string plural(std::size_t n, const std::string& singular, const std::string
   return std::to_string(n) + " " + (n == 1 ? singular : plural_form);
 }
 
+/// Whether polygon b is polygon a (same vertices, none repeated) turned the other way: b read
+/// backwards is a rotation of a.
+bool opposite_orientation(const std::vector<std::size_t>& a, const std::vector<std::size_t>& b) {
+  const std::size_t n = a.size();
+  if (b.size() != n) return false;
+  const auto start = static_cast<std::size_t>(std::find(b.begin(), b.end(), a[0]) - b.begin());
+  if (start == n) return false;
+  for (std::size_t c = 0; c < n; ++c)
+    if (a[c] != b[(start + n - c) % n]) return false;
+  return true;
+}
+
 }  // namespace
 
 Vec<3> polygon_centroid(const IndexedPolygons& polygons, std::size_t k) {
@@ -72,13 +85,14 @@ Vec<3> polygon_centroid(const IndexedPolygons& polygons, std::size_t k) {
   return sum / static_cast<double>(polygons.faces[k].size());
 }
 
-PolygonCleaning clean_polygons(IndexedPolygons& polygons) {
+PolygonCleaning clean_polygons(IndexedPolygons& polygons, bool remove_shared_faces) {
   PolygonCleaning cleaning;
   std::vector<std::vector<std::size_t>> kept;
   std::vector<std::size_t> kept_ids;
   kept.reserve(polygons.faces.size());
   kept_ids.reserve(polygons.faces.size());
   std::unordered_map<std::string, std::size_t> seen;  // sorted vertex list -> first polygon
+  std::vector<char> shared;  // per kept polygon: removed with its opposite repeat
   for (std::size_t k = 0; k < polygons.faces.size(); ++k) {
     std::vector<std::size_t> face;
     for (const std::size_t v : polygons.faces[k])
@@ -93,12 +107,30 @@ PolygonCleaning clean_polygons(IndexedPolygons& polygons) {
     }
     std::string key(reinterpret_cast<const char*>(sorted.data()),
                     sorted.size() * sizeof(std::size_t));
-    if (!seen.emplace(std::move(key), kept.size()).second) {
-      ++cleaning.duplicate_faces;
+    const auto [first, added] = seen.emplace(std::move(key), kept.size());
+    if (!added) {
+      if (remove_shared_faces && !shared[first->second] &&
+          opposite_orientation(kept[first->second], face)) {
+        shared[first->second] = 1;
+        ++cleaning.shared_faces;
+      } else {
+        ++cleaning.duplicate_faces;
+      }
       continue;
     }
     kept.push_back(std::move(face));
     kept_ids.push_back(polygons.face_ids[k]);
+    shared.push_back(0);
+  }
+  if (cleaning.shared_faces > 0) {
+    std::size_t to = 0;
+    for (std::size_t k = 0; k < kept.size(); ++k)
+      if (!shared[k]) {
+        if (to != k) kept[to] = std::move(kept[k]);  // a vector moved onto itself is emptied
+        kept_ids[to++] = kept_ids[k];
+      }
+    kept.resize(to);
+    kept_ids.resize(to);
   }
   // Points no polygon uses (left by removed faces, or stored unused) would widen the bounding box.
   std::vector<std::size_t> index(polygons.points.size(), SIZE_MAX);
@@ -274,10 +306,23 @@ std::string MeshRepairReport::summary() const {
   add(merged_points, "duplicate point merged", "duplicate points merged");
   add(degenerate_faces, "degenerate face removed", "degenerate faces removed");
   add(duplicate_faces, "duplicate face removed", "duplicate faces removed");
+  add(shared_faces, "face two touching parts shared removed (both sides)",
+      "faces two touching parts shared removed (both sides)");
   add(split_vertices, "point split at a non-manifold vertex or edge",
       "points split at non-manifold vertices or edges");
   add(reoriented_faces, "face reoriented", "faces reoriented");
   add(flat_faces, "face of no area removed", "faces of no area removed");
+  add(turned_parts, "inside-out part that crossed another turned outward",
+      "inside-out parts that crossed others turned outward");
+  if (moved_parts > 0) {
+    char move[32];
+    std::snprintf(move, sizeof move, "%.3g", largest_move);
+    parts.push_back(plural(moved_parts, "part", "parts") + " moved by up to " + move +
+                    " (file units) so that the faces where parts touched cross in general " +
+                    "position");
+  }
+  add(absorbed_parts, "part inside another removed (the union holds it)",
+      "parts inside others removed (the union holds them)");
   add(self_intersections, "self-intersection (pair of faces) resolved by autorefinement",
       "self-intersections (pairs of faces) resolved by autorefinement");
   if (parts.empty()) return "nothing to repair";

@@ -43,13 +43,17 @@ inline constexpr std::size_t kMeshFaultFaces = 4;
 struct PolygonCleaning {
   std::size_t degenerate_faces = 0;  ///< polygons of fewer than 3 distinct vertices
   std::size_t duplicate_faces = 0;   ///< polygons on the same vertices as an earlier one
+  std::size_t shared_faces = 0;      ///< pairs of polygons two touching parts share, removed
   std::size_t unused_points = 0;     ///< points no polygon uses any more
 };
 
 /// Removes consecutive repeats of a vertex in each polygon, polygons left with fewer than three
-/// vertices, polygons on the same vertex set as an earlier one (either orientation) and points no
-/// polygon uses; face_ids follow the polygons kept.
-PolygonCleaning clean_polygons(IndexedPolygons& polygons);
+/// vertices, polygons on the same vertex set as an earlier one and points no polygon uses;
+/// face_ids follow the polygons kept. A repeat in the opposite orientation is, with
+/// `remove_shared_faces`, a face where two parts touch (each part's outward face), and both go:
+/// the union has no face there. Otherwise (and for a repeat in the same orientation) the first
+/// is kept.
+PolygonCleaning clean_polygons(IndexedPolygons& polygons, bool remove_shared_faces = false);
 
 /// The topology of the polygons: the faults found (empty for a closed, manifold, consistently
 /// oriented surface) and, when the only orientation fault is a minority of faces turned against
@@ -73,14 +77,26 @@ Vec<3> polygon_centroid(const IndexedPolygons& polygons, std::size_t k);
 
 /// What --repair (case key repair = true) changed in a mesh, by kind.
 struct MeshRepairReport {
-  std::size_t merged_points = 0;       ///< duplicate points merged (every STL corner is one)
-  std::size_t degenerate_faces = 0;    ///< polygons without three distinct vertices, removed
-  std::size_t duplicate_faces = 0;     ///< repeated polygons, removed
-  std::size_t split_vertices = 0;      ///< points duplicated to separate non-manifold sheets
-  std::size_t reoriented_faces = 0;    ///< faces turned to agree with their neighbours
-  std::size_t flat_faces = 0;          ///< faces of no area, removed by collapsing edges
+  std::size_t merged_points = 0;     ///< duplicate points merged (every STL corner is one)
+  std::size_t degenerate_faces = 0;  ///< polygons without three distinct vertices, removed
+  std::size_t duplicate_faces = 0;   ///< repeated polygons, removed
+  std::size_t shared_faces = 0;      ///< faces two touching parts shared, removed with their repeat
+  std::size_t split_vertices = 0;    ///< points duplicated to separate non-manifold sheets
+  std::size_t reoriented_faces = 0;  ///< faces turned to agree with their neighbours
+  std::size_t flat_faces = 0;        ///< faces of no area, removed by collapsing edges
   std::size_t self_intersections = 0;  ///< pairs of crossing faces before autorefinement
-  std::size_t faces_after = 0;         ///< triangles of the repaired surface
+  /// Parts moved apart before autorefinement so that where they touched they cross in general
+  /// position (faces in one plane, an edge or a corner on a face), and the largest move, in the
+  /// file's units (1e-6 of its bounding-box diagonal per part).
+  std::size_t moved_parts = 0;
+  double largest_move = 0.0;
+  /// Parts that crossed others with their faces turned inward, turned outward before
+  /// autorefinement (which would take them for cavities).
+  std::size_t turned_parts = 0;
+  /// Parts that, moved apart, lay wholly inside another part, and were removed: the union of the
+  /// parts has them already (kept, they would have been taken for cavities).
+  std::size_t absorbed_parts = 0;
+  std::size_t faces_after = 0;  ///< triangles of the repaired surface
 
   /// "merged 36 duplicate points, reoriented 1 face, ..." (only the kinds that changed), or
   /// "nothing to repair".

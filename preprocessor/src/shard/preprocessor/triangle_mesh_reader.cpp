@@ -5,6 +5,7 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 
 #include <algorithm>
 #include <cctype>
@@ -13,6 +14,7 @@
 #include <fstream>
 #include <iterator>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -23,6 +25,7 @@
 #include "shard/preprocessor/off_file.hpp"
 #include "shard/preprocessor/ply_file_check.hpp"
 #include "shard/preprocessor/polygon_triangulation.hpp"
+#include "shard/preprocessor/surface_inside_test.hpp"
 #include "shard/preprocessor/triangle_mesh_check.hpp"
 
 namespace shard {
@@ -231,14 +234,9 @@ MeshFault flat_face_fault(const Mesh& mesh,
   return fault;
 }
 
-/// The connected components of the mesh whose points all lie in one plane (exact predicates), as
-/// a fault naming one face of each: such a component encloses no volume, and CGAL's orientation
-/// of the surface assumes that none is flat (an autorefined flat tetrahedron failed its assertion
-/// `orientation_3(p1, p2, p3, p4) != COPLANAR`, called by autorefinement).
-MeshFault flat_component_fault(const Mesh& mesh,
-                               const Mesh::Property_map<Mesh::Face_index, std::size_t>& source) {
-  MeshFault fault{"flat components", "every point in one plane, no volume enclosed", 0, {}, {}};
-  // Components by union-find over the faces' corners.
+/// The connected component of each vertex (union-find over the faces' corners), numbered 0, 1,
+/// ... in the order of their first vertex; `count` gets the number of components.
+std::vector<std::size_t> vertex_components(const Mesh& mesh, std::size_t& count) {
   std::vector<std::size_t> parent(mesh.num_vertices());
   std::iota(parent.begin(), parent.end(), std::size_t{0});
   const auto root = [&](std::size_t v) {
@@ -249,10 +247,30 @@ MeshFault flat_component_fault(const Mesh& mesh,
   for (const auto f : mesh.faces())
     for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
       parent[root(v.idx())] = root(mesh.target(mesh.halfedge(f)).idx());
-  std::vector<std::vector<Mesh::Vertex_index>> members(parent.size());
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> number(parent.size(), kNone), component(parent.size(), 0);
+  count = 0;
+  for (std::size_t v = 0; v < parent.size(); ++v) {
+    std::size_t& n = number[root(v)];
+    if (n == kNone) n = count++;
+    component[v] = n;
+  }
+  return component;
+}
+
+/// The connected components of the mesh whose points all lie in one plane (exact predicates), as
+/// a fault naming one face of each: such a component encloses no volume, and CGAL's orientation
+/// of the surface assumes that none is flat (an autorefined flat tetrahedron failed its assertion
+/// `orientation_3(p1, p2, p3, p4) != COPLANAR`, called by autorefinement).
+MeshFault flat_component_fault(const Mesh& mesh,
+                               const Mesh::Property_map<Mesh::Face_index, std::size_t>& source) {
+  MeshFault fault{"flat components", "every point in one plane, no volume enclosed", 0, {}, {}};
+  std::size_t count = 0;
+  const std::vector<std::size_t> component = vertex_components(mesh, count);
+  std::vector<std::vector<Mesh::Vertex_index>> members(count);
   for (const auto v : mesh.vertices())
-    if (!mesh.is_isolated(v)) members[root(v.idx())].push_back(v);
-  std::vector<char> flat(parent.size(), 0);
+    if (!mesh.is_isolated(v)) members[component[v.idx()]].push_back(v);
+  std::vector<char> flat(count, 0);
   for (std::size_t r = 0; r < members.size(); ++r) {
     const auto& vertices = members[r];
     if (vertices.empty()) continue;
@@ -277,13 +295,144 @@ MeshFault flat_component_fault(const Mesh& mesh,
     fault.count += planar;
   }
   for (const auto f : mesh.faces()) {
-    const std::size_t r = root(mesh.target(mesh.halfedge(f)).idx());
+    const std::size_t r = component[mesh.target(mesh.halfedge(f)).idx()];
     if (!flat[r] || fault.faces.size() >= kMeshFaultFaces) continue;
     flat[r] = 0;  // one face per component
     fault.faces.push_back(source[f]);
     fault.positions.push_back(face_centroid(mesh, f));
   }
   return fault;
+}
+
+/// Turns outward every part (connected component) that crosses another part and encloses a
+/// negative volume (its faces turned inward, consistently): autorefinement keeps the boundary of
+/// the union of what the faces' orientation says is inside, so such a part would be taken for a
+/// cavity and cut out of the parts it crosses. A part that crosses nothing keeps its orientation
+/// (orient_to_bound_a_volume later decides whether it bounds a cavity). Returns how many turned.
+std::size_t turn_crossing_parts_outward(
+    Mesh& mesh, const std::vector<std::pair<std::size_t, std::size_t>>& crossing) {
+  std::size_t count = 0;
+  const std::vector<std::size_t> component = vertex_components(mesh, count);
+  const auto part = [&](Mesh::Face_index f) {
+    return component[mesh.target(mesh.halfedge(f)).idx()];
+  };
+  std::vector<char> crosses(count, 0);
+  for (const auto& [f, g] : crossing) {
+    const std::size_t a = part(Mesh::Face_index(static_cast<Mesh::size_type>(f)));
+    const std::size_t b = part(Mesh::Face_index(static_cast<Mesh::size_type>(g)));
+    if (a != b) crosses[a] = crosses[b] = 1;
+  }
+  // Six times each part's signed volume, by the divergence theorem over its triangles.
+  std::vector<double> volume(count, 0.0);
+  for (const auto f : mesh.faces()) {
+    const auto h = mesh.halfedge(f);
+    const Point& a = mesh.point(mesh.source(h));
+    const Point& b = mesh.point(mesh.target(h));
+    const Point& c = mesh.point(mesh.target(mesh.next(h)));
+    volume[part(f)] += a.x() * (b.y() * c.z() - b.z() * c.y()) -
+                       a.y() * (b.x() * c.z() - b.z() * c.x()) +
+                       a.z() * (b.x() * c.y() - b.y() * c.x());
+  }
+  std::vector<Mesh::Face_index> inward;
+  std::size_t turned = 0;
+  for (std::size_t r = 0; r < count; ++r)
+    turned += crosses[r] && volume[r] < 0.0;
+  if (turned == 0) return 0;
+  for (const auto f : mesh.faces())
+    if (crosses[part(f)] && volume[part(f)] < 0.0) inward.push_back(f);
+  PMP::reverse_face_orientations(inward, mesh);
+  return turned;
+}
+
+/// Removes each outward part (connected component of positive volume) that lies inside another
+/// outward part, and returns how many went. Only after parts were moved apart: one that touched
+/// another from inside (its face on the other's) is moved wholly inside it or across its surface,
+/// and inside it, crossing nothing, it would be taken for a cavity (orient_to_bound_a_volume turns
+/// a nested part inward), where the union the parts stand for has none. A part turned inward in
+/// the file is a cavity and stays. The inside test is CGAL's (surface_inside_test.hpp) on one
+/// corner of the part against each other part.
+std::size_t remove_parts_inside_others(Mesh& mesh) {
+  std::size_t count = 0;
+  const std::vector<std::size_t> component = vertex_components(mesh, count);
+  if (count < 2) return 0;
+  std::vector<TriangleSurface> parts(count);
+  std::vector<int> index(mesh.num_vertices(), -1);
+  for (const auto v : mesh.vertices()) {
+    if (mesh.is_isolated(v)) continue;
+    TriangleSurface& part = parts[component[v.idx()]];
+    index[v.idx()] = static_cast<int>(part.vertices.size());
+    const Point& x = mesh.point(v);
+    part.vertices.emplace_back(x.x(), x.y(), x.z());
+  }
+  for (const auto f : mesh.faces()) {
+    std::array<int, 3> triangle{};
+    int corner = 0;
+    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      triangle[corner++] = index[v.idx()];
+    parts[component[mesh.target(mesh.halfedge(f)).idx()]].triangles.push_back(triangle);
+  }
+  std::vector<char> inside(count, 0);
+  for (std::size_t r = 0; r < count; ++r) {
+    if (parts[r].triangles.empty() || enclosed_volume(parts[r]) <= 0.0) continue;
+    const SurfaceInsideTest test(parts[r]);
+    for (std::size_t c = 0; c < count; ++c)
+      if (c != r && !inside[c] && !parts[c].triangles.empty() && enclosed_volume(parts[c]) > 0.0 &&
+          test.classify(std::span(parts[c].vertices.data(), 1))[0] != 0)
+        inside[c] = 1;
+  }
+  std::size_t removed = 0;
+  for (std::size_t c = 0; c < count; ++c)
+    removed += inside[c];
+  if (removed == 0) return 0;
+  std::vector<Mesh::Face_index> faces;
+  for (const auto f : mesh.faces())
+    if (inside[component[mesh.target(mesh.halfedge(f)).idx()]]) faces.push_back(f);
+  for (const auto f : faces)
+    CGAL::Euler::remove_face(mesh.halfedge(f), mesh);
+  mesh.collect_garbage();
+  return removed;
+}
+
+/// The parts of a surface moved apart so that where they touch (faces in one plane, an edge or a
+/// corner on a face) they cross in general position, or no longer meet, which CGAL 5.5's
+/// autorefinement handles (cgal::degenerate_crossings). Part c > 0 (the connected components in
+/// the order of their first vertex) is moved by c * step along one of a few fixed directions,
+/// none in a coordinate plane; step is 1e-6 of the surface's bounding-box diagonal, so that the
+/// volume changes by about 1e-6 of itself. The moved surface, with the largest move, or nothing
+/// when the surface is one part or no direction tried puts every crossing in general position.
+struct MovedParts {
+  Mesh mesh;
+  std::size_t parts = 0;      ///< how many parts moved
+  double largest_move = 0.0;  ///< in the file's units
+};
+std::optional<MovedParts> move_touching_parts(const Mesh& mesh) {
+  std::size_t count = 0;
+  const std::vector<std::size_t> component = vertex_components(mesh, count);
+  if (count < 2) return std::nullopt;
+  CGAL::Bbox_3 box;
+  for (const auto v : mesh.vertices())
+    box += mesh.point(v).bbox();
+  const double diagonal =
+      std::hypot(box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin());
+  const double step = 1e-6 * diagonal;
+  // Directions whose components are independent irrationals, so that no plane of an
+  // axis-aligned or simple rational part stays parallel to the move.
+  const std::array<std::array<double, 3>, 3> directions{{{1.0, std::sqrt(2.0), std::sqrt(3.0)},
+                                                         {std::sqrt(5.0), -1.0, std::sqrt(7.0)},
+                                                         {-std::sqrt(3.0), std::sqrt(11.0), 1.0}}};
+  for (const auto& d : directions) {
+    const double norm = std::hypot(d[0], d[1], d[2]);
+    MovedParts moved{mesh, count - 1, 0.0};
+    for (const auto v : moved.mesh.vertices()) {
+      const double shift = static_cast<double>(component[v.idx()]) * step / norm;
+      const Point& x = moved.mesh.point(v);
+      moved.mesh.point(v) = Point(x.x() + shift * d[0], x.y() + shift * d[1], x.z() + shift * d[2]);
+    }
+    moved.largest_move = static_cast<double>(count - 1) * step;
+    if (cgal::degenerate_crossings(moved.mesh, cgal::self_intersecting_faces(moved.mesh)).empty())
+      return moved;
+  }
+  return std::nullopt;
 }
 
 /// The source id of a face that autorefinement made (no face of the file).
@@ -371,9 +520,10 @@ TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file, bool 
   polygons.faces = std::move(soup.faces);
   polygons.face_ids.resize(polygons.faces.size());
   std::iota(polygons.face_ids.begin(), polygons.face_ids.end(), std::size_t{0});
-  const PolygonCleaning cleaning = clean_polygons(polygons);
+  const PolygonCleaning cleaning = clean_polygons(polygons, repair);
   changes.degenerate_faces = cleaning.degenerate_faces;
   changes.duplicate_faces = cleaning.duplicate_faces;
+  changes.shared_faces = cleaning.shared_faces;
   if (polygons.faces.empty())
     throw GeometryError(file, format + " holds only degenerate faces (no area)");
 
@@ -456,12 +606,22 @@ TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file, bool 
   if (crossing.count > 0) {
     if (!repair) refuse(file, format, {crossing}, kRepairHint);
     changes.self_intersections = crossing.count;
+    changes.turned_parts = turn_crossing_parts_outward(mesh, cgal::self_intersecting_faces(mesh));
     // CGAL 5.5's autorefinement fails on contacts that are not crossings in general position
-    // (faces in one plane, a corner or an edge on another face): refused before it is called.
-    if (const MeshFault contact = degenerate_crossing_fault(mesh, source); contact.count > 0)
-      refuse(file, format, {contact},
-             " (cannot be repaired: move or scale one of the parts by a small amount so that "
-             "they cross)");
+    // (faces in one plane, a corner or an edge on another face): the parts are moved apart by a
+    // millionth of the size first, and a surface that is one part, or whose parts still touch so,
+    // is refused before autorefinement is called.
+    if (const MeshFault contact = degenerate_crossing_fault(mesh, source); contact.count > 0) {
+      std::optional<MovedParts> moved = move_touching_parts(mesh);
+      if (!moved)
+        refuse(file, format, {contact},
+               " (cannot be repaired: move or scale one of the parts by a small amount so that "
+               "they cross)");
+      mesh = std::move(moved->mesh);
+      source = mesh.property_map<Mesh::Face_index, std::size_t>("f:source").first;
+      changes.moved_parts = moved->parts;
+      changes.largest_move = moved->largest_move;
+    }
     bool removed = false;
     try {
       removed = cgal::autorefine_self_intersections(mesh);
@@ -477,6 +637,7 @@ TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file, bool 
     if (left.count > 0)
       refuse(file, format, {left}, " (left after autorefinement: cannot be repaired)");
     check_repaired(file, format, mesh, source, "autorefinement");
+    if (changes.moved_parts > 0) changes.absorbed_parts = remove_parts_inside_others(mesh);
   }
   changes.faces_after = mesh.number_of_faces();
   if (report) *report = changes;
