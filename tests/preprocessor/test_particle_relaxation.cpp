@@ -2,13 +2,16 @@
 // (an icosahedron subdivided four times, written as STL), the outer layer stands half a spacing
 // under the surface much more closely than the cubic lattice's staircase does, and the kernel
 // volumes add up to the enclosed volume; a uniform lattice in a box is nearly a fixed point;
-// without the surface's half support the outer layer drifts out onto the surface.
+// without the surface's half support the outer layer drifts out onto the surface; a cylinder's
+// relaxed eighth, mirrored, gives a fill whose mirror image in its mid plane and in the planes
+// through its axis is the fill itself.
 
 #include "shard/preprocessor/particle_relaxation.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <utility>
@@ -188,6 +191,83 @@ TEST(ParticleRelaxation, CylinderOuterLayerFitsTheSurface) {
   for (const Vec<3>& x : fill.x) {
     Vec<3> normal;
     EXPECT_LE(surface(x, normal), 1e-9) << "a particle outside the cylinder";
+  }
+}
+
+/// The largest distance, in spacings, from the image map(x_i) of a particle to the particle
+/// nearest it (brute force): 0 when the fill is its own image.
+template <class Map>
+double largest_image_miss(const std::vector<Vec<3>>& x, double spacing, Map map) {
+  double largest = 0.0;
+  for (const Vec<3>& xi : x) {
+    const Vec<3> image = map(xi);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Vec<3>& xj : x)
+      nearest = std::min(nearest, (xj - image).squaredNorm());
+    largest = std::max(largest, std::sqrt(nearest) / spacing);
+  }
+  return largest;
+}
+
+// The Taylor bar D1 at 0.8 mm (radius 3.2 mm, length 32.4 mm, standing on z = 0;
+// docs/validation.md), relaxed as one eighth on mirrors: the fill is its own mirror image in x = 0,
+// y = 0 (the quarter model's symmetry planes) and in the mid plane z = L/2, to 1e-12 s, as a
+// quarter model needs; the relaxed particles stay inside, none within a quarter spacing of a plane
+// through the axis (case_builder's rule for symmetry planes). Measured (Release, one thread): 2080
+// particles (260 in the eighth), 314 iterations, 0.7 s, surface error RMS 0.201 -> 0.139, max 0.31
+// -> 0.44, kernel volume error -0.6 %.
+TEST(ParticleRelaxation, CylinderIsMirrorSymmetricAboutItsAxisPlanesAndMidPlane) {
+  const double s = 0.0008, L = 0.0324;
+  const CylinderShape bar(Vec<3>::Zero(), Vec<3>::UnitZ(), 0.0032, L);
+  const PrimitiveFill<3> fill = fill_relaxed(bar, s);
+  ASSERT_TRUE(fill.relaxation);
+  print("Taylor bar D1", *fill.relaxation, fill.x.size());
+  EXPECT_EQ(fill.x.size(), 2080u);
+  EXPECT_LT(fill.relaxation->surface_after.rms, fill.relaxation->surface_before.rms);
+  EXPECT_LT(largest_image_miss(fill.x, s, [](Vec<3> x) { return Vec<3>(-x[0], x[1], x[2]); }),
+            1e-12);
+  EXPECT_LT(largest_image_miss(fill.x, s, [](Vec<3> x) { return Vec<3>(x[0], -x[1], x[2]); }),
+            1e-12);
+  EXPECT_LT(largest_image_miss(fill.x, s, [&](Vec<3> x) { return Vec<3>(x[0], x[1], L - x[2]); }),
+            1e-12);
+  // Not trivially so: the relaxation moved the particles off the lattice.
+  EXPECT_GT(fill.relaxation->iterations, 10);
+  const CylinderDistance surface(bar);
+  for (const Vec<3>& x : fill.x) {
+    Vec<3> normal;
+    EXPECT_LE(surface(x, normal), 1e-9 * s) << "a particle outside the bar";
+    EXPECT_GT(std::min(std::abs(x[0]), std::abs(x[1])), 0.25 * s)
+        << "a particle within a quarter spacing of a plane through the axis";
+  }
+}
+
+// A tube on a tilted axis: its fill is its own image in the mid plane and under the half turn
+// about the axis (two reflections in perpendicular planes through it, whichever they are).
+// Measured: 1872 particles, 400 iterations, 1.6 s, surface error RMS 0.247 -> 0.229 (a wall four
+// spacings thick), kernel volume error -0.03 %.
+TEST(ParticleRelaxation, TiltedTubeIsSymmetricAboutItsMidPlaneAndAxis) {
+  const double s = 0.05;
+  const CylinderShape tube(Vec<3>(0.1, -0.2, 0.3), Vec<3>(1, 2, 3), 0.4, 0.6, 0.2);
+  const PrimitiveFill<3> fill = fill_relaxed(tube, s);
+  print("tilted tube", *fill.relaxation, fill.x.size());
+  const Vec<3> c = tube.centre(), a = tube.axis;
+  EXPECT_LT(
+      largest_image_miss(fill.x, s, [&](Vec<3> x) { return Vec<3>(x - 2.0 * (x - c).dot(a) * a); }),
+      1e-12);
+  EXPECT_LT(largest_image_miss(fill.x, s,
+                               [&](Vec<3> x) {
+                                 const Vec<3> d = x - c;
+                                 return Vec<3>(c + 2.0 * d.dot(a) * a - d);
+                               }),
+            1e-12);
+  double total = 0.0;
+  for (const double v : fill.volume)
+    total += v;
+  EXPECT_NEAR(total, tube.volume(), 1e-9 * tube.volume());
+  const CylinderDistance surface(tube);
+  for (const Vec<3>& x : fill.x) {
+    Vec<3> normal;
+    EXPECT_LE(surface(x, normal), 1e-9 * s) << "a particle outside the tube";
   }
 }
 

@@ -59,6 +59,32 @@ TEST(PrimitiveShapeCase, TaylorBarCylinderOnRings) {
   }
 }
 
+// The quarter Taylor bar D1 (samples/taylor-bar/taylor-bar-quarter-ci.toml) with fill = "relaxed":
+// the builder keeps x > 0, y > 0 of the whole relaxed bar, which is mirror-symmetric about those
+// planes (relaxed_fill.hpp), so the quarter is a quarter of it: 520 of its 2080 particles, a
+// quarter of its mass, and every kept particle one of the whole fill's.
+TEST(PrimitiveShapeCase, QuarterTaylorBarTakesTheRelaxedFill) {
+  const std::string bar =
+      "{ type = \"cylinder\", base_centre = [0, 0, 0], axis = \"z\", radius = 0.0032, "
+      "length = 0.0324, fill = \"relaxed\" }";
+  const std::string planes =
+      "[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, 0, 0]\nnormal = [1, 0, 0]\n\n"
+      "[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, 0, 0]\nnormal = [0, 1, 0]\n";
+  const Model<3> whole = build<3>(case_text(3, body("bar", bar, 0.0008, 8930.0)));
+  const Model<3> quarter = build<3>(case_text(3, body("bar", bar, 0.0008, 8930.0) + planes));
+  ASSERT_EQ(whole.particles.size(), 2080u);
+  EXPECT_EQ(quarter.particles.size(), 520u);
+  EXPECT_NEAR(total_mass(quarter), 0.25 * total_mass(whole), 1e-12 * total_mass(whole));
+  for (const Vec<3>& x : quarter.particles.x) {
+    EXPECT_GT(x[0], 0.0);
+    EXPECT_GT(x[1], 0.0);
+    double nearest = 1.0;
+    for (const Vec<3>& y : whole.particles.x)
+      nearest = std::min(nearest, (x - y).norm());
+    EXPECT_LT(nearest, 1e-12 * 0.0008) << "a quarter particle that the whole bar lacks";
+  }
+}
+
 TEST(PrimitiveShapeCase, CylinderByItsCentreAlongADirection) {
   const Vec<3> centre(0.1, 0.2, 0.3);
   const Vec<3> axis = Vec<3>(0, 3, 4) / 5.0;

@@ -3,7 +3,8 @@
 // body-fitted distribution (particle_relaxation.hpp), so that a curved body's outer layer
 // follows its surface half a spacing in instead of a staircase. For geometry files (their
 // triangle surface: STL, OBJ, OFF, PLY, and CAD solids as Gmsh meshes them) and for a ball,
-// spherical shell, cylinder or tube (docs/preprocessor.md, "Relaxed fill").
+// spherical shell, cylinder or tube, each relaxed as one eighth on mirrors (docs/preprocessor.md,
+// "Relaxed fill").
 
 #include "shard/preprocessor/geometry.hpp"
 #include "shard/preprocessor/particle_relaxation.hpp"
@@ -28,8 +29,15 @@ ShapeFill fill_relaxed(const Geometry& geometry, double spacing,
 PrimitiveFill<3> fill_relaxed(const SphereShape& sphere, double spacing,
                               const RelaxationOptions& options = {});
 
-/// A cylinder or tube: fill_primitive_lattice (cubic), relaxed whole in its exact signed
-/// distance. Throws as fill_primitive_lattice does.
+/// A cylinder or tube: the cubic lattice of one eighth, a quarter about the axis times half the
+/// length, at s ((i + 1/2) e_0 + (j + 1/2) e_1 + (k + 1/2) a) from the centre (a the axis, e_0
+/// the coordinate direction most nearly perpendicular to it made perpendicular, e_1 = a x e_0),
+/// relaxed in its exact signed distance with the three planes through the centre normal to e_0,
+/// e_1 and a as mirrors, then mirrored into the other seven eighths. So the fill is
+/// mirror-symmetric about the two planes through the axis (for an axis along a coordinate
+/// direction: the coordinate planes) and the mid plane, and a quarter model on symmetry planes
+/// through the axis (a Taylor bar) gets relaxed quarters. options.mirrors is ignored. Throws as
+/// the sphere's fill does.
 PrimitiveFill<3> fill_relaxed(const CylinderShape& cylinder, double spacing,
                               const RelaxationOptions& options = {});
 
