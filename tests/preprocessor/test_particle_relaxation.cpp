@@ -170,9 +170,10 @@ TEST(ParticleRelaxation, WithoutTheSurfaceTermTheOuterLayerDrifts) {
   EXPECT_GT(without.relaxation->surface_after.rms, 2.0 * with.relaxation->surface_after.rms);
 }
 
-// A cylinder of radius 6 s and length 20 s, relaxed whole in its exact signed distance (its rims
-// are edges). Measured: 2240 particles, 400 iterations, 2.6 s, residual 0.14 -> 0.0037, surface
-// error RMS 0.196 -> 0.116 spacings, kernel volume error -1.6 %. Accepted: the relaxed layer's RMS
+// A cylinder of radius 6 s and length 20 s, relaxed as one eighth on mirrors in its exact signed
+// distance (its rims are edges). Measured: 2240 particles, 361 iterations, 0.6 s, residual 0.14 ->
+// 0.0014, surface error RMS 0.196 -> 0.121 spacings, kernel volume error -1.7 % (relaxed whole,
+// before the mirrors: 400 iterations, 0.196 -> 0.116, -1.6 %). Accepted: the relaxed layer's RMS
 // error at most 0.75 of the lattice's, the kernel volumes within 3 %.
 TEST(ParticleRelaxation, CylinderOuterLayerFitsTheSurface) {
   const double s = 0.05;
