@@ -47,6 +47,7 @@ add_library(shard_preprocessor
   src/shard/preprocessor/primitive_distance.cpp
   src/shard/preprocessor/level_set_grid.cpp
   src/shard/preprocessor/particle_relaxation.cpp
+  src/shard/preprocessor/clipped_volume.cpp
   src/shard/preprocessor/relaxed_fill.cpp
   src/shard/preprocessor/geometry.cpp
   src/shard/preprocessor/shape_fill.cpp

@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "shard/preprocessor/triangle_surface.hpp"
@@ -55,6 +57,37 @@ inline TriangleSurface box_surface(const Vec<3>& min, const Vec<3>& max) {
   for (const auto& q : quads) {
     s.triangles.push_back({q[0], q[1], q[2]});
     s.triangles.push_back({q[0], q[2], q[3]});
+  }
+  return s;
+}
+
+/// A sphere of radius R about the origin: an icosahedron whose triangles are split into four,
+/// levels times, the new vertices pushed out onto the sphere; oriented outwards.
+inline TriangleSurface icosphere(double R, int levels) {
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  TriangleSurface s;
+  for (const auto& v : {Vec<3>(-1, t, 0), Vec<3>(1, t, 0), Vec<3>(-1, -t, 0), Vec<3>(1, -t, 0),
+                        Vec<3>(0, -1, t), Vec<3>(0, 1, t), Vec<3>(0, -1, -t), Vec<3>(0, 1, -t),
+                        Vec<3>(t, 0, -1), Vec<3>(t, 0, 1), Vec<3>(-t, 0, -1), Vec<3>(-t, 0, 1)})
+    s.vertices.push_back(R * v.normalized());
+  s.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                 {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                 {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                 {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for (int level = 0; level < levels; ++level) {
+    std::map<std::pair<int, int>, int> middle;
+    const auto mid = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      const auto [it, added] = middle.try_emplace(key, static_cast<int>(s.vertices.size()));
+      if (added) s.vertices.push_back(R * (s.vertices[a] + s.vertices[b]).normalized());
+      return it->second;
+    };
+    std::vector<std::array<int, 3>> finer;
+    for (const auto& [a, b, c] : s.triangles) {
+      const int ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+      finer.insert(finer.end(), {{a, ab, ca}, {b, bc, ab}, {c, ca, bc}, {ab, bc, ca}});
+    }
+    s.triangles = std::move(finer);
   }
   return s;
 }

@@ -104,6 +104,32 @@ TEST(FileShapeCase, CadBodyAndBoxBodyTogether) {
   EXPECT_NEAR(ball, 2.0 * 4.0 / 3.0 * std::numbers::pi * 1e-6, 1e-6 * ball);
 }
 
+// A sphere STL (R = 1 m at 0.2 m) filled "relaxed" in a case with the symmetry plane x = 0: the
+// builder hands the plane to the fill, which relaxes the half x > 0 with the plane as a mirror, so
+// the body's mass is its density times half the enclosed volume exactly (a whole relaxed without
+// the plane and cut would keep the particles' kernel volumes, not half the sphere's), and no
+// particle is behind or within a quarter spacing of the plane.
+TEST(FileShapeCase, RelaxedFileOnASymmetryPlaneRelaxesTheModelledHalf) {
+  ScratchDirectory dir;
+  test::write_text(dir / "sphere.stl", test::stl_text(test::icosphere(1.0, 3)));
+  const std::string plane =
+      "[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, 0, 0]\nnormal = [1, 0, 0]\n";
+  const std::filesystem::path file = dir / "case.toml";
+  test::write_text(file, case_text("3", body("ball",
+                                             "{ type = \"file\", path = \"sphere.stl\", fill = "
+                                             "\"relaxed\" }",
+                                             0.2) +
+                                            plane));
+  BuildReport report;
+  const Model<3> model = build_model<3>(read_case_file(file), &report);
+  const double volume = enclosed_volume(load_geometry(dir / "sphere.stl", {}).surface);
+  EXPECT_NEAR(total_mass(model), 2.0 * 0.5 * volume, 1e-12 * volume);
+  ASSERT_EQ(report.relaxations.size(), 1u);
+  EXPECT_GT(report.relaxations[0].report.iterations, 0);
+  for (const Vec<3>& x : model.particles.x)
+    EXPECT_GT(x[0], 0.25 * 0.2);
+}
+
 TEST(FileShapeCase, MeshFillGivesCellMasses) {
   ScratchDirectory dir;
   test::write_with_gmsh(dir / "bar.step", [] { gmsh::model::occ::addBox(0, 0, 0, 1, 0.2, 0.2); });

@@ -12,11 +12,10 @@
 
 #include <cstdio>
 #include <limits>
-#include <map>
 #include <numbers>
-#include <utility>
 
 #include "geometry_test_support.hpp"
+#include "shard/preprocessor/clipped_volume.hpp"
 #include "shard/preprocessor/primitive_distance.hpp"
 #include "shard/preprocessor/relaxed_fill.hpp"
 #include "shard/preprocessor/surface_distance.hpp"
@@ -26,40 +25,9 @@ namespace {
 
 using test::ScratchDirectory;
 
-/// A sphere of radius R about the origin: an icosahedron whose triangles are split into four
-/// levels times, the new vertices pushed out onto the sphere; oriented outwards.
-TriangleSurface icosphere(double R, int levels) {
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  TriangleSurface s;
-  for (const auto& v : {Vec<3>(-1, t, 0), Vec<3>(1, t, 0), Vec<3>(-1, -t, 0), Vec<3>(1, -t, 0),
-                        Vec<3>(0, -1, t), Vec<3>(0, 1, t), Vec<3>(0, -1, -t), Vec<3>(0, 1, -t),
-                        Vec<3>(t, 0, -1), Vec<3>(t, 0, 1), Vec<3>(-t, 0, -1), Vec<3>(-t, 0, 1)})
-    s.vertices.push_back(R * v.normalized());
-  s.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                 {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                 {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                 {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-  for (int level = 0; level < levels; ++level) {
-    std::map<std::pair<int, int>, int> middle;
-    const auto mid = [&](int a, int b) {
-      const auto key = std::minmax(a, b);
-      const auto [it, added] = middle.try_emplace(key, static_cast<int>(s.vertices.size()));
-      if (added) s.vertices.push_back(R * (s.vertices[a] + s.vertices[b]).normalized());
-      return it->second;
-    };
-    std::vector<std::array<int, 3>> finer;
-    for (const auto& [a, b, c] : s.triangles) {
-      const int ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
-      finer.insert(finer.end(), {{a, ab, ca}, {b, bc, ab}, {c, ca, bc}, {ab, bc, ca}});
-    }
-    s.triangles = std::move(finer);
-  }
-  return s;
-}
-
 /// The sphere of radius 1 m as an STL file, loaded.
 Geometry sphere_geometry(const ScratchDirectory& dir) {
-  test::write_text(dir / "sphere.stl", test::stl_text(icosphere(1.0, 4)));
+  test::write_text(dir / "sphere.stl", test::stl_text(test::icosphere(1.0, 4)));
   return load_geometry(dir / "sphere.stl", {});
 }
 
@@ -106,6 +74,61 @@ TEST(ParticleRelaxation, SphereMeshOuterLayerFitsTheSurface) {
     Vec<3> normal;
     EXPECT_LE(surface(x, normal), 1e-9) << "a particle outside the surface";
   }
+}
+
+// The sphere mesh at R = 10 s, as a half and a quarter model: on the symmetry plane x = 0, then on
+// x = 0 and y = 0, only the modelled side is filled and relaxed, with the planes as mirrors. Its
+// volumes add up to that side's volume (half, a quarter of the sphere's: the icosphere is
+// symmetric about the coordinate planes), none lies within a quarter spacing of a plane (the
+// case builder's rule), and the outer layer fits the surface as the whole's does. Measured
+// (Release, one thread): the half 2112 particles, 400 iterations, 7.7 s, surface error RMS 0.280
+// -> 0.134, kernel volume error -0.9 %; the quarter 1056, 400, 4.0 s, 0.280 -> 0.128, -0.9 %
+// (the whole: 0.280 -> 0.140).
+TEST(ParticleRelaxation, SphereMeshOnSymmetryPlanesRelaxesTheModelledSide) {
+  ScratchDirectory dir;
+  const Geometry geometry = sphere_geometry(dir);
+  const double s = 0.1;
+  const std::size_t whole = fill_lattice(geometry, LatticeType::cubic, s).x.size();
+  const SurfaceDistance surface(geometry.surface);
+  for (const std::size_t planes : {1u, 2u}) {
+    RelaxationOptions options;
+    options.mirrors.push_back({Vec<3>::Zero(), Vec<3>::UnitX()});
+    if (planes == 2) options.mirrors.push_back({Vec<3>(0.3, 0, 0), Vec<3>::UnitY()});
+    const ShapeFill fill = fill_relaxed(geometry, s, options);
+    ASSERT_TRUE(fill.relaxation);
+    const RelaxationReport& r = *fill.relaxation;
+    print(planes == 1 ? "sphere mesh, half" : "sphere mesh, quarter", r, fill.x.size());
+    const double part = geometry.volume / (planes == 1 ? 2.0 : 4.0);
+    EXPECT_NEAR(fill.shape_volume, part, 1e-12 * part);
+    EXPECT_EQ(fill.x.size(), whole / (planes == 1 ? 2 : 4));
+    double total = 0.0;
+    for (const double v : fill.volume)
+      total += v;
+    EXPECT_NEAR(total, part, 1e-9 * part);
+    EXPECT_LT(r.surface_after.rms, 0.6 * r.surface_before.rms);
+    EXPECT_LT(std::abs(r.volume_error), 0.02);
+    for (const Vec<3>& x : fill.x) {
+      Vec<3> normal;
+      EXPECT_LE(surface(x, normal), 1e-9) << "a particle outside the surface";
+      EXPECT_GT(x[0], 0.25 * s) << "a particle within a quarter spacing of x = 0, or behind it";
+      if (planes == 2) EXPECT_GT(x[1], 0.25 * s);
+    }
+  }
+}
+
+// The volume a relaxed fill on mirrors scales its particles to (clipped_volume.hpp): a box 2 x 1 x
+// 1 from the origin cut off-centre by x = 0.5 and y = 0.25 keeps 1.5 x 0.75 x 1; the planes
+// through a point off the box keep the same; no plane keeps the whole.
+TEST(ParticleRelaxation, ClippedVolumeOfABox) {
+  const TriangleSurface box = test::box_surface(Vec<3>::Zero(), Vec<3>(2, 1, 1));
+  const std::vector<MirrorPlane> planes = {{Vec<3>(0.5, 7, -3), Vec<3>::UnitX()},
+                                           {Vec<3>(-1, 0.25, 9), Vec<3>::UnitY()}};
+  EXPECT_NEAR(clipped_volume(box, planes), 1.5 * 0.75, 1e-14);
+  EXPECT_NEAR(clipped_volume(box, std::span(planes).first(1)), 1.5, 1e-14);
+  EXPECT_NEAR(clipped_volume(box, {}), 2.0, 1e-14);
+  const std::vector<MirrorPlane> slanted = {{Vec<3>::Zero(), Vec<3>::UnitX()},
+                                            {Vec<3>::Zero(), Vec<3>(1, 1, 0).normalized()}};
+  EXPECT_THROW(clipped_volume(box, slanted), std::invalid_argument);
 }
 
 /// 10^3 particles of the cubic lattice filling the unit box, the first layer half a spacing in.

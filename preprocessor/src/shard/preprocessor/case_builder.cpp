@@ -16,6 +16,7 @@
 #include "shard/preprocessor/geometry.hpp"
 #include "shard/preprocessor/particle_set_file.hpp"
 #include "shard/preprocessor/primitive_body.hpp"
+#include "shard/preprocessor/relaxed_fill.hpp"
 #include "shard/preprocessor/shape_fill.hpp"
 #include "shard/preprocessor/staggered_fill.hpp"
 #include "shard/preprocessor/velocity_profile.hpp"
@@ -71,8 +72,10 @@ BodyFill<Dim> staggered_body_fill(const BodySpec& body, std::vector<std::int32_t
   return fill;
 }
 
-/// A geometry file, placed and filled as its shape says (shape_fill.hpp); 3D only.
-BodyFill<3> fill_file_shape(const BodySpec& body) {
+/// A geometry file, placed and filled as its shape says (shape_fill.hpp); 3D only. A relaxed fill
+/// in a case with symmetry planes fills and relaxes only the modelled side, with the planes as
+/// mirrors (relaxed_fill.hpp).
+BodyFill<3> fill_file_shape(const BodySpec& body, const CaseSpec& spec) {
   const ShapeSpec& shape = body.shape;
   GeometryOptions options;
   options.placement = {shape.scale, shape.rotate_deg, shape.translate};
@@ -82,7 +85,14 @@ BodyFill<3> fill_file_shape(const BodySpec& body) {
   options.volume_mesh = method == FillMethod::mesh;
   options.repair = shape.repair;
   const Geometry geometry = load_geometry(shape.path, options);
-  ShapeFill fill = fill_shape(geometry, method, body.spacing);
+  RelaxationOptions relaxation;
+  for (const BoundarySpec& boundary : spec.boundaries)
+    if (boundary.type == BoundaryType::symmetry_plane)
+      relaxation.mirrors.push_back(
+          {first_components<3>(boundary.point), first_components<3>(boundary.normal).normalized()});
+  ShapeFill fill = method == FillMethod::relaxed && !relaxation.mirrors.empty()
+                       ? fill_relaxed(geometry, body.spacing, relaxation)
+                       : fill_shape(geometry, method, body.spacing);
   return {std::move(fill.x), std::move(fill.volume), fill.relaxation};
 }
 
@@ -118,7 +128,7 @@ BodyFill<2> fill_area_file_shape(const BodySpec& body) {
 }
 
 template <int Dim>
-BodyFill<Dim> fill_body(const BodySpec& body) {
+BodyFill<Dim> fill_body(const BodySpec& body, const CaseSpec& spec) {
   switch (body.shape.type) {
     case ShapeType::box:
     case ShapeType::plate:
@@ -131,7 +141,7 @@ BodyFill<Dim> fill_body(const BodySpec& body) {
     }
     case ShapeType::file:
       if constexpr (Dim == 2) return fill_area_file_shape(body);
-      if constexpr (Dim == 3) return fill_file_shape(body);
+      if constexpr (Dim == 3) return fill_file_shape(body, spec);
       break;
     case ShapeType::particles:
       if constexpr (Dim == 3) return fill_particles_shape(body);
@@ -388,7 +398,8 @@ Particles<Dim> body_particles(const BodySpec& body, const CaseSpec& spec, const 
   // Stress-point bodies: velocity particles on the lattice nodes, stress particles in the
   // cells (staggered_body_fill); the reader allows only primitive shapes for them.
   std::vector<std::int32_t> stress;
-  BodyFill<Dim> fill = staggered ? staggered_body_fill<Dim>(body, stress) : fill_body<Dim>(body);
+  BodyFill<Dim> fill =
+      staggered ? staggered_body_fill<Dim>(body, stress) : fill_body<Dim>(body, spec);
   if (report && fill.relaxation) report->relaxations.push_back({body.name, *fill.relaxation});
   stress.resize(fill.x.size(), 0);
   keep_modelled_side(body, spec, fill, stress);

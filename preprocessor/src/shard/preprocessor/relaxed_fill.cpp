@@ -3,18 +3,105 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "shard/preprocessor/clipped_volume.hpp"
 #include "shard/preprocessor/fill_resolution.hpp"
 #include "shard/preprocessor/lattice_points.hpp"
 #include "shard/preprocessor/primitive_distance.hpp"
 #include "shard/preprocessor/surface_distance.hpp"
+#include "shard/preprocessor/surface_inside_test.hpp"
 
 namespace shard {
 
+namespace {
+
+/// The mirrors' normals completed to an orthonormal frame: the normals first, then (one mirror)
+/// the coordinate direction most nearly perpendicular to it, made perpendicular, and their cross
+/// product.
+std::array<Vec<3>, 3> mirror_frame(const std::vector<MirrorPlane>& mirrors) {
+  std::array<Vec<3>, 3> e;
+  for (std::size_t d = 0; d < mirrors.size(); ++d)
+    e[d] = mirrors[d].normal;
+  if (mirrors.size() == 1) {
+    int least = 0;
+    e[0].cwiseAbs().minCoeff(&least);
+    e[1] = (Vec<3>::Unit(least) - e[0][least] * e[0]).normalized();
+  }
+  if (mirrors.size() < 3) e[2] = e[0].cross(e[1]);
+  return e;
+}
+
+/// The cubic lattice on the modelled side of the mirrors, in their frame (mirror_frame) about
+/// the point o common to them nearest the surface's box centre: at o + s (i + 1/2) e_d along a
+/// mirror's normal (i >= 0, up to the surface's extent), and along the other directions
+/// round(extent / s) points centred on the surface's extent, as lattice_points lays them; those
+/// inside the surface (SurfaceInsideTest).
+ShapeFill mirrored_lattice(const Geometry& geometry, double spacing,
+                           const std::vector<MirrorPlane>& mirrors) {
+  if (!(spacing > 0.0)) throw std::invalid_argument("fill_relaxed: spacing must be > 0");
+  const auto [box_min, box_max] = bounding_box(geometry.surface);
+  const Vec<3> o = common_point(mirrors, 0.5 * (box_min + box_max));
+  const std::array<Vec<3>, 3> e = mirror_frame(mirrors);
+  std::array<double, 3> lo, hi;
+  lo.fill(std::numeric_limits<double>::infinity());
+  hi.fill(-std::numeric_limits<double>::infinity());
+  for (const Vec<3>& v : geometry.surface.vertices)
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], (v - o).dot(e[d]));
+      hi[d] = std::max(hi[d], (v - o).dot(e[d]));
+    }
+  std::array<long, 3> count;
+  std::array<double, 3> first;  // the first point's coordinate along e_d
+  double points = 1.0;
+  for (int d = 0; d < 3; ++d) {
+    if (d < static_cast<int>(mirrors.size())) {
+      count[d] = hi[d] > 0.0 ? static_cast<long>(std::ceil(hi[d] / spacing)) : 0;
+      first[d] = 0.5 * spacing;
+    } else {
+      count[d] = std::max(1L, std::lround((hi[d] - lo[d]) / spacing));
+      first[d] = 0.5 * (lo[d] + hi[d]) - 0.5 * static_cast<double>(count[d] - 1) * spacing;
+    }
+    points *= static_cast<double>(count[d]);
+  }
+  if (points > kMaxLatticePoints)
+    throw std::invalid_argument(geometry.file.string() + ": spacing " + std::to_string(spacing) +
+                                " m would make more than 2e9 lattice points");
+  std::vector<Vec<3>> candidates;
+  candidates.reserve(static_cast<std::size_t>(points));
+  for (long i = 0; i < count[0]; ++i)
+    for (long j = 0; j < count[1]; ++j)
+      for (long k = 0; k < count[2]; ++k)
+        candidates.push_back(o + (first[0] + spacing * static_cast<double>(i)) * e[0] +
+                             (first[1] + spacing * static_cast<double>(j)) * e[1] +
+                             (first[2] + spacing * static_cast<double>(k)) * e[2]);
+  const std::vector<std::uint8_t> inside = SurfaceInsideTest(geometry.surface).classify(candidates);
+  ShapeFill fill;
+  fill.spacing = spacing;
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (inside[i]) fill.x.push_back(candidates[i]);
+  // The modelled part's volume: the clipped surface's, scaled as the whole's is (for CAD, the
+  // exact solid's volume over its tessellation's).
+  fill.shape_volume = clipped_volume(geometry.surface, mirrors) *
+                      (geometry.volume / enclosed_volume(geometry.surface));
+  if (fill.x.empty() || !(fill.shape_volume > 0.0))
+    throw std::invalid_argument(geometry.file.string() + ": no lattice point at spacing " +
+                                std::to_string(spacing) +
+                                " m falls inside the shape on the modelled side of the symmetry "
+                                "planes: use a smaller spacing, or check the planes");
+  fill.raw_volume = static_cast<double>(fill.x.size()) * spacing * spacing * spacing;
+  refuse_unresolved_fill(geometry.file.string(), spacing, fill.x.size(), fill.raw_volume,
+                         fill.shape_volume, "volume", "is it in metres, and the scale right?");
+  return fill;
+}
+
+}  // namespace
+
 ShapeFill fill_relaxed(const Geometry& geometry, double spacing, const RelaxationOptions& options) {
-  ShapeFill fill = fill_lattice(geometry, LatticeType::cubic, spacing);
+  ShapeFill fill = options.mirrors.empty() ? fill_lattice(geometry, LatticeType::cubic, spacing)
+                                           : mirrored_lattice(geometry, spacing, options.mirrors);
   const SurfaceDistance surface(geometry.surface);
   fill.relaxation =
       relax_particles(fill.x, fill.volume, spacing, fill.shape_volume, surface, options);

@@ -16,6 +16,16 @@ namespace shard {
 /// fill_lattice (cubic) relaxed in the geometry's triangle surface (surface_distance.hpp). The
 /// volumes add up to geometry.volume; raw_volume is the sum of the kernel volumes, and
 /// fill.relaxation the report. Throws as fill_lattice does.
+///
+/// With options.mirrors (a case's symmetry planes: perpendicular, at most three), only the part
+/// on their modelled side is filled and relaxed, with the planes as mirrors (particles within
+/// reach see their images, one that crosses is reflected back): the cubic lattice at half a
+/// spacing from the planes, (i + 1/2) s along their normals, and the volumes add up to that
+/// part's volume (clipped_volume.hpp, scaled by geometry.volume over the surface's volume), which
+/// shape_volume is then. So a half or quarter model of a body symmetric about the planes gets the
+/// relaxed piece of the whole, not a cut through a whole relaxed without them. Throws
+/// std::invalid_argument also when no lattice point falls inside on that side, or for mirrors
+/// that are not perpendicular.
 ShapeFill fill_relaxed(const Geometry& geometry, double spacing,
                        const RelaxationOptions& options = {});
 

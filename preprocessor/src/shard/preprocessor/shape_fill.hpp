@@ -23,7 +23,8 @@ std::string_view to_string(FillMethod method);
 struct ShapeFill {
   std::vector<Vec<3>> x;       ///< m, particle positions
   std::vector<double> volume;  ///< m^3, per particle; they add up to shape_volume
-  double shape_volume = 0.0;   ///< m^3, Geometry::volume
+  /// m^3, Geometry::volume (for a relaxed fill on mirrors, that of the part it fills)
+  double shape_volume = 0.0;
   /// m^3, what the particles represent before any correction: for a lattice the number of points
   /// inside times the volume per lattice point, for a mesh fill the sum of the cell volumes. Its
   /// error against shape_volume measures how well the particles resolve the shape.
