@@ -23,6 +23,8 @@
 // back onto the surface along the normal, x_i - phi n_i (the paper's level-set constraint). It
 // stops when the RMS of |F_i| h has fallen by the factor residual_drop, or after max_iterations.
 //
+// In 2D (plane strain) the same holds with the 2D kernel, s^2 and an outline for the surface.
+//
 // Mirror planes (a symmetry plane through the body) reflect: particles within the kernel's reach
 // of a plane see their mirror images, and one that crosses it is reflected back, so that the
 // relaxed part may be mirrored into the whole body.
@@ -54,13 +56,17 @@ struct RelaxationOptions {
   /// The surface term S in the force (off only to show what it does: without it
   /// the outer layer drifts out onto the surface).
   bool surface_term = true;
-  /// Mutually perpendicular planes (at most three), or none.
+  /// Mutually perpendicular planes (at most three), or none. In 2D, lines: the planes' first two
+  /// components (their normals must lie in the plane, normal z = 0), at most two.
   std::vector<MirrorPlane> mirrors;
 };
 
 /// The outer layer's distance from the surface (relaxation_report.hpp); spacing s > 0.
 SurfaceError surface_error(std::span<const Vec<3>> x, double spacing,
                            const SignedDistance& surface);
+/// The same for a planar body's outline layer.
+SurfaceError surface_error(std::span<const Vec<2>> x, double spacing,
+                           const PlanarSignedDistance& outline);
 
 /// Relaxes the particles x (inside the surface, at the spacing s of the lattice they were laid
 /// on) in place as the file comment says, and sets volume to their volumes, adding up to
@@ -70,6 +76,14 @@ SurfaceError surface_error(std::span<const Vec<3>> x, double spacing,
 /// mirrors that are not perpendicular unit planes.
 RelaxationReport relax_particles(std::vector<Vec<3>>& x, std::vector<double>& volume,
                                  double spacing, double shape_volume, const SignedDistance& surface,
+                                 const RelaxationOptions& options = {});
+
+/// The planar (plane-strain) relaxation: the same in 2D, with the 2D Wendland C2 kernel
+/// (normalisation 7 / (4 pi h^2)), V_j = s^2, and S the kernel's integral over the outside of the
+/// outline, on a level-set grid of step s/2 (level_set_grid.hpp in 2D); the areas add up to
+/// shape_area. Throws as the 3D relaxation does, and for a mirror whose normal leaves the plane.
+RelaxationReport relax_particles(std::vector<Vec<2>>& x, std::vector<double>& area, double spacing,
+                                 double shape_area, const PlanarSignedDistance& outline,
                                  const RelaxationOptions& options = {});
 
 }  // namespace shard

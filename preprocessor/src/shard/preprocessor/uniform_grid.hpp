@@ -1,28 +1,36 @@
 #pragma once
-// The nodes min + (i, j, k) step of a box and the trilinear interpolation of values held at them:
-// the background grids of the particle relaxation (level_set_grid.hpp, particle_relaxation.cpp).
+// The nodes min + (i, j, k) step of a box (2D: (i, j)) and the multilinear interpolation of values
+// held at them: the background grids of the particle relaxation (level_set_grid.hpp,
+// particle_relaxation.cpp).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "shard/core/tensor_types.hpp"
 
 namespace shard {
 
-class UniformGrid {
+/// The nodes of a box in Dim = 2 or 3 dimensions (UniformGrid: 3D).
+template <int Dim>
+class BasicUniformGrid {
  public:
-  UniformGrid() = default;
+  using Index = std::array<std::int64_t, Dim>;
+
+  BasicUniformGrid() { count_.fill(1); }
   /// The nodes that cover [min, max]. Throws std::invalid_argument for step <= 0, min > max, or
   /// more than 2e8 nodes.
-  UniformGrid(const Vec<3>& min, const Vec<3>& max, double step) : origin_(min), step_(step) {
+  BasicUniformGrid(const Vec<Dim>& min, const Vec<Dim>& max, double step)
+      : origin_(min), step_(step) {
     if (!(step > 0.0)) throw std::invalid_argument("background grid: step must be > 0");
     if (!(max.array() >= min.array()).all())
       throw std::invalid_argument("background grid: max must not be below min");
     double nodes = 1.0;
-    for (int d = 0; d < 3; ++d) {
+    for (int d = 0; d < Dim; ++d) {
       count_[d] = static_cast<std::int64_t>(std::ceil((max[d] - min[d]) / step)) + 1;
       nodes *= static_cast<double>(count_[d]);
     }
@@ -32,21 +40,36 @@ class UniformGrid {
   }
 
   double step() const { return step_; }
-  std::size_t size() const { return static_cast<std::size_t>(count_[0] * count_[1] * count_[2]); }
-  std::int64_t index(std::int64_t i, std::int64_t j, std::int64_t k) const {
-    return (k * count_[1] + j) * count_[0] + i;
+  std::size_t size() const {
+    std::int64_t n = 1;
+    for (int d = 0; d < Dim; ++d)
+      n *= count_[d];
+    return static_cast<std::size_t>(n);
   }
-  Vec<3> node(std::int64_t i, std::int64_t j, std::int64_t k) const {
-    return origin_ +
-           step_ * Vec<3>(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k));
+  std::int64_t index(const Index& i) const {
+    std::int64_t n = i[Dim - 1];
+    for (int d = Dim - 2; d >= 0; --d)
+      n = n * count_[d] + i[d];
+    return n;
   }
-  Vec<3> node(std::size_t n) const {
-    const auto m = static_cast<std::int64_t>(n);
-    return node(m % count_[0], (m / count_[0]) % count_[1], m / (count_[0] * count_[1]));
+  Vec<Dim> node(const Index& i) const {
+    Vec<Dim> offset;
+    for (int d = 0; d < Dim; ++d)
+      offset[d] = static_cast<double>(i[d]);
+    return origin_ + step_ * offset;
+  }
+  Vec<Dim> node(std::size_t n) const {
+    auto m = static_cast<std::int64_t>(n);
+    Index i;
+    for (int d = 0; d < Dim; ++d) {
+      i[d] = m % count_[d];
+      m /= count_[d];
+    }
+    return node(i);
   }
   /// The nodes' index range [lo, hi] in each direction of the box [x - reach, x + reach].
-  void range(const Vec<3>& x, double reach, std::int64_t lo[3], std::int64_t hi[3]) const {
-    for (int d = 0; d < 3; ++d) {
+  void range(const Vec<Dim>& x, double reach, Index& lo, Index& hi) const {
+    for (int d = 0; d < Dim; ++d) {
       lo[d] = std::max<std::int64_t>(
           0, static_cast<std::int64_t>(std::ceil((x[d] - reach - origin_[d]) / step_)));
       hi[d] = std::min<std::int64_t>(
@@ -55,13 +78,15 @@ class UniformGrid {
     }
   }
 
-  /// values (one per node) interpolated trilinearly at x (clamped into the grid); with gradient
-  /// non-null, the interpolant's gradient there too (for scalar values).
+  /// values (one per node) interpolated multilinearly (bilinearly, trilinearly) at x (clamped
+  /// into the grid); with gradient non-null, the interpolant's gradient there too (for scalar
+  /// values).
   template <class T>
-  T interpolate(const std::vector<T>& values, const Vec<3>& x, Vec<3>* gradient = nullptr) const {
-    std::int64_t c[3];
-    double t[3];
-    for (int d = 0; d < 3; ++d) {
+  T interpolate(const std::vector<T>& values, const Vec<Dim>& x,
+                Vec<Dim>* gradient = nullptr) const {
+    Index c;
+    double t[Dim];
+    for (int d = 0; d < Dim; ++d) {
       const double u = std::clamp((x[d] - origin_[d]) / step_, 0.0,
                                   static_cast<double>(std::max<std::int64_t>(count_[d] - 1, 0)));
       c[d] = std::min<std::int64_t>(static_cast<std::int64_t>(u),
@@ -70,20 +95,27 @@ class UniformGrid {
     }
     T sum = values.front() * 0.0;
     if (gradient) gradient->setZero();
-    for (int corner = 0; corner < 8; ++corner) {
-      const int a = corner & 1, b = (corner >> 1) & 1, e = (corner >> 2) & 1;
-      const double wx = a ? t[0] : 1.0 - t[0], wy = b ? t[1] : 1.0 - t[1],
-                   wz = e ? t[2] : 1.0 - t[2];
-      const std::int64_t i = std::min(c[0] + a, count_[0] - 1),
-                         j = std::min(c[1] + b, count_[1] - 1),
-                         k = std::min(c[2] + e, count_[2] - 1);
-      const T& value = values[static_cast<std::size_t>(index(i, j, k))];
-      sum += value * (wx * wy * wz);
+    for (int corner = 0; corner < (1 << Dim); ++corner) {
+      double w[Dim];
+      Index i;
+      for (int d = 0; d < Dim; ++d) {
+        const int a = (corner >> d) & 1;
+        w[d] = a ? t[d] : 1.0 - t[d];
+        i[d] = std::min(c[d] + a, count_[d] - 1);
+      }
+      const T& value = values[static_cast<std::size_t>(index(i))];
+      double weight = 1.0;
+      for (int d = 0; d < Dim; ++d)
+        weight *= w[d];
+      sum += value * weight;
       if constexpr (std::is_same_v<T, double>) {
         if (gradient) {
-          (*gradient)[0] += (a ? 1.0 : -1.0) * wy * wz * value;
-          (*gradient)[1] += (b ? 1.0 : -1.0) * wx * wz * value;
-          (*gradient)[2] += (e ? 1.0 : -1.0) * wx * wy * value;
+          for (int d = 0; d < Dim; ++d) {
+            double g = ((corner >> d) & 1) ? 1.0 : -1.0;
+            for (int e = 0; e < Dim; ++e)
+              if (e != d) g *= w[e];
+            (*gradient)[d] += g * value;
+          }
         }
       }
     }
@@ -91,9 +123,11 @@ class UniformGrid {
   }
 
  private:
-  Vec<3> origin_ = Vec<3>::Zero();
+  Vec<Dim> origin_ = Vec<Dim>::Zero();
   double step_ = 1.0;
-  std::int64_t count_[3] = {1, 1, 1};
+  Index count_;
 };
+
+using UniformGrid = BasicUniformGrid<3>;
 
 }  // namespace shard
