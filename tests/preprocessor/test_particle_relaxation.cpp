@@ -4,7 +4,8 @@
 // volumes add up to the enclosed volume; a uniform lattice in a box is nearly a fixed point;
 // without the surface's half support the outer layer drifts out onto the surface; a cylinder's
 // relaxed eighth, mirrored, gives a fill whose mirror image in its mid plane and in the planes
-// through its axis is the fill itself.
+// through its axis is the fill itself; a file on symmetry planes relaxes its modelled side; and
+// the same hold in 2D (plane strain) for a disc, an annulus and a square.
 
 #include "shard/preprocessor/particle_relaxation.hpp"
 
@@ -293,6 +294,129 @@ TEST(ParticleRelaxation, TiltedTubeIsSymmetricAboutItsMidPlaneAndAxis) {
     Vec<3> normal;
     EXPECT_LE(surface(x, normal), 1e-9 * s) << "a particle outside the tube";
   }
+}
+
+// Plane strain (2D): the disc of radius 10 s, relaxed as a quadrant on two mirror lines with the
+// 2D kernel and its surface term, fits its outline as the ball does its surface; its areas add up
+// to pi R^2; it is its own mirror image in the lines through its centre; without S the outer
+// layer is drawn out onto the outline. Measured (Release, one thread): 316 particles (79 in the
+// quadrant), 213 iterations, 0.3 s, residual 0.11 -> 0.0011, surface error RMS 0.257 -> 0.062,
+// max 0.42 -> 0.13, kernel area error -1.3 %; without S RMS 0.498, +3.0 %.
+TEST(ParticleRelaxation, DiscOutlineFitsAndWithoutTheSurfaceTermDrifts) {
+  const double s = 0.1;
+  const DiscShape disc(Vec<2>(0.3, -0.2), 1.0);
+  const PrimitiveFill<2> fill = fill_relaxed(disc, s);
+  ASSERT_TRUE(fill.relaxation);
+  const RelaxationReport& r = *fill.relaxation;
+  print("disc", r, fill.x.size());
+  EXPECT_LT(r.residual_after, 0.1 * r.residual_before);
+  EXPECT_LT(r.surface_after.rms, 0.6 * r.surface_before.rms);
+  EXPECT_LT(std::abs(r.volume_error), 0.02);
+  double total = 0.0;
+  for (const double a : fill.volume)
+    total += a;
+  EXPECT_NEAR(total, disc.volume(), 1e-9 * disc.volume());
+  const DiscDistance outline(disc);
+  std::vector<Vec<3>> in_space;  // for largest_image_miss
+  for (const Vec<2>& x : fill.x) {
+    Vec<2> normal;
+    EXPECT_LE(outline(x, normal), 1e-9 * s) << "a particle outside the disc";
+    in_space.emplace_back(x[0], x[1], 0.0);
+  }
+  const Vec<2> c = disc.centre;
+  EXPECT_LT(largest_image_miss(in_space, s,
+                               [&](Vec<3> x) { return Vec<3>(2.0 * c[0] - x[0], x[1], 0.0); }),
+            1e-12);
+  EXPECT_LT(largest_image_miss(in_space, s,
+                               [&](Vec<3> x) { return Vec<3>(x[0], 2.0 * c[1] - x[1], 0.0); }),
+            1e-12);
+
+  RelaxationOptions options;
+  options.surface_term = false;
+  const PrimitiveFill<2> without = fill_relaxed(disc, s, options);
+  print("disc without the surface term", *without.relaxation, without.x.size());
+  EXPECT_GT(without.relaxation->surface_after.rms, 0.4);
+  EXPECT_GT(without.relaxation->surface_after.rms, 2.0 * r.surface_after.rms);
+}
+
+// An annulus (radii 1 and 0.6 at 0.05: a ring eight spacings wide) fits both its outlines.
+// Measured: 816 particles, 400 iterations, 3.1 s, surface error RMS 0.314 -> 0.138, max 0.48 ->
+// 0.34, kernel area error -1.1 %.
+TEST(ParticleRelaxation, AnnulusFitsBothOutlines) {
+  const double s = 0.05;
+  const DiscShape annulus(Vec<2>::Zero(), 1.0, 0.6);
+  const PrimitiveFill<2> fill = fill_relaxed(annulus, s);
+  const RelaxationReport& r = *fill.relaxation;
+  print("annulus", r, fill.x.size());
+  EXPECT_LT(r.surface_after.rms, 0.6 * r.surface_before.rms);
+  EXPECT_LT(std::abs(r.volume_error), 0.03);
+  const DiscDistance outline(annulus);
+  for (const Vec<2>& x : fill.x) {
+    Vec<2> normal;
+    EXPECT_LE(outline(x, normal), 1e-9 * s) << "a particle outside the annulus";
+  }
+}
+
+/// The exact signed distance of the square [0, L]^2.
+class SquareDistance final : public PlanarSignedDistance {
+ public:
+  explicit SquareDistance(double L) : L_(L) {}
+  double operator()(const Vec<2>& x, Vec<2>& normal) const override {
+    const Vec<2> q = (x - Vec<2>::Constant(0.5 * L_)).cwiseAbs() - Vec<2>::Constant(0.5 * L_);
+    const Vec<2> sign(x[0] < 0.5 * L_ ? -1.0 : 1.0, x[1] < 0.5 * L_ ? -1.0 : 1.0);
+    if (q.maxCoeff() > 0.0) {
+      const Vec<2> out = q.cwiseMax(0.0);
+      normal = out.cwiseProduct(sign).normalized();
+      return out.norm();
+    }
+    const int d = q[0] > q[1] ? 0 : 1;
+    normal = Vec<2>::Zero();
+    normal[d] = sign[d];
+    return q[d];
+  }
+
+ private:
+  double L_;
+};
+
+// The 2D counterpart of the box: a square lattice of 20 x 20 in the unit square, half a spacing
+// in, is nearly a fixed point with S, and far from one without it. Measured: residual 0.030 with
+// S, 0.52 without; 20 iterations move the particles 0.014 s RMS, 0.059 s at most.
+TEST(ParticleRelaxation, SquareLatticeInASquareIsNearlyAFixedPoint) {
+  const double s = 0.05, L = 1.0;
+  const SquareDistance outline(L);
+  const auto lattice = [&] {
+    std::vector<Vec<2>> x;
+    for (int i = 0; i < 20; ++i)
+      for (int j = 0; j < 20; ++j)
+        x.emplace_back(s * (i + 0.5), s * (j + 0.5));
+    return x;
+  };
+  std::vector<Vec<2>> x = lattice();
+  const std::vector<Vec<2>> start = x;
+  std::vector<double> area;
+  RelaxationOptions options;
+  options.max_iterations = 20;
+  const RelaxationReport r = relax_particles(x, area, s, L * L, outline, options);
+  print("square lattice", r, x.size());
+  double largest = 0.0, sum2 = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double d = (x[i] - start[i]).norm() / s;
+    largest = std::max(largest, d);
+    sum2 += d * d;
+  }
+  const double rms = std::sqrt(sum2 / static_cast<double>(x.size()));
+  std::printf("[ info ] square lattice: moved RMS %.4f, max %.4f spacings\n", rms, largest);
+  std::vector<Vec<2>> y = lattice();
+  options.surface_term = false;
+  options.max_iterations = 0;
+  const RelaxationReport without = relax_particles(y, area, s, L * L, outline, options);
+  std::printf("[ info ] square lattice without the surface term: residual %.4f\n",
+              without.residual_before);
+  EXPECT_LT(r.residual_before, 0.1 * without.residual_before);
+  EXPECT_LT(rms, 0.05);
+  EXPECT_LT(largest, 0.2);
+  EXPECT_LT(r.surface_after.rms, 0.05);
 }
 
 }  // namespace

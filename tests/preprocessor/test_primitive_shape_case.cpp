@@ -160,6 +160,24 @@ TEST(PrimitiveShapeCase, DiscAndRectangleIn2D) {
   EXPECT_NEAR(total_mass(model), disc + floor, 1e-12 * (disc + floor));
 }
 
+// A relaxed disc in 2D (relaxed_fill.hpp), whole and as a quarter model on the symmetry lines
+// through its centre: the quarter is a quarter of the whole (the fill is mirror-symmetric about
+// them), its mass a quarter of density times pi R^2.
+TEST(PrimitiveShapeCase, RelaxedDiscIn2DWholeAndAsAQuarter) {
+  const std::string disc = body(
+      "disc", "{ type = \"disc\", centre = [0.001, 0.002], radius = 0.01, fill = \"relaxed\" }",
+      0.001, 2.0);
+  const std::string planes =
+      "[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0.001, 0.002]\nnormal = [1, 0]\n\n"
+      "[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0.001, 0.002]\nnormal = [0, 1]\n";
+  const Model<2> whole = build<2>(case_text(2, disc));
+  const Model<2> quarter = build<2>(case_text(2, disc + planes));
+  const double mass = 2.0 * pi * 1e-4;
+  EXPECT_NEAR(total_mass(whole), mass, 1e-12 * mass);
+  EXPECT_NEAR(total_mass(quarter), 0.25 * mass, 1e-12 * mass);
+  EXPECT_EQ(4 * quarter.particles.size(), whole.particles.size());
+}
+
 TEST(PrimitiveShapeCase, RefusesASpacingThatDoesNotResolveTheShapeNamingTheBody) {
   // A spacing in millimetres where metres are meant.
   const std::string text = case_text(

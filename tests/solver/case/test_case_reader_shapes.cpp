@@ -244,13 +244,20 @@ TEST(CaseReaderShapes, RefusesBothCentres) {
                        "base_centre", "give either centre or base_centre, not both");
 }
 
-TEST(CaseReaderShapes, ReadsTheRelaxedFillOfSpheresAndCylinders) {
+TEST(CaseReaderShapes, ReadsTheRelaxedFillOfSpheresCylindersDiscsAndAnnuli) {
   EXPECT_EQ(
       read_shape_of(3, R"({ type = "sphere", centre = [0, 0, 0], radius = 1, fill = "relaxed" })")
           .fill,
       FillMethod::relaxed);
   EXPECT_EQ(read_shape_of(3, R"({ type = "cylinder", centre = [0, 0, 0], axis = "z", )"
                              R"(radius = 1, length = 2, fill = "relaxed" })")
+                .fill,
+            FillMethod::relaxed);
+  EXPECT_EQ(
+      read_shape_of(2, R"({ type = "disc", centre = [0, 0], radius = 1, fill = "relaxed" })").fill,
+      FillMethod::relaxed);
+  EXPECT_EQ(read_shape_of(2, R"({ type = "annulus", centre = [0, 0], inner_radius = 0.5, )"
+                             R"(outer_radius = 1, fill = "relaxed" })")
                 .fill,
             FillMethod::relaxed);
 }
@@ -260,17 +267,13 @@ TEST(CaseReaderShapes, RefusesFillMethodsTheShapeDoesNotTake) {
                        "fill",
                        "fill = 'mesh' is not for type = 'sphere' shapes (they take 'lattice', "
                        "'hcp', 'polar' or 'relaxed')");
-  // The relaxed fill is 3D: not for discs, nor for boxes (a lattice fits them).
-  expect_shape_refused(2, R"({ type = "disc", centre = [0, 0], radius = 1, fill = "relaxed" })",
-                       "fill",
-                       "fill = 'relaxed' is not for type = 'disc' shapes (they take 'lattice', "
-                       "'hcp' or 'polar')");
+  // The relaxed fill is not for boxes (a lattice fits them).
   expect_shape_refused(3, R"({ min = [0, 0, 0], max = [1, 1, 1], fill = "relaxed" })", "fill",
                        "fill = 'relaxed' is not for type = 'box' shapes");
   expect_shape_refused(2, R"({ type = "disc", centre = [0, 0], radius = 1, fill = "mesh" })",
                        "fill",
                        "fill = 'mesh' is not for type = 'disc' shapes (they take 'lattice', "
-                       "'hcp' or 'polar')");
+                       "'hcp', 'polar' or 'relaxed')");
   expect_shape_refused(2, R"({ type = "disc", centre = [0, 0], radius = 1, fill = "polra" })",
                        "fill", "unknown fill method 'polra'; did you mean 'polar'?");
   expect_shape_refused(1, R"({ min = [0], max = [1], fill = "hcp" })", "fill",

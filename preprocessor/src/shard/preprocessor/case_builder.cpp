@@ -116,8 +116,10 @@ BodyFill<2> fill_area_file_shape(const BodySpec& body) {
   const PlanarShape planar = load_planar_shape(shape.path, options);
   const FillMethod method = shape.fill;
   if (method == FillMethod::relaxed)
-    throw std::invalid_argument("body '" + body.name +
-                                "': the relaxed fill fills 3D bodies only, not a planar shape");
+    throw std::invalid_argument(
+        "body '" + body.name +
+        "': the relaxed fill takes no planar geometry file (in 2D it fills discs "
+        "and annuli)");
   AreaFill fill =
       method == FillMethod::mesh
           ? fill_area_mesh(planar.mesh)

@@ -37,8 +37,8 @@ PrimitiveFill<Dim> fill_box_shape(const BoxShape<Dim>& box, FillMethod fill, dou
   refuse_fill(fill, box.describe());
 }
 
-/// A round shape on the cubic or hcp lattice, on rings (and shells), or relaxed (a sphere or
-/// cylinder).
+/// A round shape on the cubic or hcp lattice, on rings (and shells), or relaxed (a sphere,
+/// cylinder, disc or annulus).
 template <class Shape>
 PrimitiveFill<Shape::dimension> fill_round_shape(const Shape& shape, FillMethod fill,
                                                  double spacing) {
@@ -50,7 +50,8 @@ PrimitiveFill<Shape::dimension> fill_round_shape(const Shape& shape, FillMethod 
     case FillMethod::polar:
       return fill_polar(shape, spacing);
     case FillMethod::relaxed:
-      if constexpr (std::is_same_v<Shape, SphereShape> || std::is_same_v<Shape, CylinderShape>)
+      if constexpr (std::is_same_v<Shape, SphereShape> || std::is_same_v<Shape, CylinderShape> ||
+                    std::is_same_v<Shape, DiscShape>)
         return fill_relaxed(shape, spacing);
       break;
     case FillMethod::mesh:

@@ -16,7 +16,7 @@ bool is_primitive_shape(ShapeType type);
 /// (lattice_fill.hpp: the spacing adjusted in each direction so that whole cells fill it) and the
 /// round shapes with fill_primitive_lattice on the cubic lattice; "hcp" uses the hcp lattice
 /// (fill_primitive_lattice); "polar" the rings of polar_fill.hpp (cylinder, disc, annulus);
-/// "relaxed" the relaxed lattice of relaxed_fill.hpp (sphere, cylinder). The
+/// "relaxed" the relaxed lattice of relaxed_fill.hpp (sphere, cylinder, disc, annulus). The
 /// volumes add up to the shape's exact volume. Throws std::invalid_argument, naming the body, for a
 /// shape or fill method this dimension does not take, a shape without volume, or a spacing that
 /// does not resolve the shape.

@@ -29,6 +29,19 @@ double SphereDistance::operator()(const Vec<3>& x, Vec<3>& normal) const {
   return outer;
 }
 
+double DiscDistance::operator()(const Vec<2>& x, Vec<2>& normal) const {
+  const Vec<2> d = x - disc_.centre;
+  const double r = d.norm();
+  const Vec<2> radial = r > 0.0 ? Vec<2>(d / r) : Vec<2>(Vec<2>::UnitY());
+  const double outer = r - disc_.radius;
+  if (disc_.inner_radius > 0.0 && disc_.inner_radius - r > outer) {
+    normal = -radial;
+    return disc_.inner_radius - r;
+  }
+  normal = radial;
+  return outer;
+}
+
 double CylinderDistance::operator()(const Vec<3>& x, Vec<3>& normal) const {
   const CylinderShape& c = cylinder_;
   const Vec<3> d = x - c.base;

@@ -1,6 +1,7 @@
 #pragma once
 // The exact signed distance (signed_distance.hpp) of the round primitives a relaxed fill takes:
-// a ball or spherical shell and a solid or hollow cylinder (primitive_shape.hpp).
+// a ball or spherical shell, a solid or hollow cylinder, and in 2D a disc or annulus
+// (primitive_shape.hpp).
 
 #include "shard/preprocessor/primitive_shape.hpp"
 #include "shard/preprocessor/signed_distance.hpp"
@@ -28,6 +29,16 @@ class CylinderDistance final : public SignedDistance {
 
  private:
   CylinderShape cylinder_;
+};
+
+/// A disc: phi = |x - c| - R; an annulus: max(|x - c| - R, R_i - |x - c|).
+class DiscDistance final : public PlanarSignedDistance {
+ public:
+  explicit DiscDistance(const DiscShape& disc) : disc_(disc) {}
+  double operator()(const Vec<2>& x, Vec<2>& normal) const override;
+
+ private:
+  DiscShape disc_;
 };
 
 }  // namespace shard

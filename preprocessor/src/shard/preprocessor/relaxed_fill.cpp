@@ -111,19 +111,20 @@ ShapeFill fill_relaxed(const Geometry& geometry, double spacing, const Relaxatio
 
 namespace {
 
-/// The frame a primitive's piece is relaxed in and mirrored about: the centre and three
+/// The frame a primitive's piece is relaxed in and mirrored about: the centre and Dim
 /// orthonormal directions; the piece is the part at (x - centre) . e_d > 0 for every d, the
-/// mirrors the planes through the centre normal to e_d.
+/// mirrors the planes (2D: lines) through the centre normal to e_d.
+template <int Dim>
 struct MirrorFrame {
-  Vec<3> centre;
-  std::array<Vec<3>, 3> e;
+  Vec<Dim> centre;
+  std::array<Vec<Dim>, Dim> e;
 };
 
 /// A cylinder's frame: its centre, two directions across the axis and the axis. The first is the
 /// coordinate direction most nearly perpendicular to the axis, made perpendicular to it, the
 /// second axis x first: for an axis along a coordinate direction the mirrors are the coordinate
 /// planes through the centre, those a quarter model's symmetry planes through the axis are.
-MirrorFrame cylinder_frame(const CylinderShape& cylinder) {
+MirrorFrame<3> cylinder_frame(const CylinderShape& cylinder) {
   const Vec<3>& a = cylinder.axis;
   int least = 0;
   a.cwiseAbs().minCoeff(&least);
@@ -131,58 +132,75 @@ MirrorFrame cylinder_frame(const CylinderShape& cylinder) {
   return {cylinder.centre(), {e0, a.cross(e0), a}};
 }
 
-/// The piece of shape on the positive side of the frame's three planes, on the cubic lattice
-/// at centre + s ((i + 1/2) e_0 + (j + 1/2) e_1 + (k + 1/2) e_2) (per_side[d] points along e_d,
-/// those the shape contains), relaxed in surface with the three planes as mirrors and mirrored
-/// into the other seven pieces. Each particle's image about a plane is a particle, with its
-/// volume. Throws std::invalid_argument for spacing <= 0, too many points, or a spacing that does
-/// not resolve the shape (fill_resolution.hpp).
-template <class Shape>
-PrimitiveFill<3> relax_eighth(const Shape& shape, const MirrorFrame& frame, const Vec<3>& extent,
-                              const SignedDistance& surface, double spacing,
-                              const RelaxationOptions& options) {
+/// A point of the plane as a MirrorPlane's (z = 0).
+Vec<3> embed(const Vec<2>& x) {
+  return {x[0], x[1], 0.0};
+}
+Vec<3> embed(const Vec<3>& x) {
+  return x;
+}
+
+/// The piece of shape on the positive side of the frame's Dim planes, on the cubic (2D: square)
+/// lattice at centre + s sum_d (i_d + 1/2) e_d (per_side[d] points along e_d, those the shape
+/// contains), relaxed in surface with the planes as mirrors and mirrored into the other 2^Dim - 1
+/// pieces. Each particle's image about a plane is a particle, with its volume. Throws
+/// std::invalid_argument for spacing <= 0, too many points, or a spacing that does not resolve
+/// the shape (fill_resolution.hpp).
+template <int Dim, class Shape>
+PrimitiveFill<Dim> relax_piece(const Shape& shape, const MirrorFrame<Dim>& frame,
+                               const Vec<Dim>& extent, const BasicSignedDistance<Dim>& surface,
+                               double spacing, const RelaxationOptions& options) {
+  constexpr int pieces = 1 << Dim;
   if (!(spacing > 0.0)) throw std::invalid_argument(shape.describe() + ": spacing must be > 0");
-  const Vec<3> per_side = (extent / spacing).array().ceil();
-  if (per_side.prod() > kMaxLatticePoints / 8.0)
+  const Vec<Dim> per_side = (extent / spacing).array().ceil();
+  if (per_side.prod() > kMaxLatticePoints / pieces)
     throw std::invalid_argument(shape.describe() + ": spacing " + std::to_string(spacing) +
                                 " m would make more than 2e9 lattice points");
-  const auto [ni, nj, nk] =
-      std::array<long, 3>{static_cast<long>(per_side[0]), static_cast<long>(per_side[1]),
-                          static_cast<long>(per_side[2])};
-  std::vector<Vec<3>> piece;
-  for (long i = 0; i < ni; ++i)
-    for (long j = 0; j < nj; ++j)
-      for (long k = 0; k < nk; ++k) {
-        const Vec<3> x = frame.centre + spacing * ((i + 0.5) * frame.e[0] + (j + 0.5) * frame.e[1] +
-                                                   (k + 0.5) * frame.e[2]);
-        if (shape.contains(x)) piece.push_back(x);
-      }
-  PrimitiveFill<3> fill;
+  const auto count = static_cast<long>(per_side.prod());
+  std::vector<Vec<Dim>> piece;
+  for (long n = 0; n < count; ++n) {
+    // The last direction fastest: for 3D, i, then j, then k innermost.
+    long rest = n;
+    std::array<long, Dim> index;
+    for (int d = Dim - 1; d >= 0; --d) {
+      const auto side = static_cast<long>(per_side[d]);
+      index[d] = rest % side;
+      rest /= side;
+    }
+    Vec<Dim> offset = Vec<Dim>::Zero();
+    for (int d = 0; d < Dim; ++d)
+      offset += (static_cast<double>(index[d]) + 0.5) * frame.e[d];
+    const Vec<Dim> x = frame.centre + spacing * offset;
+    if (shape.contains(x)) piece.push_back(x);
+  }
+  PrimitiveFill<Dim> fill;
   fill.shape_volume = shape.volume();
-  fill.raw_volume = 8.0 * static_cast<double>(piece.size()) * spacing * spacing * spacing;
+  const double cell = std::pow(spacing, static_cast<double>(Dim));
+  fill.raw_volume = pieces * static_cast<double>(piece.size()) * cell;
   if (piece.empty())
     throw std::invalid_argument(shape.describe() + ": no lattice point at spacing " +
                                 std::to_string(spacing) +
                                 " m falls inside the shape: use a smaller spacing");
-  refuse_unresolved_fill(shape.describe(), spacing, 8 * piece.size(), fill.raw_volume,
-                         fill.shape_volume, "volume", "is it in metres?");
+  refuse_unresolved_fill(shape.describe(), spacing, pieces * piece.size(), fill.raw_volume,
+                         fill.shape_volume, Dim == 2 ? "area" : "volume", "is it in metres?");
 
   RelaxationOptions piece_options = options;
-  piece_options.mirrors = {
-      {frame.centre, frame.e[0]}, {frame.centre, frame.e[1]}, {frame.centre, frame.e[2]}};
+  piece_options.mirrors.clear();
+  for (int d = 0; d < Dim; ++d)
+    piece_options.mirrors.push_back({embed(frame.centre), embed(frame.e[d])});
   std::vector<double> volume;
   RelaxationReport report =
-      relax_particles(piece, volume, spacing, fill.shape_volume / 8.0, surface, piece_options);
-  report.kernel_volume *= 8.0;
-  fill.x.reserve(8 * piece.size());
-  fill.volume.reserve(8 * piece.size());
-  for (int sign = 0; sign < 8; ++sign) {
-    const Vec<3> mirror((sign & 1) ? -1.0 : 1.0, (sign & 2) ? -1.0 : 1.0, (sign & 4) ? -1.0 : 1.0);
+      relax_particles(piece, volume, spacing, fill.shape_volume / pieces, surface, piece_options);
+  report.kernel_volume *= pieces;
+  fill.x.reserve(pieces * piece.size());
+  fill.volume.reserve(pieces * piece.size());
+  for (int sign = 0; sign < pieces; ++sign) {
     for (std::size_t i = 0; i < piece.size(); ++i) {
-      const Vec<3> d = piece[i] - frame.centre;
-      fill.x.push_back(frame.centre + (mirror[0] * d.dot(frame.e[0])) * frame.e[0] +
-                       (mirror[1] * d.dot(frame.e[1])) * frame.e[1] +
-                       (mirror[2] * d.dot(frame.e[2])) * frame.e[2]);
+      const Vec<Dim> d = piece[i] - frame.centre;
+      Vec<Dim> image = frame.centre;
+      for (int a = 0; a < Dim; ++a)
+        image += (((sign >> a) & 1 ? -1.0 : 1.0) * d.dot(frame.e[a])) * frame.e[a];
+      fill.x.push_back(image);
       fill.volume.push_back(volume[i]);
     }
   }
@@ -195,16 +213,23 @@ PrimitiveFill<3> relax_eighth(const Shape& shape, const MirrorFrame& frame, cons
 
 PrimitiveFill<3> fill_relaxed(const SphereShape& sphere, double spacing,
                               const RelaxationOptions& options) {
-  const MirrorFrame frame{sphere.centre, {Vec<3>::UnitX(), Vec<3>::UnitY(), Vec<3>::UnitZ()}};
-  return relax_eighth(sphere, frame, Vec<3>::Constant(sphere.radius), SphereDistance(sphere),
-                      spacing, options);
+  const MirrorFrame<3> frame{sphere.centre, {Vec<3>::UnitX(), Vec<3>::UnitY(), Vec<3>::UnitZ()}};
+  return relax_piece<3>(sphere, frame, Vec<3>::Constant(sphere.radius), SphereDistance(sphere),
+                        spacing, options);
 }
 
 PrimitiveFill<3> fill_relaxed(const CylinderShape& cylinder, double spacing,
                               const RelaxationOptions& options) {
-  return relax_eighth(cylinder, cylinder_frame(cylinder),
-                      Vec<3>(cylinder.radius, cylinder.radius, 0.5 * cylinder.length),
-                      CylinderDistance(cylinder), spacing, options);
+  return relax_piece<3>(cylinder, cylinder_frame(cylinder),
+                        Vec<3>(cylinder.radius, cylinder.radius, 0.5 * cylinder.length),
+                        CylinderDistance(cylinder), spacing, options);
+}
+
+PrimitiveFill<2> fill_relaxed(const DiscShape& disc, double spacing,
+                              const RelaxationOptions& options) {
+  const MirrorFrame<2> frame{disc.centre, {Vec<2>::UnitX(), Vec<2>::UnitY()}};
+  return relax_piece<2>(disc, frame, Vec<2>::Constant(disc.radius), DiscDistance(disc), spacing,
+                        options);
 }
 
 }  // namespace shard

@@ -3,8 +3,8 @@
 // body-fitted distribution (particle_relaxation.hpp), so that a curved body's outer layer
 // follows its surface half a spacing in instead of a staircase. For geometry files (their
 // triangle surface: STL, OBJ, OFF, PLY, and CAD solids as Gmsh meshes them) and for a ball,
-// spherical shell, cylinder or tube, each relaxed as one eighth on mirrors (docs/preprocessor.md,
-// "Relaxed fill").
+// spherical shell, cylinder or tube, and in 2D for a disc or annulus, each relaxed as one eighth (a
+// quarter) on mirrors (docs/preprocessor.md, "Relaxed fill").
 
 #include "shard/preprocessor/geometry.hpp"
 #include "shard/preprocessor/particle_relaxation.hpp"
@@ -49,6 +49,15 @@ PrimitiveFill<3> fill_relaxed(const SphereShape& sphere, double spacing,
 /// through the axis (a Taylor bar) gets relaxed quarters. options.mirrors is ignored. Throws as
 /// the sphere's fill does.
 PrimitiveFill<3> fill_relaxed(const CylinderShape& cylinder, double spacing,
+                              const RelaxationOptions& options = {});
+
+/// A disc or annulus (plane strain): the square lattice of one quadrant, at ((i + 1/2) s, (j +
+/// 1/2) s) from the centre, relaxed in its exact signed distance with the 2D kernel
+/// (particle_relaxation.hpp) and the two coordinate lines through the centre as mirrors, then
+/// mirrored into the other three quadrants: mirror-symmetric about those lines, so a half or
+/// quarter model on symmetry planes through the centre takes it. options.mirrors is ignored.
+/// Throws as the sphere's fill does.
+PrimitiveFill<2> fill_relaxed(const DiscShape& disc, double spacing,
                               const RelaxationOptions& options = {});
 
 }  // namespace shard

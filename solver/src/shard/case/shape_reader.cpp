@@ -32,9 +32,9 @@ constexpr FillMethod file_fills[] = {FillMethod::lattice, FillMethod::hcp, FillM
                                      FillMethod::relaxed};
 constexpr FillMethod planar_file_fills[] = {FillMethod::lattice, FillMethod::hcp, FillMethod::mesh};
 constexpr FillMethod lattice_fills[] = {FillMethod::lattice, FillMethod::hcp};
-constexpr FillMethod round_fills[] = {FillMethod::lattice, FillMethod::hcp, FillMethod::polar};
-constexpr FillMethod solid_round_fills[] = {FillMethod::lattice, FillMethod::hcp, FillMethod::polar,
-                                            FillMethod::relaxed};
+// Round shapes (cylinder, sphere, disc, annulus) take the relaxed fill in 2D and 3D.
+constexpr FillMethod round_fills[] = {FillMethod::lattice, FillMethod::hcp, FillMethod::polar,
+                                      FillMethod::relaxed};
 constexpr FillMethod segment_fills[] = {FillMethod::lattice};
 
 /// Refuses any key that shapes of this type do not take (keys: those besides "type"); kind names
@@ -232,7 +232,7 @@ void read_cylinder_shape(const TableReader& reader, ShapeSpec& shape) {
   reader.read_required("radius", shape.radius, positive);
   reader.read_required("length", shape.length, positive);
   read_inner_radius(reader, shape.inner_radius, shape.radius, "radius", false);
-  read_fill(reader, shape.fill, solid_round_fills, type_is(ShapeType::cylinder));
+  read_fill(reader, shape.fill, round_fills, type_is(ShapeType::cylinder));
 }
 
 /// A plate: in 3D centre, normal, lengths and thickness; in 2D a rectangle by centre and size.
@@ -266,7 +266,7 @@ void read_sphere_shape(const TableReader& reader, int dimension, ShapeSpec& shap
   reader.read_required("centre", shape.centre, dimension);
   reader.read_required("radius", shape.radius, positive);
   read_inner_radius(reader, shape.inner_radius, shape.radius, "radius", false);
-  read_fill(reader, shape.fill, solid_round_fills, type_is(shape.type));
+  read_fill(reader, shape.fill, round_fills, type_is(shape.type));
 }
 
 /// A disc (2D): centre and radius; a ring is an annulus.
