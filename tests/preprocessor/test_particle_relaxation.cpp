@@ -112,7 +112,9 @@ TEST(ParticleRelaxation, SphereMeshOnSymmetryPlanesRelaxesTheModelledSide) {
       Vec<3> normal;
       EXPECT_LE(surface(x, normal), 1e-9) << "a particle outside the surface";
       EXPECT_GT(x[0], 0.25 * s) << "a particle within a quarter spacing of x = 0, or behind it";
-      if (planes == 2) EXPECT_GT(x[1], 0.25 * s);
+      if (planes == 2) {
+        EXPECT_GT(x[1], 0.25 * s);
+      }
     }
   }
 }
