@@ -2,18 +2,21 @@
 // (an icosahedron subdivided four times, written as STL), the outer layer stands half a spacing
 // under the surface much more closely than the cubic lattice's staircase does, and the kernel
 // volumes add up to the enclosed volume; a uniform lattice in a box is nearly a fixed point;
-// without the surface's half support the outer layer drifts out onto the surface.
+// without the surface's half support the outer layer drifts out onto the surface; a cylinder's
+// relaxed eighth, mirrored, gives a fill whose mirror image in its mid plane and in the planes
+// through its axis is the fill itself; a file on symmetry planes relaxes its modelled side; and
+// the same hold in 2D (plane strain) for a disc, an annulus and a square.
 
 #include "shard/preprocessor/particle_relaxation.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <map>
+#include <limits>
 #include <numbers>
-#include <utility>
 
 #include "geometry_test_support.hpp"
+#include "shard/preprocessor/clipped_volume.hpp"
 #include "shard/preprocessor/primitive_distance.hpp"
 #include "shard/preprocessor/relaxed_fill.hpp"
 #include "shard/preprocessor/surface_distance.hpp"
@@ -23,40 +26,9 @@ namespace {
 
 using test::ScratchDirectory;
 
-/// A sphere of radius R about the origin: an icosahedron whose triangles are split into four
-/// levels times, the new vertices pushed out onto the sphere; oriented outwards.
-TriangleSurface icosphere(double R, int levels) {
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  TriangleSurface s;
-  for (const auto& v : {Vec<3>(-1, t, 0), Vec<3>(1, t, 0), Vec<3>(-1, -t, 0), Vec<3>(1, -t, 0),
-                        Vec<3>(0, -1, t), Vec<3>(0, 1, t), Vec<3>(0, -1, -t), Vec<3>(0, 1, -t),
-                        Vec<3>(t, 0, -1), Vec<3>(t, 0, 1), Vec<3>(-t, 0, -1), Vec<3>(-t, 0, 1)})
-    s.vertices.push_back(R * v.normalized());
-  s.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                 {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                 {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                 {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-  for (int level = 0; level < levels; ++level) {
-    std::map<std::pair<int, int>, int> middle;
-    const auto mid = [&](int a, int b) {
-      const auto key = std::minmax(a, b);
-      const auto [it, added] = middle.try_emplace(key, static_cast<int>(s.vertices.size()));
-      if (added) s.vertices.push_back(R * (s.vertices[a] + s.vertices[b]).normalized());
-      return it->second;
-    };
-    std::vector<std::array<int, 3>> finer;
-    for (const auto& [a, b, c] : s.triangles) {
-      const int ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
-      finer.insert(finer.end(), {{a, ab, ca}, {b, bc, ab}, {c, ca, bc}, {ab, bc, ca}});
-    }
-    s.triangles = std::move(finer);
-  }
-  return s;
-}
-
 /// The sphere of radius 1 m as an STL file, loaded.
 Geometry sphere_geometry(const ScratchDirectory& dir) {
-  test::write_text(dir / "sphere.stl", test::stl_text(icosphere(1.0, 4)));
+  test::write_text(dir / "sphere.stl", test::stl_text(test::icosphere(1.0, 4)));
   return load_geometry(dir / "sphere.stl", {});
 }
 
@@ -103,6 +75,63 @@ TEST(ParticleRelaxation, SphereMeshOuterLayerFitsTheSurface) {
     Vec<3> normal;
     EXPECT_LE(surface(x, normal), 1e-9) << "a particle outside the surface";
   }
+}
+
+// The sphere mesh at R = 10 s, as a half and a quarter model: on the symmetry plane x = 0, then on
+// x = 0 and y = 0, only the modelled side is filled and relaxed, with the planes as mirrors. Its
+// volumes add up to that side's volume (half, a quarter of the sphere's: the icosphere is
+// symmetric about the coordinate planes), none lies within a quarter spacing of a plane (the
+// case builder's rule), and the outer layer fits the surface as the whole's does. Measured
+// (Release, one thread): the half 2112 particles, 400 iterations, 7.7 s, surface error RMS 0.280
+// -> 0.134, kernel volume error -0.9 %; the quarter 1056, 400, 4.0 s, 0.280 -> 0.128, -0.9 %
+// (the whole: 0.280 -> 0.140).
+TEST(ParticleRelaxation, SphereMeshOnSymmetryPlanesRelaxesTheModelledSide) {
+  ScratchDirectory dir;
+  const Geometry geometry = sphere_geometry(dir);
+  const double s = 0.1;
+  const std::size_t whole = fill_lattice(geometry, LatticeType::cubic, s).x.size();
+  const SurfaceDistance surface(geometry.surface);
+  for (const std::size_t planes : {1u, 2u}) {
+    RelaxationOptions options;
+    options.mirrors.push_back({Vec<3>::Zero(), Vec<3>::UnitX()});
+    if (planes == 2) options.mirrors.push_back({Vec<3>(0.3, 0, 0), Vec<3>::UnitY()});
+    const ShapeFill fill = fill_relaxed(geometry, s, options);
+    ASSERT_TRUE(fill.relaxation);
+    const RelaxationReport& r = *fill.relaxation;
+    print(planes == 1 ? "sphere mesh, half" : "sphere mesh, quarter", r, fill.x.size());
+    const double part = geometry.volume / (planes == 1 ? 2.0 : 4.0);
+    EXPECT_NEAR(fill.shape_volume, part, 1e-12 * part);
+    EXPECT_EQ(fill.x.size(), whole / (planes == 1 ? 2 : 4));
+    double total = 0.0;
+    for (const double v : fill.volume)
+      total += v;
+    EXPECT_NEAR(total, part, 1e-9 * part);
+    EXPECT_LT(r.surface_after.rms, 0.6 * r.surface_before.rms);
+    EXPECT_LT(std::abs(r.volume_error), 0.02);
+    for (const Vec<3>& x : fill.x) {
+      Vec<3> normal;
+      EXPECT_LE(surface(x, normal), 1e-9) << "a particle outside the surface";
+      EXPECT_GT(x[0], 0.25 * s) << "a particle within a quarter spacing of x = 0, or behind it";
+      if (planes == 2) {
+        EXPECT_GT(x[1], 0.25 * s);
+      }
+    }
+  }
+}
+
+// The volume a relaxed fill on mirrors scales its particles to (clipped_volume.hpp): a box 2 x 1 x
+// 1 from the origin cut off-centre by x = 0.5 and y = 0.25 keeps 1.5 x 0.75 x 1; the planes
+// through a point off the box keep the same; no plane keeps the whole.
+TEST(ParticleRelaxation, ClippedVolumeOfABox) {
+  const TriangleSurface box = test::box_surface(Vec<3>::Zero(), Vec<3>(2, 1, 1));
+  const std::vector<MirrorPlane> planes = {{Vec<3>(0.5, 7, -3), Vec<3>::UnitX()},
+                                           {Vec<3>(-1, 0.25, 9), Vec<3>::UnitY()}};
+  EXPECT_NEAR(clipped_volume(box, planes), 1.5 * 0.75, 1e-14);
+  EXPECT_NEAR(clipped_volume(box, std::span(planes).first(1)), 1.5, 1e-14);
+  EXPECT_NEAR(clipped_volume(box, {}), 2.0, 1e-14);
+  const std::vector<MirrorPlane> slanted = {{Vec<3>::Zero(), Vec<3>::UnitX()},
+                                            {Vec<3>::Zero(), Vec<3>(1, 1, 0).normalized()}};
+  EXPECT_THROW(clipped_volume(box, slanted), std::invalid_argument);
 }
 
 /// 10^3 particles of the cubic lattice filling the unit box, the first layer half a spacing in.
@@ -167,9 +196,10 @@ TEST(ParticleRelaxation, WithoutTheSurfaceTermTheOuterLayerDrifts) {
   EXPECT_GT(without.relaxation->surface_after.rms, 2.0 * with.relaxation->surface_after.rms);
 }
 
-// A cylinder of radius 6 s and length 20 s, relaxed whole in its exact signed distance (its rims
-// are edges). Measured: 2240 particles, 400 iterations, 2.6 s, residual 0.14 -> 0.0037, surface
-// error RMS 0.196 -> 0.116 spacings, kernel volume error -1.6 %. Accepted: the relaxed layer's RMS
+// A cylinder of radius 6 s and length 20 s, relaxed as one eighth on mirrors in its exact signed
+// distance (its rims are edges). Measured: 2240 particles, 361 iterations, 0.6 s, residual 0.14 ->
+// 0.0014, surface error RMS 0.196 -> 0.121 spacings, kernel volume error -1.7 % (relaxed whole,
+// before the mirrors: 400 iterations, 0.196 -> 0.116, -1.6 %). Accepted: the relaxed layer's RMS
 // error at most 0.75 of the lattice's, the kernel volumes within 3 %.
 TEST(ParticleRelaxation, CylinderOuterLayerFitsTheSurface) {
   const double s = 0.05;
@@ -189,6 +219,206 @@ TEST(ParticleRelaxation, CylinderOuterLayerFitsTheSurface) {
     Vec<3> normal;
     EXPECT_LE(surface(x, normal), 1e-9) << "a particle outside the cylinder";
   }
+}
+
+/// The largest distance, in spacings, from the image map(x_i) of a particle to the particle
+/// nearest it (brute force): 0 when the fill is its own image.
+template <class Map>
+double largest_image_miss(const std::vector<Vec<3>>& x, double spacing, Map map) {
+  double largest = 0.0;
+  for (const Vec<3>& xi : x) {
+    const Vec<3> image = map(xi);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Vec<3>& xj : x)
+      nearest = std::min(nearest, (xj - image).squaredNorm());
+    largest = std::max(largest, std::sqrt(nearest) / spacing);
+  }
+  return largest;
+}
+
+// The Taylor bar D1 at 0.8 mm (radius 3.2 mm, length 32.4 mm, standing on z = 0;
+// docs/validation.md), relaxed as one eighth on mirrors: the fill is its own mirror image in x = 0,
+// y = 0 (the quarter model's symmetry planes) and in the mid plane z = L/2, to 1e-12 s, as a
+// quarter model needs; the relaxed particles stay inside, none within a quarter spacing of a plane
+// through the axis (case_builder's rule for symmetry planes). Measured (Release, one thread): 2080
+// particles (260 in the eighth), 314 iterations, 0.7 s, surface error RMS 0.201 -> 0.139, max 0.31
+// -> 0.44, kernel volume error -0.6 %.
+TEST(ParticleRelaxation, CylinderIsMirrorSymmetricAboutItsAxisPlanesAndMidPlane) {
+  const double s = 0.0008, L = 0.0324;
+  const CylinderShape bar(Vec<3>::Zero(), Vec<3>::UnitZ(), 0.0032, L);
+  const PrimitiveFill<3> fill = fill_relaxed(bar, s);
+  ASSERT_TRUE(fill.relaxation);
+  print("Taylor bar D1", *fill.relaxation, fill.x.size());
+  EXPECT_EQ(fill.x.size(), 2080u);
+  EXPECT_LT(fill.relaxation->surface_after.rms, fill.relaxation->surface_before.rms);
+  EXPECT_LT(largest_image_miss(fill.x, s, [](Vec<3> x) { return Vec<3>(-x[0], x[1], x[2]); }),
+            1e-12);
+  EXPECT_LT(largest_image_miss(fill.x, s, [](Vec<3> x) { return Vec<3>(x[0], -x[1], x[2]); }),
+            1e-12);
+  EXPECT_LT(largest_image_miss(fill.x, s, [&](Vec<3> x) { return Vec<3>(x[0], x[1], L - x[2]); }),
+            1e-12);
+  // Not trivially so: the relaxation moved the particles off the lattice.
+  EXPECT_GT(fill.relaxation->iterations, 10);
+  const CylinderDistance surface(bar);
+  for (const Vec<3>& x : fill.x) {
+    Vec<3> normal;
+    EXPECT_LE(surface(x, normal), 1e-9 * s) << "a particle outside the bar";
+    EXPECT_GT(std::min(std::abs(x[0]), std::abs(x[1])), 0.25 * s)
+        << "a particle within a quarter spacing of a plane through the axis";
+  }
+}
+
+// A tube on a tilted axis: its fill is its own image in the mid plane and under the half turn
+// about the axis (two reflections in perpendicular planes through it, whichever they are).
+// Measured: 1872 particles, 400 iterations, 1.6 s, surface error RMS 0.247 -> 0.229 (a wall four
+// spacings thick), kernel volume error -0.03 %.
+TEST(ParticleRelaxation, TiltedTubeIsSymmetricAboutItsMidPlaneAndAxis) {
+  const double s = 0.05;
+  const CylinderShape tube(Vec<3>(0.1, -0.2, 0.3), Vec<3>(1, 2, 3), 0.4, 0.6, 0.2);
+  const PrimitiveFill<3> fill = fill_relaxed(tube, s);
+  print("tilted tube", *fill.relaxation, fill.x.size());
+  const Vec<3> c = tube.centre(), a = tube.axis;
+  EXPECT_LT(
+      largest_image_miss(fill.x, s, [&](Vec<3> x) { return Vec<3>(x - 2.0 * (x - c).dot(a) * a); }),
+      1e-12);
+  EXPECT_LT(largest_image_miss(fill.x, s,
+                               [&](Vec<3> x) {
+                                 const Vec<3> d = x - c;
+                                 return Vec<3>(c + 2.0 * d.dot(a) * a - d);
+                               }),
+            1e-12);
+  double total = 0.0;
+  for (const double v : fill.volume)
+    total += v;
+  EXPECT_NEAR(total, tube.volume(), 1e-9 * tube.volume());
+  const CylinderDistance surface(tube);
+  for (const Vec<3>& x : fill.x) {
+    Vec<3> normal;
+    EXPECT_LE(surface(x, normal), 1e-9 * s) << "a particle outside the tube";
+  }
+}
+
+// Plane strain (2D): the disc of radius 10 s, relaxed as a quadrant on two mirror lines with the
+// 2D kernel and its surface term, fits its outline as the ball does its surface; its areas add up
+// to pi R^2; it is its own mirror image in the lines through its centre; without S the outer
+// layer is drawn out onto the outline. Measured (Release, one thread): 316 particles (79 in the
+// quadrant), 213 iterations, 0.3 s, residual 0.11 -> 0.0011, surface error RMS 0.257 -> 0.062,
+// max 0.42 -> 0.13, kernel area error -1.3 %; without S RMS 0.498, +3.0 %.
+TEST(ParticleRelaxation, DiscOutlineFitsAndWithoutTheSurfaceTermDrifts) {
+  const double s = 0.1;
+  const DiscShape disc(Vec<2>(0.3, -0.2), 1.0);
+  const PrimitiveFill<2> fill = fill_relaxed(disc, s);
+  ASSERT_TRUE(fill.relaxation);
+  const RelaxationReport& r = *fill.relaxation;
+  print("disc", r, fill.x.size());
+  EXPECT_LT(r.residual_after, 0.1 * r.residual_before);
+  EXPECT_LT(r.surface_after.rms, 0.6 * r.surface_before.rms);
+  EXPECT_LT(std::abs(r.volume_error), 0.02);
+  double total = 0.0;
+  for (const double a : fill.volume)
+    total += a;
+  EXPECT_NEAR(total, disc.volume(), 1e-9 * disc.volume());
+  const DiscDistance outline(disc);
+  std::vector<Vec<3>> in_space;  // for largest_image_miss
+  for (const Vec<2>& x : fill.x) {
+    Vec<2> normal;
+    EXPECT_LE(outline(x, normal), 1e-9 * s) << "a particle outside the disc";
+    in_space.emplace_back(x[0], x[1], 0.0);
+  }
+  const Vec<2> c = disc.centre;
+  EXPECT_LT(largest_image_miss(in_space, s,
+                               [&](Vec<3> x) { return Vec<3>(2.0 * c[0] - x[0], x[1], 0.0); }),
+            1e-12);
+  EXPECT_LT(largest_image_miss(in_space, s,
+                               [&](Vec<3> x) { return Vec<3>(x[0], 2.0 * c[1] - x[1], 0.0); }),
+            1e-12);
+
+  RelaxationOptions options;
+  options.surface_term = false;
+  const PrimitiveFill<2> without = fill_relaxed(disc, s, options);
+  print("disc without the surface term", *without.relaxation, without.x.size());
+  EXPECT_GT(without.relaxation->surface_after.rms, 0.4);
+  EXPECT_GT(without.relaxation->surface_after.rms, 2.0 * r.surface_after.rms);
+}
+
+// An annulus (radii 1 and 0.6 at 0.05: a ring eight spacings wide) fits both its outlines.
+// Measured: 816 particles, 400 iterations, 3.1 s, surface error RMS 0.314 -> 0.138, max 0.48 ->
+// 0.34, kernel area error -1.1 %.
+TEST(ParticleRelaxation, AnnulusFitsBothOutlines) {
+  const double s = 0.05;
+  const DiscShape annulus(Vec<2>::Zero(), 1.0, 0.6);
+  const PrimitiveFill<2> fill = fill_relaxed(annulus, s);
+  const RelaxationReport& r = *fill.relaxation;
+  print("annulus", r, fill.x.size());
+  EXPECT_LT(r.surface_after.rms, 0.6 * r.surface_before.rms);
+  EXPECT_LT(std::abs(r.volume_error), 0.03);
+  const DiscDistance outline(annulus);
+  for (const Vec<2>& x : fill.x) {
+    Vec<2> normal;
+    EXPECT_LE(outline(x, normal), 1e-9 * s) << "a particle outside the annulus";
+  }
+}
+
+/// The exact signed distance of the square [0, L]^2.
+class SquareDistance final : public PlanarSignedDistance {
+ public:
+  explicit SquareDistance(double L) : L_(L) {}
+  double operator()(const Vec<2>& x, Vec<2>& normal) const override {
+    const Vec<2> q = (x - Vec<2>::Constant(0.5 * L_)).cwiseAbs() - Vec<2>::Constant(0.5 * L_);
+    const Vec<2> sign(x[0] < 0.5 * L_ ? -1.0 : 1.0, x[1] < 0.5 * L_ ? -1.0 : 1.0);
+    if (q.maxCoeff() > 0.0) {
+      const Vec<2> out = q.cwiseMax(0.0);
+      normal = out.cwiseProduct(sign).normalized();
+      return out.norm();
+    }
+    const int d = q[0] > q[1] ? 0 : 1;
+    normal = Vec<2>::Zero();
+    normal[d] = sign[d];
+    return q[d];
+  }
+
+ private:
+  double L_;
+};
+
+// The 2D counterpart of the box: a square lattice of 20 x 20 in the unit square, half a spacing
+// in, is nearly a fixed point with S, and far from one without it. Measured: residual 0.030 with
+// S, 0.52 without; 20 iterations move the particles 0.014 s RMS, 0.059 s at most.
+TEST(ParticleRelaxation, SquareLatticeInASquareIsNearlyAFixedPoint) {
+  const double s = 0.05, L = 1.0;
+  const SquareDistance outline(L);
+  const auto lattice = [&] {
+    std::vector<Vec<2>> x;
+    for (int i = 0; i < 20; ++i)
+      for (int j = 0; j < 20; ++j)
+        x.emplace_back(s * (i + 0.5), s * (j + 0.5));
+    return x;
+  };
+  std::vector<Vec<2>> x = lattice();
+  const std::vector<Vec<2>> start = x;
+  std::vector<double> area;
+  RelaxationOptions options;
+  options.max_iterations = 20;
+  const RelaxationReport r = relax_particles(x, area, s, L * L, outline, options);
+  print("square lattice", r, x.size());
+  double largest = 0.0, sum2 = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double d = (x[i] - start[i]).norm() / s;
+    largest = std::max(largest, d);
+    sum2 += d * d;
+  }
+  const double rms = std::sqrt(sum2 / static_cast<double>(x.size()));
+  std::printf("[ info ] square lattice: moved RMS %.4f, max %.4f spacings\n", rms, largest);
+  std::vector<Vec<2>> y = lattice();
+  options.surface_term = false;
+  options.max_iterations = 0;
+  const RelaxationReport without = relax_particles(y, area, s, L * L, outline, options);
+  std::printf("[ info ] square lattice without the surface term: residual %.4f\n",
+              without.residual_before);
+  EXPECT_LT(r.residual_before, 0.1 * without.residual_before);
+  EXPECT_LT(rms, 0.05);
+  EXPECT_LT(largest, 0.2);
+  EXPECT_LT(r.surface_after.rms, 0.05);
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 // body-fitted distribution (particle_relaxation.hpp), so that a curved body's outer layer
 // follows its surface half a spacing in instead of a staircase. For geometry files (their
 // triangle surface: STL, OBJ, OFF, PLY, and CAD solids as Gmsh meshes them) and for a ball,
-// spherical shell, cylinder or tube (docs/preprocessor.md, "Relaxed fill").
+// spherical shell, cylinder or tube, and in 2D for a disc or annulus, each relaxed as one eighth (a
+// quarter) on mirrors (docs/preprocessor.md, "Relaxed fill").
 
 #include "shard/preprocessor/geometry.hpp"
 #include "shard/preprocessor/particle_relaxation.hpp"
@@ -15,6 +16,16 @@ namespace shard {
 /// fill_lattice (cubic) relaxed in the geometry's triangle surface (surface_distance.hpp). The
 /// volumes add up to geometry.volume; raw_volume is the sum of the kernel volumes, and
 /// fill.relaxation the report. Throws as fill_lattice does.
+///
+/// With options.mirrors (a case's symmetry planes: perpendicular, at most three), only the part
+/// on their modelled side is filled and relaxed, with the planes as mirrors (particles within
+/// reach see their images, one that crosses is reflected back): the cubic lattice at half a
+/// spacing from the planes, (i + 1/2) s along their normals, and the volumes add up to that
+/// part's volume (clipped_volume.hpp, scaled by geometry.volume over the surface's volume), which
+/// shape_volume is then. So a half or quarter model of a body symmetric about the planes gets the
+/// relaxed piece of the whole, not a cut through a whole relaxed without them. Throws
+/// std::invalid_argument also when no lattice point falls inside on that side, or for mirrors
+/// that are not perpendicular.
 ShapeFill fill_relaxed(const Geometry& geometry, double spacing,
                        const RelaxationOptions& options = {});
 
@@ -28,9 +39,25 @@ ShapeFill fill_relaxed(const Geometry& geometry, double spacing,
 PrimitiveFill<3> fill_relaxed(const SphereShape& sphere, double spacing,
                               const RelaxationOptions& options = {});
 
-/// A cylinder or tube: fill_primitive_lattice (cubic), relaxed whole in its exact signed
-/// distance. Throws as fill_primitive_lattice does.
+/// A cylinder or tube: the cubic lattice of one eighth, a quarter about the axis times half the
+/// length, at s ((i + 1/2) e_0 + (j + 1/2) e_1 + (k + 1/2) a) from the centre (a the axis, e_0
+/// the coordinate direction most nearly perpendicular to it made perpendicular, e_1 = a x e_0),
+/// relaxed in its exact signed distance with the three planes through the centre normal to e_0,
+/// e_1 and a as mirrors, then mirrored into the other seven eighths. So the fill is
+/// mirror-symmetric about the two planes through the axis (for an axis along a coordinate
+/// direction: the coordinate planes) and the mid plane, and a quarter model on symmetry planes
+/// through the axis (a Taylor bar) gets relaxed quarters. options.mirrors is ignored. Throws as
+/// the sphere's fill does.
 PrimitiveFill<3> fill_relaxed(const CylinderShape& cylinder, double spacing,
+                              const RelaxationOptions& options = {});
+
+/// A disc or annulus (plane strain): the square lattice of one quadrant, at ((i + 1/2) s, (j +
+/// 1/2) s) from the centre, relaxed in its exact signed distance with the 2D kernel
+/// (particle_relaxation.hpp) and the two coordinate lines through the centre as mirrors, then
+/// mirrored into the other three quadrants: mirror-symmetric about those lines, so a half or
+/// quarter model on symmetry planes through the centre takes it. options.mirrors is ignored.
+/// Throws as the sphere's fill does.
+PrimitiveFill<2> fill_relaxed(const DiscShape& disc, double spacing,
                               const RelaxationOptions& options = {});
 
 }  // namespace shard
