@@ -77,6 +77,35 @@ TEST(CaseReaderDamage, ReadsEachCriterionAndEvolution) {
                     "must be > 0 (got 0)");
 }
 
+// The crack band (evolution = "crack-band", damage/crack_band.hpp): fracture_energy with the
+// particles' tensile strength, refused with the bond laws' keys, and the bond laws' keys with it.
+TEST(CaseReaderDamage, ReadsTheCrackBandAndRefusesItsForeignKeys) {
+  const CaseSpec spec = read_case_string(
+      with_damage("strength = 2e8\nevolution = \"crack-band\"\nfracture_energy = 300"),
+      "case.toml");
+  const Material steel = material_of(spec, 1);
+  ASSERT_TRUE(steel.pair_damage.has_value());
+  EXPECT_EQ(steel.pair_damage->criterion, PairDamageCriterion::stress);
+  EXPECT_EQ(steel.pair_damage->evolution, PairDamageEvolution::crack_band);
+  EXPECT_EQ(steel.pair_damage->strength, 2e8);
+  EXPECT_EQ(steel.pair_damage->fracture_energy, 300.0);
+  expect_refused_at(with_damage("strength = 2e8\nfracture_energy = 300"), "fracture_energy",
+                    "materials[1].damage.fracture_energy", "(only with evolution = 'crack-band')");
+  expect_refused_at(
+      with_damage("strength = 2e8\nevolution = \"crack-band\"\nfracture_energy = 300\n"
+                  "softening_strain = 0.01"),
+      "softening_strain", "materials[1].damage.softening_strain",
+      "(only with evolution = 'linear-strain')");
+  expect_refused_at(with_damage("strength = 2e8\nevolution = \"crack-band\""), "[materials.damage]",
+                    "materials[1].damage.fracture_energy",
+                    "required with evolution = 'crack-band'");
+  expect_refused_at(with_damage("strength = 2e8\nevolution = \"crack-band\"\nfracture_energy = -1"),
+                    "fracture_energy = -1", "materials[1].damage.fracture_energy", "> 0");
+  expect_refused_at(with_damage("criterion = \"strain\"\nstrain = 0.01\nevolution = "
+                                "\"crack-band\"\nfracture_energy = 300"),
+                    "[materials.damage]", "materials[1].damage", "takes criterion = 'stress'");
+}
+
 // [run].stop_when (docs/case-file.md; simulation/broken_bonds_settled.hpp): the window and the
 // fraction, and the refusals located at the key.
 TEST(CaseReaderDamage, ReadsTheStopCriterionOnBrokenBondsAndRefusesBadValues) {

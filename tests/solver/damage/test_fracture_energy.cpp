@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <span>
 #include <string>
 
 #include "shard/damage/pair_damage.hpp"
@@ -41,6 +42,7 @@ struct BarBreak {
   double energy_error = 0.0;  ///< |E_end - E_0| / E_0
   std::size_t broken_bonds = 0;
   std::size_t partly_damaged = 0;  ///< bond entries with 0 < D < 1 at the end
+  double failed_particles = 0.0;   ///< crack band: the sum of the particles' d at the end
   double dissipated() const { return initial - kinetic - elastic - potential; }
 };
 
@@ -95,11 +97,18 @@ BarBreak pull_bar_apart(double dx, const std::optional<PairDamageModel>& law, do
   out.potential = end.potential_energy;
   out.energy_error = std::abs(end.total_energy() - start.total_energy()) / start.total_energy();
   // The strain energy of the linear EOS p = K (1/J - 1), J = rho0 / rho: K (J - 1 - ln J) per
-  // reference volume, and of the deviator (1D: S_yy = S_zz = -S_xx / 2, S:S = 1.5 S_xx^2).
+  // reference volume, and of the deviator (1D: S_yy = S_zz = -S_xx / 2, S:S = 1.5 S_xx^2). A
+  // crack-band particle of damage d stores 1 - d of it (of the volumetric part in tension only:
+  // damage/crack_band.hpp).
   const Particles<1>& q = simulation.particles();
+  std::span<const double> d;
+  if (law) d = simulation.package<PairDamage<1>>().particle_damage();
   for (std::size_t i = 0; i < q.size(); ++i) {
     const double V0 = q.m[i] / kRho, J = kRho / q.rho[i], S = q.S[i](0, 0);
-    out.elastic += V0 * (kBulk * (J - 1.0 - std::log(J)) + J * 1.5 * S * S / (4.0 * kShear));
+    const double kept = d.empty() ? 1.0 : 1.0 - d[i];
+    out.elastic += V0 * ((J > 1.0 ? kept : 1.0) * kBulk * (J - 1.0 - std::log(J)) +
+                         kept * J * 1.5 * S * S / (4.0 * kShear));
+    if (!d.empty()) out.failed_particles += d[i];
   }
   if (law) {
     const auto& damage = simulation.package<PairDamage<1>>();
@@ -114,9 +123,9 @@ BarBreak pull_bar_apart(double dx, const std::optional<PairDamageModel>& law, do
 void report(const std::string& what, double dx, const BarBreak& b) {
   std::printf(
       "%-28s dx %.4f mm: E0 %8.2f KE %8.2f elastic %7.2f internal %8.2f dissipated %8.3f J/m^2, "
-      "%zu broken, %zu partly, error %.1e\n",
+      "%zu broken, %zu partly, sum d %.2f, error %.1e\n",
       what.c_str(), dx * 1e3, b.initial, b.kinetic, b.elastic, b.internal, b.dissipated(),
-      b.broken_bonds, b.partly_damaged, b.energy_error);
+      b.broken_bonds, b.partly_damaged, b.failed_particles, b.energy_error);
 }
 
 constexpr double kSpacings[] = {0.2e-3, 0.1e-3, 0.05e-3};  // m
@@ -203,6 +212,86 @@ TEST(FractureEnergy, DISABLED_ExploreBondLaws) {
         const double V = v.load * v.setup.notch * law.strength / (kRho * kWaveSpeed);
         report(std::string(kFormulationNames.name(formulation)) + " " + v.name, dx,
                pull_bar_apart(dx, law, V, formulation, v.setup));
+      }
+    }
+  }
+}
+
+/// The crack band (evolution = "crack-band", damage/crack_band.hpp) of tensile strength
+/// `strength` and fracture energy G_c.
+PairDamageModel crack_band(double strength, double fracture_energy) {
+  PairDamageModel law;
+  law.criterion = PairDamageCriterion::stress;
+  law.strength = strength;
+  law.evolution = PairDamageEvolution::crack_band;
+  law.fracture_energy = fracture_energy;
+  return law;
+}
+
+/// The crack band's bar: the whole bar of the crack band, the 2 particles at its middle of 0.75
+/// of its strength, pulled to rho c V = 1.3 x their strength; 4 transits.
+constexpr BarSetup kBandBar{0.75, 1.0, true, 4.0};
+
+/// Runs the crack band's bar at the three spacings and checks that the energy a crack takes per
+/// unit area is G_c: the three within `spread` of each other (max - min over their mean) and each
+/// within `accuracy` of G_c; the energy balance closes (to `energy_error` of E_0: the bar without
+/// damage closes to 5e-4, BalanceClosesWithoutCracking) and the bar is cut (a bond broken).
+void expect_fracture_energy(FormulationKind formulation, double strength, double G_c, double spread,
+                            double accuracy, double energy_error) {
+  const PairDamageModel law = crack_band(strength, G_c);
+  const double V = 1.3 * kBandBar.notch * strength / (kRho * kWaveSpeed);
+  double low = 1e300, high = -1e300, sum = 0.0;
+  for (const double dx : kSpacings) {
+    const BarBreak b = pull_bar_apart(dx, law, V, formulation, kBandBar);
+    report(std::string(kFormulationNames.name(formulation)) + " crack band", dx, b);
+    EXPECT_GE(b.broken_bonds, 1u) << "dx = " << dx << ": the bar is not cut";
+    EXPECT_LT(b.energy_error, energy_error) << "dx = " << dx;
+    EXPECT_NEAR(b.dissipated(), G_c, accuracy * G_c) << "dx = " << dx;
+    low = std::min(low, b.dissipated());
+    high = std::max(high, b.dissipated());
+    sum += b.dissipated();
+  }
+  EXPECT_LT(high - low, spread * sum / 3.0) << "dissipated " << low << " .. " << high << " J/m^2";
+}
+
+/// The crack band's resolution independence, on the case kCrackBandWidth was measured on (cnsph,
+/// 200 MPa, G_c = 300 J/m^2; measured 302.0, 300.6, 300.6 J/m^2 at dx = 0.2, 0.1, 0.05 mm, energy
+/// error 3.4e-4, 7.5e-5, 1.0e-4): within 10 % of each other and 20 % of G_c, energy error below
+/// 1e-3 of E_0.
+TEST(FractureEnergy, CrackBandIsResolutionIndependent) {
+  expect_fracture_energy(FormulationKind::cnsph, 200e6, 300.0, 0.10, 0.20, 1e-3);
+}
+
+/// Cases the band width was not measured on: another G_c / strength ratio (100 MPa, G_c = 100
+/// J/m^2, cnsph: measured 98.8, 99.5, 98.3 J/m^2), and another formulation and ratio (standard
+/// SPH, 200 MPa, G_c = 1000 J/m^2: measured 1009, 1015, 1075 J/m^2, energy error 3.0e-3, 6.2e-4,
+/// 1.2e-3). The same tolerances: 10 % between spacings, 20 % of G_c; energy error below 1e-3
+/// (cnsph) and 5e-3 (standard, whose uncracked bar closes to 3e-3: docs/solver.md).
+TEST(FractureEnergy, CrackBandHoldsOnCasesItWasNotMeasuredOn) {
+  expect_fracture_energy(FormulationKind::cnsph, 100e6, 100.0, 0.10, 0.20, 1e-3);
+  expect_fracture_energy(FormulationKind::standard, 200e6, 1000.0, 0.10, 0.20, 5e-3);
+}
+
+/// The crack band against the spacing, for the table of docs/solver.md ("Fracture energy"):
+/// cnsph, standard and total-lagrangian, four strengths and G_c. Disabled: it prints; the cases
+/// that converge are asserted above. total-lagrangian does not converge (docs/solver.md): its
+/// reference bonds see the opening however wide, so the damage spreads beyond the band.
+TEST(FractureEnergy, DISABLED_ExploreCrackBand) {
+  struct Case {
+    double strength, G_c;
+  };
+  for (const FormulationKind formulation :
+       {FormulationKind::cnsph, FormulationKind::standard, FormulationKind::total_lagrangian}) {
+    for (const Case c :
+         {Case{200e6, 300.0}, Case{200e6, 1000.0}, Case{100e6, 100.0}, Case{300e6, 200.0}}) {
+      for (const double dx : kSpacings) {
+        const PairDamageModel law = crack_band(c.strength, c.G_c);
+        const double V = 1.3 * kBandBar.notch * law.strength / (kRho * kWaveSpeed);
+        char name[64];
+        std::snprintf(name, sizeof name, "%s %g MPa G_c %g",
+                      std::string(kFormulationNames.name(formulation)).c_str(), c.strength * 1e-6,
+                      c.G_c);
+        report(name, dx, pull_bar_apart(dx, law, V, formulation, kBandBar));
       }
     }
   }

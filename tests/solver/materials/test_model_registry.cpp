@@ -252,13 +252,16 @@ std::vector<DamageChoice> valid_damage_choices() {
   std::vector<DamageChoice> choices;
   for (const std::string_view criterion : kPairDamageCriterionNames.names()) {
     for (const std::string_view evolution : kPairDamageEvolutionNames.names()) {
+      // The crack band's onset is the particles' stress: it takes criterion = "stress" only.
+      if (evolution == "crack-band" && criterion != "stress") continue;
       DamageChoice d(*find_damage_model("pair"),
                      {{"criterion", criterion}, {"evolution", evolution}});
       for (const auto& [key, value] : {std::pair<std::string_view, double>{"strength", 1e9},
                                        {"strain", 0.1},
                                        {"tuler_butcher_integral", 1e12},
                                        {"softening_strain", 0.1},
-                                       {"failure_time", 1e-7}})
+                                       {"failure_time", 1e-7},
+                                       {"fracture_energy", 300.0}})
         if (d.model->find(key, d.values)) d.set(key, value);
       choices.push_back(d);
     }

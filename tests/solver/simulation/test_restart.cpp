@@ -8,11 +8,13 @@
 // programmed burn, symmetry planes and periodic boundaries.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <string>
 
 #include "shard/case/case_reader.hpp"
+#include "shard/damage/pair_damage.hpp"
 #include "shard/io/checkpoint_file.hpp"
 #include "shard/preprocessor/case_builder.hpp"
 #include "shard/simulation/simulation.hpp"
@@ -241,6 +243,34 @@ seed = 3
   for (const char* formulation : {"standard", "total-lagrangian"}) {
     SCOPED_TRACE(formulation);
     expect_bit_identical_restart(blocks_case(formulation, damage, "brittle"), 80, 30);
+  }
+}
+
+TEST(Restart, CrackBandParticleDamage) {
+  // A low strength, so that the blocks' rebound damages particles before the checkpoint: the
+  // particles' crack-band state (damage, history, failure stress) is restored bit for bit.
+  const std::string damage = R"(
+[[materials]]
+name = "brittle"
+eos = "linear"
+strength = "von-mises"
+parameters = { density = 7850, linear.bulk_modulus = 1.75e11, von_mises.shear_modulus = 8.077e10, von_mises.yield_stress = 5.0e8, von_mises.hardening_modulus = 1.0e9 }
+[materials.damage]
+criterion = "stress"
+strength = 2.0e7
+evolution = "crack-band"
+fracture_energy = 100.0
+)";
+  for (const char* formulation : {"standard", "cnsph"}) {
+    SCOPED_TRACE(formulation);
+    const std::string text = blocks_case(formulation, damage, "brittle");
+    // Damaged particles before the checkpoint (from step 47 with standard, 130 with cnsph).
+    Simulation<2> run = make_simulation(text);
+    while (run.step_index() < 150)
+      run.step();
+    const auto d = run.package<PairDamage<2>>().particle_damage();
+    EXPECT_GT(*std::max_element(d.begin(), d.end()), 0.0) << "no particle damaged by step 150";
+    expect_bit_identical_restart(text, 200, 150);
   }
 }
 

@@ -40,6 +40,7 @@ PairDamage<Dim>::PairDamage(std::vector<std::optional<PairDamageModel>> models, 
     if (!model) continue;
     model->validate();
     breaks_bonds_ = true;
+    crack_band_ = crack_band_ || model->evolution == PairDamageEvolution::crack_band;
   }
   active_ = breaks_bonds_ || keep_bonds;
 }
@@ -66,7 +67,7 @@ template <int Dim>
 const PairList& PairDamage<Dim>::interaction_pairs(const PairList& search_pairs,
                                                    const Particles<Dim>& p, PairWeights& weights) {
   const PairList& pairs = interaction_pairs(search_pairs, p);
-  weights = {pair_weights_, bond_weights_, revision_};
+  weights = {pair_weights_, bond_weights_, revision_, band_damage_};
   return pairs;
 }
 
@@ -74,6 +75,7 @@ template <int Dim>
 void PairDamage<Dim>::write_outputs(PackageOutputs<Dim>& out) const {
   out.field(fields::damage, damage_);
   out.field(fields::broken_bond_count, broken_count_);
+  if (crack_band_) out.field(fields::crack_band_damage, band_damage_);
   out.bonds(bonds_, bond_damage());
 }
 
@@ -106,6 +108,36 @@ void PairDamage<Dim>::initialise(const Particles<Dim>& p, const Kernel<Dim>& ker
   damage_.assign(particle_count_, 0.0);
   broken_count_.assign(particle_count_, 0);
   broken_bonds_total_ = 0;
+  if (crack_band_) {
+    band_.assign(particle_count_, CrackBandState{});
+    band_damage_.assign(particle_count_, 0.0);
+    band_threshold_.assign(particle_count_, 1.0);
+    for (std::size_t i = 0; i < particle_count_; ++i) {
+      const auto& model = models_[static_cast<std::size_t>(material_[i])];
+      // One Weibull draw per particle: the bond hash of the pair (i, i).
+      if (model && model->evolution == PairDamageEvolution::crack_band)
+        band_threshold_[i] = bond_threshold_factor(*model, p.id[i], p.id[i]);
+    }
+  }
+}
+
+template <int Dim>
+bool PairDamage<Dim>::advance_crack_bands(const Particles<Dim>& p) {
+  const std::size_t n = particle_count_;
+  int changed = 0;
+#pragma omp parallel for schedule(static) reduction(| : changed) if (parallel_worth(n))
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& model = models_[static_cast<std::size_t>(material_[i])];
+    if (!model || model->evolution != PairDamageEvolution::crack_band) continue;
+    const Mat<Dim> sigma = p.S[i] - p.p[i] * Mat<Dim>::Identity();
+    const double modulus = p.rho[i] * p.c[i] * p.c[i];  // M = K + 4 G / 3 of a solid
+    if (advance_crack_band(*model, band_[i], largest_principal<Dim>(sigma), modulus, p.h[i],
+                           band_threshold_[i])) {
+      band_damage_[i] = band_[i].damage;
+      changed = 1;
+    }
+  }
+  return changed != 0;
 }
 
 template <int Dim>
@@ -114,6 +146,7 @@ void PairDamage<Dim>::advance(const Particles<Dim>& p, double t, double dt) {
   if (p.size() != particle_count_)
     throw std::logic_error("PairDamage::advance: the particle count changed since initialise()");
   const std::size_t n = particle_count_;
+  const bool bands_changed = crack_band_ && advance_crack_bands(p);
   int changed = 0;
 #pragma omp parallel for schedule(dynamic, 256) \
     reduction(|                                 \
@@ -123,13 +156,22 @@ void PairDamage<Dim>::advance(const Particles<Dim>& p, double t, double dt) {
     for (std::size_t k = bonds_.offsets[i]; k < bonds_.offsets[i + 1]; ++k) {
       if (!breakable_[k] || state_[k].damage >= 1.0) continue;
       const std::size_t j = bonds_.neighbours[k];
+      const PairDamageModel& model = *model_of(material_[i], material_[j]);
+      if (model.evolution == PairDamageEvolution::crack_band) {
+        // The crack band's bond breaks once both its particles have failed.
+        if (bands_changed && band_damage_[i] >= 1.0 && band_damage_[j] >= 1.0) {
+          state_[k].damage = 1.0;
+          bond_weights_[k] = 0.0;
+          changed = 1;
+        }
+        continue;
+      }
       const Vec<Dim> x_ij = p.x[i] - p.x[j];
       const double r = x_ij.norm();
       const double r0 = (X0_[i] - X0_[j]).norm();
       const Mat<Dim> sigma_j = p.S[j] - p.p[j] * Mat<Dim>::Identity();
       const double sigma_n = normal_stress<Dim>(x_ij, r, sigma_i, sigma_j);
-      advance_bond_damage(*model_of(material_[i], material_[j]), state_[k], sigma_n, r / r0 - 1.0,
-                          t, dt, threshold_[k]);
+      advance_bond_damage(model, state_[k], sigma_n, r / r0 - 1.0, t, dt, threshold_[k]);
       const double weight = 1.0 - state_[k].damage;
       changed |= weight != bond_weights_[k] ? 1 : 0;
       bond_weights_[k] = weight;
@@ -293,6 +335,11 @@ void PairDamage<Dim>::on_reorder(std::span<const std::size_t> new_to_old) {
   permute_per_particle(material_, int_scratch_, new_to_old);
   permute_per_particle(damage_, double_scratch_, new_to_old);
   permute_per_particle(broken_count_, int_scratch_, new_to_old);
+  if (crack_band_) {
+    permute_per_particle(band_, band_scratch_, new_to_old);
+    permute_per_particle(band_damage_, double_scratch_, new_to_old);
+    permute_per_particle(band_threshold_, double_scratch_, new_to_old);
+  }
 }
 
 template <int Dim>
@@ -309,6 +356,11 @@ void PairDamage<Dim>::save_state(StateArchive& archive) const {
   archive.put("threshold", threshold_);
   archive.put("damage", damage_);
   archive.put("broken_count", broken_count_);
+  if (crack_band_) {
+    archive.put("crack_band", band_);
+    archive.put("crack_band_damage", band_damage_);
+    archive.put("crack_band_threshold", band_threshold_);
+  }
   archive.put_value("revision", revision_);
   archive.put_value("broken_bonds_total", broken_bonds_total_);
   pairs_.save_state(archive, "pairs/");
@@ -330,6 +382,11 @@ void PairDamage<Dim>::restore_state(const StateArchive& archive) {
   archive.get("threshold", threshold_);
   archive.get("damage", damage_);
   archive.get("broken_count", broken_count_);
+  if (crack_band_) {  // a model's own: the package was made from the same model
+    archive.get("crack_band", band_);
+    archive.get("crack_band_damage", band_damage_);
+    archive.get("crack_band_threshold", band_threshold_);
+  }
   revision_ = archive.get_value<long>("revision");
   broken_bonds_total_ = archive.get_value<std::size_t>("broken_bonds_total");
   pairs_.restore_state(archive, "pairs/");

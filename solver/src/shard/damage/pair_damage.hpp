@@ -21,6 +21,12 @@
 // formulations scale its stress force and the matching work (Formulation::set_pair_weights). For
 // total-lagrangian, whose own bonds are the same list built from the same positions, the weights
 // are given per bond (Formulation::set_bond_weights).
+// Crack band (evolution = "crack-band", damage/crack_band.hpp): the particles of such a material
+// keep a damage d_i of their own, advanced with the bonds from the stress at the end of the step,
+// by which the formulations soften the particle's stress (Formulation::set_particle_damage); their
+// bonds keep the weight 1 and break once both particles have failed (d = 1), so that the
+// fragments and the separated pairs see the crack. A bond between a crack-band particle and one of
+// another model is governed, as every bond, by the model of the lower material index.
 
 #include <cstddef>
 #include <cstdint>
@@ -29,6 +35,7 @@
 #include <span>
 #include <vector>
 
+#include "shard/damage/crack_band.hpp"
 #include "shard/damage/initial_crack.hpp"
 #include "shard/damage/pair_damage_model.hpp"
 #include "shard/kernels/kernel.hpp"
@@ -47,6 +54,10 @@ inline constexpr FieldInfo damage{"damage", "D", "1",
                                   FieldRank::scalar};
 inline constexpr FieldInfo broken_bond_count{
     "broken_bond_count", "n_b", "1", "number of the particle's initial bonds that are broken",
+    FieldRank::scalar};
+inline constexpr FieldInfo crack_band_damage{
+    "crack_band_damage", "d", "1",
+    "the particle's crack-band damage: its stress enters the forces softened to (1 - d)",
     FieldRank::scalar};
 }  // namespace fields
 
@@ -69,6 +80,8 @@ class PairDamage final : public PhysicsPackage<Dim> {
   bool active() const { return active_; }
   /// Whether any material has a model, so that bonds can break.
   bool breaks_bonds() const { return breaks_bonds_; }
+  /// Whether any material's model is the crack band, so that the particles soften their stress.
+  bool has_crack_band() const { return crack_band_; }
 
   /// Builds the bonds from the current positions and smoothing lengths (those total-lagrangian
   /// takes as its reference, so that its bond list is the same), all intact.
@@ -93,7 +106,8 @@ class PairDamage final : public PhysicsPackage<Dim> {
   /// the particles' stress decides whether a separated pair is in compression. Allocation-free
   /// once the buffers have grown to the list's size.
   const PairList& interaction_pairs(const PairList& search_pairs, const Particles<Dim>& p);
-  /// The same, with pair_weights(), bond_weights() and weights_revision() in `weights`.
+  /// The same, with pair_weights(), bond_weights(), weights_revision() and particle_damage() in
+  /// `weights`.
   const PairList& interaction_pairs(const PairList& search_pairs, const Particles<Dim>& p,
                                     PairWeights& weights) override;
   /// It reads them: the separated pairs of the crack contact are taken from them.
@@ -111,30 +125,38 @@ class PairDamage final : public PhysicsPackage<Dim> {
   const BondList<Dim>& bonds() const { return bonds_; }
   /// D per entry of bonds().
   std::span<const double> bond_damage() const;
+  /// The crack-band damage d per particle (0 for the particles of other models); empty without a
+  /// crack band.
+  std::span<const double> particle_damage() const { return band_damage_; }
+  /// The crack-band state per particle (empty without a crack band).
+  std::span<const CrackBandState> crack_band_states() const { return band_; }
   /// Bonds with D = 1, each counted once.
   std::size_t broken_bond_count() const { return broken_bonds_total_ / 2; }
 
   /// Follows a reorder of the particles (new particle k is old particle new_to_old[k]).
   void on_reorder(std::span<const std::size_t> new_to_old) override;
 
-  /// fields::damage and broken_bond_count, then the bonds with their damage (the fragments and
-  /// broken bonds of the result file).
+  /// fields::damage and broken_bond_count (and crack_band_damage with a crack band), then the
+  /// bonds with their damage (the fragments and broken bonds of the result file).
   void write_outputs(PackageOutputs<Dim>& out) const override;
   /// The bonds (in their order), each bond's damage state, weight, breakability and threshold,
-  /// the particles' damage and broken-bond counts, the weights' revision, and the pair lists of
-  /// the last rates (the crack contact reads the separated pairs).
+  /// the particles' damage and broken-bond counts (and crack-band states), the weights' revision,
+  /// and the pair lists of the last rates (the crack contact reads the separated pairs).
   void save_state(StateArchive& archive) const override;
   void restore_state(const StateArchive& archive) override;
 
  private:
   const PairDamageModel* model_of(std::int32_t material_i, std::int32_t material_j) const;
   void refresh_particle_fields();
+  /// Advances the particles' crack bands; returns whether a d changed.
+  bool advance_crack_bands(const Particles<Dim>& p);
 
   std::vector<std::optional<PairDamageModel>> models_;
   KernelType kernel_ = KernelType::cubic_spline;   ///< of start()
   std::vector<InitialCrack<Dim>> initial_cracks_;  ///< cut at start()
   bool active_ = false;
   bool breaks_bonds_ = false;
+  bool crack_band_ = false;
   std::size_t particle_count_ = 0;
   BondList<Dim> bonds_;
   std::vector<Vec<Dim>> X0_;                ///< initial positions, per particle
@@ -145,6 +167,9 @@ class PairDamage final : public PhysicsPackage<Dim> {
   std::vector<double> threshold_;           ///< per bond entry, bond_threshold_factor
   std::vector<double> damage_;              ///< per particle, fields::damage
   std::vector<std::int32_t> broken_count_;  ///< per particle, fields::broken_bond_count
+  std::vector<CrackBandState> band_;        ///< per particle (crack band only)
+  std::vector<double> band_damage_;         ///< per particle, d (crack band only)
+  std::vector<double> band_threshold_;      ///< per particle, the onset strength's factor
   long revision_ = 0;
   std::size_t broken_bonds_total_ = 0;  ///< broken bond entries (twice the bonds)
   mutable std::vector<double> bond_damage_;
@@ -161,6 +186,7 @@ class PairDamage final : public PhysicsPackage<Dim> {
   // on_reorder() scratch, kept between reorders.
   std::vector<std::size_t> old_offsets_;
   std::vector<BondDamageState> state_scratch_;
+  std::vector<CrackBandState> band_scratch_;
   std::vector<double> double_scratch_;
   std::vector<std::uint8_t> flag_scratch_;
   std::vector<Vec<Dim>> vector_scratch_;

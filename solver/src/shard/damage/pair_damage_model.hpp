@@ -23,7 +23,10 @@
 //   linear-strain  D = (epsilon_max - epsilon_onset) / softening_strain, capped at 1 (a linear
 //                  cohesive softening: the bond loses its stiffness over a further stretch);
 //   linear-time    D = (t - t_onset) / failure_time, capped at 1 (a finite crack-opening time, in
-//                  the spirit of Grady & Kipp's crack growth at a limited speed).
+//                  the spirit of Grady & Kipp's crack growth at a limited speed);
+//   crack-band     no law of the bond: its particles soften their own stress (damage/
+//                  crack_band.hpp), and the bond breaks (D = 1) once both have failed
+//                  (PairDamage::advance); advance_bond_damage leaves it as it is.
 // D never decreases.
 //
 // Flaws: with a Weibull modulus m > 0 each bond's threshold (strength, strain or K_f) is the
@@ -68,7 +71,7 @@ inline double bond_threshold_factor(const PairDamageModel& model, std::int64_t a
 /// strain or K_f) of this bond (bond_threshold_factor).
 inline void advance_bond_damage(const PairDamageModel& model, BondDamageState& bond, double sigma_n,
                                 double stretch, double t, double dt, double threshold = 1.0) {
-  if (bond.damage >= 1.0) return;
+  if (bond.damage >= 1.0 || model.evolution == PairDamageEvolution::crack_band) return;
   bond.max_stretch = std::max(bond.max_stretch, stretch);
   if (bond.onset < 0.0) {
     bool onset = false;
@@ -98,6 +101,8 @@ inline void advance_bond_damage(const PairDamageModel& model, BondDamageState& b
     case PairDamageEvolution::linear_time:
       damage = (t - bond.onset) / model.failure_time;
       break;
+    case PairDamageEvolution::crack_band:  // returned above
+      return;
   }
   bond.damage = std::clamp(std::max(damage, bond.damage), 0.0, 1.0);
 }

@@ -1,6 +1,7 @@
 #include "shard/formulations/cnsph.hpp"
 
 #include "shard/core/parallel.hpp"
+#include "shard/damage/crack_band.hpp"
 #include "shard/physics/pair_geometry.hpp"
 
 namespace shard {
@@ -45,7 +46,8 @@ void Cnsph<Dim>::compute_rates(Particles<Dim>& p, const PairList& pairs) {
   sigma_A_.resize(n);
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::size_t i = 0; i < n; ++i) {
-    const Mat<Dim> sigma = p.S[i] - (p.p[i] + p.q[i]) * Mat<Dim>::Identity();
+    // With a crack band the particle's stress is softened (damage/crack_band.hpp).
+    const Mat<Dim> sigma = crack_band_stress<Dim>(p.S[i], p.p[i], p.q[i], this->particle_damage(i));
     sigma_A_[i] = sigma * correction_.inverse(i);
   }
 
@@ -77,7 +79,8 @@ void Cnsph<Dim>::compute_rates(Particles<Dim>& p, const PairList& pairs) {
       [&](std::size_t i, const Sums& s) {
         // m_i a_i = V_i sum_j V_j (...) grad W_ij, i.e. a_i = sum / rho_i.
         p.a[i] = s.stress / p.rho[i] + s.viscous;
-        const Mat<Dim> sigma = p.S[i] - (p.p[i] + p.q[i]) * Mat<Dim>::Identity();
+        const Mat<Dim> sigma =
+            crack_band_stress<Dim>(p.S[i], p.p[i], p.q[i], this->particle_damage(i));
         p.de[i] = -(sigma.cwiseProduct(s.v_G)).sum() / p.rho[i] + s.viscous_heating;
         if (velocity_gradient_) p.L[i] = -s.v_G;
       });

@@ -90,11 +90,23 @@ class Formulation {
     bond_weights_ = weights;
     bond_weights_revision_ = revision;
   }
+  /// The crack band (damage/crack_band.hpp): per particle, the damage d by which the next
+  /// compute_rates() softens the particle's stress in the forces and in the stress power alike,
+  /// (1 - d) S - (p_eff + q) I (crack_band_stress); empty: none. The span must stay valid until
+  /// then; particles beyond it (images) take d = 0.
+  void set_particle_damage(std::span<const double> damage) { particle_damage_ = damage; }
+  /// Whether the formulation applies set_particle_damage (a crack band needs it).
+  virtual bool softens_particle_stress() const { return false; }
 
  protected:
   /// The weight of pair-list entry k (1 without damage).
   double pair_weight(std::size_t k) const { return pair_weights_.empty() ? 1.0 : pair_weights_[k]; }
+  /// The crack-band damage of particle i (0 without one).
+  double particle_damage(std::size_t i) const {
+    return i < particle_damage_.size() ? particle_damage_[i] : 0.0;
+  }
   std::span<const double> pair_weights_;
+  std::span<const double> particle_damage_;
   std::span<const double> bond_weights_;
   long bond_weights_revision_ = 0;
 };

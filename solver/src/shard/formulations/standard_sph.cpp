@@ -72,8 +72,13 @@ void StandardSph<Dim>::momentum_energy_continuity(Particles<Dim>& p, const PairL
 #pragma omp parallel for schedule(static) if (parallel_worth(n))
   for (std::size_t i = 0; i < n; ++i) {
     const double rho2 = p.rho[i] * p.rho[i];
-    p_rho2_[i] = (p.p[i] + p.q[i]) / rho2;
-    if constexpr (kDeviatoric) sigma_rho2_[i] = p.S[i] / rho2 - p_rho2_[i] * Mat<Dim>::Identity();
+    // With a crack band the particle's stress is softened: (1 - d) S, and a tensile p by 1 - d
+    // (damage/crack_band.hpp, crack_band_stress).
+    const double kept = 1.0 - this->particle_damage(i);
+    const double p_eff = p.p[i] > 0.0 ? p.p[i] : kept * p.p[i];
+    p_rho2_[i] = (p_eff + p.q[i]) / rho2;
+    if constexpr (kDeviatoric)
+      sigma_rho2_[i] = kept * p.S[i] / rho2 - p_rho2_[i] * Mat<Dim>::Identity();
   }
   const bool stress_term = kDeviatoric && artificial_stress_.enabled;
   if (stress_term) {

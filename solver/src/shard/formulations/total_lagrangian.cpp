@@ -2,6 +2,7 @@
 
 #include "shard/core/parallel.hpp"
 #include "shard/core/permutation.hpp"
+#include "shard/damage/crack_band.hpp"
 #include "shard/physics/gradient_amplification.hpp"
 #include "shard/physics/total_lagrangian_terms.hpp"
 
@@ -364,7 +365,8 @@ void TotalLagrangianSph<Dim>::stress(Particles<Dim>& p) {
     p.L[i] = L;
     p.drho[i] = -p.rho[i] * div_v;  // d(rho0 / J)/dt = -rho tr(Fdot F^-1)
     p.q[i] = vnr ? viscosity_.von_neumann_richtmyer.q(p.rho[i], p.h[i], p.c[i], div_v) : 0.0;
-    const Mat<Dim> sigma = p.S[i] - (p.p[i] + p.q[i]) * Mat<Dim>::Identity();
+    // With a crack band the particle's stress is softened (damage/crack_band.hpp).
+    const Mat<Dim> sigma = crack_band_stress<Dim>(p.S[i], p.p[i], p.q[i], this->particle_damage(i));
     const Mat<Dim> P = J_[i] * sigma * F_inv.transpose();
     PB_[i] = regular_[i] ? Mat<Dim>(P * B_[i]) : Mat<Dim>::Zero();
     const Mat<Dim>& Fdot_work = this->bond_weights_.empty() ? Fdot_[i] : Fdot_work_[i];

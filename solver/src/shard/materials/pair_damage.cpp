@@ -60,8 +60,9 @@ constexpr ModelParameter kPairDamageParameters[] = {
      {},
      {"criterion", "tuler-butcher"}},
     {"evolution", "-", 0.0, kAnyValue,
-     "how D grows from the onset: at once to 1, linearly over a further stretch, or linearly over "
-     "a time",
+     "how D grows from the onset: at once to 1, linearly over a further stretch, linearly over "
+     "a time, or by the particles' crack band (their stress softens so that a crack takes "
+     "fracture_energy per unit area; criterion = \"stress\", whose strength is the onset)",
      ParameterKind::choice, kPairDamageEvolutionNames.names_},
     {"softening_strain",
      "1",
@@ -79,6 +80,14 @@ constexpr ModelParameter kPairDamageParameters[] = {
      ParameterKind::real,
      {},
      {"evolution", "linear-time"}},
+    {"fracture_energy",
+     "J/m^2",
+     kNoDefault,
+     kPositive,
+     "G_c, the energy a crack takes per unit area",
+     ParameterKind::real,
+     {},
+     {"evolution", "crack-band"}},
     {"weibull_modulus", "1", kDefaults.weibull_modulus, kNonNegative,
      "m of the bonds' threshold scatter (a Weibull factor of mean 1); 0: every bond alike"},
     {"seed", "1", static_cast<double>(kDefaults.seed), kNonNegative,
@@ -96,7 +105,7 @@ const DamageDescriptor& pair_damage_model() {
       "pair",
       "pair_damage",
       "after Vignjevic, Campbell & Libersky (pair forces scaled by 1 - D_ij); Tuler & Butcher "
-      "1968 (Int. J. Fract. Mech. 4, 431)",
+      "1968 (Int. J. Fract. Mech. 4, 431); crack band: Bazant & Oh 1983 (Mater. Constr. 16, 155)",
       {std::begin(kPairDamageParameters), std::end(kPairDamageParameters)},
       "",
       [](const ModelValues& v, Material& material) {
@@ -112,6 +121,7 @@ const DamageDescriptor& pair_damage_model() {
           d.tuler_butcher_integral = v.real("tuler_butcher_integral");
         if (v.applies("softening_strain")) d.softening_strain = v.real("softening_strain");
         if (v.applies("failure_time")) d.failure_time = v.real("failure_time");
+        if (v.applies("fracture_energy")) d.fracture_energy = v.real("fracture_energy");
         d.weibull_modulus = v.real("weibull_modulus");
         d.seed = static_cast<std::uint64_t>(v.integer("seed"));  // >= 0: make checked the bounds
         d.validate();

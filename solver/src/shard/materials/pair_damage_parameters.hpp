@@ -19,7 +19,10 @@ enum class PairDamageCriterion { stress, strain, tuler_butcher };
 /// through the SPH sums while the pair is in compression (sph), or only through the crack
 /// contact's penalty force (contact; contact/crack_contact.hpp).
 enum class CrackClosure { sph, contact };
-enum class PairDamageEvolution { instantaneous, linear_strain, linear_time };
+/// crack_band: not a law of the bond but of its particles, which soften their own stress so that a
+/// crack takes the fracture energy G_c per unit area (damage/crack_band.hpp); the bonds break once
+/// both their particles have failed.
+enum class PairDamageEvolution { instantaneous, linear_strain, linear_time, crack_band };
 
 struct PairDamageModel {
   PairDamageCriterion criterion = PairDamageCriterion::stress;
@@ -30,6 +33,7 @@ struct PairDamageModel {
   PairDamageEvolution evolution = PairDamageEvolution::instantaneous;
   double softening_strain = 0.0;  ///< 1: further stretch from the onset to D = 1 (linear-strain)
   double failure_time = 0.0;      ///< s: time from the onset to D = 1 (linear-time)
+  double fracture_energy = 0.0;   ///< J/m^2: G_c, the energy per unit crack area (crack-band)
   double weibull_modulus = 0.0;   ///< m of the bonds' threshold scatter; 0: every bond alike
   std::uint64_t seed = 1;         ///< of the bonds' draws
   CrackClosure closure = CrackClosure::sph;
@@ -60,6 +64,13 @@ struct PairDamageModel {
               "damage softening_strain must be > 0 with evolution = 'linear-strain'");
     require(weibull_modulus >= 0.0 && std::isfinite(weibull_modulus),
             "damage weibull_modulus must be >= 0 (0: no scatter)");
+    if (evolution == PairDamageEvolution::crack_band) {
+      require(criterion == PairDamageCriterion::stress,
+              "damage evolution = 'crack-band' takes criterion = 'stress' (its strength is the "
+              "particles' tensile strength)");
+      require(fracture_energy > 0.0 && std::isfinite(fracture_energy),
+              "damage fracture_energy must be > 0 (J/m^2) with evolution = 'crack-band'");
+    }
     if (evolution == PairDamageEvolution::linear_time)
       require(failure_time > 0.0 && std::isfinite(failure_time),
               "damage failure_time must be > 0 (s) with evolution = 'linear-time'");
@@ -73,17 +84,18 @@ inline constexpr NameTable<PairDamageCriterion, 3> kPairDamageCriterionNames{{{
     {PairDamageCriterion::strain, "strain"},
     {PairDamageCriterion::tuler_butcher, "tuler-butcher"},
 }}};
-inline constexpr NameTable<PairDamageEvolution, 3> kPairDamageEvolutionNames{{{
+inline constexpr NameTable<PairDamageEvolution, 4> kPairDamageEvolutionNames{{{
     {PairDamageEvolution::instantaneous, "instantaneous"},
     {PairDamageEvolution::linear_strain, "linear-strain"},
     {PairDamageEvolution::linear_time, "linear-time"},
+    {PairDamageEvolution::crack_band, "crack-band"},
 }}};
 inline constexpr NameTable<CrackClosure, 2> kCrackClosureNames{{{
     {CrackClosure::sph, "sph"},
     {CrackClosure::contact, "contact"},
 }}};
 static_assert(is_complete(kPairDamageCriterionNames, 3));
-static_assert(is_complete(kPairDamageEvolutionNames, 3));
+static_assert(is_complete(kPairDamageEvolutionNames, 4));
 static_assert(is_complete(kCrackClosureNames, 2));
 
 }  // namespace shard

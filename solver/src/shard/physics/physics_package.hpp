@@ -48,6 +48,9 @@ struct PairWeights {
   std::span<const double> pairs;  ///< per entry of the returned pair list
   std::span<const double> bonds;  ///< per entry of the package's bond list
   long revision = 0;              ///< changes whenever the bond weights do
+  /// Per particle, the crack-band damage d by which the formulation softens the particle's
+  /// stress (Formulation::set_particle_damage); empty: none.
+  std::span<const double> particles;
 };
 
 /// What the add_rates stage gives a package.

@@ -84,6 +84,16 @@ Simulation<Dim>::Simulation(Model<Dim> model)
     p.h[i] = smoothing_length_from_volume<Dim>(model_.smoothing_length.factor, p.m[i], p.rho[i]);
   for (std::size_t k = 0; k < model_.boundaries.surfaces.size(); ++k)
     check_no_particle_on_surface<Dim>(model_.boundaries.surfaces[k], k, p, time_);
+  for (const Material& material : model_.materials)
+    if (material.pair_damage &&
+        material.pair_damage->evolution == PairDamageEvolution::crack_band &&
+        !formulation_->softens_particle_stress())
+      throw std::invalid_argument("material '" + material.name +
+                                  "': damage evolution 'crack-band' softens the particles' "
+                                  "stress, which formulation '" +
+                                  std::string(formulation_->name()) +
+                                  "' does not apply; use \"total-lagrangian\", \"cnsph\" or "
+                                  "\"standard\"");
   packages_ = make_physics_packages(model_);
   for (const auto& package : packages_) {
     package->configure(neighbours_);
@@ -154,6 +164,7 @@ void Simulation<Dim>::evaluate_rates_with_images() {
     pairs = &package->interaction_pairs(*pairs, p, weights);
   formulation_->set_pair_weights(weights.pairs);
   formulation_->set_bond_weights(weights.bonds, weights.revision);
+  formulation_->set_particle_damage(weights.particles);
   formulation_->update_density(p, *pairs);
   update_thermodynamic_state(model_.materials, p);
   formulation_->compute_rates(p, *pairs);
