@@ -104,6 +104,18 @@ TEST(CaseReaderDamage, ReadsTheCrackBandAndRefusesItsForeignKeys) {
   expect_refused_at(with_damage("criterion = \"strain\"\nstrain = 0.01\nevolution = "
                                 "\"crack-band\"\nfracture_energy = 300"),
                     "[materials.damage]", "materials[1].damage", "takes criterion = 'stress'");
+  // A formulation that does not soften the particles' stress: refused at run.formulation.
+  const std::string band =
+      with_damage("strength = 2e8\nevolution = \"crack-band\"\nfracture_energy = 300");
+  for (const char* formulation : {"standard", "cnsph", "total-lagrangian"})
+    EXPECT_NO_THROW(read_case_string(
+        replace(band, "end_time = 1e-3",
+                "end_time = 1e-3\nformulation = \"" + std::string(formulation) + "\""),
+        "case.toml"))
+        << formulation;
+  expect_refused_at(
+      replace(band, "end_time = 1e-3", "end_time = 1e-3\nformulation = \"moving-referential\""),
+      "formulation", "run.formulation", "with material 'steel' at case.toml line 17");
 }
 
 // [run].stop_when (docs/case-file.md; simulation/broken_bonds_settled.hpp): the window and the

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "shard/damage/pair_damage.hpp"
+#include "shard/preprocessor/lattice_fill.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/elastic_material.hpp"
 #include "support/lattice.hpp"
@@ -295,6 +296,86 @@ TEST(FractureEnergy, DISABLED_ExploreCrackBand) {
       }
     }
   }
+}
+
+/// A run of the crack band's strip in 2D (plane strain): energies per unit crack area (J/m^2).
+struct StripBreak {
+  double dissipated = 0.0;       ///< E_0 - kinetic - stored at the end, over the strip's height
+  double band = 0.0;             ///< the damaged particles' m e - (1 - d) W, over the height
+  double damaged_columns = 0.0;  ///< the sum of d over the particles per row
+  double energy_error = 0.0;
+  std::size_t broken_bonds = 0;
+};
+
+/// A strip [0, L] x [0, H] with free long sides, of the crack band (200 MPa, G_c) at spacing dx,
+/// the particles within dx of its middle of 0.75 of its strength, its halves pulled apart as the
+/// bar's (rho c V = 1.3 x the notch's strength); 4 transits of the half strip. The stored energy
+/// takes the in-plane deviator, S:S over the 2 x 2 S.
+StripBreak pull_strip_apart(double L, double H, double dx, double G_c,
+                            FormulationKind formulation) {
+  Model<2> model;
+  const auto fill = fill_box<2>(Vec<2>::Zero(), Vec<2>(L, H), dx);
+  auto& p = model.particles;
+  p.resize(fill.x.size());
+  Material weak = testing::elastic_material("notch", kRho, kBulk, kShear);
+  Material strip = testing::elastic_material("strip", kRho, kBulk, kShear);
+  PairDamageModel law = crack_band(200e6, G_c);
+  strip.pair_damage = law;
+  law.strength *= kBandBar.notch;
+  weak.pair_damage = law;
+  model.materials = {weak, strip};
+  const double V = 1.3 * law.strength / (kRho * kWaveSpeed);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.x[i] = fill.x[i];
+    p.m[i] = kRho * fill.particle_volume;
+    p.rho[i] = kRho;
+    p.id[i] = static_cast<std::int64_t>(i);
+    p.T[i] = 298.0;
+    p.v[i] = Vec<2>(V * std::tanh((p.x[i][0] - 0.5 * L) / kRamp), 0.0);
+    p.material[i] = std::abs(p.x[i][0] - 0.5 * L) < dx ? 0 : 1;
+  }
+  model.smoothing_length.factor = kEta;
+  model.smoothing_length.variable = false;
+  model.formulation = formulation;
+  model.formulation_settings.viscosity.type = ArtificialViscosityType::none;
+  model.end_time = 4.0 * 0.5 * L / kWaveSpeed;
+  Simulation<2> simulation(std::move(model));
+  const double E0 = simulation.diagnostics().total_energy();
+  while (!simulation.finished())
+    simulation.step();
+  const Diagnostics end = simulation.diagnostics();
+  const Particles<2>& q = simulation.particles();
+  const auto& damage = simulation.package<PairDamage<2>>();
+  const auto d = damage.particle_damage();
+  StripBreak out;
+  double stored = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const double V0 = q.m[i] / kRho, J = kRho / q.rho[i];
+    const double kept = 1.0 - d[i];
+    const double W = V0 * ((J > 1.0 ? kept : 1.0) * kBulk * (J - 1.0 - std::log(J)) +
+                           kept * J * q.S[i].squaredNorm() / (4.0 * kShear));
+    stored += W;
+    if (d[i] > 0.0) out.band += (q.m[i] * q.e[i] - W) / H;
+    out.damaged_columns += d[i] * dx / H;
+  }
+  out.dissipated = (E0 - end.kinetic_energy - stored) / H;
+  out.energy_error = std::abs(end.total_energy() - E0) / E0;
+  out.broken_bonds = damage.broken_bond_count();
+  std::printf(
+      "%s strip %g x %g mm, G_c %g, dx %.3f mm: %zu particles, dissipated %.1f (band "
+      "%.1f) J/m^2, sum d per row %.2f, %zu broken, error %.1e\n",
+      std::string(kFormulationNames.name(formulation)).c_str(), L * 1e3, H * 1e3, G_c, dx * 1e3,
+      q.size(), out.dissipated, out.band, out.damaged_columns, out.broken_bonds, out.energy_error);
+  return out;
+}
+
+/// The crack band in 2D, not asserted (a minute and more a case): the strip 10 mm x 1 mm at two
+/// spacings, cnsph and standard, G_c = 300 and 1000 J/m^2 (docs/solver.md, "Fracture energy").
+TEST(FractureEnergy, DISABLED_ExploreCrackBandStrip2D) {
+  for (const FormulationKind formulation : {FormulationKind::cnsph, FormulationKind::standard})
+    for (const double G_c : {300.0, 1000.0})
+      for (const double dx : {0.1e-3, 0.05e-3})
+        pull_strip_apart(10e-3, 1e-3, dx, G_c, formulation);
 }
 
 }  // namespace

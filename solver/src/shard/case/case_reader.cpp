@@ -11,6 +11,7 @@
 #include "shard/case/section_readers.hpp"
 #include "shard/case/smoothing_length_choice.hpp"
 #include "shard/materials/jwl_eos.hpp"
+#include "shard/materials/material_library.hpp"
 #include "shard/simulation/image_boundary_limits.hpp"
 
 namespace shard {
@@ -523,6 +524,24 @@ void check_image_boundary_case(const TableReader& document, const CaseSpec& spec
                   "damage" + with + limit->reason);
 }
 
+/// The crack band (damage evolution "crack-band") with a formulation that does not soften the
+/// particles' stress (formulations/formulation_kind.hpp), refused at run.formulation, naming the
+/// first such material.
+void check_crack_band_formulation(const TableReader& document, const CaseSpec& spec) {
+  if (softens_particle_stress(spec.run.formulation)) return;
+  for (const MaterialSpec& material : spec.materials) {
+    if (!material.model.damage) continue;
+    const Material made = make_material(material.model, material.name);
+    if (!made.pair_damage || made.pair_damage->evolution != PairDamageEvolution::crack_band)
+      continue;
+    const TableReader run(*document.read_table("run"), "run", run_keys, document.file());
+    run.fail_at(*run.find("formulation"), "formulation",
+                in_quotes(kFormulationNames.name(spec.run.formulation)) + " with material " +
+                    in_quotes(material.name) + " at " + material.where.file.filename().string() +
+                    " line " + std::to_string(material.where.line) + ": " + kCrackBandFormulations);
+  }
+}
+
 /// What FE bodies do not meet yet, refused at the entry that asks for it: rigid surfaces and
 /// periodic boundaries act on particles only, a symmetry plane acts on FE nodes with a normal
 /// along an axis only, and contact is between SPH bodies or an SPH and an FE body (FE-FE contact
@@ -682,6 +701,7 @@ CaseSpec read_case_string(std::string_view toml_text,
   spec.moving_referential = read_moving_referential(reader, spec);
   if (spec.run.formulation == FormulationKind::stress_point) check_stress_point_case(reader, spec);
   check_image_boundary_case(reader, spec);
+  check_crack_band_formulation(reader, spec);
   check_fe_interactions(spec);
   check_stop_when(reader, spec);
   spec.output = read_output(reader);

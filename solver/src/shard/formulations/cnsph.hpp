@@ -32,8 +32,6 @@ class Cnsph final : public Formulation<Dim> {
         velocity_gradient_(settings.velocity_gradient) {}
   std::string_view name() const override { return "cnsph"; }
   bool integrates_density() const override { return density_ == DensityMethod::continuity; }
-  /// The crack band's softened stress enters the forces and the stress power alike.
-  bool softens_particle_stress() const override { return true; }
   void update_density(Particles<Dim>& particles, const PairList& pairs) override;
   void compute_rates(Particles<Dim>& particles, const PairList& pairs) override;
   std::span<const double> signal_speed_factors() const override {

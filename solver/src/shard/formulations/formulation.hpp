@@ -94,9 +94,8 @@ class Formulation {
   /// compute_rates() softens the particle's stress in the forces and in the stress power alike,
   /// (1 - d) S - (p_eff + q) I (crack_band_stress); empty: none. The span must stay valid until
   /// then; particles beyond it (images) take d = 0.
+  /// Those that apply it: softens_particle_stress (formulation_kind.hpp).
   void set_particle_damage(std::span<const double> damage) { particle_damage_ = damage; }
-  /// Whether the formulation applies set_particle_damage (a crack band needs it).
-  virtual bool softens_particle_stress() const { return false; }
 
  protected:
   /// The weight of pair-list entry k (1 without damage).

@@ -23,4 +23,18 @@ inline constexpr NameTable<FormulationKind, 5> kFormulationNames{{{
 }}};
 static_assert(is_complete(kFormulationNames, 5));
 
+/// Whether the formulation softens a particle's stress by its crack-band damage
+/// (Formulation::set_particle_damage, damage/crack_band.hpp), so that a crack band can run with
+/// it. The case reader and the Simulation refuse the others.
+inline constexpr bool softens_particle_stress(FormulationKind kind) {
+  return kind == FormulationKind::standard || kind == FormulationKind::cnsph ||
+         kind == FormulationKind::total_lagrangian;
+}
+
+/// Why a crack band is refused with a formulation that does not soften the particles' stress.
+inline constexpr const char* kCrackBandFormulations =
+    "damage evolution 'crack-band' softens the particles' stress, which this formulation does "
+    "not apply; use \"cnsph\" or \"standard\" (or \"total-lagrangian\", whose crack energy "
+    "does not converge with the spacing: docs/solver.md, \"Fracture energy\")";
+
 }  // namespace shard

@@ -33,8 +33,6 @@ class StandardSph final : public Formulation<Dim> {
     const bool bulk = viscosity_.type == ArtificialViscosityType::von_neumann_richtmyer;
     return integrates_density() && !bulk ? 1 : 2;
   }
-  /// The crack band's softened stress enters the forces and the stress power alike.
-  bool softens_particle_stress() const override { return true; }
   void update_density(Particles<Dim>& particles, const PairList& pairs) override;
   void compute_rates(Particles<Dim>& particles, const PairList& pairs) override;
   /// No state of its own: R_i, sigma_i / rho_i^2 and (p_i + q_i) / rho_i^2 are set again by

@@ -161,8 +161,6 @@ class TotalLagrangianSph final : public Formulation<Dim>, public ReferenceImages
   /// Its per particle [s], as of the last compute_rates(): infinite without a control.
   std::span<const double> hourglass_time_steps() const { return hourglass_time_step_; }
   void on_reorder(std::span<const std::size_t> new_to_old) override;
-  /// The crack band's softened stress enters P_i, so the forces and the stress power alike.
-  bool softens_particle_stress() const override { return true; }
   /// Its rates read only the real particles (and its own images, above).
   int supports_read() const override { return 1; }
   /// Its sums run over its bonds: the pair list of the current configuration is not read.

@@ -87,13 +87,10 @@ Simulation<Dim>::Simulation(Model<Dim> model)
   for (const Material& material : model_.materials)
     if (material.pair_damage &&
         material.pair_damage->evolution == PairDamageEvolution::crack_band &&
-        !formulation_->softens_particle_stress())
-      throw std::invalid_argument("material '" + material.name +
-                                  "': damage evolution 'crack-band' softens the particles' "
-                                  "stress, which formulation '" +
-                                  std::string(formulation_->name()) +
-                                  "' does not apply; use \"total-lagrangian\", \"cnsph\" or "
-                                  "\"standard\"");
+        !softens_particle_stress(model_.formulation))
+      throw std::invalid_argument("material '" + material.name + "' with formulation '" +
+                                  std::string(kFormulationNames.name(model_.formulation)) +
+                                  "': " + kCrackBandFormulations);
   packages_ = make_physics_packages(model_);
   for (const auto& package : packages_) {
     package->configure(neighbours_);
