@@ -1,8 +1,8 @@
 // The crack band's law of one particle (damage/crack_band.hpp): no damage below the strength, the
 // linear softening of (1 - d) s to zero at s_f, whose area is G_c / w, secant unloading, the
 // snap-back bound, the softened stress that keeps compression; and the package's side
-// (damage/pair_damage.hpp): a bond breaks once both its particles have failed, and a
-// formulation that does not soften the particles' stress is refused.
+// (damage/pair_damage.hpp): a bond breaks once both its particles have failed, the fragments see
+// the crack, and a formulation that does not soften the particles' stress is refused.
 
 #include <gtest/gtest.h>
 
@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "shard/damage/crack_band.hpp"
+#include "shard/damage/fragments.hpp"
 #include "shard/damage/pair_damage.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/elastic_material.hpp"
@@ -113,7 +114,7 @@ Model<1> pulled_bar(FormulationKind formulation) {
     model.particles.v[i][0] = model.particles.x[i][0] < 2e-3 ? -30.0 : 30.0;
     model.particles.T[i] = 298.0;
   }
-  model.end_time = 1e-6;
+  model.end_time = 3e-6;
   return model;
 }
 
@@ -134,6 +135,11 @@ TEST(CrackBand, ABondBreaksOnceBothItsParticlesHaveFailed) {
       broken += D[k] >= 1.0 ? 1 : 0;
     }
   EXPECT_GT(broken, 0u) << "the bar did not break";
+  // The fragment search sees the crack: two halves. The bonds left across it, of particles that
+  // did not fail, no longer join once the opening takes them beyond the kernel support (at 1 us,
+  // an opening of about 0.6 dx, they still did).
+  EXPECT_EQ(find_fragments(simulation.particles(), bonds, D, Kernel<1>::support()).fragments.size(),
+            2u);
 }
 
 TEST(CrackBand, AFormulationThatDoesNotSoftenTheStressIsRefused) {

@@ -1,10 +1,13 @@
-// Crack energy against resolution (pair damage, damage/pair_damage_model.hpp; docs/solver.md,
-// "Fracture energy"): a 1D elastic bar whose two halves are pulled apart breaks at a notch in its
-// middle, at three spacings, each half the last. The energy the crack takes out of the mechanical
-// energy, per unit crack area (the bar's cross-section: 1D masses are per unit area), is
+// Crack energy against resolution (pair damage, damage/pair_damage_model.hpp, and its crack band,
+// damage/crack_band.hpp; docs/solver.md, "Fracture energy"): a 1D elastic bar whose two halves are
+// pulled apart breaks at a notch in its middle, at three spacings, each half the last. The energy
+// the crack takes out of the mechanical energy, per unit crack area (the bar's cross-section: 1D
+// masses are per unit area), is
 //   dissipated = E_0 - (kinetic + elastic + potential) at the end,
 // E_0 the initial (kinetic) energy, "elastic" the strain energy of the particles' stress state and
-// density (not the integrated internal energy, which also holds what the damage dissipated).
+// density, times 1 - d for a crack-band particle (not the integrated internal energy, which also
+// holds what the damage dissipated). The crack band's tests assert it; the bond laws' exploration
+// and the 2D strip's print it.
 
 #include <gtest/gtest.h>
 

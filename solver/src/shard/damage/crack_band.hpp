@@ -23,6 +23,8 @@
 // band's law would snap back, and the particle fails at once, taking more than G_c).
 // The band width w is what the SPH crack localises into, a property of the kernel and the
 // lattice measured on the 1D bar of tests/solver/damage/test_fracture_energy.cpp (docs/solver.md).
+// With total-lagrangian the crack energy does not converge with the spacing: its reference bonds
+// see the opening however wide, and the damage spreads beyond the band (docs/solver.md).
 // Stress: the formulations take sigma_eff = (1 - d) S - (p_eff + q) I, p_eff = p in compression
 // and (1 - d) p in tension (a damaged particle still carries compression, as the tensile damage
 // of Benz & Asphaug 1995, Icarus 107:98, scales only tension), in the forces and in the internal
@@ -42,7 +44,9 @@
 namespace shard {
 
 /// The band width w in units of the smoothing length h: the width over which the energy of a
-/// crack is dissipated in SPH, measured on the 1D bar (h = 1.3 dx, cubic spline, total-lagrangian;
+/// crack is dissipated in SPH. Two layers of particles (2 dx with h = 1.3 dx and the cubic
+/// spline's support of 2 h: once they fail no pair is left across the crack); measured once on
+/// the 1D bar with cnsph, 200 MPa and G_c = 300 J/m^2 (2.06 to 2.21 dx, i.e. 1.6 h;
 /// docs/solver.md, "Fracture energy").
 inline constexpr double kCrackBandWidth = 1.6;
 

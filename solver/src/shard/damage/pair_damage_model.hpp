@@ -34,6 +34,7 @@
 // once per bond from a hash of its two particle ids and the seed (so the same for both entries and
 // for every run and thread count): a Weibull distribution of mean 1, the statistical flaws of
 // Mott's and Grady's fragmentation (Grady & Kipp 1980 use a Weibull flaw density). m = 0: none.
+// With the crack band the factor is the particle's, on its strength: the draw of the pair (id, id).
 
 #include <algorithm>
 #include <cmath>
