@@ -1,19 +1,24 @@
-// Crack energy against resolution (pair damage, damage/pair_damage_model.hpp; docs/solver.md,
-// "Fracture energy"): a 1D elastic bar whose two halves are pulled apart breaks at a notch in its
-// middle, at three spacings, each half the last. The energy the crack takes out of the mechanical
-// energy, per unit crack area (the bar's cross-section: 1D masses are per unit area), is
+// Crack energy against resolution (pair damage, damage/pair_damage_model.hpp, and its crack band,
+// damage/crack_band.hpp; docs/solver.md, "Fracture energy"): a 1D elastic bar whose two halves are
+// pulled apart breaks at a notch in its middle, at three spacings, each half the last. The energy
+// the crack takes out of the mechanical energy, per unit crack area (the bar's cross-section: 1D
+// masses are per unit area), is
 //   dissipated = E_0 - (kinetic + elastic + potential) at the end,
 // E_0 the initial (kinetic) energy, "elastic" the strain energy of the particles' stress state and
-// density (not the integrated internal energy, which also holds what the damage dissipated).
+// density, times 1 - d for a crack-band particle (not the integrated internal energy, which also
+// holds what the damage dissipated). The crack band's tests assert it; the bond laws' exploration
+// and the 2D strip's print it.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <span>
 #include <string>
 
 #include "shard/damage/pair_damage.hpp"
+#include "shard/preprocessor/lattice_fill.hpp"
 #include "shard/simulation/simulation.hpp"
 #include "support/elastic_material.hpp"
 #include "support/lattice.hpp"
@@ -41,6 +46,7 @@ struct BarBreak {
   double energy_error = 0.0;  ///< |E_end - E_0| / E_0
   std::size_t broken_bonds = 0;
   std::size_t partly_damaged = 0;  ///< bond entries with 0 < D < 1 at the end
+  double failed_particles = 0.0;   ///< crack band: the sum of the particles' d at the end
   double dissipated() const { return initial - kinetic - elastic - potential; }
 };
 
@@ -95,11 +101,18 @@ BarBreak pull_bar_apart(double dx, const std::optional<PairDamageModel>& law, do
   out.potential = end.potential_energy;
   out.energy_error = std::abs(end.total_energy() - start.total_energy()) / start.total_energy();
   // The strain energy of the linear EOS p = K (1/J - 1), J = rho0 / rho: K (J - 1 - ln J) per
-  // reference volume, and of the deviator (1D: S_yy = S_zz = -S_xx / 2, S:S = 1.5 S_xx^2).
+  // reference volume, and of the deviator (1D: S_yy = S_zz = -S_xx / 2, S:S = 1.5 S_xx^2). A
+  // crack-band particle of damage d stores 1 - d of it (of the volumetric part in tension only:
+  // damage/crack_band.hpp).
   const Particles<1>& q = simulation.particles();
+  std::span<const double> d;
+  if (law) d = simulation.package<PairDamage<1>>().particle_damage();
   for (std::size_t i = 0; i < q.size(); ++i) {
     const double V0 = q.m[i] / kRho, J = kRho / q.rho[i], S = q.S[i](0, 0);
-    out.elastic += V0 * (kBulk * (J - 1.0 - std::log(J)) + J * 1.5 * S * S / (4.0 * kShear));
+    const double kept = d.empty() ? 1.0 : 1.0 - d[i];
+    out.elastic += V0 * ((J > 1.0 ? kept : 1.0) * kBulk * (J - 1.0 - std::log(J)) +
+                         kept * J * 1.5 * S * S / (4.0 * kShear));
+    if (!d.empty()) out.failed_particles += d[i];
   }
   if (law) {
     const auto& damage = simulation.package<PairDamage<1>>();
@@ -114,9 +127,9 @@ BarBreak pull_bar_apart(double dx, const std::optional<PairDamageModel>& law, do
 void report(const std::string& what, double dx, const BarBreak& b) {
   std::printf(
       "%-28s dx %.4f mm: E0 %8.2f KE %8.2f elastic %7.2f internal %8.2f dissipated %8.3f J/m^2, "
-      "%zu broken, %zu partly, error %.1e\n",
+      "%zu broken, %zu partly, sum d %.2f, error %.1e\n",
       what.c_str(), dx * 1e3, b.initial, b.kinetic, b.elastic, b.internal, b.dissipated(),
-      b.broken_bonds, b.partly_damaged, b.energy_error);
+      b.broken_bonds, b.partly_damaged, b.failed_particles, b.energy_error);
 }
 
 constexpr double kSpacings[] = {0.2e-3, 0.1e-3, 0.05e-3};  // m
@@ -206,6 +219,166 @@ TEST(FractureEnergy, DISABLED_ExploreBondLaws) {
       }
     }
   }
+}
+
+/// The crack band (evolution = "crack-band", damage/crack_band.hpp) of tensile strength
+/// `strength` and fracture energy G_c.
+PairDamageModel crack_band(double strength, double fracture_energy) {
+  PairDamageModel law;
+  law.criterion = PairDamageCriterion::stress;
+  law.strength = strength;
+  law.evolution = PairDamageEvolution::crack_band;
+  law.fracture_energy = fracture_energy;
+  return law;
+}
+
+/// The crack band's bar: the whole bar of the crack band, the 2 particles at its middle of 0.75
+/// of its strength, pulled to rho c V = 1.3 x their strength; 4 transits.
+constexpr BarSetup kBandBar{0.75, 1.0, true, 4.0};
+
+/// Runs the crack band's bar at the three spacings and checks that the energy a crack takes per
+/// unit area is G_c: the three within `spread` of each other (max - min over their mean) and each
+/// within `accuracy` of G_c; the energy balance closes (to `energy_error` of E_0: the bar without
+/// damage closes to 5e-4, BalanceClosesWithoutCracking) and the bar is cut (a bond broken).
+void expect_fracture_energy(FormulationKind formulation, double strength, double G_c, double spread,
+                            double accuracy, double energy_error) {
+  const PairDamageModel law = crack_band(strength, G_c);
+  const double V = 1.3 * kBandBar.notch * strength / (kRho * kWaveSpeed);
+  double low = 1e300, high = -1e300, sum = 0.0;
+  for (const double dx : kSpacings) {
+    const BarBreak b = pull_bar_apart(dx, law, V, formulation, kBandBar);
+    report(std::string(kFormulationNames.name(formulation)) + " crack band", dx, b);
+    EXPECT_GE(b.broken_bonds, 1u) << "dx = " << dx << ": the bar is not cut";
+    EXPECT_LT(b.energy_error, energy_error) << "dx = " << dx;
+    EXPECT_NEAR(b.dissipated(), G_c, accuracy * G_c) << "dx = " << dx;
+    low = std::min(low, b.dissipated());
+    high = std::max(high, b.dissipated());
+    sum += b.dissipated();
+  }
+  EXPECT_LT(high - low, spread * sum / 3.0) << "dissipated " << low << " .. " << high << " J/m^2";
+}
+
+/// The crack band's resolution independence, on the case kCrackBandWidth was measured on (cnsph,
+/// 200 MPa, G_c = 300 J/m^2; measured 302.0, 300.6, 300.6 J/m^2 at dx = 0.2, 0.1, 0.05 mm, energy
+/// error 3.4e-4, 7.5e-5, 1.0e-4): within 10 % of each other and 20 % of G_c, energy error below
+/// 1e-3 of E_0.
+TEST(FractureEnergy, CrackBandIsResolutionIndependent) {
+  expect_fracture_energy(FormulationKind::cnsph, 200e6, 300.0, 0.10, 0.20, 1e-3);
+}
+
+/// Cases the band width was not measured on: another G_c / strength ratio (100 MPa, G_c = 100
+/// J/m^2, cnsph: measured 98.8, 99.5, 98.3 J/m^2), and another formulation and ratio (standard
+/// SPH, 200 MPa, G_c = 1000 J/m^2: measured 1009, 1015, 1075 J/m^2, energy error 3.0e-3, 6.2e-4,
+/// 1.2e-3). The same tolerances: 10 % between spacings, 20 % of G_c; energy error below 1e-3
+/// (cnsph) and 5e-3 (standard, whose uncracked bar closes to 3e-3: docs/solver.md).
+TEST(FractureEnergy, CrackBandHoldsOnCasesItWasNotMeasuredOn) {
+  expect_fracture_energy(FormulationKind::cnsph, 100e6, 100.0, 0.10, 0.20, 1e-3);
+  expect_fracture_energy(FormulationKind::standard, 200e6, 1000.0, 0.10, 0.20, 5e-3);
+}
+
+/// The crack band against the spacing, for the table of docs/solver.md ("Fracture energy"):
+/// cnsph, standard and total-lagrangian, four strengths and G_c. Disabled: it prints; the cases
+/// that converge are asserted above. total-lagrangian does not converge (docs/solver.md): its
+/// reference bonds see the opening however wide, so the damage spreads beyond the band.
+TEST(FractureEnergy, DISABLED_ExploreCrackBand) {
+  struct Case {
+    double strength, G_c;
+  };
+  for (const FormulationKind formulation :
+       {FormulationKind::cnsph, FormulationKind::standard, FormulationKind::total_lagrangian}) {
+    for (const Case c :
+         {Case{200e6, 300.0}, Case{200e6, 1000.0}, Case{100e6, 100.0}, Case{300e6, 200.0}}) {
+      for (const double dx : kSpacings) {
+        const PairDamageModel law = crack_band(c.strength, c.G_c);
+        const double V = 1.3 * kBandBar.notch * law.strength / (kRho * kWaveSpeed);
+        char name[64];
+        std::snprintf(name, sizeof name, "%s %g MPa G_c %g",
+                      std::string(kFormulationNames.name(formulation)).c_str(), c.strength * 1e-6,
+                      c.G_c);
+        report(name, dx, pull_bar_apart(dx, law, V, formulation, kBandBar));
+      }
+    }
+  }
+}
+
+/// A run of the crack band's strip in 2D (plane strain): energies per unit crack area (J/m^2).
+struct StripBreak {
+  double dissipated = 0.0;       ///< E_0 - kinetic - stored at the end, over the strip's height
+  double band = 0.0;             ///< the damaged particles' m e - (1 - d) W, over the height
+  double damaged_columns = 0.0;  ///< the sum of d over the particles per row
+  double energy_error = 0.0;
+  std::size_t broken_bonds = 0;
+};
+
+/// A strip [0, L] x [0, H] with free long sides, of the crack band (200 MPa, G_c) at spacing dx,
+/// the particles within dx of its middle of 0.75 of its strength, its halves pulled apart as the
+/// bar's (rho c V = 1.3 x the notch's strength); 4 transits of the half strip. The stored energy
+/// takes the in-plane deviator, S:S over the 2 x 2 S.
+StripBreak pull_strip_apart(double L, double H, double dx, double G_c,
+                            FormulationKind formulation) {
+  Model<2> model;
+  const auto fill = fill_box<2>(Vec<2>::Zero(), Vec<2>(L, H), dx);
+  auto& p = model.particles;
+  p.resize(fill.x.size());
+  Material weak = testing::elastic_material("notch", kRho, kBulk, kShear);
+  Material strip = testing::elastic_material("strip", kRho, kBulk, kShear);
+  PairDamageModel law = crack_band(200e6, G_c);
+  strip.pair_damage = law;
+  law.strength *= kBandBar.notch;
+  weak.pair_damage = law;
+  model.materials = {weak, strip};
+  const double V = 1.3 * law.strength / (kRho * kWaveSpeed);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.x[i] = fill.x[i];
+    p.m[i] = kRho * fill.particle_volume;
+    p.rho[i] = kRho;
+    p.id[i] = static_cast<std::int64_t>(i);
+    p.T[i] = 298.0;
+    p.v[i] = Vec<2>(V * std::tanh((p.x[i][0] - 0.5 * L) / kRamp), 0.0);
+    p.material[i] = std::abs(p.x[i][0] - 0.5 * L) < dx ? 0 : 1;
+  }
+  model.smoothing_length.factor = kEta;
+  model.smoothing_length.variable = false;
+  model.formulation = formulation;
+  model.formulation_settings.viscosity.type = ArtificialViscosityType::none;
+  model.end_time = 4.0 * 0.5 * L / kWaveSpeed;
+  Simulation<2> simulation(std::move(model));
+  const double E0 = simulation.diagnostics().total_energy();
+  while (!simulation.finished())
+    simulation.step();
+  const Diagnostics end = simulation.diagnostics();
+  const Particles<2>& q = simulation.particles();
+  const auto& damage = simulation.package<PairDamage<2>>();
+  const auto d = damage.particle_damage();
+  StripBreak out;
+  double stored = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const double V0 = q.m[i] / kRho, J = kRho / q.rho[i];
+    const double kept = 1.0 - d[i];
+    const double W = V0 * ((J > 1.0 ? kept : 1.0) * kBulk * (J - 1.0 - std::log(J)) +
+                           kept * J * q.S[i].squaredNorm() / (4.0 * kShear));
+    stored += W;
+    if (d[i] > 0.0) out.band += (q.m[i] * q.e[i] - W) / H;
+    out.damaged_columns += d[i] * dx / H;
+  }
+  out.dissipated = (E0 - end.kinetic_energy - stored) / H;
+  out.energy_error = std::abs(end.total_energy() - E0) / E0;
+  out.broken_bonds = damage.broken_bond_count();
+  std::printf(
+      "%s strip %g x %g mm, G_c %g, dx %.3f mm: %zu particles, dissipated %.1f (band "
+      "%.1f) J/m^2, sum d per row %.2f, %zu broken, error %.1e\n",
+      std::string(kFormulationNames.name(formulation)).c_str(), L * 1e3, H * 1e3, G_c, dx * 1e3,
+      q.size(), out.dissipated, out.band, out.damaged_columns, out.broken_bonds, out.energy_error);
+  return out;
+}
+
+/// The crack band in 2D, not asserted (a minute and more a case): the strip 10 mm x 1 mm at two
+/// spacings, cnsph and standard, G_c = 300 and 1000 J/m^2 (docs/solver.md, "Fracture energy").
+TEST(FractureEnergy, DISABLED_ExploreCrackBandStrip2D) {
+  for (const FormulationKind formulation : {FormulationKind::cnsph, FormulationKind::standard})
+    for (const double G_c : {300.0, 1000.0})
+      for (const double dx : {0.1e-3, 0.05e-3})
+        pull_strip_apart(10e-3, 1e-3, dx, G_c, formulation);
 }
 
 }  // namespace
