@@ -108,23 +108,22 @@ refused fragment-mass /steps/000003/fragments \
 refused missing-id /steps/000003/id "listed in the step's fields, but the step has no such dataset" \
   remove /steps/000003/id
 
-# A file in the layout from before checksums reads as the checksummed one does.
+# A file in the layout from before checksums is refused by every command before HDF5 reads it,
+# saying where its case file is; the plugin does not claim it (tests/solver/io, docs/results.md).
 legacy="$work/legacy.h5"
 "$corrupt" "$intact" "$legacy" legacy
 check "the copy without checksums is made" test $? -eq 0
-"$shard" info "$legacy" >"$work/legacy.info" 2>&1
-check "shard info reads the file without checksums" test $? -eq 0
-check "shard info says it has no checksums" grep -q "none with checksums" "$work/legacy.info"
-"$shard" export "$legacy" --csv "$work/legacy.csv" >/dev/null 2>&1
-check "shard export reads the file without checksums" test $? -eq 0
-check "the CSV is the checksummed file's" cmp -s "$work/legacy.csv" "$work/intact.csv"
-"$shard" fragments "$legacy" 2>&1 | sed "s|$legacy|RESULT|" >"$work/legacy.fragments"
-sed "s|$intact|RESULT|" "$work/fragments.out" >"$work/intact.fragments"
-check "shard fragments reads the file without checksums, as the checksummed one" \
-  cmp -s "$work/legacy.fragments" "$work/intact.fragments"
-"$corrupt" "$legacy" "$work/legacy-nan.h5" set /steps/000003/mass 5 nan
-"$shard" fragments "$work/legacy-nan.h5" >/dev/null 2>"$work/legacy-nan.err"
-check "a NaN mass in a file without checksums is refused" test $? -eq 1
-check "... naming the dataset" grep -Fq "/steps/000003/mass: value nan at particle index 5" "$work/legacy-nan.err"
+for command in info export fragments; do
+  if [ "$command" = export ]; then
+    "$shard" export "$legacy" --csv "$work/legacy.csv" >"$work/legacy.out" 2>"$work/legacy.err"
+  else
+    "$shard" "$command" "$legacy" >"$work/legacy.out" 2>"$work/legacy.err"
+  fi
+  check "shard $command refuses the file without checksums (exit 1)" test $? -eq 1
+  check "... saying why, at its superblock" grep -Fq \
+    "$legacy: superblock: the file is in the HDF5 format without checksums" "$work/legacy.err"
+  check "... and prints nothing on stdout" test ! -s "$work/legacy.out"
+done
+check "... and export writes no CSV" test ! -e "$work/legacy.csv"
 
 finish_checks

@@ -224,6 +224,20 @@ TEST_F(FuzzFindings, AHeaderThatClaimsMoreThanTheFileIsRefused) {
   EXPECT_NE(message.find("its HDF5 superblock is of version 0"), std::string::npos) << message;
 }
 
+// fuzz_particle_set (the UBSan campaign of session 24): the stored size of the volume's one chunk
+// damaged from 68 bytes (8 doubles and the Fletcher32 checksum) to 1 in the chunk index, a
+// version 1 B-tree, which has no checksum. HDF5 1.10's Fletcher32 filter then read the checksum
+// from before the start of the 1-byte buffer: a segfault in H5_checksum_fletcher32, in Release
+// too. A chunk's stored size is now checked against its values and checksum before it is read
+// (hdf5::chunk_index_problem), for result files as well.
+TEST_F(FuzzFindings, AChunkIndexedShorterThanItsChecksumIsRefused) {
+  const auto path = finding("particle_set/chunk-stored-size-1.h5");
+  const std::string message = refusal([&] { (void)read_particle_set(path); });
+  EXPECT_EQ(message, path.string() +
+                         ": 'volume': the chunk at (0) is indexed as 1 bytes, not the 68 its "
+                         "values and checksum take (damaged index)");
+}
+
 // fuzz_particle_set: the superblock's version byte damaged from 2 to 0 made HDF5 1.10 read the
 // file in the older format, which has no checksums, and parse bytes as unchecked object headers
 // (a segfault in H5Aexists, in Release too). The superblock is checked before HDF5 opens the

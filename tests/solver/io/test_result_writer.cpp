@@ -324,7 +324,7 @@ TEST(ResultFileOpen, RefusesMissingAndForeignFiles) {
   EXPECT_NE(older.find("older.h5: superblock: the file is in the HDF5 format without checksums"),
             std::string::npos)
       << older;
-  EXPECT_NE(older.find("h5repack --latest --filter=FLET"), std::string::npos) << older;
+  EXPECT_NE(older.find("Run the case again"), std::string::npos) << older;
 }
 
 /// Records the time after every step, to predict the writer's output times independently.

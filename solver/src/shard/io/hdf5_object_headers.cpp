@@ -20,12 +20,12 @@ std::string object_headers_problem(hid_t file, const std::filesystem::path& path
     start = end + 1;
     // The parent's header was checked in the turn before (the root's by the superblock check),
     // so these two look only at links HDF5 has verified.
+    // A link HDF5 cannot look up (a parent whose checksum fails) ends the check too: the
+    // caller's own look-up then reports HDF5's reason.
     const htri_t exists = H5Lexists(file, link.c_str(), H5P_DEFAULT);
-    if (exists < 0) return "cannot look up the link " + link;
-    if (exists == 0) return {};
+    if (exists <= 0) return {};
     H5L_info_t info{};
-    if (H5Lget_info(file, link.c_str(), &info, H5P_DEFAULT) < 0)
-      return "cannot read the link " + link;
+    if (H5Lget_info(file, link.c_str(), &info, H5P_DEFAULT) < 0) return {};
     if (info.type != H5L_TYPE_HARD)
       return "the link " + link + " is not a hard link, which this format does not write (damaged)";
     std::array<char, 4> signature{};

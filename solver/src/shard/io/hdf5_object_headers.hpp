@@ -22,7 +22,8 @@ namespace shard::hdf5 {
 /// begins with "OHDR", reading 4 bytes of `path` (the file's name on disk; no user block, as
 /// Shard writes its files) at the link's address. Returns an empty string, or the problem
 /// ("the object header of /steps/000000 is not a version 2 header (its signature is damaged)").
-/// A link that does not exist ends the check without a problem: opening it refuses it. Soft
+/// A link that does not exist, or that HDF5 cannot look up, ends the check without a problem:
+/// opening it refuses it, with HDF5's reason. Soft
 /// and external links, which Shard does not write, are a problem.
 std::string object_headers_problem(hid_t file, const std::filesystem::path& path,
                                    std::string_view object);

@@ -340,6 +340,28 @@ std::string chunk_index_problem(hid_t dataset) {
   Handle file = checked(H5Iget_file_id(dataset), H5Fclose, "HDF5: cannot find a dataset's file");
   hsize_t file_size = 0;
   check(H5Fget_filesize(file.get(), &file_size), "HDF5: cannot size a dataset's file");
+  // The stored size a chunk must have. Fletcher32 alone (as Shard writes every chunked dataset):
+  // the chunk's values (an edge chunk is stored whole) and the 4-byte checksum. With other
+  // filters the size is not known, but Fletcher32 among them needs its 4 bytes: HDF5 1.10 reads
+  // them before the start of a shorter chunk, a segfault (a size damaged from 68 to 1 in the
+  // index, which has no checksum: fuzz_particle_set).
+  const int filters = H5Pget_nfilters(properties.get());
+  if (filters < 0) fail("HDF5: cannot count a dataset's filters");
+  bool fletcher32 = false;
+  for (int k = 0; k < filters; ++k) {
+    unsigned flags = 0, config = 0;
+    std::size_t values = 0;
+    fletcher32 |= H5Pget_filter2(properties.get(), static_cast<unsigned>(k), &flags, &values,
+                                 nullptr, 0, nullptr, &config) == H5Z_FILTER_FLETCHER32;
+  }
+  hsize_t stored_chunk = 0;  // 0: not known
+  if (fletcher32 && filters == 1) {
+    Handle type = checked(H5Dget_type(dataset), H5Tclose, "HDF5: cannot get a dataset's type");
+    stored_chunk = H5Tget_size(type.get());
+    for (const hsize_t c : chunk)
+      stored_chunk *= c;
+    stored_chunk += 4;
+  }
   // Every chunk of the grid, in C order: offsets k * chunk[d] below dims[d].
   std::vector<hsize_t> offset(dims.size(), 0);
   while (true) {
@@ -362,6 +384,13 @@ std::string chunk_index_problem(hid_t dataset) {
       return "the chunk at " + at() + " is indexed as " + std::to_string(size) + " bytes at " +
              std::to_string(address) + ", past the end of the file (" + std::to_string(file_size) +
              " bytes; damaged index)";
+    if (stored_chunk != 0 && size != stored_chunk)
+      return "the chunk at " + at() + " is indexed as " + std::to_string(size) +
+             " bytes, not the " + std::to_string(stored_chunk) +
+             " its values and checksum take (damaged index)";
+    if (fletcher32 && size < 4)
+      return "the chunk at " + at() + " is indexed as " + std::to_string(size) +
+             " bytes, less than its checksum's 4 (damaged index)";
     std::size_t d = dims.size();
     while (d > 0) {
       --d;

@@ -110,7 +110,10 @@ bool has_fletcher32(hid_t dataset);
 /// contiguous dataset, and with HDF5 before 1.10.5 (no H5Dget_chunk_info_by_coord). HDF5 reads
 /// a chunk it cannot find as zeros without an error, so a reader asks first. A chunk indexed past
 /// the end of the file is refused too ("the chunk at (0) is indexed as N bytes at A, past the end
-/// of the file"): HDF5 would allocate and clear its damaged stored size on every read.
+/// of the file"): HDF5 would allocate and clear its damaged stored size on every read. So is a
+/// chunk whose stored size is not its values' and checksum's, for a dataset whose only filter is
+/// Fletcher32 (how Shard writes them), or under the checksum's 4 bytes with other filters: HDF5
+/// 1.10 reads the checksum before the start of a shorter chunk.
 std::string chunk_index_problem(hid_t dataset);
 /// The class of a dataset's type (H5T_FLOAT, H5T_INTEGER, H5T_STRING, ...).
 H5T_class_t type_class(hid_t dataset);

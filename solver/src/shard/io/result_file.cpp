@@ -127,8 +127,8 @@ constexpr char kOlderFormatAdvice[] =
     "the file is in the HDF5 format without checksums, so it is not a shard-result as this build "
     "writes them: it is another program's file, or a result of a shard from before its results "
     "carried checksums, which this build does not read, since damage in it cannot be told from "
-    "data. Run the case again, or convert an intact result to the checksummed format with "
-    "HDF5's h5repack (Debian package hdf5-tools): h5repack --latest --filter=FLET OLD.h5 NEW.h5";
+    "data. Run the case again: the case file is the file's dataset /case (h5dump -d /case FILE, "
+    "Debian package hdf5-tools, prints it)";
 
 bool printable(std::string_view text) {
   return std::all_of(text.begin(), text.end(),
@@ -190,7 +190,8 @@ ResultFile::ResultFile(const std::filesystem::path& path) : path_(path) {
   // (io/hdf5_superblock.hpp). Results written before, in that older format (version 0), are
   // refused: nothing in them can tell damage from data, and HDF5 1.10 segfaults on some damages
   // of it (a string type damaged into a variable-length one, read as a global heap reference)
-  // instead of refusing them. An intact one can be converted.
+  // instead of refusing them. (h5repack --latest is no way out: HDF5 1.10's copies keep their
+  // version 1 object headers, which have no checksums either.)
   if (const hdf5::SuperblockCheck check = hdf5::check_superblock(path); check.hdf5) {
     if (check.version == 0 || check.version == 1) {
       if (!check.older_format_problem.empty())
