@@ -53,7 +53,7 @@ TEST(CaseKeyCatalogue, CountsTheKeysOfEachTable) {
   EXPECT_EQ(keys_in("run"), 16u);
   EXPECT_EQ(keys_in("artificial_viscosity"), 5u);
   EXPECT_EQ(keys_in("materials"), 9u);
-  EXPECT_EQ(keys_in("materials.damage"), 11u);
+  EXPECT_EQ(keys_in("materials.damage"), 12u);
   EXPECT_EQ(keys_in("materials.failure"), 9u + 5u);
   EXPECT_EQ(keys_in("bodies"), 11u);
   EXPECT_EQ(keys_in("bodies.shape"), 21u);

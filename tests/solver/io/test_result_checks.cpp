@@ -99,7 +99,7 @@ TEST_F(DamagedResult, IntactFileVerifiesWithEveryDatasetChecksummed) {
   EXPECT_EQ(file.particle_count(kLast), kParticles);
   const VerifyReport report = file.verify();
   EXPECT_GT(report.datasets, 4 * 35u);
-  EXPECT_EQ(report.checksummed, 0u);
+  EXPECT_EQ(report.checksummed, report.datasets);
   EXPECT_EQ(file.read_fragments(kLast).rows, 2u);
   std::ostringstream info, fragments;
   print_result_info(intact(), info);
