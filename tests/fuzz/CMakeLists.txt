@@ -39,7 +39,8 @@ target_link_libraries(shard_fuzz_case PUBLIC tomlplusplus::tomlplusplus)
 set(pre ${PROJECT_SOURCE_DIR}/preprocessor/src/shard/preprocessor)
 shard_add_fuzz_library(shard_fuzz_meshes ${pre}/triangle_mesh_reader.cpp
   ${pre}/triangle_mesh_check.cpp ${pre}/mesh_self_intersections.cpp ${pre}/triangle_surface.cpp
-  ${pre}/polygon_triangulation.cpp ${pre}/off_file.cpp ${pre}/ply_file_check.cpp)
+  ${pre}/polygon_triangulation.cpp ${pre}/off_file.cpp ${pre}/ply_file_check.cpp
+  ${pre}/surface_inside_test.cpp)
 target_link_libraries(shard_fuzz_meshes PUBLIC CGAL::CGAL)
 shard_add_fuzz_library(shard_fuzz_particle_sets ${pre}/particle_set_file.cpp
   ${src}/case/particle_set_header.cpp)
