@@ -14,32 +14,29 @@ Vec<3> any_perpendicular(const Vec<3>& a) {
   return a.cross(e).normalized();
 }
 
-}  // namespace
-
-double SphereDistance::operator()(const Vec<3>& x, Vec<3>& normal) const {
-  const Vec<3> d = x - sphere_.centre;
+/// The signed distance to a ball or disc of `radius` about the origin (d = x - centre), hollow
+/// within `inner_radius` (0: solid), and its outward normal: the nearer of the two spheres.
+template <int Dim>
+double shell_distance(const Vec<Dim>& d, double radius, double inner_radius, Vec<Dim>& normal) {
   const double r = d.norm();
-  const Vec<3> radial = r > 0.0 ? Vec<3>(d / r) : Vec<3>(Vec<3>::UnitZ());
-  const double outer = r - sphere_.radius;
-  if (sphere_.inner_radius > 0.0 && sphere_.inner_radius - r > outer) {
+  const Vec<Dim> radial = r > 0.0 ? Vec<Dim>(d / r) : Vec<Dim>(Vec<Dim>::Unit(Dim - 1));
+  const double outer = r - radius;
+  if (inner_radius > 0.0 && inner_radius - r > outer) {
     normal = -radial;
-    return sphere_.inner_radius - r;
+    return inner_radius - r;
   }
   normal = radial;
   return outer;
 }
 
+}  // namespace
+
+double SphereDistance::operator()(const Vec<3>& x, Vec<3>& normal) const {
+  return shell_distance<3>(x - sphere_.centre, sphere_.radius, sphere_.inner_radius, normal);
+}
+
 double DiscDistance::operator()(const Vec<2>& x, Vec<2>& normal) const {
-  const Vec<2> d = x - disc_.centre;
-  const double r = d.norm();
-  const Vec<2> radial = r > 0.0 ? Vec<2>(d / r) : Vec<2>(Vec<2>::UnitY());
-  const double outer = r - disc_.radius;
-  if (disc_.inner_radius > 0.0 && disc_.inner_radius - r > outer) {
-    normal = -radial;
-    return disc_.inner_radius - r;
-  }
-  normal = radial;
-  return outer;
+  return shell_distance<2>(x - disc_.centre, disc_.radius, disc_.inner_radius, normal);
 }
 
 double CylinderDistance::operator()(const Vec<3>& x, Vec<3>& normal) const {
