@@ -1,5 +1,5 @@
 # What the fuzzers found, as unit tests of every build (the inputs in findings/<harness>/).
-shard_add_test(test_fuzz_findings SOURCES test_fuzz_findings.cpp LABELS unit)
+shard_add_test(test_fuzz_findings SOURCES test_fuzz_findings.cpp test_mesh_findings.cpp LABELS unit)
 
 # libFuzzer harnesses of the readers (docs/testing.md, "Fuzzing"): built with SHARD_FUZZ=ON
 # (Clang only, cmake/ShardSanitizers.cmake). Each harness has a seed corpus in corpus/<name>/;
