@@ -194,12 +194,13 @@ void triangulate_polygons(const std::filesystem::path& file, const std::string& 
   polygons.face_ids = std::move(ids);
 }
 
-/// The self-intersection fault of the mesh (count 0 when it has none), naming file face ids.
+/// The self-intersection fault of the mesh (count 0 when it has none), naming file face ids;
+/// `pairs` are its crossing faces, cgal::self_intersecting_faces(mesh).
 MeshFault self_intersection_fault(const Mesh& mesh,
-                                  const Mesh::Property_map<Mesh::Face_index, std::size_t>& source) {
+                                  const Mesh::Property_map<Mesh::Face_index, std::size_t>& source,
+                                  const std::vector<std::pair<std::size_t, std::size_t>>& pairs) {
   MeshFault fault{
       "self-intersections", "pairs of faces cross, so the overlap would be left hollow", 0, {}, {}};
-  const auto pairs = cgal::self_intersecting_faces(mesh);
   fault.count = pairs.size();
   for (const auto& [f, g] : pairs) {
     for (const std::size_t k : {f, g}) {
@@ -459,9 +460,11 @@ IndexedPolygons mesh_polygons(const Mesh& mesh,
 }
 
 /// The pairs of crossing faces that are not in general position (cgal::degenerate_crossings), as
-/// a fault naming file face ids (count 0 when every crossing is in general position).
+/// a fault naming file face ids (count 0 when every crossing is in general position); `crossing`
+/// are the mesh's crossing faces, cgal::self_intersecting_faces(mesh).
 MeshFault degenerate_crossing_fault(
-    const Mesh& mesh, const Mesh::Property_map<Mesh::Face_index, std::size_t>& source) {
+    const Mesh& mesh, const Mesh::Property_map<Mesh::Face_index, std::size_t>& source,
+    const std::vector<std::pair<std::size_t, std::size_t>>& crossing) {
   MeshFault fault{"degenerate self-intersections",
                   "pairs of crossing faces where a corner of one lies in the other's plane (faces "
                   "overlapping in one plane, an edge or a corner on a face), which autorefinement "
@@ -469,7 +472,7 @@ MeshFault degenerate_crossing_fault(
                   0,
                   {},
                   {}};
-  const auto pairs = cgal::degenerate_crossings(mesh, cgal::self_intersecting_faces(mesh));
+  const auto pairs = cgal::degenerate_crossings(mesh, crossing);
   fault.count = pairs.size();
   for (const auto& [f, g] : pairs)
     for (const std::size_t k : {f, g}) {
@@ -602,16 +605,18 @@ TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file, bool 
 
   // Crossing faces: a ray-parity inside test leaves their overlap hollow, and the divergence
   // theorem counts it twice.
-  const MeshFault crossing = self_intersection_fault(mesh, source);
+  const auto crossing_pairs = cgal::self_intersecting_faces(mesh);
+  const MeshFault crossing = self_intersection_fault(mesh, source, crossing_pairs);
   if (crossing.count > 0) {
     if (!repair) refuse(file, format, {crossing}, kRepairHint);
     changes.self_intersections = crossing.count;
-    changes.turned_parts = turn_crossing_parts_outward(mesh, cgal::self_intersecting_faces(mesh));
+    changes.turned_parts = turn_crossing_parts_outward(mesh, crossing_pairs);
     // CGAL 5.5's autorefinement fails on contacts that are not crossings in general position
     // (faces in one plane, a corner or an edge on another face): the parts are moved apart by a
     // millionth of the size first, and a surface that is one part, or whose parts still touch so,
     // is refused before autorefinement is called.
-    if (const MeshFault contact = degenerate_crossing_fault(mesh, source); contact.count > 0) {
+    if (const MeshFault contact = degenerate_crossing_fault(mesh, source, crossing_pairs);
+        contact.count > 0) {
       std::optional<MovedParts> moved = move_touching_parts(mesh);
       if (!moved)
         refuse(file, format, {contact},
@@ -633,7 +638,8 @@ TriangleSurface read_triangle_mesh_file(const std::filesystem::path& file, bool 
       refuse(file, format, {crossing},
              " (cannot be repaired: autorefinement could not remove every intersection)");
     mesh.collect_garbage();
-    const MeshFault left = self_intersection_fault(mesh, source);
+    const MeshFault left =
+        self_intersection_fault(mesh, source, cgal::self_intersecting_faces(mesh));
     if (left.count > 0)
       refuse(file, format, {left}, " (left after autorefinement: cannot be repaired)");
     check_repaired(file, format, mesh, source, "autorefinement");
