@@ -160,6 +160,8 @@ int run_dimension(const CaseSpec& spec, const std::string& case_text,
         << r.surface_after.max << "), kernel volume error " << r.volume_error
         << " before scaling to the shape's volume, " << r.seconds << " s\n";
   }
+  for (const std::string& note : built.notes)
+    err << "shard: " << note << "\n";
   const Diagnostics initial = simulation.diagnostics();
   // What the stream's start event names (progress_stream.hpp); its reference is the model at
   // t = 0, as the summary's.

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "shard/case/case_reader.hpp"
@@ -189,6 +191,77 @@ TEST(PrimitiveShapeCase, RefusesASpacingThatDoesNotResolveTheShapeNamingTheBody)
     EXPECT_EQ(std::string(error.what()).rfind("body 'ball': sphere (radius 0.01 m): ", 0), 0u)
         << error.what();
   }
+}
+
+TEST(PrimitiveShapeCase, LatticeCylinderHasItsEndLayersHalfAPitchInsideForAnySpacing) {
+  // Issue 29: D2's bar, 25.4 mm long, at 0.381 mm (66.7 spacings). round(L / s) = 67 layers, the
+  // pitch fitted to L / 67, so the first layer stands half a pitch (0.1896 mm) above the base and
+  // the last half a pitch below the top, where the centred lattice of pitch s had them 0.127 mm
+  // in (the margins (L - 66 s) / 2). Across the diameter, 20 points (7.62 / 0.381 exactly).
+  const double length = 0.0254, radius = 0.00381, spacing = 0.000381;
+  const Model<3> model = build<3>(case_text(
+      3, body("bar",
+              "{ type = \"cylinder\", base_centre = [0, 0, 0], axis = \"z\", radius = 0.00381, "
+              "length = 0.0254, fill = \"lattice\" }",
+              spacing, 8960.0)));
+  double lowest = 1.0, highest = -1.0, widest = 0.0;
+  for (const Vec<3>& x : model.particles.x) {
+    lowest = std::min(lowest, x[2]);
+    highest = std::max(highest, x[2]);
+    widest = std::max(widest, std::abs(x[0]));
+  }
+  const double pitch = length / 67.0;
+  EXPECT_NEAR(lowest, 0.5 * pitch, 1e-12);
+  EXPECT_NEAR(highest, length - 0.5 * pitch, 1e-12);
+  EXPECT_NEAR(widest, radius - 0.5 * spacing, 1e-12) << "the outermost point on the x axis";
+  const double volume = pi * radius * radius * length;
+  EXPECT_NEAR(total_mass(model), 8960.0 * volume, 1e-12 * 8960.0 * volume);
+}
+
+TEST(PrimitiveShapeCase, LatticeOnSymmetryPlanesThroughTheCentreIsShiftedOffThemAndSaysSo) {
+  // A bar of radius 3.81 mm at 0.357 mm (10.67 spacings across the radius): 21 points across x
+  // and y, centred, put a row on x = 0 and y = 0, which the builder refused before. It now lays
+  // 22 (an even count, the lattice shifted by half a pitch), keeps the quarter, and reports both
+  // planes; the quarter's mass is a quarter of the bar's.
+  const std::string bodies =
+      body("bar",
+           "{ type = \"cylinder\", base_centre = [0, 0, 0], axis = \"z\", radius = 0.00381, "
+           "length = 0.0254, fill = \"lattice\" }",
+           0.0003571875, 7830.0) +
+      "[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, 0, 0]\nnormal = [1, 0, 0]\n\n"
+      "[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, 0, 0]\nnormal = [0, 1, 0]\n";
+  BuildReport report;
+  const Model<3> model =
+      build_model<3>(read_case_string(case_text(3, bodies), "case.toml"), &report);
+  double nearest = 1.0;
+  for (const Vec<3>& x : model.particles.x) {
+    ASSERT_GT(x[0], 0.0);
+    ASSERT_GT(x[1], 0.0);
+    nearest = std::min({nearest, x[0], x[1]});
+  }
+  EXPECT_NEAR(nearest, 0.5 * 0.00762 / 22.0, 1e-12) << "half the fitted pitch off each plane";
+  const double volume = pi * 0.00381 * 0.00381 * 0.0254;
+  EXPECT_NEAR(total_mass(model), 7830.0 * volume / 4.0, 1e-12 * 7830.0 * volume);
+  ASSERT_EQ(report.notes.size(), 2u);
+  EXPECT_EQ(report.notes[0],
+            "body 'bar': 21 lattice points across x would put a layer on the symmetry plane of "
+            "case.toml line 18; 22 are used, the lattice shifted by half a spacing");
+  EXPECT_NE(report.notes[1].find("across y"), std::string::npos) << report.notes[1];
+}
+
+TEST(PrimitiveShapeCase, AnEvenLatticeCountOnASymmetryPlaneNeedsNoShiftAndNoNote) {
+  // D1's bar at 0.4 mm: 16 points across (6.4 / 0.4), none on the planes; nothing to report.
+  const std::string bodies =
+      body("bar",
+           "{ type = \"cylinder\", base_centre = [0, 0, 0], axis = \"z\", radius = 0.0032, "
+           "length = 0.0324, fill = \"lattice\" }",
+           0.0004, 8930.0) +
+      "[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, 0, 0]\nnormal = [1, 0, 0]\n";
+  BuildReport report;
+  const Model<3> model =
+      build_model<3>(read_case_string(case_text(3, bodies), "case.toml"), &report);
+  EXPECT_TRUE(report.notes.empty());
+  EXPECT_EQ(model.particles.size() % 81u, 0u) << "81 whole layers";
 }
 
 }  // namespace

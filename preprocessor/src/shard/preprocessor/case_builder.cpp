@@ -130,8 +130,43 @@ BodyFill<2> fill_area_file_shape(const BodySpec& body) {
   return {std::move(fill.x), std::move(fill.area)};
 }
 
+/// The directions in which a primitive body's cubic lattice must have an even number of points:
+/// those normal to a symmetry plane (along a coordinate axis) through the centre of the body's
+/// bounding box, where the centred lattice (lattice_points.hpp) of an odd count would lay a layer
+/// on the plane, which keep_modelled_side refuses. The lattice is shifted by half a pitch there
+/// instead, and the report says so.
 template <int Dim>
-BodyFill<Dim> fill_body(const BodySpec& body, const CaseSpec& spec) {
+std::array<bool, 3> lattice_counts_for_symmetry(const BodySpec& body, const CaseSpec& spec,
+                                                BuildReport* report) {
+  std::array<bool, 3> even{false, false, false};
+  if (body.shape.fill != FillMethod::lattice) return even;
+  const PrimitiveExtent<Dim> extent = primitive_body_extent<Dim>(body);
+  static constexpr const char* kAxis[3] = {"x", "y", "z"};
+  for (const BoundarySpec& boundary : spec.boundaries) {
+    if (boundary.type != BoundaryType::symmetry_plane) continue;
+    const Vec<Dim> normal = first_components<Dim>(boundary.normal).normalized();
+    int d = 0;
+    if (normal.cwiseAbs().maxCoeff(&d) < 1.0 - 1e-12) continue;
+    const double length = extent.max[d] - extent.min[d];
+    const double centre = 0.5 * (extent.max[d] + extent.min[d]);
+    if (std::abs(centre - boundary.point[static_cast<std::size_t>(d)]) > 1e-9 * length) continue;
+    even[static_cast<std::size_t>(d)] = true;
+    const long count = lattice_point_count(length, body.spacing, false);
+    if (report && count % 2 == 1) {
+      std::ostringstream note;
+      note << "body '" << body.name << "': " << count << " lattice points across " << kAxis[d]
+           << " would put a layer on the symmetry plane of "
+           << boundary.where.file.filename().string() << " line " << boundary.where.line << "; "
+           << lattice_point_count(length, body.spacing, true)
+           << " are used, the lattice shifted by half a spacing";
+      report->notes.push_back(note.str());
+    }
+  }
+  return even;
+}
+
+template <int Dim>
+BodyFill<Dim> fill_body(const BodySpec& body, const CaseSpec& spec, BuildReport* report) {
   switch (body.shape.type) {
     case ShapeType::box:
     case ShapeType::plate:
@@ -139,7 +174,8 @@ BodyFill<Dim> fill_body(const BodySpec& body, const CaseSpec& spec) {
     case ShapeType::sphere:
     case ShapeType::disc:
     case ShapeType::annulus: {
-      PrimitiveFill<Dim> fill = fill_primitive_body<Dim>(body);
+      PrimitiveFill<Dim> fill =
+          fill_primitive_body<Dim>(body, lattice_counts_for_symmetry<Dim>(body, spec, report));
       return {std::move(fill.x), std::move(fill.volume), fill.relaxation};
     }
     case ShapeType::file:
@@ -402,7 +438,7 @@ Particles<Dim> body_particles(const BodySpec& body, const CaseSpec& spec, const 
   // cells (staggered_body_fill); the reader allows only primitive shapes for them.
   std::vector<std::int32_t> stress;
   BodyFill<Dim> fill =
-      staggered ? staggered_body_fill<Dim>(body, stress) : fill_body<Dim>(body, spec);
+      staggered ? staggered_body_fill<Dim>(body, stress) : fill_body<Dim>(body, spec, report);
   if (report && fill.relaxation) report->relaxations.push_back({body.name, *fill.relaxation});
   stress.resize(fill.x.size(), 0);
   keep_modelled_side(body, spec, fill, stress);

@@ -21,13 +21,15 @@ namespace shard {
 /// Dim, or two bodies overlap: body_overlap.hpp) and GeometryError for an unusable geometry file.
 /// With `report`, fills it as well.
 /// What building a model measured that the user should see before the run (`shard run` prints
-/// it): the relaxation of each body a relaxed fill filled (relaxation_report.hpp).
+/// it): the relaxation of each body a relaxed fill filled (relaxation_report.hpp), and what the
+/// builder changed of the case's request (a lattice shifted off a symmetry plane).
 struct BuildReport {
   struct Relaxation {
     std::string body;
     RelaxationReport report;
   };
   std::vector<Relaxation> relaxations;
+  std::vector<std::string> notes;  ///< one sentence each, naming the body
 };
 
 template <int Dim>

@@ -3,10 +3,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "shard/preprocessor/lattice_points.hpp"
+
 namespace shard {
 
 template <int Dim>
-LatticeFill<Dim> fill_box(const Vec<Dim>& min, const Vec<Dim>& max, double spacing) {
+LatticeFill<Dim> fill_box(const Vec<Dim>& min, const Vec<Dim>& max, double spacing,
+                          const std::array<bool, 3>& even_count) {
   if (!(spacing > 0.0)) throw std::invalid_argument("fill_box: spacing must be > 0");
   LatticeFill<Dim> fill;
   std::array<long, Dim> cells;
@@ -15,7 +18,7 @@ LatticeFill<Dim> fill_box(const Vec<Dim>& min, const Vec<Dim>& max, double spaci
   for (int d = 0; d < Dim; ++d) {
     const double length = max[d] - min[d];
     if (!(length > 0.0)) throw std::invalid_argument("fill_box: max must exceed min");
-    cells[d] = std::max(1L, std::lround(length / spacing));
+    cells[d] = lattice_point_count(length, spacing, even_count[static_cast<std::size_t>(d)]);
     fill.spacing[d] = length / static_cast<double>(cells[d]);
     fill.particle_volume *= fill.spacing[d];
     total *= cells[d];
@@ -35,8 +38,8 @@ LatticeFill<Dim> fill_box(const Vec<Dim>& min, const Vec<Dim>& max, double spaci
   return fill;
 }
 
-template LatticeFill<1> fill_box(const Vec<1>&, const Vec<1>&, double);
-template LatticeFill<2> fill_box(const Vec<2>&, const Vec<2>&, double);
-template LatticeFill<3> fill_box(const Vec<3>&, const Vec<3>&, double);
+template LatticeFill<1> fill_box(const Vec<1>&, const Vec<1>&, double, const std::array<bool, 3>&);
+template LatticeFill<2> fill_box(const Vec<2>&, const Vec<2>&, double, const std::array<bool, 3>&);
+template LatticeFill<3> fill_box(const Vec<3>&, const Vec<3>&, double, const std::array<bool, 3>&);
 
 }  // namespace shard

@@ -19,8 +19,11 @@ struct LatticeFill {
 /// A box [min, max] filled on a cubic lattice at (about) the requested spacing, one particle at
 /// the centre of each lattice cell. The number of cells per direction is round(L / spacing) (at
 /// least 1) and the spacing is adjusted to fit, so the particle volumes add up to the box volume
-/// exactly and two boxes that share a face have particles spacing/2 from it on both sides.
+/// exactly and two boxes that share a face have particles spacing/2 from it on both sides. With
+/// even_count[d] the count along d is the nearest even number (lattice_point_count), so that the
+/// box's mid-plane normal to d lies between two layers (a symmetry plane through its centre).
 template <int Dim>
-LatticeFill<Dim> fill_box(const Vec<Dim>& min, const Vec<Dim>& max, double spacing);
+LatticeFill<Dim> fill_box(const Vec<Dim>& min, const Vec<Dim>& max, double spacing,
+                          const std::array<bool, 3>& even_count = {false, false, false});
 
 }  // namespace shard

@@ -21,9 +21,10 @@ namespace {
 
 /// A box: whole cells of fill_box for "lattice", the hcp lattice for "hcp" (2D and 3D).
 template <int Dim>
-PrimitiveFill<Dim> fill_box_shape(const BoxShape<Dim>& box, FillMethod fill, double spacing) {
+PrimitiveFill<Dim> fill_box_shape(const BoxShape<Dim>& box, FillMethod fill, double spacing,
+                                  const std::array<bool, 3>& even_count) {
   if (fill == FillMethod::lattice) {
-    const LatticeFill<Dim> cells = fill_box<Dim>(box.min, box.max, spacing);
+    const LatticeFill<Dim> cells = fill_box<Dim>(box.min, box.max, spacing, even_count);
     PrimitiveFill<Dim> result;
     result.x = cells.x;
     result.volume.assign(cells.x.size(), cells.particle_volume);
@@ -37,14 +38,17 @@ PrimitiveFill<Dim> fill_box_shape(const BoxShape<Dim>& box, FillMethod fill, dou
   refuse_fill(fill, box.describe());
 }
 
-/// A round shape on the cubic or hcp lattice, on rings (and shells), or relaxed (a sphere,
-/// cylinder, disc or annulus).
+/// A round shape on the cubic lattice with its pitch fitted to the bounding box (the end layers
+/// and the outermost points on the axes half a pitch inside the surface, LatticeLayout), on the
+/// hcp lattice, on rings (and shells), or relaxed (a sphere, cylinder, disc or annulus).
 template <class Shape>
 PrimitiveFill<Shape::dimension> fill_round_shape(const Shape& shape, FillMethod fill,
-                                                 double spacing) {
+                                                 double spacing,
+                                                 const std::array<bool, 3>& even_count) {
   switch (fill) {
     case FillMethod::lattice:
-      return fill_primitive_lattice(shape, LatticeType::cubic, spacing);
+      return fill_primitive_lattice(shape, LatticeType::cubic, spacing,
+                                    LatticeLayout{true, even_count});
     case FillMethod::hcp:
       return fill_primitive_lattice(shape, LatticeType::hcp, spacing);
     case FillMethod::polar:
@@ -108,13 +112,14 @@ auto visit_shape_spec(const ShapeSpec& shape, F&& f) {
 }
 
 template <int Dim>
-PrimitiveFill<Dim> fill_shape_spec(const ShapeSpec& shape, double spacing) {
+PrimitiveFill<Dim> fill_shape_spec(const ShapeSpec& shape, double spacing,
+                                   const std::array<bool, 3>& even_count) {
   return visit_shape_spec<Dim>(shape, [&](const auto& primitive) -> PrimitiveFill<Dim> {
     using Shape = std::decay_t<decltype(primitive)>;
     if constexpr (std::is_same_v<Shape, BoxShape<Dim>>) {
-      return fill_box_shape(primitive, shape.fill, spacing);
+      return fill_box_shape(primitive, shape.fill, spacing, even_count);
     } else {
-      return fill_round_shape(primitive, shape.fill, spacing);
+      return fill_round_shape(primitive, shape.fill, spacing, even_count);
     }
   });
 }
@@ -138,9 +143,10 @@ bool is_primitive_shape(ShapeType type) {
 }
 
 template <int Dim>
-PrimitiveFill<Dim> fill_primitive_body(const BodySpec& body) {
+PrimitiveFill<Dim> fill_primitive_body(const BodySpec& body,
+                                       const std::array<bool, 3>& even_count) {
   try {
-    return fill_shape_spec<Dim>(body.shape, body.spacing);
+    return fill_shape_spec<Dim>(body.shape, body.spacing, even_count);
   } catch (const std::invalid_argument& error) {
     throw std::invalid_argument("body '" + body.name + "': " + error.what());
   }
@@ -179,8 +185,8 @@ template StaggeredFill<1> stagger_primitive_body(const BodySpec&, int);
 template StaggeredFill<2> stagger_primitive_body(const BodySpec&, int);
 template StaggeredFill<3> stagger_primitive_body(const BodySpec&, int);
 
-template PrimitiveFill<1> fill_primitive_body(const BodySpec&);
-template PrimitiveFill<2> fill_primitive_body(const BodySpec&);
-template PrimitiveFill<3> fill_primitive_body(const BodySpec&);
+template PrimitiveFill<1> fill_primitive_body(const BodySpec&, const std::array<bool, 3>&);
+template PrimitiveFill<2> fill_primitive_body(const BodySpec&, const std::array<bool, 3>&);
+template PrimitiveFill<3> fill_primitive_body(const BodySpec&, const std::array<bool, 3>&);
 
 }  // namespace shard

@@ -3,6 +3,8 @@
 // cylinder, sphere, disc, annulus; docs/case-file.md): the shape from the body's ShapeSpec, filled
 // at the body's spacing by its fill method.
 
+#include <array>
+
 #include "shard/case/case_spec.hpp"
 #include "shard/preprocessor/primitive_fill.hpp"
 #include "shard/preprocessor/staggered_fill.hpp"
@@ -14,14 +16,19 @@ bool is_primitive_shape(ShapeType type);
 
 /// The particles of a body with a primitive shape. "lattice" fills a box or plate with fill_box
 /// (lattice_fill.hpp: the spacing adjusted in each direction so that whole cells fill it) and the
-/// round shapes with fill_primitive_lattice on the cubic lattice; "hcp" uses the hcp lattice
+/// round shapes with fill_primitive_lattice on the cubic lattice, its pitch fitted to the shape's
+/// bounding box in the same way (LatticeLayout::fit_pitch); `even_count` makes the lattice's
+/// point count even along the directions it names (LatticeLayout::even_count: a symmetry plane
+/// through the shape's centre then lies between two layers); "hcp" uses the hcp lattice
 /// (fill_primitive_lattice); "polar" the rings of polar_fill.hpp (cylinder, disc, annulus);
 /// "relaxed" the relaxed lattice of relaxed_fill.hpp (sphere, cylinder, disc, annulus). The
 /// volumes add up to the shape's exact volume. Throws std::invalid_argument, naming the body, for a
 /// shape or fill method this dimension does not take, a shape without volume, or a spacing that
 /// does not resolve the shape.
 template <int Dim>
-PrimitiveFill<Dim> fill_primitive_body(const BodySpec& body);
+PrimitiveFill<Dim> fill_primitive_body(const BodySpec& body,
+                                       const std::array<bool, 3>& even_count = {false, false,
+                                                                                false});
 
 /// A primitive shape's exact volume (m^Dim) and the box that bounds it, without filling it: what
 /// the run estimate (run_estimate.hpp) counts particles from.

@@ -12,12 +12,12 @@ namespace {
 
 /// The candidate points of a Dim-dimensional lattice over box.
 template <int Dim>
-std::vector<Vec<Dim>> lattice_candidates(LatticeType type, const BoxShape<Dim>& box,
-                                         double spacing) {
+std::vector<Vec<Dim>> lattice_candidates(LatticeType type, const BoxShape<Dim>& box, double spacing,
+                                         const LatticeLayout& layout) {
   if constexpr (Dim == 3) {
-    return lattice_points(type, box.min, box.max, spacing);
+    return lattice_points(type, box.min, box.max, spacing, layout);
   } else {
-    return lattice_points_2d(type, box.min, box.max, spacing);
+    return lattice_points_2d(type, box.min, box.max, spacing, layout);
   }
 }
 
@@ -42,11 +42,12 @@ void settle_volumes(PrimitiveFill<Dim>& fill, std::vector<double> shares, std::s
 
 template <class Shape>
 PrimitiveFill<Shape::dimension> fill_primitive_lattice(const Shape& shape, LatticeType type,
-                                                       double spacing) {
+                                                       double spacing,
+                                                       const LatticeLayout& layout) {
   constexpr int Dim = Shape::dimension;
   if (!(spacing > 0.0)) throw std::invalid_argument(shape.describe() + ": spacing must be > 0");
   PrimitiveFill<Dim> fill;
-  for (const Vec<Dim>& x : lattice_candidates<Dim>(type, shape.bounds(), spacing))
+  for (const Vec<Dim>& x : lattice_candidates<Dim>(type, shape.bounds(), spacing, layout))
     if (shape.contains(x)) fill.x.push_back(x);
   if (fill.x.empty())
     throw std::invalid_argument(shape.describe() + ": no lattice point at spacing " +
@@ -63,10 +64,15 @@ PrimitiveFill<Shape::dimension> fill_primitive_lattice(const Shape& shape, Latti
 template void settle_volumes(PrimitiveFill<2>&, std::vector<double>, std::string_view, double);
 template void settle_volumes(PrimitiveFill<3>&, std::vector<double>, std::string_view, double);
 
-template PrimitiveFill<2> fill_primitive_lattice(const BoxShape<2>&, LatticeType, double);
-template PrimitiveFill<3> fill_primitive_lattice(const BoxShape<3>&, LatticeType, double);
-template PrimitiveFill<3> fill_primitive_lattice(const CylinderShape&, LatticeType, double);
-template PrimitiveFill<3> fill_primitive_lattice(const SphereShape&, LatticeType, double);
-template PrimitiveFill<2> fill_primitive_lattice(const DiscShape&, LatticeType, double);
+template PrimitiveFill<2> fill_primitive_lattice(const BoxShape<2>&, LatticeType, double,
+                                                 const LatticeLayout&);
+template PrimitiveFill<3> fill_primitive_lattice(const BoxShape<3>&, LatticeType, double,
+                                                 const LatticeLayout&);
+template PrimitiveFill<3> fill_primitive_lattice(const CylinderShape&, LatticeType, double,
+                                                 const LatticeLayout&);
+template PrimitiveFill<3> fill_primitive_lattice(const SphereShape&, LatticeType, double,
+                                                 const LatticeLayout&);
+template PrimitiveFill<2> fill_primitive_lattice(const DiscShape&, LatticeType, double,
+                                                 const LatticeLayout&);
 
 }  // namespace shard

@@ -29,15 +29,17 @@ struct PrimitiveFill {
 };
 
 /// The lattice points of type (at nearest-neighbour distance spacing) that the shape contains,
-/// laid over its bounding box as lattice_points does: round(L / pitch) points per direction,
-/// centred, so that the cubic lattice covers a shape that is symmetric about its centre
-/// symmetrically. Each particle gets shape volume / particle count, so that the volumes add up to
+/// laid over its bounding box as lattice_points does with `layout`: round(L / pitch) points per
+/// direction (even where the layout asks), centred, so that the cubic lattice covers a shape that
+/// is symmetric about its centre symmetrically. Each particle gets shape volume / particle count,
+/// so that the volumes add up to
 /// the exact volume. Throws std::invalid_argument for spacing <= 0, when no point falls inside,
 /// or when the raw volume is more than 50 % off (fill_resolution.hpp).
 /// Defined for BoxShape<2>, BoxShape<3>, CylinderShape, SphereShape and DiscShape.
 template <class Shape>
 PrimitiveFill<Shape::dimension> fill_primitive_lattice(const Shape& shape, LatticeType type,
-                                                       double spacing);
+                                                       double spacing,
+                                                       const LatticeLayout& layout = {});
 
 /// Completes a fill whose particles fill.x have their shares of the shape's volume in shares
 /// (m^Dim each): refuses it, as fill_primitive_lattice does, when fill.raw_volume is more than
