@@ -98,6 +98,29 @@ add_test(NAME sample_taylor_bar_johnson_cook_quarter_tl_summary
 set_tests_properties(sample_taylor_bar_johnson_cook_quarter_tl_summary PROPERTIES
   DEPENDS sample_taylor_bar_johnson_cook_quarter_tl_ci LABELS "sample"
   PASS_REGULAR_EXPRESSION "final length +1[67][.][0-9]+ mm = 0[.]6[4-9][0-9] L0.*PASS")
+# D4 and D5, published Taylor tests of other metals (4340 steel at 208 m/s, 6061-T6 aluminium at
+# 200 m/s) with D1's total-Lagrangian settings, quarter model at 4 spacings across the radius
+# (taylor-bar-4340-steel-quarter-tl.toml and taylor-bar-al6061-quarter-tl.toml at twice the
+# spacing; README.md): the final length within 3 % of the measured one (PASS), the face diameter
+# in the band these settings give (steel 9.8 mm, 11.7 % short of the experiment: the model's
+# figure, README.md; aluminium 8.4 mm).
+shard_add_sample_test(taylor_bar_4340_steel_quarter_tl_ci
+  taylor-bar/taylor-bar-4340-steel-quarter-tl-ci.toml)
+add_test(NAME sample_taylor_bar_4340_steel_quarter_tl_summary
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/taylor-bar/measure.sh $<TARGET_FILE:shard>
+    ${CMAKE_CURRENT_BINARY_DIR}/taylor_bar_4340_steel_quarter_tl_ci/taylor-bar-4340-steel-quarter-tl.h5
+    0.0009525 d4)
+set_tests_properties(sample_taylor_bar_4340_steel_quarter_tl_summary PROPERTIES
+  DEPENDS sample_taylor_bar_4340_steel_quarter_tl_ci LABELS "sample"
+  PASS_REGULAR_EXPRESSION "final length +22[.][0-9]+ mm = 0[.]8[89][0-9] L0[^\n]*PASS\n  impact-face diameter +(9[.][5-9]|10[.][0-2])[0-9]* mm")
+shard_add_sample_test(taylor_bar_al6061_quarter_tl_ci taylor-bar/taylor-bar-al6061-quarter-tl-ci.toml)
+add_test(NAME sample_taylor_bar_al6061_quarter_tl_summary
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/taylor-bar/measure.sh $<TARGET_FILE:shard>
+    ${CMAKE_CURRENT_BINARY_DIR}/taylor_bar_al6061_quarter_tl_ci/taylor-bar-al6061-quarter-tl.h5
+    0.0007875 d5)
+set_tests_properties(sample_taylor_bar_al6061_quarter_tl_summary PROPERTIES
+  DEPENDS sample_taylor_bar_al6061_quarter_tl_ci LABELS "sample"
+  PASS_REGULAR_EXPRESSION "final length +28[.][0-9]+ mm = 0[.]8[89][0-9] L0[^\n]*PASS\n  impact-face diameter +8[.][2-6][0-9]* mm")
 # D1 in hexahedral finite elements, quarter model (taylor-bar-quarter-fe.toml at 0.4 mm; about 20 s
 # on one thread); tests/verification/test_taylor_bar_fe checks its figures.
 shard_add_sample_test(taylor_bar_quarter_fe_ci taylor-bar/taylor-bar-quarter-fe-ci.toml)

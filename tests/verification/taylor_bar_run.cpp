@@ -41,9 +41,11 @@ TaylorBarResult run_taylor_bar(const std::string& case_file, const std::string& 
     radius = std::max(radius, std::hypot(p.x[i][0], p.x[i][1]));
     momentum += p.m[i] * p.v[i];
   }
-  result.length = top + 0.5 * spacing;
-  result.radius = radius + 0.5 * spacing;
   result.lowest_gap = lowest_gap();
+  // A bar that has sprung back off the wall by the end is measured from its own lowest layer.
+  result.length =
+      top + 0.5 * spacing - std::max(0.0, result.lowest_gap - result.lowest_initial_gap);
+  result.radius = radius + 0.5 * spacing;
   result.energy_change =
       (simulation.diagnostics().total_energy() - initial_energy) / initial_energy;
   result.final_kinetic_energy = simulation.diagnostics().kinetic_energy;

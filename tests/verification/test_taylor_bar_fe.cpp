@@ -3,8 +3,9 @@
 // planes x = 0 and y = 0) meshed with the O-grid of about 0.4 mm (5265 one-point hexahedra with
 // the Flanagan-Belytschko stiffness hourglass control), bilinear copper on the rigid frictionless
 // wall at 227 m/s, 80 us. Measured on the nodes, which lie on the bar's surface: the final length
-// is the highest node, the mushroom radius the largest distance of a node from the axis (no half
-// spacing: samples/taylor-bar/measure-fe.sh measures the same way).
+// is the highest node less the lowest one's rise off the wall, the mushroom radius the largest
+// distance of a node from the axis (no half spacing: samples/taylor-bar/measure.sh --fe-part
+// measures the same way).
 // Tolerances: the length within D1's 3 % (measured -2.1 %); the radius converges from below
 // (-28 %, -13.0 %, -4.6 % at 0.8, 0.4, 0.267 mm: samples/taylor-bar/README.md, "FE"), so at this
 // resolution it is held within 15 % and below the reference: a radius above it, or a length
@@ -53,16 +54,19 @@ TEST(TaylorBarFe, HexahedralQuarterAtCiResolution) {
     radius = std::max(radius, std::hypot(mesh.x[n].x(), mesh.x[n].y()));
     lowest = std::min(lowest, mesh.x[n].z());
   }
+  // The nodes start on the wall (z = 0): a bar that has sprung back off it is measured from its
+  // lowest node, as samples/taylor-bar/measure.sh does.
+  const double length = top - std::max(0.0, lowest);
   const HexSolidEnergies energies = bar.energies();
   const double change = (simulation.diagnostics().total_energy() - initial_energy) / initial_energy;
   std::printf(
       "D1 FE quarter, %zu hexahedra, %ld steps: length %.3f mm (%+.2f %%), radius %.3f mm "
       "(%+.2f %%); kinetic %.4f J of %.3f J, internal %.3f J, hourglass %.4f J (%.2f %% of the "
       "internal), total energy change %+.4f\n",
-      mesh.element_count(), simulation.step_index(), top * 1e3, 100.0 * (top / 0.0215 - 1.0),
+      mesh.element_count(), simulation.step_index(), length * 1e3, 100.0 * (length / 0.0215 - 1.0),
       radius * 1e3, 100.0 * (radius / 0.0071 - 1.0), energies.kinetic, kinetic, energies.internal,
       energies.hourglass, 100.0 * energies.hourglass / energies.internal, change);
-  EXPECT_NEAR(top / 0.0215, 1.0, 0.03);
+  EXPECT_NEAR(length / 0.0215, 1.0, 0.03);
   EXPECT_LT(radius, 0.0071) << "the radius converges from below";
   EXPECT_NEAR(radius / 0.0071, 1.0, 0.15);
   EXPECT_LE(change, 0.0) << "the wall only takes energy";
