@@ -15,9 +15,9 @@ if(Gmsh_FOUND AND NOT TARGET Gmsh::Gmsh)
     INTERFACE_INCLUDE_DIRECTORIES "${GMSH_INCLUDE_DIR}")
 endif()
 
-# CGAL 5.5 is header-only and heavy to compile: it is used in exactly four translation units,
-# triangle_mesh_reader.cpp, mesh_self_intersections.cpp, surface_inside_test.cpp and
-# surface_distance.cpp.
+# CGAL 5.5 is header-only and heavy to compile: it is used in exactly five translation units,
+# triangle_mesh_reader.cpp, mesh_self_intersections.cpp, surface_inside_test.cpp,
+# surface_distance.cpp and outline_distance.cpp.
 find_package(CGAL REQUIRED)
 set_package_properties(CGAL PROPERTIES TYPE REQUIRED URL "https://www.cgal.org"
   PURPOSE "STL, OBJ, OFF and PLY import and inside tests (preprocessor)")
@@ -34,6 +34,7 @@ add_library(shard_preprocessor
   src/shard/preprocessor/volume_mesh.cpp
   src/shard/preprocessor/area_mesh.cpp
   src/shard/preprocessor/planar_inside_test.cpp
+  src/shard/preprocessor/planar_outline.cpp
   src/shard/preprocessor/placement.cpp
   src/shard/preprocessor/gmsh_import.cpp
   src/shard/preprocessor/triangle_mesh_check.cpp
@@ -44,6 +45,7 @@ add_library(shard_preprocessor
   src/shard/preprocessor/mesh_self_intersections.cpp
   src/shard/preprocessor/surface_inside_test.cpp
   src/shard/preprocessor/surface_distance.cpp
+  src/shard/preprocessor/outline_distance.cpp
   src/shard/preprocessor/primitive_distance.cpp
   src/shard/preprocessor/level_set_grid.cpp
   src/shard/preprocessor/particle_relaxation.cpp

@@ -24,5 +24,9 @@ shard_add_test(test_polygon_triangulation SOURCES test_polygon_triangulation.cpp
 find_package(CGAL REQUIRED)
 shard_add_test(test_off_file SOURCES test_off_file.cpp LABELS unit LIBRARIES CGAL::CGAL)
 # The body-fitted particle relaxation and the relaxed fill (meshes written by the tests).
-shard_add_test(test_particle_relaxation SOURCES test_particle_relaxation.cpp LABELS unit)
+shard_add_test(test_particle_relaxation SOURCES test_particle_relaxation.cpp LABELS unit
+  LIBRARIES Gmsh::Gmsh)
+# The outline of a 2D mesh, its signed distance (CGAL) and its area on mirror lines.
+shard_add_test(test_planar_outline SOURCES test_planar_outline.cpp LABELS unit
+  LIBRARIES Gmsh::Gmsh)
 shard_add_test(test_fe_tie_case SOURCES test_fe_tie_case.cpp LABELS unit)

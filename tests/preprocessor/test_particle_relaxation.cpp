@@ -5,7 +5,9 @@
 // without the surface's half support the outer layer drifts out onto the surface; a cylinder's
 // relaxed eighth, mirrored, gives a fill whose mirror image in its mid plane and in the planes
 // through its axis is the fill itself; a file on symmetry planes relaxes its modelled side; and
-// the same hold in 2D (plane strain) for a disc, an annulus and a square.
+// the same hold in 2D (plane strain) for a disc, an annulus and a square, and for 2D geometry files
+// (a disc, an annulus and an L-shape as Gmsh meshes them, relaxed in their outline), whole and on
+// mirror lines.
 
 #include "shard/preprocessor/particle_relaxation.hpp"
 
@@ -17,8 +19,10 @@
 
 #include "geometry_test_support.hpp"
 #include "shard/preprocessor/clipped_volume.hpp"
+#include "shard/preprocessor/outline_distance.hpp"
 #include "shard/preprocessor/primitive_distance.hpp"
 #include "shard/preprocessor/relaxed_fill.hpp"
+#include "shard/preprocessor/shape_fill.hpp"
 #include "shard/preprocessor/surface_distance.hpp"
 
 namespace shard {
@@ -357,6 +361,198 @@ TEST(ParticleRelaxation, AnnulusFitsBothOutlines) {
     Vec<2> normal;
     EXPECT_LE(outline(x, normal), 1e-9 * s) << "a particle outside the annulus";
   }
+}
+
+/// A Gmsh script (OpenCASCADE) of one planar face, loaded as a 2D body's shape at spacing s (Gmsh
+/// meshes it with elements of the spacing, gmsh_import.hpp).
+PlanarShape planar_geo(const ScratchDirectory& dir, const std::string& name,
+                       const std::string& face, double s) {
+  test::write_text(dir / name, "SetFactory(\"OpenCASCADE\");\n" + face);
+  GeometryOptions options;
+  options.spacing = s;
+  return load_planar_shape(dir / name, options);
+}
+
+/// The relative error of the lattice's area (points x s^2) against the shape's, before scaling.
+double lattice_area_error(const AreaFill& lattice, const PlanarShape& shape) {
+  return lattice.raw_area / shape.area - 1.0;
+}
+
+/// sum of the areas
+double total_area(const AreaFill& fill) {
+  double total = 0.0;
+  for (const double a : fill.area)
+    total += a;
+  return total;
+}
+
+// The disc of radius 10 s as a 2D geometry file (a `.geo` disk, meshed by Gmsh with edges of
+// about s: a 63-gon whose chords lie s^2 / 8R = s / 80 inside the circle at most), relaxed whole
+// in its outline. Its square lattice is the primitive disc's (the points (i + 1/2) s from the
+// centre: the mesh's box is the disc's to the chords' sagitta), so the fill must match the
+// primitive's relaxed quadrants (DiscOutlineFitsAndWithoutTheSurfaceTermDrifts) within what the
+// polygon and the whole relaxation against mirrored quadrants change: the outer layer's RMS within
+// 0.03 spacings of the primitive's (about twice the sagitta plus the layer's own scatter), the
+// kernel area error within 0.5 % of it. The surface RMS falls to under 0.6 of the lattice's, the
+// areas add up to the exact (CAD) area, and no particle leaves the outline. Measured (Release, one
+// thread): see docs/preprocessor.md, "Relaxed fill".
+TEST(ParticleRelaxation, DiscFileFitsItsOutlineAsThePrimitiveDiscDoes) {
+  ScratchDirectory dir;
+  const double s = 0.1;
+  const PlanarShape shape = planar_geo(dir, "disc.geo", "Disk(1) = {0.3, -0.2, 0, 1.0};\n", s);
+  EXPECT_EQ(shape.area_source, VolumeSource::cad);
+  const AreaFill fill = fill_relaxed(shape, s);
+  ASSERT_TRUE(fill.relaxation);
+  const RelaxationReport& r = *fill.relaxation;
+  print("disc file", r, fill.x.size());
+  const AreaFill lattice = fill_area_lattice(shape, LatticeType::cubic, s);
+  const OutlineDistance outline(outline_of(shape.mesh));
+  EXPECT_DOUBLE_EQ(surface_error(lattice.x, s, outline).rms, r.surface_before.rms);
+  std::printf("[ info ] disc file: lattice area error %+.4f, kernel area error %+.4f\n",
+              lattice_area_error(lattice, shape), r.volume_error);
+  EXPECT_LT(r.residual_after, 0.1 * r.residual_before);
+  EXPECT_LT(r.surface_after.rms, 0.6 * r.surface_before.rms);
+  EXPECT_NEAR(total_area(fill), shape.area, 1e-9 * shape.area);
+  EXPECT_EQ(fill.shape_area, shape.area);
+  const DiscShape disc(Vec<2>(0.3, -0.2), 1.0);
+  const PrimitiveFill<2> primitive = fill_relaxed(disc, s);
+  EXPECT_EQ(fill.x.size(), primitive.x.size());
+  EXPECT_NEAR(r.surface_after.rms, primitive.relaxation->surface_after.rms, 0.03);
+  EXPECT_NEAR(r.volume_error, primitive.relaxation->volume_error, 0.005);
+  const DiscDistance circle(disc);
+  for (const Vec<2>& x : fill.x) {
+    Vec<2> normal;
+    EXPECT_LE(outline(x, normal), 1e-9 * s) << "a particle outside the outline";
+    EXPECT_LE(circle(x, normal), 1e-9 * s) << "a particle outside the disc";
+  }
+}
+
+// The annulus of radii 1 and 0.6 at 0.05 (a ring eight spacings wide) as a `.geo` disk minus a
+// disk, relaxed in both its outlines: the RMS falls to under 0.6 of the lattice's, the kernel
+// area error is smaller than the lattice's, and both come within 0.03 spacings, resp. 0.5 %, of
+// the primitive annulus's relaxed fill (AnnulusFitsBothOutlines; the polygons' sagitta is s / 160
+// outside, s / 96 at the hole).
+TEST(ParticleRelaxation, AnnulusFileFitsBothOutlinesAsThePrimitiveDoes) {
+  ScratchDirectory dir;
+  const double s = 0.05;
+  const PlanarShape shape = planar_geo(dir, "ring.geo",
+                                       "Disk(1) = {0, 0, 0, 1.0};\nDisk(2) = {0, 0, 0, 0.6};\n"
+                                       "BooleanDifference{ Surface{1}; Delete; }{ Surface{2}; "
+                                       "Delete; }\n",
+                                       s);
+  const AreaFill fill = fill_relaxed(shape, s);
+  const RelaxationReport& r = *fill.relaxation;
+  print("annulus file", r, fill.x.size());
+  const AreaFill lattice = fill_area_lattice(shape, LatticeType::cubic, s);
+  std::printf("[ info ] annulus file: lattice area error %+.4f, kernel area error %+.4f\n",
+              lattice_area_error(lattice, shape), r.volume_error);
+  EXPECT_LT(r.surface_after.rms, 0.6 * r.surface_before.rms);
+  EXPECT_LT(std::abs(r.volume_error), std::abs(lattice_area_error(lattice, shape)));
+  EXPECT_NEAR(total_area(fill), shape.area, 1e-9 * shape.area);
+  const DiscShape annulus(Vec<2>::Zero(), 1.0, 0.6);
+  const PrimitiveFill<2> primitive = fill_relaxed(annulus, s);
+  EXPECT_NEAR(r.surface_after.rms, primitive.relaxation->surface_after.rms, 0.03);
+  EXPECT_NEAR(r.volume_error, primitive.relaxation->volume_error, 0.005);
+  const OutlineDistance outline(outline_of(shape.mesh));
+  for (const Vec<2>& x : fill.x) {
+    Vec<2> normal;
+    EXPECT_LE(outline(x, normal), 1e-9 * s) << "a particle outside the outline";
+  }
+}
+
+/// The exact inside test of the L-shape [0, 2] x [0, 1] + [0, 1] x [0, 2]: the signed distance
+/// of the union of its two rectangles (the smaller of theirs), <= 0 inside.
+double l_shape_phi(const Vec<2>& x) {
+  const auto box = [&](const Vec<2>& lo, const Vec<2>& hi) {
+    const Vec<2> c = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+    const Vec<2> q = (x - c).cwiseAbs() - half;
+    return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+  };
+  return std::min(box({0, 0}, {2, 1}), box({0, 0}, {1, 2}));
+}
+
+// A non-convex outline: the L-shape of arms 1 wide and 2 long (area 3), turned by 30 degrees so
+// that the square lattice cuts its edges in a staircase, as a `.msh` of Gmsh's triangles, at s =
+// 0.05. Relaxed whole: no particle leaves the L (checked by the exact union of its rectangles in
+// the L's own frame, not by the outline's distance), the outer layer's RMS falls to under 0.6 of
+// the lattice's, the areas add up to 3. On the mirror line through the lower arm's middle (the
+// L's y = 0.5; its modelled side the upper arm and the lower arm's upper half, area 2): the same,
+// every particle more than a quarter spacing from the line (the case builder's rule). There the
+// lattice is laid in the line's frame, along the L's edges and half a spacing in from them, which
+// the relaxation cannot much improve: the RMS stays under 0.1 (a flat layer settles 0.475 s in,
+// docs/preprocessor.md; the rest is the corners).
+TEST(ParticleRelaxation, LShapeFileKeepsEveryParticleInsideWholeAndOnAMirrorLine) {
+  ScratchDirectory dir;
+  const double s = 0.05, turn = std::numbers::pi / 6.0;
+  const Eigen::Rotation2D<double> rotation(turn);
+  test::write_with_gmsh(
+      dir / "l.msh",
+      [&] {
+        const Vec<2> corners[6] = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
+        std::vector<int> points, lines;
+        for (const Vec<2>& c : corners) {
+          const Vec<2> x = rotation * c;
+          points.push_back(gmsh::model::occ::addPoint(x[0], x[1], 0));
+        }
+        for (std::size_t k = 0; k < points.size(); ++k)
+          lines.push_back(gmsh::model::occ::addLine(points[k], points[(k + 1) % points.size()]));
+        gmsh::model::occ::addPlaneSurface({gmsh::model::occ::addCurveLoop(lines)});
+        gmsh::option::setNumber("Mesh.MeshSizeMax", 0.1);
+      },
+      2);
+  const PlanarShape shape = load_planar_shape(dir / "l.msh", {});
+  EXPECT_NEAR(shape.area, 3.0, 1e-12);
+  for (const int lines : {0, 1}) {
+    RelaxationOptions options;
+    const Vec<2> point = rotation * Vec<2>(0, 0.5), normal = rotation * Vec<2>(0, 1);
+    if (lines == 1)
+      options.mirrors.push_back({Vec<3>(point[0], point[1], 0), Vec<3>(normal[0], normal[1], 0)});
+    const AreaFill fill = fill_relaxed(shape, s, options);
+    const RelaxationReport& r = *fill.relaxation;
+    print(lines == 0 ? "L-shape file" : "L-shape file on a mirror line", r, fill.x.size());
+    const double part = lines == 0 ? 3.0 : 2.0;
+    EXPECT_NEAR(fill.shape_area, part, 1e-12);
+    EXPECT_NEAR(total_area(fill), part, 1e-9 * part);
+    if (lines == 0)
+      EXPECT_LT(r.surface_after.rms, 0.6 * r.surface_before.rms);
+    else
+      EXPECT_LT(r.surface_after.rms, 0.1);
+    EXPECT_LT(std::abs(r.volume_error), 0.03);
+    for (const Vec<2>& x : fill.x) {
+      const Vec<2> local = rotation.inverse() * x;
+      ASSERT_LE(l_shape_phi(local), 1e-9 * s) << "a particle outside the L at " << x.transpose();
+      if (lines == 1) ASSERT_GT(local[1], 0.5 + 0.25 * s) << "a particle behind the line";
+    }
+  }
+}
+
+// The disc file on the two mirror lines through its centre: its quadrant is laid on the
+// primitive's lattice ((i + 1/2) s from the lines) and relaxed on the same mirrors, so it matches
+// the primitive disc's relaxed quadrant: the same count (79), the RMS within 0.03 spacings; its
+// areas add up to the clipped outline's area scaled to the CAD disc's, a quarter of pi R^2 to
+// within the mesh's asymmetry between quadrants (< 1e-3: the 63-gon's whole deficit is 0.17 %).
+TEST(ParticleRelaxation, DiscFileOnMirrorLinesMatchesThePrimitiveQuadrant) {
+  ScratchDirectory dir;
+  const double s = 0.1;
+  const PlanarShape shape = planar_geo(dir, "disc.geo", "Disk(1) = {0.3, -0.2, 0, 1.0};\n", s);
+  RelaxationOptions options;
+  options.mirrors = {{Vec<3>(0.3, 0, 0), Vec<3>::UnitX()}, {Vec<3>(0, -0.2, 0), Vec<3>::UnitY()}};
+  const AreaFill fill = fill_relaxed(shape, s, options);
+  const RelaxationReport& r = *fill.relaxation;
+  print("disc file, quadrant", r, fill.x.size());
+  const PrimitiveFill<2> primitive = fill_relaxed(DiscShape(Vec<2>(0.3, -0.2), 1.0), s);
+  EXPECT_EQ(4 * fill.x.size(), primitive.x.size());
+  EXPECT_NEAR(r.surface_after.rms, primitive.relaxation->surface_after.rms, 0.03);
+  EXPECT_NEAR(fill.shape_area, 0.25 * std::numbers::pi, 1e-3 * 0.25 * std::numbers::pi);
+  EXPECT_NEAR(total_area(fill), fill.shape_area, 1e-9 * fill.shape_area);
+  for (const Vec<2>& x : fill.x) {
+    EXPECT_GT(x[0], 0.3 + 0.25 * s);
+    EXPECT_GT(x[1], -0.2 + 0.25 * s);
+    EXPECT_LE((x - Vec<2>(0.3, -0.2)).norm(), 1.0);
+  }
+  // A line that leaves nothing of the shape is refused.
+  options.mirrors = {{Vec<3>(2.0, 0, 0), Vec<3>::UnitX()}};
+  EXPECT_THROW(fill_relaxed(shape, s, options), std::invalid_argument);
 }
 
 /// The exact signed distance of the square [0, L]^2.

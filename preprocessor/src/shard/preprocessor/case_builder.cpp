@@ -73,6 +73,17 @@ BodyFill<Dim> staggered_body_fill(const BodySpec& body, std::vector<std::int32_t
   return fill;
 }
 
+/// The case's symmetry planes as the mirrors of a relaxed fill of a geometry file (in 2D, lines:
+/// their normals lie in the plane).
+RelaxationOptions relaxation_on_symmetry_planes(const CaseSpec& spec) {
+  RelaxationOptions relaxation;
+  for (const BoundarySpec& boundary : spec.boundaries)
+    if (boundary.type == BoundaryType::symmetry_plane)
+      relaxation.mirrors.push_back(
+          {first_components<3>(boundary.point), first_components<3>(boundary.normal).normalized()});
+  return relaxation;
+}
+
 /// A geometry file, placed and filled as its shape says (shape_fill.hpp); 3D only. A relaxed fill
 /// in a case with symmetry planes fills and relaxes only the modelled side, with the planes as
 /// mirrors (relaxed_fill.hpp).
@@ -86,11 +97,7 @@ BodyFill<3> fill_file_shape(const BodySpec& body, const CaseSpec& spec) {
   options.volume_mesh = method == FillMethod::mesh;
   options.repair = shape.repair;
   const Geometry geometry = load_geometry(shape.path, options);
-  RelaxationOptions relaxation;
-  for (const BoundarySpec& boundary : spec.boundaries)
-    if (boundary.type == BoundaryType::symmetry_plane)
-      relaxation.mirrors.push_back(
-          {first_components<3>(boundary.point), first_components<3>(boundary.normal).normalized()});
+  const RelaxationOptions relaxation = relaxation_on_symmetry_planes(spec);
   ShapeFill fill = method == FillMethod::relaxed && !relaxation.mirrors.empty()
                        ? fill_relaxed(geometry, body.spacing, relaxation)
                        : fill_shape(geometry, method, body.spacing);
@@ -106,9 +113,10 @@ BodyFill<3> fill_particles_shape(const BodySpec& body) {
   return {std::move(set.x), std::move(set.volume)};
 }
 
-/// A planar shape (plane strain): on a square or hexagonal lattice, or one particle per cell of
-/// its 2D mesh with the cell's area.
-BodyFill<2> fill_area_file_shape(const BodySpec& body) {
+/// A planar shape (plane strain): on a square or hexagonal lattice, one particle per cell of its
+/// 2D mesh with the cell's area, or relaxed in its outline (on the case's symmetry planes, only
+/// the modelled side, with the planes as mirror lines: relaxed_fill.hpp).
+BodyFill<2> fill_area_file_shape(const BodySpec& body, const CaseSpec& spec) {
   const ShapeSpec& shape = body.shape;
   GeometryOptions options;
   options.placement = {shape.scale, {0.0, 0.0, 0.0}, shape.translate};
@@ -116,18 +124,15 @@ BodyFill<2> fill_area_file_shape(const BodySpec& body) {
   options.spacing = body.spacing;
   const PlanarShape planar = load_planar_shape(shape.path, options);
   const FillMethod method = shape.fill;
-  if (method == FillMethod::relaxed)
-    throw std::invalid_argument(
-        "body '" + body.name +
-        "': the relaxed fill takes no planar geometry file (in 2D it fills discs "
-        "and annuli)");
   AreaFill fill =
-      method == FillMethod::mesh
+      method == FillMethod::relaxed
+          ? fill_relaxed(planar, body.spacing, relaxation_on_symmetry_planes(spec))
+      : method == FillMethod::mesh
           ? fill_area_mesh(planar.mesh)
           : fill_area_lattice(planar,
                               method == FillMethod::hcp ? LatticeType::hcp : LatticeType::cubic,
                               body.spacing);
-  return {std::move(fill.x), std::move(fill.area)};
+  return {std::move(fill.x), std::move(fill.area), fill.relaxation};
 }
 
 template <int Dim>
@@ -143,7 +148,7 @@ BodyFill<Dim> fill_body(const BodySpec& body, const CaseSpec& spec) {
       return {std::move(fill.x), std::move(fill.volume), fill.relaxation};
     }
     case ShapeType::file:
-      if constexpr (Dim == 2) return fill_area_file_shape(body);
+      if constexpr (Dim == 2) return fill_area_file_shape(body, spec);
       if constexpr (Dim == 3) return fill_file_shape(body, spec);
       break;
     case ShapeType::particles:

@@ -61,4 +61,34 @@ double clipped_volume(const TriangleSurface& surface, std::span<const MirrorPlan
   return six_volume / 6.0;
 }
 
+double clipped_area(const PlanarOutline& outline, std::span<const MirrorPlane> lines) {
+  if (lines.empty()) return enclosed_area(outline);
+  if (lines.size() > 2) throw std::invalid_argument("mirror lines: at most two");
+  for (const MirrorPlane& line : lines)
+    if (line.normal[2] != 0.0)
+      throw std::invalid_argument("mirror lines: the normal must lie in the plane");
+  const Vec<2> o = common_point(lines, lines.front().point).head<2>();
+  double twice_area = 0.0;
+  for (const std::vector<Vec<2>>& loop : outline.loops) {
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      // The edge's part on the modelled side of every line: a segment, or nothing.
+      Vec<2> a = loop[k] - o, b = loop[(k + 1) % loop.size()] - o;
+      bool kept = true;
+      for (const MirrorPlane& line : lines) {
+        const Vec<2> n = line.normal.head<2>();
+        const double p = (line.point.head<2>() - o).dot(n);
+        const double da = a.dot(n) - p, db = b.dot(n) - p;
+        if (da < 0.0 && db < 0.0) {
+          kept = false;
+          break;
+        }
+        if (da < 0.0) a += (da / (da - db)) * (b - a);
+        if (db < 0.0) b += (db / (db - da)) * (a - b);
+      }
+      if (kept) twice_area += a[0] * b[1] - a[1] * b[0];
+    }
+  }
+  return 0.5 * twice_area;
+}
+
 }  // namespace shard

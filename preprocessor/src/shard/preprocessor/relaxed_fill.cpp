@@ -10,6 +10,8 @@
 #include "shard/preprocessor/clipped_volume.hpp"
 #include "shard/preprocessor/fill_resolution.hpp"
 #include "shard/preprocessor/lattice_points.hpp"
+#include "shard/preprocessor/outline_distance.hpp"
+#include "shard/preprocessor/planar_inside_test.hpp"
 #include "shard/preprocessor/primitive_distance.hpp"
 #include "shard/preprocessor/surface_distance.hpp"
 #include "shard/preprocessor/surface_inside_test.hpp"
@@ -18,45 +20,59 @@ namespace shard {
 
 namespace {
 
-/// The mirrors' normals completed to an orthonormal frame: the normals first, then (one mirror)
-/// the coordinate direction most nearly perpendicular to it, made perpendicular, and their cross
-/// product.
-std::array<Vec<3>, 3> mirror_frame(const std::vector<MirrorPlane>& mirrors) {
-  std::array<Vec<3>, 3> e;
+/// The mirrors' normals completed to an orthonormal frame of Dim directions: the normals first
+/// (in 2D their first two components), then with one mirror in 3D the coordinate direction most
+/// nearly perpendicular to it, made perpendicular, and the cross product of the first two; with
+/// one mirror in 2D the normal turned by a right angle.
+template <int Dim>
+std::array<Vec<Dim>, Dim> mirror_frame(const std::vector<MirrorPlane>& mirrors) {
+  std::array<Vec<Dim>, Dim> e;
   for (std::size_t d = 0; d < mirrors.size(); ++d)
-    e[d] = mirrors[d].normal;
-  if (mirrors.size() == 1) {
-    int least = 0;
-    e[0].cwiseAbs().minCoeff(&least);
-    e[1] = (Vec<3>::Unit(least) - e[0][least] * e[0]).normalized();
+    e[d] = mirrors[d].normal.head<Dim>();
+  if constexpr (Dim == 3) {
+    if (mirrors.size() == 1) {
+      int least = 0;
+      e[0].cwiseAbs().minCoeff(&least);
+      e[1] = (Vec<3>::Unit(least) - e[0][least] * e[0]).normalized();
+    }
+    if (mirrors.size() < 3) e[2] = e[0].cross(e[1]);
+  } else {
+    if (mirrors.size() == 1) e[1] = Vec<2>(-e[0][1], e[0][0]);
   }
-  if (mirrors.size() < 3) e[2] = e[0].cross(e[1]);
   return e;
 }
 
-/// The cubic lattice on the modelled side of the mirrors, in their frame (mirror_frame) about
-/// the point o common to them nearest the surface's box centre: at o + s (i + 1/2) e_d along a
-/// mirror's normal (i >= 0, up to the surface's extent), and along the other directions
-/// round(extent / s) points centred on the surface's extent, as lattice_points lays them; those
-/// inside the surface (SurfaceInsideTest).
-ShapeFill mirrored_lattice(const Geometry& geometry, double spacing,
-                           const std::vector<MirrorPlane>& mirrors) {
+/// The cubic (2D: square) lattice on the modelled side of the mirrors, in their frame
+/// (mirror_frame) about the point o common to them nearest the centre of the vertices' box: at
+/// o + s (i + 1/2) e_d along a mirror's normal (i >= 0, up to the vertices' extent), and along the
+/// other directions round(extent / s) points centred on the vertices' extent, as lattice_points
+/// lays them. The candidates the caller's inside test keeps; `what` names the shape in messages.
+template <int Dim>
+std::vector<Vec<Dim>> modelled_side_lattice(std::span<const Vec<Dim>> vertices, double spacing,
+                                            const std::vector<MirrorPlane>& mirrors,
+                                            const std::string& what) {
   if (!(spacing > 0.0)) throw std::invalid_argument("fill_relaxed: spacing must be > 0");
-  const auto [box_min, box_max] = bounding_box(geometry.surface);
-  const Vec<3> o = common_point(mirrors, 0.5 * (box_min + box_max));
-  const std::array<Vec<3>, 3> e = mirror_frame(mirrors);
-  std::array<double, 3> lo, hi;
+  Vec<Dim> box_min = vertices.front(), box_max = box_min;
+  for (const Vec<Dim>& v : vertices) {
+    box_min = box_min.cwiseMin(v);
+    box_max = box_max.cwiseMax(v);
+  }
+  Vec<3> centre = Vec<3>::Zero();
+  centre.head<Dim>() = 0.5 * (box_min + box_max);
+  const Vec<Dim> o = common_point(mirrors, centre).head<Dim>();
+  const std::array<Vec<Dim>, Dim> e = mirror_frame<Dim>(mirrors);
+  std::array<double, Dim> lo, hi;
   lo.fill(std::numeric_limits<double>::infinity());
   hi.fill(-std::numeric_limits<double>::infinity());
-  for (const Vec<3>& v : geometry.surface.vertices)
-    for (int d = 0; d < 3; ++d) {
+  for (const Vec<Dim>& v : vertices)
+    for (int d = 0; d < Dim; ++d) {
       lo[d] = std::min(lo[d], (v - o).dot(e[d]));
       hi[d] = std::max(hi[d], (v - o).dot(e[d]));
     }
-  std::array<long, 3> count;
-  std::array<double, 3> first;  // the first point's coordinate along e_d
+  std::array<long, Dim> count;
+  std::array<double, Dim> first;  // the first point's coordinate along e_d
   double points = 1.0;
-  for (int d = 0; d < 3; ++d) {
+  for (int d = 0; d < Dim; ++d) {
     if (d < static_cast<int>(mirrors.size())) {
       count[d] = hi[d] > 0.0 ? static_cast<long>(std::ceil(hi[d] / spacing)) : 0;
       first[d] = 0.5 * spacing;
@@ -67,16 +83,41 @@ ShapeFill mirrored_lattice(const Geometry& geometry, double spacing,
     points *= static_cast<double>(count[d]);
   }
   if (points > kMaxLatticePoints)
-    throw std::invalid_argument(geometry.file.string() + ": spacing " + std::to_string(spacing) +
+    throw std::invalid_argument(what + ": spacing " + std::to_string(spacing) +
                                 " m would make more than 2e9 lattice points");
-  std::vector<Vec<3>> candidates;
+  std::vector<Vec<Dim>> candidates;
   candidates.reserve(static_cast<std::size_t>(points));
-  for (long i = 0; i < count[0]; ++i)
-    for (long j = 0; j < count[1]; ++j)
-      for (long k = 0; k < count[2]; ++k)
-        candidates.push_back(o + (first[0] + spacing * static_cast<double>(i)) * e[0] +
-                             (first[1] + spacing * static_cast<double>(j)) * e[1] +
-                             (first[2] + spacing * static_cast<double>(k)) * e[2]);
+  // The last direction fastest (for 3D: i, then j, then k innermost).
+  std::array<long, Dim> index{};
+  for (long n = 0; n < static_cast<long>(points); ++n) {
+    long rest = n;
+    for (int d = Dim - 1; d >= 0; --d) {
+      index[d] = rest % count[d];
+      rest /= count[d];
+    }
+    Vec<Dim> x = o;
+    for (int d = 0; d < Dim; ++d)
+      x += (first[d] + spacing * static_cast<double>(index[d])) * e[d];
+    candidates.push_back(x);
+  }
+  return candidates;
+}
+
+/// Refuses a fill on mirrors that keeps no point or no volume (area) on the modelled side.
+void refuse_empty_side(const std::string& what, double spacing, std::size_t points, double part) {
+  if (points == 0 || !(part > 0.0))
+    throw std::invalid_argument(what + ": no lattice point at spacing " + std::to_string(spacing) +
+                                " m falls inside the shape on the modelled side of the symmetry "
+                                "planes: use a smaller spacing, or check the planes");
+}
+
+/// The cubic lattice on the mirrors' modelled side (modelled_side_lattice) inside the surface
+/// (SurfaceInsideTest), its volume that side's.
+ShapeFill mirrored_lattice(const Geometry& geometry, double spacing,
+                           const std::vector<MirrorPlane>& mirrors) {
+  const std::string what = geometry.file.string();
+  const std::vector<Vec<3>> candidates =
+      modelled_side_lattice<3>(geometry.surface.vertices, spacing, mirrors, what);
   const std::vector<std::uint8_t> inside = SurfaceInsideTest(geometry.surface).classify(candidates);
   ShapeFill fill;
   fill.spacing = spacing;
@@ -86,14 +127,10 @@ ShapeFill mirrored_lattice(const Geometry& geometry, double spacing,
   // exact solid's volume over its tessellation's).
   fill.shape_volume = clipped_volume(geometry.surface, mirrors) *
                       (geometry.volume / enclosed_volume(geometry.surface));
-  if (fill.x.empty() || !(fill.shape_volume > 0.0))
-    throw std::invalid_argument(geometry.file.string() + ": no lattice point at spacing " +
-                                std::to_string(spacing) +
-                                " m falls inside the shape on the modelled side of the symmetry "
-                                "planes: use a smaller spacing, or check the planes");
+  refuse_empty_side(what, spacing, fill.x.size(), fill.shape_volume);
   fill.raw_volume = static_cast<double>(fill.x.size()) * spacing * spacing * spacing;
-  refuse_unresolved_fill(geometry.file.string(), spacing, fill.x.size(), fill.raw_volume,
-                         fill.shape_volume, "volume", "is it in metres, and the scale right?");
+  refuse_unresolved_fill(what, spacing, fill.x.size(), fill.raw_volume, fill.shape_volume, "volume",
+                         "is it in metres, and the scale right?");
   return fill;
 }
 
@@ -106,6 +143,39 @@ ShapeFill fill_relaxed(const Geometry& geometry, double spacing, const Relaxatio
   fill.relaxation =
       relax_particles(fill.x, fill.volume, spacing, fill.shape_volume, surface, options);
   fill.raw_volume = fill.relaxation->kernel_volume;
+  return fill;
+}
+
+AreaFill fill_relaxed(const PlanarShape& shape, double spacing, const RelaxationOptions& options) {
+  const std::string what = shape.file.string();
+  PlanarOutline outline;
+  try {
+    outline = outline_of(shape.mesh);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(what + ": " + error.what());
+  }
+  AreaFill fill;
+  if (options.mirrors.empty()) {
+    fill = fill_area_lattice(shape, LatticeType::cubic, spacing);
+  } else {
+    const std::vector<Vec<2>> candidates =
+        modelled_side_lattice<2>(shape.mesh.nodes, spacing, options.mirrors, what);
+    const std::vector<std::uint8_t> inside =
+        classify_inside(boundary_edges(shape.mesh), candidates);
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+      if (inside[i]) fill.x.push_back(candidates[i]);
+    // The modelled part's area: the clipped outline's, scaled as the whole's is (for CAD, the
+    // exact face's area over its mesh's).
+    fill.shape_area =
+        clipped_area(outline, options.mirrors) * (shape.area / enclosed_area(outline));
+    refuse_empty_side(what, spacing, fill.x.size(), fill.shape_area);
+    fill.raw_area = static_cast<double>(fill.x.size()) * spacing * spacing;
+    refuse_unresolved_fill(what, spacing, fill.x.size(), fill.raw_area, fill.shape_area, "area",
+                           "is it in metres, and the scale right?");
+  }
+  const OutlineDistance distance(outline);
+  fill.relaxation = relax_particles(fill.x, fill.area, spacing, fill.shape_area, distance, options);
+  fill.raw_area = fill.relaxation->kernel_volume;
   return fill;
 }
 

@@ -2,9 +2,10 @@
 // The relaxed fill (fill = "relaxed"): the cubic lattice fill of a closed surface, relaxed into a
 // body-fitted distribution (particle_relaxation.hpp), so that a curved body's outer layer
 // follows its surface half a spacing in instead of a staircase. For geometry files (their
-// triangle surface: STL, OBJ, OFF, PLY, and CAD solids as Gmsh meshes them) and for a ball,
-// spherical shell, cylinder or tube, and in 2D for a disc or annulus, each relaxed as one eighth (a
-// quarter) on mirrors (docs/preprocessor.md, "Relaxed fill").
+// triangle surface: STL, OBJ, OFF, PLY, and CAD solids as Gmsh meshes them, on a case's
+// symmetry planes its modelled side) and for a ball, spherical shell, cylinder or tube, and in 2D
+// for planar geometry files (their 2D mesh's outline) and for a disc or annulus, each round
+// primitive relaxed as one eighth (a quarter) on mirrors (docs/preprocessor.md, "Relaxed fill").
 
 #include "shard/preprocessor/geometry.hpp"
 #include "shard/preprocessor/particle_relaxation.hpp"
@@ -50,6 +51,19 @@ PrimitiveFill<3> fill_relaxed(const SphereShape& sphere, double spacing,
 /// the sphere's fill does.
 PrimitiveFill<3> fill_relaxed(const CylinderShape& cylinder, double spacing,
                               const RelaxationOptions& options = {});
+
+/// A planar shape (plane strain, a 2D geometry file): the square lattice fill (fill_area_lattice)
+/// relaxed in its outline, the boundary of its 2D mesh (planar_outline.hpp, outline_distance.hpp),
+/// with the 2D kernel; the areas add up to shape.area (exact for a CAD face), raw_area is the sum
+/// of the kernel areas, and fill.relaxation the report. With options.mirrors (a case's symmetry
+/// planes as lines: normals in the plane, perpendicular, at most two) only the part on their
+/// modelled side is filled and relaxed, as the 3D fill above does: the square lattice at (i + 1/2)
+/// s from the lines, and the areas add up to that part's area (clipped_area, scaled by shape.area
+/// over the outline's), which shape_area is then. Throws std::invalid_argument, naming the file,
+/// as fill_area_lattice does, when the mesh's boundary is not a set of separate closed loops, and
+/// when no lattice point falls inside on the modelled side.
+AreaFill fill_relaxed(const PlanarShape& shape, double spacing,
+                      const RelaxationOptions& options = {});
 
 /// A disc or annulus (plane strain): the square lattice of one quadrant, at ((i + 1/2) s, (j +
 /// 1/2) s) from the centre, relaxed in its exact signed distance with the 2D kernel

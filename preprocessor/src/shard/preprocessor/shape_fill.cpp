@@ -96,6 +96,7 @@ AreaFill fill_area_mesh(const AreaMesh& mesh) {
     fill.area.push_back(std::abs(cells[c].area));
     fill.raw_area += fill.area.back();
   }
+  fill.shape_area = fill.raw_area;
   return fill;
 }
 
@@ -112,6 +113,7 @@ AreaFill fill_area_lattice(const PlanarShape& shape, LatticeType type, double sp
   const auto edges = boundary_edges(shape.mesh);
   const std::vector<std::uint8_t> inside = classify_inside(edges, candidates);
   AreaFill fill;
+  fill.shape_area = shape.area;
   for (std::size_t i = 0; i < candidates.size(); ++i)
     if (inside[i]) fill.x.push_back(candidates[i]);
   if (fill.x.empty())

@@ -50,11 +50,17 @@ ShapeFill fill_mesh(const Geometry& geometry);
 /// std::invalid_argument for the polar fill (round primitive shapes only, polar_fill.hpp).
 ShapeFill fill_shape(const Geometry& geometry, FillMethod method, double spacing);
 
-/// The particles of a 2D mesh fill: one per cell at its centroid, with the cell's area (m^2).
+/// The particles of a planar shape (plane strain): of a 2D mesh fill one per cell at its centroid,
+/// with the cell's area (m^2); of a lattice or relaxed fill, the points inside.
 struct AreaFill {
   std::vector<Vec<2>> x;
   std::vector<double> area;  ///< m^2 (per unit thickness: m^3 per m)
-  double raw_area = 0.0;     ///< m^2, before any correction (as ShapeFill::raw_volume)
+  /// m^2, what the areas add up to: PlanarShape::area (for a relaxed fill on mirrors, that of the
+  /// part it fills; for a mesh fill, the cells' areas)
+  double shape_area = 0.0;
+  double raw_area = 0.0;  ///< m^2, before any correction (as ShapeFill::raw_volume)
+  /// The relaxed fill's report (relaxed_fill.hpp); empty for the other fills.
+  std::optional<RelaxationReport> relaxation;
 };
 
 /// One particle per cell of a 2D mesh (plane strain): areas add up to the mesh area to round-off.

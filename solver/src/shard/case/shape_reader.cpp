@@ -30,7 +30,9 @@ constexpr std::string_view plate_2d_shape_keys[] = {"centre", "size", "fill"};
 using Fills = std::span<const FillMethod>;
 constexpr FillMethod file_fills[] = {FillMethod::lattice, FillMethod::hcp, FillMethod::mesh,
                                      FillMethod::relaxed};
-constexpr FillMethod planar_file_fills[] = {FillMethod::lattice, FillMethod::hcp, FillMethod::mesh};
+// 2D files (planar shapes) take the relaxed fill too, relaxed in their mesh's outline.
+constexpr FillMethod planar_file_fills[] = {FillMethod::lattice, FillMethod::hcp, FillMethod::mesh,
+                                            FillMethod::relaxed};
 constexpr FillMethod lattice_fills[] = {FillMethod::lattice, FillMethod::hcp};
 // Round shapes (cylinder, sphere, disc, annulus) take the relaxed fill in 2D and 3D.
 constexpr FillMethod round_fills[] = {FillMethod::lattice, FillMethod::hcp, FillMethod::polar,
