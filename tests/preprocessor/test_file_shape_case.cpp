@@ -304,6 +304,52 @@ TEST(FileShapeCase, PlaneStrainLatticeFillsWithin1Percent) {
               1e-10 * exact);
 }
 
+// A 2D plate 40 mm x 20 mm with a hole of radius 5 mm at its centre, as a STEP face, filled
+// "relaxed" in a plane-strain case with the symmetry plane (a line) x = 20 mm through the hole:
+// the builder hands the line to the fill, which relaxes the half x > 20 mm in the outline with the
+// line as a mirror. The mass is the density times half the exact (CAD) area, to the asymmetry of
+// Gmsh's polygon of the hole between the halves (its whole deficit against the circle is about 0.13
+// mm^2, 2e-4 of the half plate's area); no particle is in the hole, behind the line or within a
+// quarter spacing of it; the report carries the relaxation.
+TEST(FileShapeCase, PlaneStrainRelaxedFileOnASymmetryLineRelaxesTheModelledHalf) {
+  ScratchDirectory dir;
+  test::write_with_gmsh(dir / "plate.step", [] {
+    const int rectangle = gmsh::model::occ::addRectangle(0, 0, 0, 40, 20);
+    const int hole = gmsh::model::occ::addDisk(20, 10, 0, 5, 5);
+    gmsh::vectorpair out;
+    std::vector<gmsh::vectorpair> map;
+    gmsh::model::occ::cut({{2, rectangle}}, {{2, hole}}, out, map);
+  });
+  const std::string line =
+      "[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0.02, 0]\nnormal = [1, 0]\n";
+  test::write_text(dir / "case.toml",
+                   case_text("2", body("plate",
+                                       "{ type = \"file\", path = \"plate.step\", scale = "
+                                       "0.001, fill = \"relaxed\" }",
+                                       5e-4) +
+                                      line));
+  BuildReport report;
+  const Model<2> model = build_model<2>(read_case_file(dir / "case.toml"), &report);
+  const double half = 0.5 * (0.04 * 0.02 - std::numbers::pi * 0.005 * 0.005);
+  EXPECT_NEAR(std::accumulate(model.particles.m.begin(), model.particles.m.end(), 0.0),
+              2.0 * half, 2e-4 * 2.0 * half);
+  ASSERT_EQ(report.relaxations.size(), 1u);
+  const RelaxationReport& r = report.relaxations[0].report;
+  EXPECT_GT(r.iterations, 0);
+  EXPECT_LT(r.surface_after.rms, r.surface_before.rms);
+  std::cout << "[ info ] relaxed half plate: " << model.particles.size() << " particles, "
+            << r.iterations << " iterations, surface error RMS " << r.surface_before.rms << " -> "
+            << r.surface_after.rms << ", kernel area error " << r.volume_error << "\n";
+  for (const Vec<2>& x : model.particles.x) {
+    EXPECT_GT(x[0], 0.02 + 0.25 * 5e-4);
+    EXPECT_LE(x[0], 0.04);
+    EXPECT_GE(x[1], 0.0);
+    EXPECT_LE(x[1], 0.02);
+    // The hole's polygon is inscribed in its circle: sagitta (0.5 mm)^2 / (8 x 5 mm) < 1e-5 m.
+    EXPECT_GE((x - Vec<2>(0.02, 0.01)).norm(), 0.005 - 1e-5);
+  }
+}
+
 TEST(FileShapeCase, PlaneStrainRefusesVolumesAndStl) {
   ScratchDirectory dir;
   test::write_with_gmsh(
