@@ -24,6 +24,11 @@ add_test(NAME cli_dry_run
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_dry_run.sh $<TARGET_FILE:shard> ${PROJECT_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/dry-run)
 set_tests_properties(cli_dry_run PROPERTIES LABELS "cli" TIMEOUT 120)
+# `shard fill --symmetry-plane`: a relaxed sphere's half and quarter, and the refusals.
+add_test(NAME cli_fill_symmetry
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_fill_symmetry.sh $<TARGET_FILE:shard>
+    ${CMAKE_CURRENT_BINARY_DIR}/fill-symmetry)
+set_tests_properties(cli_fill_symmetry PROPERTIES LABELS "cli" TIMEOUT 120)
 # How a run ends (guards, interrupts) and its status in the result, through the command line.
 add_test(NAME cli_run_status
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_run_status.sh $<TARGET_FILE:shard>

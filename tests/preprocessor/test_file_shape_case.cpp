@@ -331,8 +331,8 @@ TEST(FileShapeCase, PlaneStrainRelaxedFileOnASymmetryLineRelaxesTheModelledHalf)
   BuildReport report;
   const Model<2> model = build_model<2>(read_case_file(dir / "case.toml"), &report);
   const double half = 0.5 * (0.04 * 0.02 - std::numbers::pi * 0.005 * 0.005);
-  EXPECT_NEAR(std::accumulate(model.particles.m.begin(), model.particles.m.end(), 0.0),
-              2.0 * half, 2e-4 * 2.0 * half);
+  EXPECT_NEAR(std::accumulate(model.particles.m.begin(), model.particles.m.end(), 0.0), 2.0 * half,
+              2e-4 * 2.0 * half);
   ASSERT_EQ(report.relaxations.size(), 1u);
   const RelaxationReport& r = report.relaxations[0].report;
   EXPECT_GT(r.iterations, 0);
