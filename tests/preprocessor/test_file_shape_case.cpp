@@ -338,8 +338,9 @@ TEST(FileShapeCase, PlaneStrainRelaxedFileOnASymmetryLineRelaxesTheModelledHalf)
   EXPECT_GT(r.iterations, 0);
   EXPECT_LT(r.surface_after.rms, r.surface_before.rms);
   std::cout << "[ info ] relaxed half plate: " << model.particles.size() << " particles, "
-            << r.iterations << " iterations, surface error RMS " << r.surface_before.rms << " -> "
-            << r.surface_after.rms << ", kernel area error " << r.volume_error << "\n";
+            << r.iterations << " iterations, " << r.seconds << " s, surface error RMS "
+            << r.surface_before.rms << " -> " << r.surface_after.rms << ", kernel area error "
+            << r.volume_error << "\n";
   for (const Vec<2>& x : model.particles.x) {
     EXPECT_GT(x[0], 0.02 + 0.25 * 5e-4);
     EXPECT_LE(x[0], 0.04);
