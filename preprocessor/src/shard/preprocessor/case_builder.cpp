@@ -110,7 +110,7 @@ BodyFill<3> fill_particles_shape(const BodySpec& body) {
   const Placement placement{1.0, body.shape.rotate_deg, body.shape.translate};
   for (Vec<3>& x : set.x)
     x = placement.apply(x);
-  return {std::move(set.x), std::move(set.volume)};
+  return {std::move(set.x), std::move(set.volume), std::nullopt};
 }
 
 /// A planar shape (plane strain): on a square or hexagonal lattice, one particle per cell of its

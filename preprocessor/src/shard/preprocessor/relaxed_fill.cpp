@@ -52,6 +52,9 @@ std::vector<Vec<Dim>> modelled_side_lattice(std::span<const Vec<Dim>> vertices, 
                                             const std::vector<MirrorPlane>& mirrors,
                                             const std::string& what) {
   if (!(spacing > 0.0)) throw std::invalid_argument("fill_relaxed: spacing must be > 0");
+  if (mirrors.size() > static_cast<std::size_t>(Dim))
+    throw std::invalid_argument(what + ": at most " + std::to_string(Dim) + " mirrors in " +
+                                std::to_string(Dim) + "D");
   Vec<Dim> box_min = vertices.front(), box_max = box_min;
   for (const Vec<Dim>& v : vertices) {
     box_min = box_min.cwiseMin(v);
