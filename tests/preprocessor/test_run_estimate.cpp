@@ -372,5 +372,25 @@ TEST(RunEstimate, FeBodiesAreCountedAsElementsAndNodes) {
   EXPECT_NEAR(estimate.memory_bytes / grown, 1.0, 0.25);
 }
 
+// A 2D file (a disc of radius 0.01 m as a `.geo`) on a symmetry line through its centre: the
+// estimate counts the half the builder keeps, for the lattice fill (cut at the line) and the
+// relaxed one (filled on the half only), within 3 % (the half's lattice count against half the
+// area over s^2, 40 spacings across). Last in the file: run before the resident-set measurements
+// in one process (the binary run whole, not through ctest), its Gmsh import made three of them
+// fail (their resident growth fell short of the estimate).
+TEST(RunEstimate, SymmetryLinesKeepTheModelledSideOf2dFiles) {
+  test::ScratchDirectory dir;
+  test::write_text(dir / "disc.geo", "SetFactory(\"OpenCASCADE\");\nDisk(1) = {0, 0, 0, 0.01};\n");
+  const std::string line =
+      "\n[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, 0]\nnormal = [1, 0]\n";
+  for (const std::string fill : {"lattice", "relaxed"})
+    expect_count<2>(case_text(2, "standard", 1.3, kSteel,
+                              "{ type = \"file\", path = \"" + (dir / "disc.geo").string() +
+                                  "\", fill = \"" + fill + "\" }",
+                              0.0005) +
+                        line,
+                    0.03);
+}
+
 }  // namespace
 }  // namespace shard

@@ -194,20 +194,36 @@ Count file_count_3d(const CaseSpec& spec, const BodySpec& body) {
   return count;
 }
 
-/// A planar shape (2D file body): the cells of its mesh, or its area over a lattice point's.
-Count file_count_2d(const BodySpec& body) {
+/// A planar shape (2D file body): the cells of its mesh, or its area over a lattice point's; on
+/// symmetry planes (lines) the fraction of its box on their modelled side, as in 3D.
+Count file_count_2d(const CaseSpec& spec, const BodySpec& body) {
   const ShapeSpec& shape = body.shape;
   GeometryOptions options;
   options.placement = {shape.scale, {0.0, 0.0, 0.0}, shape.translate};
   options.mesh_size = shape.mesh_size;
   options.spacing = body.spacing;
   const PlanarShape planar = load_planar_shape(shape.path, options);
-  if (shape.fill == FillMethod::mesh)
-    return {static_cast<double>(planar.mesh.cell_count()), body.spacing,
-            "exact: the cells of the 2D mesh"};
-  return {planar.area / (body.spacing * body.spacing) * points_per_cell(shape.fill, 2),
-          body.spacing,
-          "area of the file's shape / area of a lattice point (" + fill_name(shape.fill) + ")"};
+  Count count =
+      shape.fill == FillMethod::mesh
+          ? Count{static_cast<double>(planar.mesh.cell_count()), body.spacing,
+                  "exact: the cells of the 2D mesh"}
+          : Count{planar.area / (body.spacing * body.spacing) * points_per_cell(shape.fill, 2),
+                  body.spacing,
+                  "area of the file's shape / area of a lattice point (" + fill_name(shape.fill) +
+                      ")"};
+  if (!planar.mesh.nodes.empty()) {
+    Vec<2> min = planar.mesh.nodes.front(), max = min;
+    for (const Vec<2>& x : planar.mesh.nodes) {
+      min = min.cwiseMin(x);
+      max = max.cwiseMax(x);
+    }
+    const double fraction = modelled_fraction<2>(spec, min, max);
+    if (fraction < 1.0) {
+      count.particles *= fraction;
+      count.basis += ", the modelled side of the symmetry planes";
+    }
+  }
+  return count;
 }
 
 template <int Dim>
@@ -215,7 +231,7 @@ Count body_count(const CaseSpec& spec, const BodySpec& body) {
   switch (body.shape.type) {
     case ShapeType::file:
       if constexpr (Dim == 3) return file_count_3d(spec, body);
-      if constexpr (Dim == 2) return file_count_2d(body);
+      if constexpr (Dim == 2) return file_count_2d(spec, body);
       break;
     case ShapeType::particles:
       if constexpr (Dim == 3)
