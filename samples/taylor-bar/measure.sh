@@ -4,8 +4,9 @@
 # FAIL (the script itself exits 0 whatever the verdict: it reports). Usage: measure.sh SHARD RESULT.h5
 # SPACING [d1|d2|d4|d5] or, for an FE bar, measure.sh SHARD RESULT.h5 --fe-part NAME [d1|d2|d4|d5].
 # The bar stands on the wall z = 0 along the z axis: its length is the highest particle centre
-# plus half a spacing (the particle's extent), less how far its lowest particle has risen since
-# the start (a bar that springs back off the wall), its mushroom radius the largest distance of a
+# plus half a spacing (the particle's extent), less any gap between the wall and the lowest
+# particle's extent (a bar that springs back off the wall is measured from its own bottom), its
+# mushroom radius the largest distance of a
 # centre from the axis plus half a spacing (tests/verification/test_taylor_bar.cpp measures the
 # same way). An FE part's nodes lie on the bar's surface: the highest node and the largest
 # distance of a node from the axis, with no half spacing (tests/verification/test_taylor_bar_fe.cpp).
@@ -36,7 +37,7 @@ else
 fi
 # The first file is the initial step (its lowest point: where the bar's first layer starts, on the
 # wall's offset), the second the last step.
-awk -F, -v s="$spacing" -v case="$case" -v what="$what" -v part="$part" '
+awk -F, -v s="$spacing" -v which="$case" -v what="$what" -v part="$part" '
   function described(count) {
     return what == "nodes" ? sprintf("%d nodes of FE part %s", count, part) : sprintf("%d particles, spacing %g mm", count, s * 1e3)
   }
@@ -44,7 +45,7 @@ awk -F, -v s="$spacing" -v case="$case" -v what="$what" -v part="$part" '
     return (error_percent <= tolerance_percent && error_percent >= -tolerance_percent) ? "PASS" : "FAIL"
   }
   FNR == 1 { for (k = 1; k <= NF; ++k) column[$k] = k; next }
-  NR == FNR { z = $column["z[m]"]; if (!started || z < bottom0) bottom0 = z; started = 1; next }
+  FILENAME == ARGV[1] { z = $column["z[m]"]; if (!started || z < bottom0) bottom0 = z; started = 1; next }
   {
     x = $column["x[m]"]; y = $column["y[m]"]; z = $column["z[m]"]
     r = sqrt(x * x + y * y)
@@ -56,10 +57,12 @@ awk -F, -v s="$spacing" -v case="$case" -v what="$what" -v part="$part" '
   }
   END {
     # The bar may have sprung back off the wall by the end (its elastic recoil): the length is
-    # measured from its own lowest layer, so the gap its lowest point rose by is taken off.
+    # measured from its own bottom, the lowest particle centre less half a spacing, where that is
+    # above the wall (FE nodes lie on the surface: no half spacing).
     lift = bottom - bottom0; if (lift < 0) lift = 0
-    length_mm = (top + s / 2 - lift) * 1e3; radius_mm = (radius + s / 2) * 1e3
-    if (case == "d1") {
+    gap = bottom - s / 2; if (gap < 0) gap = 0
+    length_mm = (top + s / 2 - gap) * 1e3; radius_mm = (radius + s / 2) * 1e3
+    if (which == "d1") {
       e_length = 100 * (length_mm / 21.5 - 1); e_radius = 100 * (radius_mm / 7.1 - 1)
       printf "Taylor bar D1 (%s), docs/validation.md, case D1:\n", described(n)
       printf "  final length    %6.3f mm   reference 21.5 mm (21.4-21.7), tolerance 3 %%: error %+.1f %%  %s\n", length_mm, e_length, verdict(e_length, 3)
@@ -70,13 +73,13 @@ awk -F, -v s="$spacing" -v case="$case" -v what="$what" -v part="$part" '
         printf "  job (scripts/bootstrap main) runs it; its figures are in samples/taylor-bar/README.md,\n"
         printf "  \"Results\".\n"
       }
-    } else if (case == "d4" || case == "d5") {
+    } else if (which == "d4" || which == "d5") {
       # The measured final length and impact-face diameter (docs/validation.md, cases D4 and D5);
       # accepted within 3 % and 5 % (the acceptance of issue 29 for published Taylor tests).
-      if (case == "d4") { name = "D4, 4340 steel at 208 m/s"; L0 = 25.4; D0 = 7.62; Lm = 22.48; Dm = 11.10 }
+      if (which == "d4") { name = "D4, 4340 steel at 208 m/s"; L0 = 25.4; D0 = 7.62; Lm = 22.48; Dm = 11.10 }
       else { name = "D5, 6061-T6 aluminium at 200 m/s"; L0 = 32.1; D0 = 6.3; Lm = 28.99; Dm = 8.36 }
       e_length = 100 * (length_mm / Lm - 1); e_diameter = 100 * (2 * radius_mm / Dm - 1)
-      printf "Taylor bar %s (%s), docs/validation.md, case %s (L0 = %g mm, D0 = %g mm):\n", name, described(n), toupper(case), L0, D0
+      printf "Taylor bar %s (%s), docs/validation.md, case %s (L0 = %g mm, D0 = %g mm):\n", name, described(n), toupper(which), L0, D0
       printf "  final length    %6.3f mm = %.3f L0   measured %.2f mm = %.3f L0, tolerance 3 %%: error %+.1f %%  %s\n", length_mm, length_mm / L0, Lm, Lm / L0, e_length, verdict(e_length, 3)
       printf "  impact-face diameter %6.3f mm = %.3f D0   measured %.2f mm = %.3f D0, tolerance 5 %%: error %+.1f %%  %s\n", 2 * radius_mm, 2 * radius_mm / D0, Dm, Dm / D0, e_diameter, verdict(e_diameter, 5)
     } else {

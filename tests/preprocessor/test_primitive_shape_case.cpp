@@ -96,8 +96,9 @@ TEST(PrimitiveShapeCase, CylinderByItsCentreAlongADirection) {
               "inner_radius = 0.005, length = 0.04 }",
               0.001, 2700.0)));
   const CylinderShape tube(centre - 0.02 * axis, axis, 0.01, 0.04, 0.005);
-  EXPECT_EQ(model.particles.size(),
-            fill_primitive_lattice(tube, LatticeType::cubic, 0.001).x.size());
+  EXPECT_EQ(
+      model.particles.size(),
+      fill_primitive_lattice(tube, LatticeType::cubic, 0.001, LatticeLayout{true, {}}).x.size());
   EXPECT_NEAR(total_mass(model), 2700.0 * tube.volume(), 1e-12 * 2700.0 * tube.volume());
   for (const Vec<3>& x : model.particles.x)
     ASSERT_TRUE(tube.contains(x)) << x.transpose();
@@ -230,9 +231,9 @@ TEST(PrimitiveShapeCase, LatticeOnSymmetryPlanesThroughTheCentreIsShiftedOffThem
            0.0003571875, 7830.0) +
       "[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, 0, 0]\nnormal = [1, 0, 0]\n\n"
       "[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0, 0, 0]\nnormal = [0, 1, 0]\n";
+  const std::string text = case_text(3, bodies);
   BuildReport report;
-  const Model<3> model =
-      build_model<3>(read_case_string(case_text(3, bodies), "case.toml"), &report);
+  const Model<3> model = build_model<3>(read_case_string(text, "case.toml"), &report);
   double nearest = 1.0;
   for (const Vec<3>& x : model.particles.x) {
     ASSERT_GT(x[0], 0.0);
@@ -243,9 +244,13 @@ TEST(PrimitiveShapeCase, LatticeOnSymmetryPlanesThroughTheCentreIsShiftedOffThem
   const double volume = pi * 0.00381 * 0.00381 * 0.0254;
   EXPECT_NEAR(total_mass(model), 7830.0 * volume / 4.0, 1e-12 * 7830.0 * volume);
   ASSERT_EQ(report.notes.size(), 2u);
+  // The plane's entry is named by its [[boundaries]] header line.
+  const auto header = static_cast<long>(text.find("[[boundaries]]"));
+  const long line = 1 + std::count(text.begin(), text.begin() + header, '\n');
   EXPECT_EQ(report.notes[0],
             "body 'bar': 21 lattice points across x would put a layer on the symmetry plane of "
-            "case.toml line 18; 22 are used, the lattice shifted by half a spacing");
+            "case.toml line " +
+                std::to_string(line) + "; 22 are used, the lattice shifted by half a spacing");
   EXPECT_NE(report.notes[1].find("across y"), std::string::npos) << report.notes[1];
 }
 
@@ -261,7 +266,13 @@ TEST(PrimitiveShapeCase, AnEvenLatticeCountOnASymmetryPlaneNeedsNoShiftAndNoNote
   const Model<3> model =
       build_model<3>(read_case_string(case_text(3, bodies), "case.toml"), &report);
   EXPECT_TRUE(report.notes.empty());
-  EXPECT_EQ(model.particles.size() % 81u, 0u) << "81 whole layers";
+  // The half x > 0 of the whole lattice bar (the quarter has 4212 particles,
+  // samples/taylor-bar/README.md), its nearest points half a spacing off the plane.
+  EXPECT_EQ(model.particles.size(), 2u * 4212u);
+  double nearest = 1.0;
+  for (const Vec<3>& x : model.particles.x)
+    nearest = std::min(nearest, x[0]);
+  EXPECT_NEAR(nearest, 0.0002, 1e-12);
 }
 
 }  // namespace

@@ -34,17 +34,19 @@ TaylorBarResult run_taylor_bar(const std::string& case_file, const std::string& 
   while (!simulation.finished())
     simulation.step();
   const auto& p = simulation.particles();
-  double top = 0.0, radius = 0.0;
+  double top = 0.0, bottom = 1e300, radius = 0.0;
   Vec<3> momentum = Vec<3>::Zero();
   for (std::size_t i = 0; i < p.size(); ++i) {
     top = std::max(top, p.x[i][2]);
+    bottom = std::min(bottom, p.x[i][2]);
     radius = std::max(radius, std::hypot(p.x[i][0], p.x[i][1]));
     momentum += p.m[i] * p.v[i];
   }
   result.lowest_gap = lowest_gap();
-  // A bar that has sprung back off the wall by the end is measured from its own lowest layer.
-  result.length =
-      top + 0.5 * spacing - std::max(0.0, result.lowest_gap - result.lowest_initial_gap);
+  // The highest particle's extent, half a spacing beyond its centre, less the gap between the
+  // wall and the lowest particle's extent: a bar that has sprung back off the wall by the end is
+  // measured from its own bottom.
+  result.length = top + 0.5 * spacing - std::max(0.0, bottom - 0.5 * spacing);
   result.radius = radius + 0.5 * spacing;
   result.energy_change =
       (simulation.diagnostics().total_energy() - initial_energy) / initial_energy;

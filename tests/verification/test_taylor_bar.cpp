@@ -58,7 +58,7 @@ TEST(TaylorBar, AnUnstructuredMeshFillKeepsItsEnergyOnTheWall) {
 
 // D1 as a quarter model (samples/taylor-bar/taylor-bar-quarter-ci.toml): symmetry planes x = 0
 // and y = 0 (boundaries/image_particles.hpp) and the rigid wall. The quarter must give the whole
-// lattice bar's length and radius (measured: 20.86 mm and 7.02 mm for both, to round-off), with
+// lattice bar's length and radius (measured: 20.99 mm and 7.09 mm for both, to round-off), with
 // a quarter of its kinetic energy.
 TEST(TaylorBar, AQuarterModelWithSymmetryPlanesGivesTheWholeBar) {
   const TaylorBarResult quarter = run_taylor_bar("taylor-bar-quarter-ci.toml", "standard");

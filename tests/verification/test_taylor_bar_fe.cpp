@@ -3,7 +3,8 @@
 // planes x = 0 and y = 0) meshed with the O-grid of about 0.4 mm (5265 one-point hexahedra with
 // the Flanagan-Belytschko stiffness hourglass control), bilinear copper on the rigid frictionless
 // wall at 227 m/s, 80 us. Measured on the nodes, which lie on the bar's surface: the final length
-// is the highest node less the lowest one's rise off the wall, the mushroom radius the largest
+// is the highest node less the lowest one's height above the wall (a bar that has sprung back is
+// measured from its own bottom), the mushroom radius the largest
 // distance of a node from the axis (no half spacing: samples/taylor-bar/measure.sh --fe-part
 // measures the same way).
 // Tolerances: the length within D1's 3 % (measured -2.1 %); the radius converges from below

@@ -135,33 +135,27 @@ BodyFill<2> fill_area_file_shape(const BodySpec& body, const CaseSpec& spec) {
   return {std::move(fill.x), std::move(fill.area), fill.relaxation};
 }
 
-/// The directions in which a primitive body's cubic lattice must have an even number of points:
-/// those normal to a symmetry plane (along a coordinate axis) through the centre of the body's
-/// bounding box, where the centred lattice (lattice_points.hpp) of an odd count would lay a layer
-/// on the plane, which keep_modelled_side refuses. The lattice is shifted by half a pitch there
-/// instead, and the report says so.
+/// The directions in which a primitive body's cubic lattice must have an even number of points
+/// (lattice_symmetry_planes, primitive_body.hpp), with a note in the report for each whose count
+/// round(L / spacing) is odd and so was changed: the lattice is shifted by half a pitch there.
 template <int Dim>
 std::array<bool, 3> lattice_counts_for_symmetry(const BodySpec& body, const CaseSpec& spec,
                                                 BuildReport* report) {
+  const std::array<const BoundarySpec*, 3> planes = lattice_symmetry_planes<Dim>(body, spec);
   std::array<bool, 3> even{false, false, false};
-  if (body.shape.fill != FillMethod::lattice) return even;
-  const PrimitiveExtent<Dim> extent = primitive_body_extent<Dim>(body);
   static constexpr const char* kAxis[3] = {"x", "y", "z"};
-  for (const BoundarySpec& boundary : spec.boundaries) {
-    if (boundary.type != BoundaryType::symmetry_plane) continue;
-    const Vec<Dim> normal = first_components<Dim>(boundary.normal).normalized();
-    int d = 0;
-    if (normal.cwiseAbs().maxCoeff(&d) < 1.0 - 1e-12) continue;
-    const double length = extent.max[d] - extent.min[d];
-    const double centre = 0.5 * (extent.max[d] + extent.min[d]);
-    if (std::abs(centre - boundary.point[static_cast<std::size_t>(d)]) > 1e-9 * length) continue;
+  const PrimitiveExtent<Dim> extent = primitive_body_extent<Dim>(body);
+  for (int d = 0; d < Dim; ++d) {
+    const BoundarySpec* plane = planes[static_cast<std::size_t>(d)];
+    if (!plane) continue;
     even[static_cast<std::size_t>(d)] = true;
+    const double length = extent.max[d] - extent.min[d];
     const long count = lattice_point_count(length, body.spacing, false);
     if (report && count % 2 == 1) {
       std::ostringstream note;
       note << "body '" << body.name << "': " << count << " lattice points across " << kAxis[d]
            << " would put a layer on the symmetry plane of "
-           << boundary.where.file.filename().string() << " line " << boundary.where.line << "; "
+           << plane->where.file.filename().string() << " line " << plane->where.line << "; "
            << lattice_point_count(length, body.spacing, true)
            << " are used, the lattice shifted by half a spacing";
       report->notes.push_back(note.str());

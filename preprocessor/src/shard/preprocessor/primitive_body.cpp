@@ -1,5 +1,6 @@
 #include "shard/preprocessor/primitive_body.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -167,6 +168,32 @@ PrimitiveExtent<Dim> primitive_body_extent(const BodySpec& body) {
 template PrimitiveExtent<1> primitive_body_extent(const BodySpec&);
 template PrimitiveExtent<2> primitive_body_extent(const BodySpec&);
 template PrimitiveExtent<3> primitive_body_extent(const BodySpec&);
+
+template <int Dim>
+std::array<const BoundarySpec*, 3> lattice_symmetry_planes(const BodySpec& body,
+                                                           const CaseSpec& spec) {
+  std::array<const BoundarySpec*, 3> planes{nullptr, nullptr, nullptr};
+  if (body.shape.fill != FillMethod::lattice || !is_primitive_shape(body.shape.type)) return planes;
+  const PrimitiveExtent<Dim> extent = primitive_body_extent<Dim>(body);
+  for (const BoundarySpec& boundary : spec.boundaries) {
+    if (boundary.type != BoundaryType::symmetry_plane) continue;
+    const Vec<Dim> normal = first_components<Dim>(boundary.normal).normalized();
+    int d = 0;
+    if (normal.cwiseAbs().maxCoeff(&d) < 1.0 - 1e-12) continue;
+    const double length = extent.max[d] - extent.min[d];
+    const double centre = 0.5 * (extent.max[d] + extent.min[d]);
+    if (std::abs(centre - boundary.point[static_cast<std::size_t>(d)]) > 1e-9 * length) continue;
+    planes[static_cast<std::size_t>(d)] = &boundary;
+  }
+  return planes;
+}
+
+template std::array<const BoundarySpec*, 3> lattice_symmetry_planes<1>(const BodySpec&,
+                                                                       const CaseSpec&);
+template std::array<const BoundarySpec*, 3> lattice_symmetry_planes<2>(const BodySpec&,
+                                                                       const CaseSpec&);
+template std::array<const BoundarySpec*, 3> lattice_symmetry_planes<3>(const BodySpec&,
+                                                                       const CaseSpec&);
 
 template <int Dim>
 StaggeredFill<Dim> stagger_primitive_body(const BodySpec& body, int points_per_direction) {

@@ -30,6 +30,16 @@ PrimitiveFill<Dim> fill_primitive_body(const BodySpec& body,
                                        const std::array<bool, 3>& even_count = {false, false,
                                                                                 false});
 
+/// For each coordinate direction, the case's symmetry plane normal to it through the centre of
+/// the body's bounding box, or nullptr: where a "lattice" fill (cubic lattice or a box's whole
+/// cells, centred) of an odd count would lay a layer on the plane, which the case builder
+/// refuses (a particle within a quarter spacing of a plane), so fill_primitive_body is given an
+/// even count there. Other fills, and planes not along a coordinate axis or off the centre, give
+/// nullptr. Dim entries are used.
+template <int Dim>
+std::array<const BoundarySpec*, 3> lattice_symmetry_planes(const BodySpec& body,
+                                                           const CaseSpec& spec);
+
 /// A primitive shape's exact volume (m^Dim) and the box that bounds it, without filling it: what
 /// the run estimate (run_estimate.hpp) counts particles from.
 template <int Dim>

@@ -125,8 +125,13 @@ Count primitive_count(const CaseSpec& spec, const BodySpec& body) {
     if (body.shape.fill == FillMethod::lattice || staggered) {
       cells = 1.0;
       double nodes = 1.0;
+      // An even count where a symmetry plane crosses the centre, as fill_box is given it.
+      const std::array<const BoundarySpec*, 3> planes = lattice_symmetry_planes<Dim>(body, spec);
       for (int d = 0; d < Dim; ++d) {
-        const double n = std::max(1.0, std::round((extent.max[d] - extent.min[d]) / s));
+        const double n = static_cast<double>(
+            staggered ? std::max(1L, std::lround((extent.max[d] - extent.min[d]) / s))
+                      : lattice_point_count(extent.max[d] - extent.min[d], s,
+                                            planes[static_cast<std::size_t>(d)] != nullptr));
         cells *= n;
         nodes *= n + 1.0;
       }
