@@ -260,13 +260,32 @@ TEST(BoundaryBuilder, SaysWhenTheSymmetryPlanesLeftARegionEmpty) {
   }
 }
 
-TEST(BoundaryBuilder, RefusesASymmetryPlaneThroughALayerOfParticles) {
-  // 21 columns: the middle one lies on the plane.
+TEST(BoundaryBuilder, ShiftsALatticeCentredOnASymmetryPlaneOffItAndSaysSo) {
+  // 21 columns centred on the plane would put the middle one on it: the builder takes the
+  // nearest even count, 22 whole cells of 0.021 / 22 m, and says so.
   std::string odd = kHalfBar;
   odd.replace(odd.find("max = [0.01, 0.05]"), 18, "max = [0.0105, 0.05]");
   odd.replace(odd.find("min = [-0.01, 0]"), 16, "min = [-0.0105, 0]");
+  BuildReport report;
+  const Model<2> model = build_model<2>(read_case_string(odd, "case.toml"), &report);
+  EXPECT_EQ(model.particles.size(), 11u * 50u) << "the half x > 0 of 22 columns";
+  double smallest_x = 1.0;
+  for (std::size_t i = 0; i < model.particles.size(); ++i)
+    smallest_x = std::min(smallest_x, model.particles.x[i][0]);
+  EXPECT_NEAR(smallest_x, 0.5 * 0.021 / 22.0, 1e-15);
+  ASSERT_EQ(report.notes.size(), 1u);
+  EXPECT_NE(report.notes[0].find("21 lattice points across x"), std::string::npos)
+      << report.notes[0];
+}
+
+TEST(BoundaryBuilder, RefusesASymmetryPlaneThroughALayerOfParticles) {
+  // A box not centred on the plane whose 22 columns put one on it (x = -0.0105 + (k + 1/2)
+  // 0.001 = 0 for k = 10): the builder cannot shift it without moving the body, so it refuses.
+  std::string off = kHalfBar;
+  off.replace(off.find("max = [0.01, 0.05]"), 18, "max = [0.0115, 0.05]");
+  off.replace(off.find("min = [-0.01, 0]"), 16, "min = [-0.0105, 0]");
   try {
-    build_model<2>(read_case_string(odd, "case.toml"));
+    build_model<2>(read_case_string(off, "case.toml"));
     FAIL() << "a plane through a layer of particles was accepted";
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("within a quarter spacing"), std::string::npos)
