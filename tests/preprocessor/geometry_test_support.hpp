@@ -125,4 +125,15 @@ inline void write_with_gmsh(const std::filesystem::path& path, const std::functi
   gmsh::finalize();
 }
 
+/// Adds (OCC kernel, within write_with_gmsh's build) the planar face of the rectangle
+/// [0, width] x [0, height] less the disc of `radius` at (cx, cy): the plate with a hole of the
+/// 2D file tests.
+inline void add_plate_with_hole(double width, double height, double cx, double cy, double radius) {
+  const int rectangle = gmsh::model::occ::addRectangle(0, 0, 0, width, height);
+  const int hole = gmsh::model::occ::addDisk(cx, cy, 0, radius, radius);
+  gmsh::vectorpair out;
+  std::vector<gmsh::vectorpair> map;
+  gmsh::model::occ::cut({{2, rectangle}}, {{2, hole}}, out, map);
+}
+
 }  // namespace shard::test

@@ -229,11 +229,7 @@ TEST(FileShapeCase, PlaneStrainBodyFromA2DMesh) {
   // A 40 mm x 20 mm plate with a 5 mm hole, meshed by Gmsh in millimetres, and the same face as
   // STEP for Gmsh to mesh at the body's spacing.
   const auto plate = [] {
-    const int rectangle = gmsh::model::occ::addRectangle(0, 0, 0, 40, 20);
-    const int hole = gmsh::model::occ::addDisk(20, 10, 0, 5, 5);
-    gmsh::vectorpair out;
-    std::vector<gmsh::vectorpair> map;
-    gmsh::model::occ::cut({{2, rectangle}}, {{2, hole}}, out, map);
+    test::add_plate_with_hole(40, 20, 20, 10, 5);
     gmsh::option::setNumber("Mesh.MeshSizeMax", 1.0);
   };
   test::write_with_gmsh(dir / "plate.msh", plate, 2);
@@ -313,13 +309,7 @@ TEST(FileShapeCase, PlaneStrainLatticeFillsWithin1Percent) {
 // quarter spacing of it; the report carries the relaxation.
 TEST(FileShapeCase, PlaneStrainRelaxedFileOnASymmetryLineRelaxesTheModelledHalf) {
   ScratchDirectory dir;
-  test::write_with_gmsh(dir / "plate.step", [] {
-    const int rectangle = gmsh::model::occ::addRectangle(0, 0, 0, 40, 20);
-    const int hole = gmsh::model::occ::addDisk(20, 10, 0, 5, 5);
-    gmsh::vectorpair out;
-    std::vector<gmsh::vectorpair> map;
-    gmsh::model::occ::cut({{2, rectangle}}, {{2, hole}}, out, map);
-  });
+  test::write_with_gmsh(dir / "plate.step", [] { test::add_plate_with_hole(40, 20, 20, 10, 5); });
   const std::string line =
       "[[boundaries]]\ntype = \"symmetry-plane\"\npoint = [0.02, 0]\nnormal = [1, 0]\n";
   test::write_text(dir / "case.toml",

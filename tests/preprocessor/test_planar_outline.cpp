@@ -43,11 +43,7 @@ TEST(PlanarOutline, APlateWithAHoleHasTwoLoopsOrientedWithTheRegionOnTheirLeft) 
   test::write_with_gmsh(
       dir / "plate.msh",
       [] {
-        const int rectangle = gmsh::model::occ::addRectangle(0, 0, 0, 40, 20);
-        const int hole = gmsh::model::occ::addDisk(20, 10, 0, 5, 5);
-        gmsh::vectorpair out;
-        std::vector<gmsh::vectorpair> map;
-        gmsh::model::occ::cut({{2, rectangle}}, {{2, hole}}, out, map);
+        test::add_plate_with_hole(40, 20, 20, 10, 5);
         gmsh::option::setNumber("Mesh.MeshSizeMax", 1.0);
       },
       2);

@@ -2,9 +2,9 @@
 // Runs a Taylor bar case of samples/taylor-bar (docs/validation.md, cases D1 and D2) and measures
 // it as samples/taylor-bar/measure.sh does: the final length is the highest particle centre plus
 // half a spacing, less any gap between the wall and the lowest particle's extent (a bar that
-// springs back off the wall is measured from its own bottom), the mushroom radius the largest distance of a centre from
-// the axis (z) plus half a spacing; with the energies, the lateral momentum and the wall's gaps
-// the tests check.
+// springs back off the wall is measured from its own bottom), the mushroom radius the largest
+// distance of a centre from the axis (z) plus half a spacing; with the energies, the lateral
+// momentum and the wall's gaps the tests check.
 
 #include <string>
 
