@@ -85,22 +85,16 @@ check "shard info reports the force between the bodies" \
 
 # A relaxed fill (docs/preprocessor.md, "Relaxed fill"): shard run prints what its relaxation
 # measured before the run, as shard fill does.
-cat >"$work/relaxed.toml" <<'CASE'
-[run]
-dimension = 3
-end_time = 1e-6
-max_steps = 1
-[[materials]]
-name = "steel"
-eos = "linear"
-strength = "elastic"
-parameters = { density = 7850, linear.bulk_modulus = 1.6e11, elastic.shear_modulus = 8e10 }
+{
+  one_step_steel_case
+  cat <<'CASE'
 [[bodies]]
 name = "ball"
 material = "steel"
 shape = { type = "sphere", centre = [0, 0, 0], radius = 0.004, fill = "relaxed" }
 spacing = 0.001
 CASE
+} >"$work/relaxed.toml"
 "$shard" run "$work/relaxed.toml" -o "$work/relaxed" -q >"$work/relaxed.out" 2>"$work/relaxed.err"
 check "a relaxed sphere runs" test $? -eq 0
 check "shard run prints its relaxation: iterations, residuals, surface and volume errors" \

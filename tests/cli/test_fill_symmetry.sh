@@ -67,21 +67,15 @@ check "the quarter holds a quarter of the whole's volume ($quarter m^3)" \
 
 # The half's particles, through a case that takes the set as a body (no planes: nothing is cut),
 # exported at step 0: every x more than a quarter spacing (0.05 m) on the kept side.
-cat >"$work/half.toml" <<CASE
-[run]
-dimension = 3
-end_time = 1e-6
-max_steps = 1
-[[materials]]
-name = "steel"
-eos = "linear"
-strength = "elastic"
-parameters = { density = 7850, linear.bulk_modulus = 1.6e11, elastic.shear_modulus = 8e10 }
+{
+  one_step_steel_case
+  cat <<CASE
 [[bodies]]
 name = "half"
 material = "steel"
 shape = { type = "particles", path = "$work/half.h5" }
 CASE
+} >"$work/half.toml"
 "$shard" run "$work/half.toml" -o "$work/half-run" -q >"$work/half-run.out" 2>&1
 check "a case runs on the half's particle set" test $? -eq 0
 "$shard" export "$(ls "$work"/half-run/*.h5)" --step 0 --csv "$work/half.csv" >/dev/null 2>&1
